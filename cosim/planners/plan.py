@@ -1,0 +1,143 @@
+"""The plan record every planner returns and every later stage reads."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, Mapping
+
+import numpy as np
+
+from cosim.planners.path import Path
+
+Vec2 = tuple[float, float]
+
+#: Plan statuses: the solver proved optimality, found a feasible plan (e.g. at its time
+#: limit, with ``gap``), or the decoupled planner's exact allocation ("optimal" too).
+STATUSES = ("optimal", "feasible", "time_limit")
+
+
+@dataclass(frozen=True)
+class UavPlan:
+    """One UAV's part of a plan.
+
+    Attributes
+    ----------
+    uav_id : str
+    targets : tuple of str
+        Target ids in visiting order (empty: no task; the UAV returns or loiters).
+    path : Path
+        The path to fly, from the UAV's position to its last target.
+    waypoints_m : ndarray, shape (N, 2)
+        The points handed to the aircraft (contract: arcs sampled at most 1 m apart; for the
+        combined planner the time-step positions).
+    target_s_m : tuple of float
+        Distance along ``path`` at which each target in ``targets`` is reached.
+    times_s : ndarray or None
+        Combined planner: time of each waypoint, seconds.
+    velocities_mps, forces_n : ndarray or None
+        Combined planner: per-step velocity and force, shape (N, 2).
+    return_path : Path or None
+        Path home after the last target, where the planner made one.
+    notes : tuple of str
+        What the planner changed or could not do for this UAV (e.g. a fillet detour).
+    """
+
+    uav_id: str
+    targets: tuple[str, ...]
+    path: Path
+    waypoints_m: np.ndarray
+    target_s_m: tuple[float, ...] = ()
+    times_s: np.ndarray | None = None
+    velocities_mps: np.ndarray | None = None
+    forces_n: np.ndarray | None = None
+    return_path: Path | None = None
+    notes: tuple[str, ...] = ()
+
+    @property
+    def length_m(self) -> float:
+        """Planned length from the start to the last assigned target (0 with no target)."""
+        if not self.targets:
+            return 0.0
+        if self.target_s_m:
+            return float(self.target_s_m[-1])
+        return self.path.length_m
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A whole plan.
+
+    Attributes
+    ----------
+    scenario : str
+        Scenario name.
+    planner : str
+        ``"decoupled"`` or ``"combined"``.
+    status : str
+        One of :data:`STATUSES`.
+    solve_s : float
+        The planner's own time, seconds (no loading, plotting, start-up).
+    uavs : mapping of str to UavPlan
+    objective : float or None
+        Optimiser objective (combined MILP), else ``None``.
+    gap : float or None
+        Relative MIP gap where a solver reports one.
+    notes : tuple of str
+    details : mapping
+        Everything worth showing but not flying: the roadmap and candidate paths
+        (decoupled), time-step points, model size (combined). Values are plain
+        Python/numpy data.
+    """
+
+    scenario: str
+    planner: str
+    status: str
+    solve_s: float
+    uavs: Mapping[str, UavPlan]
+    objective: float | None = None
+    gap: float | None = None
+    notes: tuple[str, ...] = ()
+    details: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def cost_m(self) -> float:
+        """The thesis's mission cost (Table 3): sum of planned lengths to the last target."""
+        return float(sum(u.length_m for u in self.uavs.values()))
+
+    def to_json(self) -> dict[str, Any]:
+        """The contract's ``cosim plan --json`` object."""
+        out: dict[str, Any] = {
+            "scenario": self.scenario,
+            "planner": self.planner,
+            "status": self.status,
+            "solve_s": round(self.solve_s, 6),
+            "cost_m": _num(self.cost_m),
+            "objective": _num(self.objective),
+            "uavs": {
+                uid: {
+                    "targets": list(u.targets),
+                    "length_m": _num(u.length_m),
+                    "waypoints": [[_num(x), _num(y)] for x, y in np.asarray(u.waypoints_m)],
+                }
+                for uid, u in self.uavs.items()
+            },
+        }
+        if self.gap is not None:
+            out["gap"] = _num(self.gap)
+        if self.notes:
+            out["notes"] = list(self.notes)
+        for uid, u in self.uavs.items():
+            if u.notes:
+                out["uavs"][uid]["notes"] = list(u.notes)
+        return out
+
+
+def _num(x: float | None, nd: int = 4) -> float | None:
+    """JSON-safe rounding: never NaN or infinity (they are not JSON)."""
+    if x is None:
+        return None
+    x = float(x)
+    if not math.isfinite(x):
+        return None
+    return round(x, nd)

@@ -1,0 +1,24 @@
+"""Scenario files: load, validate, and the frozen records every later stage sees."""
+
+from cosim.scenario.catalogue import THREAT_TYPES, ThreatType
+from cosim.scenario.load import load_scenario, parse_scenario
+from cosim.scenario.model import (
+    Battlefield,
+    CircleZone,
+    CombinedOptions,
+    DecoupledOptions,
+    Origin,
+    PlannerOptions,
+    PolygonZone,
+    Scenario,
+    Target,
+    Threat,
+    Uav,
+    Zone,
+)
+
+__all__ = [
+    "THREAT_TYPES", "ThreatType", "load_scenario", "parse_scenario", "Battlefield", "CircleZone",
+    "CombinedOptions", "DecoupledOptions", "Origin", "PlannerOptions", "PolygonZone", "Scenario",
+    "Target", "Threat", "Uav", "Zone",
+]

@@ -1,0 +1,21 @@
+# Thesis scenario 2 (Chapter 4, Figures 10-12; Appendix D, "Scenario 2").
+# Legible in Appendix D: uav2 at (5, 10) with velocity (2, 9.25) m/s; targets; the zone.
+# RECONSTRUCTED: uav1's row reads only "10". Its position and velocity are reconstructed,
+# chosen so that the decoupled planner's cost matches Table 3's partial column (59.8 m)
+# within 1.5 m.
+name: s2
+description: "Thesis scenario 2 (uav1 reconstructed)"
+battlefield: [0, 0, 50, 50]
+origin: {lat_deg: 39.65, lon_deg: -79.95, ground_m: 300}
+altitude_m: 50
+aircraft: mav85
+uavs:
+  - {id: uav1, position: [10, 5], velocity: [9.25, 2]}
+  - {id: uav2, position: [5, 10], velocity: [2, 9.25]}
+targets:
+  - {id: targ1, position: [30, 27], value: 100}
+  - {id: targ2, position: [27, 30], value: 100}
+nfz:
+  - {id: nfz1, center: [19, 19], radius_m: 3}
+threats:
+  - {id: thr1, position: [55, 55], range_m: 4, pok: 0.0}
