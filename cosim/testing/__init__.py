@@ -1,0 +1,1 @@
+"""Test support shipped with cosim: the flyability pytest plugin and its checks."""
