@@ -1,0 +1,46 @@
+"""Helpers shared by the subcommands: output and argument types."""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+PLANNER_CHOICES = ("decoupled", "combined")
+
+
+def print_json(obj: Any) -> None:
+    """Contract JSON on stdout: no NaN (it is not JSON)."""
+    sys.stdout.write(json.dumps(obj, allow_nan=False, indent=None) + "\n")
+
+
+def warn(msg: str) -> None:
+    print(f"warning: {msg}", file=sys.stderr)
+
+
+def progress(msg: str) -> None:
+    print(msg, file=sys.stderr)
+
+
+def positive_int(text: str) -> int:
+    import argparse
+
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {v}")
+    return v
+
+
+def nonneg_int(text: str) -> int:
+    import argparse
+
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative, got {v}")
+    return v

@@ -1,0 +1,47 @@
+"""``cosim plan SCENARIO --planner P``: plan only, print the plan."""
+
+from __future__ import annotations
+
+import argparse
+
+from cosim.cli._common import PLANNER_CHOICES, print_json
+
+
+def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    p = sub.add_parser("plan", help="plan a scenario and print the plan",
+                       description="Plan a scenario with one planner and print the plan.")
+    p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file")
+    p.add_argument("--planner", required=True, choices=PLANNER_CHOICES)
+    p.add_argument("--json", action="store_true", help="print the contract's JSON object only")
+    p.add_argument("--plot", metavar="FILE.png", help="draw field, zones, roadmap and paths to a PNG")
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    from cosim.planners import make_plan
+    from cosim.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    plan = make_plan(scenario, args.planner)
+    if args.plot:
+        from cosim.viz.plan_plot import plot_plan
+
+        plot_plan(scenario, plan, args.plot)
+    if args.json:
+        print_json(plan.to_json())
+    else:
+        print(format_plan(plan))
+    return 0
+
+
+def format_plan(plan) -> str:  # noqa: ANN001 - a Plan
+    lines = [f"{plan.scenario}: {plan.planner} planner, {plan.status}, "
+             f"solve {plan.solve_s * 1000:.1f} ms, mission cost {plan.cost_m:.1f} m"
+             + (f", objective {plan.objective:.4g}" if plan.objective is not None else "")
+             + (f", gap {plan.gap:.2%}" if plan.gap else "")]
+    for uid, u in plan.uavs.items():
+        tg = " -> ".join(u.targets) if u.targets else "(no target)"
+        lines.append(f"  {uid:<8} {tg:<24} {u.length_m:8.1f} m  {len(u.waypoints_m)} waypoints")
+        lines.extend(f"    note: {n}" for n in u.notes)
+    lines.extend(f"  note: {n}" for n in plan.notes)
+    return "\n".join(lines)
