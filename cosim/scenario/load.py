@@ -289,9 +289,9 @@ def _zone(c: _Checker, d: Any, field: str) -> Zone:
         if len(verts) < 3:
             c.fail(f"{field}.polygon", f"needs at least 3 vertices, got {len(verts)}")
         poly = Polygon(verts)
-        if poly.area <= 1e-9:
+        if poly.convex_hull.area <= 1e-9 or len(set(verts)) < 3:
             c.fail(f"{field}.polygon", "is degenerate (zero area)")
-        if not poly.is_valid:
+        if not poly.is_valid or poly.area <= 1e-9:
             c.fail(f"{field}.polygon", f"is not a simple polygon ({explain_validity(poly).split('[')[0].strip().lower()})")
         return PolygonZone(zid, verts, appears_s=_appears(c, d, field))
     if "center" not in d or "radius_m" not in d:
