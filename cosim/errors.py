@@ -55,3 +55,13 @@ class RecordError(CosimError):
 
 class NotBuiltError(CosimError):
     """A subcommand whose engine has not landed yet. Exit code 1, never made-up results."""
+
+
+class RunInterrupted(CosimError):
+    """A run stopped by Ctrl-C or SIGTERM; its log was finished. Exit code 130."""
+
+    exit_code = 130
+
+
+class RunFailed(CosimError):
+    """A run that failed mid-flight; its log was finished with what it had. Exit code 1."""

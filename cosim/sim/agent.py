@@ -1,0 +1,62 @@
+"""One UAV inside the co-simulation: its aircraft, its guidance and its track."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from cosim.flight.guidance import GuidanceCommand, PathFollower
+from cosim.flight.vehicle import AircraftState, Vehicle
+from cosim.planners.path import Path
+from cosim.sim.track import TrackRecorder
+
+
+@dataclass
+class UavAgent:
+    """Mutable run-time state of one UAV (the loop owns it; nothing else mutates it)."""
+
+    uav_id: str
+    vehicle: Vehicle
+    follower: PathFollower
+    airspeed_cmd_mps: float
+    altitude_cmd_m: float
+    status: str = "flying"
+    reason: str = ""
+    #: "mission" while flying its targets, then "home" or "loiter".
+    phase: str = "mission"
+    targets: tuple[str, ...] = ()
+    paths: list[tuple[float, Path]] = field(default_factory=list)
+    track: TrackRecorder = field(default_factory=TrackRecorder)
+    done_s: float | None = None
+    last_cmd: GuidanceCommand | None = None
+    last_state: AircraftState | None = None
+    next_pose_s: float = 0.0
+    #: Zones the UAV is inside now (fly-through policy: one event per entry).
+    inside_zones: set[str] = field(default_factory=set)
+    #: When the mission path's end was passed; cross-track error counts until then.
+    mission_done_s: float | None = None
+    loiter_until_s: float = math.inf
+
+    @property
+    def flying(self) -> bool:
+        return self.status == "flying"
+
+    def follow(self, t_s: float, path: Path, targets: tuple[str, ...], phase: str = "mission") -> None:
+        """Switch to a new path (a plan or a replan)."""
+        self.follower.replace_path(path)
+        self.paths.append((t_s, path))
+        self.targets = targets
+        self.phase = phase
+
+    def end(self, status: str, reason: str, t_s: float) -> None:
+        if self.flying:
+            self.status, self.reason, self.done_s = status, reason, t_s
+
+    def sample(self, st: AircraftState, cmd: GuidanceCommand) -> None:
+        self.track.append(st.t_s, st.x_m, st.y_m, st.altitude_m, st.airspeed_mps, st.course_rad,
+                          cmd.course_cmd_rad, st.bank_rad, st.load_factor, st.throttle, cmd.xtrack_m)
+
+
+def course_deg(course_rad: float) -> float:
+    """User-facing course: degrees clockwise from north in [0, 360)."""
+    return math.degrees(course_rad) % 360.0

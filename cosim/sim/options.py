@@ -1,0 +1,59 @@
+"""Options of a co-simulation run."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from cosim.flight.wind import Wind
+
+NFZ_POLICIES = ("crash", "fly-through")
+AFTER_CHOICES = ("stop", "loiter", "return")
+
+
+@dataclass(frozen=True)
+class FlyOptions:
+    """How a plan is flown.
+
+    Attributes
+    ----------
+    rate_hz : float or None
+        JSBSim step rate; ``None`` takes the aircraft's recommended rate (120 Hz for mav85).
+    guidance_hz : float
+        Rate of the guidance, the online checks and the metrics track.
+    pose_rate_hz : float
+        Rate of the recorded poses and states in the MCAP log.
+    time_limit_s : float or None
+        Simulated-time limit; ``None`` derives it from the plan (twice the planned time
+        at cruise plus 30 s).
+    nfz_policy : str
+        ``"crash"``: a UAV entering a true no-fly zone is lost (the thesis);
+        ``"fly-through"``: it flies on and the incursion is only measured.
+    after : str
+        After the last target: ``"stop"`` (the flight ends, the thesis's comparison),
+        ``"loiter"`` (orbit the last target for ``loiter_s``) or ``"return"`` (fly home).
+    loiter_s : float
+        Loiter time after the last target with ``after="loiter"``, s.
+    wind : Wind or None
+        Steady wind and turbulence.
+    seed : int
+        Seed of every random draw (turbulence, mission events).
+    """
+
+    rate_hz: float | None = None
+    guidance_hz: float = 40.0
+    pose_rate_hz: float = 20.0
+    time_limit_s: float | None = None
+    nfz_policy: str = "crash"
+    after: str = "stop"
+    loiter_s: float = 10.0
+    wind: Wind | None = None
+    seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.nfz_policy not in NFZ_POLICIES:
+            raise ValueError(f"nfz_policy must be one of {NFZ_POLICIES}, got {self.nfz_policy!r}")
+        if self.after not in AFTER_CHOICES:
+            raise ValueError(f"after must be one of {AFTER_CHOICES}, got {self.after!r}")
+        for name in ("guidance_hz", "pose_rate_hz"):
+            if getattr(self, name) <= 0:
+                raise ValueError(f"{name} must be positive")

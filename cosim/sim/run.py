@@ -1,0 +1,63 @@
+"""Run one co-simulation with its recorder, so that every run leaves a finished log."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+from typing import Callable
+
+from cosim.errors import CosimError, RunFailed, RunInterrupted
+from cosim.record.writer import NullRecorder, Recorder
+from cosim.scenario.model import Scenario
+from cosim.sim.loop import CoSimulation
+from cosim.sim.options import FlyOptions
+from cosim.sim.result import FlightResult
+
+
+def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
+        mcap_path: Path | None = None, scenario_text: str = "",
+        on_progress: Callable[[str], None] | None = None) -> FlightResult:
+    """Plan and fly ``scenario``; record to ``mcap_path`` unless it is ``None``.
+
+    The log is finished whatever happens: on Ctrl-C or SIGTERM (status ``interrupted``,
+    :class:`RunInterrupted` raised), on an error (status ``failed``, the error re-raised),
+    and on success (status ``complete``, the JSON summary stored in the file).
+    """
+    options = options or FlyOptions()
+    recorder = (Recorder(mcap_path, scenario=scenario, scenario_text=scenario_text,
+                         pose_rate_hz=options.pose_rate_hz) if mcap_path is not None else NullRecorder())
+    sim = CoSimulation(scenario, planner, options=options, recorder=recorder)
+    mcap = str(mcap_path) if mcap_path is not None else None
+    try:
+        result = sim.run()
+    except KeyboardInterrupt:
+        partial = _partial(sim, "interrupted", mcap)
+        recorder.event(sim.t_s, f"run interrupted at t = {sim.t_s:.2f} s", level="warning", kind="end")
+        recorder.close(partial, status="interrupted")
+        where = f"; the log up to then is in {mcap}" if mcap else ""
+        raise RunInterrupted(f"interrupted at t = {sim.t_s:.2f} s{where}") from None
+    except BaseException as exc:
+        partial = _partial(sim, "failed", mcap) or {}
+        partial["error"] = f"{exc.__class__.__name__}: {exc}"
+        recorder.event(sim.t_s, f"run failed: {exc}", level="error", kind="end")
+        recorder.close(partial, status="failed")
+        if isinstance(exc, CosimError) or not isinstance(exc, Exception):
+            raise
+        where = f" (the log up to then is in {mcap})" if mcap else ""
+        raise RunFailed(f"the run failed at t = {sim.t_s:.2f} s: {exc.__class__.__name__}: {exc}{where}") from exc
+    result = replace(result, mcap=mcap)
+    summary = result.to_json()
+    recorder.event(sim.t_s, "end of run: " + ", ".join(f"{k} {v.status}" for k, v in result.uavs.items()),
+                   kind="end")
+    recorder.close(summary, status="complete")
+    return result
+
+
+def _partial(sim: CoSimulation, status: str, mcap: str | None) -> dict | None:
+    """The summary of a run cut short, or None when nothing was flown yet."""
+    if sim.plan is None or not sim.agents:
+        return {"status": status, "plan": sim.plan.to_json() if sim.plan is not None else None}
+    try:
+        return replace(sim.result(status=status), mcap=mcap).to_json()
+    except Exception:  # noqa: BLE001 - a broken partial summary must not hide the original error
+        return {"status": status}
