@@ -1,0 +1,100 @@
+"""Metrics on synthetic tracks whose answers are known in closed form."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cosim.planners.path import Path
+from cosim.scenario import parse_scenario
+from cosim.sim.metrics import closest_approach, compute_metrics, signed_distances_m
+from cosim.sim.track import Track
+
+YAML = """
+battlefield: [0, 0, 100, 100]
+altitude_m: 50
+aircraft: mav85
+uavs: [{id: u, position: [1, 40], velocity: [10, 0]}]
+targets: [{id: t1, position: [60, 43]}]
+nfz:
+  - {id: disc, center: [30, 41], radius_m: 5}
+  - {id: box, polygon: [[70, 38], [80, 38], [80, 44], [70, 44]]}
+threats:
+  - {id: sam, position: [50, 30], range_m: 12, pok: 0.3}
+  - {id: aaa, position: [90, 90], range_m: 5, pok: 0.9}
+"""
+
+
+@pytest.fixture
+def scenario():
+    return parse_scenario(YAML, source="m.yaml")
+
+
+def straight_track(speed=10.0, dt=0.01, y=40.0, x0=0.0, x1=95.0):
+    n = int(round((x1 - x0) / (speed * dt))) + 1
+    t = np.arange(n) * dt
+    x = x0 + speed * t
+    return Track.from_columns(t_s=t, x_m=x, y_m=np.full(n, y), altitude_m=np.full(n, 50.0),
+                              bank_rad=np.zeros(n), load_factor=np.ones(n))
+
+
+def test_straight_line_through_zones(scenario):
+    tr = straight_track()
+    path = Path.polyline([(0, 40), (95, 40)])
+    m = compute_metrics(tr, scenario, paths=[(0.0, path)], targets={"t1": (60, 43)}, altitude_cmd_m=50)
+    # Disc: offset 1 m from the centre, chord 2*sqrt(25 - 1); box: 10 m across.
+    chord = 2 * math.sqrt(25 - 1)
+    assert m.nfz_incursions == 2
+    # Samples are 0.1 m apart: time inside is resolved to about two samples.
+    assert m.nfz_time_s == pytest.approx((chord + 10.0) / 10.0, abs=0.03)
+    assert m.nfz_depth_max_m == pytest.approx(5 - 1, abs=1e-3)  # the disc; the box is only 2 m deep
+    assert set(m.nfz_zones) == {"disc", "box"}
+    # Threat sam: line 10 m from its centre, chord 2*sqrt(144 - 100).
+    assert m.threat_time_s == pytest.approx(2 * math.sqrt(44) / 10.0, abs=0.03)
+    assert m.threats_entered == ("sam",)
+    assert m.p_kill == pytest.approx(0.3)
+    assert m.targets["t1"].miss_m == pytest.approx(3.0, abs=1e-6)
+    assert m.targets["t1"].time_s == pytest.approx(6.0, abs=1e-6)
+    assert m.xtrack_max_m == pytest.approx(0.0, abs=1e-9)
+    assert m.flown_m == pytest.approx(95.0, abs=1e-6)
+
+
+def test_xtrack_against_an_offset_path(scenario):
+    tr = straight_track(y=42.0, x1=50)
+    path = Path.polyline([(0, 40), (50, 40)])
+    m = compute_metrics(tr, scenario, paths=[(0.0, path)], targets={}, altitude_cmd_m=49)
+    assert m.xtrack_max_m == pytest.approx(2.0) and m.xtrack_mean_m == pytest.approx(2.0)
+    assert m.xtrack_rms_m == pytest.approx(2.0)
+    assert m.altitude_dev_max_m == pytest.approx(1.0)
+
+
+def test_replans_switch_the_reference_path(scenario):
+    tr = straight_track(y=40.0, x1=50)
+    p1 = Path.polyline([(0, 40), (50, 40)])
+    p2 = Path.polyline([(0, 43), (50, 43)])
+    m = compute_metrics(tr, scenario, paths=[(0.0, p1), (2.0, p2)], targets={}, altitude_cmd_m=50)
+    assert m.xtrack_max_m == pytest.approx(3.0)
+    # Until t=2 s the error is 0, afterwards 3 m: the mean is 3 * (share of samples after 2 s).
+    share = np.mean(tr.t_s >= 2.0)
+    assert m.xtrack_mean_m == pytest.approx(3.0 * share)
+
+
+def test_following_until_limits_xtrack(scenario):
+    tr = straight_track(y=40.0, x1=50)
+    bent = Path.polyline([(0, 40), (20, 40), (20, 80)])
+    m = compute_metrics(tr, scenario, paths=[(0.0, bent)], targets={}, altitude_cmd_m=50, following_until_s=2.0)
+    assert m.xtrack_max_m == pytest.approx(0.0, abs=1e-9)
+
+
+def test_closest_approach_interpolates_between_samples():
+    tr = Track.from_columns(t_s=np.array([0.0, 1.0]), x_m=np.array([0.0, 10.0]), y_m=np.array([0.0, 0.0]))
+    ca = closest_approach(tr, (2.5, 1.0))
+    assert ca.miss_m == pytest.approx(1.0) and ca.time_s == pytest.approx(0.25)
+
+
+def test_polygon_signed_distance(scenario):
+    box = scenario.nfz[1]
+    d = signed_distances_m(box, np.array([[75.0, 41.0], [85.0, 41.0]]))
+    assert d[0] == pytest.approx(-3.0) and d[1] == pytest.approx(5.0)
