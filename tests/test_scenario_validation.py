@@ -113,6 +113,12 @@ CASES = [
      "at least 1"),
     ("id-wrong-type", mutate("uavs.0.id", [1]), "uavs[0].id", "must be a string"),
     ("value-negative", mutate("targets.0.value", -1), "targets[0].value", "must not be negative"),
+    ("mission-unknown-key", mutate("mission", {"dynamc": True}), "mission.dynamc", "did you mean 'dynamic'"),
+    ("mission-probability", mutate("mission", {"p_misidentify": 1.2}), "mission.p_misidentify", "at most 1"),
+    ("mission-choice", mutate("mission", {"threats_fire": "twice"}), "mission.threats_fire", "must be one of"),
+    ("mission-radius", mutate("mission", {"sensor_radius_m": 0}), "mission.sensor_radius_m", "must be positive"),
+    ("target-state", mutate("targets.0.state", "destroyed"), "targets[0].state", "must be one of"),
+    ("appears-negative", mutate("targets.0.appears_s", -2), "targets[0].appears_s", "must not be negative"),
 ]
 
 

@@ -7,6 +7,7 @@ from cosim.scenario.model import (
     CircleZone,
     CombinedOptions,
     DecoupledOptions,
+    MissionOptions,
     Origin,
     PlannerOptions,
     PolygonZone,
@@ -19,6 +20,6 @@ from cosim.scenario.model import (
 
 __all__ = [
     "THREAT_TYPES", "ThreatType", "load_scenario", "parse_scenario", "Battlefield", "CircleZone",
-    "CombinedOptions", "DecoupledOptions", "Origin", "PlannerOptions", "PolygonZone", "Scenario",
+    "CombinedOptions", "DecoupledOptions", "MissionOptions", "Origin", "PlannerOptions", "PolygonZone", "Scenario",
     "Target", "Threat", "Uav", "Zone",
 ]

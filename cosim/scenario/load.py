@@ -26,6 +26,7 @@ from cosim.scenario.model import (
     CircleZone,
     CombinedOptions,
     DecoupledOptions,
+    MissionOptions,
     Origin,
     PlannerOptions,
     PolygonZone,
@@ -38,7 +39,7 @@ from cosim.scenario.model import (
 
 _TOP_KEYS = {
     "name", "description", "battlefield", "origin", "altitude_m", "aircraft", "uavs",
-    "targets", "nfz", "threats", "planner", "base",
+    "targets", "nfz", "threats", "planner", "base", "mission",
 }
 _REQUIRED_TOP = ("battlefield", "altitude_m", "aircraft", "uavs", "targets")
 
@@ -47,7 +48,11 @@ _CHOICES = {
     "formulation": ("thesis", "improved"),
     "allocation": ("one-per-uav", "multi"),
     "objective": ("min-sum", "min-max"),
+    "threats_fire": ("once", "always"),
+    "replan_planner": ("decoupled", "combined"),
+    "state": ("unclassified", "classified"),
 }
+_PROBABILITIES = ("p_misidentify", "p_survive_attack")
 
 
 class _Checker:
@@ -243,10 +248,11 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
                 c.fail("base", f"inside no-fly zone {z.id}")
 
     planner = _planner(c, data.get("planner"))
+    mission = _options(c, data.get("mission"), "mission", MissionOptions)
     return Scenario(
         name=name, description=description, battlefield=field_, origin=origin,
         altitude_m=altitude_m, aircraft=aircraft, uavs=uavs, targets=targets, nfz=nfz,
-        threats=threats, planner=planner, base_m=base, source=file_path, aircraft_dir=aircraft_dir,
+        threats=threats, planner=planner, mission=mission, base_m=base, source=file_path, aircraft_dir=aircraft_dir,
     )
 
 
@@ -270,11 +276,16 @@ def _uav(c: _Checker, d: Any, field: str) -> Uav:
 
 
 def _target(c: _Checker, d: Any, field: str) -> Target:
-    c.keys(d, field, {"id", "position", "value", "appears_s"}, ("id", "position"))
+    c.keys(d, field, {"id", "position", "value", "appears_s", "state"}, ("id", "position"))
+    state = "unclassified"
+    if "state" in d:
+        state = c.string(d["state"], f"{field}.state")
+        if state not in _CHOICES["state"]:
+            c.fail(f"{field}.state", f"must be one of {', '.join(_CHOICES['state'])}, got '{state}'")
     return Target(
         _id(c, d, field), c.vec(d["position"], f"{field}.position"),
         value=c.number(d.get("value", 100.0), f"{field}.value", nonneg=True),
-        appears_s=_appears(c, d, field),
+        appears_s=_appears(c, d, field), state=state,
     )
 
 
@@ -368,6 +379,8 @@ def _typed(c: _Checker, v: Any, field: str, hint: Any, key: str) -> Any:
         c.fail(field, f"must be positive, got {_fmt(out)}")
     if key == "inflate" and out < 1.0:
         c.fail(field, f"must be at least 1, got {_fmt(out)}")
+    if key in _PROBABILITIES and out > 1.0:
+        c.fail(field, f"must be at most 1, got {_fmt(out)}")
     if key in _CHOICES and out not in _CHOICES[key]:
         c.fail(field, f"must be one of {', '.join(_CHOICES[key])}, got '{out}'")
     if key == "polygon_sides" and out < 3:

@@ -87,6 +87,8 @@ class Target:
     position_m: Vec2
     value: float = 100.0
     appears_s: float = 0.0
+    #: Life-cycle state at the start: "unclassified" (default) or "classified".
+    state: str = "unclassified"
 
 
 @dataclass(frozen=True)
@@ -201,6 +203,14 @@ class DecoupledOptions:
         ``"min-sum"`` (the thesis) or ``"min-max"`` (completion time of the slowest UAV).
     max_tasks_per_uav : int
         For ``allocation: multi``: the longest target sequence one UAV may fly.
+    border_margin_m : float
+        Enlargement of the box around all objects that carries the 16 border nodes of the
+        Voronoi roadmap (``vrn_diag_gen.m``: 25 m).
+    connect_vertices : int
+        Roadmap vertices each UAV start and target is joined to (``connect_vrn.m``: 3).
+    turn_in : bool
+        Begin each path with a minimum-radius turn from the UAV's initial course (the thesis
+        ignores the initial heading: ``false``).
     """
 
     min_turn_radius_m: float = 6.5
@@ -210,6 +220,9 @@ class DecoupledOptions:
     allocation: str = "one-per-uav"
     objective: str = "min-sum"
     max_tasks_per_uav: int = 3
+    border_margin_m: float = 25.0
+    connect_vertices: int = 3
+    turn_in: bool = False
 
 
 @dataclass(frozen=True)
@@ -267,6 +280,45 @@ class CombinedOptions:
 
 
 @dataclass(frozen=True)
+class MissionOptions:
+    """The dynamic mission of the thesis (Chapter 2.2), flown by ``cosim fly``.
+
+    With ``dynamic: false`` (the default) a run is the thesis's comparison: plan once, fly,
+    stop after the last target. With ``dynamic: true`` the mission goes on until every target
+    is destroyed or dismissed, or no UAV is left, and every event replans.
+
+    Attributes
+    ----------
+    dynamic : bool
+        Run the dynamic mission.
+    sensor_radius_m : float
+        A UAV passing within this distance of a target classifies, attacks or assesses it, m.
+    p_misidentify : float
+        Chance that a classified target turns out misidentified and is dismissed (thesis: 0.1).
+    p_survive_attack : float
+        Chance that an attacked target survives, found at the assessment (thesis: 0.15).
+    threats_fire : str
+        ``"once"`` (the thesis: a threat fires at the first UAV in range, then is inactive) or
+        ``"always"`` (it fires at every UAV that enters its range).
+    home_radius_m : float
+        A returning UAV is home within this distance of the base, m.
+    time_limit_s : float
+        Simulated-time limit of the whole mission, s.
+    replan_planner : str or None
+        Planner for the replans; ``None``: the one the run was started with.
+    """
+
+    dynamic: bool = False
+    sensor_radius_m: float = 2.0
+    p_misidentify: float = 0.1
+    p_survive_attack: float = 0.15
+    threats_fire: str = "once"
+    home_radius_m: float = 5.0
+    time_limit_s: float = 600.0
+    replan_planner: str | None = None
+
+
+@dataclass(frozen=True)
 class PlannerOptions:
     decoupled: DecoupledOptions = field(default_factory=DecoupledOptions)
     combined: CombinedOptions = field(default_factory=CombinedOptions)
@@ -287,6 +339,7 @@ class Scenario:
     description: str = ""
     origin: Origin = field(default_factory=Origin)
     planner: PlannerOptions = field(default_factory=PlannerOptions)
+    mission: MissionOptions = field(default_factory=MissionOptions)
     base_m: Vec2 | None = None
     source: Path | None = field(default=None, compare=False)
     #: Absolute path of the aircraft folder (``aircraft/<name>``), resolved at load time.
