@@ -1,0 +1,12 @@
+"""The MCAP log of a run, for Foxglove: the recorder the sim loop calls and its reader.
+
+Topics (see :mod:`cosim.record.topics`): ``/tf``, ``/scene``, ``/plan``, ``/uavs``,
+``/uav/<id>/fix``, ``/uav/<id>/state`` and ``/events``; the scenario YAML, every plan and the
+run's summary are attachments, the run's identity and end status metadata records.
+"""
+
+from cosim.record.reader import DecodedMessage, RunLog, TopicInfo, iter_messages, read_log
+from cosim.record.writer import NullRecorder, Recorder, UavSample
+
+__all__ = ["DecodedMessage", "NullRecorder", "Recorder", "RunLog", "TopicInfo", "UavSample",
+           "iter_messages", "read_log"]

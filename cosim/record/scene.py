@@ -1,0 +1,441 @@
+"""Foxglove ``SceneUpdate`` messages of the battlefield, the UAV markers and the plan.
+
+Each builder returns one complete ``SceneUpdate``: it first deletes every entity of its
+topic, then re-adds the full set. When the user seeks, Foxglove shows the latest message per
+topic, so a message that carried only a change would show an incomplete scene.
+
+Heights: the ground is z = 0 (the origin's ``ground_m``), the UAVs fly at the scenario's
+``altitude_m``; zone and threat volumes reach above it so a UAV inside one is seen inside.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Iterable, Mapping, Sequence
+
+import numpy as np
+import shapely
+from foxglove.messages import (
+    ArrowPrimitive,
+    Color,
+    CylinderPrimitive,
+    KeyValuePair,
+    LinePrimitive,
+    LinePrimitiveLineType,
+    Point3,
+    Pose,
+    Quaternion,
+    SceneEntity,
+    SceneEntityDeletion,
+    SceneEntityDeletionType,
+    SceneUpdate,
+    SpherePrimitive,
+    TextPrimitive,
+    Timestamp,
+    TriangleListPrimitive,
+    Vector3,
+)
+from shapely.geometry import Polygon
+from shapely.geometry.base import BaseGeometry
+
+from cosim.planners.path import Path
+from cosim.planners.plan import Plan
+from cosim.record.topics import WORLD_FRAME
+from cosim.scenario.model import CircleZone, Scenario
+
+RGBA = tuple[float, float, float, float]
+
+#: Target colours by mission state (the dynamic mission's target life cycle).
+TARGET_COLORS: dict[str, RGBA] = {
+    "unclassified": (1.00, 0.85, 0.10, 1.0),
+    "classified": (1.00, 0.55, 0.00, 1.0),
+    "attacked": (0.90, 0.10, 0.10, 1.0),
+    "assessed": (0.60, 0.25, 0.85, 1.0),
+    "destroyed": (0.25, 0.25, 0.25, 1.0),
+    "misidentified": (1.00, 0.40, 0.75, 1.0),
+    "hidden": (0.70, 0.70, 0.70, 0.35),
+    "popup-pending": (0.30, 0.80, 1.00, 0.40),
+}
+#: Threat-range colours by state (translucent: the UAVs fly through them).
+THREAT_COLORS: dict[str, RGBA] = {
+    "active": (1.00, 0.45, 0.00, 0.22),
+    "fired": (1.00, 0.00, 0.00, 0.45),
+    "inactive": (0.55, 0.55, 0.55, 0.12),
+}
+#: Any state not listed above: a neutral grey, so an unknown state is visible, not hidden.
+NEUTRAL: RGBA = (0.60, 0.60, 0.60, 0.8)
+NFZ_COLOR: RGBA = (0.85, 0.05, 0.25, 0.30)
+NFZ_EDGE: RGBA = (0.85, 0.05, 0.25, 1.0)
+FIELD_COLOR: RGBA = (0.80, 0.80, 0.80, 1.0)
+ROADMAP_COLOR: RGBA = (0.55, 0.65, 0.75, 0.6)
+CANDIDATE_COLOR: RGBA = (0.75, 0.75, 0.75, 0.35)
+ZONES_USED_COLOR: RGBA = (0.90, 0.30, 0.90, 0.8)
+#: UAV colours (paths, arrows), in the scenario's UAV order.
+UAV_PALETTE: tuple[RGBA, ...] = (
+    (0.12, 0.47, 0.71, 1.0), (0.17, 0.63, 0.17, 1.0), (0.58, 0.40, 0.74, 1.0),
+    (0.09, 0.75, 0.81, 1.0), (0.55, 0.34, 0.29, 1.0), (0.89, 0.47, 0.76, 1.0),
+    (0.74, 0.74, 0.13, 1.0), (0.50, 0.50, 0.50, 1.0),
+)
+#: Faint factor on the alpha of an object that has not appeared yet (a pop-up).
+PENDING_ALPHA = 0.3
+
+_IDENTITY = Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)  # Quaternion() would be all zeros
+
+
+def color(rgba: RGBA, alpha_scale: float = 1.0) -> Color:
+    r, g, b, a = rgba
+    return Color(r=r, g=g, b=b, a=a * alpha_scale)
+
+
+def uav_colors(uav_ids: Sequence[str]) -> dict[str, RGBA]:
+    """A colour per UAV id, from :data:`UAV_PALETTE` in the given order."""
+    return {uid: UAV_PALETTE[i % len(UAV_PALETTE)] for i, uid in enumerate(uav_ids)}
+
+
+def timestamp(log_time_ns: int) -> Timestamp:
+    return Timestamp(log_time_ns // 1_000_000_000, log_time_ns % 1_000_000_000)
+
+
+def _pose(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> Pose:
+    return Pose(position=Vector3(x=x, y=y, z=z), orientation=_IDENTITY)
+
+
+def _line(points: Iterable[Sequence[float]], z: float, rgba: RGBA, *, kind: LinePrimitiveLineType
+          = LinePrimitiveLineType.LineStrip, thickness_px: float = 2.0, alpha_scale: float = 1.0
+          ) -> LinePrimitive:
+    pts = [Point3(x=float(p[0]), y=float(p[1]), z=z) for p in points]
+    return LinePrimitive(type=kind, pose=_pose(), thickness=thickness_px, scale_invariant=True,
+                         points=pts, color=color(rgba, alpha_scale))
+
+
+def _text(text: str, x: float, y: float, z: float, rgba: RGBA = (1.0, 1.0, 1.0, 1.0)) -> TextPrimitive:
+    return TextPrimitive(pose=_pose(x, y, z), billboard=True, font_size=13.0, scale_invariant=True,
+                         color=color(rgba), text=text)
+
+
+def _meta(**items: Any) -> list[KeyValuePair]:
+    return [KeyValuePair(key=k, value=str(v)) for k, v in items.items()]
+
+
+def _entity(eid: str, ts: Timestamp, *, frame_id: str = WORLD_FRAME, frame_locked: bool = False,
+            metadata: list[KeyValuePair] | None = None, **primitives: Any) -> SceneEntity:
+    return SceneEntity(timestamp=ts, frame_id=frame_id, id=eid, frame_locked=frame_locked,
+                       metadata=metadata or [], **primitives)
+
+
+def _delete_all(ts: Timestamp) -> list[SceneEntityDeletion]:
+    return [SceneEntityDeletion(timestamp=ts, type=SceneEntityDeletionType.All, id="")]
+
+
+def _sizes(scenario: Scenario) -> tuple[float, float]:
+    """(marker size, volume height), metres, scaled to the field so both stay visible."""
+    marker = min(max(0.02 * scenario.battlefield.diagonal_m, 0.5), 50.0)
+    height = max(1.5 * scenario.altitude_m, 2.0 * marker)
+    return marker, height
+
+
+def _triangulate(poly: Polygon) -> list[Polygon]:
+    """Triangles covering ``poly`` (constrained Delaunay where shapely has it)."""
+    cdt = getattr(shapely, "constrained_delaunay_triangles", None)
+    if cdt is not None:
+        return list(shapely.get_parts(cdt(poly)))
+    tris = shapely.get_parts(shapely.delaunay_triangles(poly))
+    return [t for t in tris if poly.contains(t.representative_point())]
+
+
+def _prism(poly: Polygon, height_m: float, rgba: RGBA, alpha_scale: float) -> TriangleListPrimitive:
+    """Walls and roof of ``poly`` extruded from the ground to ``height_m``."""
+    pts: list[Point3] = []
+    ring = list(poly.exterior.coords)
+    for (ax, ay), (bx, by) in zip(ring, ring[1:]):
+        a0, b0 = Point3(x=ax, y=ay, z=0.0), Point3(x=bx, y=by, z=0.0)
+        a1, b1 = Point3(x=ax, y=ay, z=height_m), Point3(x=bx, y=by, z=height_m)
+        pts += [a0, b0, b1, a0, b1, a1]
+    for tri in _triangulate(poly):
+        pts += [Point3(x=x, y=y, z=height_m) for x, y in list(tri.exterior.coords)[:3]]
+    return TriangleListPrimitive(pose=_pose(), points=pts, color=color(rgba, alpha_scale))
+
+
+def scene_update(scenario: Scenario, log_time_ns: int, t_s: float, *,
+                 target_states: Mapping[str, str], threat_states: Mapping[str, str]) -> SceneUpdate:
+    """The whole battlefield at simulated time ``t_s``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The world to draw (the current snapshot, pop-ups included).
+    log_time_ns : int
+        MCAP time of ``t_s``; every entity carries it as its timestamp.
+    t_s : float
+        Simulated time; objects with ``appears_s > t_s`` are drawn faint.
+    target_states, threat_states : mapping of str to str
+        State per id; a target without one is ``unclassified`` (``popup-pending`` before it
+        appears), a threat ``active`` (``inactive`` before it appears). Unknown states get
+        :data:`NEUTRAL`.
+    """
+    ts = timestamp(log_time_ns)
+    marker, height = _sizes(scenario)
+    bf = scenario.battlefield
+    corners = [(bf.xmin_m, bf.ymin_m), (bf.xmax_m, bf.ymin_m), (bf.xmax_m, bf.ymax_m),
+               (bf.xmin_m, bf.ymax_m)]
+    entities = [_entity("battlefield", ts, metadata=_meta(scenario=scenario.name),
+                        lines=[_line(corners, 0.0, FIELD_COLOR, kind=LinePrimitiveLineType.LineLoop)],
+                        texts=[_text(scenario.name, bf.xmin_m, bf.ymin_m, 0.0, FIELD_COLOR)])]
+
+    for z in scenario.nfz:
+        fade = PENDING_ALPHA if z.appears_s > t_s else 1.0
+        ring = list(z.geometry().exterior.coords)
+        prims: dict[str, Any] = {
+            "lines": [_line(ring, 0.0, NFZ_EDGE, alpha_scale=fade),
+                      _line(ring, scenario.altitude_m, NFZ_EDGE, alpha_scale=fade)],
+        }
+        if isinstance(z, CircleZone):
+            cx, cy = z.center_m
+            d = 2.0 * z.radius_m
+            prims["cylinders"] = [CylinderPrimitive(pose=_pose(cx, cy, 0.5 * height),
+                                                    size=Vector3(x=d, y=d, z=height),
+                                                    bottom_scale=1.0, top_scale=1.0,
+                                                    color=color(NFZ_COLOR, fade))]
+        else:
+            prims["triangles"] = [_prism(z.geometry(), height, NFZ_COLOR, fade)]
+        sx, sy = z.site_m
+        prims["texts"] = [_text(z.id, sx, sy, height, NFZ_EDGE)]
+        entities.append(_entity(f"nfz:{z.id}", ts, metadata=_meta(appears_s=z.appears_s), **prims))
+
+    for th in scenario.threats:
+        state = threat_states.get(th.id, "inactive" if th.appears_s > t_s else "active")
+        rgba = THREAT_COLORS.get(state, NEUTRAL)
+        opaque = (rgba[0], rgba[1], rgba[2], 1.0)
+        x, y = th.position_m
+        d = 2.0 * th.range_m
+        ring = list(th.geometry().exterior.coords)
+        entities.append(_entity(
+            f"threat:{th.id}", ts, metadata=_meta(state=state, pok=th.pok, range_m=th.range_m,
+                                                  type=th.type or ""),
+            cylinders=[CylinderPrimitive(pose=_pose(x, y, 0.5 * height), size=Vector3(x=d, y=d, z=height),
+                                         bottom_scale=1.0, top_scale=1.0, color=color(rgba))],
+            lines=[_line(ring, scenario.altitude_m, opaque)],
+            texts=[_text(f"{th.id} ({state}, pok {th.pok:g})", x, y, height, opaque)]))
+
+    for tg in scenario.targets:
+        state = target_states.get(tg.id, "popup-pending" if tg.appears_s > t_s else "unclassified")
+        rgba = TARGET_COLORS.get(state, NEUTRAL)
+        x, y = tg.position_m
+        entities.append(_entity(
+            f"target:{tg.id}", ts, metadata=_meta(state=state, value=tg.value, appears_s=tg.appears_s),
+            spheres=[SpherePrimitive(pose=_pose(x, y, 0.5 * marker),
+                                     size=Vector3(x=marker, y=marker, z=marker), color=color(rgba))],
+            texts=[_text(f"{tg.id} ({state})", x, y, 1.5 * marker, (rgba[0], rgba[1], rgba[2], 1.0))]))
+    return SceneUpdate(deletions=_delete_all(ts), entities=entities)
+
+
+def uavs_update(scenario: Scenario, log_time_ns: int, colors: Mapping[str, RGBA]) -> SceneUpdate:
+    """One arrow per UAV in its own frame (``frame_id`` = the UAV id), so it moves with /tf.
+
+    The arrow points along the frame's +x, the UAV's nose (see :mod:`cosim.record.frames`).
+    """
+    ts = timestamp(log_time_ns)
+    marker, _ = _sizes(scenario)
+    length = 2.5 * marker
+    entities = []
+    for u in scenario.uavs:
+        rgba = colors.get(u.id, NEUTRAL)
+        arrow = ArrowPrimitive(pose=_pose(-0.5 * length, 0.0, 0.0), shaft_length=0.65 * length,
+                               shaft_diameter=0.25 * marker, head_length=0.35 * length,
+                               head_diameter=0.7 * marker, color=color(rgba))
+        wings = _line([(0.0, -0.6 * length), (0.0, 0.6 * length)], 0.0, rgba, thickness_px=3.0)
+        entities.append(_entity(f"uav:{u.id}", ts, frame_id=u.id, frame_locked=True,
+                                arrows=[arrow], lines=[wings],
+                                texts=[_text(u.id, 0.0, 0.0, 1.2 * marker, rgba)]))
+    return SceneUpdate(deletions=_delete_all(ts), entities=entities)
+
+
+def plan_update(plan: Plan, log_time_ns: int, altitude_m: float,
+                colors: Mapping[str, RGBA]) -> SceneUpdate:
+    """Every UAV's planned path and what the planner shows of its work.
+
+    ``plan.details`` is read defensively: each of ``roadmap`` (decoupled), ``candidates``,
+    ``steps`` (combined: per-UAV time-step points) and ``zones_used`` (combined's rectangles)
+    is drawn when present in a shape this module recognises, and left out otherwise; the
+    plan's own paths are always drawn.
+    """
+    ts = timestamp(log_time_ns)
+    meta_plan = _meta(planner=plan.planner, status=plan.status, cost_m=f"{plan.cost_m:.3f}")
+    entities = []
+    for i, (uid, up) in enumerate(plan.uavs.items()):
+        rgba = colors.get(uid, UAV_PALETTE[i % len(UAV_PALETTE)])
+        lines = []
+        pts = _path_points(up.path)
+        if pts is not None and len(pts) >= 1:
+            lines.append(_line(pts, altitude_m, rgba, thickness_px=3.0))
+        if up.return_path is not None:
+            rp = _path_points(up.return_path)
+            if rp is not None and len(rp) >= 2:
+                lines.append(_line(rp, altitude_m, rgba, thickness_px=2.0, alpha_scale=0.45))
+        entities.append(_entity(f"path:{uid}", ts, lines=lines, metadata=meta_plan + _meta(
+            uav=uid, targets=",".join(up.targets), length_m=f"{up.length_m:.3f}")))
+
+    details = plan.details if isinstance(plan.details, Mapping) else {}
+    roadmap = _roadmap_segments(details.get("roadmap"))
+    if roadmap:
+        entities.append(_entity("roadmap", ts, lines=[_line(
+            [p for seg in roadmap for p in seg], 0.0, ROADMAP_COLOR,
+            kind=LinePrimitiveLineType.LineList, thickness_px=1.0)]))
+    candidates = _polylines(details.get("candidates"))
+    if candidates:
+        entities.append(_entity("candidates", ts, lines=[
+            _line(c, 0.5 * altitude_m, CANDIDATE_COLOR, thickness_px=1.0) for c in candidates]))
+    for uid, pts in _steps(details.get("steps"), list(plan.uavs)).items():
+        rgba = colors.get(uid, NEUTRAL)
+        d = 0.6
+        entities.append(_entity(f"steps:{uid}", ts, spheres=[
+            SpherePrimitive(pose=_pose(float(x), float(y), altitude_m), size=Vector3(x=d, y=d, z=d),
+                            color=color(rgba)) for x, y in pts]))
+    rects = _rings(details.get("zones_used"))
+    if rects:
+        entities.append(_entity("zones_used", ts, lines=[
+            _line(r, 0.5 * altitude_m, ZONES_USED_COLOR, kind=LinePrimitiveLineType.LineLoop)
+            for r in rects]))
+    return SceneUpdate(deletions=_delete_all(ts), entities=entities)
+
+
+# --- defensive readers of plan.details (its keys are optional and still evolving) ---------
+
+_MAX_DEPTH = 4
+
+
+def _path_points(path: Any) -> np.ndarray | None:
+    if isinstance(path, Path):
+        if not path.segments:
+            return None
+        return path.sample(line_step_m=None, arc_step_m=0.5)
+    return _points(path)
+
+
+def _points(obj: Any) -> np.ndarray | None:
+    """``obj`` as an (N, 2) float array of finite points, or ``None`` if it is not one."""
+    if isinstance(obj, Path):
+        return _path_points(obj)
+    if isinstance(obj, BaseGeometry):
+        obj = obj.exterior.coords if hasattr(obj, "exterior") else getattr(obj, "coords", None)
+        if obj is None:
+            return None
+    if isinstance(obj, (str, bytes, Mapping)) or obj is None:
+        return None
+    try:
+        arr = np.asarray(obj, dtype=float)
+    except (TypeError, ValueError):
+        return None
+    if arr.ndim != 2 or arr.shape[0] == 0 or arr.shape[1] not in (2, 3):
+        return None
+    arr = arr[:, :2]
+    return arr if np.isfinite(arr).all() else None
+
+
+def _polylines(obj: Any, depth: int = 0) -> list[np.ndarray]:
+    """Every polyline found in ``obj``: Paths, point arrays, or mappings/lists of them."""
+    if obj is None or depth > _MAX_DEPTH:
+        return []
+    inner = getattr(obj, "path", None)
+    if isinstance(inner, Path):  # e.g. a candidate record holding its path
+        obj = inner
+    pts = _points(obj)
+    if pts is not None:
+        return [pts] if len(pts) >= 2 else []
+    if isinstance(obj, Mapping):
+        items: Iterable[Any] = obj.values()
+    elif isinstance(obj, (list, tuple)):
+        items = obj
+    else:
+        return []
+    return [p for item in items for p in _polylines(item, depth + 1)]
+
+
+def _roadmap_segments(obj: Any) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    """Edges of a roadmap given as vertices + index pairs, as point pairs, or as polylines."""
+    if obj is None:
+        return []
+    segs: list[tuple[tuple[float, float], tuple[float, float]]] = []
+    verts = edges = None
+    if isinstance(obj, Mapping):
+        verts, edges = obj.get("vertices"), obj.get("edges")
+    if edges is not None:
+        try:
+            e = np.asarray(edges)
+        except (TypeError, ValueError):
+            e = None
+        if e is not None and e.ndim == 2 and e.shape[1] == 2 and e.size and np.issubdtype(e.dtype, np.integer):
+            v = _points(verts)
+            if v is not None and e.min() >= 0 and e.max() < len(v):
+                return [(tuple(v[a]), tuple(v[b])) for a, b in e]  # type: ignore[misc]
+            return []
+        if e is not None and e.ndim == 3 and e.shape[1] == 2 and e.shape[2] >= 2:
+            e = e.astype(float)
+            return [((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
+                    for a, b in e if np.isfinite(a[:2]).all() and np.isfinite(b[:2]).all()]
+        obj = edges
+    for line in _polylines(obj):
+        segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in zip(line, line[1:])]
+    return segs
+
+
+def _steps(obj: Any, uav_ids: list[str]) -> dict[str, np.ndarray]:
+    """Per-UAV time-step points: a mapping by UAV id, or a sequence in the plan's UAV order."""
+    out: dict[str, np.ndarray] = {}
+    if obj is None:
+        return out
+    if isinstance(obj, Mapping):
+        pairs: Iterable[tuple[Any, Any]] = obj.items()
+    else:
+        try:
+            seq = list(obj)
+        except TypeError:
+            return out
+        pairs = zip(uav_ids, seq)
+    for uid, val in pairs:
+        pts = _points(val)
+        if pts is not None:
+            out[str(uid)] = pts
+    return out
+
+
+def _rings(obj: Any, depth: int = 0) -> list[np.ndarray]:
+    """Closed outlines: shapely polygons, (xmin, ymin, xmax, ymax) boxes, dicts, point rings."""
+    if obj is None or depth > _MAX_DEPTH:
+        return []
+    if isinstance(obj, BaseGeometry):
+        return [np.asarray(g.exterior.coords)[:, :2] for g in shapely.get_parts(obj)
+                if hasattr(g, "exterior")]
+    if isinstance(obj, Mapping):
+        box = _box_from_mapping(obj)
+        if box is not None:
+            return [box]
+        return [r for v in obj.values() for r in _rings(v, depth + 1)]
+    if isinstance(obj, (str, bytes)):
+        return []
+    try:
+        arr = np.asarray(obj, dtype=float)
+    except (TypeError, ValueError):
+        arr = None
+    if arr is not None and arr.ndim == 1 and arr.shape == (4,) and np.isfinite(arr).all():
+        x0, y0, x1, y1 = arr
+        return [np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])]
+    if arr is not None and arr.ndim == 2 and arr.shape[1] in (2, 3) and arr.shape[0] >= 3:
+        return [arr[:, :2]] if np.isfinite(arr).all() else []
+    if isinstance(obj, (list, tuple)) or (arr is not None and arr.ndim >= 2):
+        return [r for v in obj for r in _rings(v, depth + 1)]
+    return []
+
+
+def _box_from_mapping(m: Mapping[str, Any]) -> np.ndarray | None:
+    vals: dict[str, float] = {}
+    for key in ("xmin", "ymin", "xmax", "ymax"):
+        for k in (key, f"{key}_m"):
+            v = m.get(k)
+            if isinstance(v, (int, float)) and math.isfinite(v):
+                vals[key] = float(v)
+                break
+        else:
+            return None
+    x0, y0, x1, y1 = vals["xmin"], vals["ymin"], vals["xmax"], vals["ymax"]
+    return np.array([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])

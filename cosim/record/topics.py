@@ -1,0 +1,122 @@
+"""Names, clock and custom schemas of the cosim MCAP log.
+
+The contract fixes the topics ``/tf``, ``/scene``, ``/plan``, ``/uav/<id>/fix``,
+``/uav/<id>/state`` and ``/events``; this module adds ``/uavs`` (one arrow per UAV, attached
+to its frame). Everything that names a topic, a metadata record or an attachment lives here
+so that the writer, the reader, the layout file and the tests agree.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from typing import Any, Mapping
+
+#: MCAP time of simulated t = 0: 2026-01-01T00:00:00Z, nanoseconds since the Unix epoch.
+#: The contract forbids wall-clock times, so every log of a run has the same timestamps.
+EPOCH_NS = 1_767_225_600 * 1_000_000_000
+EPOCH_ISO = "2026-01-01T00:00:00Z"
+
+TF = "/tf"
+SCENE = "/scene"
+PLAN = "/plan"
+UAVS = "/uavs"
+EVENTS = "/events"
+
+#: The 3D panel's fixed frame; every UAV frame is a child of it.
+WORLD_FRAME = "world"
+
+#: Metadata records and attachments that make a log explain itself.
+META_RUN = "cosim.run"        # written when the file is opened
+META_STATUS = "cosim.status"  # written by close(); absent if the process was killed
+ATTACH_SCENARIO = "scenario.yaml"
+ATTACH_SUMMARY = "summary.json"
+
+#: Statuses close() records: the run ended normally, by Ctrl-C/SIGTERM, or by an exception.
+CLOSE_STATUSES = ("complete", "interrupted", "failed")
+#: Status the reader reports for a file whose writer never reached close() (e.g. SIGKILL).
+UNFINISHED = "unfinished"
+
+#: Schema name (the JSON schema's title) of ``/uav/<id>/state``.
+STATE_SCHEMA_NAME = "cosim.UavState"
+
+#: The numeric fields of ``/uav/<id>/state`` the contract lists, in their order.
+STATE_FIELDS = ("airspeed_mps", "altitude_m", "bank_deg", "course_deg", "course_cmd_deg",
+                "xtrack_m", "throttle")
+#: Fields cosim adds to the contract's list (allowed: "you may add keys").
+STATE_EXTRA_FIELDS = ("t_s", "x_m", "y_m", "heading_deg")
+
+_NUMBER_OR_NULL = {"type": ["number", "null"]}
+
+#: JSON schema of ``/uav/<id>/state``. A value that is not finite is written as ``null``:
+#: NaN is not JSON.
+STATE_SCHEMA: dict[str, Any] = {
+    "title": STATE_SCHEMA_NAME,
+    "description": "One recorded step of one UAV (SI units; angles in degrees clockwise "
+                   "from north; null where a value is not finite).",
+    "type": "object",
+    "properties": {
+        "timestamp": {
+            "type": "object",
+            "description": "Equal to the message's log time",
+            "properties": {"sec": {"type": "integer", "minimum": 0},
+                           "nsec": {"type": "integer", "minimum": 0}},
+            "required": ["sec", "nsec"],
+        },
+        **{name: dict(_NUMBER_OR_NULL) for name in STATE_EXTRA_FIELDS + STATE_FIELDS},
+    },
+    "required": ["timestamp", *STATE_FIELDS],
+}
+
+
+def fix_topic(uav_id: str) -> str:
+    """The LocationFix topic of one UAV."""
+    return f"/uav/{uav_id}/fix"
+
+
+def state_topic(uav_id: str) -> str:
+    """The JSON state topic of one UAV."""
+    return f"/uav/{uav_id}/state"
+
+
+def time_ns(t_s: float) -> int:
+    """MCAP time (ns since the Unix epoch) of simulated time ``t_s``."""
+    return EPOCH_NS + int(round(t_s * 1e9))
+
+
+def sim_seconds(log_time_ns: int) -> float:
+    """Simulated time of an MCAP time (inverse of :func:`time_ns`)."""
+    return (log_time_ns - EPOCH_NS) / 1e9
+
+
+def finite_or_none(x: float) -> float | None:
+    """``x`` as a float, or ``None`` when it is NaN or infinite (JSON has neither)."""
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def dumps(obj: Mapping[str, Any] | list[Any]) -> str:
+    """Compact JSON that refuses NaN and infinity instead of writing invalid JSON."""
+    return json.dumps(obj, allow_nan=False, separators=(",", ":"))
+
+
+def json_safe(obj: Any) -> Any:
+    """A copy of ``obj`` with non-finite floats replaced by ``None`` and numpy data made plain.
+
+    The summary handed to :meth:`cosim.record.Recorder.close` comes from other layers; a
+    stray NaN there must not make the file unfinishable.
+    """
+    if isinstance(obj, Mapping):
+        return {str(k): json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_safe(v) for v in obj]
+    if isinstance(obj, bool) or obj is None or isinstance(obj, str):
+        return obj
+    if isinstance(obj, int):
+        return obj
+    if isinstance(obj, float):
+        return finite_or_none(obj)
+    tolist = getattr(obj, "tolist", None)  # numpy arrays and scalars
+    if callable(tolist):
+        return json_safe(tolist())
+    return str(obj)

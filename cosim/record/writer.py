@@ -1,0 +1,463 @@
+"""The MCAP recorder the lock-step sim loop calls, and its do-nothing twin.
+
+Written with the Foxglove SDK (its Rust writer is about 3x faster than the pure-Python
+``mcap`` writer), one :class:`foxglove.Context` per recorder so parallel runs never share
+channels. The file is opened in the constructor, before any channel exists, so no message can
+be logged while no file is open (the SDK would drop it silently).
+
+Time: MCAP times are ``2026-01-01T00:00:00Z + t_s`` (:mod:`cosim.record.topics`), never
+wall-clock; every message's own timestamp equals its log time. Times must not go backwards
+on a topic (a :class:`RecordError` says so), so every topic of a log is in time order.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from types import TracebackType
+from typing import Mapping
+
+import foxglove
+from foxglove.channels import (
+    FrameTransformsChannel,
+    LocationFixChannel,
+    LogChannel,
+    SceneUpdateChannel,
+)
+from foxglove.mcap import MCAPCompression, MCAPWriteOptions
+from foxglove.messages import (
+    FrameTransform,
+    FrameTransforms,
+    LocationFix,
+    Log,
+    LogLevel,
+    Quaternion,
+    Vector3,
+)
+
+from cosim import __version__
+from cosim.errors import RecordError
+from cosim.geo import local_to_geodetic
+from cosim.planners.plan import Plan
+from cosim.record import topics
+from cosim.record.frames import body_to_enu_quaternion
+from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
+from cosim.scenario.model import Scenario
+
+#: Event levels accepted by :meth:`Recorder.event`.
+LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLevel.Warning,
+              "warn": LogLevel.Warning, "error": LogLevel.Error, "fatal": LogLevel.Fatal}
+
+#: A chunk is finished at least every this much simulated time, so a process killed without
+#: a chance to close the file (SIGKILL) loses at most this much; longer chunks compress
+#: only slightly better.
+FLUSH_INTERVAL_S = 10.0
+
+_EMPTY: Mapping[str, str] = {}
+
+
+@dataclass(frozen=True, slots=True)
+class UavSample:
+    """One recorded step of one UAV (local frame: x east, y north; angles in radians).
+
+    Attributes
+    ----------
+    x_m, y_m : float
+        Position, metres.
+    altitude_m : float
+        Height above the origin's ground, metres.
+    roll_rad, pitch_rad : float
+        Attitude: roll positive right wing down, pitch positive nose up.
+    heading_rad : float
+        Heading, clockwise from north.
+    airspeed_mps : float
+    course_deg, course_cmd_deg : float
+        Course over ground and its command, degrees clockwise from north.
+    xtrack_m : float
+        Cross-track distance to the planned path, metres.
+    throttle : float
+        Throttle command, 0..1.
+    bank_deg : float
+        Bank angle, degrees.
+    """
+
+    x_m: float
+    y_m: float
+    altitude_m: float
+    roll_rad: float
+    pitch_rad: float
+    heading_rad: float
+    airspeed_mps: float
+    course_deg: float
+    course_cmd_deg: float
+    xtrack_m: float
+    throttle: float
+    bank_deg: float
+
+
+def _check_rate(pose_rate_hz: float) -> float:
+    rate = float(pose_rate_hz)
+    if not (math.isfinite(rate) and rate > 0.0):
+        raise RecordError(f"pose_rate_hz must be a positive number, got {pose_rate_hz!r}")
+    return rate
+
+
+def _check_status(status: str) -> None:
+    if status not in topics.CLOSE_STATUSES:
+        raise RecordError(f"close status must be one of {', '.join(topics.CLOSE_STATUSES)}, "
+                          f"got {status!r}")
+
+
+def _exit_status(exc_type: type[BaseException] | None) -> str:
+    if exc_type is None:
+        return "complete"
+    if issubclass(exc_type, (KeyboardInterrupt, SystemExit)):
+        return "interrupted"  # Ctrl-C, or SIGTERM turned into KeyboardInterrupt by the CLI
+    return "failed"
+
+
+class Recorder:
+    """Records one run to an MCAP file for Foxglove; a context manager.
+
+    Parameters
+    ----------
+    path : Path
+        The file to create. An existing file is never overwritten.
+    scenario : Scenario
+        The run's scenario (origin for the Map panel, UAV ids and colours, field size).
+    scenario_text : str
+        The scenario's YAML text, stored in the file as the attachment ``scenario.yaml``.
+    pose_rate_hz : float
+        Rate at which the sim loop records poses (it decimates with it).
+
+    Raises
+    ------
+    RecordError
+        ``path`` exists, or the file cannot be created.
+
+    Notes
+    -----
+    Leaving the ``with`` block closes the file: normally with status ``complete``, on
+    KeyboardInterrupt/SystemExit with ``interrupted``, on any other exception with
+    ``failed``; call :meth:`close` first to store the summary.
+    """
+
+    def __init__(self, path: Path, *, scenario: Scenario, scenario_text: str,
+                 pose_rate_hz: float = 20.0) -> None:
+        self.pose_rate_hz = _check_rate(pose_rate_hz)
+        self.path = Path(path)
+        self._closed = True  # until the file is open, close() has nothing to finish
+        if self.path.exists():
+            raise RecordError(f"{self.path}: exists; a log is never overwritten")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            raise RecordError(f"{self.path}: cannot create its folder: {exc}") from exc
+        self._ctx = foxglove.Context()
+        try:
+            self._writer = foxglove.open_mcap(
+                self.path, allow_overwrite=False, context=self._ctx,
+                writer_options=MCAPWriteOptions(compression=MCAPCompression.Zstd))
+        except Exception as exc:  # the SDK raises plain exceptions for I/O failures
+            raise RecordError(f"{self.path}: cannot create the log: {exc}") from exc
+        self._closed = False
+        self._origin = scenario.origin
+        self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
+        self._colors = uav_colors([u.id for u in scenario.uavs])
+        self._uav_ids = tuple(u.id for u in scenario.uavs)
+        self._tf = FrameTransformsChannel(topics.TF, context=self._ctx)
+        self._scene = SceneUpdateChannel(topics.SCENE, context=self._ctx)
+        self._plan = SceneUpdateChannel(topics.PLAN, context=self._ctx)
+        self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
+        self._events = LogChannel(topics.EVENTS, context=self._ctx)
+        self._per_uav: dict[str, tuple[LocationFixChannel, foxglove.Channel]] = {}
+        self._last_ns: dict[str, int] = {}
+        self._last_flush_ns = topics.EPOCH_NS
+        self._messages = 0
+        self._nonfinite_poses = 0
+        self._plans = 0
+        try:
+            self._writer.write_metadata(topics.META_RUN, {
+                "scenario": scenario.name,
+                "aircraft": scenario.aircraft,
+                "uavs": ",".join(self._uav_ids),
+                "pose_rate_hz": repr(self.pose_rate_hz),
+                "time_origin": topics.EPOCH_ISO,
+                "cosim_version": __version__,
+                "source": str(scenario.source) if scenario.source else "",
+            })
+            self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS,
+                                name=topics.ATTACH_SCENARIO, media_type="application/yaml",
+                                data=scenario_text.encode("utf-8"))
+            for uid in self._uav_ids:
+                self._channels_of(uid)
+            self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
+                           log_time=topics.EPOCH_NS)
+            self._messages += 1
+            self._last_ns[topics.UAVS] = topics.EPOCH_NS
+            self._uavs_drawn = self._uav_ids
+        except BaseException:
+            self._writer.close()
+            self._closed = True
+            raise
+
+    # --- context manager ----------------------------------------------------------------
+
+    def __enter__(self) -> "Recorder":
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        reason = "" if exc is None else f"{exc_type.__name__}: {exc}" if exc_type else str(exc)
+        self.close(status=_exit_status(exc_type), reason=reason)
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    # --- helpers ------------------------------------------------------------------------
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RecordError(f"{self.path}: the log is closed; nothing more can be recorded")
+
+    def _stamp(self, topic: str, t_s: float) -> int:
+        """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times."""
+        if not (math.isfinite(t_s) and t_s >= 0.0):
+            raise RecordError(f"{self.path}: {topic}: time must be finite and >= 0, got {t_s!r}")
+        ns = topics.time_ns(t_s)
+        last = self._last_ns.get(topic)
+        if last is not None and ns < last:
+            raise RecordError(f"{self.path}: {topic}: time goes backwards "
+                              f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
+        self._last_ns[topic] = ns
+        return ns
+
+    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, foxglove.Channel]:
+        ch = self._per_uav.get(uav_id)
+        if ch is None:
+            ch = (LocationFixChannel(topics.fix_topic(uav_id), context=self._ctx),
+                  foxglove.Channel(topics.state_topic(uav_id), schema=topics.STATE_SCHEMA,
+                                   context=self._ctx))
+            self._per_uav[uav_id] = ch
+        return ch
+
+    # --- what the sim loop records ------------------------------------------------------
+
+    def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = _EMPTY,
+              threat_states: Mapping[str, str] = _EMPTY) -> None:
+        """Record the whole battlefield on ``/scene``.
+
+        Parameters
+        ----------
+        t_s : float
+            Simulated time, seconds.
+        scenario : Scenario
+            The current world (pop-ups included).
+        target_states : mapping of str to str
+            State per target id: ``unclassified``, ``classified``, ``attacked``, ``assessed``,
+            ``destroyed``, ``misidentified``, ``hidden``, ``popup-pending``; anything else is
+            drawn in a neutral grey.
+        threat_states : mapping of str to str
+            State per threat id: ``active``, ``fired``, ``inactive``.
+        """
+        self._check_open()
+        ns = self._stamp(topics.SCENE, t_s)
+        self._scene.log(scene_update(scenario, ns, t_s, target_states=target_states,
+                                     threat_states=threat_states), log_time=ns)
+        self._messages += 1
+        ids = tuple(u.id for u in scenario.uavs)
+        if ids != self._uavs_drawn:  # /uavs depends only on the set of UAVs
+            ns_u = self._stamp(topics.UAVS, t_s)
+            self._uavs.log(uavs_update(scenario, ns_u, self._colors), log_time=ns_u)
+            self._messages += 1
+            self._uavs_drawn = ids
+
+    def plan(self, t_s: float, plan: Plan) -> None:
+        """Record a plan (the first one or a replan) on ``/plan``, whole.
+
+        The plan's contract JSON is also attached (``plan-NNN.json``) so the log keeps every
+        plan the run flew.
+        """
+        self._check_open()
+        ns = self._stamp(topics.PLAN, t_s)
+        self._plan.log(plan_update(plan, ns, self._altitude_m, self._colors), log_time=ns)
+        self._messages += 1
+        self._writer.attach(log_time=ns, create_time=ns, name=f"plan-{self._plans:03d}.json",
+                            media_type="application/json",
+                            data=topics.dumps(topics.json_safe(plan.to_json())).encode("utf-8"))
+        self._plans += 1
+
+    def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
+        """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
+
+        A pose that is not finite (a diverged flight model) cannot be placed: its transform
+        and fix are left out (counted in the status metadata); the state is still written,
+        with ``null`` for the values that are not finite.
+        """
+        self._check_open()
+        ns = self._stamp(topics.TF, t_s)
+        key = f"/uav/{uav_id}"
+        last = self._last_ns.get(key)
+        if last is not None and ns < last:
+            raise RecordError(f"{self.path}: {key}: time goes backwards")
+        self._last_ns[key] = ns
+        fix_ch, state_ch = self._channels_of(uav_id)
+        ts = timestamp(ns)
+        pose = (s.x_m, s.y_m, s.altitude_m, s.roll_rad, s.pitch_rad, s.heading_rad)
+        if all(math.isfinite(v) for v in pose):
+            qx, qy, qz, qw = body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)
+            self._tf.log(FrameTransforms(transforms=[FrameTransform(
+                timestamp=ts, parent_frame_id=topics.WORLD_FRAME, child_frame_id=uav_id,
+                translation=Vector3(x=s.x_m, y=s.y_m, z=s.altitude_m),
+                rotation=Quaternion(x=qx, y=qy, z=qz, w=qw))]), log_time=ns)
+            o = self._origin
+            lat, lon, _ = local_to_geodetic(o.lat_deg, o.lon_deg, o.ground_m, s.x_m, s.y_m, s.altitude_m)
+            fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
+                                   altitude=o.ground_m + s.altitude_m,
+                                   color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),
+                       log_time=ns)
+            self._messages += 2
+        else:
+            self._nonfinite_poses += 1
+        f = topics.finite_or_none
+        state = {
+            "timestamp": {"sec": ts.sec, "nsec": ts.nsec},
+            "t_s": f(t_s), "x_m": f(s.x_m), "y_m": f(s.y_m),
+            "heading_deg": f(math.degrees(s.heading_rad) % 360.0),
+            "airspeed_mps": f(s.airspeed_mps), "altitude_m": f(s.altitude_m),
+            "bank_deg": f(s.bank_deg), "course_deg": f(s.course_deg),
+            "course_cmd_deg": f(s.course_cmd_deg), "xtrack_m": f(s.xtrack_m),
+            "throttle": f(s.throttle),
+        }
+        state_ch.log(topics.dumps(state).encode("utf-8"), log_time=ns)
+        self._messages += 1
+        if ns - self._last_flush_ns >= FLUSH_INTERVAL_S * 1e9:
+            self._writer.flush()
+            self._last_flush_ns = ns
+
+    def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
+              subject: str = "") -> None:
+        """Record a mission event on ``/events`` (foxglove.Log).
+
+        Parameters
+        ----------
+        t_s : float
+            Simulated time, seconds.
+        text : str
+            What happened.
+        level : str
+            ``debug``, ``info``, ``warning`` (or ``warn``), ``error`` or ``fatal``.
+        kind : str
+            The event's kind (``plan``, ``replan``, ``target``, ``threat``, ``incursion``,
+            ``end``...), stored as the Log's ``name`` so the Log panel can filter by it;
+            ``cosim`` when empty.
+        subject : str
+            The UAV, target or threat concerned; prefixed to the message as ``subject: ``.
+        """
+        self._check_open()
+        lvl = LOG_LEVELS.get(level)
+        if lvl is None:
+            raise RecordError(f"event level must be one of {', '.join(LOG_LEVELS)}, got {level!r}")
+        ns = self._stamp(topics.EVENTS, t_s)
+        message = f"{subject}: {text}" if subject else text
+        self._events.log(Log(timestamp=timestamp(ns), level=lvl, message=message,
+                             name=kind or "cosim"), log_time=ns)
+        self._messages += 1
+
+    def close(self, summary: Mapping[str, object] | None = None, *, status: str = "complete",
+              reason: str = "") -> None:
+        """Store the summary and the status, and finish the file. Idempotent.
+
+        Parameters
+        ----------
+        summary : mapping or None
+            The run's JSON summary (e.g. the ``cosim fly --json`` object), stored as the
+            attachment ``summary.json``; values that are not finite become ``null``.
+        status : str
+            ``complete``, ``interrupted`` or ``failed``; stored in the metadata record
+            ``cosim.status`` with ``reason`` and the end time.
+        reason : str
+            Why the run did not complete (e.g. the exception).
+
+        Raises
+        ------
+        RecordError
+            A bad status, or the file could not be finished. The file is closed either way.
+        """
+        if self._closed:
+            return
+        self._closed = True
+        bad_status = status not in topics.CLOSE_STATUSES
+        error: RecordError | None = None
+        try:
+            self._store_end(summary, "failed" if bad_status else status,
+                            f"bad close status {status!r}" if bad_status else reason)
+        except Exception as exc:  # e.g. a summary json cannot encode: still finish the file
+            error = RecordError(f"{self.path}: cannot store the summary: {exc}")
+        finally:
+            # Runs even when a KeyboardInterrupt lands in _store_end: the file is finished.
+            try:
+                self._writer.close()
+            except Exception as exc:
+                error = error or RecordError(f"{self.path}: cannot finish the log: {exc}")
+        if error is not None:
+            raise error
+        if bad_status:
+            _check_status(status)
+
+    def _store_end(self, summary: Mapping[str, object] | None, status: str, reason: str) -> None:
+        end_ns = max(self._last_ns.values(), default=topics.EPOCH_NS)
+        if summary is not None:
+            data = topics.dumps(topics.json_safe(summary)).encode("utf-8")
+            self._writer.attach(log_time=end_ns, create_time=end_ns, name=topics.ATTACH_SUMMARY,
+                                media_type="application/json", data=data)
+        self._writer.write_metadata(topics.META_STATUS, {
+            "status": status,
+            "reason": reason,
+            "end_time_s": repr(topics.sim_seconds(end_ns)),
+            "messages": str(self._messages),
+            "nonfinite_poses": str(self._nonfinite_poses),
+            "summary": "yes" if summary is not None else "no",
+        })
+
+
+class NullRecorder:
+    """The same API as :class:`Recorder`, recording nothing (``cosim fly --no-record``)."""
+
+    def __init__(self, path: Path | None = None, *, scenario: Scenario | None = None,
+                 scenario_text: str = "", pose_rate_hz: float = 20.0) -> None:
+        self.pose_rate_hz = _check_rate(pose_rate_hz)
+        self.path = None
+        self._closed = False
+
+    def __enter__(self) -> "NullRecorder":
+        return self
+
+    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> None:
+        self.close(status=_exit_status(exc_type))
+
+    @property
+    def closed(self) -> bool:
+        return self._closed
+
+    def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = _EMPTY,
+              threat_states: Mapping[str, str] = _EMPTY) -> None:
+        """Record nothing."""
+
+    def plan(self, t_s: float, plan: Plan) -> None:
+        """Record nothing."""
+
+    def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
+        """Record nothing."""
+
+    def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
+              subject: str = "") -> None:
+        """Record nothing."""
+
+    def close(self, summary: Mapping[str, object] | None = None, *, status: str = "complete",
+              reason: str = "") -> None:
+        """Record nothing; idempotent."""
+        self._closed = True
