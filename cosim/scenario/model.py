@@ -300,8 +300,6 @@ class MissionOptions:
     threats_fire : str
         ``"once"`` (the thesis: a threat fires at the first UAV in range, then is inactive) or
         ``"always"`` (it fires at every UAV that enters its range).
-    home_radius_m : float
-        A returning UAV is home within this distance of the base, m.
     time_limit_s : float
         Simulated-time limit of the whole mission, s.
     replan_planner : str or None
@@ -313,7 +311,6 @@ class MissionOptions:
     p_misidentify: float = 0.1
     p_survive_attack: float = 0.15
     threats_fire: str = "once"
-    home_radius_m: float = 5.0
     time_limit_s: float = 600.0
     replan_planner: str | None = None
 

@@ -23,6 +23,7 @@ from typing import Protocol
 
 from cosim.flight.guidance import PathFollower
 from cosim.flight.vehicle import FlightDiverged, Vehicle
+from cosim.errors import NoPlanError
 from cosim.planners import make_plan
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan
@@ -30,6 +31,7 @@ from cosim.record.writer import UavSample
 from cosim.scenario.model import Scenario
 from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.metrics import compute_metrics
+from cosim.sim.mission import make_mission
 from cosim.sim.options import FlyOptions
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
 
@@ -64,6 +66,9 @@ class CoSimulation:
         self.options = options or FlyOptions()
         self.recorder = recorder
         self.plan: Plan | None = plan
+        self.mission = make_mission(scenario, self.options.seed)
+        #: Every plan flown, with the time it was made (the first at t = 0, then the replans).
+        self.plans: list[tuple[float, Plan]] = []
         self.agents: dict[str, UavAgent] = {}
         self.events: list[Event] = []
         self.replans: list[Replan] = []
@@ -75,7 +80,8 @@ class CoSimulation:
     # -- set-up ----------------------------------------------------------------------------
     def _make_plan(self) -> Plan:
         if self.plan is None:
-            self.plan = make_plan(self.scenario, self.planner)
+            self.plan = make_plan(self.mission.known_world(), self.planner)
+        self.plans.append((0.0, self.plan))
         return self.plan
 
     def _launch(self, plan: Plan) -> None:
@@ -97,6 +103,8 @@ class CoSimulation:
         self._steps_per_tick = max(1, round(self._rate_hz / opt.guidance_hz))
         if opt.time_limit_s is not None:
             self._time_limit_s = opt.time_limit_s
+        elif self.mission.dynamic:
+            self._time_limit_s = sc.mission.time_limit_s
         else:
             longest = max((a.paths[0][1].length_m for a in self.agents.values()), default=0.0)
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
@@ -107,18 +115,19 @@ class CoSimulation:
         """Plan and fly to the end; returns the result (also on a UAV loss or timeout)."""
         plan = self._make_plan()
         rec = self.recorder
-        rec.scene(0.0, self.scenario)
+        self._record_world(0.0)
         rec.plan(0.0, plan)
-        self._event(0.0, "plan", plan.planner, f"{plan.status}, cost {plan.cost_m:.1f} m, "
+        self.event(0.0, "plan", plan.planner, f"{plan.status}, cost {plan.cost_m:.1f} m, "
                     f"solve {plan.solve_s * 1e3:.1f} ms")
         self._launch(plan)
         pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
         n = self._steps_per_tick
-        while any(a.flying for a in self.agents.values()):
+        while not self.mission.finished(self):
             for agent in self.agents.values():
                 if agent.flying:
                     self._tick(agent, n, pose_dt)
             self.t_s = max((a.last_state.t_s for a in self.agents.values() if a.last_state), default=0.0)
+            self.mission.tick(self, self.t_s)
         return self.result()
 
     def _tick(self, a: UavAgent, n: int, pose_dt: float) -> None:
@@ -142,13 +151,14 @@ class CoSimulation:
                 return
         if t >= self._time_limit_s:
             a.end("timeout", f"time limit {self._time_limit_s:.1f} s reached before the end of the path", t)
-            self._event(t, "timeout", a.uav_id, a.reason)
+            self.event(t, "timeout", a.uav_id, a.reason)
             return
         try:
             a.vehicle.step(cmd.course_cmd_rad, a.airspeed_cmd_mps, a.altitude_cmd_m, n=n)
         except FlightDiverged as exc:
             a.end("diverged", str(exc), t)
-            self._event(t, "diverged", a.uav_id, str(exc))
+            self.event(t, "diverged", a.uav_id, str(exc), level="error")
+            self.mission.on_lost(self, a.uav_id, t)
 
     def _check_zones(self, a: UavAgent, t: float) -> bool:
         """Online no-fly-zone check; True when the UAV was lost."""
@@ -157,11 +167,12 @@ class CoSimulation:
             if z.appears_s <= t and z.signed_distance_m((st.x_m, st.y_m)) < 0.0:
                 if self.options.nfz_policy == "crash":
                     a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
-                    self._event(t, "crash", a.uav_id, a.reason)
+                    self.event(t, "crash", a.uav_id, a.reason, level="warning")
+                    self.mission.on_lost(self, a.uav_id, t)
                     return True
                 if z.id not in a.inside_zones:
                     a.inside_zones.add(z.id)
-                    self._event(t, "incursion", a.uav_id, f"entered no-fly zone {z.id}")
+                    self.event(t, "incursion", a.uav_id, f"entered no-fly zone {z.id}", level="warning")
             else:
                 a.inside_zones.discard(z.id)
         return False
@@ -169,9 +180,12 @@ class CoSimulation:
     def _path_done(self, a: UavAgent, t: float) -> None:
         opt = self.options
         if a.phase == "mission":
-            self._event(t, "path-complete", a.uav_id, f"passed the end of its path ({', '.join(a.targets) or 'no target'})")
-            a.mission_done_s = t
-            if opt.after == "stop":
+            self.event(t, "path-complete", a.uav_id, f"passed the end of its path ({', '.join(a.targets) or 'no target'})")
+            if a.mission_done_s is None:
+                a.mission_done_s = t
+            if self.mission.dynamic:
+                a.follow(t, self._home_path(a), (), phase="home")
+            elif opt.after == "stop":
                 a.end("done", "", t)
             elif opt.after == "loiter":
                 a.follow(t, _orbit_path(a, t), (), phase="loiter")
@@ -179,8 +193,11 @@ class CoSimulation:
             else:
                 a.follow(t, self._home_path(a), (), phase="home")
         elif a.phase == "home":
-            a.end("done", "", t)
-            self._event(t, "home", a.uav_id, "returned to base")
+            self.event(t, "home", a.uav_id, "returned to base")
+            if self.mission.dynamic:
+                a.follow(t, _orbit_path(a, t), (), phase="home-loiter")
+            else:
+                a.end("done", "", t)
         elif a.phase == "loiter" and t >= a.loiter_until_s:
             a.end("done", "", t)
 
@@ -190,8 +207,49 @@ class CoSimulation:
         st = a.last_state
         return plan_home(self.scenario, (st.x_m, st.y_m), st.course_rad)
 
+    # -- replanning ------------------------------------------------------------------------
+    def replan(self, t: float, trigger: str) -> None:
+        """Plan again from every flying UAV's current state, with the world known now."""
+        snapshot = self.mission.snapshot(self)
+        if not snapshot.uavs:
+            return
+        planner = self.scenario.mission.replan_planner or self.planner
+        flying = [a for a in self.agents.values() if a.flying]
+        if not snapshot.targets:
+            for a in flying:
+                if a.phase not in ("home", "home-loiter"):
+                    a.follow(t, self._home_path(a), (), phase="home")
+            self.replans.append(Replan(t, trigger, "home", 0.0, "no target left"))
+            self.event(t, "replan", "home", f"{trigger}: no target left, every UAV returns to base")
+            self._record_world(t)
+            return
+        try:
+            plan = make_plan(snapshot, planner)
+        except NoPlanError as exc:
+            self.replans.append(Replan(t, trigger, planner, 0.0, "no plan"))
+            self.event(t, "replan-failed", planner, f"{trigger}: {exc}; the previous paths are kept", level="warning")
+            return
+        self.replans.append(Replan(t, trigger, planner, plan.solve_s, plan.status))
+        self.plans.append((t, plan))
+        for a in flying:
+            up = plan.uavs.get(a.uav_id)
+            if up is not None and up.targets:
+                a.follow(t, up.path, up.targets, phase="mission")
+                a.mission_done_s = None
+            elif a.phase not in ("home", "home-loiter"):
+                a.follow(t, self._home_path(a), (), phase="home")
+        self.event(t, "replan", planner, f"{trigger}: {plan.status}, cost {plan.cost_m:.1f} m, "
+                   f"solve {plan.solve_s * 1e3:.1f} ms")
+        self.recorder.plan(t, plan)
+        self._record_world(t)
+
+    def _record_world(self, t: float) -> None:
+        self.recorder.scene(t, self.scenario, target_states=self.mission.target_states(),
+                            threat_states=self.mission.threat_states())
+
     # -- output ----------------------------------------------------------------------------
-    def _event(self, t: float, kind: str, subject: str, outcome: str, level: str = "info") -> None:
+    def event(self, t: float, kind: str, subject: str, outcome: str, level: str = "info") -> None:
+        """Log an event (JSON ``events``, MCAP ``/events``)."""
         self.events.append(Event(t, kind, subject, outcome))
         self.recorder.event(t, f"{kind} {subject}: {outcome}", level=level, kind=kind, subject=subject)
 
@@ -201,7 +259,8 @@ class CoSimulation:
         uavs = {}
         for uid, a in self.agents.items():
             track = a.track.freeze()
-            targets = {tid: sc.target(tid).position_m for tid in _all_targets(self.plan, uid)}
+            targets = {tid: sc.target(tid).position_m for tid in _all_targets(self.plans, uid)
+                       if tid in {t.id for t in sc.targets}}
             metrics = compute_metrics(track, sc, paths=a.paths, targets=targets,
                                       altitude_cmd_m=a.altitude_cmd_m,
                                       following_until_s=a.mission_done_s)
@@ -210,13 +269,17 @@ class CoSimulation:
             uavs[uid] = UavResult(uid, status_, a.reason, metrics, track, issues)
         return FlightResult(plan=self.plan, uavs=uavs, sim_s=self.t_s,
                             wall_s=time.perf_counter() - self._wall0, rate_hz=round(self._rate_hz, 3),
-                            status=status, events=tuple(self.events), replans=tuple(self.replans))
+                            status=status, events=tuple(self.events), replans=tuple(self.replans),
+                            mission=self.mission.summary())
 
 
-def _all_targets(plan: Plan | None, uid: str) -> tuple[str, ...]:
-    if plan is None or uid not in plan.uavs:
-        return ()
-    return tuple(dict.fromkeys(plan.uavs[uid].targets))
+def _all_targets(plans: list[tuple[float, Plan]], uid: str) -> tuple[str, ...]:
+    """Every target any plan gave this UAV, in the order first given."""
+    ids: dict[str, None] = {}
+    for _, plan in plans:
+        if uid in plan.uavs:
+            ids.update(dict.fromkeys(plan.uavs[uid].targets))
+    return tuple(ids)
 
 
 def _straight_ahead(p: tuple[float, float], course_rad: float, length_m: float = 50.0) -> Path:
