@@ -1,17 +1,114 @@
-"""``cosim inspect``: print a recorded run's summary"""
+"""``cosim inspect LOG.mcap``: print the summary of a recorded run.
+
+The human output names the scenario, the planner, how the run ended, each UAV's flight
+metrics (from the summary stored in the log), the topics with their message counts and the
+simulated duration. ``--json`` prints the stored summary (the ``cosim fly --json`` object)
+with one more key, ``"log"``: path, status, reason, duration, recovery and, per topic, the
+schema and the message count.
+"""
 
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
-from cosim.errors import NotBuiltError
+from cosim.cli._common import print_json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    p = sub.add_parser("inspect", help="print the summary of a recorded MCAP log", description="print the summary of a recorded MCAP log")
-    p.add_argument("log", metavar="LOG.mcap")
+    p = sub.add_parser("inspect", help="print the summary of a recorded MCAP log",
+                       description="Print the summary of a run recorded by 'cosim fly'.")
+    p.add_argument("log", metavar="LOG.mcap", help="an MCAP log written by cosim")
+    p.add_argument("--json", action="store_true",
+                   help="print the stored summary plus the log's topics and counts as JSON")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
-    raise NotBuiltError("'cosim inspect' is not built yet (the MCAP recorder, issue 6)")
+    from cosim.record import read_log
+
+    log = read_log(args.log)
+    if args.json:
+        print_json(inspect_json(log))
+    else:
+        print(format_log(log))
+    return 0
+
+
+def inspect_json(log: Any) -> dict[str, Any]:  # noqa: ANN401 - a RunLog
+    """The stored summary with the ``"log"`` key added (see the module docstring)."""
+    out: dict[str, Any] = dict(log.summary) if log.summary else {}
+    out["log"] = {
+        "path": str(log.path),
+        "scenario": log.scenario_name,
+        "status": log.status,
+        "reason": log.reason,
+        "finished": log.finished,
+        "recovered": log.recovered,
+        "start_s": log.start_s,
+        "end_s": log.end_s,
+        "duration_s": round(log.duration_s, 9),
+        "messages": log.messages,
+        "topics": {t: {"schema": i.schema, "encoding": i.encoding, "messages": i.messages}
+                   for t, i in log.topics.items()},
+        "attachments": list(log.attachments),
+    }
+    return out
+
+
+def _num(v: Any, fmt: str, unit: str = "") -> str:
+    return f"{v:{fmt}}{unit}" if isinstance(v, (int, float)) and not isinstance(v, bool) else "-"
+
+
+def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
+    """The human summary of a log."""
+    s = log.summary or {}
+    plan = s.get("plan") if isinstance(s.get("plan"), dict) else {}
+    flight = s.get("flight") if isinstance(s.get("flight"), dict) else {}
+    scenario = plan.get("scenario") or log.scenario_name or "?"
+    status = log.status + (f" ({log.reason})" if log.reason else "")
+    lines = [f"{log.path}: {status}"]
+    head = f"  scenario  {scenario}"
+    if plan:
+        head += (f", {plan.get('planner', '?')} planner, plan {plan.get('status', '?')}, "
+                 f"mission cost {_num(plan.get('cost_m'), '.1f', ' m')}")
+        if plan.get("objective") is not None:
+            head += f", objective {_num(plan.get('objective'), '.4g')}"
+    lines.append(head)
+    span = "-" if log.start_s is None else f"{log.start_s:.3f} .. {log.end_s:.3f} s"
+    lines.append(f"  duration  {log.duration_s:.2f} s simulated (t = {span}; "
+                 f"t = 0 is 2026-01-01T00:00:00Z)")
+    if flight:
+        lines.append(f"  flight    sim {_num(flight.get('sim_s'), '.2f', ' s')}, "
+                     f"wall {_num(flight.get('wall_s'), '.2f', ' s')}, "
+                     f"rate {_num(flight.get('rate_hz'), 'g', ' Hz')}")
+    uavs = flight.get("uavs") if isinstance(flight.get("uavs"), dict) else {}
+    for uid, u in uavs.items():
+        if not isinstance(u, dict):
+            continue
+        row = (f"  {uid:<9} {str(u.get('status', '?')):<9}"
+               f" flown {_num(u.get('flown_m'), '.1f', ' m')}"
+               f"  xtrack max {_num(u.get('xtrack_max_m'), '.2f', ' m')}"
+               f" mean {_num(u.get('xtrack_mean_m'), '.2f', ' m')}"
+               f"  nfz {_num(u.get('nfz_incursions'), 'd')} ({_num(u.get('nfz_time_s'), '.1f', ' s')},"
+               f" depth {_num(u.get('nfz_depth_max_m'), '.2f', ' m')})"
+               f"  threat {_num(u.get('threat_time_s'), '.1f', ' s')}"
+               f"  p_kill {_num(u.get('p_kill'), '.3f')}")
+        if u.get("reason"):
+            row += f"  reason: {u['reason']}"
+        lines.append(row)
+        targets = u.get("targets") if isinstance(u.get("targets"), dict) else {}
+        for tid, t in targets.items():
+            if isinstance(t, dict):
+                lines.append(f"    {tid:<12} miss {_num(t.get('miss_m'), '.2f', ' m')}"
+                             f" at {_num(t.get('time_s'), '.2f', ' s')}")
+    if log.summary is None:
+        lines.append("  (no summary stored: the run did not reach its end)")
+    lines.append(f"  topics    {len(log.topics)}, {log.messages} messages")
+    width = max((len(t) for t in log.topics), default=0)
+    for t, info in log.topics.items():
+        lines.append(f"    {t:<{width}}  {info.schema:<26} {info.messages:>8}")
+    if log.recovered:
+        lines.append("  note: the file has no footer (the writer was killed); what is shown was "
+                     "recovered by scanning its data section")
+    return "\n".join(lines)

@@ -197,12 +197,11 @@ def _records(f: Any) -> Iterator[Any]:
     """Every complete record of the data section, in file order, chunks decompressed."""
     try:
         yield from StreamReader(f, skip_magic=False, emit_chunks=False).records
-    except (McapError, EOFError, ValueError):
-        return  # the first incomplete or damaged record ends what can be recovered
-    except Exception as exc:  # noqa: BLE001 - e.g. zstd on a cut chunk; same meaning
-        if type(exc).__module__.split(".")[0] in ("zstandard", "lz4"):
-            return
-        raise
+    except Exception:  # noqa: BLE001 - see below
+        # A file cut by a kill ends inside a record: the mcap reader then fails with
+        # EndOfFile, struct.error, a zstd error... whichever the cut lands in. Each means
+        # the same here: what came before is all that can be recovered.
+        return
 
 
 def _read_scanned(p: Path) -> RunLog:
