@@ -1,22 +1,76 @@
-"""``cosim sweep``: Monte Carlo runs over seeds"""
+"""``cosim sweep SCENARIO --runs N``: Monte Carlo over seeds, locally or on a Dask cluster."""
 
 from __future__ import annotations
 
 import argparse
+import datetime as _dt
+import sys
+from pathlib import Path
 
-from cosim.errors import NotBuiltError
+from cosim.cli._common import PLANNER_CHOICES, nonneg_float, positive_int, print_json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    p = sub.add_parser("sweep", help="Monte Carlo sweep of a scenario over seeds", description="Monte Carlo sweep of a scenario over seeds")
-    p.add_argument("scenario", metavar="SCENARIO")
-    p.add_argument("--runs", type=int, required=True)
-    p.add_argument("--workers", type=int)
-    p.add_argument("--scheduler", metavar="ADDRESS")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("sweep", help="Monte Carlo sweep of a scenario over seeds",
+                       description="Fly many seeded runs of a scenario (random mission events, optional "
+                                   "perturbations) on a local process pool or an existing Dask cluster.")
+    p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file")
+    p.add_argument("--runs", type=positive_int, required=True, help="number of runs")
+    p.add_argument("--planner", choices=PLANNER_CHOICES + ("both",), default="decoupled",
+                   help="planner, or both (default decoupled)")
+    p.add_argument("--workers", type=positive_int, help="local worker processes (default: CPU count)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address (tcp://host:8786)")
+    p.add_argument("--seed", type=int, default=0, help="base seed (default 0)")
+    p.add_argument("--perturb-position", type=nonneg_float, default=0.0, metavar="M",
+                   help="std. dev. of start positions, m")
+    p.add_argument("--perturb-heading", type=nonneg_float, default=0.0, metavar="DEG",
+                   help="std. dev. of initial courses, deg")
+    p.add_argument("--wind", type=nonneg_float, default=0.0, metavar="MPS",
+                   help="random steady wind up to this speed, m/s")
+    p.add_argument("--out", metavar="FILE.jsonl", help="per-run rows (default logs/<scenario>-sweep-<UTC>.jsonl)")
+    p.add_argument("--csv", metavar="FILE.csv", help="also write the per-run rows as CSV")
+    p.add_argument("--resume", action="store_true", help="continue the sweep in --out")
+    p.add_argument("--json", action="store_true", help="print the aggregate as JSON")
     return p
 
 
+def _bar(done: int, total: int) -> None:
+    width = 30
+    filled = int(width * done / max(total, 1))
+    sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs")
+    if done >= total:
+        sys.stderr.write("\n")
+    sys.stderr.flush()
+
+
 def run(args: argparse.Namespace) -> int:
-    raise NotBuiltError("'cosim sweep' is not built yet (issue 8)")
+    from cosim.errors import InputError
+    from cosim.scenario import load_scenario
+    from cosim.sweep import Perturbation, run_sweep
+    from cosim.sweep.report import format_sweep, write_csv
+
+    scenario = load_scenario(args.scenario)  # bad input fails here, before any worker starts
+    if args.resume and not args.out:
+        raise InputError("--resume", "", "needs --out FILE.jsonl naming the sweep to continue")
+    planners = PLANNER_CHOICES if args.planner == "both" else (args.planner,)
+    pert = Perturbation(position_m=args.perturb_position, heading_deg=args.perturb_heading, wind_mps=args.wind)
+    stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    results = {}
+    for planner in planners:
+        if args.out:
+            out = Path(args.out) if len(planners) == 1 else Path(args.out).with_suffix(f".{planner}.jsonl")
+        else:
+            out = Path("logs") / f"{scenario.name}-{planner}-sweep-{stamp}.jsonl"
+        res = run_sweep(args.scenario, planner=planner, runs=args.runs, seed=args.seed, perturbation=pert,
+                        workers=args.workers, scheduler=args.scheduler, out_path=out, resume=args.resume,
+                        on_row=None if args.json else _bar)
+        if args.csv:
+            csv = Path(args.csv) if len(planners) == 1 else Path(args.csv).with_suffix(f".{planner}.csv")
+            write_csv(res.rows, csv)
+        results[planner] = res
+    if args.json:
+        print_json({"scenario": scenario.name, "sweeps": {k: v.to_json() for k, v in results.items()}})
+    else:
+        for planner, res in results.items():
+            print(format_sweep(scenario.name, planner, res))
+    return 0

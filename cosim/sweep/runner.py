@@ -1,0 +1,149 @@
+"""Run a sweep's runs on a local process pool or a Dask cluster, streaming rows to a file.
+
+Rows are appended to a JSON-lines file as each run finishes, so an interrupted sweep keeps
+its finished runs and ``resume`` continues it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable, Iterator
+
+from cosim.errors import InputError
+from cosim.sweep.runs import Perturbation, RunSpec, run_one, scenario_path_for_workers
+from cosim.sweep.stats import aggregate
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    rows: tuple[dict[str, Any], ...]
+    stats: dict[str, Any]
+    out_path: str | None
+    backend: str
+    workers: int
+    resumed: int
+
+    def to_json(self) -> dict[str, Any]:
+        return {"backend": self.backend, "workers": self.workers, "runs": len(self.rows),
+                "resumed": self.resumed, "out": self.out_path, "stats": self.stats}
+
+
+def _read_done(path: Path) -> dict[int, dict[str, Any]]:
+    """Rows already in a JSON-lines file (a torn last line from an interruption is ignored)."""
+    done: dict[int, dict[str, Any]] = {}
+    if not path.exists():
+        return done
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:
+            continue
+        if not isinstance(row, dict) or "index" not in row:
+            raise InputError(str(path), f"line {n}", "not a sweep result row")
+        done[int(row["index"])] = row
+    return done
+
+
+def _local(specs: list[RunSpec], workers: int) -> Iterator[dict[str, Any]]:
+    if workers == 1:
+        for s in specs:
+            yield run_one(s)
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        futures = [pool.submit(run_one, s) for s in specs]
+        try:
+            for f in as_completed(futures):
+                yield f.result()
+        except BaseException:
+            for f in futures:
+                f.cancel()
+            raise
+
+
+def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
+    try:
+        from distributed import Client, as_completed as dask_completed
+    except ImportError:
+        raise InputError("--scheduler", "", "needs dask.distributed: pip install 'cosim[cluster]'") from None
+    try:
+        client = Client(address, timeout="10s")
+    except (OSError, TimeoutError) as exc:
+        raise InputError("--scheduler", "", f"cannot reach the Dask scheduler at {address} ({exc})") from None
+    try:
+        futures = client.map(run_one, specs, pure=False)
+        for f in dask_completed(futures):
+            yield f.result()
+    finally:
+        client.close()
+
+
+def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int = 0,
+              perturbation: Perturbation = Perturbation(), workers: int | None = None,
+              scheduler: str | None = None, out_path: Path | None = None, resume: bool = False,
+              on_row: Callable[[int, int], None] | None = None) -> SweepResult:
+    """Run ``runs`` seeded flights of a scenario.
+
+    Parameters
+    ----------
+    scenario_path : path
+    planner : str
+    runs : int
+        Number of runs; run ``i`` is seeded from (``seed``, ``i``), whatever backend runs it.
+    workers : int, optional
+        Local processes (default: the CPU count). Ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of a Dask scheduler (``tcp://host:8786``): run there instead.
+    out_path : Path, optional
+        JSON-lines file receiving a row per finished run.
+    resume : bool
+        Keep the rows already in ``out_path`` and run only the missing ones.
+    on_row : callable(done, total), optional
+        Progress callback.
+    """
+    path = scenario_path_for_workers(scenario_path)
+    specs_all = [RunSpec(path, planner, seed, i, perturbation) for i in range(runs)]
+    done: dict[int, dict[str, Any]] = {}
+    if out_path is not None:
+        if out_path.exists() and not resume:
+            raise InputError(str(out_path), "", "exists; pass --resume to continue that sweep, or another --out")
+        done = _read_done(out_path) if resume else {}
+        for row in done.values():
+            if row.get("seed") != seed or row.get("planner") != planner:
+                raise InputError(str(out_path), "", "holds a sweep with another seed or planner; cannot resume it")
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+    resumed = len(done)
+    todo = [s for s in specs_all if s.index not in done]
+    n_workers = workers or os.cpu_count() or 1
+    if scheduler:
+        stream: Iterable[dict[str, Any]] = _dask(todo, scheduler)
+        backend = f"dask {scheduler}"
+    else:
+        stream = _local(todo, min(n_workers, max(1, len(todo))))
+        backend = "local"
+    rows = dict(done)
+    fh = out_path.open("a", encoding="utf-8") if out_path is not None else None
+    try:
+        if on_row:
+            on_row(len(rows), runs)
+        for row in stream:
+            rows[int(row["index"])] = row
+            if fh is not None:
+                fh.write(json.dumps(row, allow_nan=False, sort_keys=True) + "\n")
+                fh.flush()
+            if on_row:
+                on_row(len(rows), runs)
+    finally:
+        if fh is not None:
+            fh.close()
+    ordered = tuple(rows[i] for i in sorted(rows))
+    return SweepResult(ordered, aggregate(list(ordered)), str(out_path) if out_path else None,
+                       backend, n_workers if not scheduler else 0, resumed)
+
+
+__all__ = ["SweepResult", "run_sweep", "asdict"]

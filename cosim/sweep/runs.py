@@ -1,0 +1,127 @@
+"""One run of a sweep: a seed, the perturbations it draws, and the flight it measures.
+
+A run is a pure function of its :class:`RunSpec`, so the same spec gives the same result on
+any worker, local or on a cluster.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cosim.errors import CosimError, NoPlanError
+from cosim.scenario import Scenario, Uav, load_scenario
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """Random changes drawn per run (all zero: only the mission's own random events vary).
+
+    Attributes
+    ----------
+    position_m : float
+        Standard deviation of each start coordinate, m.
+    heading_deg : float
+        Standard deviation of each initial course, degrees.
+    wind_mps : float
+        Largest steady wind speed; the direction is uniform, m/s.
+    """
+
+    position_m: float = 0.0
+    heading_deg: float = 0.0
+    wind_mps: float = 0.0
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    scenario_path: str
+    planner: str
+    seed: int
+    index: int
+    perturbation: Perturbation = Perturbation()
+
+
+def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> tuple[Scenario, Any]:
+    from cosim.flight.wind import Wind
+
+    p = spec.perturbation
+    uavs = []
+    for u in scenario.uavs:
+        pos = u.position_m
+        vel = u.velocity_mps
+        if p.position_m > 0:
+            d = rng.normal(0.0, p.position_m, 2)
+            cand = (pos[0] + float(d[0]), pos[1] + float(d[1]))
+            # Keep the start valid: inside the field and out of every zone.
+            if scenario.battlefield.contains(cand) and all(z.signed_distance_m(cand) > 0 for z in scenario.nfz):
+                pos = cand
+        if p.heading_deg > 0:
+            dpsi = math.radians(float(rng.normal(0.0, p.heading_deg)))
+            c, s = math.cos(-dpsi), math.sin(-dpsi)  # course is clockwise, rotation counter-clockwise
+            vel = (c * vel[0] - s * vel[1], s * vel[0] + c * vel[1])
+        uavs.append(Uav(u.id, pos, vel))
+    wind = None
+    if p.wind_mps > 0:
+        speed = float(rng.uniform(0.0, p.wind_mps))
+        direction = float(rng.uniform(0.0, 2 * math.pi))
+        wind = Wind(east_mps=speed * math.sin(direction), north_mps=speed * math.cos(direction))
+    return replace(scenario, uavs=tuple(uavs)), wind
+
+
+def run_one(spec: RunSpec) -> dict[str, Any]:
+    """Fly one run and return its flat result row (JSON-safe)."""
+    from cosim.sim.options import FlyOptions
+    from cosim.sim.run import fly
+
+    scenario = load_scenario(spec.scenario_path)
+    rng = np.random.default_rng([spec.seed, spec.index, 0x5EED])
+    scenario, wind = _perturbed(scenario, spec, rng)
+    run_seed = int(rng.integers(0, 2**31 - 1))
+    row: dict[str, Any] = {"index": spec.index, "seed": spec.seed, "run_seed": run_seed,
+                           "planner": spec.planner, "scenario": scenario.name,
+                           "perturbation": asdict(spec.perturbation)}
+    try:
+        result = fly(scenario, spec.planner, options=FlyOptions(seed=run_seed, wind=wind))
+    except NoPlanError as exc:
+        row.update(outcome="no-plan", reason=str(exc))
+        return row
+    except CosimError as exc:
+        row.update(outcome="failed", reason=str(exc))
+        return row
+    uavs = result.uavs
+    mission = result.mission or {}
+    n_targets = len(scenario.targets)
+    radius = scenario.mission.sensor_radius_m
+    reached = {tid for u in uavs.values() for tid, tp in u.metrics.targets.items() if tp.miss_m <= radius}
+    destroyed = len(mission["targets_destroyed"]) if "targets_destroyed" in mission else None
+    row.update(
+        outcome="flown",
+        cost_m=result.plan.cost_m,
+        solve_s=result.plan.solve_s,
+        sim_s=result.sim_s,
+        mission_s=mission.get("end_s") or result.sim_s,
+        uavs=len(uavs),
+        uavs_lost=sum(1 for u in uavs.values() if u.status == "lost"),
+        uavs_survived=sum(1 for u in uavs.values() if u.status != "lost"),
+        targets=n_targets,
+        targets_reached=len(reached),
+        targets_destroyed=destroyed,
+        replans=len(result.replans),
+        xtrack_max_m=max(u.metrics.xtrack_max_m for u in uavs.values()),
+        xtrack_mean_m=float(np.mean([u.metrics.xtrack_mean_m for u in uavs.values()])),
+        flown_m=sum(u.metrics.flown_m for u in uavs.values()),
+        nfz_incursions=sum(u.metrics.nfz_incursions for u in uavs.values()),
+        threat_time_s=sum(u.metrics.threat_time_s for u in uavs.values()),
+        p_kill_max=max(u.metrics.p_kill for u in uavs.values()),
+        statuses={k: u.status for k, u in uavs.items()},
+    )
+    return row
+
+
+def scenario_path_for_workers(path: str | Path) -> str:
+    """Absolute path, so workers in other folders (or on other hosts sharing it) find the file."""
+    return str(Path(path).resolve())
