@@ -1,0 +1,478 @@
+"""Path-following guidance: course and airspeed commands from the aircraft's ground track.
+
+The follower flies the managed path of :mod:`cosim.flight.path_manager` (lines and fillet
+arcs) with Beard & McLain's vector fields (*Small Unmanned Aircraft*, chapter 10):
+
+- straight line: ``chi_c = chi_q - chi_inf * 2/pi * atan(k_path * e)``,
+- orbit: ``chi_c = tangent + atan(k_orbit * (d - rho) / rho)`` toward the circle,
+
+with one addition: the reference course is taken ``lead_s`` seconds of ground travel ahead
+along the path instead of at the closest point. A course-hold autopilot with a proportional
+course loop of time constant ``T`` needs a steady course error ``omega * T`` to hold a turn
+of rate ``omega``; looking ``V_g * T`` ahead supplies exactly that error on an arc
+(``V_g * T / rho = omega * T``) and starts each turn a little before its tangent point,
+so the aircraft lands on a fillet instead of overshooting it. Set ``lead_s`` to the course
+loop's time constant (``0`` gives the plain vector fields).
+
+Everything works on the *ground* track: the aircraft's measured course (``atan2(v_east,
+v_north)``) and groundspeed, so the commands are ground courses and the look-ahead shrinks
+and grows with the groundspeed. That is the wind-aware form: the autopilot must close its
+loop on ground course, not heading.
+
+Segments are switched by half-plane tests (a line is passed when the aircraft's
+projection passes its end; an arc when its unwrapped angular progress passes its sweep,
+which is the half-plane through the centre and the arc's end but safe for sweeps over
+180 deg). A segment passed far off the path, segments passed in one step and a stall (no
+progress along the path for ``stall_s``) are recorded as :class:`GuidanceIssue`; a stall
+also ends the path, so the follower always terminates.
+
+Courses are radians clockwise from north in the interface; commands are returned within
+pi of the measured course so a controller may subtract them directly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+from cosim.flight.path_manager import GuidanceIssue, ManagedSegment, manage, managed_path
+from cosim.planners.path import Path
+
+Vec2 = tuple[float, float]
+
+_TWO_PI = 2.0 * math.pi
+_HALF_PI = 0.5 * math.pi
+
+#: Default gains, tuned on the kinematic mav85 (13.41 m/s, 6.5 m turns; see the tests):
+#: approach angle far from a line (B&M recommend below 90 deg so the field points forward).
+CHI_INF_RAD = math.radians(60.0)
+#: Line field gain, 1/m: the approach bends over about 1/k_path = 5 m, inside a 40 m leg.
+#: Stiffer lines (0.4-0.8) overshoot more where a fillet ends on the kinematic mav85.
+K_PATH_PER_M = 0.2
+#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Up to about 4 it
+#: settles a loiter at the minimum radius within 10 s; above, capture rings because a 6.5 m
+#: circle leaves only about 20 % of the turn rate for corrections.
+K_ORBIT = 3.0
+#: Look-ahead time, s: the course loop time constant of the kinematic mav85 (k = 3 1/s).
+LEAD_S = 0.33
+#: Progress along the path below this in ``stall_s`` counts as none, metres.
+STALL_PROGRESS_M = 0.5
+#: Passing a segment end farther than this from the path is an overshoot issue, metres.
+MISS_TOL_M = 2.0
+
+
+def wrap_pi(a: float) -> float:
+    """``a`` wrapped to [-pi, pi), radians."""
+    return (a + math.pi) % _TWO_PI - math.pi
+
+
+@dataclass(frozen=True)
+class GuidanceCommand:
+    """What the guidance asks of the autopilot at one step.
+
+    Attributes
+    ----------
+    course_cmd_rad : float
+        Ground course to hold, radians clockwise from north, within pi of the measured
+        course.
+    airspeed_cmd_mps : float
+        Airspeed to hold, m/s.
+    xtrack_m : float
+        Signed distance from the current segment, metres, positive right of the path.
+    s_m : float
+        Progress along the *input* path (the planner's arc length, as in ``target_s_m``),
+        metres.
+    segment : int
+        Index of the input path segment being flown.
+    done : bool
+        The end of the path has been passed (or the follower gave up: see ``issues``).
+    """
+
+    course_cmd_rad: float
+    airspeed_cmd_mps: float
+    xtrack_m: float
+    s_m: float
+    segment: int
+    done: bool
+
+
+@dataclass(frozen=True)
+class Orbit:
+    """A loiter circle.
+
+    Attributes
+    ----------
+    center_m : (float, float)
+        Centre, metres.
+    radius_m : float
+        Radius, metres (at least the aircraft's minimum turn radius).
+    direction : int
+        +1 counter-clockwise (left turns), -1 clockwise (right turns), as
+        :attr:`cosim.planners.path.Arc.direction`.
+    """
+
+    center_m: Vec2
+    radius_m: float
+    direction: int
+
+    def __post_init__(self) -> None:
+        if self.direction not in (1, -1):
+            raise ValueError(f"orbit direction must be +1 or -1, got {self.direction!r}")
+        if not self.radius_m > 0:
+            raise ValueError(f"orbit radius must be positive, got {self.radius_m!r} m")
+
+    @classmethod
+    def tangent_to(cls, point_m: Vec2, course_rad: float, radius_m: float,
+                   direction: int) -> "Orbit":
+        """The circle through ``point_m`` that an aircraft on ``course_rad`` flies into.
+
+        Parameters
+        ----------
+        point_m : (float, float)
+            A point of the circle, metres.
+        course_rad : float
+            Course at that point, radians clockwise from north.
+        radius_m : float
+        direction : int
+            +1 left (counter-clockwise), -1 right.
+        """
+        ux, uy = math.sin(course_rad), math.cos(course_rad)
+        # The centre is on the inside of the turn: left of the course for a left orbit.
+        return cls((point_m[0] - direction * radius_m * uy, point_m[1] + direction * radius_m * ux),
+                   float(radius_m), direction)
+
+
+def _orbit_correction(e_m: float, radius_m: float, k_orbit: float, chi_inf_rad: float) -> float:
+    """The orbit field term, rad: toward the circle, 0 on it, up to ``chi_inf_rad`` far off.
+
+    B&M let it reach 90 deg (straight at the centre); arriving square to a small circle then
+    needs a 90 deg turn at the bank limit and the capture rings for several orbits, so the
+    approach angle is capped like the line field's.
+    """
+    return -chi_inf_rad * (2.0 / math.pi) * math.atan(k_orbit * e_m / radius_m)
+
+
+class PathFollower:
+    """Follow a planned path with vector-field guidance.
+
+    Parameters
+    ----------
+    path : Path
+        The planned path (lines and arcs, local frame, metres). Corners between lines are
+        filleted at ``min_turn_radius_m`` where they fit (:func:`path_manager.manage`).
+    airspeed_mps : float
+        Airspeed command, m/s, wherever ``speeds_mps`` does not say otherwise.
+    min_turn_radius_m : float
+        The aircraft's smallest turn radius, metres.
+    speeds_mps : sequence of float, optional
+        Airspeed per segment of ``path`` (e.g. the combined planner's per-step speeds), m/s.
+    chi_inf_rad : float
+        Line approach angle far from the path, radians, in (0, pi/2].
+    k_path_per_m : float
+        Line field gain, 1/m.
+    k_orbit : float
+        Orbit field gain, dimensionless.
+    lead_s : float
+        Look-ahead along the path, seconds of ground travel (the course loop time constant).
+    stall_s : float, optional
+        No progress along the path for this long ends the path with a ``"stall"`` issue,
+        seconds. Default: two go-arounds of the minimum turn circle at ``airspeed_mps``
+        (recovering from a missed segment legitimately takes up to one).
+    stall_progress_m : float
+        Progress smaller than this does not count, metres.
+    miss_tol_m : float
+        Passing a segment end farther than this from the path records an overshoot, metres.
+
+    Raises
+    ------
+    TypeError
+        For any other keyword (a mistyped gain must not be ignored).
+    ValueError
+        For an empty path, non-positive speeds or radius, or a ``speeds_mps`` of the wrong
+        length.
+    """
+
+    def __init__(self, path: Path, *, airspeed_mps: float, min_turn_radius_m: float,
+                 speeds_mps: Sequence[float] | None = None, chi_inf_rad: float = CHI_INF_RAD,
+                 k_path_per_m: float = K_PATH_PER_M, k_orbit: float = K_ORBIT,
+                 lead_s: float = LEAD_S, stall_s: float | None = None,
+                 stall_progress_m: float = STALL_PROGRESS_M,
+                 miss_tol_m: float = MISS_TOL_M) -> None:
+        if not airspeed_mps > 0:
+            raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
+        if not min_turn_radius_m > 0:
+            raise ValueError(f"min_turn_radius_m must be positive, got {min_turn_radius_m!r}")
+        if not 0 < chi_inf_rad <= _HALF_PI:
+            raise ValueError(f"chi_inf_rad must be in (0, pi/2], got {chi_inf_rad!r}")
+        if k_path_per_m <= 0 or k_orbit <= 0 or lead_s < 0:
+            raise ValueError("k_path_per_m and k_orbit must be positive and lead_s >= 0")
+        self.airspeed_mps = float(airspeed_mps)
+        self.min_turn_radius_m = float(min_turn_radius_m)
+        self.chi_inf_rad = float(chi_inf_rad)
+        self.k_path_per_m = float(k_path_per_m)
+        self.k_orbit = float(k_orbit)
+        self.lead_s = float(lead_s)
+        self.stall_s = (2 * _TWO_PI * self.min_turn_radius_m / self.airspeed_mps
+                        if stall_s is None else float(stall_s))
+        self.stall_progress_m = float(stall_progress_m)
+        self.miss_tol_m = float(miss_tol_m)
+        self._issues: list[GuidanceIssue] = []
+        self._t_s = 0.0
+        self._set_path(path, speeds_mps)
+
+    # --- public ---------------------------------------------------------------------------
+
+    @property
+    def issues(self) -> tuple[GuidanceIssue, ...]:
+        """Everything recorded so far (path geometry, overshoots, skips, stall), in order."""
+        return tuple(self._issues)
+
+    @property
+    def done(self) -> bool:
+        return self._done
+
+    @property
+    def path(self) -> Path:
+        """The path being followed, as given."""
+        return self._path
+
+    @property
+    def managed_path(self) -> Path:
+        """The path actually followed: ``path`` with its corners filleted."""
+        return managed_path(self._segs)
+
+    def replace_path(self, path: Path, speeds_mps: Sequence[float] | None = None) -> None:
+        """Follow ``path`` from now on (replanning); issues so far are kept.
+
+        The new path should start near the aircraft: the follower starts at its first
+        segment and moves on past whatever is already behind the aircraft.
+        """
+        self._set_path(path, speeds_mps)
+
+    def loiter_orbit(self, direction: int = 1, radius_m: float | None = None) -> Orbit:
+        """The orbit an aircraft at the end of the path rolls straight into.
+
+        Parameters
+        ----------
+        direction : int
+            +1 left (counter-clockwise), -1 right.
+        radius_m : float, optional
+            Default: the minimum turn radius.
+        """
+        last = self._segs[-1]
+        end = last.geometry.end_m
+        return Orbit.tangent_to(end, last.course_at(last.length_m),
+                                self.min_turn_radius_m if radius_m is None else radius_m,
+                                direction)
+
+    def update(self, t_s: float, x_m: float, y_m: float, course_rad: float,
+               groundspeed_mps: float) -> GuidanceCommand:
+        """The command for the aircraft at ``(x_m, y_m)`` flying ``course_rad``.
+
+        Parameters
+        ----------
+        t_s : float
+            Simulated time, seconds (non-decreasing).
+        x_m, y_m : float
+            Position, metres east and north.
+        course_rad : float
+            Ground course, radians clockwise from north.
+        groundspeed_mps : float
+            Groundspeed, m/s.
+        """
+        self._t_s = t_s
+        segs = self._segs
+        last = len(segs) - 1
+        i = self._i
+        seg = segs[i]
+        along, e = self._locate(seg, x_m, y_m)
+        if not self._done:
+            entered_now = False
+            while along >= seg.length_m or seg.length_m == 0.0:
+                if abs(e) > self.miss_tol_m:
+                    self._issue(i, seg, "overshoot",
+                                f"passed the end of segment {seg.src_b} {abs(e):.1f} m off the "
+                                f"path", (x_m, y_m))
+                elif entered_now:
+                    self._issue(i, seg, "skipped",
+                                f"segment {seg.src_b} was behind the aircraft when it got there",
+                                (x_m, y_m))
+                if i == last:
+                    self._done = True
+                    break
+                i += 1
+                seg = segs[i]
+                self._enter(seg, x_m, y_m)
+                along, e = self._locate(seg, x_m, y_m)
+                entered_now = True
+            self._i = i
+            if not self._done:
+                self._check_stall(t_s, i, seg, along, x_m, y_m)
+
+        s_local = min(max(along, 0.0), seg.length_m)
+        if self._done:
+            chi_c = seg.course_at(seg.length_m)
+            if not seg.is_arc:
+                chi_c += self._line_correction(e)
+        else:
+            vg = max(groundspeed_mps, 0.0)
+            # The current segment's own field: its tangent where the aircraft is (an arc's
+            # tangent at the aircraft's angle, even beyond the arc's ends) plus the pull
+            # towards it.
+            if seg.is_arc:
+                chi_c = seg.course_at(along) + _orbit_correction(e, seg.radius_m, self.k_orbit,
+                                                                 self.chi_inf_rad)
+            else:
+                chi_c = seg.course_rad + self._line_correction(e)
+            # Plus the lead: how much the path turns within lead_s of ground travel, possibly
+            # on later segments. It is capped at what a minimum-radius turn gives, because the
+            # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
+            # that would point the field away from the path.
+            look = along + vg * self.lead_s
+            j = i
+            while look > segs[j].length_m and j < last:
+                look -= segs[j].length_m
+                j += 1
+            nxt = segs[j]
+            lead = wrap_pi(nxt.course_at(min(look, nxt.length_m)) - seg.course_at(along))
+            cap = vg * self.lead_s / self.min_turn_radius_m
+            chi_c += max(-cap, min(cap, lead))
+        chi_c = course_rad + wrap_pi(chi_c - course_rad)
+        src = seg.src_index(s_local)
+        speed = self._speeds[src] if self._speeds is not None else self.airspeed_mps
+        return GuidanceCommand(chi_c, speed, e, seg.src_s0_m + seg.src_scale * s_local, src,
+                               self._done)
+
+    # --- internals -----------------------------------------------------------------------
+
+    def _set_path(self, path: Path, speeds_mps: Sequence[float] | None) -> None:
+        if not path.segments:
+            raise ValueError("cannot follow an empty path")
+        if speeds_mps is not None:
+            speeds = tuple(float(v) for v in speeds_mps)
+            if len(speeds) != len(path.segments):
+                raise ValueError(f"speeds_mps has {len(speeds)} values for "
+                                 f"{len(path.segments)} path segments")
+            if not all(v > 0 for v in speeds):
+                raise ValueError("speeds_mps must all be positive")
+            self._speeds: tuple[float, ...] | None = speeds
+        else:
+            self._speeds = None
+        self._path = path
+        self._segs, geometry_issues = manage(path, self.min_turn_radius_m, self._t_s)
+        self._issues.extend(geometry_issues)
+        self._starts_m = [0.0] * len(self._segs)
+        for k in range(1, len(self._segs)):
+            self._starts_m[k] = self._starts_m[k - 1] + self._segs[k - 1].length_m
+        self._i = 0
+        self._done = False
+        self._theta_prev = 0.0
+        self._progress_rad = 0.0
+        self._entered = False
+        self._best_s_m = -math.inf
+        self._t_best_s = 0.0
+
+    def _enter(self, seg: ManagedSegment, x_m: float, y_m: float) -> None:
+        """Start the angular bookkeeping of an arc (first step on it)."""
+        self._entered = True
+        if seg.is_arc:
+            th = math.atan2(y_m - seg.y0_m, x_m - seg.x0_m)
+            self._theta_prev = th
+            self._progress_rad = wrap_pi(seg.direction * (th - seg.start_angle_rad))
+
+    def _locate(self, seg: ManagedSegment, x_m: float, y_m: float) -> tuple[float, float]:
+        """Along-segment distance (unclamped) and signed cross-track (right +), metres."""
+        if not self._entered:
+            self._enter(seg, x_m, y_m)
+        dx = x_m - seg.x0_m
+        dy = y_m - seg.y0_m
+        if not seg.is_arc:
+            return dx * seg.ux + dy * seg.uy, dx * seg.uy - dy * seg.ux
+        th = math.atan2(dy, dx)
+        self._progress_rad += wrap_pi(seg.direction * (th - self._theta_prev))
+        self._theta_prev = th
+        # Left turns have the centre on the left: outside the circle is right of the path.
+        return (self._progress_rad * seg.radius_m,
+                seg.direction * (math.hypot(dx, dy) - seg.radius_m))
+
+    def _line_correction(self, e_m: float) -> float:
+        return -self.chi_inf_rad * (2.0 / math.pi) * math.atan(self.k_path_per_m * e_m)
+
+    def _check_stall(self, t_s: float, i: int, seg: ManagedSegment, along: float,
+                     x_m: float, y_m: float) -> None:
+        s = self._starts_m[i] + min(max(along, 0.0), seg.length_m)
+        if s > self._best_s_m + self.stall_progress_m or self._best_s_m == -math.inf:
+            self._best_s_m = s
+            self._t_best_s = t_s
+        elif t_s - self._t_best_s > self.stall_s:
+            self._issue(i, seg, "stall",
+                        f"no progress along the path for {t_s - self._t_best_s:.1f} s "
+                        f"(at {s:.1f} m of {self._starts_m[-1] + self._segs[-1].length_m:.1f} m "
+                        f"of the filleted path); giving up", (x_m, y_m))
+            self._done = True
+
+    def _issue(self, i: int, seg: ManagedSegment, kind: str, detail: str, where: Vec2) -> None:
+        self._issues.append(GuidanceIssue(self._t_s, seg.src_b, kind, detail,
+                                          (float(where[0]), float(where[1]))))
+
+
+class OrbitFollower:
+    """Loiter on a circle (after the last target): same ``update`` as :class:`PathFollower`.
+
+    Parameters
+    ----------
+    orbit : Orbit
+    airspeed_mps : float
+    min_turn_radius_m : float
+        The orbit must be at least this wide (else ``ValueError``): a loiter the aircraft
+        cannot fly would never settle.
+    k_orbit, lead_s : float
+        As for :class:`PathFollower`.
+
+    Notes
+    -----
+    ``done`` is never true; ``s_m`` is the distance flown around the circle since the start
+    (angular progress times the radius), ``segment`` is 0.
+    """
+
+    def __init__(self, orbit: Orbit, *, airspeed_mps: float, min_turn_radius_m: float,
+                 k_orbit: float = K_ORBIT, lead_s: float = LEAD_S,
+                 chi_inf_rad: float = CHI_INF_RAD) -> None:
+        if orbit.radius_m < min_turn_radius_m * (1 - 1e-6):
+            raise ValueError(f"orbit radius {orbit.radius_m:.2f} m is below the minimum turn "
+                             f"radius {min_turn_radius_m:.2f} m")
+        if not airspeed_mps > 0 or k_orbit <= 0 or lead_s < 0:
+            raise ValueError("airspeed_mps and k_orbit must be positive and lead_s >= 0")
+        self.orbit = orbit
+        self.airspeed_mps = float(airspeed_mps)
+        self.k_orbit = float(k_orbit)
+        self.lead_s = float(lead_s)
+        self.chi_inf_rad = float(chi_inf_rad)
+        self._theta_prev: float | None = None
+        self._progress_rad = 0.0
+
+    @property
+    def issues(self) -> tuple[GuidanceIssue, ...]:
+        return ()
+
+    @property
+    def done(self) -> bool:
+        return False
+
+    def update(self, t_s: float, x_m: float, y_m: float, course_rad: float,
+               groundspeed_mps: float) -> GuidanceCommand:
+        """The command for the aircraft at ``(x_m, y_m)``; arguments as :meth:`PathFollower.update`."""
+        o = self.orbit
+        dx, dy = x_m - o.center_m[0], y_m - o.center_m[1]
+        th = math.atan2(dy, dx)
+        if self._theta_prev is not None:
+            self._progress_rad += wrap_pi(o.direction * (th - self._theta_prev))
+        self._theta_prev = th
+        e = o.direction * (math.hypot(dx, dy) - o.radius_m)
+        a = th + o.direction * max(groundspeed_mps, 0.0) * self.lead_s / o.radius_m
+        chi_ref = _HALF_PI - a - o.direction * _HALF_PI
+        chi_c = chi_ref + _orbit_correction(e, o.radius_m, self.k_orbit, self.chi_inf_rad)
+        chi_c = course_rad + wrap_pi(chi_c - course_rad)
+        return GuidanceCommand(chi_c, self.airspeed_mps, e, self._progress_rad * o.radius_m, 0,
+                               False)

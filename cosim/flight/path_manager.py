@@ -1,0 +1,270 @@
+"""Turn a planned :class:`~cosim.planners.path.Path` into segments the guidance can fly.
+
+The decoupled planner hands over lines joined by tangent fillet arcs; the combined planner
+hands over a polyline through its time-step points, about 10 m apart with corners far
+sharper than a 6.5 m turn radius allows. This module is Beard & McLain's *fillet path
+manager* done once, ahead of time, instead of at every guidance step: every corner between
+two lines gets a fillet arc at the aircraft's minimum turn radius where the legs are long
+enough, else the largest fillet the legs leave room for, and that corner is recorded as an
+issue (the aircraft will swing wide of it).
+
+The result is a list of :class:`ManagedSegment` with everything precomputed as plain floats,
+so that :mod:`cosim.flight.guidance` does pure-Python arithmetic per call (no numpy, no
+shapely). Each managed segment also carries a linear map back to the arc length of the
+*input* path, so progress is reported in the planner's own ``s`` (the one ``target_s_m``
+uses).
+
+Angles here are mathematical (radians, counter-clockwise from east) like
+:mod:`cosim.planners.path`, except the ``course`` values, which are clockwise from north.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from cosim.planners.path import Arc, Line, Path
+
+Vec2 = tuple[float, float]
+
+#: Turns smaller than this (rad) between two lines are treated as straight: no fillet.
+STRAIGHT_TOL_RAD = 1e-3
+#: Heading jumps (rad) between an arc and its neighbour reported as a kink (about 3 deg).
+KINK_TOL_RAD = 0.05
+#: Position jumps between consecutive segments reported as a gap, metres.
+GAP_TOL_M = 0.01
+#: Fillets smaller than this are not worth flying (a near-reversal): the corner stays sharp.
+MIN_FILLET_M = 1e-3
+#: Relative slack before a radius counts as tighter than the aircraft's minimum.
+RADIUS_RTOL = 1e-6
+
+
+@dataclass(frozen=True)
+class GuidanceIssue:
+    """Something of the path the aircraft could not follow as planned.
+
+    Attributes
+    ----------
+    t_s : float
+        Simulated time it was recorded, seconds (for geometry found when the path was
+        handed over: the time of that hand-over, i.e. the last update time, 0 before any).
+    segment : int
+        Index of the segment of the *input* path it concerns.
+    kind : str
+        ``"corner"`` (a corner needs a fillet tighter than the minimum turn radius),
+        ``"arc_radius"`` (a planned arc tighter than the minimum turn radius), ``"kink"``
+        (a heading jump next to an arc), ``"gap"`` (consecutive segments do not meet),
+        ``"reversal"`` (a corner too sharp for any fillet), ``"overshoot"`` (a segment's
+        end was passed far off the path), ``"skipped"`` (segments passed in one step
+        without being flown), ``"stall"`` (no progress; the follower gave up).
+    detail : str
+        A sentence for humans, with numbers and units.
+    position_m : (float, float)
+        Where, in the local frame (metres): the corner, or the aircraft.
+    """
+
+    t_s: float
+    segment: int
+    kind: str
+    detail: str
+    position_m: Vec2
+
+
+class ManagedSegment:
+    """One line or arc to follow, with its constants precomputed (internal, mutable-free).
+
+    Attributes
+    ----------
+    is_arc : bool
+    length_m : float
+    x0_m, y0_m : float
+        Line: start point. Arc: centre.
+    ux, uy : float
+        Line: unit direction (east, north components).
+    course_rad : float
+        Line: course, clockwise from north.
+    radius_m, start_angle_rad, direction, sweep_abs_rad : float, float, int, float
+        Arc: radius, math angle of the start point, +1 left (CCW) / -1 right, |sweep|.
+    src_a, src_b : int
+        Input-path segment index for the first and second half of the segment (they differ
+        only for a fillet arc, which replaces the end of one line and the start of the next).
+    src_s0_m, src_scale : float
+        Input-path arc length at local ``s`` is ``src_s0_m + src_scale * s``.
+    """
+
+    __slots__ = ("is_arc", "length_m", "x0_m", "y0_m", "ux", "uy", "course_rad", "radius_m",
+                 "start_angle_rad", "direction", "sweep_abs_rad", "src_a", "src_b",
+                 "src_s0_m", "src_scale", "geometry")
+
+    def __init__(self, geometry: Line | Arc, src_a: int, src_b: int, src_s0_m: float,
+                 src_scale: float) -> None:
+        self.geometry = geometry
+        self.src_a = src_a
+        self.src_b = src_b
+        self.src_s0_m = src_s0_m
+        self.src_scale = src_scale
+        self.length_m = geometry.length_m
+        if isinstance(geometry, Arc):
+            self.is_arc = True
+            self.x0_m, self.y0_m = geometry.center_m
+            self.radius_m = geometry.radius_m
+            self.start_angle_rad = geometry.start_angle_rad
+            self.direction = geometry.direction
+            self.sweep_abs_rad = abs(geometry.sweep_rad)
+            self.ux = self.uy = self.course_rad = 0.0
+        else:
+            self.is_arc = False
+            self.x0_m, self.y0_m = geometry.start_m
+            L = self.length_m
+            dx = geometry.end_m[0] - geometry.start_m[0]
+            dy = geometry.end_m[1] - geometry.start_m[1]
+            # A zero-length line (a single-point path) gets a north direction: any will do.
+            self.ux, self.uy = (dx / L, dy / L) if L > 0 else (0.0, 1.0)
+            self.course_rad = math.atan2(self.ux, self.uy)
+            self.radius_m = self.start_angle_rad = self.sweep_abs_rad = 0.0
+            self.direction = 0
+
+    def course_at(self, s_m: float) -> float:
+        """Course of the path (rad, clockwise from north) at local arc length ``s_m``."""
+        if not self.is_arc:
+            return self.course_rad
+        a = self.start_angle_rad + self.direction * s_m / self.radius_m
+        # The tangent's math angle is a + dir*pi/2; course = pi/2 - math angle.
+        return math.pi / 2 - a - self.direction * (math.pi / 2)
+
+    def src_index(self, s_m: float) -> int:
+        return self.src_a if s_m < 0.5 * self.length_m else self.src_b
+
+
+def _unit(seg: Line | Arc, at_end: bool) -> Vec2:
+    """Unit tangent (east, north) of a segment at its start or end."""
+    if isinstance(seg, Line):
+        L = seg.length_m
+        if L == 0:
+            return (0.0, 0.0)
+        return ((seg.end_m[0] - seg.start_m[0]) / L, (seg.end_m[1] - seg.start_m[1]) / L)
+    a = seg.start_angle_rad + (seg.sweep_rad if at_end else 0.0)
+    t = a + seg.direction * math.pi / 2
+    return (math.cos(t), math.sin(t))
+
+
+def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
+           ) -> tuple[list[ManagedSegment], list[GuidanceIssue]]:
+    """Fillet the corners of ``path`` and precompute its segments.
+
+    Parameters
+    ----------
+    path : Path
+        The planned path (lines and arcs, in the local frame, metres).
+    min_turn_radius_m : float
+        The aircraft's smallest turn radius, metres: the fillet radius wherever it fits.
+    t_s : float
+        Time stamped on the geometry issues, seconds.
+
+    Returns
+    -------
+    segments : list of ManagedSegment
+        What to follow, in order; never empty (a one-point path gives one zero-length line).
+    issues : list of GuidanceIssue
+        Corners, arcs, kinks and gaps the aircraft cannot follow as planned.
+    """
+    R = float(min_turn_radius_m)
+    segs = list(path.segments)
+    issues: list[GuidanceIssue] = []
+    n = len(segs)
+    starts_s = [0.0] * n
+    for k in range(1, n):
+        starts_s[k] = starts_s[k - 1] + segs[k - 1].length_m
+
+    # Corner k sits between input segments k and k+1.
+    corner_turn = [0.0] * max(n - 1, 0)
+    for k in range(n - 1):
+        a, b = segs[k], segs[k + 1]
+        gap = math.hypot(b.start_m[0] - a.end_m[0], b.start_m[1] - a.end_m[1])
+        if gap > GAP_TOL_M:
+            issues.append(GuidanceIssue(t_s, k + 1, "gap",
+                                        f"segment {k + 1} starts {gap:.2f} m from the end of "
+                                        f"segment {k}", a.end_m))
+        ua, ub = _unit(a, True), _unit(b, False)
+        turn = math.atan2(ua[0] * ub[1] - ua[1] * ub[0], ua[0] * ub[0] + ua[1] * ub[1])
+        if isinstance(a, Line) and isinstance(b, Line) and a.length_m > 0 and b.length_m > 0:
+            if abs(turn) > STRAIGHT_TOL_RAD:
+                corner_turn[k] = turn
+        elif abs(turn) > KINK_TOL_RAD:
+            issues.append(GuidanceIssue(t_s, k + 1, "kink",
+                                        f"heading jumps {math.degrees(abs(turn)):.0f} deg at "
+                                        f"({a.end_m[0]:.1f}, {a.end_m[1]:.1f})", a.end_m))
+
+    for k, s in enumerate(segs):
+        if isinstance(s, Arc) and s.radius_m < R * (1 - RADIUS_RTOL):
+            issues.append(GuidanceIssue(t_s, k, "arc_radius",
+                                        f"arc about ({s.center_m[0]:.1f}, {s.center_m[1]:.1f}) "
+                                        f"has a {s.radius_m:.2f} m radius; aircraft min "
+                                        f"{R:.2f} m", s.center_m))
+
+    # Tangent distance of each corner's fillet: as large as the min radius asks, but a leg
+    # shared by two corners gives each at most half of itself.
+    tangent = [0.0] * max(n - 1, 0)
+    radius = [0.0] * max(n - 1, 0)
+    for k in range(n - 1):
+        turn = corner_turn[k]
+        if turn == 0.0:
+            continue
+        half_tan = math.tan(abs(turn) / 2)
+        la, lb = segs[k].length_m, segs[k + 1].length_m
+        avail_a = la / 2 if (k > 0 and corner_turn[k - 1] != 0.0) else la
+        avail_b = lb / 2 if (k + 1 < n - 1 and corner_turn[k + 1] != 0.0) else lb
+        t = min(R * half_tan, avail_a, avail_b)
+        r = t / half_tan
+        w = segs[k].end_m
+        if r < MIN_FILLET_M:
+            issues.append(GuidanceIssue(t_s, k + 1, "reversal",
+                                        f"corner at ({w[0]:.1f}, {w[1]:.1f}) turns "
+                                        f"{math.degrees(abs(turn)):.0f} deg: no room for a "
+                                        f"fillet; aircraft min {R:.2f} m", w))
+            corner_turn[k] = 0.0
+            continue
+        if r < R * (1 - RADIUS_RTOL):
+            issues.append(GuidanceIssue(t_s, k + 1, "corner",
+                                        f"corner at ({w[0]:.1f}, {w[1]:.1f}) needs a {r:.2f} m "
+                                        f"turn radius; aircraft min {R:.2f} m", w))
+        tangent[k], radius[k] = t, r
+
+    out: list[ManagedSegment] = []
+    for k, s in enumerate(segs):
+        if isinstance(s, Arc):
+            out.append(ManagedSegment(s, k, k, starts_s[k], 1.0))
+            continue
+        t_in = tangent[k - 1] if k > 0 else 0.0
+        t_out = tangent[k] if k < n - 1 else 0.0
+        L = s.length_m
+        if L - t_in - t_out > 1e-9 or (n == 1):
+            out.append(ManagedSegment(Line(s.point_at(t_in), s.point_at(L - t_out)),
+                                      k, k, starts_s[k] + t_in, 1.0))
+        if k < n - 1 and tangent[k] > 0.0:
+            out.append(_fillet(s, segs[k + 1], corner_turn[k], tangent[k], radius[k], k,
+                               starts_s[k] + L))
+    if not out:
+        # Only possible for a path of one zero-length line: keep it so the follower has one.
+        out.append(ManagedSegment(segs[0], 0, 0, 0.0, 1.0))
+    return out, issues
+
+
+def _fillet(a: Line, b: Line, turn_rad: float, t_m: float, r_m: float, k: int,
+            corner_s_m: float) -> ManagedSegment:
+    """The fillet arc between lines ``a`` and ``b`` meeting at ``a.end_m``."""
+    ua = _unit(a, True)
+    w = a.end_m
+    p1 = (w[0] - t_m * ua[0], w[1] - t_m * ua[1])
+    d = 1 if turn_rad > 0 else -1
+    # The centre is on the inside of the turn: to the left of the incoming line for a left turn.
+    c = (p1[0] - d * r_m * ua[1], p1[1] + d * r_m * ua[0])
+    start = math.atan2(p1[1] - c[1], p1[0] - c[0])
+    arc = Arc(c, r_m, start, turn_rad)
+    # The arc replaces [corner - t, corner + t] of the input path: map its length onto that.
+    return ManagedSegment(arc, k, k + 1, corner_s_m - t_m, 2 * t_m / arc.length_m)
+
+
+def managed_path(segments: list[ManagedSegment]) -> Path:
+    """The managed segments as a plain :class:`Path` (for plots and metrics)."""
+    return Path(tuple(s.geometry for s in segments))

@@ -1,0 +1,110 @@
+"""A kinematic coordinated-turn aircraft for fast guidance tests (no JSBSim).
+
+Constant airspeed; a proportional course-hold loop commands bank
+``phi_c = atan(V * k_course * course_error / g)`` (so that, with the bank settled,
+``course_rate = k_course * course_error``), clipped at the bank limit; the bank follows its
+command with a first-order lag; the heading turns at ``g * tan(phi) / V`` and the ground
+velocity is the air velocity plus the wind. The course rate is therefore limited to
+``g * tan(bank_max) / V``. The loop closes on the *ground* course, as the guidance expects.
+
+The default numbers are the mav85 of the project notes: 13.41 m/s, a 74 deg bank limit
+(the steepest steady level turn JSBSim flew, a 5.3 m circle at this speed, so 6.5 m turns
+leave about 20 % margin in turn rate), a 0.1 s bank lag and a 3 1/s course loop (a 90 deg
+course step settles in about 1 s, as the JSBSim aircraft did).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+G_MPS2 = 9.80665
+
+
+@dataclass
+class KinematicUav:
+    """State and parameters; ``heading_rad`` and courses clockwise from north."""
+
+    x_m: float
+    y_m: float
+    heading_rad: float
+    airspeed_mps: float = 13.41
+    bank_max_rad: float = math.radians(74.0)
+    tau_bank_s: float = 0.1
+    k_course_per_s: float = 3.0
+    wind_mps: tuple[float, float] = (0.0, 0.0)
+    bank_rad: float = 0.0
+    t_s: float = 0.0
+
+    @property
+    def velocity_mps(self) -> tuple[float, float]:
+        v = self.airspeed_mps
+        return (v * math.sin(self.heading_rad) + self.wind_mps[0],
+                v * math.cos(self.heading_rad) + self.wind_mps[1])
+
+    @property
+    def course_rad(self) -> float:
+        vx, vy = self.velocity_mps
+        return math.atan2(vx, vy)
+
+    @property
+    def groundspeed_mps(self) -> float:
+        return math.hypot(*self.velocity_mps)
+
+    @property
+    def min_turn_radius_m(self) -> float:
+        """Still-air radius at the bank limit, metres."""
+        return self.airspeed_mps ** 2 / (G_MPS2 * math.tan(self.bank_max_rad))
+
+    def step(self, course_cmd_rad: float, dt_s: float, airspeed_cmd_mps: float | None = None
+             ) -> None:
+        """Advance ``dt_s`` seconds holding ``course_cmd_rad`` (and the airspeed, if given)."""
+        if airspeed_cmd_mps is not None:
+            self.airspeed_mps = airspeed_cmd_mps
+        v = self.airspeed_mps
+        err = (course_cmd_rad - self.course_rad + math.pi) % (2 * math.pi) - math.pi
+        bank_cmd = math.atan(v * self.k_course_per_s * err / G_MPS2)
+        bank_cmd = max(-self.bank_max_rad, min(self.bank_max_rad, bank_cmd))
+        # Exact first-order response over the step.
+        self.bank_rad = bank_cmd + (self.bank_rad - bank_cmd) * math.exp(-dt_s / self.tau_bank_s)
+        self.heading_rad += G_MPS2 * math.tan(self.bank_rad) / v * dt_s
+        vx, vy = self.velocity_mps
+        self.x_m += vx * dt_s
+        self.y_m += vy * dt_s
+        self.t_s += dt_s
+
+
+@dataclass(frozen=True)
+class TrackPoint:
+    """One guidance step of a kinematic flight (position after the step's command)."""
+
+    t_s: float
+    x_m: float
+    y_m: float
+    course_cmd_rad: float
+    airspeed_cmd_mps: float
+    xtrack_m: float
+    s_m: float
+    segment: int
+
+
+def fly(follower, uav: KinematicUav, *, t_max_s: float, guidance_hz: float = 50.0,
+        substeps: int = 4) -> tuple[list[TrackPoint], object]:
+    """Fly ``uav`` with ``follower`` until ``done`` or ``t_max_s``.
+
+    The aircraft integrates ``substeps`` times per guidance step (200 Hz by default), the
+    way the co-simulation runs JSBSim faster than the guidance. Returns the track and the
+    last command.
+    """
+    dt = 1.0 / guidance_hz
+    track: list[TrackPoint] = []
+    cmd = None
+    while uav.t_s < t_max_s:
+        cmd = follower.update(uav.t_s, uav.x_m, uav.y_m, uav.course_rad, uav.groundspeed_mps)
+        if cmd.done:
+            break
+        for _ in range(substeps):
+            uav.step(cmd.course_cmd_rad, dt / substeps, cmd.airspeed_cmd_mps)
+        track.append(TrackPoint(uav.t_s, uav.x_m, uav.y_m, cmd.course_cmd_rad,
+                                cmd.airspeed_cmd_mps, cmd.xtrack_m, cmd.s_m, cmd.segment))
+    return track, cmd
