@@ -1,19 +1,45 @@
-"""``cosim compare``: both planners on several scenarios, the thesis's tables"""
+"""``cosim compare SCENARIO... [--fly]``: both planners, side by side with the thesis's tables."""
 
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
-from cosim.errors import NotBuiltError
+from cosim.cli._common import positive_int, print_json, progress
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    p = sub.add_parser("compare", help="compare both planners on scenarios, with the thesis's tables", description="compare both planners on scenarios, with the thesis's tables")
-    p.add_argument("scenarios", metavar="SCENARIO", nargs="+")
-    p.add_argument("--fly", action="store_true")
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("compare", help="compare both planners on scenarios, with the thesis's tables",
+                       description="Run both planners on each scenario and print the thesis's Table 3 "
+                                   "(mission cost) and Table 4 (planning time) beside the published values; "
+                                   "with --fly, also what the aircraft actually flew.")
+    p.add_argument("scenarios", metavar="SCENARIO", nargs="+", help="scenario YAML files")
+    p.add_argument("--fly", action="store_true", help="fly every plan in JSBSim and measure it")
+    p.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    p.add_argument("--markdown", metavar="FILE", help="write the tables as Markdown")
+    p.add_argument("--plot", metavar="DIR", help="write per-scenario figures and a summary chart")
+    p.add_argument("--repeats", type=positive_int, default=5, help="planning repeats for the timing median")
+    p.add_argument("--nfz-policy", choices=("crash", "fly-through"), default="fly-through",
+                   help="flights fly through zones (default) so incursions are measured whole")
+    p.add_argument("--out", metavar="DIR", help="record each flight's MCAP log in DIR")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
-    raise NotBuiltError("'cosim compare' is not built yet (issue 8)")
+    from cosim.compare import compare_scenarios
+    from cosim.compare.report import format_markdown, format_text, to_json
+
+    rows = compare_scenarios(args.scenarios, fly=args.fly, repeats=args.repeats, nfz_policy=args.nfz_policy,
+                             out_dir=Path(args.out) if args.out else None,
+                             on_progress=None if args.json else progress)
+    if args.markdown:
+        Path(args.markdown).write_text(format_markdown(rows), encoding="utf-8")
+    if args.plot:
+        from cosim.viz.compare_plot import plot_comparison
+
+        plot_comparison(rows, Path(args.plot))
+    if args.json:
+        print_json(to_json(rows))
+    else:
+        print(format_text(rows))
+    return 0

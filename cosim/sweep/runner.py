@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import os
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator
 
@@ -146,4 +146,4 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
                        backend, n_workers if not scheduler else 0, resumed)
 
 
-__all__ = ["SweepResult", "run_sweep", "asdict"]
+__all__ = ["SweepResult", "run_sweep"]

@@ -1,0 +1,165 @@
+"""Run both planners (and optionally the flights) on each scenario, row by row."""
+
+from __future__ import annotations
+
+import statistics
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+from cosim.compare.thesis import REPRODUCED_TOLERANCE_M, thesis_cost_m, thesis_time_s
+from cosim.errors import NoPlanError
+from cosim.planners import make_plan
+from cosim.planners.plan import Plan
+from cosim.scenario import load_scenario
+from cosim.scenario.model import Scenario
+
+PLANNERS = ("decoupled", "combined")
+
+
+@dataclass(frozen=True)
+class FlownSummary:
+    """What flying one plan measured, over all its UAVs."""
+
+    statuses: dict[str, str]
+    flown_m: float
+    xtrack_max_m: float
+    xtrack_mean_m: float
+    nfz_incursions: int
+    nfz_depth_max_m: float
+    threat_time_s: float
+    p_kill_max: float
+    complete_s: float | None
+    target_miss_max_m: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {k: (round(v, 3) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
+
+
+@dataclass(frozen=True)
+class ComparisonRow:
+    scenario: str
+    planner: str
+    status: str
+    cost_m: float | None
+    solve_s: float | None
+    objective: float | None
+    thesis_cost_m: float | None
+    thesis_time_s: float | None
+    reason: str = ""
+    cost_range_m: tuple[float, float] | None = None
+    flown: FlownSummary | None = None
+    plan: Plan | None = None
+
+    @property
+    def reproduced(self) -> bool | None:
+        if self.thesis_cost_m is None or self.cost_m is None:
+            return None
+        lo, hi = self.cost_range_m or (self.cost_m, self.cost_m)
+        # A cost among equal optima reproduces the thesis when the range reaches its value.
+        return lo - REPRODUCED_TOLERANCE_M <= self.thesis_cost_m <= hi + REPRODUCED_TOLERANCE_M
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "scenario": self.scenario, "planner": self.planner, "status": self.status,
+            "cost_m": None if self.cost_m is None else round(self.cost_m, 3),
+            "solve_s": None if self.solve_s is None else round(self.solve_s, 6),
+            "objective": None if self.objective is None else round(self.objective, 6),
+            "thesis_cost_m": self.thesis_cost_m, "thesis_time_s": self.thesis_time_s,
+            "cost_diff_m": None if self.cost_m is None or self.thesis_cost_m is None
+            else round(self.cost_m - self.thesis_cost_m, 3),
+            "reproduced": self.reproduced,
+        }
+        if self.reason:
+            out["reason"] = self.reason
+        if self.cost_range_m is not None:
+            out["cost_range_m"] = [round(self.cost_range_m[0], 3), round(self.cost_range_m[1], 3)]
+        if self.flown is not None:
+            out["flown"] = self.flown.to_json()
+        return out
+
+
+def _timed_plan(scenario: Scenario, planner: str, repeats: int) -> Plan:
+    """The plan, with ``solve_s`` replaced by the median over ``repeats`` solves."""
+    from dataclasses import replace
+
+    plans = [make_plan(scenario, planner) for _ in range(max(1, repeats))]
+    return replace(plans[0], solve_s=statistics.median(p.solve_s for p in plans))
+
+
+def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str, out_dir: Path | None) -> FlownSummary:
+    from cosim.record.writer import NullRecorder, Recorder
+    from cosim.sim.loop import CoSimulation
+    from cosim.sim.options import FlyOptions
+
+    options = FlyOptions(nfz_policy=nfz_policy)
+    if out_dir is not None:
+        from cosim.cli.fly import log_path
+
+        out_dir.mkdir(parents=True, exist_ok=True)
+        text = scenario.source.read_text(encoding="utf-8") if scenario.source else ""
+        recorder = Recorder(log_path(out_dir, scenario.name, planner), scenario=scenario, scenario_text=text)
+    else:
+        recorder = NullRecorder()
+    sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan)
+    try:
+        result = sim.run()
+    except BaseException as exc:
+        recorder.close({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"}, status="failed")
+        raise
+    recorder.close(result.to_json(), status=result.status)
+    u = list(result.uavs.values())
+    times = [tp.time_s for r in u for tp in r.metrics.targets.values()]
+    misses = [tp.miss_m for r in u for tp in r.metrics.targets.values()]
+    return FlownSummary(
+        statuses={r.uav_id: r.status for r in u},
+        flown_m=sum(r.metrics.flown_m for r in u),
+        xtrack_max_m=max(r.metrics.xtrack_max_m for r in u),
+        xtrack_mean_m=statistics.fmean(r.metrics.xtrack_mean_m for r in u),
+        nfz_incursions=sum(r.metrics.nfz_incursions for r in u),
+        nfz_depth_max_m=max(r.metrics.nfz_depth_max_m for r in u),
+        threat_time_s=sum(r.metrics.threat_time_s for r in u),
+        p_kill_max=max(r.metrics.p_kill for r in u),
+        complete_s=max(times) if times else None,
+        target_miss_max_m=max(misses) if misses else float("nan"),
+    )
+
+
+def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats: int = 5,
+                      nfz_policy: str = "fly-through", out_dir: Path | None = None,
+                      on_progress: Callable[[str], None] | None = None) -> list[ComparisonRow]:
+    """Plan each scenario with both planners (and fly the plans with ``fly``).
+
+    Parameters
+    ----------
+    paths : scenario files
+    fly : bool
+        Also fly each plan in JSBSim and measure it.
+    repeats : int
+        Planning repeats; the reported time is their median.
+    nfz_policy : str
+        Flights fly through no-fly zones by default so that incursions are measured whole.
+    out_dir : Path, optional
+        Record each flight's MCAP log here.
+    """
+    from cosim.planners.combined import equal_optima_cost_range
+
+    rows: list[ComparisonRow] = []
+    scenarios = [load_scenario(p) for p in paths]  # all input errors before any work
+    for sc in scenarios:
+        for planner in PLANNERS:
+            if on_progress:
+                on_progress(f"{sc.name}: {planner}")
+            try:
+                plan = _timed_plan(sc, planner, repeats)
+            except NoPlanError as exc:
+                rows.append(ComparisonRow(sc.name, planner, "no plan", None, None, None,
+                                          thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
+                                          reason=str(exc)))
+                continue
+            cost_range = equal_optima_cost_range(sc) if planner == "combined" else None
+            flown = _fly(sc, planner, plan, nfz_policy, out_dir) if fly else None
+            rows.append(ComparisonRow(sc.name, planner, plan.status, plan.cost_m, plan.solve_s, plan.objective,
+                                      thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
+                                      cost_range_m=cost_range, flown=flown, plan=plan))
+    return rows
