@@ -50,6 +50,9 @@ class ComparisonRow:
     cost_range_m: tuple[float, float] | None = None
     flown: FlownSummary | None = None
     plan: Plan | None = None
+    #: The flight itself (tracks included) and the scenario, for the figures; not in the JSON.
+    flight: Any = None
+    scenario_record: Scenario | None = None
 
     @property
     def reproduced(self) -> bool | None:
@@ -87,7 +90,8 @@ def _timed_plan(scenario: Scenario, planner: str, repeats: int) -> Plan:
     return replace(plans[0], solve_s=statistics.median(p.solve_s for p in plans))
 
 
-def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str, out_dir: Path | None) -> FlownSummary:
+def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
+         out_dir: Path | None) -> tuple[FlownSummary, Any]:
     from cosim.record.writer import NullRecorder, Recorder
     from cosim.sim.loop import CoSimulation
     from cosim.sim.options import FlyOptions
@@ -122,7 +126,7 @@ def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str, out_dir:
         p_kill_max=max(r.metrics.p_kill for r in u),
         complete_s=max(times) if times else None,
         target_miss_max_m=max(misses) if misses else float("nan"),
-    )
+    ), result
 
 
 def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats: int = 5,
@@ -155,11 +159,12 @@ def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats
             except NoPlanError as exc:
                 rows.append(ComparisonRow(sc.name, planner, "no plan", None, None, None,
                                           thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
-                                          reason=str(exc)))
+                                          reason=str(exc), scenario_record=sc))
                 continue
             cost_range = equal_optima_cost_range(sc) if planner == "combined" else None
-            flown = _fly(sc, planner, plan, nfz_policy, out_dir) if fly else None
+            flown, flight = _fly(sc, planner, plan, nfz_policy, out_dir) if fly else (None, None)
             rows.append(ComparisonRow(sc.name, planner, plan.status, plan.cost_m, plan.solve_s, plan.objective,
                                       thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
-                                      cost_range_m=cost_range, flown=flown, plan=plan))
+                                      cost_range_m=cost_range, flown=flown, plan=plan, flight=flight,
+                                      scenario_record=sc))
     return rows
