@@ -109,6 +109,6 @@ def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
     for t, info in log.topics.items():
         lines.append(f"    {t:<{width}}  {info.schema:<26} {info.messages:>8}")
     if log.recovered:
-        lines.append("  note: the file has no footer (the writer was killed); what is shown was "
-                     "recovered by scanning its data section")
+        lines.append("  note: the file has no footer (the writer was killed, or the file was cut); "
+                     "what is shown was recovered by scanning its data section")
     return "\n".join(lines)
