@@ -211,6 +211,9 @@ class DecoupledOptions:
     turn_in : bool
         Begin each path with a minimum-radius turn from the UAV's initial course (the thesis
         ignores the initial heading: ``false``).
+    tighten : bool
+        Pull each line-of-sight path taut around the zones after the greedy shortening
+        (beyond the thesis, whose greedy jumps stop at the roadmap's nodes).
     """
 
     min_turn_radius_m: float = 6.5
@@ -223,6 +226,7 @@ class DecoupledOptions:
     border_margin_m: float = 25.0
     connect_vertices: int = 3
     turn_in: bool = False
+    tighten: bool = True
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,14 @@
+"""The partially decoupled planner (thesis Chapter 2): Voronoi roadmap, Dijkstra, line of
+sight, fillets, allocation, return to base.
+
+Modules, one job each: :mod:`.obstacles` (zones and threats as shapely polygons),
+:mod:`.roadmap` (Voronoi diagram), :mod:`.costs` (Eq. 1-4), :mod:`.paths` (Dijkstra),
+:mod:`.shorten` (line of sight), :mod:`.fillets`, :mod:`.heading` (initial course),
+:mod:`.allocation`, :mod:`.home`, :mod:`.context` (the chain for one snapshot),
+:mod:`.details` and :mod:`.planner`.
+"""
+
+from cosim.planners.decoupled.home import plan_home
+from cosim.planners.decoupled.planner import plan_decoupled
+
+__all__ = ["plan_decoupled", "plan_home"]

@@ -1,0 +1,170 @@
+"""One planning snapshot: obstacles, roadmap, and the chain roadmap -> path for any endpoints.
+
+:func:`make_context` builds what every path of a snapshot shares (the inflated obstacles, the
+Voronoi roadmap and its edge costs); :func:`roadmap_paths` connects a set of endpoints into
+the roadmap and runs Dijkstra; :func:`refine` turns one roadmap path into a flyable candidate
+(line-of-sight shortening, fillets, updated cost). The task planner and the return-to-base
+planner both use these, so a path home is planned exactly like a path to a target.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from cosim.planners.decoupled.costs import edge_costs, path_costs
+from cosim.planners.decoupled.fillets import fillet
+from cosim.planners.decoupled.heading import turn_in
+from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
+from cosim.planners.decoupled.paths import Graph, cheapest_paths
+from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
+from cosim.planners.decoupled.shorten import los_threat_ranges, shorten, tighten
+from cosim.planners.path import Path
+from cosim.scenario.model import DecoupledOptions, Threat, Zone
+
+
+@dataclass(frozen=True)
+class Context:
+    """What all paths of one snapshot share."""
+
+    opts: DecoupledOptions
+    obst: Obstacles
+    roadmap: Roadmap
+    vertex_cost: np.ndarray
+    vertex_nfz: np.ndarray
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One candidate path between two endpoints, at every stage.
+
+    Attributes
+    ----------
+    raw_m : ndarray, shape (n, 2)
+        Dijkstra's roadmap path (empty if there is none).
+    roadmap_cost : float
+        Its Eq. 4 cost (>= 1e30: it crosses an inflated zone; ``inf``: none).
+    shortened_m : ndarray
+        After line-of-sight shortening (and any fillet detour).
+    path : Path or None
+        Shortened and filleted; ``None`` if infeasible.
+    length_m : float
+    cost : float
+        Updated cost (length plus threat penalty), ``inf`` if infeasible.
+    notes : tuple of str
+    """
+
+    raw_m: np.ndarray
+    roadmap_cost: float
+    shortened_m: np.ndarray
+    path: Path | None
+    length_m: float
+    cost: float
+    notes: tuple[str, ...] = ()
+
+    @property
+    def feasible(self) -> bool:
+        return self.path is not None
+
+
+def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
+                 box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str]) -> Context:
+    """Obstacles, roadmap and roadmap edge costs of a snapshot.
+
+    Parameters
+    ----------
+    zones, threats
+        Known zones and threats.
+    opts : DecoupledOptions
+    box_points_m : ndarray, shape (K, 2)
+        UAV starts and targets: with the objects they set the border nodes' box.
+    terminals_m, terminal_names
+        Every endpoint a path may start or end at (for the zones' safety margins).
+    """
+    obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
+    rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
+    v = rm.vertices_m
+    cost, _, nfz = edge_costs(v[rm.edges[:, 0]], v[rm.edges[:, 1]], obst, opts.threat_penalty)
+    return Context(opts=opts, obst=obst, roadmap=rm, vertex_cost=cost, vertex_nfz=nfz)
+
+
+def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
+    """The roadmap with ``terminals_m`` as nodes ``0..K-1``, each joined to its nearest vertices."""
+    t = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
+    k = len(t)
+    v = ctx.roadmap.vertices_m
+    pairs = connect(v, t, ctx.obst, ctx.opts.connect_vertices)
+    ccost, _, _ = edge_costs(t[pairs[:, 0]], v[pairs[:, 1]], ctx.obst, ctx.opts.threat_penalty)
+    edges = np.vstack([ctx.roadmap.edges + k, np.column_stack([pairs[:, 0], pairs[:, 1] + k])])
+    return Graph(nodes_m=np.vstack([t, v]), edges=edges.astype(int),
+                 cost=np.concatenate([ctx.vertex_cost, ccost]))
+
+
+def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, goals: np.ndarray
+                  ) -> tuple[Graph, np.ndarray, list[list[np.ndarray]]]:
+    """Dijkstra between terminals (indices into ``terminals_m``).
+
+    Returns the graph, the cost matrix (sources x goals) and each path's node positions.
+    """
+    g = terminal_graph(ctx, terminals_m)
+    cost, nodes = cheapest_paths(g, sources, goals)
+    pts = [[g.nodes_m[seq] if seq else np.zeros((0, 2)) for seq in row] for row in nodes]
+    return g, cost, pts
+
+
+def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,
+           velocity_mps: tuple[float, float] | None = None) -> Candidate:
+    """Shorten, fillet and re-cost one roadmap path (``path_shrtng.m``).
+
+    ``velocity_mps`` (a UAV's initial velocity) adds a turn-in arc when the ``turn_in``
+    option is set.
+    """
+    if len(raw_m) == 0:
+        return Candidate(raw_m, float("inf"), raw_m, None, float("inf"), float("inf"),
+                         ("no roadmap path",))
+    short, clear = shorten(raw_m, ctx.obst, ctx.opts.split_segments)
+    notes: list[str] = []
+    if not clear:
+        return Candidate(raw_m, roadmap_cost, short, None, float("inf"), float("inf"),
+                         ("every roadmap path crosses an inflated no-fly zone",))
+    if ctx.opts.tighten and len(short) > 2:
+        short = tighten(short, ctx.obst, los_threat_ranges(raw_m, ctx.obst))
+    lead = None
+    if ctx.opts.turn_in and velocity_mps is not None and len(short) >= 2:
+        ti = turn_in(short, velocity_mps, ctx.opts.min_turn_radius_m, ctx.obst)
+        if ti is None:
+            notes.append("no turn-in from the initial course fits here; the path starts along "
+                         "its first leg")
+        else:
+            lead, short = ti
+            notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
+                         f"from the initial course ({lead.length_m:.1f} m)")
+    path, fnotes, poly = fillet(short, ctx.opts.min_turn_radius_m, ctx.obst)
+    notes.extend(fnotes)
+    if lead is not None:
+        path = Path((lead,) + path.segments)
+    legs_ok = len(poly) < 2 or not ctx.obst.inflated.blocked(poly[:-1], poly[1:]).any()
+    if not legs_ok or ctx.obst.true.touched(path.linestring(arc_step_m=0.25)).any():
+        return Candidate(raw_m, roadmap_cost, poly, None, float("inf"), float("inf"),
+                         tuple(notes + ["no fillet keeps this path out of the no-fly zones"]))
+    cost = float(path_costs([path], ctx.obst, ctx.opts.threat_penalty)[0])
+    return Candidate(raw_m, roadmap_cost, poly, path, path.length_m, cost, tuple(notes))
+
+
+def roadmap_details(ctx: Context, graph: Graph) -> dict:
+    """The roadmap as plain lists, for the plan's details and the MCAP log."""
+    c = np.asarray(ctx.vertex_cost, dtype=float)
+    return {
+        "sites": ctx.roadmap.sites_m.tolist(),
+        "vertices": ctx.roadmap.vertices_m.tolist(),
+        "edges": ctx.roadmap.edges.tolist(),
+        "edge_cost": c.tolist(),
+        "edge_blocked": np.asarray(ctx.vertex_nfz, dtype=bool).tolist(),
+        "nodes": graph.nodes_m.tolist(),
+        "graph_edges": graph.edges.tolist(),
+        "graph_cost": np.asarray(graph.cost, dtype=float).tolist(),
+        "inflated_zones": [np.asarray(shapely.get_coordinates(p)).tolist() for p in ctx.obst.inflated_polygons],
+    }

@@ -1,0 +1,50 @@
+"""Edge and path costs (thesis Eq. 1-4, ``c_assign.m`` and the cost update).
+
+An edge costs its length (Eq. 1), times 1e30 when it touches an inflated no-fly zone (Eq. 2),
+plus ``threat_penalty`` times the POK of every inflated threat range it touches (Eq. 3),
+exactly as ``c_assign.m`` combines them. Shortened, filleted paths are re-costed the same way
+without the no-fly-zone term (they are checked to clear the zones instead).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from cosim.planners.decoupled.obstacles import Obstacles, threat_penalty
+from cosim.planners.path import Path
+
+#: Eq. 2's factor on the length of an edge through an inflated no-fly zone.
+NFZ_FACTOR = 1e30
+
+
+def edge_costs(a_m: np.ndarray, b_m: np.ndarray, obst: Obstacles, penalty: float
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Costs of the segments ``a_m[i]`` to ``b_m[i]``.
+
+    Returns
+    -------
+    cost : ndarray
+        Eq. 4's total cost per edge (metres-equivalent).
+    length_m : ndarray
+        Eq. 1's length per edge, metres.
+    nfz : ndarray of bool
+        Whether the edge touches an inflated no-fly zone.
+    """
+    a = np.asarray(a_m, dtype=float).reshape(-1, 2)
+    b = np.asarray(b_m, dtype=float).reshape(-1, 2)
+    length = np.linalg.norm(b - a, axis=1)
+    nfz = obst.inflated.blocked(a, b)
+    cost = np.where(nfz, length * NFZ_FACTOR, length)
+    if not obst.threats.empty and len(a):
+        cost = cost + threat_penalty(obst, shapely.linestrings(np.stack([a, b], axis=1)), penalty)
+    return cost, length, nfz
+
+
+def path_costs(paths: list[Path], obst: Obstacles, penalty: float) -> np.ndarray:
+    """The updated cost of each path: its length plus Eq. 3's threat penalty."""
+    lengths = np.array([p.length_m for p in paths], dtype=float)
+    if obst.threats.empty or not paths:
+        return lengths
+    lines = np.array([p.linestring(arc_step_m=0.5) for p in paths], dtype=object)
+    return lengths + threat_penalty(obst, lines, penalty)

@@ -1,0 +1,231 @@
+"""Fillets at the corners of a shortened path (``fillet_path.m``), kept out of the true zones.
+
+At a corner turning by ``theta`` the circle of radius ``R`` touches both legs ``R tan(theta/2)``
+from the vertex (the law-of-cosines construction of ``fillet_path.m``: its ``alpha`` is the
+interior angle ``pi - theta``). The thesis replaced the corner by the chord between the two
+tangent points; here the arc itself is part of the path, so what is flown is what is costed.
+
+Two things the thesis did not handle are resolved and reported:
+
+- legs too short for two neighbouring tangent lengths: the tangent lengths are shared in
+  proportion and the turn radius at those corners is reduced;
+- an arc that would enter a true no-fly zone (the arc cuts the corner towards the zone the
+  path turns around): the corner is first moved outward along its bisector (a flyable detour
+  whose new legs still clear the inflated zones); only if no such detour exists is the turn
+  radius reduced until the arc clears the zone.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+
+from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.path import Arc, Line, Path, Segment
+
+#: Outward corner moves tried for a detour, as multiples of the turn radius.
+DETOUR_STEPS = (0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
+#: Turns below this angle (radians) are treated as straight.
+_STRAIGHT_RAD = 1e-7
+
+
+def clean_polyline(points_m: np.ndarray) -> np.ndarray:
+    """Drop repeated points and vertices where the path does not turn."""
+    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    if len(p) == 0:
+        return p
+    keep = [0]
+    for i in range(1, len(p)):
+        if np.hypot(*(p[i] - p[keep[-1]])) > 1e-9:
+            keep.append(i)
+    p = p[keep]
+    if len(p) < 3:
+        return p
+    out = [p[0]]
+    for i in range(1, len(p) - 1):
+        u1 = p[i] - out[-1]
+        u2 = p[i + 1] - p[i]
+        cross = u1[0] * u2[1] - u1[1] * u2[0]
+        if abs(cross) > 1e-9 * np.hypot(*u1) * np.hypot(*u2) or np.dot(u1, u2) < 0:
+            out.append(p[i])
+    out.append(p[-1])
+    return np.array(out)
+
+
+def _corners(p: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Turn angle, side, tangent length and radius at each interior vertex of ``p``."""
+    seg = np.diff(p, axis=0)
+    L = np.linalg.norm(seg, axis=1)
+    u = seg / L[:, None]
+    u1, u2 = u[:-1], u[1:]
+    cross = u1[:, 0] * u2[:, 1] - u1[:, 1] * u2[:, 0]
+    theta = np.arctan2(np.abs(cross), np.einsum("ij,ij->i", u1, u2))
+    side = np.where(cross >= 0, 1.0, -1.0)
+    with np.errstate(over="ignore"):
+        half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0)
+    want = radii * half_tan
+    # Share each leg between the tangent lengths of the corners at its two ends.
+    n = len(theta)
+    allow = np.full(n, np.inf)
+    for k in range(len(L)):
+        left = k - 1 if k >= 1 else None      # corner at the segment's start
+        right = k if k <= n - 1 else None     # corner at the segment's end
+        if left is not None and right is not None:
+            tot = want[left] + want[right]
+            if tot > L[k]:
+                allow[left] = min(allow[left], L[k] * want[left] / tot)
+                allow[right] = min(allow[right], L[k] * want[right] / tot)
+        elif left is not None:
+            allow[left] = min(allow[left], L[k])
+        elif right is not None:
+            allow[right] = min(allow[right], L[k])
+    d = np.minimum(want, allow)
+    r = np.where(half_tan > 0, d / np.where(half_tan > 0, half_tan, 1.0), 0.0)
+    return theta, side, d, r
+
+
+def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
+    """Lines and fillet arcs through ``points_m`` with the requested radius at each corner.
+
+    Returns the path, the arc at each interior vertex (``None`` where it stays a corner) and
+    the radii actually used (smaller where the legs are too short).
+    """
+    p = np.asarray(points_m, dtype=float)
+    if len(p) < 3:
+        return Path.polyline(p), [], np.zeros(0)
+    theta, side, d, r = _corners(p, np.asarray(radii, dtype=float))
+    segs: list[Segment] = []
+    arcs: list[Arc | None] = []
+    cur = tuple(p[0])
+    for j in range(1, len(p) - 1):
+        if theta[j - 1] < _STRAIGHT_RAD or r[j - 1] < 1e-9:
+            arcs.append(None)
+            nxt = tuple(p[j])
+            if np.hypot(nxt[0] - cur[0], nxt[1] - cur[1]) > 1e-12:
+                segs.append(Line(cur, nxt))  # type: ignore[arg-type]
+            cur = nxt
+            continue
+        u_in = (p[j] - p[j - 1]) / np.linalg.norm(p[j] - p[j - 1])
+        u_out = (p[j + 1] - p[j]) / np.linalg.norm(p[j + 1] - p[j])
+        t1 = p[j] - d[j - 1] * u_in
+        t2 = p[j] + d[j - 1] * u_out
+        normal = side[j - 1] * np.array([-u_in[1], u_in[0]])
+        c = t1 + r[j - 1] * normal
+        arc = Arc((float(c[0]), float(c[1])), float(r[j - 1]),
+                  math.atan2(t1[1] - c[1], t1[0] - c[0]), float(side[j - 1] * theta[j - 1]))
+        if np.hypot(t1[0] - cur[0], t1[1] - cur[1]) > 1e-12:
+            segs.append(Line(cur, (float(t1[0]), float(t1[1]))))
+        segs.append(arc)
+        arcs.append(arc)
+        cur = (float(t2[0]), float(t2[1]))
+    end = tuple(p[-1])
+    if np.hypot(end[0] - cur[0], end[1] - cur[1]) > 1e-12 or not segs:
+        segs.append(Line(cur, end))  # type: ignore[arg-type]
+    return Path(tuple(segs)), arcs, r
+
+
+def _arc_zone(arc: Arc | None, obst: Obstacles) -> int | None:
+    """Index of a true zone the arc enters, or ``None``."""
+    if arc is None or obst.true.empty:
+        return None
+    line = shapely.linestrings(arc.sample(min(0.25, max(arc.length_m / 4, 1e-3))))
+    _, zone = obst.true.hits(np.array([line], dtype=object))
+    return int(zone[0]) if len(zone) else None
+
+
+def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
+    """Fillet every corner of a shortened polyline at ``radius_m``, clear of the true zones.
+
+    Parameters
+    ----------
+    points_m : ndarray, shape (n, 2)
+        The shortened polyline (its legs clear the inflated zones).
+    radius_m : float
+        Minimum turn radius, metres.
+    obst : Obstacles
+
+    Returns
+    -------
+    path : Path
+    notes : list of str
+        Detours and reduced turn radii, in words.
+    points : ndarray
+        The polyline finally filleted (with any detour corners).
+    """
+    p = clean_polyline(points_m)
+    notes: list[str] = []
+    if len(p) < 3:
+        return Path.polyline(p), notes, p
+    radii = np.full(len(p) - 2, float(radius_m))
+    path, arcs, used = build_path(p, radii)
+    for _ in range(3 * len(radii) + 2):
+        bad = [(j, z) for j, a in enumerate(arcs) if (z := _arc_zone(a, obst)) is not None]
+        if not bad:
+            break
+        j, z = bad[0]
+        v = p[j + 1]
+        zid = obst.zone_ids[z]
+        moved = _detour(p, radii, j, obst)
+        if moved is not None:
+            extra = moved[0]
+            p = moved[1]
+            notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: corner moved "
+                         f"{extra:.2f} m outward (detour)")
+        else:
+            r = _largest_clear_radius(p, radii, j, obst)
+            radii[j] = r
+            notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: turn radius "
+                         f"reduced to {r:.2f} m (below the {radius_m:g} m minimum)")
+        path, arcs, used = build_path(p, radii)
+    for j, r in enumerate(used):
+        if r < radii[j] - 1e-6 and theta_ok(p, j):
+            v = p[j + 1]
+            notes.append(f"turn at ({v[0]:.1f}, {v[1]:.1f}) m flown at {r:.2f} m radius: the legs "
+                         f"are too short for {radius_m:g} m")
+    return path, notes, p
+
+
+def theta_ok(p: np.ndarray, j: int) -> bool:
+    """Whether interior vertex ``j`` (0-based among the interior ones) really turns."""
+    a, b, c = p[j], p[j + 1], p[j + 2]
+    u1, u2 = b - a, c - b
+    return abs(u1[0] * u2[1] - u1[1] * u2[0]) > 1e-9 * np.linalg.norm(u1) * np.linalg.norm(u2)
+
+
+def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
+    """Move corner ``j`` outward until its arc clears the true zones, or ``None``."""
+    a, v, c = p[j], p[j + 1], p[j + 2]
+    u1 = (v - a) / np.linalg.norm(v - a)
+    u2 = (c - v) / np.linalg.norm(c - v)
+    out = u1 - u2
+    n = np.linalg.norm(out)
+    if n < 1e-12:
+        return None
+    out /= n
+    for k in DETOUR_STEPS:
+        delta = k * radii[j]
+        q = p.copy()
+        q[j + 1] = v + delta * out
+        if obst.inflated.blocked(np.array([a, q[j + 1]]), np.array([q[j + 1], c])).any():
+            continue
+        _, arcs, _ = build_path(q, radii)
+        if all(_arc_zone(arcs[i], obst) is None for i in range(max(0, j - 1), min(len(arcs), j + 2))):
+            return delta, q
+    return None
+
+
+def _largest_clear_radius(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> float:
+    """Bisection for the largest radius at corner ``j`` whose arc clears the true zones."""
+    lo, hi = 0.0, float(radii[j])
+    trial = radii.copy()
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        trial[j] = mid
+        _, arcs, _ = build_path(p, trial)
+        if _arc_zone(arcs[j], obst) is None:
+            lo = mid
+        else:
+            hi = mid
+    return lo

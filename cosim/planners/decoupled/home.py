@@ -1,0 +1,71 @@
+"""Return to base (thesis section 2.2: "UAVs that complete the mission ... return to the
+origin of the battlefield"), planned like any other path: roadmap, Dijkstra, line of sight,
+fillets."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.errors import NoPlanError
+from cosim.planners.decoupled.context import Candidate, Context, make_context, refine, roadmap_paths
+from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.path import Path
+from cosim.scenario.model import Scenario
+
+
+def home_candidates(ctx: Context, starts_m: np.ndarray, home_m: np.ndarray) -> list[Candidate]:
+    """A path from each start to ``home_m`` in the snapshot ``ctx``.
+
+    One Dijkstra from the base covers every start (edges are flown both ways); each roadmap
+    path is reversed, then shortened and filleted from its start.
+    """
+    starts = np.asarray(starts_m, dtype=float).reshape(-1, 2)
+    if len(starts) == 0:
+        return []
+    terminals = np.vstack([np.asarray(home_m, dtype=float).reshape(1, 2), starts])
+    _, cost, raws = roadmap_paths(ctx, terminals, np.array([0]), 1 + np.arange(len(starts)))
+    return [refine(ctx, raws[0][k][::-1], float(cost[0, k])) for k in range(len(starts))]
+
+
+def plan_home(scenario: Scenario, uav_id: str | None = None, *, position_m: tuple[float, float] | None = None,
+              known_at_s: float = 0.0) -> Path:
+    """The path from a UAV (or any point) to the scenario's base (``Scenario.home_m``).
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The snapshot: its zones and threats are avoided, its UAVs and targets shape the roadmap.
+    uav_id : str, optional
+        Plan from this UAV's position in ``scenario``.
+    position_m : (float, float), optional
+        Plan from this point instead (e.g. a UAV's current position mid-mission).
+    known_at_s : float
+        Objects with ``appears_s`` up to this time are known.
+
+    Raises
+    ------
+    NoPlanError
+        The start or the base lies in a no-fly zone, or no flyable path joins them.
+    """
+    if position_m is None:
+        if uav_id is None:
+            raise ValueError("give uav_id or position_m")
+        position_m = scenario.uav(uav_id).position_m
+    who = uav_id or f"({position_m[0]:g}, {position_m[1]:g})"
+    opts = scenario.planner.decoupled
+    zones, threats = known_objects(scenario, known_at_s)
+    home = np.array(scenario.home_m, dtype=float)
+    start = np.array(position_m, dtype=float)
+    for z in zones:
+        if z.signed_distance_m(tuple(start)) <= 0.0:
+            raise NoPlanError(f"{who} lies inside no-fly zone {z.id}: no path home")
+        if z.signed_distance_m(tuple(home)) <= 0.0:
+            raise NoPlanError(f"the base ({home[0]:g}, {home[1]:g}) lies inside no-fly zone {z.id}")
+    pts = [u.position_m for u in scenario.uavs] + [t.position_m for t in scenario.targets
+                                                   if t.appears_s <= known_at_s]
+    box = np.array(pts + [tuple(start)], dtype=float).reshape(-1, 2)
+    ctx = make_context(zones, threats, opts, box, np.vstack([start, home]), [who, "the base"])
+    cand = home_candidates(ctx, start[None, :], home)[0]
+    if cand.path is None:
+        raise NoPlanError(f"no flyable path home from {who}: " + "; ".join(cand.notes))
+    return cand.path

@@ -1,0 +1,239 @@
+"""What the decoupled planner must avoid: no-fly zones and threat ranges, tested with shapely.
+
+Three sets are kept: the inflated zones (the safety margin every roadmap edge and
+line-of-sight shortcut must clear), the true zones (what a fillet arc must never enter) and
+the inflated threat ranges (a cost, Eq. 3, but blocking for line of sight as in the thesis).
+Circles are tested exactly, as the thesis does (``PC < radius``): a shapely distance from the
+geometry to the centre, candidates found with an STRtree ``dwithin`` query; polygons with a
+prepared shapely ``intersects``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import shapely
+from shapely import STRtree
+from shapely.geometry import Point
+
+from cosim.scenario.model import CIRCLE_QUAD_SEGS, CircleZone, Scenario, Threat, Zone
+
+#: Growth of the true zones for the fillet check (relative, plus absolute metres), covering
+#: the chords of sampled arcs and rounding.
+TRUE_ZONE_GUARD = 1e-3
+TRUE_ZONE_GUARD_M = 2e-3
+
+
+@dataclass(frozen=True)
+class ZoneSet:
+    """Circles and polygons to test geometries against, each mapped to an owner index.
+
+    Attributes
+    ----------
+    circle_owner : ndarray of int
+        Owner (zone or threat index) of each circle.
+    centres_m : ndarray, shape (C, 2)
+    radii_m : ndarray, shape (C,)
+    poly_owner : ndarray of int
+    polygons : ndarray of shapely Polygon
+    """
+
+    circle_owner: np.ndarray
+    centres_m: np.ndarray
+    radii_m: np.ndarray
+    poly_owner: np.ndarray
+    polygons: np.ndarray
+    _cache: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def __post_init__(self) -> None:
+        pts = shapely.points(self.centres_m) if len(self.centres_m) else np.array([], dtype=object)
+        self._cache["points"] = pts
+        self._cache["ctree"] = STRtree(pts)
+        for p in self.polygons:
+            shapely.prepare(p)
+        self._cache["ptree"] = STRtree(self.polygons)
+
+    @property
+    def empty(self) -> bool:
+        return len(self.radii_m) == 0 and len(self.polygons) == 0
+
+    def hits(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs (geometry index, owner index) where a geometry touches a circle or polygon.
+
+        ``radii_m`` replaces the circles' radii for this test (line of sight with shrunk
+        threat ranges).
+        """
+        geoms = np.asarray(geoms, dtype=object).reshape(-1)
+        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
+        gi_all, oi_all = [], []
+        if len(radii) and len(geoms) and radii.max() > 0:
+            gi, ci = self._cache["ctree"].query(geoms, predicate="dwithin", distance=float(radii.max()))
+            if len(gi):
+                d = shapely.distance(geoms[gi], self._cache["points"][ci])
+                keep = d <= radii[ci]
+                gi_all.append(gi[keep])
+                oi_all.append(self.circle_owner[ci[keep]])
+        if len(self.polygons) and len(geoms):
+            gi, pi = self._cache["ptree"].query(geoms)
+            if len(gi):
+                keep = shapely.intersects(self.polygons[pi], geoms[gi])
+                gi_all.append(gi[keep])
+                oi_all.append(self.poly_owner[pi[keep]])
+        if not gi_all:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        return np.concatenate(gi_all), np.concatenate(oi_all)
+
+    def touched(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
+        """Boolean per geometry: does it touch any member?"""
+        geoms = np.asarray(geoms, dtype=object).reshape(-1)
+        out = np.zeros(len(geoms), dtype=bool)
+        gi, _ = self.hits(geoms, radii_m)
+        out[gi] = True
+        return out
+
+    def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
+        """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?"""
+        a = np.asarray(a_m, dtype=float).reshape(-1, 2)
+        b = np.asarray(b_m, dtype=float).reshape(-1, 2)
+        if len(a) == 0 or self.empty:
+            return np.zeros(len(a), dtype=bool)
+        return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
+
+
+def _zone_set(zones: tuple[Zone, ...], margins_m: list[float]) -> ZoneSet:
+    ci, cc, cr, pi, pp = [], [], [], [], []
+    for k, (z, m) in enumerate(zip(zones, margins_m)):
+        if isinstance(z, CircleZone):
+            ci.append(k)
+            cc.append(z.center_m)
+            cr.append(z.radius_m + m)
+        else:
+            pi.append(k)
+            pp.append(zone_geometry(z, m))
+    return ZoneSet(np.array(ci, dtype=int), np.array(cc, dtype=float).reshape(-1, 2),
+                   np.array(cr, dtype=float), np.array(pi, dtype=int), np.array(pp, dtype=object))
+
+
+@dataclass(frozen=True)
+class Obstacles:
+    """Obstacle geometry of one planning snapshot.
+
+    Attributes
+    ----------
+    zone_ids : tuple of str
+    inflated, true : ZoneSet
+        The zones grown by the safety margin, and the true zones (grown by the guard only).
+    inflated_polygons : ndarray of shapely Polygon
+        The inflated zones as polygons, for plots and logs.
+    threat_ids : tuple of str
+    threat_xy_m : ndarray, shape (T, 2)
+    threat_range_m : ndarray, shape (T,)
+        Inflated threat ranges, metres.
+    threat_pok : ndarray, shape (T,)
+    threats : ZoneSet
+        The inflated threat ranges.
+    los : ZoneSet
+        Inflated zones and threat ranges together (line of sight); its circles are the
+        circular zones first, then the threats (see :meth:`los_radii`).
+    notes : tuple of str
+        Margins that had to be reduced (a UAV or target inside a zone's margin).
+    """
+
+    zone_ids: tuple[str, ...]
+    inflated: ZoneSet
+    true: ZoneSet
+    inflated_polygons: np.ndarray
+    threat_ids: tuple[str, ...]
+    threat_xy_m: np.ndarray
+    threat_range_m: np.ndarray
+    threat_pok: np.ndarray
+    threats: ZoneSet
+    los: ZoneSet
+    notes: tuple[str, ...] = ()
+
+    def los_radii(self, threat_ranges_m: np.ndarray) -> np.ndarray:
+        """Circle radii of :attr:`los` with the given (possibly shrunk) threat ranges."""
+        return np.concatenate([self.inflated.radii_m, np.asarray(threat_ranges_m, dtype=float)])
+
+
+def zone_geometry(zone: Zone, margin_m: float) -> shapely.Polygon:
+    """The zone grown by ``margin_m`` metres (a circle as a 128-gon, for drawing)."""
+    if isinstance(zone, CircleZone):
+        return Point(zone.center_m).buffer(zone.radius_m + margin_m, quad_segs=CIRCLE_QUAD_SEGS)
+    poly = zone.polygon
+    return poly if margin_m <= 0 else poly.buffer(margin_m, join_style="mitre")
+
+
+def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflate: float,
+                    terminals_m: np.ndarray, terminal_names: list[str]) -> Obstacles:
+    """Obstacles for one snapshot.
+
+    Parameters
+    ----------
+    zones, threats
+        The known no-fly zones and threats.
+    inflate : float
+        Factor on zone radii and threat ranges (the thesis: 1.15); a polygon grows by the
+        same margin as the circle of equal area.
+    terminals_m : ndarray, shape (K, 2)
+        UAV starts, targets and the base: a zone's margin is reduced where one of them lies
+        inside it (such a point could never be left or reached otherwise).
+    terminal_names : list of str
+        Names of the terminals, for the notes.
+    """
+    notes, margins = [], []
+    pts = shapely.points(np.asarray(terminals_m, dtype=float).reshape(-1, 2))
+    for z in zones:
+        margin = (inflate - 1.0) * z.equivalent_radius_m
+        if len(pts) and margin > 0:
+            d = shapely.distance(zone_geometry(z, 0.0) if not isinstance(z, CircleZone)
+                                 else Point(z.center_m), pts)
+            if isinstance(z, CircleZone):
+                d = d - z.radius_m
+            k = int(np.argmin(d))
+            if d[k] < margin:
+                margin = max(0.995 * float(d[k]), 0.0)
+                notes.append(f"safety margin of {z.id} reduced to {margin:.2f} m: "
+                             f"{terminal_names[k]} lies within the inflated zone")
+        margins.append(margin)
+    # The guard never exceeds the margin, so that no terminal lies inside a guarded true zone.
+    guards = [TRUE_ZONE_GUARD * z.equivalent_radius_m + TRUE_ZONE_GUARD_M for z in zones]
+    txy = np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2)
+    trange = np.array([t.range_m * inflate for t in threats], dtype=float)
+    tset = ZoneSet(np.arange(len(threats)), txy, trange, np.zeros(0, dtype=int), np.array([], dtype=object))
+    inflated = _zone_set(zones, margins)
+    los = ZoneSet(np.concatenate([inflated.circle_owner, -1 - np.arange(len(threats))]),
+                  np.vstack([inflated.centres_m, txy]), np.concatenate([inflated.radii_m, trange]),
+                  inflated.poly_owner, inflated.polygons)
+    return Obstacles(
+        zone_ids=tuple(z.id for z in zones),
+        inflated=inflated,
+        true=_zone_set(zones, [min(g, m) for g, m in zip(guards, margins)]),
+        inflated_polygons=np.array([zone_geometry(z, m) for z, m in zip(zones, margins)], dtype=object),
+        threat_ids=tuple(t.id for t in threats),
+        threat_xy_m=txy,
+        threat_range_m=trange,
+        threat_pok=np.array([t.pok for t in threats], dtype=float),
+        threats=tset,
+        los=los,
+        notes=tuple(notes),
+    )
+
+
+def known_objects(scenario: Scenario, known_at_s: float) -> tuple[tuple[Zone, ...], tuple[Threat, ...]]:
+    """Zones and threats known at ``known_at_s`` (pop-ups appear later)."""
+    zones = tuple(z for z in scenario.nfz if z.appears_s <= known_at_s)
+    threats = tuple(t for t in scenario.threats if t.appears_s <= known_at_s)
+    return zones, threats
+
+
+def threat_penalty(obst: Obstacles, geoms: np.ndarray, penalty: float) -> np.ndarray:
+    """Eq. 3's penalty, ``penalty * POK`` per threat range each geometry touches."""
+    geoms = np.asarray(geoms, dtype=object).reshape(-1)
+    out = np.zeros(len(geoms))
+    if obst.threats.empty or len(geoms) == 0:
+        return out
+    gi, ti = obst.threats.hits(geoms)
+    np.add.at(out, gi, penalty * obst.threat_pok[ti])
+    return out

@@ -1,0 +1,173 @@
+"""The partially decoupled planner (thesis Chapter 2, ``path_planning.m``).
+
+Roadmap, cheapest paths, line of sight, fillets and updated costs for every UAV-target pair,
+then the allocation, then a path home for every UAV. Everything computed on the way is kept
+in ``Plan.details`` as plain lists (see :mod:`cosim.planners.decoupled.details`).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from cosim.errors import NoPlanError
+from cosim.planners.decoupled.allocation import assign_multi, assign_one_per_uav, make_slots
+from cosim.planners.decoupled.context import Candidate, make_context, refine, roadmap_paths
+from cosim.planners.decoupled.details import build_details
+from cosim.planners.decoupled.heading import course_note
+from cosim.planners.decoupled.home import home_candidates
+from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.path import Path
+from cosim.planners.plan import Plan, UavPlan
+from cosim.scenario.model import Scenario, Target, Uav, Zone
+
+
+def check_terminals(uavs: tuple[Uav, ...], targets: tuple[Target, ...], zones: tuple[Zone, ...]) -> None:
+    """No plan can start or end inside a true no-fly zone."""
+    for kind, objs in (("UAV", uavs), ("target", targets)):
+        for o in objs:
+            for z in zones:
+                if z.signed_distance_m(o.position_m) <= 0.0:
+                    raise NoPlanError(f"{kind} {o.id} at ({o.position_m[0]:g}, {o.position_m[1]:g}) "
+                                      f"lies inside no-fly zone {z.id}")
+
+
+def _infeasible_reason(cost: np.ndarray, uav_ids: list[str], target_ids: list[str]) -> None:
+    """Name the target no UAV reaches, or the UAV that reaches no target."""
+    for j, tid in enumerate(target_ids):
+        if not np.isfinite(cost[:, j]).any():
+            raise NoPlanError(f"no flyable path reaches target {tid} (enclosed by no-fly zones, "
+                              "or every roadmap path crosses one)")
+    for i, uid in enumerate(uav_ids):
+        if not np.isfinite(cost[i]).any():
+            raise NoPlanError(f"UAV {uid} is boxed in: no flyable path to any target")
+
+
+def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
+    """Plan ``scenario`` with the partially decoupled method.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The snapshot to plan (positions, remaining targets, known zones and threats).
+    known_at_s : float
+        Objects with ``appears_s`` up to this time are known; later pop-ups are not.
+
+    Returns
+    -------
+    Plan
+        ``cost_m`` is the thesis's mission cost (Table 3): path lengths to the last target.
+
+    Raises
+    ------
+    NoPlanError
+        A UAV or target inside a zone, a target no UAV can reach, a UAV boxed in.
+    """
+    t0 = time.perf_counter()
+    opts = scenario.planner.decoupled
+    zones, threats = known_objects(scenario, known_at_s)
+    targets = tuple(t for t in scenario.targets if t.appears_s <= known_at_s)
+    uavs = scenario.uavs
+    check_terminals(uavs, targets, zones)
+    nu = len(uavs)
+    multi = opts.allocation == "multi"
+    slots = None if multi else make_slots(targets, nu)
+    planned = list(range(len(targets))) if multi else sorted(set(slots.slots))  # type: ignore[union-attr]
+    ptargets = [targets[k] for k in planned]
+    npt = len(ptargets)
+    uav_xy = np.array([u.position_m for u in uavs], dtype=float).reshape(-1, 2)
+    tgt_xy = np.array([t.position_m for t in ptargets], dtype=float).reshape(-1, 2)
+    home = np.array(scenario.home_m, dtype=float)
+    terminals = np.vstack([uav_xy, tgt_xy])
+    names = [u.id for u in uavs] + [t.id for t in ptargets]
+    ctx = make_context(zones, threats, opts, terminals, np.vstack([terminals, home]), names + ["the base"])
+
+    sources = np.arange(nu + npt) if multi else np.arange(nu)
+    goals = nu + np.arange(npt)
+    graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
+    cands: dict[tuple[int, int], Candidate] = {}
+    for i in range(len(sources)):
+        for j in range(npt):
+            if i == nu + j:
+                continue
+            vel = uavs[i].velocity_mps if i < nu else None
+            cands[(i, j)] = refine(ctx, raws[i][j], float(rcost[i, j]), vel)
+
+    cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
+    speed = np.array([u.speed_mps for u in uavs], dtype=float)
+    if npt and not multi:
+        _infeasible_reason(cost, [u.id for u in uavs], [t.id for t in ptargets])
+    sequences: list[tuple[int, ...]]
+    if npt == 0:
+        sequences = [() for _ in uavs]
+    elif multi:
+        legs = np.full((npt, npt), np.inf)
+        for (i, j), c in cands.items():
+            if i >= nu:
+                legs[i - nu, j] = c.cost
+        for j, t in enumerate(ptargets):
+            if not np.isfinite(cost[:, j]).any():
+                raise NoPlanError(f"no flyable path reaches target {t.id} (enclosed by no-fly zones, "
+                                  "or every roadmap path crosses one)")
+        sequences = assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
+    else:
+        col = [planned.index(k) for k in slots.slots]  # type: ignore[union-attr]
+        cs = cost[:, col]
+        choice = assign_one_per_uav(cs, cs / speed[:, None], opts.objective)
+        sequences = [(col[int(s)],) for s in choice]
+
+    uav_plans: dict[str, UavPlan] = {}
+    ends = []
+    legs_used: list[list[Candidate]] = []
+    for i, u in enumerate(uavs):
+        seq = sequences[i]
+        chain = [cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in zip(seq, seq[1:])] if seq else []
+        legs_used.append(chain)
+        ends.append(tgt_xy[seq[-1]] if seq else uav_xy[i])
+    # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
+    # the mission layer knows where they finished (a replan may change it before then).
+    idle = [i for i in range(nu) if not sequences[i]]
+    home_c: list[Candidate | None] = [None] * nu
+    for i, c in zip(idle, home_candidates(ctx, np.array([ends[i] for i in idle]).reshape(-1, 2), home)):
+        home_c[i] = c
+    for i, u in enumerate(uavs):
+        seq = sequences[i]
+        chain = legs_used[i]
+        back = home_c[i]
+        notes: list[str] = []
+        if seq:
+            segs = tuple(s for c in chain for s in c.path.segments)  # type: ignore[union-attr]
+            path = Path(segs)
+            s_m = tuple(np.cumsum([c.length_m for c in chain]).tolist())
+            for k, c in enumerate(chain):
+                where = f"{u.id}" if k == 0 else f"{ptargets[seq[k - 1]].id}"
+                notes.extend(f"{where} -> {ptargets[seq[k]].id}: {n}" for n in c.notes)
+        else:
+            assert back is not None
+            path = back.path if back.feasible else Path.polyline([u.position_m])
+            s_m = ()
+            notes.append("no target assigned: the path leads home")
+            if not back.feasible:
+                notes.append(f"no flyable path home to ({home[0]:g}, {home[1]:g}) from "
+                             f"({ends[i][0]:.1f}, {ends[i][1]:.1f}): it stays at its start")
+        if not opts.turn_in:
+            cn = course_note(path, u.velocity_mps)
+            if cn:
+                notes.append(cn)
+        uav_plans[u.id] = UavPlan(
+            uav_id=u.id, targets=tuple(ptargets[k].id for k in seq), path=path,
+            waypoints_m=path.waypoints(1.0), target_s_m=s_m,
+            return_path=back.path if back is not None else None, notes=tuple(notes))
+
+    plan_notes = list(ctx.obst.notes)
+    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c)
+    if slots is not None and slots.hidden:
+        plan_notes.append("hidden until a visible target is done: "
+                          + ", ".join(targets[k].id for k in slots.hidden))
+    if slots is not None and len(slots.slots) > len(set(slots.slots)):
+        plan_notes.append("more UAVs than targets: duplicated "
+                          + ", ".join(targets[k].id for k in slots.slots[len(targets):]))
+    solve_s = time.perf_counter() - t0
+    return Plan(scenario=scenario.name, planner="decoupled", status="optimal", solve_s=solve_s,
+                uavs=uav_plans, objective=None, notes=tuple(plan_notes), details=details)

@@ -1,0 +1,139 @@
+"""The Voronoi roadmap (thesis section 2.1, ``vrn_diag_gen.m`` and ``connect_vrn.m``).
+
+Sites are the no-fly-zone centres, the threat positions and 16 border nodes, four equally
+spaced on each edge of the box around every object enlarged by 25 m. Polygonal zones add their
+boundary (vertices and points along long edges), so the roadmap runs between polygons as well
+as between circles. Infinite Voronoi ridges are dropped: the border nodes exist precisely so
+that the useful part of the diagram is finite.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from scipy.spatial import QhullError, Voronoi
+
+from cosim.errors import NoPlanError
+from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.scenario.model import CircleZone, Threat, Zone
+
+#: Polygon edges are split so that no site spacing exceeds this share of the perimeter.
+POLYGON_SITE_SHARE = 1.0 / 12.0
+
+
+@dataclass(frozen=True)
+class Roadmap:
+    """Voronoi vertices and the finite ridges between them.
+
+    Attributes
+    ----------
+    sites_m : ndarray, shape (S, 2)
+        The Voronoi sites (zones, threats, border nodes), metres.
+    vertices_m : ndarray, shape (V, 2)
+        Unique Voronoi vertices, metres.
+    edges : ndarray of int, shape (E, 2)
+        Ridges as pairs of indices into ``vertices_m``.
+    """
+
+    sites_m: np.ndarray
+    vertices_m: np.ndarray
+    edges: np.ndarray
+
+
+def zone_sites(zone: Zone) -> np.ndarray:
+    """Voronoi sites of one zone: a circle's centre; a polygon's boundary points."""
+    if isinstance(zone, CircleZone):
+        return np.array([zone.center_m], dtype=float)
+    poly = zone.polygon
+    step = max(poly.length * POLYGON_SITE_SHARE, 1e-6)
+    ring = shapely.segmentize(poly.exterior, step)
+    return np.asarray(ring.coords, dtype=float)[:-1]
+
+
+def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
+    """The 16 border nodes of ``vrn_diag_gen.m``: four on each edge of the enlarged box.
+
+    As in the thesis, the nodes sit at a quarter, half, three quarters and all of each edge
+    (the corner at the minimum is not used, the one at the maximum is shared).
+    """
+    lo = points_m.min(axis=0) - margin_m
+    hi = points_m.max(axis=0) + margin_m
+    f = np.arange(1, 5) / 4.0
+    xs = lo[0] + (hi[0] - lo[0]) * f
+    ys = lo[1] + (hi[1] - lo[1]) * f
+    nodes = np.concatenate([
+        np.column_stack([np.full(4, lo[0]), ys]),
+        np.column_stack([np.full(4, hi[0]), ys]),
+        np.column_stack([xs, np.full(4, lo[1])]),
+        np.column_stack([xs, np.full(4, hi[1])]),
+    ])
+    return np.unique(nodes, axis=0)
+
+
+def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
+                  margin_m: float = 25.0) -> Roadmap:
+    """The Voronoi roadmap of ``zones`` and ``threats``.
+
+    Parameters
+    ----------
+    zones, threats
+        Known no-fly zones and threats.
+    terminals_m : ndarray, shape (K, 2)
+        UAV starts and targets (and the base): they set the border box with the objects.
+    margin_m : float
+        Enlargement of the box around all objects for the border nodes, metres.
+    """
+    parts = [zone_sites(z) for z in zones]
+    parts.append(np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2))
+    objects = np.concatenate(parts + [np.asarray(terminals_m, dtype=float).reshape(-1, 2)])
+    sites = np.concatenate(parts + [border_nodes(objects, margin_m)])
+    sites = np.unique(np.round(sites, 9), axis=0)
+    try:
+        vor = Voronoi(sites)
+    except QhullError as exc:
+        raise NoPlanError(f"the Voronoi roadmap could not be built ({str(exc).splitlines()[0]})") from None
+    ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
+    ridges = ridges[(ridges >= 0).all(axis=1)]
+    # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
+    # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
+    verts, inverse = np.unique(np.round(vor.vertices, 6), axis=0, return_inverse=True)
+    inverse = inverse.reshape(-1)
+    e = inverse[ridges]
+    e = np.sort(e[e[:, 0] != e[:, 1]], axis=1)
+    e = np.unique(e, axis=0)
+    used = np.unique(e)
+    remap = np.full(len(verts), -1)
+    remap[used] = np.arange(len(used))
+    return Roadmap(sites_m=sites, vertices_m=verts[used], edges=remap[e].reshape(-1, 2))
+
+
+def connect(vertices_m: np.ndarray, points_m: np.ndarray, obst: Obstacles, k: int = 3) -> np.ndarray:
+    """Connect each point to its ``k`` nearest roadmap vertices (``connect_vrn.m``).
+
+    The thesis takes the three nearest vertices; here the nearest ones whose connecting line
+    clears every inflated zone are preferred, and blocked ones fill up only where fewer than
+    ``k`` are free (their edges then cost 1e30 times their length, as in Eq. 2).
+
+    Returns
+    -------
+    ndarray of int, shape (M, 2)
+        Pairs (point index, vertex index).
+    """
+    pts = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    if len(pts) == 0 or len(vertices_m) == 0:
+        return np.zeros((0, 2), dtype=int)
+    d = np.linalg.norm(pts[:, None, :] - vertices_m[None, :, :], axis=2)
+    n_try = min(len(vertices_m), 4 * k)
+    order = np.argsort(d, axis=1, kind="stable")[:, :n_try]
+    a = np.repeat(pts, n_try, axis=0)
+    b = vertices_m[order.reshape(-1)]
+    hit = obst.inflated.blocked(a, b).reshape(len(pts), n_try)
+    pairs = []
+    for i in range(len(pts)):
+        free = order[i][~hit[i]][:k]
+        if len(free) < k:
+            free = np.concatenate([free, order[i][hit[i]][: k - len(free)]])
+        pairs.extend((i, int(j)) for j in free)
+    return np.array(pairs, dtype=int).reshape(-1, 2)

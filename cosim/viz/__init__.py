@@ -1,0 +1,1 @@
+"""Plots of scenarios and plans (matplotlib, the ``plot`` extra, imported lazily)."""
