@@ -4,20 +4,28 @@ The follower flies the managed path of :mod:`cosim.flight.path_manager` (lines a
 arcs) with Beard & McLain's vector fields (*Small Unmanned Aircraft*, chapter 10):
 
 - straight line: ``chi_c = chi_q - chi_inf * 2/pi * atan(k_path * e)``,
-- orbit: ``chi_c = tangent + atan(k_orbit * (d - rho) / rho)`` toward the circle,
+- orbit: ``chi_c = tangent + chi_inf * 2/pi * atan(k_orbit * (d - rho) / rho)``
+  toward the circle,
 
-with one addition: the reference course is taken ``lead_s`` seconds of ground travel ahead
-along the path instead of at the closest point. A course-hold autopilot with a proportional
-course loop of time constant ``T`` needs a steady course error ``omega * T`` to hold a turn
-of rate ``omega``; looking ``V_g * T`` ahead supplies exactly that error on an arc
-(``V_g * T / rho = omega * T``) and starts each turn a little before its tangent point,
-so the aircraft lands on a fillet instead of overshooting it. Set ``lead_s`` to the course
-loop's time constant (``0`` gives the plain vector fields).
+(the orbit's pull capped at ``chi_inf`` like the line's) plus a curvature lead::
+
+    chi_c = chi_field + T * (V_g / V_a) * clip(chi_rate_ahead, +-V_g / R_min)
+
+where ``chi_rate_ahead`` is the course rate the path asks for (``V_g`` times its
+curvature), averaged over a short preview window just ahead of the aircraft. A course-hold
+autopilot with a proportional course loop of time constant ``T`` needs a steady course
+error ``omega * T`` to hold a turn of rate ``omega``; the lead supplies exactly that, so the
+aircraft stays on a fillet instead of drifting outside it until the cross-track pull
+builds up, and the preview starts each turn by about the bank lag before its tangent point.
+Set ``lead_s`` to the course loop's time constant (``0`` gives the plain vector fields).
+The cap keeps the lead sane round corners tighter than the aircraft can turn.
 
 Everything works on the *ground* track: the aircraft's measured course (``atan2(v_east,
-v_north)``) and groundspeed, so the commands are ground courses and the look-ahead shrinks
-and grows with the groundspeed. That is the wind-aware form: the autopilot must close its
-loop on ground course, not heading.
+v_north)``) and groundspeed. That is the wind-aware form: commands are ground courses (the
+autopilot closes its loop on ground course, not heading), the curvature asks for
+``V_g^2 / R`` of course rate, and the course loop's time constant, which grows with
+``V_g`` (a bank gives ``g*tan(phi)/V_g`` of course rate), is scaled from the airspeed
+command ``V_a`` it was tuned at.
 
 Segments are switched by half-plane tests (a line is passed when the aircraft's
 projection passes its end; an arc when its unwrapped angular progress passes its sweep,
@@ -44,18 +52,26 @@ Vec2 = tuple[float, float]
 _TWO_PI = 2.0 * math.pi
 _HALF_PI = 0.5 * math.pi
 
-#: Default gains, tuned on the kinematic mav85 (13.41 m/s, 6.5 m turns; see the tests):
-#: approach angle far from a line (B&M recommend below 90 deg so the field points forward).
+#: Default gains, tuned for the mav85 autopilot (course loop crossover 1.6 rad/s, bank loop
+#: 20 rad/s, 75 deg bank limit; ``aircraft/mav85/design_spec.yaml``) at 13.41 m/s with
+#: 6.5 m fillets, on the kinematic model of the tests and in JSBSim.
+#: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
 CHI_INF_RAD = math.radians(60.0)
-#: Line field gain, 1/m: the approach bends over about 1/k_path = 5 m, inside a 40 m leg.
-#: Stiffer lines (0.4-0.8) overshoot more where a fillet ends on the kinematic mav85.
-K_PATH_PER_M = 0.2
-#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Up to about 4 it
-#: settles a loiter at the minimum radius within 10 s; above, capture rings because a 6.5 m
-#: circle leaves only about 20 % of the turn rate for corrections.
+#: Line field gain, 1/m. Near the line the field closes a loop at V*(2/pi)*chi_inf*k_path
+#: = 0.7 rad/s, about half the course loop's bandwidth; stiffer lines ring at fillet exits.
+K_PATH_PER_M = 0.08
+#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Above about 4 the
+#: capture of a minimum-radius loiter rings, because little turn rate is left over.
 K_ORBIT = 3.0
-#: Look-ahead time, s: the course loop time constant of the kinematic mav85 (k = 3 1/s).
-LEAD_S = 0.33
+#: Lead, s: the course loop's time constant (1/1.6 rad/s) at the airspeed command. A
+#: proportional course loop needs a course error of (course rate)*T to hold a turn; the
+#: lead supplies it from the path's curvature ahead instead of from a cross-track error.
+LEAD_S = 0.62
+#: Preview: the lead uses the path's mean course rate over a window of ground travel centred
+#: this far ahead, s. It starts each turn early by about the bank lag (which the lead itself
+#: cannot cover) and turns the curvature step at a tangent point into a 0.2 s ramp.
+PREVIEW_S = 0.05
+PREVIEW_WINDOW_S = 0.2
 #: Progress along the path below this in ``stall_s`` counts as none, metres.
 STALL_PROGRESS_M = 0.5
 #: Passing a segment end farther than this from the path is an overshoot issue, metres.
@@ -174,7 +190,11 @@ class PathFollower:
     k_orbit : float
         Orbit field gain, dimensionless.
     lead_s : float
-        Look-ahead along the path, seconds of ground travel (the course loop time constant).
+        Curvature lead, seconds: the course loop's time constant at ``airspeed_mps``
+        (0 gives the plain vector fields).
+    preview_s, preview_window_s : float
+        Centre and width of the window ahead (seconds of ground travel) whose mean path
+        course rate the lead uses; about the bank lag and twice it.
     stall_s : float, optional
         No progress along the path for this long ends the path with a ``"stall"`` issue,
         seconds. Default: two go-arounds of the minimum turn circle at ``airspeed_mps``
@@ -196,7 +216,8 @@ class PathFollower:
     def __init__(self, path: Path, *, airspeed_mps: float, min_turn_radius_m: float,
                  speeds_mps: Sequence[float] | None = None, chi_inf_rad: float = CHI_INF_RAD,
                  k_path_per_m: float = K_PATH_PER_M, k_orbit: float = K_ORBIT,
-                 lead_s: float = LEAD_S, stall_s: float | None = None,
+                 lead_s: float = LEAD_S, preview_s: float = PREVIEW_S,
+                 preview_window_s: float = PREVIEW_WINDOW_S, stall_s: float | None = None,
                  stall_progress_m: float = STALL_PROGRESS_M,
                  miss_tol_m: float = MISS_TOL_M) -> None:
         if not airspeed_mps > 0:
@@ -213,6 +234,10 @@ class PathFollower:
         self.k_path_per_m = float(k_path_per_m)
         self.k_orbit = float(k_orbit)
         self.lead_s = float(lead_s)
+        if not preview_window_s > 0:
+            raise ValueError(f"preview_window_s must be positive, got {preview_window_s!r}")
+        self.preview_s = float(preview_s)
+        self.preview_window_s = float(preview_window_s)
         self.stall_s = (2 * _TWO_PI * self.min_turn_radius_m / self.airspeed_mps
                         if stall_s is None else float(stall_s))
         self.stall_progress_m = float(stall_progress_m)
@@ -325,23 +350,25 @@ class PathFollower:
                                                                  self.chi_inf_rad)
             else:
                 chi_c = seg.course_rad + self._line_correction(e)
-            # Plus the lead: how much the path turns within lead_s of ground travel, possibly
-            # on later segments. It is capped at what a minimum-radius turn gives, because the
-            # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
-            # that would point the field away from the path.
-            look = along + vg * self.lead_s
-            j = i
-            while look > segs[j].length_m and j < last:
-                look -= segs[j].length_m
-                j += 1
-            nxt = segs[j]
-            lead = wrap_pi(nxt.course_at(min(look, nxt.length_m)) - seg.course_at(along))
-            cap = vg * self.lead_s / self.min_turn_radius_m
-            chi_c += max(-cap, min(cap, lead))
+            # Plus the lead: the course rate the path asks for a little ahead (the mean over a
+            # preview window of ground travel) times the course loop's time constant. It is
+            # capped at what a minimum-radius turn gives, because the aircraft cannot turn
+            # faster, and an uncapped lead round a corner tighter than that would point the
+            # field away from the path.
+            if self.lead_s > 0.0 and vg > 0.0:
+                half = 0.5 * self.preview_window_s
+                turn = self._turn_ahead(i, along + vg * (self.preview_s - half),
+                                        along + vg * (self.preview_s + half))
+                rate = turn / (2.0 * half)
+                cap = vg / self.min_turn_radius_m
+                # The course loop's time constant grows with the groundspeed (the course
+                # rate a bank gives is g*tan(phi)/V_g): scale it from the airspeed it was
+                # tuned at. This, and ground course and groundspeed throughout, is the wind.
+                lead_s = self.lead_s * vg / self._airspeed_at(seg, s_local)
+                chi_c += lead_s * max(-cap, min(cap, rate))
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
-        src = seg.src_index(s_local)
-        speed = self._speeds[src] if self._speeds is not None else self.airspeed_mps
-        return GuidanceCommand(chi_c, speed, e, seg.src_s0_m + seg.src_scale * s_local, src,
+        return GuidanceCommand(chi_c, self._airspeed_at(seg, s_local), e,
+                               seg.src_s0_m + seg.src_scale * s_local, seg.src_index(s_local),
                                self._done)
 
     # --- internals -----------------------------------------------------------------------
@@ -395,6 +422,32 @@ class PathFollower:
         # Left turns have the centre on the left: outside the circle is right of the path.
         return (self._progress_rad * seg.radius_m,
                 seg.direction * (math.hypot(dx, dy) - seg.radius_m))
+
+    def _airspeed_at(self, seg: ManagedSegment, s_m: float) -> float:
+        if self._speeds is None:
+            return self.airspeed_mps
+        return self._speeds[seg.src_index(s_m)]
+
+    def _turn_ahead(self, i: int, a_m: float, b_m: float) -> float:
+        """Course change of the path (rad, clockwise) between ``a_m`` and ``b_m`` metres past
+        the start of managed segment ``i``: its curvature integrated, so that it is exact for
+        any turn and zero across a sharp corner (which has no curvature to lead)."""
+        segs = self._segs
+        n = len(segs)
+        turn = 0.0
+        if a_m < 0.0:
+            # Before the segment's start (the aircraft has not reached it): extend it.
+            turn += segs[i].course_rate_per_m * (min(b_m, 0.0) - a_m)
+            a_m = 0.0
+        while i < n and b_m > a_m:
+            L = segs[i].length_m
+            if a_m < L:
+                turn += segs[i].course_rate_per_m * (min(b_m, L) - a_m)
+            a_m -= L
+            b_m -= L
+            a_m = max(a_m, 0.0)
+            i += 1
+        return turn
 
     def _line_correction(self, e_m: float) -> float:
         return -self.chi_inf_rad * (2.0 / math.pi) * math.atan(self.k_path_per_m * e_m)

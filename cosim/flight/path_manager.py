@@ -37,6 +37,11 @@ GAP_TOL_M = 0.01
 MIN_FILLET_M = 1e-3
 #: Relative slack before a radius counts as tighter than the aircraft's minimum.
 RADIUS_RTOL = 1e-6
+#: A fillet below this fraction of the minimum turn radius is not inserted: the corner stays
+#: sharp and is flown by the line fields. Orbiting a circle much smaller than the aircraft
+#: can fly is meaningless (the aircraft circles the centre far outside it), while the line
+#: field after a sharp corner always points forward along the next leg.
+MIN_FILLET_FRACTION = 0.5
 
 
 @dataclass(frozen=True)
@@ -90,11 +95,14 @@ class ManagedSegment:
         only for a fillet arc, which replaces the end of one line and the start of the next).
     src_s0_m, src_scale : float
         Input-path arc length at local ``s`` is ``src_s0_m + src_scale * s``.
+    course_rate_per_m : float
+        Change of the path's course (clockwise) per metre along it, rad/m: the signed
+        curvature, 0 on lines.
     """
 
     __slots__ = ("is_arc", "length_m", "x0_m", "y0_m", "ux", "uy", "course_rad", "radius_m",
                  "start_angle_rad", "direction", "sweep_abs_rad", "src_a", "src_b",
-                 "src_s0_m", "src_scale", "geometry")
+                 "src_s0_m", "src_scale", "geometry", "course_rate_per_m")
 
     def __init__(self, geometry: Line | Arc, src_a: int, src_b: int, src_s0_m: float,
                  src_scale: float) -> None:
@@ -112,6 +120,8 @@ class ManagedSegment:
             self.direction = geometry.direction
             self.sweep_abs_rad = abs(geometry.sweep_rad)
             self.ux = self.uy = self.course_rad = 0.0
+            # Clockwise course: a left (counter-clockwise) turn decreases it.
+            self.course_rate_per_m = -self.direction / self.radius_m
         else:
             self.is_arc = False
             self.x0_m, self.y0_m = geometry.start_m
@@ -123,6 +133,7 @@ class ManagedSegment:
             self.course_rad = math.atan2(self.ux, self.uy)
             self.radius_m = self.start_angle_rad = self.sweep_abs_rad = 0.0
             self.direction = 0
+            self.course_rate_per_m = 0.0
 
     def course_at(self, s_m: float) -> float:
         """Course of the path (rad, clockwise from north) at local arc length ``s_m``."""
@@ -228,6 +239,9 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
             issues.append(GuidanceIssue(t_s, k + 1, "corner",
                                         f"corner at ({w[0]:.1f}, {w[1]:.1f}) needs a {r:.2f} m "
                                         f"turn radius; aircraft min {R:.2f} m", w))
+        if r < MIN_FILLET_FRACTION * R:
+            corner_turn[k] = 0.0  # flown as a sharp corner
+            continue
         tangent[k], radius[k] = t, r
 
     out: list[ManagedSegment] = []

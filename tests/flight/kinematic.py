@@ -7,10 +7,11 @@ command with a first-order lag; the heading turns at ``g * tan(phi) / V`` and th
 velocity is the air velocity plus the wind. The course rate is therefore limited to
 ``g * tan(bank_max) / V``. The loop closes on the *ground* course, as the guidance expects.
 
-The default numbers are the mav85 of the project notes: 13.41 m/s, a 74 deg bank limit
-(the steepest steady level turn JSBSim flew, a 5.3 m circle at this speed, so 6.5 m turns
-leave about 20 % margin in turn rate), a 0.1 s bank lag and a 3 1/s course loop (a 90 deg
-course step settles in about 1 s, as the JSBSim aircraft did).
+The default numbers mimic the mav85 and its autopilot design (``aircraft/mav85/
+design_spec.yaml``): 13.41 m/s, the autopilot's 75 deg bank limit (a 5.0 m circle at this
+speed, so 6.5 m turns leave about 30 % margin in turn rate), a 0.05 s bank lag (the bank
+loop's 20 rad/s) and a 1.6 1/s course loop (its crossover). The autopilot's course
+integrator is left out: this model is for the guidance, not for the autopilot.
 """
 
 from __future__ import annotations
@@ -29,9 +30,9 @@ class KinematicUav:
     y_m: float
     heading_rad: float
     airspeed_mps: float = 13.41
-    bank_max_rad: float = math.radians(74.0)
-    tau_bank_s: float = 0.1
-    k_course_per_s: float = 3.0
+    bank_max_rad: float = math.radians(75.0)
+    tau_bank_s: float = 0.05
+    k_course_per_s: float = 1.6
     wind_mps: tuple[float, float] = (0.0, 0.0)
     bank_rad: float = 0.0
     t_s: float = 0.0

@@ -148,7 +148,7 @@ def test_filleted_paths_are_flown_within_1_m(path):
     assert f.issues == ()
     xt, cap = _xtrack_after_capture(track, f.managed_path)
     assert xt < 1.0, f"max cross-track after capture {xt:.2f} m"
-    assert track[cap].t_s < 2.0  # captured on the first leg
+    assert track[cap].s_m < 40.0 - R_M  # captured on the first leg, before its fillet
     # The whole path was flown (done is not premature): every point is near the track.
     assert _uncovered_m(track, f.managed_path, from_s_m=15.0) < 1.0
     assert cmd.s_m == pytest.approx(path.length_m, abs=0.5)
@@ -187,17 +187,13 @@ def test_square_in_wind_with_fillets_for_the_groundspeed(wind):
     """Wind-aware: ground course and groundspeed. Fillets must suit the downwind groundspeed:
     16.4 m/s needs 7.9 m circles at the 74 deg bank limit, so the square is filleted at 9.5 m
     (the same 20 % margin as 6.5 m in still air).
-
-    Bound 1.5 m, not the still-air 1 m: measured 1.19-1.32 m, at the fillet exits onto
-    downwind legs, where the course responds about 20 % slower to bank (Va/Vg) than the
-    look-ahead assumes.
     """
     uav = KinematicUav(-10.0, -4.0, math.pi / 2, wind_mps=wind)
     f = _follower(SQUARE, min_turn_radius_m=9.5)
     track, cmd = fly(f, uav, t_max_s=60.0)
     assert cmd.done and f.issues == ()
     xt, _ = _xtrack_after_capture(track, f.managed_path)
-    assert xt < 1.5, f"max cross-track after capture {xt:.2f} m in wind {wind}"
+    assert xt < 1.0, f"max cross-track after capture {xt:.2f} m in wind {wind}"
 
 
 # --- what cannot be followed ---------------------------------------------------------------
@@ -246,14 +242,14 @@ def test_hairpins_and_reversals_are_passed_and_reported():
 def test_first_corner_inside_the_turn_circle():
     """Heading east from (0, 0), a corner 3 m ahead turning back west-north-west is inside the
     aircraft's turn circle: it cannot be reached; the follower moves on."""
-    path = Path.polyline([(0, 0), (3, 0), (-20, 8), (-40, 8)])
+    path = Path.polyline([(0, 0), (3, 0), (-20, 8), (-60, 8)])
     f = _follower(path)
     track, cmd = fly(f, KinematicUav(0.0, 0.0, math.pi / 2), t_max_s=60.0)
     assert cmd.done and track[-1].t_s < 10.0
     assert _kinds(f.issues)[0] == "corner"
     assert "overshoot" in _kinds(f.issues)
     # Yet it ends up on the last leg.
-    last = LineString([(-20, 8), (-40, 8)])
+    last = LineString([(-20, 8), (-60, 8)])
     assert last.distance(Point(track[-1].x_m, track[-1].y_m)) < 1.0
 
 
