@@ -1,0 +1,70 @@
+"""The committed Foxglove layout matches its generator and the topics the recorder writes."""
+
+from __future__ import annotations
+
+import json
+import re
+import runpy
+from pathlib import Path
+
+from cosim.record import topics
+
+FOXGLOVE_DIR = Path(__file__).resolve().parents[2] / "foxglove"
+
+
+def _generator() -> dict:
+    return runpy.run_path(str(FOXGLOVE_DIR / "make_layout.py"))
+
+
+def _leaves(node: object) -> list[str]:
+    if isinstance(node, str):
+        return [node]
+    assert isinstance(node, dict) and node["direction"] in ("row", "column")
+    assert 0 < node["splitPercentage"] < 100
+    return _leaves(node["first"]) + _leaves(node["second"])
+
+
+def test_committed_layout_is_the_generated_one() -> None:
+    committed = (FOXGLOVE_DIR / "cosim-layout.json").read_text(encoding="utf-8")
+    assert committed == _generator()["dumps"](), \
+        "regenerate: python foxglove/make_layout.py --out foxglove/cosim-layout.json"
+
+
+def test_layout_panels_and_topics() -> None:
+    layout = json.loads((FOXGLOVE_DIR / "cosim-layout.json").read_text(encoding="utf-8"))
+    assert {"configById", "globalVariables", "userNodes", "playbackConfig", "layout"} <= set(layout)
+    config = layout["configById"]
+    assert sorted(_leaves(layout["layout"])) == sorted(config)  # every panel placed once
+    by_type: dict[str, list[dict]] = {}
+    for pid, cfg in config.items():
+        by_type.setdefault(pid.split("!")[0], []).append(cfg)
+    assert set(by_type) == {"3D", "map", "Plot", "RosOut"}  # Foxglove's panel type ids
+
+    (three_d,) = by_type["3D"]
+    assert three_d["followTf"] == topics.WORLD_FRAME
+    assert {t for t, v in three_d["topics"].items() if v["visible"]} == {topics.SCENE, topics.PLAN, topics.UAVS}
+
+    (log,) = by_type["RosOut"]
+    assert log["topicToRender"] == topics.EVENTS
+
+    (map_panel,) = by_type["map"]
+    assert map_panel["followTopic"] == topics.fix_topic("uav1")
+    assert set(map_panel["topicColors"]) == {topics.fix_topic(f"uav{i}") for i in range(1, 5)}
+
+    plotted = set()
+    for plot in by_type["Plot"]:
+        for path in plot["paths"]:
+            m = re.fullmatch(r"(/uav/([^/.]+)/state)\.(\w+)", path["value"])
+            assert m, path["value"]
+            assert m.group(1) == topics.state_topic(m.group(2))
+            assert m.group(3) in topics.STATE_FIELDS
+            plotted.add(m.group(3))
+    assert plotted == {"xtrack_m", "airspeed_mps", "bank_deg", "altitude_m"}
+
+
+def test_generator_takes_uav_ids(capsys) -> None:  # noqa: ANN001
+    assert _generator()["main"](["--uavs", "scout", "u7"]) == 0
+    layout = json.loads(capsys.readouterr().out)
+    values = {p["value"] for cfg in layout["configById"].values() for p in cfg.get("paths", [])}
+    assert "/uav/scout/state.xtrack_m" in values and "/uav/u7/state.altitude_m" in values
+    assert not any("uav1" in v for v in values)
