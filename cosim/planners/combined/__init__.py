@@ -1,0 +1,159 @@
+"""The combined planner: path planning and task allocation in one MILP on HiGHS.
+
+``plan_combined(scenario)`` builds the model of the scenario's ``planner.combined``
+options (``formulation: thesis`` is Appendix C, ``improved`` what the thesis's conclusions
+ask for; see :mod:`.thesis` and :mod:`.improved`), solves it with HiGHS and returns the
+contract's :class:`~cosim.planners.plan.Plan`. Times in the objective are in steps, as in
+the thesis; ``solve_s`` is HiGHS's run alone, the build time is in ``details``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Any
+
+import numpy as np
+
+from cosim.errors import CosimError, NoPlanError
+from cosim.planners.combined import solve as _solve
+from cosim.planners.combined.decode import uav_plans
+from cosim.planners.combined.diagnose import explain_infeasible, precheck
+from cosim.planners.combined.improved import build_improved, visit_upper_bounds
+from cosim.planners.combined.model import Milp
+from cosim.planners.combined.problem import Problem, prepare
+from cosim.planners.combined.thesis import build_thesis
+from cosim.planners.combined.warmstart import visit_start
+from cosim.planners.plan import Plan
+from cosim.scenario.model import Scenario
+
+#: Time limit of each one-target re-solve when explaining an infeasible model, seconds.
+DIAGNOSE_TIME_LIMIT_S = 5.0
+
+
+def build(pb: Problem) -> Milp:
+    """The MILP of ``pb``'s formulation."""
+    if pb.options.formulation == "thesis":
+        return build_thesis(pb)
+    return build_improved(pb)
+
+
+def _feasible(pb: Problem) -> bool | None:
+    try:
+        precheck(pb, visit_upper_bounds(pb))
+    except NoPlanError:
+        return False
+    milp = build(pb)
+    h = _solve.load(milp, time_limit_s=min(DIAGNOSE_TIME_LIMIT_S, pb.options.time_limit_s))
+    h.setOptionValue("mip_max_improving_sols", 1)  # any plan answers the question
+    sol = _solve.run(h)
+    if sol.status == "infeasible":
+        return False
+    return True if sol.x is not None else None
+
+
+def _decoupled_plan(scenario: Scenario) -> tuple[Plan | None, str]:
+    """The decoupled plan for a warm start, or None with the reason it is missing."""
+    try:
+        from cosim.planners.decoupled import plan_decoupled  # lazy: a separate, optional planner
+    except ImportError:
+        return None, "decoupled planner not available"
+    try:
+        return plan_decoupled(scenario), ""
+    except CosimError as exc:
+        return None, f"decoupled planner gave no plan ({exc})"
+
+
+def _zones_used(pb: Problem) -> list[dict[str, Any]]:
+    return [{"zone": pc.zone_id, "vertices_m": pc.vertices_m.tolist()} for pc in pb.pieces]
+
+
+def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan:
+    """Plan ``scenario`` with the combined MILP.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The snapshot to plan; its ``planner.combined`` options choose the model.
+    warm_start : Plan, optional
+        A plan (normally the decoupled one) to start HiGHS from. With the improved
+        formulation and ``warm_start: true``, the decoupled planner is run for one when
+        none is given; the thesis formulation never uses a start.
+
+    Returns
+    -------
+    Plan
+        ``status`` "optimal", "time_limit" (with ``gap``) or "feasible"; ``objective`` in
+        steps; ``details`` with every step's positions, the model's size and build time,
+        the zones as modelled and the formulation.
+
+    Raises
+    ------
+    NoPlanError
+        The model is infeasible (with the cause, e.g. the target that cannot be reached)
+        or HiGHS found no plan within ``time_limit_s``.
+    """
+    o = scenario.planner.combined
+    t0 = time.perf_counter()
+    pb = prepare(scenario)
+    if pb.nw == 0:
+        raise NoPlanError("no known targets to plan for")
+    visit_ub = visit_upper_bounds(pb)
+    precheck(pb, visit_ub)
+    milp = build(pb)
+    h = _solve.load(milp, time_limit_s=o.time_limit_s)
+    build_s = time.perf_counter() - t0
+
+    notes: list[str] = list(milp.info.get("notes", ()))
+    details: dict[str, Any] = {}
+    if o.formulation == "thesis":
+        ignored = [k for k, default in (("one_target_per_uav", False), ("vmin_mps", None), ("threat_cost", 0.0))
+                   if getattr(o, k) != default]
+        if ignored:
+            notes.append(f"ignored by the thesis formulation: {', '.join(ignored)}")
+    else:
+        start_plan, why = warm_start, ""
+        ws_s = 0.0
+        if start_plan is None and o.warm_start:
+            t1 = time.perf_counter()
+            start_plan, why = _decoupled_plan(scenario)
+            ws_s = time.perf_counter() - t1
+        if start_plan is not None and (o.warm_start or warm_start is not None):
+            start = visit_start(milp, pb, start_plan)
+            if start is None:
+                why = "the decoupled plan does not map onto the steps (too long or repeated visits)"
+            elif _solve.set_start(h, *start):
+                why = "given"
+            details["warm_start"] = {"source": start_plan.planner, "status": why or "rejected",
+                                     "decoupled_s": round(ws_s, 6)}
+        elif why:
+            details["warm_start"] = {"source": None, "status": why}
+
+    sol = _solve.run(h)
+    if sol.status == "infeasible":
+        raise NoPlanError(explain_infeasible(pb, _feasible))
+    if sol.x is None:
+        raise NoPlanError(f"HiGHS found no plan within time_limit_s = {o.time_limit_s:g} s "
+                          f"({sol.model_status}); raise time_limit_s or lower time_steps")
+
+    plans, steps = uav_plans(milp, pb, sol.x)
+    details.update({
+        "formulation": o.formulation,
+        "steps": {uid: steps[p].tolist() for p, uid in enumerate(pb.uav_ids)},
+        "model": {**milp.size(), "build_s": round(build_s, 6)},
+        "zones_used": _zones_used(pb),
+        "dt_s": o.dt_s,
+        "time_steps": pb.steps,
+        "bound": sol.bound,
+        "nodes": sol.nodes,
+        "highs_status": sol.model_status,
+    })
+    if milp.info.get("symmetric_groups"):
+        details["symmetric_groups"] = milp.info["symmetric_groups"]
+    return Plan(
+        scenario=scenario.name, planner="combined", status=sol.status, solve_s=sol.run_s,
+        uavs=plans, objective=sol.objective, gap=sol.gap, notes=tuple(notes), details=details,
+    )
+
+
+__all__ = ["plan_combined", "build", "prepare"]

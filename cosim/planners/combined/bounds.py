@@ -1,0 +1,85 @@
+"""Bounds implied by the dynamics: where each UAV can be at each step.
+
+These boxes are valid consequences of the model's own constraints (box limits on speed and
+force, the point-mass update), so using them as column bounds and to size every big-M row
+leaves the MILP's integer-feasible set, and hence its optimum, unchanged; it only tightens
+the LP relaxation (the thesis's R = 1e5 makes it very weak). They also give the quick
+reachability check that names an unreachable target before any solve.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.planners.combined.discretise import PointMass
+
+
+@dataclass(frozen=True)
+class StepBoxes:
+    """Per-UAV, per-step bounds, shape (Nv, Nt + 1, 2) each (axis 2: x, y).
+
+    Attributes
+    ----------
+    pos_lo_m, pos_hi_m : ndarray
+        Position bounds, metres (already clipped to the field bounds of the model).
+    vel_lo_mps, vel_hi_mps : ndarray
+        Velocity bounds, m/s.
+    """
+
+    pos_lo_m: np.ndarray
+    pos_hi_m: np.ndarray
+    vel_lo_mps: np.ndarray
+    vel_hi_mps: np.ndarray
+
+
+def step_boxes(p0_m: np.ndarray, v0_mps: np.ndarray, steps: int, pm: PointMass,
+               vbox_mps: float, fbox_n: float, field_lo_m: np.ndarray,
+               field_hi_m: np.ndarray) -> StepBoxes:
+    """Interval bounds of positions and velocities at steps 0..``steps``.
+
+    Parameters
+    ----------
+    p0_m, v0_mps : ndarray, shape (Nv, 2)
+        Initial positions (m) and velocities (m/s).
+    steps : int
+        Nt.
+    pm : PointMass
+        The discrete model.
+    vbox_mps, fbox_n : float
+        Per-axis bounds on velocity components (m/s) and force components (N) that the
+        model enforces (its column bounds).
+    field_lo_m, field_hi_m : ndarray, shape (2,)
+        The model's position bounds, metres.
+    """
+    nv = p0_m.shape[0]
+    k = pm.vel_per_force_mps_per_n * fbox_n          # most velocity change per step, m/s
+    t = np.arange(steps + 1)[None, :, None]
+    vlo = np.maximum(v0_mps[:, None, :] - t * k, -vbox_mps)
+    vhi = np.minimum(v0_mps[:, None, :] + t * k, vbox_mps)
+    vlo[:, 0], vhi[:, 0] = v0_mps, v0_mps
+    # One step moves dt * (v[t] + v[t+1]) / 2 (the exact ZOH update of a double integrator).
+    half = 0.5 * pm.dt_s
+    dlo = half * (vlo[:, :-1] + vlo[:, 1:])
+    dhi = half * (vhi[:, :-1] + vhi[:, 1:])
+    plo = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dlo, axis=1)), axis=1) + p0_m[:, None, :]
+    phi = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dhi, axis=1)), axis=1) + p0_m[:, None, :]
+    plo = np.maximum(plo, field_lo_m)
+    phi = np.minimum(phi, field_hi_m)
+    plo[:, 0], phi[:, 0] = p0_m, p0_m
+    return StepBoxes(plo, phi, vlo, vhi)
+
+
+def max_distance_m(speed0_mps: float, steps: int, dt_s: float, vmax_mps: float) -> float:
+    """Farthest a UAV can get in ``steps`` steps: the first step averages the initial and
+    the top speed, every later one moves at most the top speed ``vmax_mps`` times ``dt_s``."""
+    if steps <= 0:
+        return 0.0
+    return dt_s * 0.5 * (speed0_mps + vmax_mps) + (steps - 1) * dt_s * vmax_mps
+
+
+def polygon_vertex_speed(limit: float, sides: int) -> float:
+    """The largest magnitude inside the ``sides``-gon whose faces are at ``limit`` (its circumradius)."""
+    return limit / math.cos(math.pi / sides)

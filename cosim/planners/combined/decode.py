@@ -1,0 +1,58 @@
+"""Turn a HiGHS solution into the contract's :class:`~cosim.planners.plan.Plan` parts."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.planners.combined.model import Milp
+from cosim.planners.combined.problem import Problem
+from cosim.planners.path import Path
+from cosim.planners.plan import UavPlan
+
+
+def trajectories(milp: Milp, pb: Problem, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Positions (Nv, Nt+1, 2) m, velocities (Nv, Nt+1, 2) m/s and forces (Nv, Nt+1, 2) N.
+
+    Forces exist for steps 0..Nt-1 in the improved model (the thesis also has one at Nt,
+    which acts on nothing); a missing last force is reported as 0.
+    """
+    s = x[milp.blocks["s"]]
+    f_cols = milp.blocks["f"]
+    forces = np.zeros((pb.nv, pb.steps + 1, 2))
+    forces[:, :f_cols.shape[1]] = x[f_cols]
+    return s[..., 0:2].copy(), s[..., 2:4].copy(), forces
+
+
+def visits(milp: Milp, pb: Problem, x: np.ndarray) -> list[list[tuple[int, str]]]:
+    """Per UAV, the (step, target id) visits in time order."""
+    b = np.round(x[milp.blocks["b"]]).astype(int)                          # (nw, nv, nt)
+    out: list[list[tuple[int, str]]] = []
+    for p in range(pb.nv):
+        vs = [(t + 1, pb.target_ids[i]) for i in range(pb.nw) for t in range(pb.steps) if b[i, p, t]]
+        out.append(sorted(vs))
+    return out
+
+
+def uav_plans(milp: Milp, pb: Problem, x: np.ndarray) -> tuple[dict[str, UavPlan], np.ndarray]:
+    """The per-UAV plans and the all-step positions, shape (Nv, Nt+1, 2)."""
+    pos, vel, force = trajectories(milp, pb, x)
+    plans: dict[str, UavPlan] = {}
+    for p, vs in enumerate(visits(milp, pb, x)):
+        uid = pb.uav_ids[p]
+        # A UAV with no visit keeps its whole trajectory, so the aircraft has somewhere to go.
+        last = vs[-1][0] if vs else pb.steps
+        wp = pos[p, :last + 1]
+        seg = np.hypot(*np.diff(wp, axis=0).T) if len(wp) > 1 else np.zeros(0)
+        cum = np.concatenate(([0.0], np.cumsum(seg)))
+        plans[uid] = UavPlan(
+            uav_id=uid,
+            targets=tuple(tid for _, tid in vs),
+            path=Path.polyline(wp),
+            waypoints_m=wp,
+            target_s_m=tuple(float(cum[t]) for t, _ in vs),
+            times_s=np.arange(last + 1) * pb.options.dt_s,
+            velocities_mps=vel[p, :last + 1],
+            forces_n=force[p, :last + 1],
+            notes=() if vs else ("no target assigned",),
+        )
+    return plans, pos

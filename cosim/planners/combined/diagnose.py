@@ -1,0 +1,83 @@
+"""Why the combined MILP has no plan, in words a user can act on.
+
+:func:`precheck` runs before any solve and catches what is certain from the data alone (a
+target nobody can reach in Nt steps, a target inside a modelled zone, an initial velocity
+outside the speed polygon, more visits than steps). :func:`explain_infeasible` runs after
+HiGHS proves the whole model infeasible: it re-solves with one target at a time to name
+the target that cannot be served at all, or says that they cannot all be served together.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Callable
+
+import numpy as np
+
+from cosim.errors import NoPlanError
+from cosim.planners.combined.problem import Problem, reach_table
+from cosim.planners.combined.rowlib import polygon_coefficients
+
+
+def _steps_text(pb: Problem) -> str:
+    nt, dt = pb.steps, pb.options.dt_s
+    return f"{nt} step{'s' if nt != 1 else ''} of {dt:g} s"
+
+
+def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
+    """Raise :class:`NoPlanError` for causes that need no solve.
+
+    Parameters
+    ----------
+    visit_ub : ndarray, shape (Nw, Nv, Nt)
+        1 where a visit is possible by the implied bounds (see ``visit_upper_bounds``).
+    """
+    o = pb.options
+    coef = polygon_coefficients(o.polygon_sides)
+    for p, uid in enumerate(pb.uav_ids):
+        v = pb.v0_mps[p]
+        if o.formulation == "thesis" and (np.any(coef @ v > o.vmax_mps + 1e-9) or np.any(np.abs(v) > o.vmax_mps + 1e-9)):
+            raise NoPlanError(f"{uid}'s initial speed {np.hypot(*v):.2f} m/s is beyond vmax_mps = "
+                              f"{o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
+    for i, tid in enumerate(pb.target_ids):
+        w = tuple(pb.targets_m[i])
+        for pc in pb.pieces:
+            if pc.contains(w, tol_m=-1e-9):
+                raise NoPlanError(f"{tid} lies inside the polygon the {o.formulation} formulation uses "
+                                  f"for no-fly zone {pc.zone_id}; no plan can visit it")
+    reach = reach_table(pb)
+    for i, tid in enumerate(pb.target_ids):
+        if not visit_ub[i].any():
+            dist = np.hypot(*(pb.targets_m[i] - pb.p0_m).T)
+            p = int(np.argmin(dist - reach[:, -1]))
+            raise NoPlanError(
+                f"{tid} cannot be reached in {_steps_text(pb)}; raise time_steps "
+                f"(the best placed UAV, {pb.uav_ids[p]}, is {dist[p]:.1f} m away and can fly at most "
+                f"{reach[p, -1]:.1f} m in {pb.steps * o.dt_s:g} s)")
+        if o.formulation == "improved" and o.visits > 1:
+            if int(visit_ub[i].any(axis=0).sum()) < o.visits:
+                raise NoPlanError(f"{tid} needs {o.visits} visits at distinct steps but can be reached at "
+                                  f"only {int(visit_ub[i].any(axis=0).sum())} of the {_steps_text(pb)}; "
+                                  "raise time_steps")
+    if o.formulation == "improved" and o.one_target_per_uav and pb.nw > pb.nv:
+        raise NoPlanError(f"one_target_per_uav with {pb.nw} targets and only {pb.nv} UAVs; "
+                          "add UAVs or allow several targets per UAV")
+
+
+def explain_infeasible(pb: Problem, feasible: Callable[[Problem], bool | None]) -> str:
+    """The reason the whole model is infeasible.
+
+    Parameters
+    ----------
+    feasible : callable
+        Builds and solves a reduced problem: True (feasible), False (proved infeasible) or
+        None (undecided within its time limit).
+    """
+    for i, tid in enumerate(pb.target_ids):
+        sub = dataclasses.replace(pb, target_ids=(tid,), targets_m=pb.targets_m[i:i + 1],
+                                  values=pb.values[i:i + 1])
+        if feasible(sub) is False:
+            return (f"{tid} cannot be reached in {_steps_text(pb)} within the speed, force and no-fly-zone "
+                    f"limits; raise time_steps")
+    return (f"the targets cannot all be visited in {_steps_text(pb)} within the limits "
+            f"({pb.nw} targets, {pb.nv} UAVs); raise time_steps")

@@ -1,0 +1,131 @@
+"""The scenario reduced to the numbers the MILP builders need.
+
+Field bounds (the thesis's ``posmax``): Appendix D bounds every position to 0..70 m on a
+50 m field that starts at 0. The thesis gives no rule; it is reconstructed here as
+``[xmin, xmax + 20]`` (and the same for y), which is exactly 0..70 for the thesis field.
+The improved formulation keeps a 20 m margin on every side instead, so a UAV at any edge
+has room to turn (the 6.5 m turn radius fits well inside it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.planners.combined.bounds import StepBoxes, max_distance_m, polygon_vertex_speed, step_boxes
+from cosim.planners.combined.discretise import PointMass, point_mass
+from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
+from cosim.scenario.model import CombinedOptions, Scenario
+
+#: Margin beyond the battlefield's far edges (the reconstruction of ``posmax``), metres.
+POSMAX_MARGIN_M = 20.0
+#: Faces of the polygon that replaces a circle (zones and threat ranges) in ``improved``.
+CIRCLE_SIDES = 8
+#: Safety margin the improved formulation keeps from every zone face, metres: it absorbs
+#: HiGHS's feasibility tolerance (1e-6 relative on rows scaled by the big-M).
+ZONE_MARGIN_M = 0.01
+
+
+@dataclass(frozen=True)
+class Problem:
+    """What the builders read.
+
+    Attributes
+    ----------
+    uav_ids, target_ids : tuple of str
+    p0_m, v0_mps : ndarray, shape (Nv, 2)
+        Initial positions (m) and velocities (m/s).
+    targets_m : ndarray, shape (Nw, 2)
+    values : ndarray, shape (Nw,)
+    pieces : tuple of ConvexPiece
+        The zones as the formulation avoids them.
+    threat_pieces : tuple of (ConvexPiece, float)
+        Threat ranges (circumscribing polygons) with their POK (improved only).
+    field_lo_m, field_hi_m : ndarray, shape (2,)
+        Position bounds of the model.
+    steps : int
+        Nt.
+    pm : PointMass
+    boxes : StepBoxes
+        Implied per-step bounds.
+    options : CombinedOptions
+    """
+
+    uav_ids: tuple[str, ...]
+    target_ids: tuple[str, ...]
+    p0_m: np.ndarray
+    v0_mps: np.ndarray
+    targets_m: np.ndarray
+    values: np.ndarray
+    pieces: tuple[ConvexPiece, ...]
+    threat_pieces: tuple[tuple[ConvexPiece, float], ...]
+    field_lo_m: np.ndarray
+    field_hi_m: np.ndarray
+    steps: int
+    pm: PointMass
+    boxes: StepBoxes
+    options: CombinedOptions
+
+    @property
+    def nv(self) -> int:
+        return len(self.uav_ids)
+
+    @property
+    def nw(self) -> int:
+        return len(self.target_ids)
+
+    @property
+    def vmax_poly_mps(self) -> float:
+        """Top speed the velocity polygon allows (its circumradius), m/s."""
+        return polygon_vertex_speed(self.options.vmax_mps, self.options.polygon_sides)
+
+
+def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Problem:
+    """Reduce ``scenario`` to a :class:`Problem` for its combined options (or ``options``)."""
+    o = options if options is not None else scenario.planner.combined
+    bf = scenario.battlefield
+    if o.formulation == "thesis":
+        lo = np.array([bf.xmin_m, bf.ymin_m])
+        hi = np.array([bf.xmax_m, bf.ymax_m]) + POSMAX_MARGIN_M
+    else:
+        lo = np.array([bf.xmin_m, bf.ymin_m]) - POSMAX_MARGIN_M
+        hi = np.array([bf.xmax_m, bf.ymax_m]) + POSMAX_MARGIN_M
+    pieces: list[ConvexPiece] = []
+    for z in scenario.nfz:
+        if z.appears_s > 0.0:
+            continue  # a pop-up zone is unknown when this plan is made
+        for piece in zone_pieces(z, o.formulation, CIRCLE_SIDES):
+            pieces.append(expand(piece, ZONE_MARGIN_M) if o.formulation == "improved" else piece)
+    threats: list[tuple[ConvexPiece, float]] = []
+    if o.formulation == "improved" and o.threat_cost > 0.0:
+        for th in scenario.threats:
+            if th.appears_s == 0.0 and th.pok > 0.0:
+                threats.append((circumscribed(th.id, th.position_m, th.range_m, CIRCLE_SIDES), th.pok))
+    pm = point_mass(float(o.dt_s), float(o.mass_kg))
+    p0 = np.array([u.position_m for u in scenario.uavs], float)
+    v0 = np.array([u.velocity_mps for u in scenario.uavs], float)
+    known = [t for t in scenario.targets if t.appears_s == 0.0]
+    boxes = step_boxes(p0, v0, o.time_steps, pm, o.vmax_mps, o.fmax_n, lo, hi)
+    return Problem(
+        uav_ids=tuple(u.id for u in scenario.uavs),
+        target_ids=tuple(t.id for t in known),
+        p0_m=p0, v0_mps=v0,
+        targets_m=np.array([t.position_m for t in known], float).reshape(-1, 2),
+        values=np.array([t.value for t in known], float),
+        pieces=tuple(pieces), threat_pieces=tuple(threats),
+        field_lo_m=lo, field_hi_m=hi, steps=int(o.time_steps), pm=pm, boxes=boxes, options=o,
+    )
+
+
+def reach_table(pb: Problem) -> np.ndarray:
+    """Farthest distance (m) each UAV can be from its start after t = 1..Nt steps, shape (Nv, Nt).
+
+    Speeds at the steps are bounded by the velocity polygon's circumradius and by the
+    per-axis bounds (|v| <= sqrt(2) vmax); the first step starts from the UAV's own speed.
+    """
+    o = pb.options
+    top = min(pb.vmax_poly_mps, np.sqrt(2.0) * o.vmax_mps)
+    speed0 = np.hypot(pb.v0_mps[:, 0], pb.v0_mps[:, 1])
+    t = np.arange(1, pb.steps + 1)
+    return np.array([[max_distance_m(float(s0), int(k), o.dt_s, top) for k in t] for s0 in speed0]).reshape(pb.nv, pb.steps)

@@ -1,0 +1,140 @@
+"""Hand a :class:`~cosim.planners.combined.model.Milp` to HiGHS and read the answer.
+
+The model goes in with one ``passModel`` call (CSR arrays). HiGHS is driven through
+``highspy._core._Highs``, the pybind class under ``highspy.Highs``: the Python wrapper
+enables callbacks in its constructor, which makes HiGHS print its banner on stdout before
+``output_flag`` can be switched off, and stdout carries ``cosim plan --json``.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+try:  # the pybind core class; see the module docstring
+    from highspy._core import _Highs as _HighsCore
+except ImportError:  # pragma: no cover - older highspy layouts
+    from highspy import Highs as _HighsCore
+import highspy
+
+from cosim.planners.combined.model import Milp
+
+#: Fixed random seed, so that the same model gives the same plan on every run.
+RANDOM_SEED = 1
+#: HiGHS threads. One: these models are small, a single thread is deterministic, and with
+#: the default pool HiGHS spent about 19 ms waiting on its workers on a 2-core machine.
+THREADS = 1
+#: Primal heuristics switched on beyond HiGHS's defaults. On the thesis model nearly all of
+#: the time went into root cut rounds that could not move the bound while no incumbent
+#: existed; the shifting heuristic finds one at once (median 45 -> 9 ms on s4, measured).
+HEURISTICS = {"mip_heuristic_run_shifting": True}
+#: The MIP's relative gap at which HiGHS stops. The thesis objective's smallest step is
+#: epsilon (0.001) on a value of a few steps, so 1e-5 never stops short of the optimum.
+MIP_REL_GAP = 1e-5
+
+_STATUS = highspy.HighsModelStatus
+
+
+@dataclass(frozen=True)
+class Solution:
+    """HiGHS's answer.
+
+    Attributes
+    ----------
+    status : str
+        ``"optimal"``, ``"time_limit"``, ``"feasible"`` (stopped otherwise with a solution),
+        ``"infeasible"`` or ``"no_solution"``.
+    x : ndarray or None
+        Column values when a solution exists.
+    objective : float or None
+        Objective of ``x``.
+    gap : float or None
+        Relative MIP gap HiGHS reports.
+    bound : float or None
+        Best dual bound.
+    run_s : float
+        Wall time of ``run()`` alone, seconds.
+    nodes : int
+        Branch-and-bound nodes.
+    model_status : str
+        HiGHS's own model status text.
+    """
+
+    status: str
+    x: np.ndarray | None
+    objective: float | None
+    gap: float | None
+    bound: float | None
+    run_s: float
+    nodes: int
+    model_status: str
+
+
+def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS) -> _HighsCore:
+    """A HiGHS instance holding ``milp`` (one ``passModel`` call) with cosim's options."""
+    h = _HighsCore()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("random_seed", RANDOM_SEED)
+    h.setOptionValue("mip_rel_gap", MIP_REL_GAP)
+    h.setOptionValue("time_limit", float(time_limit_s))
+    for key, value in HEURISTICS.items():
+        h.setOptionValue(key, value)
+    if threads is not None:
+        # HiGHS fixes its thread pool at the first run() of the process; a different count
+        # later needs the pool rebuilt, or run() fails.
+        h.setOptionValue("threads", int(threads))
+        h.resetGlobalScheduler(True)
+    a = milp.a
+    # One call with the raw arrays (row-wise matrix, int32 integrality): the HighsLp route
+    # needs a Python object per column for the integrality.
+    status = h.passModel(
+        milp.columns, milp.rows, int(a.nnz), int(highspy.MatrixFormat.kRowwise.value),
+        int(highspy.ObjSense.kMinimize.value), float(milp.offset),
+        milp.cost, milp.col_lo, milp.col_hi, milp.row_lo, milp.row_hi,
+        a.indptr.astype(np.int32), a.indices.astype(np.int32), a.data.astype(float),
+        milp.integrality.astype(np.int32))
+    if status == highspy.HighsStatus.kError:
+        raise RuntimeError("HiGHS rejected the model (passModel failed)")
+    return h
+
+
+def set_start(h: _HighsCore, index: np.ndarray, value: np.ndarray) -> bool:
+    """Give HiGHS a (possibly partial) MIP start; unknown columns are left to HiGHS.
+
+    HiGHS fixes the given values and tries to complete them (a small sub-MIP); a start it
+    cannot complete is ignored. Returns whether HiGHS accepted the call.
+    """
+    idx = np.asarray(index, dtype=np.int32)
+    val = np.asarray(value, dtype=float)
+    return h.setSolution(int(idx.size), idx, val) != highspy.HighsStatus.kError
+
+
+def run(h: _HighsCore) -> Solution:
+    """Run HiGHS on a loaded model and read status, solution, objective and gap."""
+    t0 = time.perf_counter()
+    call = h.run()
+    run_s = time.perf_counter() - t0
+    ms = h.getModelStatus()
+    info = h.getInfo()
+    text = h.modelStatusToString(ms)
+    nodes = int(getattr(info, "mip_node_count", 0))
+    has_x = int(info.primal_solution_status) == 2  # kSolutionStatusFeasible
+    if call == highspy.HighsStatus.kError and not has_x:
+        raise RuntimeError(f"HiGHS failed: {text}")
+    if ms == _STATUS.kInfeasible:
+        return Solution("infeasible", None, None, None, None, run_s, nodes, text)
+    x = np.asarray(h.getSolution().col_value) if has_x else None
+    obj = float(info.objective_function_value) if has_x else None
+    gap = float(info.mip_gap) if has_x and np.isfinite(info.mip_gap) else None
+    bound = float(info.mip_dual_bound) if np.isfinite(info.mip_dual_bound) else None
+    if ms == _STATUS.kOptimal:
+        status = "optimal"
+    elif x is None:
+        status = "no_solution"
+    elif ms == _STATUS.kTimeLimit:
+        status = "time_limit"
+    else:
+        status = "feasible"
+    return Solution(status, x, obj, gap, bound, run_s, nodes, text)

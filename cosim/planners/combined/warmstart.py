@@ -1,0 +1,56 @@
+"""A MIP start from a decoupled plan.
+
+The decoupled path is sampled at the step times at cruise speed (the UAV's initial speed,
+within the speed limits): the step at which it reaches each of its targets becomes that
+visit binary. Only the visit binaries are given; HiGHS fixes them and completes the rest
+(zone faces, trajectories) with a small sub-MIP, and ignores a start it cannot complete.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cosim.planners.combined.model import Milp
+from cosim.planners.combined.problem import Problem
+from cosim.planners.plan import Plan
+
+
+def visit_start(milp: Milp, pb: Problem, plan: Plan) -> tuple[np.ndarray, np.ndarray] | None:
+    """(column indices, values) of the visit binaries for ``plan``, or None when it cannot map.
+
+    None when a target of ``plan`` is unknown here, a visit would fall after step Nt, or
+    the formulation needs more than one visit per target (a decoupled plan has one).
+    """
+    o = pb.options
+    if o.visits != 1:
+        return None
+    b_cols = milp.blocks["b"]
+    b_hi = milp.col_hi[b_cols]
+    val = np.zeros(b_cols.shape)
+    seen: set[str] = set()
+    for p, uid in enumerate(pb.uav_ids):
+        up = plan.uavs.get(uid)
+        if up is None or not up.targets:
+            continue
+        speed = float(np.hypot(*pb.v0_mps[p]))
+        if o.vmin_mps:
+            speed = max(speed, o.vmin_mps)
+        speed = min(speed, pb.vmax_poly_mps)
+        if speed <= 0.0:
+            return None
+        s_list = up.target_s_m if len(up.target_s_m) == len(up.targets) else (up.length_m,) * len(up.targets)
+        for tid, s_m in zip(up.targets, s_list):
+            if tid not in pb.target_ids or tid in seen:
+                return None
+            i = pb.target_ids.index(tid)
+            step = max(1, math.ceil(s_m / (speed * o.dt_s) - 1e-9))
+            allowed = np.flatnonzero(b_hi[i, p, step - 1:] > 0.5)
+            if allowed.size == 0:
+                return None
+            val[i, p, step - 1 + allowed[0]] = 1.0
+            seen.add(tid)
+    if len(seen) != pb.nw:
+        return None
+    return b_cols.ravel(), val.ravel()
