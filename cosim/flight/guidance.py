@@ -51,6 +51,9 @@ Vec2 = tuple[float, float]
 
 _TWO_PI = 2.0 * math.pi
 _HALF_PI = 0.5 * math.pi
+#: Standard gravity, m/s^2 (the bank of a coordinated turn; JSBSim's local value differs
+#: by 0.3 %, far below what the lead needs).
+G_MPS2 = 9.80665
 
 #: Default gains, tuned for the mav85 autopilot (course loop crossover 1.6 rad/s, bank loop
 #: 20 rad/s, 75 deg bank limit; ``aircraft/mav85/design_spec.yaml``) at 13.41 m/s with
@@ -169,6 +172,17 @@ def _orbit_correction(e_m: float, radius_m: float, k_orbit: float, chi_inf_rad: 
     return -chi_inf_rad * (2.0 / math.pi) * math.atan(k_orbit * e_m / radius_m)
 
 
+def _lead_rad(rate_rps: float, vg_mps: float, va_mps: float, lead_s: float) -> float:
+    """The course error a proportional course-to-bank loop needs to turn at ``rate_rps``.
+
+    That is the bank of the turn, ``atan(V_g * rate / g)``, over the loop's gain
+    ``V_a / (g * lead_s)``, where ``lead_s`` is the loop's time constant at airspeed ``V_a``
+    (in gentle turns the error is ``rate * lead_s``). Using ``V_g`` makes it the wind-aware
+    form: downwind the same bank gives less course rate, so more is needed.
+    """
+    return math.atan(vg_mps * rate_rps / G_MPS2) * G_MPS2 * lead_s / va_mps
+
+
 class PathFollower:
     """Follow a planned path with vector-field guidance.
 
@@ -203,6 +217,10 @@ class PathFollower:
         Progress smaller than this does not count, metres.
     miss_tol_m : float
         Passing a segment end farther than this from the path records an overshoot, metres.
+    home_m : float, optional
+        On the last line, this close to the end (along the path) the aircraft steers
+        straight at the end point, metres; 0 disables it. Default: twice the minimum turn
+        radius, the distance in which a turn-and-straighten fits.
 
     Raises
     ------
@@ -219,7 +237,7 @@ class PathFollower:
                  lead_s: float = LEAD_S, preview_s: float = PREVIEW_S,
                  preview_window_s: float = PREVIEW_WINDOW_S, stall_s: float | None = None,
                  stall_progress_m: float = STALL_PROGRESS_M,
-                 miss_tol_m: float = MISS_TOL_M) -> None:
+                 miss_tol_m: float = MISS_TOL_M, home_m: float | None = None) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not min_turn_radius_m > 0:
@@ -242,6 +260,7 @@ class PathFollower:
                         if stall_s is None else float(stall_s))
         self.stall_progress_m = float(stall_progress_m)
         self.miss_tol_m = float(miss_tol_m)
+        self.home_m = 2.0 * self.min_turn_radius_m if home_m is None else float(home_m)
         self._issues: list[GuidanceIssue] = []
         self._t_s = 0.0
         self._set_path(path, speeds_mps)
@@ -361,11 +380,17 @@ class PathFollower:
                                         along + vg * (self.preview_s + half))
                 rate = turn / (2.0 * half)
                 cap = vg / self.min_turn_radius_m
-                # The course loop's time constant grows with the groundspeed (the course
-                # rate a bank gives is g*tan(phi)/V_g): scale it from the airspeed it was
-                # tuned at. This, and ground course and groundspeed throughout, is the wind.
-                lead_s = self.lead_s * vg / self._airspeed_at(seg, s_local)
-                chi_c += lead_s * max(-cap, min(cap, rate))
+                rate = max(-cap, min(cap, rate))
+                chi_c += _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
+            if i == last and not seg.is_arc and seg.length_m - along < self.home_m:
+                # The end of the path is usually a target. Close to it, a line that has not
+                # been captured (a first leg that ignores the initial heading, say) would be
+                # passed beside the target: steer straight at the end instead, unless it is
+                # behind. On the line the two commands agree, so the switch is seamless.
+                ex, ey = seg.geometry.end_m
+                bearing = math.atan2(ex - x_m, ey - y_m)
+                if abs(wrap_pi(bearing - seg.course_rad)) < _HALF_PI:
+                    chi_c = bearing
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self._airspeed_at(seg, s_local), e,
                                seg.src_s0_m + seg.src_scale * s_local, seg.src_index(s_local),
@@ -523,9 +548,11 @@ class OrbitFollower:
             self._progress_rad += wrap_pi(o.direction * (th - self._theta_prev))
         self._theta_prev = th
         e = o.direction * (math.hypot(dx, dy) - o.radius_m)
-        a = th + o.direction * max(groundspeed_mps, 0.0) * self.lead_s / o.radius_m
-        chi_ref = _HALF_PI - a - o.direction * _HALF_PI
-        chi_c = chi_ref + _orbit_correction(e, o.radius_m, self.k_orbit, self.chi_inf_rad)
+        vg = max(groundspeed_mps, 0.0)
+        chi_c = (_HALF_PI - th - o.direction * _HALF_PI
+                 + _orbit_correction(e, o.radius_m, self.k_orbit, self.chi_inf_rad)
+                 + _lead_rad(-o.direction * vg / o.radius_m, vg, self.airspeed_mps,
+                             self.lead_s))
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self.airspeed_mps, e, self._progress_rad * o.radius_m, 0,
                                False)

@@ -1,11 +1,12 @@
 """A kinematic coordinated-turn aircraft for fast guidance tests (no JSBSim).
 
 Constant airspeed; a proportional course-hold loop commands bank
-``phi_c = atan(V * k_course * course_error / g)`` (so that, with the bank settled,
-``course_rate = k_course * course_error``), clipped at the bank limit; the bank follows its
-command with a first-order lag; the heading turns at ``g * tan(phi) / V`` and the ground
-velocity is the air velocity plus the wind. The course rate is therefore limited to
-``g * tan(bank_max) / V``. The loop closes on the *ground* course, as the guidance expects.
+``phi_c = (V * k_course / g) * course_error``, clipped at the bank limit, like the project's
+autopilot (B&M's course loop; in gentle turns ``course_rate = k_course * course_error``); the
+bank follows its command with a first-order lag; the heading turns at ``g * tan(phi) / V``
+and the ground velocity is the air velocity plus the wind. The course rate is therefore
+limited to ``g * tan(bank_max) / V``. The loop closes on the *ground* course, as the
+guidance expects.
 
 The default numbers mimic the mav85 and its autopilot design (``aircraft/mav85/
 design_spec.yaml``): 13.41 m/s, the autopilot's 75 deg bank limit (a 5.0 m circle at this
@@ -64,7 +65,7 @@ class KinematicUav:
             self.airspeed_mps = airspeed_cmd_mps
         v = self.airspeed_mps
         err = (course_cmd_rad - self.course_rad + math.pi) % (2 * math.pi) - math.pi
-        bank_cmd = math.atan(v * self.k_course_per_s * err / G_MPS2)
+        bank_cmd = v * self.k_course_per_s / G_MPS2 * err
         bank_cmd = max(-self.bank_max_rad, min(self.bank_max_rad, bank_cmd))
         # Exact first-order response over the step.
         self.bank_rad = bank_cmd + (self.bank_rad - bank_cmd) * math.exp(-dt_s / self.tau_bank_s)

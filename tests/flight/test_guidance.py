@@ -218,10 +218,10 @@ def test_polyline_with_corners_too_sharp_terminates_and_reports():
     # Every issue record is frozen.
     with pytest.raises(AttributeError):
         corners[0].kind = "x"  # type: ignore[misc]
-    # It swings wide of the 5 m fillets, but only by what the 6.5 m turns force (3.0 m
+    # It swings wide of the 5 m fillets, but only by what the 6.5 m turns force (2.4 m
     # measured from the input polyline's corners).
     line = stair.linestring()
-    assert max(line.distance(Point(p.x_m, p.y_m)) for p in track) < 3.5
+    assert max(line.distance(Point(p.x_m, p.y_m)) for p in track) < 3.0
 
 
 def test_hairpins_and_reversals_are_passed_and_reported():
@@ -339,9 +339,9 @@ def test_loiter_after_the_path():
         for _ in range(4):
             uav.step(cmd.course_cmd_rad, 0.005)
         radii.append(math.dist((uav.x_m, uav.y_m), orbit.center_m))
-    # Rolling into a minimum-radius circle without anticipation swings 1.6 m wide; it
-    # settles within 5 s (0.08 m measured).
-    assert max(abs(r - R_M) for r in radii) < 2.0
+    # Rolling into a minimum-radius circle from the end of the path (0.45 m measured), then
+    # settled within 5 s (0.04 m measured).
+    assert max(abs(r - R_M) for r in radii) < 1.0
     assert max(abs(r - R_M) for r in radii[5 * 200:]) < 0.2
     # Counter-clockwise and going round: 20 s at 13.41 m/s is about 6.6 turns.
     assert cmd.s_m == pytest.approx(20.0 * V_MPS, rel=0.05)
