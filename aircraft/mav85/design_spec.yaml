@@ -1,0 +1,23 @@
+# Design choices for the mav85 autopilot (inputs of python -m cosim.flight.design mav85).
+# These are engineering choices, not measurements; the margins they give are printed by the
+# design command and recorded in autopilot.yaml.
+rate_hz: 120            # >= 120 Hz: at 60 Hz turn radii of an 85 g aircraft were 6-15 % off
+cruise_mps: 13.41       # the thesis's cruise speed
+altitude_m: 350.0       # design altitude above sea level (300 m ground + 50 m)
+roll_rate_wc_rps: 60.0  # roll-rate loop; the open-loop roll mode is about 24 rad/s
+roll_wc_rps: 20.0       # bank loop
+beta_wc_rps: 3.0
+course_wc_rps: 1.6      # about 12x below the bank loop: a closer course loop limit-cycled
+course_zero_ratio: 6.0
+pitch_rate_wc_rps: 40.0
+pitch_wc_rps: 14.0
+alt_wc_rps: 1.5
+speed_wc_rps: 1.5
+pi_zero_ratio: 5.0
+max_bank_deg: 74.0      # never bank beyond this (the thesis flew 72-74 deg at load factor ~3)
+alpha_margin: 0.75      # trimmed turn angle of attack at most 75 % of the stall angle
+pitch_limit_deg: 25.0
+alt_err_limit_m: 5.0
+stall_alpha_rad: 0.2375 # (CLmax - CL0) / CLalpha of mav85.xml
+bank_rate_dps: 200.0    # roll-in no faster than this: the pitch loop must keep up
+max_yaw_kd: 0.3         # rad rudder per rad/s yaw rate: the search bound of the yaw damper
