@@ -21,7 +21,8 @@ from cosim.planners.decoupled.heading import turn_in
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
-from cosim.planners.decoupled.shorten import los_threat_ranges, shorten, tighten
+from cosim.planners.decoupled.shorten import los_threat_ranges, shorten
+from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
@@ -115,43 +116,78 @@ def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, go
     return g, cost, pts
 
 
+def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],
+                velocities_mps: list[tuple[float, float] | None] | None = None) -> list[Candidate]:
+    """Shorten, tighten, fillet and re-cost roadmap paths (``path_shrtng.m``).
+
+    ``velocities_mps`` (a UAV's initial velocity per path, or ``None``) adds a turn-in arc
+    when the ``turn_in`` option is set. The zone and threat tests of all paths are batched.
+    """
+    n = len(raws)
+    vels = velocities_mps if velocities_mps is not None else [None] * n
+    out: list[Candidate | None] = [None] * n
+    short: dict[int, np.ndarray] = {}
+    ranges: dict[int, np.ndarray] = {}
+    inf = float("inf")
+    for k, raw in enumerate(raws):
+        if len(raw) == 0:
+            out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
+            continue
+        pts, clear = shorten(raw, ctx.obst, ctx.opts.split_segments)
+        if not clear:
+            out[k] = Candidate(raw, roadmap_costs[k], pts, None, inf, inf,
+                               ("every roadmap path crosses an inflated no-fly zone",))
+            continue
+        short[k] = pts
+        ranges[k] = los_threat_ranges(raw, ctx.obst)
+    keys = [k for k in short if len(short[k]) > 2]
+    if ctx.opts.tighten and keys:
+        taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
+        short.update(zip(keys, taut))
+    built: dict[int, tuple[Path, np.ndarray, list[str]]] = {}
+    for k, pts in short.items():
+        notes: list[str] = []
+        lead = None
+        vel = vels[k]
+        if ctx.opts.turn_in and vel is not None and len(pts) >= 2:
+            ti = turn_in(pts, vel, ctx.opts.min_turn_radius_m, ctx.obst)
+            if ti is None:
+                notes.append("no turn-in from the initial course fits here; the path starts along "
+                             "its first leg")
+            else:
+                lead, pts = ti
+                notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
+                             f"from the initial course ({lead.length_m:.1f} m)")
+        path, fnotes, poly = fillet(pts, ctx.opts.min_turn_radius_m, ctx.obst)
+        notes.extend(fnotes)
+        if lead is not None:
+            path = Path((lead,) + path.segments)
+        built[k] = (path, poly, notes)
+    ks = list(built)
+    if ks:
+        lines = [built[k][0].linestring(arc_step_m=0.25) for k in ks]
+        legs_a = np.vstack([built[k][1][:-1] for k in ks] + [np.zeros((0, 2))])
+        legs_b = np.vstack([built[k][1][1:] for k in ks] + [np.zeros((0, 2))])
+        owner = np.concatenate([np.full(max(len(built[k][1]) - 1, 0), r) for r, k in enumerate(ks)] + [np.zeros(0)])
+        bad = ctx.obst.true.touched(np.array(lines, dtype=object))
+        leg_hit = ctx.obst.inflated.blocked(legs_a, legs_b)
+        bad[owner[leg_hit].astype(int)] = True
+        costs = path_costs([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty, lines)
+        for r, k in enumerate(ks):
+            path, poly, notes = built[k]
+            if bad[r]:
+                out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
+                                   tuple(notes + ["no fillet keeps this path out of the no-fly zones"]))
+            else:
+                out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, float(costs[r]),
+                                   tuple(notes))
+    return out  # type: ignore[return-value]
+
+
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,
            velocity_mps: tuple[float, float] | None = None) -> Candidate:
-    """Shorten, fillet and re-cost one roadmap path (``path_shrtng.m``).
-
-    ``velocity_mps`` (a UAV's initial velocity) adds a turn-in arc when the ``turn_in``
-    option is set.
-    """
-    if len(raw_m) == 0:
-        return Candidate(raw_m, float("inf"), raw_m, None, float("inf"), float("inf"),
-                         ("no roadmap path",))
-    short, clear = shorten(raw_m, ctx.obst, ctx.opts.split_segments)
-    notes: list[str] = []
-    if not clear:
-        return Candidate(raw_m, roadmap_cost, short, None, float("inf"), float("inf"),
-                         ("every roadmap path crosses an inflated no-fly zone",))
-    if ctx.opts.tighten and len(short) > 2:
-        short = tighten(short, ctx.obst, los_threat_ranges(raw_m, ctx.obst))
-    lead = None
-    if ctx.opts.turn_in and velocity_mps is not None and len(short) >= 2:
-        ti = turn_in(short, velocity_mps, ctx.opts.min_turn_radius_m, ctx.obst)
-        if ti is None:
-            notes.append("no turn-in from the initial course fits here; the path starts along "
-                         "its first leg")
-        else:
-            lead, short = ti
-            notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
-                         f"from the initial course ({lead.length_m:.1f} m)")
-    path, fnotes, poly = fillet(short, ctx.opts.min_turn_radius_m, ctx.obst)
-    notes.extend(fnotes)
-    if lead is not None:
-        path = Path((lead,) + path.segments)
-    legs_ok = len(poly) < 2 or not ctx.obst.inflated.blocked(poly[:-1], poly[1:]).any()
-    if not legs_ok or ctx.obst.true.touched(path.linestring(arc_step_m=0.25)).any():
-        return Candidate(raw_m, roadmap_cost, poly, None, float("inf"), float("inf"),
-                         tuple(notes + ["no fillet keeps this path out of the no-fly zones"]))
-    cost = float(path_costs([path], ctx.obst, ctx.opts.threat_penalty)[0])
-    return Candidate(raw_m, roadmap_cost, poly, path, path.length_m, cost, tuple(notes))
+    """One path through :func:`refine_many`."""
+    return refine_many(ctx, [raw_m], [roadmap_cost], [velocity_mps])[0]
 
 
 def roadmap_details(ctx: Context, graph: Graph) -> dict:

@@ -41,10 +41,15 @@ def edge_costs(a_m: np.ndarray, b_m: np.ndarray, obst: Obstacles, penalty: float
     return cost, length, nfz
 
 
-def path_costs(paths: list[Path], obst: Obstacles, penalty: float) -> np.ndarray:
-    """The updated cost of each path: its length plus Eq. 3's threat penalty."""
+def path_costs(paths: list[Path], obst: Obstacles, penalty: float,
+               lines: list | None = None) -> np.ndarray:
+    """The updated cost of each path: its length plus Eq. 3's threat penalty.
+
+    ``lines`` may give the paths as shapely lines already (arcs sampled).
+    """
     lengths = np.array([p.length_m for p in paths], dtype=float)
     if obst.threats.empty or not paths:
         return lengths
-    lines = np.array([p.linestring(arc_step_m=0.5) for p in paths], dtype=object)
-    return lengths + threat_penalty(obst, lines, penalty)
+    if lines is None:
+        lines = [p.linestring(arc_step_m=0.25) for p in paths]
+    return lengths + threat_penalty(obst, np.array(lines, dtype=object), penalty)

@@ -126,13 +126,28 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
     return Path(tuple(segs)), arcs, r
 
 
+def _arc_line(arc: Arc) -> shapely.LineString:
+    return shapely.linestrings(arc.sample(min(0.25, max(arc.length_m / 4, 1e-3))))
+
+
 def _arc_zone(arc: Arc | None, obst: Obstacles) -> int | None:
     """Index of a true zone the arc enters, or ``None``."""
     if arc is None or obst.true.empty:
         return None
-    line = shapely.linestrings(arc.sample(min(0.25, max(arc.length_m / 4, 1e-3))))
-    _, zone = obst.true.hits(np.array([line], dtype=object))
+    _, zone = obst.true.hits(np.array([_arc_line(arc)], dtype=object))
     return int(zone[0]) if len(zone) else None
+
+
+def _bad_arcs(arcs: list[Arc | None], obst: Obstacles) -> list[tuple[int, int]]:
+    """(corner, zone) for every arc that enters a true zone, tested in one call."""
+    idx = [j for j, a in enumerate(arcs) if a is not None]
+    if not idx or obst.true.empty:
+        return []
+    gi, zi = obst.true.hits(np.array([_arc_line(arcs[j]) for j in idx], dtype=object))  # type: ignore[arg-type]
+    first: dict[int, int] = {}
+    for g, z in zip(gi, zi):
+        first.setdefault(idx[int(g)], int(z))
+    return sorted(first.items())
 
 
 def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
@@ -161,7 +176,7 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
     radii = np.full(len(p) - 2, float(radius_m))
     path, arcs, used = build_path(p, radii)
     for _ in range(3 * len(radii) + 2):
-        bad = [(j, z) for j, a in enumerate(arcs) if (z := _arc_zone(a, obst)) is not None]
+        bad = _bad_arcs(arcs, obst)
         if not bad:
             break
         j, z = bad[0]

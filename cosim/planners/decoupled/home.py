@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.errors import NoPlanError
-from cosim.planners.decoupled.context import Candidate, Context, make_context, refine, roadmap_paths
+from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.path import Path
 from cosim.scenario.model import Scenario
@@ -24,7 +24,7 @@ def home_candidates(ctx: Context, starts_m: np.ndarray, home_m: np.ndarray) -> l
         return []
     terminals = np.vstack([np.asarray(home_m, dtype=float).reshape(1, 2), starts])
     _, cost, raws = roadmap_paths(ctx, terminals, np.array([0]), 1 + np.arange(len(starts)))
-    return [refine(ctx, raws[0][k][::-1], float(cost[0, k])) for k in range(len(starts))]
+    return refine_many(ctx, [raws[0][k][::-1] for k in range(len(starts))], [float(c) for c in cost[0]])
 
 
 def plan_home(scenario: Scenario, uav_id: str | None = None, *, position_m: tuple[float, float] | None = None,

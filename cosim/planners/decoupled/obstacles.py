@@ -23,6 +23,8 @@ from cosim.scenario.model import CIRCLE_QUAD_SEGS, CircleZone, Scenario, Threat,
 #: the chords of sampled arcs and rounding.
 TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
+#: Up to this many geometry-circle pairs are tested directly rather than through the tree.
+_DIRECT_PAIRS = 4096
 
 
 @dataclass(frozen=True)
@@ -62,18 +64,24 @@ class ZoneSet:
         """Pairs (geometry index, owner index) where a geometry touches a circle or polygon.
 
         ``radii_m`` replaces the circles' radii for this test (line of sight with shrunk
-        threat ranges).
+        threat ranges): shape (C,), or (G, C) for a radius per geometry and circle.
         """
         geoms = np.asarray(geoms, dtype=object).reshape(-1)
         radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
+        radii = np.broadcast_to(radii, (len(geoms), len(self.radii_m)))
         gi_all, oi_all = [], []
-        if len(radii) and len(geoms) and radii.max() > 0:
-            gi, ci = self._cache["ctree"].query(geoms, predicate="dwithin", distance=float(radii.max()))
-            if len(gi):
-                d = shapely.distance(geoms[gi], self._cache["points"][ci])
-                keep = d <= radii[ci]
-                gi_all.append(gi[keep])
-                oi_all.append(self.circle_owner[ci[keep]])
+        if len(self.radii_m) and len(geoms) and radii.max() > 0:
+            if radii.size <= _DIRECT_PAIRS:
+                # Few pairs: one vectorised dwithin over all of them beats a tree query.
+                m = shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii)
+                gi, ci = np.nonzero(m)
+            else:
+                gi, ci = self._cache["ctree"].query(geoms, predicate="dwithin", distance=float(radii.max()))
+                if len(gi):
+                    keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], radii[gi, ci])
+                    gi, ci = gi[keep], ci[keep]
+            gi_all.append(gi)
+            oi_all.append(self.circle_owner[ci])
         if len(self.polygons) and len(geoms):
             gi, pi = self._cache["ptree"].query(geoms)
             if len(gi):

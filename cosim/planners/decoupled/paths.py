@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csgraph
+from scipy.sparse import csgraph, csr_matrix
 
 #: Added to every edge so that zero-length edges (a UAV on a vertex) stay edges in csgraph.
 _EPS = 1e-9
@@ -27,14 +27,21 @@ class Graph:
     edges: np.ndarray
     cost: np.ndarray
 
-    def matrix(self) -> np.ndarray:
-        """Dense adjacency matrix (``inf`` = no edge); repeated edges keep the cheapest."""
+    def matrix(self) -> csr_matrix:
+        """Sparse adjacency (upper triangle; csgraph reads it undirected). Repeated edges keep
+        the cheapest, self-loops are dropped."""
         n = len(self.nodes_m)
-        m = np.full((n, n), np.inf)
-        i, j = self.edges[:, 0], self.edges[:, 1]
-        np.minimum.at(m, (i, j), self.cost + _EPS)
-        np.minimum.at(m, (j, i), self.cost + _EPS)
-        return m
+        i = np.minimum(self.edges[:, 0], self.edges[:, 1])
+        j = np.maximum(self.edges[:, 0], self.edges[:, 1])
+        keep = i != j
+        key = i[keep] * n + j[keep]
+        w = self.cost[keep] + _EPS
+        order = np.lexsort((w, key))
+        key, w = key[order], w[order]
+        first = np.ones(len(key), dtype=bool)
+        first[1:] = key[1:] != key[:-1]
+        key, w = key[first], w[first]
+        return csr_matrix((w, (key // n, key % n)), shape=(n, n))
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray

@@ -13,7 +13,7 @@ import numpy as np
 
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import assign_multi, assign_one_per_uav, make_slots
-from cosim.planners.decoupled.context import Candidate, make_context, refine, roadmap_paths
+from cosim.planners.decoupled.context import Candidate, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note
 from cosim.planners.decoupled.home import home_candidates
@@ -86,13 +86,10 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)
     graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
-    cands: dict[tuple[int, int], Candidate] = {}
-    for i in range(len(sources)):
-        for j in range(npt):
-            if i == nu + j:
-                continue
-            vel = uavs[i].velocity_mps if i < nu else None
-            cands[(i, j)] = refine(ctx, raws[i][j], float(rcost[i, j]), vel)
+    pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
+    refined = refine_many(ctx, [raws[i][j] for i, j in pairs], [float(rcost[i, j]) for i, j in pairs],
+                          [uavs[i].velocity_mps if i < nu else None for i, _ in pairs])
+    cands: dict[tuple[int, int], Candidate] = dict(zip(pairs, refined))
 
     cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
     speed = np.array([u.speed_mps for u in uavs], dtype=float)
