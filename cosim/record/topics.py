@@ -69,6 +69,43 @@ STATE_SCHEMA: dict[str, Any] = {
 }
 
 
+#: Decimals kept in ``/uav/<id>/state``: 0.1 mm, 1e-4 degree, 0.1 mm/s. The digits beyond
+#: are sensor-free simulation noise that only makes the log bigger (they do not compress).
+STATE_DECIMALS = 4
+
+_STATE_ORDER = STATE_EXTRA_FIELDS + STATE_FIELDS
+_STATE_TEMPLATE = ('{"timestamp":{"sec":%d,"nsec":%d},'
+                   + ",".join(f'"{name}":%s' for name in _STATE_ORDER) + "}")
+
+
+def _state_value(x: float, decimals: int) -> str:
+    x = float(x)
+    return repr(round(x, decimals)) if math.isfinite(x) else "null"
+
+
+def state_json(log_time_ns: int, values: tuple[float, ...]) -> bytes:
+    """The JSON of one ``/uav/<id>/state`` message.
+
+    Parameters
+    ----------
+    log_time_ns : int
+        The message's log time; also its ``timestamp``.
+    values : tuple of float
+        In the order ``STATE_EXTRA_FIELDS + STATE_FIELDS``; a value that is not finite is
+        written as ``null``, the others rounded to :data:`STATE_DECIMALS` (``t_s`` to ns).
+
+    Notes
+    -----
+    Formatted directly rather than through :func:`json.dumps`: this runs for every UAV at
+    every recorded step. ``repr`` of a finite float is valid JSON.
+    """
+    if len(values) != len(_STATE_ORDER):
+        raise ValueError(f"state_json wants {len(_STATE_ORDER)} values, got {len(values)}")
+    parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS) for v in values[1:]]
+    sec, nsec = divmod(log_time_ns, 1_000_000_000)
+    return (_STATE_TEMPLATE % (sec, nsec, *parts)).encode("ascii")
+
+
 def fix_topic(uav_id: str) -> str:
     """The LocationFix topic of one UAV."""
     return f"/uav/{uav_id}/fix"

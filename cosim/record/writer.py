@@ -143,6 +143,10 @@ class Recorder:
     ``failed``; call :meth:`close` first to store the summary.
     """
 
+    #: Chunk compression. Zstd: 2-3x smaller than none at about the same speed; a class
+    #: attribute, not an argument, so only a benchmark's subclass changes it.
+    _compression: MCAPCompression | None = MCAPCompression.Zstd
+
     def __init__(self, path: Path, *, scenario: Scenario, scenario_text: str,
                  pose_rate_hz: float = 20.0) -> None:
         self.pose_rate_hz = _check_rate(pose_rate_hz)
@@ -158,7 +162,7 @@ class Recorder:
         try:
             self._writer = foxglove.open_mcap(
                 self.path, allow_overwrite=False, context=self._ctx,
-                writer_options=MCAPWriteOptions(compression=MCAPCompression.Zstd))
+                writer_options=MCAPWriteOptions(compression=self._compression))
         except Exception as exc:  # the SDK raises plain exceptions for I/O failures
             raise RecordError(f"{self.path}: cannot create the log: {exc}") from exc
         self._closed = False
@@ -172,6 +176,9 @@ class Recorder:
         self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
         self._events = LogChannel(topics.EVENTS, context=self._ctx)
         self._per_uav: dict[str, tuple[LocationFixChannel, foxglove.Channel]] = {}
+        self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
+        self._tf_pending_ids: set[str] = set()
+        self._tf_pending_ns = topics.EPOCH_NS
         self._last_ns: dict[str, int] = {}
         self._last_flush_ns = topics.EPOCH_NS
         self._messages = 0
@@ -292,6 +299,11 @@ class Recorder:
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
         """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
 
+        The transforms of all UAVs recorded at the same time go into one ``/tf`` message
+        (as a ROS tf message would hold them): it is written when the time moves on, and by
+        :meth:`close`, so an interrupted run keeps its last step too. That is a sixth of the
+        messages and message-index entries of one message per UAV for a 6-UAV run.
+
         A pose that is not finite (a diverged flight model) cannot be placed: its transform
         and fix are left out (counted in the status metadata); the state is still written,
         with ``null`` for the values that are not finite.
@@ -304,38 +316,42 @@ class Recorder:
             raise RecordError(f"{self.path}: {key}: time goes backwards")
         self._last_ns[key] = ns
         fix_ch, state_ch = self._channels_of(uav_id)
+        if self._tf_pending and (ns != self._tf_pending_ns or uav_id in self._tf_pending_ids):
+            self._emit_tf()
         ts = timestamp(ns)
         pose = (s.x_m, s.y_m, s.altitude_m, s.roll_rad, s.pitch_rad, s.heading_rad)
         if all(math.isfinite(v) for v in pose):
             qx, qy, qz, qw = body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)
-            self._tf.log(FrameTransforms(transforms=[FrameTransform(
+            self._tf_pending.append(FrameTransform(
                 timestamp=ts, parent_frame_id=topics.WORLD_FRAME, child_frame_id=uav_id,
                 translation=Vector3(x=s.x_m, y=s.y_m, z=s.altitude_m),
-                rotation=Quaternion(x=qx, y=qy, z=qz, w=qw))]), log_time=ns)
+                rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
+            self._tf_pending_ids.add(uav_id)
+            self._tf_pending_ns = ns
             o = self._origin
             lat, lon, _ = local_to_geodetic(o.lat_deg, o.lon_deg, o.ground_m, s.x_m, s.y_m, s.altitude_m)
             fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
                                    altitude=o.ground_m + s.altitude_m,
                                    color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),
                        log_time=ns)
-            self._messages += 2
+            self._messages += 1
         else:
             self._nonfinite_poses += 1
-        f = topics.finite_or_none
-        state = {
-            "timestamp": {"sec": ts.sec, "nsec": ts.nsec},
-            "t_s": f(t_s), "x_m": f(s.x_m), "y_m": f(s.y_m),
-            "heading_deg": f(math.degrees(s.heading_rad) % 360.0),
-            "airspeed_mps": f(s.airspeed_mps), "altitude_m": f(s.altitude_m),
-            "bank_deg": f(s.bank_deg), "course_deg": f(s.course_deg),
-            "course_cmd_deg": f(s.course_cmd_deg), "xtrack_m": f(s.xtrack_m),
-            "throttle": f(s.throttle),
-        }
-        state_ch.log(topics.dumps(state).encode("utf-8"), log_time=ns)
+        state_ch.log(topics.state_json(ns, (
+            t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
+            s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
+            s.throttle)), log_time=ns)
         self._messages += 1
         if ns - self._last_flush_ns >= FLUSH_INTERVAL_S * 1e9:
             self._writer.flush()
             self._last_flush_ns = ns
+
+    def _emit_tf(self) -> None:
+        """Write the pending transforms (one time step) as one ``/tf`` message."""
+        pending, ns = self._tf_pending, self._tf_pending_ns
+        self._tf_pending, self._tf_pending_ids = [], set()
+        self._tf.log(FrameTransforms(transforms=pending), log_time=ns)
+        self._messages += 1
 
     def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
               subject: str = "") -> None:
@@ -408,6 +424,8 @@ class Recorder:
             _check_status(status)
 
     def _store_end(self, summary: Mapping[str, object] | None, status: str, reason: str) -> None:
+        if self._tf_pending:
+            self._emit_tf()
         end_ns = max(self._last_ns.values(), default=topics.EPOCH_NS)
         if summary is not None:
             data = topics.dumps(topics.json_safe(summary)).encode("utf-8")

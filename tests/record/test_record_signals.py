@@ -80,8 +80,12 @@ def test_sigterm_leaves_a_finished_file(tmp_path: Path) -> None:
     log = read_log(out)
     assert log.finished and not log.recovered
     assert log.status == "interrupted" and "signal 15" in log.reason
-    assert log.message_counts["/tf"] >= 2 * 401  # everything up to "ready" at least
-    assert log.message_counts["/tf"] == 2 * log.message_counts["/uav/uav1/fix"]
+    assert log.message_counts["/tf"] >= 401  # everything up to "ready" at least
+    # Nothing lost at the end either: the last step's transforms are written by close(). The
+    # signal lands anywhere in a step, so one topic may hold that last step and another not.
+    n_fix = log.message_counts["/uav/uav1/fix"]
+    assert abs(log.message_counts["/tf"] - n_fix) <= 1
+    assert abs(log.message_counts["/uav/uav2/fix"] - n_fix) <= 1
 
 
 def test_sigkill_leaves_a_recoverable_file(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:

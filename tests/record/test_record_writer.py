@@ -61,7 +61,7 @@ def test_schemas_counts_and_times(log_path: Path) -> None:
     assert log.status == "complete" and log.finished and not log.recovered
     assert {t: i.schema for t, i in log.topics.items()} == EXPECTED_SCHEMAS
     n = int(RUN_S * 20.0)
-    assert log.message_counts["/tf"] == 2 * n
+    assert log.message_counts["/tf"] == n  # one message per step, holding both UAVs
     assert log.message_counts["/uav/uav1/fix"] == n and log.message_counts["/uav/uav2/state"] == n
     assert log.message_counts["/scene"] == 2 and log.message_counts["/plan"] == 2
     assert log.message_counts["/events"] == 3 and log.message_counts["/uavs"] == 1
@@ -90,7 +90,8 @@ def test_every_message_decodes_and_its_timestamp_is_its_log_time(log_path: Path)
             assert set(topics.STATE_FIELDS) <= set(strict)
             assert strict["t_s"] == pytest.approx(topics.sim_seconds(m.log_time_ns))
         elif m.schema == "foxglove.FrameTransforms":
-            assert [_ns(tf.timestamp) for tf in msg.transforms] == [m.log_time_ns]
+            assert [_ns(tf.timestamp) for tf in msg.transforms] == [m.log_time_ns] * 2
+            assert [tf.child_frame_id for tf in msg.transforms] == ["uav1", "uav2"]
         elif m.schema == "foxglove.SceneUpdate":
             assert msg.entities, m.topic
             assert all(_ns(e.timestamp) == m.log_time_ns for e in msg.entities)
@@ -128,9 +129,8 @@ def test_pose_fix_and_state_values(log_path: Path, scenario) -> None:  # noqa: A
     ns = topics.time_ns(t_check)
     s = sample(t_check, 1)  # uav2 is the second UAV
     got = {m.topic: m.message for m in iter_messages(log_path)
-           if m.log_time_ns == ns and (m.topic in ("/uav/uav2/fix", "/uav/uav2/state")
-                                       or (m.topic == "/tf" and m.message.transforms[0].child_frame_id == "uav2"))}
-    tf = got["/tf"].transforms[0]
+           if m.log_time_ns == ns and m.topic in ("/tf", "/uav/uav2/fix", "/uav/uav2/state")}
+    (tf,) = [tf for tf in got["/tf"].transforms if tf.child_frame_id == "uav2"]
     assert tf.parent_frame_id == "world"
     assert (tf.translation.x, tf.translation.y, tf.translation.z) == pytest.approx((s.x_m, s.y_m, s.altitude_m))
     q = (tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w)
@@ -143,8 +143,11 @@ def test_pose_fix_and_state_values(log_path: Path, scenario) -> None:  # noqa: A
     assert (fix.latitude, fix.longitude) == pytest.approx((lat, lon), abs=1e-12)
     assert fix.altitude == pytest.approx(o.ground_m + s.altitude_m)
     st = got["/uav/uav2/state"]
-    assert st["xtrack_m"] == pytest.approx(s.xtrack_m) and st["airspeed_mps"] == pytest.approx(s.airspeed_mps)
-    assert st["bank_deg"] == pytest.approx(s.bank_deg) and st["altitude_m"] == pytest.approx(s.altitude_m)
+    d = 0.5 * 10.0 ** -topics.STATE_DECIMALS  # the state is rounded to STATE_DECIMALS
+    assert st["xtrack_m"] == pytest.approx(s.xtrack_m, abs=d) and st["airspeed_mps"] == pytest.approx(s.airspeed_mps, abs=d)
+    assert st["bank_deg"] == pytest.approx(s.bank_deg, abs=d) and st["altitude_m"] == pytest.approx(s.altitude_m, abs=d)
+    assert st["heading_deg"] == pytest.approx(math.degrees(s.heading_rad) % 360.0, abs=d)
+    assert st["throttle"] == pytest.approx(s.throttle, abs=d) and st["course_cmd_deg"] == pytest.approx(s.course_cmd_deg, abs=d)
 
 
 @pytest.mark.parametrize("heading_deg, pitch_deg, roll_deg, axis, want", [
@@ -255,7 +258,8 @@ def test_exception_in_with_leaves_a_finished_file(tmp_path: Path, scenario, exc,
     log = read_log(path)
     assert log.finished and log.status == status and log.summary is None
     assert exc.__name__ in log.reason
-    assert log.message_counts["/tf"] == 2 * 40  # everything up to the moment it stopped
+    assert log.message_counts["/tf"] == 40  # everything up to the moment it stopped
+    assert log.message_counts["/uav/uav2/state"] == 40
     assert log.scenario_text == SCENARIO_YAML
 
 
@@ -289,7 +293,7 @@ def test_time_must_not_go_backwards(tmp_path: Path, scenario) -> None:  # noqa: 
             rec.uav(1.0, "uav2", sample(1.0, 1))  # same time, another UAV: fine
             rec.uav(0.5, "uav1", sample(0.5, 0))
     log = read_log(path)
-    assert log.status == "failed" and log.message_counts["/tf"] == 2
+    assert log.status == "failed" and log.message_counts["/tf"] == 1  # the t = 1 s step, both UAVs
     with Recorder(tmp_path / "n.mcap", scenario=scenario, scenario_text="") as rec:
         for bad in (float("nan"), -1.0):
             with pytest.raises(RecordError, match="finite"):
