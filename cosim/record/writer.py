@@ -166,6 +166,16 @@ class Recorder:
         except Exception as exc:  # the SDK raises plain exceptions for I/O failures
             raise RecordError(f"{self.path}: cannot create the log: {exc}") from exc
         self._closed = False
+        try:
+            self._setup(scenario, scenario_text)
+        except BaseException:
+            # Whatever failed (or a Ctrl-C now), the file that was created is finished.
+            self._closed = True
+            self._writer.close()
+            raise
+
+    def _setup(self, scenario: Scenario, scenario_text: str) -> None:
+        """Channels, the run's metadata record, the scenario attachment and the UAV markers."""
         self._origin = scenario.origin
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
@@ -184,30 +194,25 @@ class Recorder:
         self._messages = 0
         self._nonfinite_poses = 0
         self._plans = 0
-        try:
-            self._writer.write_metadata(topics.META_RUN, {
-                "scenario": scenario.name,
-                "aircraft": scenario.aircraft,
-                "uavs": ",".join(self._uav_ids),
-                "pose_rate_hz": repr(self.pose_rate_hz),
-                "time_origin": topics.EPOCH_ISO,
-                "cosim_version": __version__,
-                "source": str(scenario.source) if scenario.source else "",
-            })
-            self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS,
-                                name=topics.ATTACH_SCENARIO, media_type="application/yaml",
-                                data=scenario_text.encode("utf-8"))
-            for uid in self._uav_ids:
-                self._channels_of(uid)
-            self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
-                           log_time=topics.EPOCH_NS)
-            self._messages += 1
-            self._last_ns[topics.UAVS] = topics.EPOCH_NS
-            self._uavs_drawn = self._uav_ids
-        except BaseException:
-            self._writer.close()
-            self._closed = True
-            raise
+        self._writer.write_metadata(topics.META_RUN, {
+            "scenario": scenario.name,
+            "aircraft": scenario.aircraft,
+            "uavs": ",".join(self._uav_ids),
+            "pose_rate_hz": repr(self.pose_rate_hz),
+            "time_origin": topics.EPOCH_ISO,
+            "cosim_version": __version__,
+            "source": str(scenario.source) if scenario.source else "",
+        })
+        self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS,
+                            name=topics.ATTACH_SCENARIO, media_type="application/yaml",
+                            data=scenario_text.encode("utf-8"))
+        for uid in self._uav_ids:
+            self._channels_of(uid)
+        self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
+                       log_time=topics.EPOCH_NS)
+        self._messages += 1
+        self._last_ns[topics.UAVS] = topics.EPOCH_NS
+        self._uavs_drawn = self._uav_ids
 
     # --- context manager ----------------------------------------------------------------
 
