@@ -68,6 +68,7 @@ NFZ_COLOR: RGBA = (0.85, 0.05, 0.25, 0.30)
 NFZ_EDGE: RGBA = (0.85, 0.05, 0.25, 1.0)
 FIELD_COLOR: RGBA = (0.80, 0.80, 0.80, 1.0)
 ROADMAP_COLOR: RGBA = (0.55, 0.65, 0.75, 0.6)
+BLOCKED_COLOR: RGBA = (0.85, 0.05, 0.25, 0.25)  # roadmap edges through a zone
 CANDIDATE_COLOR: RGBA = (0.75, 0.75, 0.75, 0.35)
 ZONES_USED_COLOR: RGBA = (0.90, 0.30, 0.90, 0.8)
 #: UAV colours (paths, arrows), in the scenario's UAV order.
@@ -276,12 +277,19 @@ def plan_update(plan: Plan, log_time_ns: int, altitude_m: float,
             uav=uid, targets=",".join(up.targets), length_m=f"{up.length_m:.3f}")))
 
     details = plan.details if isinstance(plan.details, Mapping) else {}
-    roadmap = _roadmap_segments(details.get("roadmap"))
-    if roadmap:
-        entities.append(_entity("roadmap", ts, lines=[_line(
-            [p for seg in roadmap for p in seg], 0.0, ROADMAP_COLOR,
-            kind=LinePrimitiveLineType.LineList, thickness_px=1.0)]))
-    candidates = _polylines(details.get("candidates"))
+    roadmap = details.get("roadmap")
+    free, blocked = _roadmap_segments(roadmap)
+    lines = [_line([p for seg in segs for p in seg], 0.0, rgba, kind=LinePrimitiveLineType.LineList,
+                   thickness_px=1.0) for segs, rgba in ((free, ROADMAP_COLOR), (blocked, BLOCKED_COLOR)) if segs]
+    if lines:
+        entities.append(_entity("roadmap", ts, lines=lines, metadata=_meta(
+            edges=len(free) + len(blocked), blocked=len(blocked))))
+    inflated = _rings(roadmap.get("inflated_zones")) if isinstance(roadmap, Mapping) else []
+    if inflated:
+        entities.append(_entity("inflated_zones", ts, lines=[
+            _line(r, 0.0, NFZ_EDGE, kind=LinePrimitiveLineType.LineLoop, thickness_px=1.0, alpha_scale=0.5)
+            for r in inflated]))
+    candidates = _candidate_lines(details.get("candidates"))
     if candidates:
         entities.append(_entity("candidates", ts, lines=[
             _line(c, 0.5 * altitude_m, CANDIDATE_COLOR, thickness_px=1.0) for c in candidates]))
@@ -351,14 +359,21 @@ def _polylines(obj: Any, depth: int = 0) -> list[np.ndarray]:
     return [p for item in items for p in _polylines(item, depth + 1)]
 
 
-def _roadmap_segments(obj: Any) -> list[tuple[tuple[float, float], tuple[float, float]]]:
-    """Edges of a roadmap given as vertices + index pairs, as point pairs, or as polylines."""
+Segment = tuple[tuple[float, float], tuple[float, float]]
+
+
+def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
+    """(free, blocked) edges of a roadmap.
+
+    Given as ``vertices`` + ``edges`` (index pairs; an index out of range, e.g. Voronoi's -1
+    for an infinite ridge, drops that edge) with an optional ``edge_blocked`` flag per edge,
+    as ``edges`` of point pairs, or as polylines.
+    """
     if obj is None:
-        return []
-    segs: list[tuple[tuple[float, float], tuple[float, float]]] = []
-    verts = edges = None
+        return [], []
+    verts = edges = flags = None
     if isinstance(obj, Mapping):
-        verts, edges = obj.get("vertices"), obj.get("edges")
+        verts, edges, flags = obj.get("vertices"), obj.get("edges"), obj.get("edge_blocked")
     if edges is not None:
         try:
             e = np.asarray(edges)
@@ -366,17 +381,45 @@ def _roadmap_segments(obj: Any) -> list[tuple[tuple[float, float], tuple[float, 
             e = None
         if e is not None and e.ndim == 2 and e.shape[1] == 2 and e.size and np.issubdtype(e.dtype, np.integer):
             v = _points(verts)
-            if v is not None and e.min() >= 0 and e.max() < len(v):
-                return [(tuple(v[a]), tuple(v[b])) for a, b in e]  # type: ignore[misc]
-            return []
+            if v is None:
+                return [], []
+            blocked_flags = (list(flags) if isinstance(flags, (list, tuple, np.ndarray))
+                             and len(flags) == len(e) else [False] * len(e))
+            free: list[Segment] = []
+            blocked: list[Segment] = []
+            for (a, b), is_blocked in zip(e, blocked_flags):
+                if 0 <= a < len(v) and 0 <= b < len(v):
+                    seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
+                    flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
+                    (blocked if flag else free).append(seg)
+            return free, blocked
         if e is not None and e.ndim == 3 and e.shape[1] == 2 and e.shape[2] >= 2:
             e = e.astype(float)
             return [((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
-                    for a, b in e if np.isfinite(a[:2]).all() and np.isfinite(b[:2]).all()]
+                    for a, b in e if np.isfinite(a[:2]).all() and np.isfinite(b[:2]).all()], []
         obj = edges
+    segs: list[Segment] = []
     for line in _polylines(obj):
         segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in zip(line, line[1:])]
-    return segs
+    return segs, []
+
+
+#: Keys of a candidate record holding its path, the one to draw first: the decoupled planner
+#: keeps each candidate's Dijkstra path, its shortened and its filleted version.
+_CANDIDATE_KEYS = ("filleted", "path", "waypoints", "shortened", "raw")
+
+
+def _candidate_lines(obj: Any) -> list[np.ndarray]:
+    """One polyline per candidate path: records as mappings (see :data:`_CANDIDATE_KEYS`),
+    or Paths / point arrays / mappings and lists of them."""
+    if isinstance(obj, (list, tuple)) and obj and all(isinstance(c, Mapping) for c in obj):
+        out = []
+        for c in obj:
+            key = next((k for k in _CANDIDATE_KEYS if c.get(k) is not None), None)
+            lines = _polylines(c[key]) if key else _polylines(c)
+            out += lines[:1] if key else lines
+        return out
+    return _polylines(obj)
 
 
 def _steps(obj: Any, uav_ids: list[str]) -> dict[str, np.ndarray]:

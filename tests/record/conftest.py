@@ -65,13 +65,23 @@ def make_plan(details: dict | None = None) -> Plan:
                         return_path=PlanPath.polyline([(30.0, 27.0), (0.0, 0.0)])),
         "uav2": UavPlan("uav2", ("targ2",), p2, p2.waypoints()),
     }
-    if details is None:
+    if details is None:  # the shapes the planners write (decoupled and combined keys)
         details = {
-            "roadmap": {"vertices": np.array([(0.0, 0.0), (10.0, 10.0), (20.0, 5.0), (30.0, 30.0)]),
-                        "edges": np.array([(0, 1), (1, 2), (1, 3)])},
-            "candidates": {"uav1": {"targ1": p1, "targ2": np.array([(20.5, 15.0), (10.0, 40.0)])}},
-            "steps": {"uav1": np.array([(20.5, 15.0), (25.0, 20.0), (30.0, 27.0)])},
-            "zones_used": [(17.0, 28.0, 21.0, 32.0), {"xmin_m": 40, "ymin_m": 5, "xmax_m": 45, "ymax_m": 20}],
+            "roadmap": {"vertices": [[0.0, 0.0], [10.0, 10.0], [20.0, 5.0], [30.0, 30.0]],
+                        "edges": [[0, 1], [1, 2], [1, 3], [2, -1]],  # -1: an infinite ridge
+                        "edge_blocked": [False, False, True, False],
+                        "inflated_zones": [[[15.5, 30.0], [19.0, 26.5], [22.5, 30.0], [19.0, 33.5]]]},
+            "candidates": [
+                {"from": "uav1", "to": "targ1", "raw": [[20.5, 15.0], [26.0, 22.0], [30.0, 27.0]],
+                 "shortened": [[20.5, 15.0], [30.0, 27.0]], "filleted": p1.waypoints().tolist(),
+                 "cost": 15.3, "notes": []},
+                {"from": "uav1", "to": "targ2", "raw": [[20.5, 15.0], [10.0, 40.0]],
+                 "shortened": [[20.5, 15.0], [10.0, 40.0]], "filleted": None, "cost": None,
+                 "notes": ["no fillet"]},
+            ],
+            "steps": {"uav1": [[20.5, 15.0], [25.0, 20.0], [30.0, 27.0]]},
+            "zones_used": [{"zone": "nfz1", "vertices_m": [[17.0, 28.0], [21.0, 28.0], [21.0, 32.0], [17.0, 32.0]]},
+                           {"zone": "ridge", "vertices_m": [[40.0, 5.0], [45.0, 5.0], [45.0, 20.0]]}],
         }
     return Plan("rec", "decoupled", "optimal", 0.0123, uavs, details=details)
 

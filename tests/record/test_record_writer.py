@@ -195,15 +195,43 @@ def test_uav_markers_follow_their_frames(log_path: Path) -> None:
 
 def test_plan_entities(log_path: Path) -> None:
     ents = {e.id: e for e in _last(log_path, "/plan").entities}
-    assert {"path:uav1", "path:uav2", "roadmap", "candidates", "steps:uav1", "zones_used"} == set(ents)
+    assert {"path:uav1", "path:uav2", "roadmap", "inflated_zones", "candidates", "steps:uav1",
+            "zones_used"} == set(ents)
     p1 = ents["path:uav1"]
     assert len(p1.lines) == 2  # the path and its return path
     pts = [(p.x, p.y) for p in p1.lines[0].points]
     assert pts[0] == pytest.approx((20.5, 15.0)) and pts[-1] == pytest.approx((30.0, 27.0))
     assert all(p.z == 50.0 for p in p1.lines[0].points)  # drawn at the flight altitude
-    assert len(ents["roadmap"].lines[0].points) == 6  # 3 edges as a line list
+    free, blocked = ents["roadmap"].lines  # the edge to vertex -1 is dropped
+    assert (len(free.points), len(blocked.points)) == (4, 2)
+    assert len(ents["inflated_zones"].lines) == 1
+    # One line per candidate: the filleted path, else the shortened one.
+    c1, c2 = ents["candidates"].lines
+    assert len(c1.points) == len(make_plan().uavs["uav1"].path.waypoints()) and len(c2.points) == 2
     assert len(ents["steps:uav1"].spheres) == 3
-    assert len(ents["zones_used"].lines) == 2
+    assert [len(r.points) for r in ents["zones_used"].lines] == [4, 3]
+
+
+def test_plan_details_in_other_shapes(tmp_path: Path, scenario) -> None:  # noqa: ANN001
+    import numpy as np
+    from shapely.geometry import box
+
+    plan = make_plan()
+    details = {
+        "roadmap": {"edges": np.array([[(0.0, 0.0), (5.0, 5.0)], [(5.0, 5.0), (9.0, 1.0)]])},
+        "candidates": {"uav1": {"targ1": plan.uavs["uav1"].path, "targ2": np.array([(0, 0), (3, 4)])}},
+        "steps": [np.array([(1.0, 1.0), (2.0, 2.0)]), np.array([(3.0, 3.0)])],  # in the plan's UAV order
+        "zones_used": [(17.0, 28.0, 21.0, 32.0), {"xmin_m": 40, "ymin_m": 5, "xmax_m": 45, "ymax_m": 20},
+                       box(0, 0, 1, 1)],
+    }
+    path = tmp_path / "shapes.mcap"
+    with Recorder(path, scenario=scenario, scenario_text="") as rec:
+        rec.plan(0.0, make_plan(details))
+    ents = {e.id: e for e in _last(path, "/plan").entities}
+    assert len(ents["roadmap"].lines[0].points) == 4
+    assert len(ents["candidates"].lines) == 2
+    assert (len(ents["steps:uav1"].spheres), len(ents["steps:uav2"].spheres)) == (2, 1)
+    assert [len(r.points) for r in ents["zones_used"].lines] == [4, 4, 5]
 
 
 @pytest.mark.parametrize("details", [
