@@ -68,6 +68,8 @@ def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
     scenario = plan.get("scenario") or log.scenario_name or "?"
     status = log.status + (f" ({log.reason})" if log.reason else "")
     lines = [f"{log.path}: {status}"]
+    if isinstance(s.get("error"), str) and s["error"] not in log.reason:
+        lines.append(f"  error     {s['error']}")
     head = f"  scenario  {scenario}"
     if plan:
         head += (f", {plan.get('planner', '?')} planner, plan {plan.get('status', '?')}, "

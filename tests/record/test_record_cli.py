@@ -68,6 +68,15 @@ def test_inspect_without_summary(run_cli, tmp_path: Path, scenario) -> None:  # 
     assert code == 0 and list(json.loads(out)) == ["log"]
 
 
+def test_inspect_shows_a_stored_error(run_cli, tmp_path: Path, scenario) -> None:  # noqa: ANN001
+    path = tmp_path / "failed.mcap"
+    with Recorder(path, scenario=scenario, scenario_text=SCENARIO_YAML) as rec:
+        record_run(rec, scenario, run_s=0.5)
+        rec.close({"status": "failed", "error": "TypeError: bad"}, status="failed")
+    code, out, _ = run_cli("inspect", path)
+    assert code == 0 and f"{path}: failed" in out and "error     TypeError: bad" in out
+
+
 def test_inspect_truncated_file(run_cli, log_path: Path, tmp_path: Path) -> None:  # noqa: ANN001
     data = log_path.read_bytes()
     tail, half = tmp_path / "tail.mcap", tmp_path / "half.mcap"
