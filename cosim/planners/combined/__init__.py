@@ -62,6 +62,9 @@ def _decoupled_plan(scenario: Scenario) -> tuple[Plan | None, str]:
         return plan_decoupled(scenario), ""
     except CosimError as exc:
         return None, f"decoupled planner gave no plan ({exc})"
+    except Exception as exc:  # noqa: BLE001 - the start only speeds HiGHS up; a failure
+        # of the other planner must not cost the user the combined plan.
+        return None, f"decoupled planner failed ({type(exc).__name__}: {exc})"
 
 
 def _zones_used(pb: Problem) -> list[dict[str, Any]]:

@@ -7,8 +7,8 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
 * Inter-sample avoidance (Richards & Turnbull): for every segment between consecutive steps
   both ends lie beyond the *same* face of every piece, so no straight segment cuts a zone.
   One binary per face and segment, as many as the thesis's per-point binaries.
-* Visits: ``tp[p] >= t b[i, p, t]`` per step (the thesis's ``sum_t t b`` adds the steps of
-  repeated visits, wrong for g = 3), visits of one target at distinct steps, and optionally
+* Visits: with g > 1, ``tp[p] >= t b[i, p, t]`` per step (the thesis's ``sum_t t b`` adds
+  the steps of repeated visits, wrong for g = 3; with g = 1 it is kept, being valid there), visits of one target at distinct steps, and optionally
   one target per UAV (parity with the decoupled allocation).
 * Objective (in steps, like the thesis): ``tbar + epsilon * sum_p tp + epsilon * sum_i w_i *
   mean visit step of i`` with ``w_i = value_i / mean value`` (a high-value target is served
@@ -33,6 +33,7 @@ import numpy as np
 
 from cosim.planners.combined.model import INF, bcast, Columns, Milp, Rows, assemble
 from cosim.planners.combined.problem import Problem, reach_table
+from cosim.planners.combined.reach import LP_REACH_MIN_STEPS, earliest_steps
 from cosim.planners.combined.rowlib import at_point, box_min, dynamics, outside_face, polygon_coefficients, \
     polygon_limit
 
@@ -70,6 +71,9 @@ def build_improved(pb: Problem) -> Milp:
     cols = Columns()
 
     b_hi = visit_upper_bounds(pb)
+    if nt >= LP_REACH_MIN_STEPS:
+        first_ok = earliest_steps(pb, b_hi)                                # (nw, nv)
+        b_hi = b_hi * (np.arange(1, nt + 1)[None, None, :] >= first_ok[:, :, None])
     steps_ok = b_hi.any(axis=1)
     first = np.where(steps_ok.any(axis=1), steps_ok.argmax(axis=1) + 1, nt)
     tbar_min = float(first.max()) if nw else 0.0
@@ -132,9 +136,15 @@ def build_improved(pb: Problem) -> Milp:
             link = np.stack((b, bcast(a[:, :, None], b.shape)), axis=-1).reshape(-1, 2)
             rows.add("one_target", link, np.array([1.0, -1.0]), -INF, 0.0)
             rows.add("one_target", a.T, 1.0, -INF, 1.0)
-    comp = np.stack((bcast(tp[None, :, None], b.shape), b), axis=-1).reshape(-1, 2)
-    coef = np.stack((np.ones(b.shape), -bcast(step_no, b.shape)), axis=-1).reshape(-1, 2)
-    rows.add("vehicle_completion_t", comp, coef, 0.0, INF)
+    if g == 1:
+        # One visit per target in all: sum_t b[i, p, t] <= 1, so the thesis's aggregated
+        # row is valid, implies the per-step rows and has the tighter LP relaxation.
+        vc = np.concatenate((bcast(tp[None, :, None], (nw, nv, 1)), b), axis=-1).reshape(nw * nv, nt + 1)
+        rows.add("vehicle_completion_t", vc, np.r_[1.0, -step_no], 0.0, INF)
+    else:
+        comp = np.stack((bcast(tp[None, :, None], b.shape), b), axis=-1).reshape(-1, 2)
+        coef = np.stack((np.ones(b.shape), -bcast(step_no, b.shape)), axis=-1).reshape(-1, 2)
+        rows.add("vehicle_completion_t", comp, coef, 0.0, INF)
     rows.add("mission_completion_t", np.column_stack((np.full(nv, tbar), tp)), np.array([1.0, -1.0]), 0.0, INF)
 
     groups = symmetric_groups(pb)

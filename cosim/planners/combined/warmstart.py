@@ -20,8 +20,8 @@ from cosim.planners.plan import Plan
 def visit_start(milp: Milp, pb: Problem, plan: Plan) -> tuple[np.ndarray, np.ndarray] | None:
     """(column indices, values) of the visit binaries for ``plan``, or None when it cannot map.
 
-    None when a target of ``plan`` is unknown here, a visit would fall after step Nt, or
-    the formulation needs more than one visit per target (a decoupled plan has one).
+    None when a target of ``plan`` is unknown here or cannot be given a step, or the
+    formulation needs more than one visit per target (a decoupled plan has one).
     """
     o = pb.options
     if o.visits != 1:
@@ -30,7 +30,11 @@ def visit_start(milp: Milp, pb: Problem, plan: Plan) -> tuple[np.ndarray, np.nda
     b_hi = milp.col_hi[b_cols]
     val = np.zeros(b_cols.shape)
     seen: set[str] = set()
-    for p, uid in enumerate(pb.uav_ids):
+    # UAVs with the shortest paths first, so a target given to several keeps its nearest one.
+    order = sorted(range(pb.nv), key=lambda q: plan.uavs[pb.uav_ids[q]].length_m
+                   if pb.uav_ids[q] in plan.uavs else np.inf)
+    for p in order:
+        uid = pb.uav_ids[p]
         up = plan.uavs.get(uid)
         if up is None or not up.targets:
             continue
@@ -41,15 +45,24 @@ def visit_start(milp: Milp, pb: Problem, plan: Plan) -> tuple[np.ndarray, np.nda
         if speed <= 0.0:
             return None
         s_list = up.target_s_m if len(up.target_s_m) == len(up.targets) else (up.length_m,) * len(up.targets)
+        earliest = 1
         for tid, s_m in zip(up.targets, s_list):
-            if tid not in pb.target_ids or tid in seen:
+            if tid not in pb.target_ids:
                 return None
+            if tid in seen:
+                continue  # the decoupled plan may send a spare UAV to a target too; one is enough
             i = pb.target_ids.index(tid)
-            step = max(1, math.ceil(s_m / (speed * o.dt_s) - 1e-9))
-            allowed = np.flatnonzero(b_hi[i, p, step - 1:] > 0.5)
+            step = max(earliest, math.ceil(s_m / (speed * o.dt_s) - 1e-9))
+            allowed = np.flatnonzero(b_hi[i, p] > 0.5) + 1
+            allowed = allowed[allowed >= earliest]
             if allowed.size == 0:
                 return None
-            val[i, p, step - 1 + allowed[0]] = 1.0
+            # The step the path reaches it at cruise speed, or the nearest step the model
+            # allows (a decoupled path longer than the horizon maps onto its last steps).
+            later = allowed[allowed >= step]
+            k = int(later[0]) if later.size else int(allowed[-1])
+            val[i, p, k - 1] = 1.0
+            earliest = k + 1
             seen.add(tid)
     if len(seen) != pb.nw:
         return None
