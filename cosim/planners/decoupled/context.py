@@ -21,7 +21,7 @@ from cosim.planners.decoupled.heading import turn_in
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
-from cosim.planners.decoupled.shorten import los_threat_ranges, shorten
+from cosim.planners.decoupled.shorten import shorten_many
 from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
@@ -132,14 +132,15 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     for k, raw in enumerate(raws):
         if len(raw) == 0:
             out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
-            continue
-        pts, clear = shorten(raw, ctx.obst, ctx.opts.split_segments)
+    todo = [k for k in range(n) if out[k] is None]
+    for k, (pts, clear, rng) in zip(todo, shorten_many([raws[k] for k in todo], ctx.obst,
+                                                        ctx.opts.split_segments)):
         if not clear:
-            out[k] = Candidate(raw, roadmap_costs[k], pts, None, inf, inf,
+            out[k] = Candidate(raws[k], roadmap_costs[k], pts, None, inf, inf,
                                ("every roadmap path crosses an inflated no-fly zone",))
             continue
         short[k] = pts
-        ranges[k] = los_threat_ranges(raw, ctx.obst)
+        ranges[k] = rng
     keys = [k for k in short if len(short[k]) > 2]
     if ctx.opts.tighten and keys:
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])

@@ -109,6 +109,69 @@ class ZoneSet:
         return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
 
 
+    def blocked_grouped(self, a_m: np.ndarray, b_m: np.ndarray, group: np.ndarray,
+                        regions: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
+        """Like :meth:`blocked`, for segments in groups whose region contains them.
+
+        Only the members touching a group's region (e.g. the convex hull of the points its
+        segments join) are tested against that group's segments, which keeps long, numerous
+        segments in a large field cheap.
+
+        Parameters
+        ----------
+        a_m, b_m : ndarray, shape (S, 2)
+        group : ndarray of int, shape (S,)
+            Region index of each segment.
+        regions : ndarray of shapely geometry, shape (G,)
+            Each must contain all segments of its group.
+        radii_m : ndarray, shape (C,) or (G, C), optional
+            Circle radii, per region if 2-D.
+        """
+        a = np.asarray(a_m, dtype=float).reshape(-1, 2)
+        b = np.asarray(b_m, dtype=float).reshape(-1, 2)
+        out = np.zeros(len(a), dtype=bool)
+        if len(a) == 0 or self.empty:
+            return out
+        group = np.asarray(group, dtype=int)
+        regions = np.asarray(regions, dtype=object).reshape(-1)
+        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
+        radii = np.broadcast_to(radii, (len(regions), len(self.radii_m)))
+        order = np.argsort(group, kind="stable")
+        counts = np.bincount(group, minlength=len(regions))
+        first = np.concatenate([[0], np.cumsum(counts)[:-1]])
+        found = []
+        if len(self.radii_m) and radii.max() > 0:
+            gi, ci = self._cache["ctree"].query(regions, predicate="dwithin", distance=float(radii.max()))
+            keep = shapely.dwithin(regions[gi], self._cache["points"][ci], radii[gi, ci])
+            found.append((True, gi[keep], ci[keep]))
+        if len(self.polygons):
+            gi, pi = self._cache["ptree"].query(regions, predicate="intersects")
+            found.append((False, gi, pi))
+        work = []
+        for circle, gi, mi in found:
+            if len(gi) == 0:
+                continue
+            n = counts[gi]
+            rep = np.repeat(np.arange(len(gi)), n)
+            offs = np.arange(len(rep)) - np.repeat(np.cumsum(n) - n, n)
+            work.append((circle, gi[rep], mi[rep], order[first[gi][rep] + offs]))
+        if not work:
+            return out
+        # Lines only for the segments that meet an obstacle's region.
+        need = np.unique(np.concatenate([w[3] for w in work]))
+        slot = np.full(len(a), -1)
+        slot[need] = np.arange(len(need))
+        lines = shapely.linestrings(np.stack([a[need], b[need]], axis=1))
+        for circle, g, mi, seg in work:
+            ln = lines[slot[seg]]
+            if circle:
+                hit = shapely.dwithin(ln, self._cache["points"][mi], radii[g, mi])
+            else:
+                hit = shapely.intersects(self.polygons[mi], ln)
+            out[seg[hit]] = True
+        return out
+
+
 def _zone_set(zones: tuple[Zone, ...], margins_m: list[float]) -> ZoneSet:
     ci, cc, cr, pi, pp = [], [], [], [], []
     for k, (z, m) in enumerate(zip(zones, margins_m)):

@@ -15,6 +15,10 @@ import shapely
 from cosim.planners.decoupled.obstacles import Obstacles
 
 
+#: Nodes tested per round when looking for the farthest visible one.
+LOS_CHUNK = 12
+
+
 def split_polyline(points_m: np.ndarray, parts: int) -> np.ndarray:
     """Every segment of ``points_m`` split into ``parts`` equal parts (end points kept)."""
     p = np.asarray(points_m, dtype=float).reshape(-1, 2)
@@ -45,43 +49,79 @@ def los_blocked(obst: Obstacles, a_m: np.ndarray, b_m: np.ndarray, threat_ranges
     return obst.los.blocked(a, b, obst.los_radii(threat_ranges_m))
 
 
-def shorten(raw_m: np.ndarray, obst: Obstacles, split_segments: int) -> tuple[np.ndarray, bool]:
-    """Shorten a roadmap path by line of sight.
+def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
+                 ) -> list[tuple[np.ndarray, bool, np.ndarray]]:
+    """Shorten roadmap paths by line of sight, all paths stepping together.
 
     Parameters
     ----------
-    raw_m : ndarray, shape (n, 2)
-        The roadmap path's nodes, start to goal, metres.
+    raws_m : list of ndarray, shape (n, 2)
+        Roadmap paths' nodes, start to goal, metres (each non-empty).
     obst : Obstacles
     split_segments : int
         Parts each edge is split into (the thesis: 10).
 
     Returns
     -------
-    points : ndarray, shape (m, 2)
-        The shortened polyline.
-    clear : bool
-        False if some step had no line of sight and had to follow the roadmap edge, which
-        then crosses an obstacle.
+    list of (points, clear, threat_ranges)
+        The shortened polyline; ``clear`` is False if some step had no line of sight and had
+        to follow the roadmap edge (which then crosses an obstacle); the threat ranges used
+        for line of sight (shrunk where the roadmap path crosses a range).
     """
-    raw = np.asarray(raw_m, dtype=float).reshape(-1, 2)
-    pts = split_polyline(raw, split_segments)
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
-    pts = pts[keep]
-    if len(pts) < 2:
-        return pts, True
-    ranges = los_threat_ranges(raw, obst)
-    out, a, clear = [0], 0, True
-    n = len(pts)
-    while a < n - 1:
-        cand = np.arange(n - 1, a, -1)
-        hit = los_blocked(obst, pts[a], pts[cand], ranges)
-        free = np.flatnonzero(~hit)
-        if len(free):
-            a = int(cand[free[0]])
-        else:
-            a += 1
-            clear = False
-        out.append(a)
-    return pts[out], clear
+    pts_l, ranges_l = [], []
+    for raw in raws_m:
+        raw = np.asarray(raw, dtype=float).reshape(-1, 2)
+        pts = split_polyline(raw, split_segments)
+        keep = np.ones(len(pts), dtype=bool)
+        keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
+        pts_l.append(pts[keep])
+        ranges_l.append(los_threat_ranges(raw, obst))
+    m = len(pts_l)
+    # Every line of sight joins two of a path's points: only obstacles touching their convex
+    # hull can block it.
+    lens = np.array([len(p) for p in pts_l], dtype=int)
+    hulls = (shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
+             if m else np.array([], dtype=object))
+    radii = np.array([obst.los_radii(r) for r in ranges_l], dtype=float).reshape(m, -1)
+    pos = np.zeros(m, dtype=int)
+    # The farthest visible node is looked for in chunks from the goal backwards: the first
+    # chunk with a visible node holds the farthest one, and most steps end in the first chunk.
+    hi = lens - 1
+    out: list[list[int]] = [[0] for _ in range(m)]
+    clear = np.ones(m, dtype=bool)
+    active = lens >= 2
+    while active.any():
+        idx = np.flatnonzero(active)
+        starts, ends, group, which = [], [], [], []
+        for c in idx:
+            later = np.arange(max(pos[c] + 1, hi[c] - LOS_CHUNK + 1), hi[c] + 1)
+            starts.append(np.broadcast_to(pts_l[c][pos[c]], (len(later), 2)))
+            ends.append(pts_l[c][later])
+            group.append(np.full(len(later), c))
+            which.append(later)
+        hit = obst.los.blocked_grouped(np.vstack(starts), np.vstack(ends), np.concatenate(group),
+                                       hulls, radii)
+        at = 0
+        for c, later in zip(idx, which):
+            free = later[~hit[at:at + len(later)]]
+            at += len(later)
+            if len(free):
+                pos[c] = int(free[-1])
+            elif later[0] > pos[c] + 1:
+                hi[c] = later[0] - 1
+                continue
+            else:
+                pos[c] += 1
+                clear[c] = False
+            out[c].append(int(pos[c]))
+            hi[c] = lens[c] - 1
+            if pos[c] >= lens[c] - 1:
+                active[c] = False
+    return [(pts_l[c][out[c]] if len(pts_l[c]) >= 2 else pts_l[c], bool(clear[c]), ranges_l[c])
+            for c in range(m)]
+
+
+def shorten(raw_m: np.ndarray, obst: Obstacles, split_segments: int) -> tuple[np.ndarray, bool]:
+    """One path through :func:`shorten_many`: the shortened polyline and ``clear``."""
+    pts, clear, _ = shorten_many([raw_m], obst, split_segments)[0]
+    return pts, clear

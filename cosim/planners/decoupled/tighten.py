@@ -14,6 +14,7 @@ path in one vectorised shapely call.
 from __future__ import annotations
 
 import numpy as np
+import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles
 
@@ -54,7 +55,10 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     An, Bn = np.broadcast_to(A, (m, n, 2)), np.broadcast_to(B, (m, n, 2))
     starts = np.concatenate([slide_a, An, An, pull], axis=1).reshape(-1, 2)
     ends = np.concatenate([Bn, slide_b, pull, Bn], axis=1).reshape(-1, 2)
-    hit = obst.los.blocked(starts, ends, np.repeat(radii, 4 * n, axis=0)).reshape(m, 4 * n)
+    # Every tried leg lies in the triangle a-v-b: only obstacles touching it can block.
+    hull = shapely.convex_hull(shapely.multipoints(np.stack([a, v, b], axis=1)))
+    hit = obst.los.blocked_grouped(starts, ends, np.repeat(np.arange(m), 4 * n), hull,
+                                   radii).reshape(m, 4 * n)
     ok = np.concatenate([~hit[:, :n], ~hit[:, n:2 * n], ~(hit[:, 2 * n:3 * n] | hit[:, 3 * n:])], axis=1)
     cand = np.concatenate([slide_a, slide_b, pull], axis=1)
     length = np.linalg.norm(cand - A, axis=2) + np.linalg.norm(B - cand, axis=2)
@@ -73,7 +77,11 @@ def _collinear(a: np.ndarray, c: np.ndarray, b: np.ndarray) -> bool:
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
                  sweeps: int = 6, tol_m: float = 1e-3) -> list[np.ndarray]:
     """Tighten every polyline (each with its own line-of-sight radii, see
-    :meth:`Obstacles.los_radii`); returns new arrays."""
+    :meth:`Obstacles.los_radii`); returns new arrays.
+
+    A path stops after ``sweeps`` passes or when a pass gains less than ``tol_m`` or 1e-5 of
+    its length.
+    """
     ps = [np.asarray(p, dtype=float).copy() for p in polylines]
     radii_all = np.array(los_radii, dtype=float).reshape(len(ps), -1)
     active = np.array([len(p) > 2 for p in ps], dtype=bool)
@@ -110,5 +118,6 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
                 else:
                     ps[c][j] = pt
             j += 1
-        active &= gained >= tol_m
+        length = np.array([np.linalg.norm(np.diff(p, axis=0), axis=1).sum() for p in ps])
+        active &= gained >= np.maximum(tol_m, 1e-5 * length)
     return ps
