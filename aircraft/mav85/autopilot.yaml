@@ -2,34 +2,36 @@ generated_by: python -m cosim.flight.design mav85
 note: generated from the model; do not edit by hand
 gains:
   roll_kp: 3.3328900029948816
-  roll_kd: 0.11943075391075432
-  course_kp: 2.2632046686775564
-  course_ki: 0.6035212449806817
-  beta_kp: 0.7033235433586176
-  beta_ki: 3.965028796606822
+  roll_kd: 0.11943075391075444
+  course_kp: 2.2632046686774996
+  course_ki: 0.6035212449806665
+  beta_kp: 0.7033235433586189
+  beta_ki: 3.96502879660683
   yaw_kd: -0.18884966970665665
-  pitch_kp: -2.3075433135407404
-  pitch_kd: -0.08381759923933102
-  alt_kp: 0.11390598139797495
-  alt_ki: 0.034171794419392484
-  speed_kp: 0.07155343396069887
-  speed_ki: 0.02146603018820966
+  pitch_kp: -2.307543313540741
+  pitch_kd: -0.08381759923933094
+  alt_kp: 0.11390598139797577
+  alt_ki: 0.03417179441939273
+  speed_kp: 0.07155343396069803
+  speed_ki: 0.02146603018820941
   bank_limit_rad: 1.2915436464758039
   pitch_limit_rad: 0.4363323129985824
   alt_err_limit_m: 5.0
   aileron_max_rad: 0.4363
   elevator_max_rad: 0.4363
   rudder_max_rad: 0.4363
-  elevator_trim_rad: 0.010146405390415955
-  throttle_trim: 0.47709621101118427
-  theta_trim_rad: 0.029859308306295823
-  alpha_trim_rad: 0.029859308306295823
-  elevator_turn_rad: -0.0997379152616309
-  throttle_turn: 0.025264641082668033
+  elevator_trim_rad: 0.01014640539041591
+  throttle_trim: 0.4770962110111847
+  theta_trim_rad: 0.029859308306295913
+  alpha_trim_rad: 0.029859308306295913
+  elevator_turn_rad: -0.09973791526163092
+  throttle_turn: 0.02526464108266635
   bank_rate_rps: 3.490658503988659
   alpha_limit_rad: 0.17812499999999998
-  alpha_kp: 1.9991276816674424
-  throttle_per_mps: 0.03553393654882597
+  alpha_kp: 1.9991276816674395
+  throttle_per_mps: 0.03553393654882595
+  elevator_per_mps: 0.0070988000894481205
+  theta_per_mps: -0.007098913247623024
   alpha_zero_lift_rad: -0.0165603237641273
   trim_airspeed_mps: 13.41
   rate_hz: 120.0
@@ -78,9 +80,9 @@ design:
       stable: true
     airspeed:
       gm_db: inf
-      pm_deg: 109.072
+      pm_deg: 109.073
       crossover_rps: 1.502
-      bandwidth_rps: 0.841
+      bandwidth_rps: 0.837
       stable: true
   trimmed_turns:
   - bank_deg: 10.0

@@ -1,7 +1,7 @@
 generated_by: python -m cosim.flight.envelope mav85
 note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 13.41
-min_speed_mps: 7.41
+min_speed_mps: 6.91
 max_speed_mps: 25.91
 bank_limit_deg: 74.0
 min_turn_radius_m: 5.048
@@ -93,237 +93,243 @@ turn_table:
   mean_bank_deg: 74.14
   held: true
 level_flight:
+- airspeed_mps: 6.41
+  altitude_dev_m: 0.0555
+  airspeed_err_mps: 0.291
+  alpha_max_rad: 0.1878
+  throttle: 0.2712
+  diverged: false
 - airspeed_mps: 6.91
-  altitude_dev_m: 0.8506
-  airspeed_err_mps: 0.0507
-  alpha_max_rad: 0.1804
-  throttle: 0.2725
+  altitude_dev_m: 0.0373
+  airspeed_err_mps: 0.0022
+  alpha_max_rad: 0.1752
+  throttle: 0.2752
   diverged: false
 - airspeed_mps: 7.41
-  altitude_dev_m: 0.6201
-  airspeed_err_mps: 0.0245
-  alpha_max_rad: 0.1495
-  throttle: 0.2854
+  altitude_dev_m: 0.0159
+  airspeed_err_mps: 0.0006
+  alpha_max_rad: 0.1459
+  throttle: 0.2865
   diverged: false
 - airspeed_mps: 7.91
-  altitude_dev_m: 0.4613
-  airspeed_err_mps: 0.0123
-  alpha_max_rad: 0.1259
-  throttle: 0.2988
+  altitude_dev_m: 0.0076
+  airspeed_err_mps: 0.0003
+  alpha_max_rad: 0.1233
+  throttle: 0.2992
   diverged: false
 - airspeed_mps: 8.41
-  altitude_dev_m: 0.3473
-  airspeed_err_mps: 0.0071
-  alpha_max_rad: 0.1074
-  throttle: 0.3126
+  altitude_dev_m: 0.0038
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.1055
+  throttle: 0.3127
   diverged: false
 - airspeed_mps: 8.91
-  altitude_dev_m: 0.2638
-  airspeed_err_mps: 0.004
-  alpha_max_rad: 0.0925
+  altitude_dev_m: 0.0021
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0912
   throttle: 0.3274
   diverged: false
 - airspeed_mps: 9.41
-  altitude_dev_m: 0.2015
-  airspeed_err_mps: 0.0026
-  alpha_max_rad: 0.0805
+  altitude_dev_m: 0.001
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0795
   throttle: 0.3424
   diverged: false
 - airspeed_mps: 9.91
-  altitude_dev_m: 0.1541
-  airspeed_err_mps: 0.0016
-  alpha_max_rad: 0.0709
+  altitude_dev_m: 0.0005
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0697
   throttle: 0.3582
   diverged: false
 - airspeed_mps: 10.41
-  altitude_dev_m: 0.117
-  airspeed_err_mps: 0.0011
-  alpha_max_rad: 0.0626
+  altitude_dev_m: 0.0002
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0614
   throttle: 0.3743
   diverged: false
 - airspeed_mps: 10.91
-  altitude_dev_m: 0.0874
-  airspeed_err_mps: 0.0009
-  alpha_max_rad: 0.0553
+  altitude_dev_m: 0.0001
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0542
   throttle: 0.3906
   diverged: false
 - airspeed_mps: 11.41
-  altitude_dev_m: 0.0634
-  airspeed_err_mps: 0.0007
-  alpha_max_rad: 0.0489
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0479
   throttle: 0.4073
   diverged: false
 - airspeed_mps: 11.91
-  altitude_dev_m: 0.0434
-  airspeed_err_mps: 0.0004
-  alpha_max_rad: 0.0433
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0425
   throttle: 0.4246
   diverged: false
 - airspeed_mps: 12.41
-  altitude_dev_m: 0.0267
-  airspeed_err_mps: 0.0003
-  alpha_max_rad: 0.0383
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0377
   throttle: 0.442
   diverged: false
 - airspeed_mps: 12.91
-  altitude_dev_m: 0.0124
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0338
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0335
   throttle: 0.4595
   diverged: false
 - airspeed_mps: 13.91
-  altitude_dev_m: 0.0107
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0283
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0266
   throttle: 0.4948
   diverged: false
 - airspeed_mps: 14.41
-  altitude_dev_m: 0.0202
-  airspeed_err_mps: 0.0003
-  alpha_max_rad: 0.0269
+  altitude_dev_m: 0.0
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0237
   throttle: 0.5128
   diverged: false
 - airspeed_mps: 14.91
-  altitude_dev_m: 0.0285
-  airspeed_err_mps: 0.0007
-  alpha_max_rad: 0.0257
+  altitude_dev_m: 0.0001
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0212
   throttle: 0.5312
   diverged: false
 - airspeed_mps: 15.41
-  altitude_dev_m: 0.036
-  airspeed_err_mps: 0.0011
-  alpha_max_rad: 0.0246
+  altitude_dev_m: 0.0001
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0189
   throttle: 0.5497
   diverged: false
 - airspeed_mps: 15.91
-  altitude_dev_m: 0.0427
-  airspeed_err_mps: 0.0015
-  alpha_max_rad: 0.0236
-  throttle: 0.5682
+  altitude_dev_m: 0.0002
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0169
+  throttle: 0.5683
   diverged: false
 - airspeed_mps: 16.41
-  altitude_dev_m: 0.0486
-  airspeed_err_mps: 0.0019
-  alpha_max_rad: 0.0227
-  throttle: 0.5869
+  altitude_dev_m: 0.0003
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.015
+  throttle: 0.587
   diverged: false
 - airspeed_mps: 16.91
-  altitude_dev_m: 0.0541
-  airspeed_err_mps: 0.0024
-  alpha_max_rad: 0.0218
+  altitude_dev_m: 0.0005
+  airspeed_err_mps: 0.0002
+  alpha_max_rad: 0.0134
   throttle: 0.6057
   diverged: false
 - airspeed_mps: 17.41
-  altitude_dev_m: 0.059
-  airspeed_err_mps: 0.0029
-  alpha_max_rad: 0.021
-  throttle: 0.6245
+  altitude_dev_m: 0.0006
+  airspeed_err_mps: 0.0002
+  alpha_max_rad: 0.012
+  throttle: 0.6246
   diverged: false
 - airspeed_mps: 17.91
-  altitude_dev_m: 0.0634
-  airspeed_err_mps: 0.0035
-  alpha_max_rad: 0.0202
-  throttle: 0.6435
+  altitude_dev_m: 0.0008
+  airspeed_err_mps: 0.0003
+  alpha_max_rad: 0.0106
+  throttle: 0.6436
   diverged: false
 - airspeed_mps: 18.41
-  altitude_dev_m: 0.0675
-  airspeed_err_mps: 0.0041
-  alpha_max_rad: 0.0195
-  throttle: 0.6625
+  altitude_dev_m: 0.001
+  airspeed_err_mps: 0.0004
+  alpha_max_rad: 0.0095
+  throttle: 0.6626
   diverged: false
 - airspeed_mps: 18.91
-  altitude_dev_m: 0.0712
-  airspeed_err_mps: 0.0047
-  alpha_max_rad: 0.0187
-  throttle: 0.6816
+  altitude_dev_m: 0.0012
+  airspeed_err_mps: 0.0004
+  alpha_max_rad: 0.0084
+  throttle: 0.6818
   diverged: false
 - airspeed_mps: 19.41
-  altitude_dev_m: 0.0746
-  airspeed_err_mps: 0.0054
-  alpha_max_rad: 0.018
-  throttle: 0.7009
+  altitude_dev_m: 0.0014
+  airspeed_err_mps: 0.0005
+  alpha_max_rad: 0.0074
+  throttle: 0.701
   diverged: false
 - airspeed_mps: 19.91
-  altitude_dev_m: 0.0778
-  airspeed_err_mps: 0.0061
-  alpha_max_rad: 0.0173
-  throttle: 0.7202
+  altitude_dev_m: 0.0016
+  airspeed_err_mps: 0.0006
+  alpha_max_rad: 0.0066
+  throttle: 0.7204
   diverged: false
 - airspeed_mps: 20.41
-  altitude_dev_m: 0.0807
-  airspeed_err_mps: 0.0069
-  alpha_max_rad: 0.0166
-  throttle: 0.7396
+  altitude_dev_m: 0.0019
+  airspeed_err_mps: 0.0007
+  alpha_max_rad: 0.0058
+  throttle: 0.7398
   diverged: false
 - airspeed_mps: 20.91
-  altitude_dev_m: 0.0834
-  airspeed_err_mps: 0.0077
-  alpha_max_rad: 0.016
-  throttle: 0.7591
+  altitude_dev_m: 0.0021
+  airspeed_err_mps: 0.0008
+  alpha_max_rad: 0.0051
+  throttle: 0.7594
   diverged: false
 - airspeed_mps: 21.41
-  altitude_dev_m: 0.0859
-  airspeed_err_mps: 0.0086
-  alpha_max_rad: 0.0153
-  throttle: 0.7787
+  altitude_dev_m: 0.0024
+  airspeed_err_mps: 0.0009
+  alpha_max_rad: 0.0045
+  throttle: 0.779
   diverged: false
 - airspeed_mps: 21.91
-  altitude_dev_m: 0.0882
-  airspeed_err_mps: 0.0095
-  alpha_max_rad: 0.0147
-  throttle: 0.7984
+  altitude_dev_m: 0.0027
+  airspeed_err_mps: 0.001
+  alpha_max_rad: 0.0039
+  throttle: 0.7987
   diverged: false
 - airspeed_mps: 22.41
-  altitude_dev_m: 0.0903
-  airspeed_err_mps: 0.0105
-  alpha_max_rad: 0.0141
-  throttle: 0.8182
+  altitude_dev_m: 0.003
+  airspeed_err_mps: 0.0012
+  alpha_max_rad: 0.0034
+  throttle: 0.8185
   diverged: false
 - airspeed_mps: 22.91
-  altitude_dev_m: 0.0923
-  airspeed_err_mps: 0.0118
-  alpha_max_rad: 0.0135
-  throttle: 0.8384
+  altitude_dev_m: 0.0032
+  airspeed_err_mps: 0.0014
+  alpha_max_rad: 0.0029
+  throttle: 0.8388
   diverged: false
 - airspeed_mps: 23.41
-  altitude_dev_m: 0.0941
-  airspeed_err_mps: 0.0131
-  alpha_max_rad: 0.0129
-  throttle: 0.8587
+  altitude_dev_m: 0.0035
+  airspeed_err_mps: 0.0015
+  alpha_max_rad: 0.0026
+  throttle: 0.8591
   diverged: false
 - airspeed_mps: 23.91
-  altitude_dev_m: 0.0959
-  airspeed_err_mps: 0.0145
-  alpha_max_rad: 0.0124
-  throttle: 0.8791
+  altitude_dev_m: 0.0039
+  airspeed_err_mps: 0.0017
+  alpha_max_rad: 0.0022
+  throttle: 0.8796
   diverged: false
 - airspeed_mps: 24.41
-  altitude_dev_m: 0.0975
-  airspeed_err_mps: 0.0158
-  alpha_max_rad: 0.0118
-  throttle: 0.8996
+  altitude_dev_m: 0.0042
+  airspeed_err_mps: 0.0019
+  alpha_max_rad: 0.0019
+  throttle: 0.9001
   diverged: false
 - airspeed_mps: 24.91
-  altitude_dev_m: 0.099
-  airspeed_err_mps: 0.0173
-  alpha_max_rad: 0.0113
-  throttle: 0.9202
+  altitude_dev_m: 0.0045
+  airspeed_err_mps: 0.0021
+  alpha_max_rad: 0.0016
+  throttle: 0.9208
   diverged: false
 - airspeed_mps: 25.41
-  altitude_dev_m: 0.1003
-  airspeed_err_mps: 0.0188
-  alpha_max_rad: 0.0108
-  throttle: 0.9409
+  altitude_dev_m: 0.0048
+  airspeed_err_mps: 0.0023
+  alpha_max_rad: 0.0014
+  throttle: 0.9415
   diverged: false
 - airspeed_mps: 25.91
-  altitude_dev_m: 0.1016
-  airspeed_err_mps: 0.0203
-  alpha_max_rad: 0.0103
-  throttle: 0.9617
+  altitude_dev_m: 0.0052
+  airspeed_err_mps: 0.0025
+  alpha_max_rad: 0.0012
+  throttle: 0.9623
   diverged: false
 - airspeed_mps: 26.41
-  altitude_dev_m: 0.1028
-  airspeed_err_mps: 0.0219
-  alpha_max_rad: 0.0098
-  throttle: 0.9825
+  altitude_dev_m: 0.0055
+  airspeed_err_mps: 0.0028
+  alpha_max_rad: 0.001
+  throttle: 0.9832
   diverged: false

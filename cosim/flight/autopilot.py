@@ -47,9 +47,11 @@ class Gains:
         d_a     = roll_kp*(phi_c - phi) - roll_kd*p
         d_r     = beta_kp*(-beta) + beta_ki*int(-beta) - yaw_kd*(r - g/V*sin(phi)*cos(theta))
                   (a yaw damper about the steady-turn yaw rate, under the sideslip PI)
-        theta_c = clip(theta_trim + alt_kp*e_h + alt_ki*int(e_h), +-pitch_limit_rad),
+        theta_c = clip(theta_trim + theta_per_mps*(V_c - trim_airspeed_mps)
+                       + alt_kp*e_h + alt_ki*int(e_h), +-pitch_limit_rad),
                   e_h clipped to +-alt_err_limit_m
-        d_e     = elevator_trim + elevator_turn*(1/cos(phi) - 1)
+        d_e     = elevator_trim + elevator_per_mps*(V_c - trim_airspeed_mps)
+                  + elevator_turn*(1/cos(phi) - 1)
                   + pitch_kp*(theta_c - theta) - pitch_kd*(q - g/V*sin(phi)*tan(phi))
                   + alpha_kp*max(0, alpha - alpha_limit_rad)      (stall protection)
         thr     = clip(throttle_trim + throttle_per_mps*(V_c - trim_airspeed_mps)
@@ -86,6 +88,8 @@ class Gains:
     alpha_limit_rad: float
     alpha_kp: float
     throttle_per_mps: float
+    elevator_per_mps: float
+    theta_per_mps: float
     alpha_zero_lift_rad: float
     trim_airspeed_mps: float
     rate_hz: float
@@ -227,7 +231,10 @@ def system_xml() -> str:
                                         "<product>" + _v(0.999) + _p("ap/pitch_limit_rad")
                                         + "</product>"))
     lon += _pid("ap/theta-pi-rad", "ap/alt-err-m", "ap/alt_kp", "ap/alt_ki", "ap/alt-windup")
+    dv = ("<difference>" + _p("ap/airspeed-cmd-mps") + _p("ap/trim_airspeed_mps")
+          + "</difference>")
     lon += _fn("ap/theta-cmd-rad", "<sum>" + _p("ap/theta_trim_rad") + _p("ap/theta-pi-rad")
+               + "<product>" + _p("ap/theta_per_mps") + dv + "</product>"
                + "</sum>", ("-ap/pitch_limit_rad", "ap/pitch_limit_rad"))
     lon += _fn("ap/q-ff-rad_sec",
                "<quotient><product>" + _p("accelerations/gravity-ft_sec2") + _v(M_PER_FT)
@@ -235,6 +242,7 @@ def system_xml() -> str:
                + "<max>" + _p("ap/airspeed-mps") + _v(1.0) + "</max></quotient>")
     lon += _fn("fcs/elevator-cmd-norm",
                "<quotient><sum>" + _p("ap/elevator_trim_rad")
+               + "<product>" + _p("ap/elevator_per_mps") + dv + "</product>"
                + "<product>" + _p("ap/elevator_turn_rad") + turn + "</product>"
                + "<product>" + _p("ap/pitch_kp") + "<difference>" + _p("ap/theta-cmd-rad")
                + _p("attitude/theta-rad") + "</difference></product>"

@@ -261,6 +261,7 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
             tp = trim(ev, spec.cruise_mps)
             lm = linearise(ev, tp)
             max_rad = dict(ev.max_rad)
+            has_rudder = ev.has_rudder
             turns = _turn_trims(ev, spec, tp)
             dv = 1.5
             slow = trim(ev, spec.cruise_mps - dv, guess=tp)
@@ -279,30 +280,39 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     loops["roll"] = loop_margins("roll", zoh(_ss(Al, ba, Kr)))
     Acl_r = Al - np.outer(ba, Kr)
 
-    # Yaw damper: d_r = -yaw_kd r, the gain that best damps the Dutch roll (roll loop
-    # closed); then the sideslip PI on top of it.
-    er = np.array([0.0, 0.0, 1.0, 0.0])
-    yaw_kd = _yaw_damper(Acl_r, br, er, spec.max_yaw_kd)
-    loops["yaw damper"] = loop_margins("yaw damper", zoh(_ss(Acl_r, br, yaw_kd * er)))
-    Acl_r = Acl_r - yaw_kd * np.outer(br, er)
-
-    # Sideslip beta = v/V to the rudder, PI on -beta, roll loop and yaw damper closed.
     Cb = np.array([1.0 / V, 0.0, 0.0, 0.0])
-    P_beta = _ss(Acl_r, br, Cb)
-    beta_kp, beta_ki = _resonant_pi(P_beta, spec.beta_wc_rps)
-    loops["sideslip"] = loop_margins("sideslip", ct.series(zoh(P_beta),
-                                                            _pi_d(beta_kp, beta_ki, dt)))
-
-    # Course chi = psi + beta with psi' = r, roll and sideslip loops closed; state
-    # [v, p, r, phi, z_beta, psi].
     n = 4
-    Acl = np.zeros((n + 2, n + 2))
-    Acl[:n, :n] = Acl_r - np.outer(br, beta_kp * Cb)
-    Acl[:n, n] = br * beta_ki
-    Acl[n, :n] = -Cb
-    Acl[n + 1, 2] = 1.0
-    Bphi = np.append(ba * roll_kp, [0.0, 0.0])
-    Cchi = np.append(Cb, [0.0, 1.0])
+    if has_rudder:
+        # Yaw damper: d_r = -yaw_kd r, the gain that best damps the Dutch roll (roll loop
+        # closed); then the sideslip PI on top of it.
+        er = np.array([0.0, 0.0, 1.0, 0.0])
+        yaw_kd = _yaw_damper(Acl_r, br, er, spec.max_yaw_kd)
+        loops["yaw damper"] = loop_margins("yaw damper", zoh(_ss(Acl_r, br, yaw_kd * er)))
+        Acl_r = Acl_r - yaw_kd * np.outer(br, er)
+        # Sideslip beta = v/V to the rudder, PI on -beta.
+        P_beta = _ss(Acl_r, br, Cb)
+        beta_kp, beta_ki = _resonant_pi(P_beta, spec.beta_wc_rps)
+        loops["sideslip"] = loop_margins("sideslip", ct.series(zoh(P_beta),
+                                                                _pi_d(beta_kp, beta_ki, dt)))
+        # Lateral state with the sideslip integrator z' = -beta: [v, p, r, phi, z].
+        Alat = np.zeros((n + 1, n + 1))
+        Alat[:n, :n] = Acl_r - np.outer(br, beta_kp * Cb)
+        Alat[:n, n] = br * beta_ki
+        Alat[n, :n] = -Cb
+    else:
+        # A flying wing: no rudder, so no yaw damper or sideslip loop.
+        yaw_kd = beta_kp = beta_ki = 0.0
+        Alat = Acl_r
+    # Course chi = psi + beta with psi' = r, the inner loops closed.
+    k = Alat.shape[0]
+    Acl = np.zeros((k + 1, k + 1))
+    Acl[:k, :k] = Alat
+    Acl[k, 2] = 1.0
+    Bphi = np.zeros(k + 1)
+    Bphi[:n] = ba * roll_kp
+    Cchi = np.zeros(k + 1)
+    Cchi[:n] = Cb
+    Cchi[k] = 1.0
     P_course = _ss(Acl, Bphi, Cchi)
     course_kp, course_ki = _gain_for_crossover(P_course, spec.course_wc_rps,
                                                spec.course_zero_ratio)
@@ -355,6 +365,8 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         # Stall protection: a nose-down elevator twice the moment of the excess incidence.
         alpha_kp=2.0 * abs(Ao[iq_, 1] * V / be[iq_]),
         throttle_per_mps=(fast.throttle - slow.throttle) / (2 * dv),
+        elevator_per_mps=(fast.elevator_rad - slow.elevator_rad) / (2 * dv),
+        theta_per_mps=(fast.theta_rad - slow.theta_rad) / (2 * dv),
         # Lift ~ V^2 (alpha - alpha_0): alpha_0 from the trims either side of cruise.
         alpha_zero_lift_rad=_zero_lift_alpha(slow, fast), trim_airspeed_mps=V,
         rate_hz=spec.rate_hz)

@@ -124,7 +124,7 @@ _ALT_M = 50.0
 _CMD_S = 0.05
 
 
-def fly_level(aircraft_dir: Path, gains, airspeed_mps: float, seconds: float = 15.0) -> dict:
+def fly_level(aircraft_dir: Path, gains, airspeed_mps: float, seconds: float = 25.0) -> dict:
     """Straight and level flight at ``airspeed_mps`` from a start at that speed.
 
     Returns altitude deviation over the last 10 s (m), the final airspeed error (m/s), the
@@ -265,8 +265,11 @@ def measure(aircraft_dir: Path) -> dict:
     level.sort(key=lambda r: r["airspeed_mps"])
 
     top = math.degrees(gains.bank_limit_rad)
-    banks = [b for b in (20, 30, 40, 50, 60) if b < top]
-    banks += [float(b) for b in np.arange(62.0, top + 1e-9, 2.0 if top - 62 > 8 else 1.0)]
+    # Every 10 degrees, then every 2 degrees above 60 (where the radius changes fast), and
+    # the design's bank limit itself.
+    banks = [float(b) for b in (20, 30, 40, 50, 60) if b < top]
+    banks += [float(b) for b in np.arange(62.0, top, 2.0)]
+    banks.append(round(top, 2))
     turns = [fly_turn(aircraft_dir, gains, math.radians(b)) for b in banks]
     held = [t for t in turns if t["held"]]
     if not held:

@@ -49,8 +49,8 @@ class LinearModel:
 
 def linearise(ev: Evaluator, tp: TrimPoint) -> LinearModel:
     """Central-difference Jacobians of the full nonlinear JSBSim model at ``tp``."""
-    x0 = np.append(turn_state(tp.airspeed_mps, tp.bank_rad, tp.alpha_rad, tp.turn_rate_rps),
-                   ev.h_sl_m)
+    x0 = np.append(turn_state(tp.airspeed_mps, tp.bank_rad, tp.alpha_rad, tp.turn_rate_rps,
+                              tp.beta_rad), ev.h_sl_m)
     u0 = np.array([tp.elevator_rad, tp.aileron_rad, tp.rudder_rad, tp.throttle])
     h0 = ev.h_sl_m
 

@@ -46,6 +46,8 @@ class TrimPoint:
         Body rates.
     residual : float
         Largest scaled residual left (accelerations / g and angular accelerations / 10).
+    beta_rad : float
+        Sideslip: zero where a rudder coordinates the turn, else what the turn needs.
     """
 
     airspeed_mps: float
@@ -61,6 +63,7 @@ class TrimPoint:
     q_rps: float
     r_rps: float
     residual: float
+    beta_rad: float = 0.0
 
 
 class Evaluator:
@@ -86,6 +89,7 @@ class Evaluator:
         self.max_rad = self._max_deflections()
         self._acc = [fdm.node(n) for n in ("udot_mps2", "vdot_mps2", "wdot_mps2",
                                            "pdot_rps2", "qdot_rps2", "rdot_rps2")]
+        self.has_rudder = self._rudder_effective()
 
     def __enter__(self) -> "Evaluator":
         return self
@@ -107,6 +111,13 @@ class Evaluator:
                 raise FlightError(f"{self.fdm.aircraft_dir}: {s} command 1 gives no deflection")
         self.fdm.run()
         return out
+
+    def _rudder_effective(self) -> bool:
+        """Whether the rudder moves the aircraft at all (a flying wing has none)."""
+        x = turn_state(15.0, 0.0, 0.05, 0.0)
+        u0 = np.array([0.0, 0.0, 0.0, 0.5])
+        d = self.derivatives(x, u0 + [0.0, 0.0, 0.1, 0.0]) - self.derivatives(x, u0)
+        return bool(np.max(np.abs(d[:6])) > 1e-6)
 
     def set_state(self, x: np.ndarray) -> None:
         """Set ``x = [u, v, w, p, q, r, phi, theta]`` (m/s, rad/s, rad) at heading 0."""
@@ -148,20 +159,30 @@ class Evaluator:
 
 
 def turn_state(airspeed_mps: float, bank_rad: float, alpha_rad: float,
-               turn_rate_rps: float) -> np.ndarray:
-    """Body state of a level turn at zero sideslip: ``[u, v, w, p, q, r, phi, theta]``."""
-    theta = math.atan(math.cos(bank_rad) * math.tan(alpha_rad))
-    u = airspeed_mps * math.cos(alpha_rad)
-    w = airspeed_mps * math.sin(alpha_rad)
+               turn_rate_rps: float, beta_rad: float = 0.0) -> np.ndarray:
+    """Body state of a level turn: ``[u, v, w, p, q, r, phi, theta]``.
+
+    Pitch makes the flight path horizontal (Beard & McLain eq. 5.16 with zero flight-path
+    angle): ``tan(theta) = b/a``, ``a = cos(alpha) cos(beta)``,
+    ``b = sin(phi) sin(beta) + cos(phi) sin(alpha) cos(beta)``.
+    """
+    a = math.cos(alpha_rad) * math.cos(beta_rad)
+    b = (math.sin(bank_rad) * math.sin(beta_rad)
+         + math.cos(bank_rad) * math.sin(alpha_rad) * math.cos(beta_rad))
+    theta = math.atan2(b, a)
+    u = airspeed_mps * a
+    v = airspeed_mps * math.sin(beta_rad)
+    w = airspeed_mps * math.sin(alpha_rad) * math.cos(beta_rad)
     p = -turn_rate_rps * math.sin(theta)
     q = turn_rate_rps * math.sin(bank_rad) * math.cos(theta)
     r = turn_rate_rps * math.cos(bank_rad) * math.cos(theta)
-    return np.array([u, 0.0, w, p, q, r, bank_rad, theta])
+    return np.array([u, v, w, p, q, r, bank_rad, theta])
 
 
 def trim(ev: Evaluator, airspeed_mps: float, bank_rad: float = 0.0,
          guess: TrimPoint | None = None) -> TrimPoint:
-    """Steady level coordinated turn at ``bank_rad`` (0: straight and level).
+    """Steady level turn at ``bank_rad`` (0: straight and level), coordinated (zero
+    sideslip) when the aircraft has a rudder.
 
     Raises
     ------
@@ -169,23 +190,27 @@ def trim(ev: Evaluator, airspeed_mps: float, bank_rad: float = 0.0,
         If no trim is found (residual above 1e-4 g).
     """
     g = ev.g_mps2
+    # Without a rudder the fourth unknown is the sideslip the turn needs, not the rudder.
+    rud = ev.has_rudder
     if guess is None:
         x0 = np.array([0.05, 0.0, 0.0, 0.0, 0.4, g * math.tan(bank_rad) / airspeed_mps])
     else:
         x0 = np.array([guess.alpha_rad, guess.elevator_rad, guess.aileron_rad,
-                       guess.rudder_rad, guess.throttle,
+                       guess.rudder_rad if rud else guess.beta_rad, guess.throttle,
                        g * math.tan(bank_rad) / airspeed_mps])
     scale = np.array([g, g, g, 10.0, 10.0, 10.0])
 
     def res(z: np.ndarray) -> np.ndarray:
-        a, de, da, dr, thr, psidot = z
-        ev.set_state(turn_state(airspeed_mps, bank_rad, a, psidot))
-        ev.set_controls(de, da, dr, thr)
+        a, de, da, dr_or_beta, thr, psidot = z
+        beta = 0.0 if rud else dr_or_beta
+        ev.set_state(turn_state(airspeed_mps, bank_rad, a, psidot, beta))
+        ev.set_controls(de, da, dr_or_beta if rud else 0.0, thr)
         return ev.accelerations() / scale
 
     m = ev.max_rad
-    lo = [-0.2, -m["elevator"], -m["aileron"], -m["rudder"], 0.0, -5.0]
-    hi = [0.4, m["elevator"], m["aileron"], m["rudder"], 1.0, 5.0]
+    r4 = m["rudder"] if rud else 0.5
+    lo = [-0.2, -m["elevator"], -m["aileron"], -r4, 0.0, -5.0]
+    hi = [0.4, m["elevator"], m["aileron"], r4, 1.0, 5.0]
     x0 = np.clip(x0, np.array(lo) + 1e-6, np.array(hi) - 1e-6)
     sol = least_squares(res, x0, bounds=(lo, hi), x_scale=[0.05, 0.05, 0.05, 0.05, 0.1, 0.5],
                         diff_step=1e-4, xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=400)
@@ -193,9 +218,10 @@ def trim(ev: Evaluator, airspeed_mps: float, bank_rad: float = 0.0,
     if worst > 1e-4:
         raise FlightError(f"{ev.fdm.aircraft_dir}: no trim at {airspeed_mps:.2f} m/s, bank "
                           f"{math.degrees(bank_rad):.1f} deg (residual {worst:.2g})")
-    a, de, da, dr, thr, psidot = (float(e) for e in sol.x)
-    x = turn_state(airspeed_mps, bank_rad, a, psidot)
+    a, de, da, z4, thr, psidot = (float(e) for e in sol.x)
+    dr, beta = (z4, 0.0) if rud else (0.0, z4)
+    x = turn_state(airspeed_mps, bank_rad, a, psidot, beta)
     return TrimPoint(airspeed_mps=airspeed_mps, bank_rad=bank_rad, alpha_rad=a,
                      theta_rad=float(x[7]), elevator_rad=de, aileron_rad=da, rudder_rad=dr,
                      throttle=thr, turn_rate_rps=psidot, p_rps=float(x[3]), q_rps=float(x[4]),
-                     r_rps=float(x[5]), residual=worst)
+                     r_rps=float(x[5]), residual=worst, beta_rad=beta)

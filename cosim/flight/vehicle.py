@@ -19,7 +19,9 @@ from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.trim import SETTLE_STEPS
 from cosim.flight.wind import Wind
-from cosim.geo import geodetic_to_local, local_to_geodetic
+from cosim.geo import _A as _WGS84_A
+from cosim.geo import _E2 as _WGS84_E2
+from cosim.geo import local_to_geodetic
 from cosim.scenario.model import Origin
 
 _TWO_PI = 2.0 * math.pi
@@ -72,6 +74,33 @@ class AircraftState:
     throttle: float
 
 
+class _LocalFrame:
+    """Geodetic (radians, m) -> local ENU (m): :func:`cosim.geo.geodetic_to_local` in plain
+    floats with the origin's terms precomputed, since the sim loop asks at every command."""
+
+    def __init__(self, origin: Origin) -> None:
+        lat0, lon0 = math.radians(origin.lat_deg), math.radians(origin.lon_deg)
+        self.x0, self.y0, self.z0 = self._ecef(lat0, lon0, origin.ground_m)
+        sl, cl, so, co = math.sin(lat0), math.cos(lat0), math.sin(lon0), math.cos(lon0)
+        self.e = (-so, co, 0.0)
+        self.n = (-sl * co, -sl * so, cl)
+        self.u = (cl * co, cl * so, sl)
+
+    @staticmethod
+    def _ecef(lat: float, lon: float, h: float) -> tuple[float, float, float]:
+        sl = math.sin(lat)
+        n = _WGS84_A / math.sqrt(1.0 - _WGS84_E2 * sl * sl)
+        c = (n + h) * math.cos(lat)
+        return c * math.cos(lon), c * math.sin(lon), (n * (1.0 - _WGS84_E2) + h) * sl
+
+    def local(self, lat_rad: float, lon_rad: float, h_m: float) -> tuple[float, float, float]:
+        x, y, z = self._ecef(lat_rad, lon_rad, h_m)
+        dx, dy, dz = x - self.x0, y - self.y0, z - self.z0
+        e, n, u = self.e, self.n, self.u
+        return (e[0] * dx + e[1] * dy, n[0] * dx + n[1] * dy + n[2] * dz,
+                u[0] * dx + u[1] * dy + u[2] * dz)
+
+
 class Vehicle:
     """A UAV in JSBSim with its autopilot engaged.
 
@@ -118,6 +147,7 @@ class Vehicle:
         self.dt_s = 1.0 / rate
         self.origin = origin
         self.wind = wind
+        self._frame = _LocalFrame(origin)
         self._fdm = fdm = JSBSimAdapter(aircraft_dir, self.dt_s)
         fdm.set_property("ap/enabled", 0.0)
         g = self.gains
@@ -138,7 +168,9 @@ class Vehicle:
                        airspeed_mps=airspeed_mps, alpha_rad=alpha, terrain_m=origin.ground_m)
         # Spin the propeller up at the trim throttle with the airframe held still, so the
         # release does not start with a sag in thrust.
-        fdm.set("elevator_cmd", g.elevator_trim_rad / g.elevator_max_rad)
+        dv = airspeed_mps - g.trim_airspeed_mps
+        fdm.set("elevator_cmd", (g.elevator_trim_rad + g.elevator_per_mps * dv)
+                / g.elevator_max_rad)
         fdm.set("throttle_cmd", _trim_throttle(g, airspeed_mps))
         fdm.freeze(True)
         for _ in range(SETTLE_STEPS):
@@ -236,16 +268,15 @@ class Vehicle:
 
     def state(self) -> AircraftState:
         """The current state (never NaN: :meth:`step` raises first)."""
-        o = self.origin
-        lat = math.degrees(self._lat())
-        lon = math.degrees(self._lon())
+        lat = self._lat()
+        lon = self._lon()
         h = self._h()
-        x, y, _ = geodetic_to_local(o.lat_deg, o.lon_deg, o.ground_m, lat, lon, h)
+        x, y, _ = self._frame.local(lat, lon, h)
         vn = self._vn.get()
         ve = self._ve.get()
         return AircraftState(
-            t_s=self._t() - self._t0, x_m=x, y_m=y, altitude_m=h - o.ground_m,
-            lat_deg=lat, lon_deg=lon, airspeed_mps=self._vt.get(),
+            t_s=self._t() - self._t0, x_m=x, y_m=y, altitude_m=h - self.origin.ground_m,
+            lat_deg=math.degrees(lat), lon_deg=math.degrees(lon), airspeed_mps=self._vt.get(),
             groundspeed_mps=math.hypot(vn, ve), vx_mps=ve, vy_mps=vn,
             course_rad=math.atan2(ve, vn) % _TWO_PI, heading_rad=self._psi() % _TWO_PI,
             bank_rad=self._phi(), pitch_rad=self._theta(), load_factor=self._nz(),
