@@ -4,6 +4,14 @@ The same loop (scene every 10 s, a plan at 0 s and a replan at 60 s, an event ev
 poses of every UAV at ``pose_rate_hz``) drives a :class:`~cosim.record.Recorder` and a
 :class:`~cosim.record.NullRecorder`; the difference is the recorder's own cost. The loop
 builds its samples identically in both, so that cost is what remains.
+
+The targets are ratios within this run, so the machine's speed does not decide them:
+
+* the writer backend: the recorder writes with the Foxglove SDK (Rust), chosen for speed;
+  the same pose messages written with the pure-Python ``mcap`` + ``mcap-protobuf-support``
+  writer must take at least a third longer (measured: over twice as long), or that choice
+  should be revisited;
+* compression: zstd chunks against uncompressed chunks of the same run.
 """
 
 from __future__ import annotations
@@ -24,10 +32,8 @@ N_UAVS = 6
 RUN_S = 120.0
 POSE_RATE_HZ = 20.0
 
-#: Targets. Recording must stay far below real time (at least 50x faster), so that it
-#: never decides the speed of a flight; and zstd chunks must at least halve the file against
-#: uncompressed chunks of the same run, or compression is not worth its place.
-MAX_RECORD_S_PER_SIM_S = 0.02
+#: Targets (see the module docstring): SDK / pure-Python writer time, zstd / no compression size.
+MAX_SDK_TIME_RATIO = 0.75
 MAX_ZSTD_SIZE_RATIO = 0.5
 
 
@@ -87,6 +93,92 @@ def _drive(rec: Recorder | NullRecorder, sc: Scenario, plan: Plan) -> int:
     return steps * len(sc.uavs)
 
 
+def _pose_frames(sc: Scenario) -> list[tuple[int, list[tuple]]]:
+    """Per step: (log time, per UAV (id, x, y, z, quaternion, lat, lon, alt, state JSON))."""
+    from cosim.geo import local_to_geodetic
+    from cosim.record import topics
+    from cosim.record.frames import body_to_enu_quaternion
+
+    o = sc.origin
+    frames = []
+    for i in range(int(RUN_S * POSE_RATE_HZ)):
+        t = i / POSE_RATE_HZ
+        ns = topics.time_ns(t)
+        rows = []
+        for k, u in enumerate(sc.uavs):
+            h = 0.2 * t + k
+            x, y, z = u.position_m[0] + math.sin(h), u.position_m[1] + 0.3 * t, 50.0
+            lat, lon, _ = local_to_geodetic(o.lat_deg, o.lon_deg, o.ground_m, x, y, z)
+            state = topics.state_json(ns, (t, x, y, math.degrees(h), 13.4, z, 5.7, 17.0, 17.0, 0.3, 0.6))
+            rows.append((u.id, x, y, z, body_to_enu_quaternion(0.1, 0.02, h), lat, lon, o.ground_m + z, state))
+        frames.append((ns, rows))
+    return frames
+
+
+def _write_sdk(path: Path, frames: list[tuple[int, list[tuple]]]) -> None:
+    import foxglove
+    from foxglove.channels import FrameTransformsChannel, LocationFixChannel
+    from foxglove.messages import FrameTransform, FrameTransforms, LocationFix, Quaternion, Vector3
+
+    from cosim.record import topics
+    from cosim.record.scene import timestamp
+
+    ctx = foxglove.Context()
+    with foxglove.open_mcap(path, context=ctx) as _:
+        tf = FrameTransformsChannel(topics.TF, context=ctx)
+        fix = {r[0]: LocationFixChannel(topics.fix_topic(r[0]), context=ctx) for r in frames[0][1]}
+        state = {r[0]: foxglove.Channel(topics.state_topic(r[0]), schema=topics.STATE_SCHEMA, context=ctx)
+                 for r in frames[0][1]}
+        for ns, rows in frames:
+            ts = timestamp(ns)
+            tf.log(FrameTransforms(transforms=[FrameTransform(
+                timestamp=ts, parent_frame_id="world", child_frame_id=r[0],
+                translation=Vector3(x=r[1], y=r[2], z=r[3]),
+                rotation=Quaternion(x=r[4][0], y=r[4][1], z=r[4][2], w=r[4][3])) for r in rows]), log_time=ns)
+            for r in rows:
+                fix[r[0]].log(LocationFix(timestamp=ts, frame_id=r[0], latitude=r[5], longitude=r[6],
+                                          altitude=r[7]), log_time=ns)
+                state[r[0]].log(r[8], log_time=ns)
+
+
+def _write_python(path: Path, frames: list[tuple[int, list[tuple]]]) -> None:
+    import json
+
+    from foxglove_schemas_protobuf.FrameTransforms_pb2 import FrameTransforms
+    from foxglove_schemas_protobuf.LocationFix_pb2 import LocationFix
+    from mcap.writer import CompressionType, Writer
+    from mcap_protobuf.schema import register_schema
+
+    from cosim.record import topics
+
+    with open(path, "wb") as f:
+        w = Writer(f, compression=CompressionType.ZSTD)
+        w.start()
+        tf_id = w.register_channel(topics.TF, "protobuf", register_schema(w, FrameTransforms))
+        fix_schema = register_schema(w, LocationFix)
+        state_schema = w.register_schema(topics.STATE_SCHEMA_NAME, "jsonschema",
+                                         json.dumps(topics.STATE_SCHEMA).encode())
+        ids = [r[0] for r in frames[0][1]]
+        fix = {u: w.register_channel(topics.fix_topic(u), "protobuf", fix_schema) for u in ids}
+        state = {u: w.register_channel(topics.state_topic(u), "json", state_schema) for u in ids}
+        for ns, rows in frames:
+            sec, nsec = divmod(ns, 1_000_000_000)
+            msg = FrameTransforms()
+            for r in rows:
+                t = msg.transforms.add()
+                t.timestamp.seconds, t.timestamp.nanos = sec, nsec
+                t.parent_frame_id, t.child_frame_id = "world", r[0]
+                t.translation.x, t.translation.y, t.translation.z = r[1], r[2], r[3]
+                t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w = r[4]
+            w.add_message(tf_id, log_time=ns, publish_time=ns, data=msg.SerializeToString())
+            for r in rows:
+                fx = LocationFix(frame_id=r[0], latitude=r[5], longitude=r[6], altitude=r[7])
+                fx.timestamp.seconds, fx.timestamp.nanos = sec, nsec
+                w.add_message(fix[r[0]], log_time=ns, publish_time=ns, data=fx.SerializeToString())
+                w.add_message(state[r[0]], log_time=ns, publish_time=ns, data=r[8])
+        w.finish()
+
+
 def run(quick: bool = False) -> dict[str, Any]:
     """Time recording against not recording; report messages/s and MB written."""
     sc, text = _scenario()
@@ -108,8 +200,23 @@ def run(quick: bool = False) -> dict[str, Any]:
         raw = Path(tmp) / "uncompressed.mcap"
         _drive(_Uncompressed(raw, scenario=sc, scenario_text=text, pose_rate_hz=POSE_RATE_HZ), sc, plan)
         raw_size = raw.stat().st_size
+        frames = _pose_frames(sc)
+        sdk_s, py_s = [], []
+        for r in range(repeats):
+            t0 = time.perf_counter()
+            _write_sdk(Path(tmp) / f"sdk{r}.mcap", frames)
+            sdk_s.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            _write_python(Path(tmp) / f"py{r}.mcap", frames)
+            py_s.append(time.perf_counter() - t0)
+        pose_messages = read_log(Path(tmp) / "py0.mcap").messages
+        if read_log(Path(tmp) / "sdk0.mcap").message_counts != read_log(Path(tmp) / "py0.mcap").message_counts:
+            raise RuntimeError("the two writers wrote different messages")  # the comparison would be void
     rec_med, null_med = statistics.median(rec_s), statistics.median(null_s)
     cost_s = max(rec_med - null_med, 1e-9)
+    sdk_med, py_med = statistics.median(sdk_s), statistics.median(py_s)
+    writer_ratio = sdk_med / py_med
+    ratio = size / raw_size
     row = {
         "case": f"{N_UAVS} UAVs, {RUN_S:g} s at {POSE_RATE_HZ:g} Hz",
         "repeats": repeats,
@@ -121,15 +228,22 @@ def run(quick: bool = False) -> dict[str, Any]:
         "messages_per_s": round(messages / cost_s),
         "us_per_pose": round(1e6 * cost_s / poses, 2),
         "bytes_per_pose": round(size / poses, 1),
+        "record_s_per_sim_s": round(rec_med / RUN_S, 5),
     }
-    per_sim_s = rec_med / RUN_S
-    ratio = size / raw_size
+    writers = {
+        "case": "pose messages only, prebuilt: SDK vs pure-Python mcap writer",
+        "messages": pose_messages,
+        "sdk_s": round(sdk_med, 4),
+        "python_s": round(py_med, 4),
+        "sdk_messages_per_s": round(pose_messages / sdk_med),
+        "python_messages_per_s": round(pose_messages / py_med),
+    }
     return {
         "name": "recorder",
-        "rows": [row],
+        "rows": [row, writers],
         "targets": [
-            {"what": "recording time / simulated time (6 UAVs, 20 Hz poses)", "value": per_sim_s,
-             "limit": MAX_RECORD_S_PER_SIM_S, "ok": per_sim_s < MAX_RECORD_S_PER_SIM_S},
+            {"what": "writer time, Foxglove SDK / pure-Python mcap (same messages)", "value": writer_ratio,
+             "limit": MAX_SDK_TIME_RATIO, "ok": writer_ratio < MAX_SDK_TIME_RATIO},
             {"what": "log size, zstd / uncompressed chunks (same run)", "value": ratio,
              "limit": MAX_ZSTD_SIZE_RATIO, "ok": ratio < MAX_ZSTD_SIZE_RATIO},
         ],
