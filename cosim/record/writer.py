@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import Mapping
+from typing import Any, Mapping
 
 import foxglove
 from foxglove.channels import (
@@ -55,6 +55,10 @@ LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLeve
 FLUSH_INTERVAL_S = 10.0
 
 _EMPTY: Mapping[str, str] = {}
+
+#: The state channel's schema as the SDK wants it (its name is the JSON schema's title).
+_STATE_SCHEMA = foxglove.Schema(name=topics.STATE_SCHEMA_NAME, encoding="jsonschema",
+                                data=topics.dumps(topics.STATE_SCHEMA).encode("utf-8"))
 
 
 @dataclass(frozen=True, slots=True)
@@ -185,7 +189,7 @@ class Recorder:
         self._plan = SceneUpdateChannel(topics.PLAN, context=self._ctx)
         self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
         self._events = LogChannel(topics.EVENTS, context=self._ctx)
-        self._per_uav: dict[str, tuple[LocationFixChannel, foxglove.Channel]] = {}
+        self._per_uav: dict[str, tuple[LocationFixChannel, Any]] = {}
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
         self._tf_pending_ns = topics.EPOCH_NS
@@ -246,14 +250,26 @@ class Recorder:
         self._last_ns[topic] = ns
         return ns
 
-    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, foxglove.Channel]:
+    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any]:
         ch = self._per_uav.get(uav_id)
         if ch is None:
             ch = (LocationFixChannel(topics.fix_topic(uav_id), context=self._ctx),
-                  foxglove.Channel(topics.state_topic(uav_id), schema=topics.STATE_SCHEMA,
-                                   context=self._ctx))
+                  self._json_channel(topics.state_topic(uav_id)))
             self._per_uav[uav_id] = ch
         return ch
+
+    def _json_channel(self, topic: str) -> Any:  # noqa: ANN401 - the SDK's channel classes
+        """A JSON channel of this recorder's context; its ``log`` takes bytes and ``log_time``.
+
+        ``foxglove.Channel`` keeps every channel it makes in a module-level registry for
+        ``foxglove.log``, which never looks at other contexts: a sweep making thousands of
+        recorders in one process would keep every one of them (about 10 kB per run). The
+        context's own factory makes the same channel without the registry.
+        """
+        create = getattr(self._ctx, "_create_channel", None)
+        if create is None:  # an SDK without it: the public class, registry and all
+            return foxglove.Channel(topic, schema=topics.STATE_SCHEMA, context=self._ctx).base
+        return create(topic, message_encoding="json", schema=_STATE_SCHEMA)
 
     # --- what the sim loop records ------------------------------------------------------
 

@@ -375,3 +375,16 @@ def test_null_recorder_has_the_same_api(tmp_path: Path, scenario) -> None:  # no
         record_run(rec, scenario, run_s=1.0)  # type: ignore[arg-type]
         rec.close({"a": 1})
     assert rec.closed and not (tmp_path / "null.mcap").exists()
+
+
+def test_recorders_leave_nothing_behind_in_the_sdk(tmp_path: Path, scenario) -> None:  # noqa: ANN001
+    import foxglove.channel
+
+    registry = getattr(foxglove.channel, "_channels_by_id", {})
+    before = len(registry)
+    for i in range(20):  # a sweep worker makes one recorder per run
+        with Recorder(tmp_path / f"{i}.mcap", scenario=scenario, scenario_text="") as rec:
+            rec.uav(0.0, "uav1", sample(0.0, 0))
+    assert len(registry) == before
+    state = read_log(tmp_path / "19.mcap").topics["/uav/uav1/state"]
+    assert (state.schema, state.encoding, state.messages) == ("cosim.UavState", "json", 1)
