@@ -391,14 +391,15 @@ class Recorder:
             ``end``...), stored as the Log's ``name`` so the Log panel can filter by it;
             ``cosim`` when empty.
         subject : str
-            The UAV, target or threat concerned; prefixed to the message as ``subject: ``.
+            The UAV, target or threat concerned; prefixed to the message as ``subject: ``
+            unless the text already names it.
         """
         self._check_open()
         lvl = LOG_LEVELS.get(level)
         if lvl is None:
             raise RecordError(f"event level must be one of {', '.join(LOG_LEVELS)}, got {level!r}")
         ns = self._stamp(topics.EVENTS, t_s)
-        message = f"{subject}: {text}" if subject else text
+        message = f"{subject}: {text}" if subject and subject not in text else text
         self._events.log(Log(timestamp=timestamp(ns), level=lvl, message=message,
                              name=kind or "cosim"), log_time=ns)
         self._messages += 1

@@ -388,3 +388,15 @@ def test_recorders_leave_nothing_behind_in_the_sdk(tmp_path: Path, scenario) -> 
     assert len(registry) == before
     state = read_log(tmp_path / "19.mcap").topics["/uav/uav1/state"]
     assert (state.schema, state.encoding, state.messages) == ("cosim.UavState", "json", 1)
+
+
+def test_event_fields(tmp_path: Path, scenario) -> None:  # noqa: ANN001
+    path = tmp_path / "ev.mcap"
+    with Recorder(path, scenario=scenario, scenario_text="") as rec:
+        rec.event(0.0, "classified", kind="target", subject="targ1", level="warning")
+        rec.event(1.0, "incursion uav2: entered nfz1", kind="incursion", subject="uav2", level="error")
+        rec.event(2.0, "plain")
+    logs = [m.message for m in iter_messages(path, ("/events",))]
+    assert [(g.name, g.message, g.level) for g in logs] == [
+        ("target", "targ1: classified", 3), ("incursion", "incursion uav2: entered nfz1", 4),
+        ("cosim", "plain", 2)]
