@@ -17,7 +17,7 @@ import numpy as np
 
 from cosim.errors import CosimError, NoPlanError
 from cosim.planners.combined import solve as _solve
-from cosim.planners.combined.decode import uav_plans
+from cosim.planners.combined.decode import uav_plans, visits
 from cosim.planners.combined.diagnose import explain_infeasible, precheck
 from cosim.planners.combined.improved import build_improved, visit_upper_bounds
 from cosim.planners.combined.model import Milp
@@ -143,6 +143,8 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     details.update({
         "formulation": o.formulation,
         "steps": {uid: steps[p].tolist() for p, uid in enumerate(pb.uav_ids)},
+        "visits": [(step, uid, tid) for p, uid in enumerate(pb.uav_ids)
+                   for step, tid in visits(milp, pb, sol.x)[p]],
         "model": {**milp.size(), "build_s": round(build_s, 6)},
         "zones_used": _zones_used(pb),
         "dt_s": o.dt_s,

@@ -10,9 +10,9 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
 * Visits: with g > 1, ``tp[p] >= t b[i, p, t]`` per step (the thesis's ``sum_t t b`` adds
   the steps of repeated visits, wrong for g = 3; with g = 1 it is kept, being valid there), visits of one target at distinct steps, and optionally
   one target per UAV (parity with the decoupled allocation).
-* Objective (in steps, like the thesis): ``tbar + epsilon * sum_p tp + epsilon * sum_i w_i *
-  mean visit step of i`` with ``w_i = value_i / mean value`` (a high-value target is served
-  earlier among equally short missions), ``+ threat_cost * sum pok * (steps inside a
+* Objective (in steps, like the thesis): ``tbar + epsilon * sum_p tp``, plus, when target
+  values differ, ``epsilon * sum_i w_i * mean visit step of i`` with ``w_i = value_i / mean
+  value`` (a high-value target is served earlier among equally short missions), ``+ threat_cost * sum pok * (steps inside a
   threat's range)``, ``+ tie_break * (1-norm path length) / (its largest possible value)``,
   so the distance term never exceeds ``tie_break`` and cannot buy a time step while
   ``tie_break < epsilon``: among the time-optimal plans it picks the shortest.
@@ -79,9 +79,13 @@ def build_improved(pb: Problem) -> Milp:
     tbar_min = float(first.max()) if nw else 0.0
     tp = cols.add("tp", (nv,), 0.0, nt, integer=True, cost=o.epsilon)
     tbar = cols.add("tbar", (), tbar_min, nt, integer=True, cost=1.0)
-    weights = pb.values / pb.values.mean() if nw and pb.values.mean() > 0 else np.ones(nw)
     step_no = np.arange(1, nt + 1, dtype=float)
-    b_cost = o.epsilon * weights[:, None, None] * step_no[None, None, :] / g
+    b_cost = 0.0
+    if nw and np.ptp(pb.values) > 0 and pb.values.mean() > 0:
+        # Values only matter where they differ; with equal values the term would repeat
+        # sum tp's information and only slow the proof.
+        weights = pb.values / pb.values.mean()
+        b_cost = o.epsilon * weights[:, None, None] * step_no[None, None, :] / g
     b = cols.add("b", (nw, nv, nt), 0.0, b_hi, binary=True, cost=b_cost)
 
     s_lo = np.concatenate((bx.pos_lo_m, bx.vel_lo_mps), axis=-1)

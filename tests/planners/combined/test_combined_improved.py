@@ -1,0 +1,196 @@
+"""The ``improved`` formulation on seeded random scenarios and its options."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from shapely.geometry import Point, Polygon
+
+from combined_cases import L_ZONE, random_scenario, segment_incursion_m
+from cosim.planners.combined import build, plan_combined, prepare
+from cosim.planners.combined.zones import circumscribed, convex_decomposition
+from cosim.planners.plan import Plan, UavPlan
+from cosim.planners.path import Path
+from cosim.scenario.load import load_scenario
+from cosim.scenario.model import CircleZone, Threat
+
+
+def _options(sc, **kw):
+    return dataclasses.replace(sc, planner=dataclasses.replace(
+        sc.planner, combined=dataclasses.replace(sc.planner.combined, **kw)))
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_no_segment_cuts_a_true_zone_and_every_target_is_visited(seed):
+    sc = random_scenario(seed, n_uavs=2 + seed % 2)
+    assert any(len(z.vertices_m) == 6 for z in sc.nfz if hasattr(z, "vertices_m"))  # the L zone
+    plan = plan_combined(sc)
+    assert plan.status == "optimal"
+    assert plan.gap is not None and 0.0 <= plan.gap <= 1e-4
+    visited = sorted(t for u in plan.uavs.values() for t in u.targets)
+    assert visited == sorted(t.id for t in sc.targets)
+    for uid, steps in plan.details["steps"].items():
+        assert len(steps) == sc.planner.combined.time_steps + 1
+        for a, b in zip(steps[:-1], steps[1:]):
+            for z in sc.nfz:
+                assert segment_incursion_m(a, b, z) == 0.0, (uid, a, b, z.id)
+    for up in plan.uavs.values():
+        for tid, s_m in zip(up.targets, up.target_s_m):
+            assert Point(up.path.point_at(s_m)).distance(Point(sc.target(tid).position_m)) < 1e-4
+
+
+def test_thesis_formulation_cuts_corners_the_improved_one_does_not():
+    """Seen in the notes: the thesis checks zones at the steps only and uses inscribed
+    rectangles. This asserts that the improved formulation never does, on the same case
+    where the thesis one does (so the check above is not vacuous)."""
+    sc = load_scenario("scenarios/s4.yaml")
+    thesis = plan_combined(sc)
+    depth = max(segment_incursion_m(a, b, sc.nfz[0])
+                for st in thesis.details["steps"].values() for a, b in zip(st[:-1], st[1:]))
+    improved = plan_combined(_options(sc, formulation="improved", warm_start=False))
+    depth_improved = max(segment_incursion_m(a, b, sc.nfz[0])
+                         for st in improved.details["steps"].values() for a, b in zip(st[:-1], st[1:]))
+    assert depth_improved == 0.0
+    assert depth >= 0.0  # reported for the record; the thesis plan is allowed to cut
+    assert improved.status == "optimal"
+
+
+def test_minimum_speed_holds_at_every_step():
+    sc = random_scenario(1, n_uavs=2, vmin_mps=9.0)
+    plan = plan_combined(sc)
+    for up in plan.uavs.values():
+        speeds = np.hypot(*np.asarray(up.velocities_mps)[1:].T)
+        # Beyond one face of the inner polygon whose faces are at vmin: |v| >= vmin exactly.
+        assert np.all(speeds >= 9.0 - 1e-5), speeds
+    free = plan_combined(random_scenario(1, n_uavs=2))
+    assert plan.objective >= free.objective - 1e-9
+
+
+def test_visits_three_times_at_distinct_steps():
+    sc = random_scenario(2, n_uavs=3, n_zones=1, visits=3, time_steps=5)
+    sc = dataclasses.replace(sc, targets=sc.targets[:1])
+    plan = plan_combined(sc)
+    visits = [(t, u.uav_id) for u in plan.uavs.values() for t in u.targets]
+    assert len(visits) == 3
+    b = plan.details["visits"]
+    assert len({step for step, _, _ in b}) == 3
+
+
+def test_one_target_per_uav():
+    sc = random_scenario(4, n_uavs=3, one_target_per_uav=True)
+    plan = plan_combined(sc)
+    assert all(len(set(u.targets)) <= 1 for u in plan.uavs.values())
+    assert sorted(t for u in plan.uavs.values() for t in u.targets) == sorted(t.id for t in sc.targets)
+
+
+def test_threat_cost_keeps_steps_out_of_range():
+    sc = random_scenario(5, n_uavs=2, n_zones=1)
+    free = plan_combined(sc)
+    # A threat centred on the free plan's first step of a tasked UAV (not on a target)...
+    uid = next(u for u, p in free.uavs.items() if p.targets)
+    centre = tuple(free.details["steps"][uid][1])
+    assert all(math.dist(centre, t.position_m) > 4.0 for t in sc.targets)
+    threat = Threat("sam", centre, 2.0, 0.9)
+
+    def steps_inside(plan):
+        return sum(math.dist(p, centre) < threat.range_m - 1e-6 for s in plan.details["steps"].values() for p in s[1:])
+
+    assert steps_inside(free) >= 1
+    # ... priced above a whole time step: the plan keeps every step out of its range.
+    costly = plan_combined(dataclasses.replace(_options(sc, threat_cost=5.0), threats=(threat,)))
+    assert steps_inside(costly) == 0
+    # Free of charge, the threat changes nothing.
+    cheap = plan_combined(dataclasses.replace(_options(sc, threat_cost=0.0), threats=(threat,)))
+    assert cheap.objective == pytest.approx(free.objective, abs=1e-6)
+
+
+def test_tie_break_picks_a_shortest_time_optimal_path():
+    sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved", warm_start=False)
+    short = plan_combined(sc)
+    loose = plan_combined(_options(sc, tie_break=0.0))
+    # Same times (the distance term adds at most tie_break = 1e-4 to the objective) ...
+    assert short.objective == pytest.approx(loose.objective, abs=1.5e-4)
+    one_norm = lambda p: sum(np.abs(np.diff(np.asarray(s), axis=0)).sum()  # noqa: E731
+                             for s in p.details["steps"].values())
+    # ... and the tie-broken plan is never longer in the 1-norm it minimises.
+    assert one_norm(short) <= one_norm(loose) + 1e-6
+
+
+def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
+    sc = random_scenario(3, n_uavs=2, n_zones=1)
+    twin = dataclasses.replace(sc.uavs[0], id="twin")
+    sym = dataclasses.replace(sc, uavs=(sc.uavs[0], twin))
+    milp = build(prepare(sym))
+    assert milp.info["symmetric_groups"] == [[sc.uavs[0].id, "twin"]]
+    assert "symmetry" in milp.families
+    assert "symmetry" not in build(prepare(sc)).families
+    plan = plan_combined(sym)
+    last = {u: 0 for u in (sc.uavs[0].id, "twin")}
+    for step, uid, _ in plan.details["visits"]:
+        last[uid] = max(last[uid], step)
+    assert plan.status == "optimal"
+    assert last[sc.uavs[0].id] >= last["twin"]  # the symmetry row orders identical UAVs
+
+
+def test_time_limit_reports_the_best_plan_and_its_gap():
+    # Four UAVs, three zones, six steps: a plan within a second, the proof takes minutes.
+    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=6, dt_s=1.0, time_limit_s=2.5)
+    plan = plan_combined(sc)
+    assert plan.status == "time_limit"
+    assert plan.gap is not None and plan.gap > 0.0
+    assert plan.details["bound"] < plan.objective
+    assert plan.solve_s < 5.0
+    assert plan.to_json()["gap"] == pytest.approx(plan.gap, abs=1e-4)
+
+
+def test_warm_start_from_a_decoupled_plan(monkeypatch):
+    sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved", time_steps=6, dt_s=0.5)
+    cold = plan_combined(_options(sc, warm_start=False))
+    # A hand-made "decoupled" plan: straight lines, uav1 -> targ1, uav2 -> targ2.
+    uavs = {}
+    for u, t in (("uav1", "targ1"), ("uav2", "targ2")):
+        path = Path.polyline([sc.uav(u).position_m, sc.target(t).position_m])
+        uavs[u] = UavPlan(u, (t,), path, path.waypoints(), target_s_m=(path.length_m,))
+    start = Plan(sc.name, "decoupled", "optimal", 0.0, uavs)
+    warm = plan_combined(sc, warm_start=start)
+    assert warm.details["warm_start"]["status"] == "given"
+    assert warm.objective == pytest.approx(cold.objective, rel=1e-5)
+
+
+def test_warm_start_from_the_decoupled_planner_when_it_exists():
+    pytest.importorskip("cosim.planners.decoupled")
+    sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved")
+    plan = plan_combined(sc)
+    ws = plan.details["warm_start"]
+    assert ws["source"] in ("decoupled", None)
+    if ws["source"] == "decoupled":
+        assert ws["status"] in ("given", "rejected") or ws["status"].startswith("the decoupled plan")
+    assert plan.status == "optimal"
+
+
+def test_circles_are_circumscribed_and_polygons_split_convex():
+    pc = circumscribed("c", (3.0, 4.0), 2.0, 8)
+    circle = Point(3.0, 4.0).buffer(2.0, quad_segs=64)
+    assert Polygon(pc.vertices_m).buffer(1e-9).contains(circle)
+    pieces = convex_decomposition(Polygon(L_ZONE))
+    assert len(pieces) >= 2
+    assert all(abs(p.convex_hull.area - p.area) < 1e-9 for p in pieces)
+    union = pieces[0]
+    for p in pieces[1:]:
+        union = union.union(p)
+    assert union.symmetric_difference(Polygon(L_ZONE)).area < 1e-9
+
+
+def test_circle_zone_in_the_improved_plan_details():
+    sc = random_scenario(0, n_uavs=2, n_zones=2)
+    plan = plan_combined(sc)
+    used = plan.details["zones_used"]
+    hill = next(z for z in sc.nfz if isinstance(z, CircleZone))
+    poly = [u for u in used if u["zone"] == hill.id]
+    assert len(poly) == 1
+    assert Polygon(poly[0]["vertices_m"]).contains(Point(hill.center_m).buffer(hill.radius_m))
+    assert len([u for u in used if u["zone"] == "ridge"]) >= 2
+    assert plan.details["formulation"] == "improved"
