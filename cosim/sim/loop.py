@@ -21,6 +21,7 @@ import math
 import time
 from typing import Protocol
 
+from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance import PathFollower
 from cosim.flight.vehicle import FlightDiverged, Vehicle
 from cosim.errors import NoPlanError
@@ -86,10 +87,14 @@ class CoSimulation:
 
     def _launch(self, plan: Plan) -> None:
         sc, opt = self.scenario, self.options
+        envelope = load_envelope(sc.aircraft_dir)
         for u in sc.uavs:
+            # The aircraft flies at its cruise speed whatever the scenario's initial speed
+            # (the thesis's UAVs fly at constant speed); the initial velocity gives the course.
             vehicle = Vehicle(sc.aircraft_dir, origin=sc.origin, position_m=u.position_m,
                               altitude_m=sc.altitude_m, course_rad=u.course_rad,
-                              airspeed_mps=None, rate_hz=opt.rate_hz, wind=opt.wind)
+                              airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=opt.wind,
+                              envelope=envelope)
             env = vehicle.envelope
             up = plan.uavs.get(u.id)
             path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)

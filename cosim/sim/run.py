@@ -31,26 +31,30 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     try:
         result = sim.run()
     except KeyboardInterrupt:
-        partial = _partial(sim, "interrupted", mcap)
-        recorder.event(sim.t_s, f"run interrupted at t = {sim.t_s:.2f} s", level="warning", kind="end")
-        recorder.close(partial, status="interrupted")
+        _finish(recorder, sim.t_s, _partial(sim, "interrupted", mcap), "interrupted",
+                f"interrupted at t = {sim.t_s:.2f} s")
         where = f"; the log up to then is in {mcap}" if mcap else ""
         raise RunInterrupted(f"interrupted at t = {sim.t_s:.2f} s{where}") from None
     except BaseException as exc:
         partial = _partial(sim, "failed", mcap) or {}
         partial["error"] = f"{exc.__class__.__name__}: {exc}"
-        recorder.event(sim.t_s, f"run failed: {exc}", level="error", kind="end")
-        recorder.close(partial, status="failed")
+        _finish(recorder, sim.t_s, partial, "failed", f"run failed: {exc}")
         if isinstance(exc, CosimError) or not isinstance(exc, Exception):
             raise
         where = f" (the log up to then is in {mcap})" if mcap else ""
         raise RunFailed(f"the run failed at t = {sim.t_s:.2f} s: {exc.__class__.__name__}: {exc}{where}") from exc
     result = replace(result, mcap=mcap)
-    summary = result.to_json()
-    recorder.event(sim.t_s, "end of run: " + ", ".join(f"{k} {v.status}" for k, v in result.uavs.items()),
-                   kind="end")
-    recorder.close(summary, status="complete")
+    _finish(recorder, sim.t_s, result.to_json(), "complete",
+            "end of run: " + ", ".join(f"{k} {v.status}" for k, v in result.uavs.items()))
     return result
+
+
+def _finish(recorder, t_s: float, summary: dict | None, status: str, text: str) -> None:  # noqa: ANN001
+    """Log the end of the run and close the file, even if logging the end fails."""
+    try:
+        recorder.event(t_s, text, level="info" if status == "complete" else "warning", kind="end")
+    finally:
+        recorder.close(summary, status=status, reason="" if status == "complete" else text)
 
 
 def _partial(sim: CoSimulation, status: str, mcap: str | None) -> dict | None:
