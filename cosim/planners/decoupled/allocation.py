@@ -18,6 +18,8 @@ the lowest-valued ones are hidden until a visible one is done.
 from __future__ import annotations
 
 import itertools
+import os
+import sys
 from dataclasses import dataclass
 
 import highspy
@@ -158,6 +160,26 @@ def best_sequences(first: np.ndarray, legs: np.ndarray, max_tasks: int
     return order, cost
 
 
+def _quiet_highs() -> highspy.Highs:
+    """A HiGHS instance with logging off.
+
+    HiGHS writes its banner to the process's standard output when the first instance is
+    built, before any option can be set; ``--json`` output must stay clean, so that one
+    construction runs with file descriptor 1 pointed at the null device.
+    """
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            h = highspy.Highs()
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+    h.setOptionValue("output_flag", False)
+    return h
+
+
 def _solve_milp(c: np.ndarray, a_rows: list[np.ndarray], a_cols: list[np.ndarray], a_vals: list[np.ndarray],
                 row_lo: np.ndarray, row_hi: np.ndarray, integer: np.ndarray, col_hi: np.ndarray) -> np.ndarray:
     """Solve min c x subject to row bounds, with the matrix given as COO parts (HiGHS)."""
@@ -182,8 +204,7 @@ def _solve_milp(c: np.ndarray, a_rows: list[np.ndarray], a_cols: list[np.ndarray
     lp.a_matrix_.value_ = vals.astype(float)
     lp.integrality_ = [highspy.HighsVarType.kInteger if b else highspy.HighsVarType.kContinuous
                        for b in integer]
-    h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
+    h = _quiet_highs()
     h.passModel(lp)
     h.run()
     status = h.getModelStatus()

@@ -68,6 +68,8 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
         to follow the roadmap edge (which then crosses an obstacle); the threat ranges used
         for line of sight (shrunk where the roadmap path crosses a range).
     """
+    if not raws_m:
+        return []
     pts_l, ranges_l = [], []
     for raw in raws_m:
         raw = np.asarray(raw, dtype=float).reshape(-1, 2)
@@ -80,8 +82,7 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     # Every line of sight joins two of a path's points: only obstacles touching their convex
     # hull can block it.
     lens = np.array([len(p) for p in pts_l], dtype=int)
-    hulls = (shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
-             if m else np.array([], dtype=object))
+    hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
     radii = np.array([obst.los_radii(r) for r in ranges_l], dtype=float).reshape(m, -1)
     pos = np.zeros(m, dtype=int)
     # The farthest visible node is looked for in chunks from the goal backwards: the first

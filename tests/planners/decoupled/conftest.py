@@ -1,0 +1,28 @@
+"""Fixtures for the decoupled planner's tests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from cosim.scenario import load_scenario, parse_scenario
+from cosim.scenario.aircraft_path import REPO_ROOT
+from cosim.scenario.model import Scenario
+
+SCENARIOS = REPO_ROOT / "scenarios"
+
+
+@pytest.fixture(scope="session")
+def thesis() -> dict[str, Scenario]:
+    return {n: load_scenario(SCENARIOS / f"{n}.yaml") for n in ("s1", "s2", "s3", "s4", "s5")}
+
+
+@pytest.fixture
+def parse():
+    """Parse scenario YAML text as if it were a file in scenarios/ (for the aircraft)."""
+
+    def _parse(text: str) -> Scenario:
+        return parse_scenario(text, source="test.yaml", base_dir=Path(SCENARIOS).resolve())
+
+    return _parse

@@ -1,0 +1,155 @@
+"""Options, initial heading, details, no-plan reasons, the plot and the benchmark."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import numpy as np
+import pytest
+
+from cosim.errors import NoPlanError, ScenarioError
+from cosim.planners.decoupled import plan_decoupled
+from cosim.planners.decoupled.heading import initial_direction
+from cosim.planners.plan import Plan
+
+HEAD = """
+battlefield: [0, 0, 50, 50]
+altitude_m: 50
+aircraft: mav85
+uavs:
+  - {id: uav1, position: [20.5, 15], velocity: [13.41, 0]}
+targets:
+  - {id: targ1, position: [30, 27]}
+"""
+
+
+def test_unknown_option_is_rejected(parse):
+    with pytest.raises(ScenarioError) as err:
+        parse(HEAD + "planner: {decoupled: {min_turn_radius: 6.5}}\n")
+    assert err.value.field == "planner.decoupled.min_turn_radius"
+    assert "did you mean 'min_turn_radius_m'" in str(err.value)
+
+
+def test_new_options_load(parse):
+    sc = parse(HEAD + "planner: {decoupled: {turn_in: true, tighten: false, border_margin_m: 30,"
+                      " connect_vertices: 4}}\n")
+    o = sc.planner.decoupled
+    assert (o.turn_in, o.tighten, o.border_margin_m, o.connect_vertices) == (True, False, 30.0, 4)
+    with pytest.raises(ScenarioError, match="planner.decoupled.turn_in"):
+        parse(HEAD + "planner: {decoupled: {turn_in: 3}}\n")
+
+
+def test_initial_course_is_reported(thesis):
+    up = plan_decoupled(thesis["s4"]).uavs["uav1"]
+    assert any("52 deg turn to the left" in n for n in up.notes)
+
+
+def test_turn_in_starts_along_the_initial_velocity(thesis):
+    sc = thesis["s4"]
+    opts = dataclasses.replace(sc.planner.decoupled, turn_in=True)
+    sc2 = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, decoupled=opts))
+    plan = plan_decoupled(sc2)
+    for u in sc2.uavs:
+        up = plan.uavs[u.id]
+        assert type(up.path.segments[0]).__name__ == "Arc"
+        assert up.path.segments[0].radius_m == pytest.approx(6.5)
+        d = initial_direction(up.path)
+        v = np.asarray(u.velocity_mps) / u.speed_mps
+        assert np.allclose(d, v, atol=1e-9)
+        assert any("turn-in" in n for n in up.notes)
+        pts = up.path.sample(0.05, 0.05)
+        assert (np.linalg.norm(pts - [19, 19], axis=1) >= 3 - 1e-6).all()
+    # The turn-in is part of the planned length from start to last target.
+    assert plan.cost_m > plan_decoupled(sc).cost_m + 1.0
+    assert plan.cost_m == pytest.approx(sum(up.path.length_m for up in plan.uavs.values()))
+
+
+def test_details_are_plain_and_complete(thesis):
+    plan = plan_decoupled(thesis["s1"])
+    d = plan.details
+    json.dumps(d)  # plain data only
+    rm = d["roadmap"]
+    # The zone, the threat and the border nodes: 16 as in vrn_diag_gen.m, of which the corner
+    # at the maximum appears twice.
+    assert len(rm["sites"]) == 2 + 15
+    assert len(rm["edges"]) == len(rm["edge_cost"]) == len(rm["edge_blocked"])
+    assert len(d["candidates"]) == 4
+    for c in d["candidates"]:
+        assert c["raw"][0] == list(thesis["s1"].uav(c["from"]).position_m)
+        assert len(c["shortened"]) <= len(c["raw"]) * 10
+        assert c["filleted"] is not None and c["cost"] == pytest.approx(c["length_m"])
+    assert d["assignment"] == {u: list(up.targets) for u, up in plan.uavs.items()}
+
+
+def _ring(center, n=10, dist=6.0, r=2.5):
+    return "".join(
+        f"  - {{id: ring{k}, center: [{center[0] + dist * math.cos(2 * math.pi * k / n):.3f}, "
+        f"{center[1] + dist * math.sin(2 * math.pi * k / n):.3f}], radius_m: {r}}}\n" for k in range(n))
+
+
+def test_enclosed_target_is_named(parse):
+    with pytest.raises(NoPlanError, match="targ2"):
+        plan_decoupled(parse("""
+battlefield: [0, 0, 60, 60]
+altitude_m: 50
+aircraft: mav85
+uavs:
+  - {id: uav1, position: [5, 5], velocity: [13, 0]}
+  - {id: uav2, position: [5, 50], velocity: [13, 0]}
+targets:
+  - {id: targ1, position: [50, 5]}
+  - {id: targ2, position: [35, 35]}
+nfz:
+""" + _ring((35, 35))))
+
+
+def test_boxed_in_uav_is_named(parse):
+    with pytest.raises(NoPlanError, match="uav2 is boxed in"):
+        plan_decoupled(parse("""
+battlefield: [0, 0, 60, 60]
+altitude_m: 50
+aircraft: mav85
+uavs:
+  - {id: uav1, position: [5, 5], velocity: [13, 0]}
+  - {id: uav2, position: [35, 35], velocity: [13, 0]}
+targets:
+  - {id: targ1, position: [50, 5]}
+  - {id: targ2, position: [5, 50]}
+nfz:
+""" + _ring((35, 35))))
+
+
+def test_start_in_zone_is_no_plan(thesis):
+    sc = thesis["s4"]
+    moved = dataclasses.replace(sc, uavs=(dataclasses.replace(sc.uavs[0], position_m=(19.5, 19.0)),
+                                          sc.uavs[1]))
+    with pytest.raises(NoPlanError, match="UAV uav1 .* inside no-fly zone nfz1"):
+        plan_decoupled(moved)
+
+
+def test_plot_written(thesis, tmp_path):
+    pytest.importorskip("matplotlib")
+    from cosim.viz.plan_plot import plot_plan
+
+    sc = thesis["s1"]
+    plan = plan_decoupled(sc)
+    out = plot_plan(sc, plan, tmp_path / "s1.png")
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert out.stat().st_size > 20_000
+    # A plan with time-step points (as the combined planner gives) is drawn from them.
+    steps = {u: np.asarray(up.waypoints_m)[::3].tolist() for u, up in plan.uavs.items()}
+    other = Plan(scenario=sc.name, planner="combined", status="optimal", solve_s=0.0,
+                 uavs=plan.uavs, details={"steps": steps})
+    out2 = plot_plan(sc, other, tmp_path / "steps.png")
+    assert out2.stat().st_size > 20_000
+
+
+def test_benchmark_quick_runs():
+    from cosim.bench.decoupled import large_scenario, run
+
+    sc = large_scenario(n_uav=4, n_target=4, n_zone=5, n_threat=2, size_m=600.0)
+    plan = plan_decoupled(sc)
+    assert sorted(t for up in plan.uavs.values() for t in up.targets) == sorted(t.id for t in sc.targets)
+    assert callable(run)
