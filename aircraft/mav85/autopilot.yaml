@@ -1,38 +1,38 @@
 generated_by: python -m cosim.flight.design mav85
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 3.3328900029948816
-  roll_kd: 0.11943075391075444
-  course_kp: 2.2632046686774996
-  course_ki: 0.6035212449806665
-  beta_kp: 0.7033235433586189
-  beta_ki: 3.96502879660683
-  yaw_kd: -0.18884966970665665
-  pitch_kp: -2.307543313540741
-  pitch_kd: -0.08381759923933094
-  alt_kp: 0.11390598139797577
-  alt_ki: 0.03417179441939273
-  speed_kp: 0.07155343396069803
-  speed_ki: 0.02146603018820941
-  bank_limit_rad: 1.2915436464758039
-  pitch_limit_rad: 0.4363323129985824
+  roll_kp: 3.332890003
+  roll_kd: 0.1194307539
+  course_kp: 2.263204669
+  course_ki: 0.603521245
+  beta_kp: 0.7033235434
+  beta_ki: 3.965028797
+  yaw_kd: -0.1888496697
+  pitch_kp: -2.307543314
+  pitch_kd: -0.08381759924
+  alt_kp: 0.1139059814
+  alt_ki: 0.03417179442
+  speed_kp: 0.07155343396
+  speed_ki: 0.02146603019
+  bank_limit_rad: 1.291543646
+  pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
   aileron_max_rad: 0.4363
   elevator_max_rad: 0.4363
   rudder_max_rad: 0.4363
-  elevator_trim_rad: 0.01014640539041591
-  throttle_trim: 0.4770962110111847
-  theta_trim_rad: 0.029859308306295913
-  alpha_trim_rad: 0.029859308306295913
-  elevator_turn_rad: -0.09973791526163092
-  throttle_turn: 0.02526464108266635
-  bank_rate_rps: 3.490658503988659
-  alpha_limit_rad: 0.17812499999999998
-  alpha_kp: 1.9991276816674395
-  throttle_per_mps: 0.03553393654882595
-  elevator_per_mps: 0.0070988000894481205
-  theta_per_mps: -0.007098913247623024
-  alpha_zero_lift_rad: -0.0165603237641273
+  elevator_trim_rad: 0.01014640539
+  throttle_trim: 0.477096211
+  theta_trim_rad: 0.02985930831
+  alpha_trim_rad: 0.02985930831
+  elevator_turn_rad: -0.09973791526
+  throttle_turn: 0.02526464108
+  bank_rate_rps: 3.490658504
+  alpha_limit_rad: 0.178125
+  alpha_kp: 1.999127682
+  throttle_per_mps: 0.03553393655
+  elevator_per_mps: 0.007098800089
+  theta_per_mps: -0.007098913248
+  alpha_zero_lift_rad: -0.01656032376
   trim_airspeed_mps: 13.41
   rate_hz: 120.0
 design:
@@ -80,9 +80,9 @@ design:
       stable: true
     airspeed:
       gm_db: inf
-      pm_deg: 109.073
+      pm_deg: 109.071
       crossover_rps: 1.502
-      bandwidth_rps: 0.837
+      bandwidth_rps: 0.843
       stable: true
   trimmed_turns:
   - bank_deg: 10.0

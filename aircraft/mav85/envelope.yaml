@@ -11,108 +11,108 @@ turn_table:
 - bank_deg: 20.0
   radius_m: 50.898
   formula_radius_m: 50.364
-  altitude_dev_m: 0.029
+  altitude_dev_m: 0.028
   airspeed_dev_mps: 0.002
   mean_bank_deg: 19.89
   held: true
 - bank_deg: 30.0
   radius_m: 31.896
   formula_radius_m: 31.75
-  altitude_dev_m: 0.055
+  altitude_dev_m: 0.053
   airspeed_dev_mps: 0.004
   mean_bank_deg: 29.92
   held: true
 - bank_deg: 40.0
   radius_m: 21.848
   formula_radius_m: 21.846
-  altitude_dev_m: 0.086
+  altitude_dev_m: 0.084
   airspeed_dev_mps: 0.009
   mean_bank_deg: 39.96
   held: true
 - bank_deg: 50.0
   radius_m: 15.306
   formula_radius_m: 15.382
-  altitude_dev_m: 0.12
+  altitude_dev_m: 0.119
   airspeed_dev_mps: 0.015
   mean_bank_deg: 50.0
   held: true
 - bank_deg: 60.0
   radius_m: 10.452
   formula_radius_m: 10.583
-  altitude_dev_m: 0.159
+  altitude_dev_m: 0.157
   airspeed_dev_mps: 0.021
   mean_bank_deg: 60.05
   held: true
 - bank_deg: 62.0
   radius_m: 9.604
   formula_radius_m: 9.747
-  altitude_dev_m: 0.169
+  altitude_dev_m: 0.167
   airspeed_dev_mps: 0.021
   mean_bank_deg: 62.06
   held: true
 - bank_deg: 64.0
   radius_m: 8.788
   formula_radius_m: 8.941
-  altitude_dev_m: 0.179
+  altitude_dev_m: 0.177
   airspeed_dev_mps: 0.021
   mean_bank_deg: 64.07
   held: true
 - bank_deg: 66.0
   radius_m: 8.0
   formula_radius_m: 8.162
-  altitude_dev_m: 0.191
-  airspeed_dev_mps: 0.022
+  altitude_dev_m: 0.189
+  airspeed_dev_mps: 0.021
   mean_bank_deg: 66.08
   held: true
 - bank_deg: 68.0
   radius_m: 7.233
   formula_radius_m: 7.406
-  altitude_dev_m: 0.205
+  altitude_dev_m: 0.203
   airspeed_dev_mps: 0.017
   mean_bank_deg: 68.1
   held: true
 - bank_deg: 70.0
   radius_m: 6.489
   formula_radius_m: 6.672
-  altitude_dev_m: 0.223
+  altitude_dev_m: 0.221
   airspeed_dev_mps: 0.013
   mean_bank_deg: 70.11
   held: true
 - bank_deg: 72.0
   radius_m: 5.76
   formula_radius_m: 5.956
-  altitude_dev_m: 0.259
+  altitude_dev_m: 0.257
   airspeed_dev_mps: 0.004
   mean_bank_deg: 72.13
   held: true
 - bank_deg: 74.0
   radius_m: 5.048
   formula_radius_m: 5.256
-  altitude_dev_m: 0.353
+  altitude_dev_m: 0.351
   airspeed_dev_mps: 0.01
   mean_bank_deg: 74.14
   held: true
 level_flight:
 - airspeed_mps: 6.41
-  altitude_dev_m: 0.0555
+  altitude_dev_m: 0.0557
   airspeed_err_mps: 0.291
   alpha_max_rad: 0.1878
   throttle: 0.2712
   diverged: false
 - airspeed_mps: 6.91
-  altitude_dev_m: 0.0373
+  altitude_dev_m: 0.0374
   airspeed_err_mps: 0.0022
   alpha_max_rad: 0.1752
   throttle: 0.2752
   diverged: false
 - airspeed_mps: 7.41
-  altitude_dev_m: 0.0159
+  altitude_dev_m: 0.016
   airspeed_err_mps: 0.0006
   alpha_max_rad: 0.1459
   throttle: 0.2865
   diverged: false
 - airspeed_mps: 7.91
-  altitude_dev_m: 0.0076
+  altitude_dev_m: 0.0077
   airspeed_err_mps: 0.0003
   alpha_max_rad: 0.1233
   throttle: 0.2992
@@ -174,7 +174,7 @@ level_flight:
 - airspeed_mps: 12.91
   altitude_dev_m: 0.0
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0335
+  alpha_max_rad: 0.0336
   throttle: 0.4595
   diverged: false
 - airspeed_mps: 13.91
@@ -184,7 +184,7 @@ level_flight:
   throttle: 0.4948
   diverged: false
 - airspeed_mps: 14.41
-  altitude_dev_m: 0.0
+  altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
   alpha_max_rad: 0.0237
   throttle: 0.5128
@@ -196,7 +196,7 @@ level_flight:
   throttle: 0.5312
   diverged: false
 - airspeed_mps: 15.41
-  altitude_dev_m: 0.0001
+  altitude_dev_m: 0.0002
   airspeed_err_mps: 0.0001
   alpha_max_rad: 0.0189
   throttle: 0.5497
@@ -210,7 +210,7 @@ level_flight:
 - airspeed_mps: 16.41
   altitude_dev_m: 0.0003
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.015
+  alpha_max_rad: 0.0151
   throttle: 0.587
   diverged: false
 - airspeed_mps: 16.91
@@ -288,7 +288,7 @@ level_flight:
 - airspeed_mps: 22.91
   altitude_dev_m: 0.0032
   airspeed_err_mps: 0.0014
-  alpha_max_rad: 0.0029
+  alpha_max_rad: 0.003
   throttle: 0.8388
   diverged: false
 - airspeed_mps: 23.41
@@ -316,7 +316,7 @@ level_flight:
   throttle: 0.9208
   diverged: false
 - airspeed_mps: 25.41
-  altitude_dev_m: 0.0048
+  altitude_dev_m: 0.0049
   airspeed_err_mps: 0.0023
   alpha_max_rad: 0.0014
   throttle: 0.9415

@@ -1,38 +1,38 @@
 generated_by: python -m cosim.flight.design zagi
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 2.684516356035215
-  roll_kd: 0.2530287414602584
-  course_kp: 1.0871770208390992
-  course_ki: 0.1087177020839099
+  roll_kp: 2.684516356
+  roll_kd: 0.2530287415
+  course_kp: 1.087177021
+  course_ki: 0.1087177021
   beta_kp: 0.0
   beta_ki: 0.0
   yaw_kd: 0.0
-  pitch_kp: -2.2801938909666077
-  pitch_kd: -0.1562973186711852
-  alt_kp: 0.041413452985883295
-  alt_ki: 0.005797883418023661
-  speed_kp: 0.14223062061510114
-  speed_ki: 0.02275689929841618
-  bank_limit_rad: 0.8726646259971648
-  pitch_limit_rad: 0.3490658503988659
+  pitch_kp: -2.280193891
+  pitch_kd: -0.1562973187
+  alt_kp: 0.04141345299
+  alt_ki: 0.005797883418
+  speed_kp: 0.1422306206
+  speed_ki: 0.0227568993
+  bank_limit_rad: 0.872664626
+  pitch_limit_rad: 0.3490658504
   alt_err_limit_m: 10.0
   aileron_max_rad: 0.4363
   elevator_max_rad: 0.4363
   rudder_max_rad: 0.4363
-  elevator_trim_rad: -0.2067265132984875
-  throttle_trim: 0.6310778928321507
-  theta_trim_rad: 0.07733728746057585
-  alpha_trim_rad: 0.07733728746057585
-  elevator_turn_rad: -0.2074367111745307
-  throttle_turn: 0.0577949375556167
-  bank_rate_rps: 1.5707963267948966
+  elevator_trim_rad: -0.2067265133
+  throttle_trim: 0.6310778928
+  theta_trim_rad: 0.07733728746
+  alpha_trim_rad: 0.07733728746
+  elevator_turn_rad: -0.2074367112
+  throttle_turn: 0.05779493756
+  bank_rate_rps: 1.570796327
   alpha_limit_rad: 0.21204
-  alpha_kp: 3.477607106146176
-  throttle_per_mps: 0.031531205687889474
-  elevator_per_mps: 0.01976598065830512
-  theta_per_mps: -0.011333663619923641
-  alpha_zero_lift_rad: -0.023269955813979552
+  alpha_kp: 3.477607106
+  throttle_per_mps: 0.03153120569
+  elevator_per_mps: 0.01976598066
+  theta_per_mps: -0.01133366362
+  alpha_zero_lift_rad: -0.02326995581
   trim_airspeed_mps: 18.0
   rate_hz: 100.0
 design:
@@ -62,15 +62,15 @@ design:
       stable: true
     altitude:
       gm_db: 26.562
-      pm_deg: 76.336
+      pm_deg: 76.335
       crossover_rps: 0.7
       bandwidth_rps: 1.0
       stable: true
     airspeed:
       gm_db: inf
-      pm_deg: 98.85
-      crossover_rps: 0.801
-      bandwidth_rps: 0.649
+      pm_deg: 98.798
+      crossover_rps: 0.8
+      bandwidth_rps: 0.691
       stable: true
   trimmed_turns:
   - bank_deg: 10.0

@@ -129,7 +129,8 @@ def dump_gains(aircraft_dir: Path, gains: Gains, report: dict) -> Path:
     path = Path(aircraft_dir) / GAINS_FILE
     doc = {"generated_by": f"python -m cosim.flight.design {Path(aircraft_dir).name}",
            "note": "generated from the model; do not edit by hand",
-           "gains": {k: float(v) for k, v in dataclasses.asdict(gains).items()},
+           # 10 significant digits: regenerating gives the same file despite round-off.
+           "gains": {k: float(f"{v:.10g}") for k, v in dataclasses.asdict(gains).items()},
            "design": report}
     path.write_text(yaml.safe_dump(doc, sort_keys=False))
     return path

@@ -201,6 +201,8 @@ class JSBSimAdapter:
         self.fdm.set_dt(self.dt_s)
         self._pm = self.fdm.get_property_manager()
         self._nodes: dict[str, Node] = {}
+        self._frozen: dict[str, float] = {}
+        self._frozen_lon = 0.0
         self.run = self.fdm.run
 
     # -- properties ---------------------------------------------------------------------
@@ -276,21 +278,31 @@ class JSBSimAdapter:
         f["ic/r-rad_sec"] = pqr_rps[2]
         if not f.run_ic():
             raise FlightError(f"{self.aircraft_dir}: JSBSim rejected the initial conditions")
+        # run_ic() replaces the atmosphere's wind with the IC's (which has no settable down
+        # component): put ours back. Air-relative values follow at the next run().
+        self.set("wind_north_mps", wind[0])
+        self.set("wind_east_mps", wind[1])
+        self.set("wind_down_mps", wind[2])
         f["propulsion/set-running"] = -1
 
     def freeze(self, frozen: bool) -> None:
         """Stop (or restart) integrating the airframe's state while the FCS and motor run.
 
         Used to spin the propeller up to speed, or to read steady accelerations at a fixed
-        state, without the aircraft moving.
+        state, without the aircraft moving. JSBSim's frozen position is inertial, so the Earth
+        turns beneath it (about 4.9e-5 rad of longitude per 0.67 s); unfreezing puts the
+        aircraft back above the point where it was frozen.
         """
-        for prop in _INTEGRATORS:
-            if frozen:
-                self._saved = getattr(self, "_saved", {})
-                self._saved.setdefault(prop, self.fdm[prop])
-                self.fdm[prop] = 0
-            elif prop in getattr(self, "_saved", {}):
-                self.fdm[prop] = self._saved.pop(prop)
+        if frozen and not self._frozen:
+            self._frozen = {p: self.fdm[p] for p in _INTEGRATORS}
+            self._frozen_lon = self.fdm["position/long-gc-rad"]
+            for p in _INTEGRATORS:
+                self.fdm[p] = 0
+        elif not frozen and self._frozen:
+            for p, v in self._frozen.items():
+                self.fdm[p] = v
+            self.fdm["position/long-gc-rad"] = self._frozen_lon
+            self._frozen = {}
 
     # -- wind ---------------------------------------------------------------------------
     def set_wind(self, east_mps: float, north_mps: float, down_mps: float = 0.0,
