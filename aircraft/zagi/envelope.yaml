@@ -36,13 +36,6 @@ turn_table:
   airspeed_dev_mps: 0.193
   mean_bank_deg: 50.21
   held: true
-- bank_deg: 50.0
-  radius_m: 27.531
-  formula_radius_m: 27.713
-  altitude_dev_m: 0.966
-  airspeed_dev_mps: 0.193
-  mean_bank_deg: 50.21
-  held: true
 level_flight:
 - airspeed_mps: 12.0
   altitude_dev_m: 1.0568

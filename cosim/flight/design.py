@@ -250,7 +250,11 @@ def _attitude_pd(A: np.ndarray, b: np.ndarray, i_att: int, i_rate: int, rate_wc:
 
 
 def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
-    """Design the autopilot of one aircraft (nothing written)."""
+    """Design the autopilot of one aircraft.
+
+    Writes only the generated autopilot system (the model cannot load without it); the gains
+    are returned, for :func:`cosim.flight.autopilot.dump_gains` to write.
+    """
     aircraft_dir = Path(aircraft_dir)
     spec = spec or load_spec(aircraft_dir)
     write_system(aircraft_dir)

@@ -41,7 +41,8 @@ class Envelope:
     cruise_mps : float
         Cruise (design) airspeed.
     min_speed_mps, max_speed_mps : float
-        Slowest and fastest steady level flight held by the autopilot.
+        Slowest and fastest steady level flight held by the autopilot (searched in 0.5 m/s
+        steps between 0.4 and 2 times cruise).
     bank_limit_rad : float
         Bank limit of the autopilot: the steepest steady turn at cruise that held altitude
         within 1 m and airspeed within 1 m/s.
@@ -269,7 +270,8 @@ def measure(aircraft_dir: Path) -> dict:
     # the design's bank limit itself.
     banks = [float(b) for b in (20, 30, 40, 50, 60) if b < top]
     banks += [float(b) for b in np.arange(62.0, top, 2.0)]
-    banks.append(round(top, 2))
+    if not banks or top - banks[-1] > 0.5:
+        banks.append(round(top, 2))
     turns = [fly_turn(aircraft_dir, gains, math.radians(b)) for b in banks]
     held = [t for t in turns if t["held"]]
     if not held:
