@@ -55,25 +55,27 @@ _HALF_PI = 0.5 * math.pi
 #: by 0.3 %, far below what the lead needs).
 G_MPS2 = 9.80665
 
-#: Default gains, tuned for the mav85 autopilot (course loop crossover 1.6 rad/s, bank loop
-#: 20 rad/s, 75 deg bank limit; ``aircraft/mav85/design_spec.yaml``) at 13.41 m/s with
-#: 6.5 m fillets, on the kinematic model of the tests and in JSBSim.
+#: Default gains, tuned in JSBSim for the mav85 and its autopilot (PI course loop with a
+#: 1.6 rad/s crossover, 20 rad/s bank loop, 200 deg/s roll-rate and 75 deg bank limits;
+#: ``aircraft/mav85/design_spec.yaml``) at 13.41 m/s on 6.5 m fillets, guidance at 20-60 Hz:
+#: the square and figure eight of the tests were flown within 0.9 m from four starts.
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
 CHI_INF_RAD = math.radians(60.0)
-#: Line field gain, 1/m. Near the line the field closes a loop at V*(2/pi)*chi_inf*k_path
-#: = 0.7 rad/s, about half the course loop's bandwidth; stiffer lines ring at fillet exits.
-K_PATH_PER_M = 0.08
-#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Above about 4 the
-#: capture of a minimum-radius loiter rings, because little turn rate is left over.
-K_ORBIT = 3.0
+#: Line field gain, 1/m. Stiffer than a pure proportional course loop would want (0.08):
+#: it must also pull back the drift the autopilot's course integrator, wound up through
+#: each turn by the lead's course error, leaves on the next leg.
+K_PATH_PER_M = 0.32
+#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Soft, because at
+#: 6.5 m the aircraft banks 70 of its 75 deg and has little turn rate left to correct with.
+K_ORBIT = 1.0
 #: Lead, s: the course loop's time constant (1/1.6 rad/s) at the airspeed command. A
 #: proportional course loop needs a course error of (course rate)*T to hold a turn; the
 #: lead supplies it from the path's curvature ahead instead of from a cross-track error.
 LEAD_S = 0.62
 #: Preview: the lead uses the path's mean course rate over a window of ground travel centred
-#: this far ahead, s. It starts each turn early by about the bank lag (which the lead itself
-#: cannot cover) and turns the curvature step at a tangent point into a 0.2 s ramp.
-PREVIEW_S = 0.05
+#: this far ahead, s. It starts each turn early by about the roll-in time (70 deg at
+#: 200 deg/s is 0.35 s, centred 0.2 s ahead), which the lead itself cannot cover.
+PREVIEW_S = 0.2
 PREVIEW_WINDOW_S = 0.2
 #: Progress along the path below this in ``stall_s`` counts as none, metres.
 STALL_PROGRESS_M = 0.5

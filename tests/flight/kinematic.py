@@ -22,6 +22,13 @@ from dataclasses import dataclass
 
 G_MPS2 = 9.80665
 
+#: Guidance gains for this aircraft (the lead and approach angle are the defaults, which
+#: match its course loop). The defaults of :mod:`cosim.flight.guidance` are tuned in JSBSim,
+#: whose autopilot also has a course integrator and a roll-rate limit: they start turns
+#: earlier and pull harder towards lines (1.2 m here). A pure proportional loop does best
+#: with a short preview and a soft line field (0.2 m).
+GAINS = {"preview_s": 0.05, "preview_window_s": 0.2, "k_path_per_m": 0.08, "k_orbit": 3.0}
+
 
 @dataclass
 class KinematicUav:

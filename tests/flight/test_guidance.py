@@ -17,7 +17,7 @@ from cosim.flight.guidance import (GuidanceCommand, Orbit, OrbitFollower, PathFo
                                    wrap_pi)
 from cosim.flight.path_manager import GuidanceIssue, manage
 from cosim.planners.path import Arc, Line, Path
-from kinematic import KinematicUav, fly  # the test folder is on sys.path (pytest rootdir-less import)
+from kinematic import GAINS, KinematicUav, fly  # this folder is on sys.path (no __init__.py)
 
 V_MPS = 13.41
 R_M = 6.5
@@ -31,7 +31,7 @@ EIGHT = Path.polyline([(0, 0), (40, 0), (0, 40), (40, 40), (0, 0), (40, 0)])
 def _follower(path: Path, **kw) -> PathFollower:
     kw.setdefault("airspeed_mps", V_MPS)
     kw.setdefault("min_turn_radius_m", R_M)
-    return PathFollower(path, **kw)
+    return PathFollower(path, **{**GAINS, **kw})
 
 
 def _xtrack_after_capture(track, path: Path) -> tuple[float, int]:
@@ -330,7 +330,8 @@ def test_loiter_after_the_path():
     end = f.managed_path.end_m
     assert math.dist(orbit.center_m, end) == pytest.approx(R_M)
     assert orbit.center_m == pytest.approx((40.0, R_M))  # left of the eastbound last leg
-    o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M)
+    o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M,
+                      k_orbit=GAINS["k_orbit"])
     t0 = uav.t_s
     radii = []
     while uav.t_s < t0 + 20.0:
@@ -350,7 +351,8 @@ def test_loiter_after_the_path():
 @pytest.mark.parametrize("start", [(30.0, -5.0, 0.0), (2.0, 1.0, 1.0), (-20.0, 20.0, 2.0)])
 def test_orbit_capture_from_anywhere(start):
     orbit = Orbit((0.0, 0.0), 1.2 * R_M, -1)
-    o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M)
+    o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M,
+                      k_orbit=GAINS["k_orbit"])
     uav = KinematicUav(*start)
     errors = []
     while uav.t_s < 20.0:
