@@ -1,0 +1,97 @@
+"""Path following flown in JSBSim: the mav85 under its autopilot, guidance at 40 Hz.
+
+Cross-track errors are measured independently of the follower (distance from the flown
+position to the filleted path as a shapely line); "after capture" starts at the first point
+within 0.2 m of the path. Target misses are the closest approach of the flown track (the
+positions at every guidance step joined by straight lines) to the target.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from shapely.geometry import LineString, Point
+
+from cosim.flight.guidance import PathFollower
+from cosim.flight.vehicle import Vehicle
+from cosim.planners import make_plan
+from cosim.planners.path import Path
+from cosim.scenario.aircraft_path import REPO_ROOT
+from cosim.scenario.load import load_scenario
+from cosim.scenario.model import Origin
+
+pytestmark = pytest.mark.slow
+
+AIRCRAFT_DIR = REPO_ROOT / "aircraft" / "mav85"
+ORIGIN = Origin(lat_deg=39.65, lon_deg=-79.95, ground_m=300.0)
+ALTITUDE_M = 50.0
+GUIDANCE_HZ = 40.0
+V_MPS = 13.41
+#: The thesis's fillet radius, which the decoupled planner uses.
+R_M = 6.5
+CAPTURE_M = 0.2
+
+SQUARE = Path.polyline([(0, 0), (40, 0), (40, 40), (0, 40), (0, 0), (40, 0)])
+EIGHT = Path.polyline([(0, 0), (40, 0), (0, 40), (40, 40), (0, 0), (40, 0)])
+
+
+def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
+         t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR):
+    """Fly ``path`` from ``start_m``; returns the follower and the track (t, x, y, h)."""
+    v = Vehicle(aircraft_dir, origin=origin, position_m=start_m, altitude_m=ALTITUDE_M,
+                course_rad=course_rad, airspeed_mps=V_MPS)
+    try:
+        f = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=R_M)
+        n = round(1.0 / (v.dt_s * GUIDANCE_HZ))
+        track = []
+        while True:
+            st = v.state()
+            track.append((st.t_s, st.x_m, st.y_m, st.altitude_m))
+            cmd = f.update(st.t_s, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
+            if cmd.done or st.t_s > t_max_s:
+                break
+            v.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, ALTITUDE_M, n=n)
+    finally:
+        v.close()
+    return f, track
+
+
+@pytest.mark.parametrize("path", [SQUARE, EIGHT], ids=["square", "figure-eight"])
+@pytest.mark.parametrize("start", [(-20.0, -4.0), (-15.0, -8.0)], ids=["4m-off", "8m-off"])
+def test_filleted_paths_flown_within_1_m(path, start):
+    f, track = _fly(path, start, math.pi / 2)
+    assert f.done and f.issues == ()
+    assert track[-1][0] < 30.0  # done at the end, not by the 60 s limit
+    line = f.managed_path.linestring(0.05)
+    d = [line.distance(Point(x, y)) for _, x, y, _ in track]
+    cap = next(k for k, v in enumerate(d) if v < CAPTURE_M)
+    xt = max(d[cap:])
+    assert xt < 1.0, f"max cross-track after capture {xt:.2f} m"
+    # The whole path was flown: every point of it beyond the first 15 m is near the track.
+    flown = LineString([(x, y) for _, x, y, _ in track])
+    s, worst = 15.0, 0.0
+    while s <= f.managed_path.length_m:
+        worst = max(worst, flown.distance(Point(f.managed_path.point_at(s))))
+        s += 0.5
+    assert worst < 1.0
+    # And the autopilot held its altitude through 70 deg banks.
+    assert max(abs(h - ALTITUDE_M) for *_, h in track) < 2.0
+
+
+def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
+    sc = load_scenario(scenarios_dir / "s4.yaml")
+    plan = make_plan(sc, "decoupled")
+    assert sorted(t for u in plan.uavs.values() for t in u.targets) == ["targ1", "targ2"]
+    for u in sc.uavs:
+        up = plan.uavs[u.id]
+        f, track = _fly(up.path, u.position_m, u.course_rad, t_max_s=20.0, origin=sc.origin,
+                        aircraft_dir=sc.aircraft_dir)
+        assert f.done and not [i for i in f.issues if i.kind == "stall"]
+        flown = LineString([(x, y) for _, x, y, _ in track])
+        for tid in up.targets:
+            miss = flown.distance(Point(sc.target(tid).position_m))
+            assert miss < 2.0, f"{u.id} missed {tid} by {miss:.2f} m"
+        # Never into the true no-fly zone.
+        for z in sc.nfz:
+            assert min(z.signed_distance_m((x, y)) for _, x, y, _ in track) > 0.0
