@@ -202,3 +202,19 @@ def test_airspeed_command_clipped_to_envelope(mav85_dir):
     veh = vehicle(mav85_dir)
     states = fly(veh, 15.0, 0.0, 2.0, n=6)  # far below the slowest steady speed
     assert states[-1].airspeed_mps == pytest.approx(env.min_speed_mps, abs=0.3)
+
+
+def test_nan_in_the_model_is_divergence(mav85_dir):
+    g = load_gains(mav85_dir)
+    veh = vehicle(mav85_dir, gains=dataclasses.replace(g, pitch_kp=float("nan")))
+    with pytest.raises(FlightDiverged, match="NaN"):
+        fly(veh, 2.0, 0.0, 13.41)
+
+
+def test_library_code_prints_nothing(mav85_dir, capfd):
+    veh = vehicle(mav85_dir)
+    veh.step(0.0, 13.41, ALT_M, 120)
+    veh.state()
+    veh.close()
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
