@@ -57,6 +57,11 @@ class ZoneSet:
         self._cache["ptree"] = STRtree(self.polygons)
 
     @property
+    def points(self) -> np.ndarray:
+        """The circle centres as shapely points."""
+        return self._cache["points"]
+
+    @property
     def empty(self) -> bool:
         return len(self.radii_m) == 0 and len(self.polygons) == 0
 
@@ -109,8 +114,25 @@ class ZoneSet:
         return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
 
 
+    def region_members(self, regions: np.ndarray, radii_m: np.ndarray | None = None) -> list:
+        """Which members touch which region: ``[(is_circle, region idx, member idx), ...]``
+        (reusable by :meth:`blocked_grouped` while the regions do not change)."""
+        regions = np.asarray(regions, dtype=object).reshape(-1)
+        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
+        radii = np.broadcast_to(radii, (len(regions), len(self.radii_m)))
+        found = []
+        if len(self.radii_m) and len(regions) and radii.max() > 0:
+            gi, ci = self._cache["ctree"].query(regions, predicate="dwithin", distance=float(radii.max()))
+            keep = shapely.dwithin(regions[gi], self._cache["points"][ci], radii[gi, ci])
+            found.append((True, gi[keep], ci[keep]))
+        if len(self.polygons) and len(regions):
+            gi, pi = self._cache["ptree"].query(regions, predicate="intersects")
+            found.append((False, gi, pi))
+        return found
+
     def blocked_grouped(self, a_m: np.ndarray, b_m: np.ndarray, group: np.ndarray,
-                        regions: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
+                        regions: np.ndarray, radii_m: np.ndarray | None = None,
+                        members: list | None = None) -> np.ndarray:
         """Like :meth:`blocked`, for segments in groups whose region contains them.
 
         Only the members touching a group's region (e.g. the convex hull of the points its
@@ -126,6 +148,8 @@ class ZoneSet:
             Each must contain all segments of its group.
         radii_m : ndarray, shape (C,) or (G, C), optional
             Circle radii, per region if 2-D.
+        members : list, optional
+            :meth:`region_members` of these regions, if already known.
         """
         a = np.asarray(a_m, dtype=float).reshape(-1, 2)
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
@@ -139,14 +163,7 @@ class ZoneSet:
         order = np.argsort(group, kind="stable")
         counts = np.bincount(group, minlength=len(regions))
         first = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        found = []
-        if len(self.radii_m) and radii.max() > 0:
-            gi, ci = self._cache["ctree"].query(regions, predicate="dwithin", distance=float(radii.max()))
-            keep = shapely.dwithin(regions[gi], self._cache["points"][ci], radii[gi, ci])
-            found.append((True, gi[keep], ci[keep]))
-        if len(self.polygons):
-            gi, pi = self._cache["ptree"].query(regions, predicate="intersects")
-            found.append((False, gi, pi))
+        found = self.region_members(regions, radii) if members is None else members
         work = []
         for circle, gi, mi in found:
             if len(gi) == 0:
@@ -158,7 +175,10 @@ class ZoneSet:
         if not work:
             return out
         # Lines only for the segments that meet an obstacle's region.
-        need = np.unique(np.concatenate([w[3] for w in work]))
+        mask = np.zeros(len(a), dtype=bool)
+        for w in work:
+            mask[w[3]] = True
+        need = np.flatnonzero(mask)
         slot = np.full(len(a), -1)
         slot[need] = np.arange(len(need))
         lines = shapely.linestrings(np.stack([a[need], b[need]], axis=1))

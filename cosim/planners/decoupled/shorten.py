@@ -35,7 +35,7 @@ def los_threat_ranges(raw_m: np.ndarray, obst: Obstacles) -> np.ndarray:
     if len(ranges) == 0:
         return ranges
     line = shapely.linestrings(raw_m) if len(raw_m) > 1 else shapely.points(raw_m[0])
-    d = shapely.distance(line, shapely.points(obst.threat_xy_m))
+    d = shapely.distance(line, obst.threats.points)
     inside = d < ranges
     ranges[inside] = 0.995 * d[inside]
     return ranges
@@ -84,42 +84,46 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     lens = np.array([len(p) for p in pts_l], dtype=int)
     hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
     radii = np.array([obst.los_radii(r) for r in ranges_l], dtype=float).reshape(m, -1)
+    pts = np.vstack(pts_l)
+    base = np.concatenate([[0], np.cumsum(lens)[:-1]])
     pos = np.zeros(m, dtype=int)
     # The farthest visible node is looked for in chunks from the goal backwards: the first
     # chunk with a visible node holds the farthest one, and most steps end in the first chunk.
     hi = lens - 1
-    out: list[list[int]] = [[0] for _ in range(m)]
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
+    moves_c, moves_p = [np.zeros(m, dtype=int) + np.arange(m)], [np.zeros(m, dtype=int)]
+    members = obst.los.region_members(hulls, radii)
     while active.any():
         idx = np.flatnonzero(active)
-        starts, ends, group, which = [], [], [], []
-        for c in idx:
-            later = np.arange(max(pos[c] + 1, hi[c] - LOS_CHUNK + 1), hi[c] + 1)
-            starts.append(np.broadcast_to(pts_l[c][pos[c]], (len(later), 2)))
-            ends.append(pts_l[c][later])
-            group.append(np.full(len(later), c))
-            which.append(later)
-        hit = obst.los.blocked_grouped(np.vstack(starts), np.vstack(ends), np.concatenate(group),
-                                       hulls, radii)
-        at = 0
-        for c, later in zip(idx, which):
-            free = later[~hit[at:at + len(later)]]
-            at += len(later)
-            if len(free):
-                pos[c] = int(free[-1])
-            elif later[0] > pos[c] + 1:
-                hi[c] = later[0] - 1
-                continue
-            else:
-                pos[c] += 1
-                clear[c] = False
-            out[c].append(int(pos[c]))
-            hi[c] = lens[c] - 1
-            if pos[c] >= lens[c] - 1:
-                active[c] = False
-    return [(pts_l[c][out[c]] if len(pts_l[c]) >= 2 else pts_l[c], bool(clear[c]), ranges_l[c])
-            for c in range(m)]
+        lo = np.maximum(pos[idx] + 1, hi[idx] - LOS_CHUNK + 1)
+        cnt = hi[idx] - lo + 1
+        rep = np.repeat(np.arange(len(idx)), cnt)
+        local = lo[rep] + np.arange(len(rep)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        c = idx[rep]
+        hit = obst.los.blocked_grouped(pts[base[c] + pos[c]], pts[base[c] + local], c, hulls, radii,
+                                       members)
+        best = np.full(len(idx), -1)
+        np.maximum.at(best, rep, np.where(hit, -1, local))
+        found = best >= 0
+        retry = ~found & (lo > pos[idx] + 1)
+        forced = ~found & ~retry
+        hi[idx[retry]] = lo[retry] - 1
+        step = idx[found | forced]
+        pos[idx[found]] = best[found]
+        pos[idx[forced]] += 1
+        clear[idx[forced]] = False
+        hi[step] = lens[step] - 1
+        moves_c.append(step)
+        moves_p.append(pos[step].copy())
+        active[step[pos[step] >= lens[step] - 1]] = False
+    mc = np.concatenate(moves_c)
+    mp = np.concatenate(moves_p)
+    order = np.argsort(mc, kind="stable")
+    mc, mp = mc[order], mp[order]
+    cuts = np.searchsorted(mc, np.arange(m + 1))
+    return [(pts_l[k][mp[cuts[k]:cuts[k + 1]]] if lens[k] >= 2 else pts_l[k], bool(clear[k]), ranges_l[k])
+            for k in range(m)]
 
 
 def shorten(raw_m: np.ndarray, obst: Obstacles, split_segments: int) -> tuple[np.ndarray, bool]:

@@ -20,7 +20,7 @@ from cosim.planners.decoupled.obstacles import Obstacles
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner; the
 #: best one is refined on an equally fine grid between it and its blocked neighbour.
-PULL = np.linspace(0.0, 1.0, 11)
+PULL = np.linspace(0.0, 1.0, 7)
 
 
 def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
@@ -56,7 +56,7 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     starts = np.concatenate([slide_a, An, An, pull], axis=1).reshape(-1, 2)
     ends = np.concatenate([Bn, slide_b, pull, Bn], axis=1).reshape(-1, 2)
     # Every tried leg lies in the triangle a-v-b: only obstacles touching it can block.
-    hull = shapely.convex_hull(shapely.multipoints(np.stack([a, v, b], axis=1)))
+    hull = shapely.polygons(np.stack([a, v, b, a], axis=1))
     hit = obst.los.blocked_grouped(starts, ends, np.repeat(np.arange(m), 4 * n), hull,
                                    radii).reshape(m, 4 * n)
     ok = np.concatenate([~hit[:, :n], ~hit[:, n:2 * n], ~(hit[:, 2 * n:3 * n] | hit[:, 3 * n:])], axis=1)
@@ -66,12 +66,6 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     k = np.argmin(length, axis=1)
     rows = np.arange(m)
     return length[rows, k], k // n, k % n, cand[rows, k]
-
-
-def _collinear(a: np.ndarray, c: np.ndarray, b: np.ndarray) -> bool:
-    u, w = c - a, b - c
-    return bool(abs(u[0] * w[1] - u[1] * w[0]) <= 1e-9 * max(np.hypot(*u) * np.hypot(*w), 1e-12)
-                and u @ w >= 0)
 
 
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
@@ -107,16 +101,19 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
                 better = l2 < length[fine]
                 length[fine[better]] = l2[better]
                 point[fine[better]] = p2[better]
-            for r, c in enumerate(idx):
-                if not np.isfinite(length[r]) or length[r] >= old[r] - 1e-9:
-                    continue
-                gained[c] += old[r] - length[r]
-                pt = point[r]
-                if (np.hypot(*(pt - a[r])) < 1e-9 or np.hypot(*(pt - b[r])) < 1e-9
-                        or _collinear(a[r], pt, b[r])):
-                    ps[c] = np.delete(ps[c], j, axis=0)
-                else:
-                    ps[c][j] = pt
+            better = np.isfinite(length) & (length < old - 1e-9)
+            np.add.at(gained, idx[better], (old - length)[better])
+            u, w = point - a, b - point
+            cross = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+            nu, nw = np.linalg.norm(u, axis=1), np.linalg.norm(w, axis=1)
+            # A corner that reaches a neighbour or the chord disappears.
+            gone = better & ((nu < 1e-9) | (nw < 1e-9) |
+                             ((np.abs(cross) <= 1e-9 * np.maximum(nu * nw, 1e-12))
+                              & (np.einsum("ij,ij->i", u, w) >= 0)))
+            for r in np.flatnonzero(better & ~gone):
+                ps[idx[r]][j] = point[r]
+            for r in np.flatnonzero(gone):
+                ps[idx[r]] = np.delete(ps[idx[r]], j, axis=0)
             j += 1
         length = np.array([np.linalg.norm(np.diff(p, axis=0), axis=1).sum() for p in ps])
         active &= gained >= np.maximum(tol_m, 1e-5 * length)
