@@ -79,6 +79,11 @@ PREVIEW_S = 0.2
 PREVIEW_WINDOW_S = 0.2
 #: Progress along the path below this in ``stall_s`` counts as none, metres.
 STALL_PROGRESS_M = 0.5
+#: Time to go below which the last line is flown straight at its end point, s: about the
+#: line field's convergence time (V*(2/pi)*chi_inf*k_path is about 2.9 rad/s) plus margin.
+#: On s4 (first legs 52 deg off the initial course, 15 m long) it takes the misses from
+#: 0.8 and 1.9 m to 0.5 and 0.1 m.
+HOME_S = 1.2
 #: Passing a segment end farther than this from the path is an overshoot issue, metres.
 MISS_TOL_M = 2.0
 
@@ -219,10 +224,11 @@ class PathFollower:
         Progress smaller than this does not count, metres.
     miss_tol_m : float
         Passing a segment end farther than this from the path records an overshoot, metres.
-    home_m : float, optional
-        On the last line, this close to the end (along the path) the aircraft steers
-        straight at the end point, metres; 0 disables it. Default: twice the minimum turn
-        radius, the distance in which a turn-and-straighten fits.
+    home_s : float
+        On the last line, once the end is less than this much ground travel away, the
+        aircraft steers straight at the end point (usually a target), seconds; 0 disables
+        it. The line field needs about a second to take out a cross-track error; with less
+        time to go an uncaptured line would pass beside the target.
 
     Raises
     ------
@@ -239,7 +245,7 @@ class PathFollower:
                  lead_s: float = LEAD_S, preview_s: float = PREVIEW_S,
                  preview_window_s: float = PREVIEW_WINDOW_S, stall_s: float | None = None,
                  stall_progress_m: float = STALL_PROGRESS_M,
-                 miss_tol_m: float = MISS_TOL_M, home_m: float | None = None) -> None:
+                 miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not min_turn_radius_m > 0:
@@ -262,7 +268,7 @@ class PathFollower:
                         if stall_s is None else float(stall_s))
         self.stall_progress_m = float(stall_progress_m)
         self.miss_tol_m = float(miss_tol_m)
-        self.home_m = 2.0 * self.min_turn_radius_m if home_m is None else float(home_m)
+        self.home_s = float(home_s)
         self._issues: list[GuidanceIssue] = []
         self._t_s = 0.0
         self._set_path(path, speeds_mps)
@@ -384,7 +390,7 @@ class PathFollower:
                 cap = vg / self.min_turn_radius_m
                 rate = max(-cap, min(cap, rate))
                 chi_c += _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
-            if i == last and not seg.is_arc and seg.length_m - along < self.home_m:
+            if i == last and not seg.is_arc and seg.length_m - along < vg * self.home_s:
                 # The end of the path is usually a target. Close to it, a line that has not
                 # been captured (a first leg that ignores the initial heading, say) would be
                 # passed beside the target: steer straight at the end instead, unless it is

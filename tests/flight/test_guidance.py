@@ -253,6 +253,21 @@ def test_first_corner_inside_the_turn_circle():
     assert last.distance(Point(track[-1].x_m, track[-1].y_m)) < 1.0
 
 
+def test_end_point_homing_when_the_last_line_is_not_captured():
+    """s4's first legs: 15 m to the target, 52 deg off the initial course. Following the line
+    alone passes 3.1 m beside the target; steering at the end in the last 1.2 s hits it."""
+    start, target = (20.5, 15.0), (30.0, 27.0)
+    misses = {}
+    for home_s in (0.0, 1.2):
+        f = _follower(Path.polyline([start, target]), home_s=home_s)
+        track, cmd = fly(f, KinematicUav(*start, math.pi / 2), t_max_s=10.0)
+        assert cmd.done
+        flown = LineString([start] + [(p.x_m, p.y_m) for p in track])
+        misses[home_s] = flown.distance(Point(target))
+    assert misses[0.0] > 2.0
+    assert misses[1.2] < 1.0
+
+
 def test_stall_in_a_headwind_stronger_than_the_airspeed():
     path = Path.polyline([(0, 0), (100, 0)])
     f = _follower(path)
