@@ -1,0 +1,53 @@
+"""The design and envelope commands regenerate the committed files."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+import yaml
+
+from cosim.flight import design as design_cmd
+from cosim.flight import envelope as envelope_cmd
+
+
+@pytest.fixture
+def mav85_copy(tmp_path, mav85_dir):
+    dest = tmp_path / "aircraft" / "mav85"
+    shutil.copytree(mav85_dir, dest)
+    return dest
+
+
+def test_design_command_prints_margins_and_rewrites_the_same_gains(mav85_copy, mav85_dir,
+                                                                    capsys):
+    (mav85_copy / "autopilot.yaml").unlink()
+    assert design_cmd.main([str(mav85_copy)]) == 0
+    out = capsys.readouterr().out
+    for loop in ("roll", "yaw damper", "sideslip", "course", "pitch", "altitude", "airspeed"):
+        assert loop in out
+    assert "GM dB" in out and "PM deg" in out
+    fresh = yaml.safe_load((mav85_copy / "autopilot.yaml").read_text())["gains"]
+    committed = yaml.safe_load((mav85_dir / "autopilot.yaml").read_text())["gains"]
+    assert fresh.keys() == committed.keys()
+    for k in fresh:
+        assert fresh[k] == pytest.approx(committed[k], rel=1e-8, abs=1e-12), k
+
+
+@pytest.mark.slow
+def test_envelope_command_rewrites_the_same_envelope(mav85_copy, mav85_dir, capsys):
+    (mav85_copy / "envelope.yaml").unlink()
+    assert envelope_cmd.main([str(mav85_copy)]) == 0
+    assert "bank limit" in capsys.readouterr().out
+    fresh = envelope_cmd.load_envelope(mav85_copy)
+    committed = envelope_cmd.load_envelope(mav85_dir)
+    assert fresh.bank_limit_rad == committed.bank_limit_rad
+    assert fresh.min_speed_mps == committed.min_speed_mps
+    assert fresh.turn_table.keys() == committed.turn_table.keys()
+    for b, r in committed.turn_table.items():
+        assert fresh.turn_table[b] == pytest.approx(r, rel=1e-3), b
+    assert fresh.climb_mps == pytest.approx(committed.climb_mps, rel=1e-3)
+
+
+def test_design_command_rejects_an_unknown_aircraft():
+    with pytest.raises(SystemExit):
+        design_cmd.main(["no-such-aircraft"])
