@@ -19,7 +19,7 @@ from cosim.errors import CosimError, NoPlanError
 from cosim.planners.combined import solve as _solve
 from cosim.planners.combined.decode import uav_plans, visits
 from cosim.planners.combined.diagnose import explain_infeasible, precheck
-from cosim.planners.combined.improved import build_improved, visit_upper_bounds
+from cosim.planners.combined.improved import build_improved
 from cosim.planners.combined.model import Milp
 from cosim.planners.combined.problem import Problem, prepare
 from cosim.planners.combined.thesis import build_thesis
@@ -40,7 +40,7 @@ def build(pb: Problem) -> Milp:
 
 def _feasible(pb: Problem) -> bool | None:
     try:
-        precheck(pb, visit_upper_bounds(pb))
+        precheck(pb, pb.visit_ub)
     except NoPlanError:
         return False
     milp = build(pb)
@@ -101,8 +101,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     pb = prepare(scenario)
     if pb.nw == 0:
         raise NoPlanError("no known targets to plan for")
-    visit_ub = visit_upper_bounds(pb)
-    precheck(pb, visit_ub)
+    precheck(pb, pb.visit_ub)
     milp = build(pb)
     h = _solve.load(milp, time_limit_s=o.time_limit_s)
     build_s = time.perf_counter() - t0
@@ -150,6 +149,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
         "dt_s": o.dt_s,
         "time_steps": pb.steps,
         "bound": sol.bound,
+        "solve_cpu_s": round(sol.cpu_s, 6),
         "nodes": sol.nodes,
         "highs_status": sol.model_status,
     })

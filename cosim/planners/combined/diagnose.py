@@ -33,18 +33,20 @@ def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
         1 where a visit is possible by the implied bounds (see ``visit_upper_bounds``).
     """
     o = pb.options
-    coef = polygon_coefficients(o.polygon_sides)
-    for p, uid in enumerate(pb.uav_ids):
-        v = pb.v0_mps[p]
-        if o.formulation == "thesis" and (np.any(coef @ v > o.vmax_mps + 1e-9) or np.any(np.abs(v) > o.vmax_mps + 1e-9)):
-            raise NoPlanError(f"{uid}'s initial speed {np.hypot(*v):.2f} m/s is beyond vmax_mps = "
-                              f"{o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
-    for i, tid in enumerate(pb.target_ids):
-        w = tuple(pb.targets_m[i])
-        for pc in pb.pieces:
-            if pc.contains(w, tol_m=-1e-9):
-                raise NoPlanError(f"{tid} lies inside the polygon the {o.formulation} formulation uses "
-                                  f"for no-fly zone {pc.zone_id}; no plan can visit it")
+    if o.formulation == "thesis":
+        coef = polygon_coefficients(o.polygon_sides)
+        bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
+        for p in np.flatnonzero(bad):
+            raise NoPlanError(f"{pb.uav_ids[p]}'s initial speed {np.hypot(*pb.v0_mps[p]):.2f} m/s is beyond "
+                              f"vmax_mps = {o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
+    for pc in pb.pieces:
+        inside = np.all(pb.targets_m @ pc.normals.T < pc.offsets_m + 1e-9, axis=1)
+        for i in np.flatnonzero(inside):
+            raise NoPlanError(f"{pb.target_ids[i]} lies inside the polygon the {o.formulation} formulation uses "
+                              f"for no-fly zone {pc.zone_id}; no plan can visit it")
+    if visit_ub.any(axis=(1, 2)).all() and (o.formulation != "improved" or o.visits == 1) \
+            and not (o.formulation == "improved" and o.one_target_per_uav and pb.nw > pb.nv):
+        return  # the common case, without building any message
     reach = reach_table(pb)
     for i, tid in enumerate(pb.target_ids):
         if not visit_ub[i].any():

@@ -32,9 +32,9 @@ import math
 import numpy as np
 
 from cosim.planners.combined.model import INF, bcast, Columns, Milp, Rows, assemble
-from cosim.planners.combined.problem import Problem, reach_table
+from cosim.planners.combined.problem import Problem, earliest_mission_end
 from cosim.planners.combined.reach import LP_REACH_MIN_STEPS, earliest_steps
-from cosim.planners.combined.rowlib import at_point, box_min, dynamics, outside_face, polygon_coefficients, \
+from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_coefficients, \
     polygon_limit
 
 
@@ -47,20 +47,6 @@ def symmetric_groups(pb: Problem) -> list[list[int]]:
     return [g for g in groups.values() if len(g) > 1]
 
 
-def visit_upper_bounds(pb: Problem) -> np.ndarray:
-    """1 where target i may be visited by UAV p at step t (shape (Nw, Nv, Nt)), else 0.
-
-    A visit is impossible when the target lies outside the UAV's implied box at that step
-    or farther than the UAV can fly in t steps.
-    """
-    bx = pb.boxes
-    w = pb.targets_m[:, None, None, :]
-    inside = np.all((w >= bx.pos_lo_m[None, :, 1:, :] - 1e-9) & (w <= bx.pos_hi_m[None, :, 1:, :] + 1e-9), axis=-1)
-    dist = np.hypot(*(pb.targets_m[:, None, :] - pb.p0_m[None, :, :]).transpose(2, 0, 1))
-    reach = reach_table(pb)
-    return (inside & (dist[:, :, None] <= reach[None, :, :] + 1e-9)).astype(float)
-
-
 def build_improved(pb: Problem) -> Milp:
     """The improved MILP for ``pb`` (see the module docstring)."""
     o = pb.options
@@ -70,13 +56,11 @@ def build_improved(pb: Problem) -> Milp:
     notes: list[str] = []
     cols = Columns()
 
-    b_hi = visit_upper_bounds(pb)
+    b_hi = pb.visit_ub
     if nt >= LP_REACH_MIN_STEPS:
         first_ok = earliest_steps(pb, b_hi)                                # (nw, nv)
         b_hi = b_hi * (np.arange(1, nt + 1)[None, None, :] >= first_ok[:, :, None])
-    steps_ok = b_hi.any(axis=1)
-    first = np.where(steps_ok.any(axis=1), steps_ok.argmax(axis=1) + 1, nt)
-    tbar_min = float(first.max()) if nw else 0.0
+    tbar_min = earliest_mission_end(b_hi)
     tp = cols.add("tp", (nv,), 0.0, nt, integer=True, cost=o.epsilon)
     tbar = cols.add("tbar", (), tbar_min, nt, integer=True, cost=1.0)
     step_no = np.arange(1, nt + 1, dtype=float)

@@ -9,6 +9,7 @@ layer took 20-190 ms for the same model (measured, see the notes).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
@@ -32,6 +33,13 @@ def bcast(x: np.ndarray | float, shape: tuple[int, ...]) -> np.ndarray:
     return out
 
 
+def _floats(x: np.ndarray | float, shape: tuple[int, ...]) -> np.ndarray:
+    """``x`` as a float array of ``shape`` (scalars filled, arrays broadcast)."""
+    if isinstance(x, (int, float)):
+        return np.full(shape, float(x))
+    return bcast(np.asarray(x, dtype=float), shape)
+
+
 class Columns:
     """Allocates blocks of columns; each block is an index array of a given shape."""
 
@@ -40,8 +48,7 @@ class Columns:
         self.blocks: dict[str, np.ndarray] = {}
         self._lo: list[np.ndarray] = []
         self._hi: list[np.ndarray] = []
-        self._int: list[np.ndarray] = []
-        self._bin: list[np.ndarray] = []
+        self._kinds: list[tuple[int, int, bool]] = []     # (size, integrality, binary) per block
         self._cost: list[np.ndarray] = []
 
     def add(self, name: str, shape: tuple[int, ...], lo: float | np.ndarray, hi: float | np.ndarray,
@@ -51,15 +58,14 @@ class Columns:
         ``binary`` declares 0-1 columns (integer; ``lo``/``hi`` may still fix some of them,
         which is how implied bounds enter without changing the model's structure).
         """
-        size = int(np.prod(shape)) if shape else 1
+        size = math.prod(shape)
         idx = np.arange(self.n, self.n + size).reshape(shape)
         self.n += size
         self.blocks[name] = idx
-        self._lo.append(bcast(np.asarray(lo, float), shape).ravel())
-        self._hi.append(bcast(np.asarray(hi, float), shape).ravel())
-        self._int.append(np.full(size, 1 if (integer or binary) else 0, dtype=np.int32))
-        self._bin.append(np.full(size, binary, dtype=bool))
-        self._cost.append(bcast(np.asarray(cost, float), shape).ravel())
+        self._lo.append(_floats(lo, shape).ravel())
+        self._hi.append(_floats(hi, shape).ravel())
+        self._kinds.append((size, 1 if (integer or binary) else 0, binary))
+        self._cost.append(_floats(cost, shape).ravel())
         return idx
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -67,7 +73,10 @@ class Columns:
         cat = np.concatenate
         if not self._lo:
             return np.zeros(0), np.zeros(0), np.zeros(0, np.int32), np.zeros(0), np.zeros(0, bool)
-        return cat(self._lo), cat(self._hi), cat(self._int), cat(self._cost), cat(self._bin)
+        sizes = [k[0] for k in self._kinds]
+        integ = np.repeat(np.array([k[1] for k in self._kinds], dtype=np.int32), sizes)
+        binary = np.repeat(np.array([k[2] for k in self._kinds], dtype=bool), sizes)
+        return cat(self._lo), cat(self._hi), integ, cat(self._cost), binary
 
 
 class Rows:
@@ -76,7 +85,7 @@ class Rows:
     def __init__(self) -> None:
         self.n = 0
         self.families: dict[str, tuple[int, int]] = {}
-        self._r: list[np.ndarray] = []
+        self._r: list[tuple[int, int]] = []
         self._c: list[np.ndarray] = []
         self._v: list[np.ndarray] = []
         self._lo: list[np.ndarray] = []
@@ -103,12 +112,11 @@ class Rows:
         nr, nk = cols.shape
         if nr == 0:
             return
-        vals = bcast(np.asarray(vals, float), (nr, nk))
-        self._r.append(np.full(nr, nk, dtype=np.int64))   # row lengths: rows are consecutive
+        self._r.append((nr, nk))                     # rows are consecutive: lengths suffice
         self._c.append(cols.ravel())
-        self._v.append(vals.ravel())
-        self._lo.append(bcast(np.asarray(lo, float), (nr,)).ravel())
-        self._hi.append(bcast(np.asarray(hi, float), (nr,)).ravel())
+        self._v.append(_floats(vals, (nr, nk)).ravel())
+        self._lo.append(_floats(lo, (nr,)))
+        self._hi.append(_floats(hi, (nr,)))
         start = self.families.get(name, (self.n, self.n))[0]
         self.families[name] = (start, self.n + nr)
         self.n += nr
@@ -124,7 +132,8 @@ class Rows:
             return sp.csr_matrix((0, ncols)), np.zeros(0), np.zeros(0)
         cat = np.concatenate
         indptr = np.zeros(self.n + 1, dtype=np.int32)
-        np.cumsum(cat(self._r), out=indptr[1:])
+        lengths = np.repeat(np.array([k for _, k in self._r]), [n for n, _ in self._r])
+        np.cumsum(lengths, out=indptr[1:])
         a = sp.csr_matrix((cat(self._v), cat(self._c).astype(np.int32), indptr), shape=(self.n, ncols))
         return a, cat(self._lo), cat(self._hi)
 

@@ -10,10 +10,11 @@ has room to turn (the 6.5 m turn radius fits well inside it).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
-from cosim.planners.combined.bounds import StepBoxes, max_distance_m, polygon_vertex_speed, step_boxes
+from cosim.planners.combined.bounds import StepBoxes, polygon_vertex_speed, step_boxes
 from cosim.planners.combined.discretise import PointMass, point_mass
 from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
 from cosim.scenario.model import CombinedOptions, Scenario
@@ -75,6 +76,11 @@ class Problem:
     def nw(self) -> int:
         return len(self.target_ids)
 
+    @cached_property
+    def visit_ub(self) -> np.ndarray:
+        """:func:`visit_upper_bounds`, computed once per problem."""
+        return visit_upper_bounds(self)
+
     @property
     def vmax_poly_mps(self) -> float:
         """Top speed the velocity polygon allows (its circumradius), m/s."""
@@ -128,4 +134,37 @@ def reach_table(pb: Problem) -> np.ndarray:
     top = min(pb.vmax_poly_mps, np.sqrt(2.0) * o.vmax_mps)
     speed0 = np.hypot(pb.v0_mps[:, 0], pb.v0_mps[:, 1])
     t = np.arange(1, pb.steps + 1)
-    return np.array([[max_distance_m(float(s0), int(k), o.dt_s, top) for k in t] for s0 in speed0]).reshape(pb.nv, pb.steps)
+    # max_distance_m, vectorised: the first step averages the initial and the top speed.
+    return o.dt_s * 0.5 * (speed0[:, None] + top) + (t[None, :] - 1) * o.dt_s * top
+
+
+def visit_upper_bounds(pb: Problem) -> np.ndarray:
+    """1 where target i may be visited by UAV p at step t (shape (Nw, Nv, Nt)), else 0.
+
+    A visit is impossible when the target lies outside the UAV's implied box at that step
+    or farther than the UAV can fly in t steps (:func:`reach_table`).
+    """
+    bx = pb.boxes
+    w = pb.targets_m[:, None, None, :]
+    inside = np.all((w >= bx.pos_lo_m[None, :, 1:, :] - 1e-9) & (w <= bx.pos_hi_m[None, :, 1:, :] + 1e-9), axis=-1)
+    dist = np.hypot(*(pb.targets_m[:, None, :] - pb.p0_m[None, :, :]).transpose(2, 0, 1))
+    return (inside & (dist[:, :, None] <= reach_table(pb)[None, :, :] + 1e-9)).astype(float)
+
+
+def earliest_mission_end(visit_ub: np.ndarray) -> float:
+    """A valid lower bound on tbar (steps): every target is visited, so the mission lasts at
+    least until the first step at which the hardest target can be reached by anyone."""
+    nw, _, nt = visit_ub.shape
+    if nw == 0:
+        return 0.0
+    ok = visit_ub.any(axis=1)                                                # (nw, nt)
+    first = np.where(ok.any(axis=1), ok.argmax(axis=1) + 1, nt)
+    return float(first.max())
+
+
+def piece_groups(pieces: tuple[ConvexPiece, ...]) -> list[tuple[int, list[int]]]:
+    """Piece indices grouped by face count, so that each group's rows are built at once."""
+    groups: dict[int, list[int]] = {}
+    for j, pc in enumerate(pieces):
+        groups.setdefault(pc.faces, []).append(j)
+    return sorted(groups.items())

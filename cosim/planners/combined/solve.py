@@ -21,8 +21,10 @@ import highspy
 
 from cosim.planners.combined.model import Milp
 
-#: Fixed random seed, so that the same model gives the same plan on every run.
-RANDOM_SEED = 1
+#: Fixed random seed, so that the same model gives the same plan on every run. It is
+#: HiGHS's own default, set explicitly; it was not chosen for speed (on s1 the run time
+#: varies about 6x between seeds, see the benchmark).
+RANDOM_SEED = 0
 #: HiGHS threads. One: these models are small, a single thread is deterministic, and with
 #: the default pool HiGHS spent about 19 ms waiting on its workers on a 2-core machine.
 THREADS = 1
@@ -56,6 +58,8 @@ class Solution:
         Best dual bound.
     run_s : float
         Wall time of ``run()`` alone, seconds.
+    cpu_s : float
+        Process CPU time of ``run()``, seconds (a fairer measure on a shared machine).
     nodes : int
         Branch-and-bound nodes.
     model_status : str
@@ -68,6 +72,7 @@ class Solution:
     gap: float | None
     bound: float | None
     run_s: float
+    cpu_s: float
     nodes: int
     model_status: str
 
@@ -113,9 +118,10 @@ def set_start(h: _HighsCore, index: np.ndarray, value: np.ndarray) -> bool:
 
 def run(h: _HighsCore) -> Solution:
     """Run HiGHS on a loaded model and read status, solution, objective and gap."""
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), time.perf_counter()
     call = h.run()
     run_s = time.perf_counter() - t0
+    cpu_s = time.process_time() - c0
     ms = h.getModelStatus()
     info = h.getInfo()
     text = h.modelStatusToString(ms)
@@ -124,7 +130,7 @@ def run(h: _HighsCore) -> Solution:
     if call == highspy.HighsStatus.kError and not has_x:
         raise RuntimeError(f"HiGHS failed: {text}")
     if ms == _STATUS.kInfeasible:
-        return Solution("infeasible", None, None, None, None, run_s, nodes, text)
+        return Solution("infeasible", None, None, None, None, run_s, cpu_s, nodes, text)
     x = np.asarray(h.getSolution().col_value) if has_x else None
     obj = float(info.objective_function_value) if has_x else None
     gap = float(info.mip_gap) if has_x and np.isfinite(info.mip_gap) else None
@@ -137,4 +143,4 @@ def run(h: _HighsCore) -> Solution:
         status = "time_limit"
     else:
         status = "feasible"
-    return Solution(status, x, obj, gap, bound, run_s, nodes, text)
+    return Solution(status, x, obj, gap, bound, run_s, cpu_s, nodes, text)

@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.planners.combined.model import INF, bcast, Columns, Milp, Rows, assemble
-from cosim.planners.combined.problem import Problem, reach_table
+from cosim.planners.combined.problem import Problem, earliest_mission_end, piece_groups
 from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_limit
 
 #: Appendix D's relaxation constant R.
@@ -50,21 +50,15 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     bx = pb.boxes
     tbar_min = 0.0
     if tighten:
-        w = pb.targets_m[:, None, None, :]
-        inside = np.all((w >= bx.pos_lo_m[None, :, 1:, :] - 1e-9) & (w <= bx.pos_hi_m[None, :, 1:, :] + 1e-9), axis=-1)
-        # The farthest a UAV gets in t steps (speed polygon, initial speed) bounds it too.
-        dist = np.hypot(*(pb.targets_m[:, None, :] - pb.p0_m[None, :, :]).transpose(2, 0, 1))
-        reach = reach_table(pb)                                           # (nv, nt)
-        b_hi = (inside & (dist[:, :, None] <= reach[None, :, :] + 1e-9)).astype(float)
-        # Every target is visited, so the mission lasts at least until the earliest step at
-        # which the hardest target can be reached by anyone (tbar >= tp >= t b).
-        steps_ok = b_hi.any(axis=1)                                       # (nw, nt)
-        first = np.where(steps_ok.any(axis=1), steps_ok.argmax(axis=1) + 1, nt)
-        tbar_min = float(first.max()) if nw else 0.0
+        # Visits outside a step's implied box or beyond the distance a UAV can fly by then
+        # are impossible: those binaries are fixed to 0.
+        b_hi = pb.visit_ub
+        tbar_min = earliest_mission_end(b_hi)
     tp = cols.add("tp", (nv,), 0.0, tp_max, integer=True, cost=o.epsilon)
     tbar = cols.add("tbar", (), tbar_min, tbar_max, integer=True, cost=1.0)
     b = cols.add("b", (nw, nv, nt), 0.0, b_hi, binary=True)
-    d_blocks = [cols.add(f"d{j}", (pc.faces, nv, nt), 0.0, 1.0, binary=True) for j, pc in enumerate(pb.pieces)]
+    groups = piece_groups(pb.pieces)
+    d_blocks = [cols.add(f"d{k}", (len(js), k, nv, nt), 0.0, 1.0, binary=True) for k, js in groups]
 
     if tighten:
         s_lo = np.concatenate((bx.pos_lo_m, bx.vel_lo_mps), axis=-1)
@@ -83,25 +77,27 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     polygon_limit(rows, "max_velocity", s[:, :, 2:4], o.polygon_sides, o.vmax_mps)
 
     pos = s[:, 1:, 0:2]                                                   # (nv, nt, 2)
-    lo = bcast(s_lo[:, 1:, 0:2], pos.shape)
-    hi = bcast(s_hi[:, 1:, 0:2], pos.shape)
-    for pc, d in zip(pb.pieces, d_blocks):
-        k = pc.faces
-        n = bcast(pc.normals[:, None, None, :], (k, nv, nt, 2)).reshape(-1, 2)
-        c = bcast(pc.offsets_m[:, None, None], (k, nv, nt)).ravel()
-        P = bcast(pos[None], (k, nv, nt, 2)).reshape(-1, 2)
-        L = bcast(lo[None], (k, nv, nt, 2)).reshape(-1, 2)
-        H = bcast(hi[None], (k, nv, nt, 2)).reshape(-1, 2)
+    lo = np.ascontiguousarray(s_lo[:, 1:, 0:2])
+    hi = np.ascontiguousarray(s_hi[:, 1:, 0:2])
+    # Eq. 16 for all pieces with the same number of faces at once: rows (j, k, p, t).
+    for (k, js), d in zip(groups, d_blocks):
+        nj = len(js)
+        shape = (nj, k, nv, nt)
+        n = bcast(np.stack([pb.pieces[j].normals for j in js])[:, :, None, None, :], shape + (2,)).reshape(-1, 2)
+        c = bcast(np.stack([pb.pieces[j].offsets_m for j in js])[:, :, None, None], shape).ravel()
+        P = bcast(pos, shape + (2,)).reshape(-1, 2)
+        L = bcast(lo, shape + (2,)).reshape(-1, 2)
+        H = bcast(hi, shape + (2,)).reshape(-1, 2)
         outside_face(rows, "noflyzone", P, d.ravel(), n, c, L, H, big_r)
-        rows.add("noflyzone", d.reshape(k, -1).T, 1.0, -INF, k - 1)
+        rows.add("noflyzone", d.transpose(0, 2, 3, 1).reshape(-1, k), 1.0, -INF, k - 1)
 
-    # target rows, per (i, p, t) and coordinate
-    for axis in (0, 1):
-        coord = bcast(pos[None, :, :, axis], (nw, nv, nt)).ravel()
-        val = bcast(pb.targets_m[:, None, None, axis], (nw, nv, nt)).ravel()
-        L = bcast(lo[None, :, :, axis], (nw, nv, nt)).ravel()
-        H = bcast(hi[None, :, :, axis], (nw, nv, nt)).ravel()
-        at_point(rows, "target", coord, b.ravel(), val, L, H, big_r)
+    # Eq. 17 for both coordinates at once: rows (axis, i, p, t).
+    shape = (2, nw, nv, nt)
+    coord = bcast(pos.transpose(2, 0, 1)[:, None], shape).ravel()
+    val = bcast(pb.targets_m.T[:, :, None, None], shape).ravel()
+    L = bcast(lo.transpose(2, 0, 1)[:, None], shape).ravel()
+    H = bcast(hi.transpose(2, 0, 1)[:, None], shape).ravel()
+    at_point(rows, "target", coord, bcast(b, shape).ravel(), val, L, H, big_r)
 
     rows.add("hit_target", b.reshape(nw, -1), 1.0, o.visits, o.visits)
     steps = np.arange(1, nt + 1, dtype=float)
