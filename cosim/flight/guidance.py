@@ -9,23 +9,26 @@ arcs) with Beard & McLain's vector fields (*Small Unmanned Aircraft*, chapter 10
 
 (the orbit's pull capped at ``chi_inf`` like the line's) plus a curvature lead::
 
-    chi_c = chi_field + T * (V_g / V_a) * clip(chi_rate_ahead, +-V_g / R_min)
+    chi_c = chi_field + atan(V_g * rate / g) * g * T / V_a,
+    rate  = clip(course rate the path asks for just ahead, +-V_g / R_min)
 
-where ``chi_rate_ahead`` is the course rate the path asks for (``V_g`` times its
-curvature), averaged over a short preview window just ahead of the aircraft. A course-hold
-autopilot with a proportional course loop of time constant ``T`` needs a steady course
-error ``omega * T`` to hold a turn of rate ``omega``; the lead supplies exactly that, so the
-aircraft stays on a fillet instead of drifting outside it until the cross-track pull
-builds up, and the preview starts each turn by about the bank lag before its tangent point.
-Set ``lead_s`` to the course loop's time constant (``0`` gives the plain vector fields).
-The cap keeps the lead sane round corners tighter than the aircraft can turn.
+A course-hold autopilot whose proportional course loop commands ``phi_c = K * e_chi``
+(``K = V_a / (g * T)``, ``T`` the loop's time constant) needs a course error of
+``phi / K`` to hold the bank ``phi = atan(V_g * rate / g)`` of a turn; the lead supplies it
+from the path's curvature (averaged over a short preview window just ahead, which also
+starts each turn by about the roll-in time before its tangent point) instead of from a
+growing cross-track error. In gentle turns it is ``rate * T``. Set ``lead_s = T``
+(``0`` gives the plain vector fields). The cap keeps it sane round corners tighter than
+the aircraft can turn.
 
 Everything works on the *ground* track: the aircraft's measured course (``atan2(v_east,
 v_north)``) and groundspeed. That is the wind-aware form: commands are ground courses (the
-autopilot closes its loop on ground course, not heading), the curvature asks for
-``V_g^2 / R`` of course rate, and the course loop's time constant, which grows with
-``V_g`` (a bank gives ``g*tan(phi)/V_g`` of course rate), is scaled from the airspeed
-command ``V_a`` it was tuned at.
+autopilot closes its loop on ground course, not heading), and the turn's bank follows from
+the groundspeed (downwind the same bank gives less course rate, so more is asked).
+
+On the last line, when less than ``home_s`` of ground travel is left, the aircraft steers
+straight at the end point (usually a target), so that a line it has not captured yet (a
+first leg that ignores the initial heading) does not make it pass beside the target.
 
 Segments are switched by half-plane tests (a line is passed when the aircraft's
 projection passes its end; an arc when its unwrapped angular progress passes its sweep,
@@ -215,7 +218,8 @@ class PathFollower:
         (0 gives the plain vector fields).
     preview_s, preview_window_s : float
         Centre and width of the window ahead (seconds of ground travel) whose mean path
-        course rate the lead uses; about the bank lag and twice it.
+        course rate the lead uses: about half the roll-in time, so turns start early by
+        what the roll takes.
     stall_s : float, optional
         No progress along the path for this long ends the path with a ``"stall"`` issue,
         seconds. Default: two go-arounds of the minimum turn circle at ``airspeed_mps``
@@ -343,11 +347,11 @@ class PathFollower:
             entered_now = False
             while along >= seg.length_m or seg.length_m == 0.0:
                 if abs(e) > self.miss_tol_m:
-                    self._issue(i, seg, "overshoot",
+                    self._issue(seg, "overshoot",
                                 f"passed the end of segment {seg.src_b} {abs(e):.1f} m off the "
                                 f"path", (x_m, y_m))
                 elif entered_now:
-                    self._issue(i, seg, "skipped",
+                    self._issue(seg, "skipped",
                                 f"segment {seg.src_b} was behind the aircraft when it got there",
                                 (x_m, y_m))
                 if i == last:
@@ -377,11 +381,11 @@ class PathFollower:
                                                                  self.chi_inf_rad)
             else:
                 chi_c = seg.course_rad + self._line_correction(e)
-            # Plus the lead: the course rate the path asks for a little ahead (the mean over a
-            # preview window of ground travel) times the course loop's time constant. It is
-            # capped at what a minimum-radius turn gives, because the aircraft cannot turn
-            # faster, and an uncapped lead round a corner tighter than that would point the
-            # field away from the path.
+            # Plus the lead: the course error the autopilot needs for the course rate the
+            # path asks for a little ahead (the mean over a preview window of ground
+            # travel). The rate is capped at what a minimum-radius turn gives, because the
+            # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
+            # that would point the field away from the path.
             if self.lead_s > 0.0 and vg > 0.0:
                 half = 0.5 * self.preview_window_s
                 turn = self._turn_ahead(i, along + vg * (self.preview_s - half),
@@ -492,13 +496,13 @@ class PathFollower:
             self._best_s_m = s
             self._t_best_s = t_s
         elif t_s - self._t_best_s > self.stall_s:
-            self._issue(i, seg, "stall",
+            self._issue(seg, "stall",
                         f"no progress along the path for {t_s - self._t_best_s:.1f} s "
                         f"(at {s:.1f} m of {self._starts_m[-1] + self._segs[-1].length_m:.1f} m "
                         f"of the filleted path); giving up", (x_m, y_m))
             self._done = True
 
-    def _issue(self, i: int, seg: ManagedSegment, kind: str, detail: str, where: Vec2) -> None:
+    def _issue(self, seg: ManagedSegment, kind: str, detail: str, where: Vec2) -> None:
         self._issues.append(GuidanceIssue(self._t_s, seg.src_b, kind, detail,
                                           (float(where[0]), float(where[1]))))
 
