@@ -1,8 +1,10 @@
 # Thesis scenario 1 (Chapter 4, Figures 7-9; Appendix D, "Scenario 1").
 # Legible in Appendix D: uav2 at (12, 17) with velocity (5, 3) m/s; targets; the zone.
-# RECONSTRUCTED: uav1's row reads only "15 ... 14". It is taken as position (15, 14); its
-# velocity is illegible and reconstructed (see the values below), chosen so that the
-# decoupled planner's cost matches Table 3's partial column (41.5 m) within 1.5 m.
+# RECONSTRUCTED (uav1): its row reads only "15 ... 14", taken as position (15, 14). Its
+# velocity is illegible; (13.41, 0) m/s (full speed east, as s4's uav1) is a guess that does not
+# affect the decoupled cost (the planner, like the thesis, ignores the initial heading). With
+# these values the decoupled planner's cost is 40.3 m against Table 3's partial 41.5 m (the
+# brief's tolerance is 1.5 m); no other reading of the fragments was needed.
 name: s1
 description: "Thesis scenario 1 (uav1 partly reconstructed)"
 battlefield: [0, 0, 50, 50]

@@ -1,8 +1,10 @@
 # Thesis scenario 2 (Chapter 4, Figures 10-12; Appendix D, "Scenario 2").
 # Legible in Appendix D: uav2 at (5, 10) with velocity (2, 9.25) m/s; targets; the zone.
-# RECONSTRUCTED: uav1's row reads only "10". Its position and velocity are reconstructed,
-# chosen so that the decoupled planner's cost matches Table 3's partial column (59.8 m)
-# within 1.5 m.
+# RECONSTRUCTED (uav1): its row reads only "10". Targets and zone are symmetric about the
+# diagonal x = y, and s4 (fully legible) mirrors its two UAVs about it; uav1 is taken as
+# uav2's mirror image: position (10, 5) (consistent with the legible "10"), velocity
+# (9.25, 2) m/s (speed 9.46 m/s). The decoupled planner's cost is then 59.5 m against
+# Table 3's partial 59.8 m.
 name: s2
 description: "Thesis scenario 2 (uav1 reconstructed)"
 battlefield: [0, 0, 50, 50]

@@ -1,7 +1,9 @@
 # Thesis scenario 5 (Chapter 4, Figures 19-21; Appendix D, "Scenario 5").
 # Legible in Appendix D: uav2 at (12, 6) with velocity (13, 0) m/s; targets; the zone.
-# RECONSTRUCTED: all of uav1's row, chosen so that the decoupled planner's cost matches
-# Table 3's partial column (55.6 m) within 1.5 m.
+# RECONSTRUCTED (uav1): its whole row is illegible. As in s4, uav1 is taken as uav2's mirror
+# image about the diagonal x = y (the targets and zone are symmetric about it): position
+# (6, 12), velocity (0, 13) m/s. The decoupled planner's cost is then 55.3 m against
+# Table 3's partial 55.6 m.
 name: s5
 description: "Thesis scenario 5 (uav1 reconstructed)"
 battlefield: [0, 0, 50, 50]

@@ -13,7 +13,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import shapely
 
 from cosim.planners.decoupled.costs import edge_costs, path_costs
 from cosim.planners.decoupled.fillets import fillet
@@ -203,5 +202,13 @@ def roadmap_details(ctx: Context, graph: Graph) -> dict:
         "nodes": graph.nodes_m.tolist(),
         "graph_edges": graph.edges.tolist(),
         "graph_cost": np.asarray(graph.cost, dtype=float).tolist(),
-        "inflated_zones": [np.asarray(shapely.get_coordinates(p)).tolist() for p in ctx.obst.inflated_polygons],
+        "inflated_zones": [
+            {"id": zid, "center": list(map(float, ctx.obst.inflated.centres_m[k])),
+             "radius_m": float(ctx.obst.inflated.radii_m[k])}
+            for k, zid in zip(range(len(ctx.obst.inflated.radii_m)),
+                              [ctx.obst.zone_ids[o] for o in ctx.obst.inflated.circle_owner])
+        ] + [
+            {"id": ctx.obst.zone_ids[o], "polygon": np.asarray(p.exterior.coords).tolist()}
+            for o, p in zip(ctx.obst.inflated.poly_owner, ctx.obst.inflated.polygons)
+        ],
     }

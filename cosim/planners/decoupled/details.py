@@ -6,7 +6,7 @@ Keys
 roadmap : dict
     ``sites``, ``vertices``, ``edges``, ``edge_cost``, ``edge_blocked`` (the Voronoi roadmap),
     ``nodes``, ``graph_edges``, ``graph_cost`` (with UAVs and targets joined),
-    ``inflated_zones`` (outline of each inflated zone).
+    ``inflated_zones`` (each inflated zone: ``id`` with ``center`` and ``radius_m``, or ``polygon``).
 candidates : list of dict
     Per UAV-target pair (and target-target for ``multi``): ``from``, ``to``, ``raw``
     (Dijkstra's path), ``roadmap_cost``, ``shortened``, ``filleted`` (waypoints), ``length_m``,

@@ -51,10 +51,14 @@ class ZoneSet:
     def __post_init__(self) -> None:
         pts = shapely.points(self.centres_m) if len(self.centres_m) else np.array([], dtype=object)
         self._cache["points"] = pts
-        self._cache["ctree"] = STRtree(pts)
         for p in self.polygons:
             shapely.prepare(p)
-        self._cache["ptree"] = STRtree(self.polygons)
+
+    def _tree(self, key: str) -> STRtree:
+        """The circle-centre (``"c"``) or polygon (``"p"``) tree, built on first use."""
+        if key not in self._cache:
+            self._cache[key] = STRtree(self._cache["points"] if key == "c" else self.polygons)
+        return self._cache[key]
 
     @property
     def points(self) -> np.ndarray:
@@ -65,6 +69,29 @@ class ZoneSet:
     def empty(self) -> bool:
         return len(self.radii_m) == 0 and len(self.polygons) == 0
 
+    def _circle_pairs(self, geoms: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(geometry, circle) index pairs within the radii (radii of shape (G, C))."""
+        if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        if radii.size <= _DIRECT_PAIRS:
+            # Few pairs: one vectorised dwithin over all of them beats a tree query.
+            return np.nonzero(shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii))
+        gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
+        keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], radii[gi, ci])
+        return gi[keep], ci[keep]
+
+    def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(geometry, polygon) index pairs that intersect."""
+        if not len(self.polygons) or not len(geoms):
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        gi, pi = self._tree("p").query(geoms)
+        keep = shapely.intersects(self.polygons[pi], geoms[gi])
+        return gi[keep], pi[keep]
+
+    def _radii(self, n: int, radii_m: np.ndarray | None) -> np.ndarray:
+        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
+        return np.broadcast_to(radii, (n, len(self.radii_m)))
+
     def hits(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (geometry index, owner index) where a geometry touches a circle or polygon.
 
@@ -72,30 +99,10 @@ class ZoneSet:
         threat ranges): shape (C,), or (G, C) for a radius per geometry and circle.
         """
         geoms = np.asarray(geoms, dtype=object).reshape(-1)
-        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
-        radii = np.broadcast_to(radii, (len(geoms), len(self.radii_m)))
-        gi_all, oi_all = [], []
-        if len(self.radii_m) and len(geoms) and radii.max() > 0:
-            if radii.size <= _DIRECT_PAIRS:
-                # Few pairs: one vectorised dwithin over all of them beats a tree query.
-                m = shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii)
-                gi, ci = np.nonzero(m)
-            else:
-                gi, ci = self._cache["ctree"].query(geoms, predicate="dwithin", distance=float(radii.max()))
-                if len(gi):
-                    keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], radii[gi, ci])
-                    gi, ci = gi[keep], ci[keep]
-            gi_all.append(gi)
-            oi_all.append(self.circle_owner[ci])
-        if len(self.polygons) and len(geoms):
-            gi, pi = self._cache["ptree"].query(geoms)
-            if len(gi):
-                keep = shapely.intersects(self.polygons[pi], geoms[gi])
-                gi_all.append(gi[keep])
-                oi_all.append(self.poly_owner[pi[keep]])
-        if not gi_all:
-            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        return np.concatenate(gi_all), np.concatenate(oi_all)
+        gc, ci = self._circle_pairs(geoms, self._radii(len(geoms), radii_m))
+        gp, pi = self._polygon_pairs(geoms)
+        return (np.concatenate([gc, gp]).astype(int),
+                np.concatenate([self.circle_owner[ci], self.poly_owner[pi]]).astype(int))
 
     def touched(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
         """Boolean per geometry: does it touch any member?"""
@@ -118,17 +125,9 @@ class ZoneSet:
         """Which members touch which region: ``[(is_circle, region idx, member idx), ...]``
         (reusable by :meth:`blocked_grouped` while the regions do not change)."""
         regions = np.asarray(regions, dtype=object).reshape(-1)
-        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
-        radii = np.broadcast_to(radii, (len(regions), len(self.radii_m)))
-        found = []
-        if len(self.radii_m) and len(regions) and radii.max() > 0:
-            gi, ci = self._cache["ctree"].query(regions, predicate="dwithin", distance=float(radii.max()))
-            keep = shapely.dwithin(regions[gi], self._cache["points"][ci], radii[gi, ci])
-            found.append((True, gi[keep], ci[keep]))
-        if len(self.polygons) and len(regions):
-            gi, pi = self._cache["ptree"].query(regions, predicate="intersects")
-            found.append((False, gi, pi))
-        return found
+        gi, ci = self._circle_pairs(regions, self._radii(len(regions), radii_m))
+        gp, pi = self._polygon_pairs(regions)
+        return [(True, gi, ci), (False, gp, pi)]
 
     def blocked_grouped(self, a_m: np.ndarray, b_m: np.ndarray, group: np.ndarray,
                         regions: np.ndarray, radii_m: np.ndarray | None = None,
@@ -158,8 +157,7 @@ class ZoneSet:
             return out
         group = np.asarray(group, dtype=int)
         regions = np.asarray(regions, dtype=object).reshape(-1)
-        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
-        radii = np.broadcast_to(radii, (len(regions), len(self.radii_m)))
+        radii = self._radii(len(regions), radii_m)
         order = np.argsort(group, kind="stable")
         counts = np.bincount(group, minlength=len(regions))
         first = np.concatenate([[0], np.cumsum(counts)[:-1]])
@@ -215,8 +213,8 @@ class Obstacles:
     zone_ids : tuple of str
     inflated, true : ZoneSet
         The zones grown by the safety margin, and the true zones (grown by the guard only).
-    inflated_polygons : ndarray of shapely Polygon
-        The inflated zones as polygons, for plots and logs.
+    margins_m : tuple of float
+        Safety margin of each zone (metres): inflated = true zone grown by its margin.
     threat_ids : tuple of str
     threat_xy_m : ndarray, shape (T, 2)
     threat_range_m : ndarray, shape (T,)
@@ -234,7 +232,7 @@ class Obstacles:
     zone_ids: tuple[str, ...]
     inflated: ZoneSet
     true: ZoneSet
-    inflated_polygons: np.ndarray
+    margins_m: tuple[float, ...]
     threat_ids: tuple[str, ...]
     threat_xy_m: np.ndarray
     threat_range_m: np.ndarray
@@ -301,7 +299,7 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
         zone_ids=tuple(z.id for z in zones),
         inflated=inflated,
         true=_zone_set(zones, [min(g, m) for g, m in zip(guards, margins)]),
-        inflated_polygons=np.array([zone_geometry(z, m) for z, m in zip(zones, margins)], dtype=object),
+        margins_m=tuple(margins),
         threat_ids=tuple(t.id for t in threats),
         threat_xy_m=txy,
         threat_range_m=trange,
