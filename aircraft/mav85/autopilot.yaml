@@ -26,6 +26,7 @@ gains:
   alpha_trim_rad: 0.02985930831
   elevator_turn_rad: -0.09973791526
   throttle_turn: 0.02526464108
+  theta_turn_rad: 0.006293735557
   bank_rate_rps: 3.490658504
   alpha_limit_rad: 0.178125
   alpha_kp: 1.999127682

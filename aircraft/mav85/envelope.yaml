@@ -4,91 +4,91 @@ cruise_mps: 13.41
 min_speed_mps: 6.91
 max_speed_mps: 25.91
 bank_limit_deg: 74.0
-min_turn_radius_m: 5.048
+min_turn_radius_m: 5.047
 climb_mps: 5.063
 rate_hz: 120.0
 turn_table:
 - bank_deg: 20.0
-  radius_m: 50.898
+  radius_m: 50.897
   formula_radius_m: 50.364
-  altitude_dev_m: 0.028
+  altitude_dev_m: 0.026
   airspeed_dev_mps: 0.002
   mean_bank_deg: 19.89
   held: true
 - bank_deg: 30.0
-  radius_m: 31.896
+  radius_m: 31.895
   formula_radius_m: 31.75
-  altitude_dev_m: 0.053
+  altitude_dev_m: 0.05
   airspeed_dev_mps: 0.004
   mean_bank_deg: 29.92
   held: true
 - bank_deg: 40.0
   radius_m: 21.848
   formula_radius_m: 21.846
-  altitude_dev_m: 0.084
-  airspeed_dev_mps: 0.009
+  altitude_dev_m: 0.078
+  airspeed_dev_mps: 0.01
   mean_bank_deg: 39.96
   held: true
 - bank_deg: 50.0
-  radius_m: 15.306
+  radius_m: 15.305
   formula_radius_m: 15.382
-  altitude_dev_m: 0.119
-  airspeed_dev_mps: 0.015
+  altitude_dev_m: 0.108
+  airspeed_dev_mps: 0.016
   mean_bank_deg: 50.0
   held: true
 - bank_deg: 60.0
-  radius_m: 10.452
+  radius_m: 10.451
   formula_radius_m: 10.583
-  altitude_dev_m: 0.157
-  airspeed_dev_mps: 0.021
+  altitude_dev_m: 0.141
+  airspeed_dev_mps: 0.022
   mean_bank_deg: 60.05
   held: true
 - bank_deg: 62.0
-  radius_m: 9.604
+  radius_m: 9.603
   formula_radius_m: 9.747
-  altitude_dev_m: 0.167
-  airspeed_dev_mps: 0.021
+  altitude_dev_m: 0.148
+  airspeed_dev_mps: 0.022
   mean_bank_deg: 62.06
   held: true
 - bank_deg: 64.0
-  radius_m: 8.788
+  radius_m: 8.787
   formula_radius_m: 8.941
-  altitude_dev_m: 0.177
-  airspeed_dev_mps: 0.021
+  altitude_dev_m: 0.156
+  airspeed_dev_mps: 0.022
   mean_bank_deg: 64.07
   held: true
 - bank_deg: 66.0
   radius_m: 8.0
   formula_radius_m: 8.162
-  altitude_dev_m: 0.189
-  airspeed_dev_mps: 0.021
+  altitude_dev_m: 0.165
+  airspeed_dev_mps: 0.022
   mean_bank_deg: 66.08
   held: true
 - bank_deg: 68.0
-  radius_m: 7.233
+  radius_m: 7.232
   formula_radius_m: 7.406
-  altitude_dev_m: 0.203
-  airspeed_dev_mps: 0.017
+  altitude_dev_m: 0.175
+  airspeed_dev_mps: 0.018
   mean_bank_deg: 68.1
   held: true
 - bank_deg: 70.0
-  radius_m: 6.489
+  radius_m: 6.488
   formula_radius_m: 6.672
-  altitude_dev_m: 0.221
-  airspeed_dev_mps: 0.013
+  altitude_dev_m: 0.188
+  airspeed_dev_mps: 0.014
   mean_bank_deg: 70.11
   held: true
 - bank_deg: 72.0
-  radius_m: 5.76
+  radius_m: 5.759
   formula_radius_m: 5.956
-  altitude_dev_m: 0.257
-  airspeed_dev_mps: 0.004
+  altitude_dev_m: 0.215
+  airspeed_dev_mps: 0.005
   mean_bank_deg: 72.13
   held: true
 - bank_deg: 74.0
-  radius_m: 5.048
+  radius_m: 5.047
   formula_radius_m: 5.256
-  altitude_dev_m: 0.351
+  altitude_dev_m: 0.283
   airspeed_dev_mps: 0.01
   mean_bank_deg: 74.14
   held: true

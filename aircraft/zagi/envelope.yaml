@@ -4,42 +4,42 @@ cruise_mps: 18.0
 min_speed_mps: 12.5
 max_speed_mps: 28.0
 bank_limit_deg: 50.0
-min_turn_radius_m: 27.531
+min_turn_radius_m: 27.905
 climb_mps: 4.255
 rate_hz: 100.0
 turn_table:
 - bank_deg: 20.0
-  radius_m: 91.134
+  radius_m: 91.945
   formula_radius_m: 90.742
-  altitude_dev_m: 0.19
-  airspeed_dev_mps: 0.042
-  mean_bank_deg: 20.05
+  altitude_dev_m: 0.158
+  airspeed_dev_mps: 0.01
+  mean_bank_deg: 20.04
   held: true
 - bank_deg: 30.0
-  radius_m: 57.301
+  radius_m: 57.815
   formula_radius_m: 57.205
-  altitude_dev_m: 0.416
-  airspeed_dev_mps: 0.092
+  altitude_dev_m: 0.345
+  airspeed_dev_mps: 0.023
   mean_bank_deg: 30.11
   held: true
 - bank_deg: 40.0
-  radius_m: 39.28
+  radius_m: 39.702
   formula_radius_m: 39.361
-  altitude_dev_m: 0.685
-  airspeed_dev_mps: 0.146
-  mean_bank_deg: 40.16
+  altitude_dev_m: 0.557
+  airspeed_dev_mps: 0.039
+  mean_bank_deg: 40.2
   held: true
 - bank_deg: 50.0
-  radius_m: 27.531
+  radius_m: 27.905
   formula_radius_m: 27.713
-  altitude_dev_m: 0.966
-  airspeed_dev_mps: 0.193
-  mean_bank_deg: 50.21
+  altitude_dev_m: 0.755
+  airspeed_dev_mps: 0.051
+  mean_bank_deg: 50.3
   held: true
 level_flight:
 - airspeed_mps: 12.0
-  altitude_dev_m: 1.0568
-  airspeed_err_mps: 0.0852
+  altitude_dev_m: 1.0572
+  airspeed_err_mps: 0.0851
   alpha_max_rad: 0.2091
   throttle: 0.4726
   diverged: false
@@ -128,7 +128,7 @@ level_flight:
   throttle: 0.6798
   diverged: false
 - airspeed_mps: 20.0
-  altitude_dev_m: 0.0234
+  altitude_dev_m: 0.0233
   airspeed_err_mps: 0.0003
   alpha_max_rad: 0.0582
   throttle: 0.6963
@@ -218,13 +218,13 @@ level_flight:
   throttle: 0.9426
   diverged: false
 - airspeed_mps: 27.5
-  altitude_dev_m: 0.3721
+  altitude_dev_m: 0.3722
   airspeed_err_mps: 0.0078
   alpha_max_rad: 0.0261
   throttle: 0.9611
   diverged: false
 - airspeed_mps: 28.0
-  altitude_dev_m: 0.4032
+  altitude_dev_m: 0.4031
   airspeed_err_mps: 0.0088
   alpha_max_rad: 0.0251
   throttle: 0.9796

@@ -211,12 +211,12 @@
 
     <axis name="SIDE">
       <function name="aero/side_beta">
-        <description>CYbeta -0.07359</description>
+        <description>CYbeta -0.19 (ASSUMED: Beard -0.07359 plus the winglets, -Cnbeta/(l/b); see README)</description>
         <product>
           <property>aero/qbar-psf</property>
           <property>metrics/Sw-sqft</property>
           <property>aero/beta-rad</property>
-          <value>-0.07359</value>
+          <value>-0.19</value>
         </product>
       </function>
     </axis>
@@ -332,14 +332,14 @@
         </product>
       </function>
       <function name="aero/yaw_r">
-        <description>Cnr -0.00434</description>
+        <description>Cnr -0.0195 (ASSUMED: Beard -0.00434 plus the winglets, -2 Cnbeta l/b with l/b 0.25; see README)</description>
         <product>
           <property>aero/qbar-psf</property>
           <property>metrics/Sw-sqft</property>
           <property>metrics/bw-ft</property>
           <property>aero/bi2vel</property>
           <property>velocities/r-aero-rad_sec</property>
-          <value>-0.00434</value>
+          <value>-0.0195</value>
         </product>
       </function>
       <function name="aero/yaw_da">

@@ -48,6 +48,7 @@ class Gains:
         d_r     = beta_kp*(-beta) + beta_ki*int(-beta) - yaw_kd*(r - g/V*sin(phi)*cos(theta))
                   (a yaw damper about the steady-turn yaw rate, under the sideslip PI)
         theta_c = clip(theta_trim + theta_per_mps*(V_c - trim_airspeed_mps)
+                       + theta_turn*(1/cos(phi) - 1)
                        + alt_kp*e_h + alt_ki*int(e_h), +-pitch_limit_rad),
                   e_h clipped to +-alt_err_limit_m
         d_e     = elevator_trim + elevator_per_mps*(V_c - trim_airspeed_mps)
@@ -84,6 +85,7 @@ class Gains:
     alpha_trim_rad: float
     elevator_turn_rad: float
     throttle_turn: float
+    theta_turn_rad: float
     bank_rate_rps: float
     alpha_limit_rad: float
     alpha_kp: float
@@ -236,6 +238,7 @@ def system_xml() -> str:
           + "</difference>")
     lon += _fn("ap/theta-cmd-rad", "<sum>" + _p("ap/theta_trim_rad") + _p("ap/theta-pi-rad")
                + "<product>" + _p("ap/theta_per_mps") + dv + "</product>"
+               + "<product>" + _p("ap/theta_turn_rad") + turn + "</product>"
                + "</sum>", ("-ap/pitch_limit_rad", "ap/pitch_limit_rad"))
     lon += _fn("ap/q-ff-rad_sec",
                "<quotient><product>" + _p("accelerations/gravity-ft_sec2") + _v(M_PER_FT)

@@ -353,7 +353,8 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
                                                             _pi_d(speed_kp, speed_ki, dt)))
 
     bank_limit = _bank_limit(spec, turns)
-    ff_e, ff_t = _turn_feedforward([t for t in turns if t.bank_rad <= bank_limit + 1e-9], tp)
+    ff_e, ff_t, ff_th = _turn_feedforward(
+        [t for t in turns if t.bank_rad <= bank_limit + 1e-9], tp)
     gains = Gains(
         roll_kp=roll_kp, roll_kd=roll_kd, course_kp=course_kp, course_ki=course_ki,
         beta_kp=beta_kp, beta_ki=beta_ki, yaw_kd=yaw_kd, pitch_kp=pitch_kp, pitch_kd=pitch_kd,
@@ -363,7 +364,7 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         elevator_max_rad=max_rad["elevator"], rudder_max_rad=max_rad["rudder"],
         elevator_trim_rad=tp.elevator_rad, throttle_trim=tp.throttle,
         theta_trim_rad=tp.theta_rad, alpha_trim_rad=tp.alpha_rad,
-        elevator_turn_rad=ff_e, throttle_turn=ff_t,
+        elevator_turn_rad=ff_e, throttle_turn=ff_t, theta_turn_rad=ff_th,
         bank_rate_rps=math.radians(spec.bank_rate_dps),
         alpha_limit_rad=spec.alpha_margin * spec.stall_alpha_rad,
         # Stall protection: a nose-down elevator twice the moment of the excess incidence.
@@ -410,12 +411,13 @@ def _bank_limit(spec: DesignSpec, turns: list[TrimPoint]) -> float:
     return min(best, math.radians(spec.max_bank_deg))
 
 
-def _turn_feedforward(turns: list[TrimPoint], tp: TrimPoint) -> tuple[float, float]:
-    """Least-squares slopes of trim elevator and throttle against 1/cos(bank) - 1."""
+def _turn_feedforward(turns: list[TrimPoint], tp: TrimPoint) -> tuple[float, float, float]:
+    """Least-squares slopes of trim elevator, throttle and pitch against 1/cos(bank) - 1."""
     x = np.array([1.0 / math.cos(t.bank_rad) - 1.0 for t in turns])
     de = np.array([t.elevator_rad - tp.elevator_rad for t in turns])
     dt_ = np.array([t.throttle - tp.throttle for t in turns])
-    return float(x @ de / (x @ x)), float(x @ dt_ / (x @ x))
+    dth = np.array([t.theta_rad - tp.theta_rad for t in turns])
+    return float(x @ de / (x @ x)), float(x @ dt_ / (x @ x)), float(x @ dth / (x @ x))
 
 
 def main(argv: list[str] | None = None) -> int:
