@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 from shapely.geometry import LineString, Point
 
+from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance import PathFollower
 from cosim.flight.vehicle import Vehicle
 from cosim.planners import make_plan
@@ -37,12 +39,14 @@ EIGHT = Path.polyline([(0, 0), (40, 0), (0, 40), (40, 40), (0, 0), (40, 0)])
 
 
 def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
-         t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR):
+         t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR,
+         min_turn_radius_m: float = R_M, speeds_mps=None):
     """Fly ``path`` from ``start_m``; returns the follower and the track (t, x, y, h)."""
     v = Vehicle(aircraft_dir, origin=origin, position_m=start_m, altitude_m=ALTITUDE_M,
                 course_rad=course_rad, airspeed_mps=V_MPS)
     try:
-        f = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=R_M)
+        f = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=min_turn_radius_m,
+                         speeds_mps=speeds_mps)
         n = round(1.0 / (v.dt_s * GUIDANCE_HZ))
         track = []
         while True:
@@ -95,3 +99,28 @@ def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
         # Never into the true no-fly zone.
         for z in sc.nfz:
             assert min(z.signed_distance_m((x, y)) for _, x, y, _ in track) > 0.0
+
+
+@pytest.mark.parametrize("name", ["s1", "s2", "s3", "s4", "s5"])
+def test_combined_plans_polylines_and_speeds_are_flown_to_the_end(scenarios_dir, name):
+    """The combined planner's time-step points (corners the aircraft cannot turn) and the
+    speeds between them: the follower reaches the end without stalling and passes every
+    target within one minimum turn radius (measured on s1-s5: 0.06-2.4 m, the worst on s4,
+    whose first steps turn harder than 6.5 m circles allow)."""
+    sc = load_scenario(scenarios_dir / f"{name}.yaml")
+    plan = make_plan(sc, "combined")
+    r_min = load_envelope(sc.aircraft_dir).min_turn_radius_m
+    for u in sc.uavs:
+        up = plan.uavs.get(u.id)
+        if up is None or not up.targets:
+            continue
+        speeds = [seg.length_m / dt for seg, dt in zip(up.path.segments, np.diff(up.times_s))]
+        assert len(speeds) == len(up.path.segments)
+        f, track = _fly(up.path, u.position_m, u.course_rad, t_max_s=30.0, origin=sc.origin,
+                        aircraft_dir=sc.aircraft_dir, min_turn_radius_m=r_min,
+                        speeds_mps=speeds)
+        assert f.done and "stall" not in [i.kind for i in f.issues]
+        assert track[-1][0] < 3 * plan.uavs[u.id].path.length_m / min(speeds)
+        flown = LineString([u.position_m] + [(x, y) for _, x, y, _ in track])
+        for tid in up.targets:
+            assert flown.distance(Point(sc.target(tid).position_m)) < r_min
