@@ -79,14 +79,16 @@ def _draw_roadmap(ax: Any, details: dict) -> None:
     ax.plot(v[:, 0], v[:, 1], ".", color="0.6", ms=2, zorder=0)
 
 
-def _draw_candidates(ax: Any, details: dict) -> None:
+def _draw_candidates(ax: Any, plan: Plan, details: dict) -> None:
+    colour = {uid: _COLOURS[k % len(_COLOURS)] for k, uid in enumerate(plan.uavs)}
     for c in details.get("candidates", []):
-        if c.get("filleted"):
-            w = np.asarray(c["filleted"], dtype=float)
-            ax.plot(w[:, 0], w[:, 1], color="tab:gray", lw=0.6, alpha=0.6, ls="-")
+        col = colour.get(c.get("from"), "tab:gray")
         if c.get("raw"):
             r = np.asarray(c["raw"], dtype=float)
-            ax.plot(r[:, 0], r[:, 1], color="tab:gray", lw=0.4, alpha=0.4, ls="--")
+            ax.plot(r[:, 0], r[:, 1], color=col, lw=0.6, alpha=0.45, ls="--")
+        if c.get("filleted"):
+            w = np.asarray(c["filleted"], dtype=float)
+            ax.plot(w[:, 0], w[:, 1], color=col, lw=1.0, alpha=0.8)
 
 
 def _draw_chosen(ax: Any, plan: Plan, details: dict) -> None:
@@ -126,7 +128,8 @@ def plot_plan(scenario: Scenario, plan: Plan, path_png: str | FsPath) -> FsPath:
     inflate = scenario.planner.decoupled.inflate
     details = dict(plan.details)
     fig, axes = plt.subplots(1, 2, figsize=(12, 6), constrained_layout=True)
-    for ax, title in zip(axes, ("roadmap and candidate paths", "chosen paths")):
+    titles = ("roadmap, roadmap paths (dashed) and flyable candidates", "chosen paths")
+    for ax, title in zip(axes, titles):
         _draw_objects(ax, scenario, inflate)
         ax.set_title(f"{scenario.name} ({plan.planner}): {title}", fontsize=9)
         ax.set_aspect("equal")
@@ -134,9 +137,12 @@ def plot_plan(scenario: Scenario, plan: Plan, path_png: str | FsPath) -> FsPath:
         ax.set_ylabel("y north (m)")
         ax.grid(True, lw=0.3)
     _draw_roadmap(axes[0], details)
-    _draw_candidates(axes[0], details)
+    _draw_candidates(axes[0], plan, details)
     _draw_chosen(axes[1], plan, details)
-    axes[1].legend(fontsize=7, loc="best", title=f"cost {plan.cost_m:.1f} m", title_fontsize=8)
+    many = len(plan.uavs) > 8
+    axes[1].legend(fontsize=5 if many else 7, ncol=2 if many else 1, title=f"cost {plan.cost_m:.1f} m",
+                   title_fontsize=8, loc="upper left" if many else "best",
+                   bbox_to_anchor=(1.01, 1.0) if many else None)
     bf = scenario.battlefield
     pad = 0.15 * max(bf.width_m, bf.height_m)
     for ax in axes:

@@ -38,6 +38,31 @@ def initial_direction(path: Path) -> np.ndarray | None:
     return None
 
 
+def final_direction(path: Path) -> np.ndarray | None:
+    """Unit direction at the end of ``path`` (``None`` for a zero-length path)."""
+    for seg in reversed(path.segments):
+        if seg.length_m <= 1e-9:
+            continue
+        if isinstance(seg, Line):
+            d = np.subtract(seg.end_m, seg.start_m)
+            return d / np.linalg.norm(d)
+        a = seg.start_angle_rad + seg.sweep_rad
+        return seg.direction * np.array([-math.sin(a), math.cos(a)])
+    return None
+
+
+def junction_note(before: Path, after: Path, target_id: str) -> str | None:
+    """A note on the sharp turn where two legs meet at a target (no fillet there: the
+    target must be overflown)."""
+    d0, d1 = final_direction(before), initial_direction(after)
+    if d0 is None or d1 is None:
+        return None
+    turn = math.degrees(math.atan2(abs(d0[0] * d1[1] - d0[1] * d1[0]), float(d0 @ d1)))
+    if turn <= NOTE_DEG:
+        return None
+    return f"turn of {turn:.0f} deg at {target_id}: the legs meet there without a fillet"
+
+
 def course_note(path: Path, velocity_mps: tuple[float, float]) -> str | None:
     """A note when the first leg leaves at more than :data:`NOTE_DEG` from the initial course."""
     d = initial_direction(path)

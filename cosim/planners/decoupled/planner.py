@@ -15,7 +15,7 @@ from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import Candidate, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.details import build_details
-from cosim.planners.decoupled.heading import course_note
+from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.path import Path
@@ -140,6 +140,10 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
             for k, c in enumerate(chain):
                 where = f"{u.id}" if k == 0 else f"{ptargets[seq[k - 1]].id}"
                 notes.extend(f"{where} -> {ptargets[seq[k]].id}: {n}" for n in c.notes)
+                if k > 0:
+                    jn = junction_note(chain[k - 1].path, c.path, ptargets[seq[k - 1]].id)  # type: ignore[arg-type]
+                    if jn:
+                        notes.append(jn)
         else:
             assert back is not None
             path = back.path if back.feasible else Path.polyline([u.position_m])
