@@ -316,19 +316,24 @@ class JSBSimAdapter:
         seed : int or None
             Seed of JSBSim's random generator for repeatable turbulence.
         """
-        f = self.fdm
-        f["atmosphere/wind-north-fps"] = north_mps / M_PER_FT
-        f["atmosphere/wind-east-fps"] = east_mps / M_PER_FT
-        f["atmosphere/wind-down-fps"] = down_mps / M_PER_FT
+        # Checked nodes, not fdm[...] = ...: a misspelt name would silently create a new
+        # property and leave the air still.
+        self.set("wind_north_mps", north_mps)
+        self.set("wind_east_mps", east_mps)
+        self.set("wind_down_mps", down_mps)
+        turb = self.raw_node("atmosphere/turb-type")
         if turbulence_mps > 0.0:
             if seed is not None:
-                f["simulation/randomseed"] = int(seed)
-            f["atmosphere/turb-type"] = _TURB_MILSPEC
-            f["atmosphere/turbulence/milspec/windspeed_at_20ft_ft_sec"] = turbulence_mps / M_PER_FT
-            # Severity 3 ("moderate") of the MIL spec's high-altitude table.
-            f["atmosphere/turbulence/milspec/severity"] = 3
+                self.raw_node("simulation/randomseed").set_raw(int(seed))
+            turb.set_raw(_TURB_MILSPEC)
+            self.raw_node("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps",
+                          M_PER_FT).set(turbulence_mps)
+            # Above 2000 ft the MIL spec uses a probability of exceedance instead of the wind
+            # at 20 ft: 1 (light), 3 (moderate) or 6 (severe), matched to the same intensity.
+            severity = 1 if turbulence_mps <= 7.72 else 3 if turbulence_mps <= 15.43 else 6
+            self.raw_node("atmosphere/turbulence/milspec/severity").set_raw(severity)
         else:
-            f["atmosphere/turb-type"] = 0
+            turb.set_raw(0)
 
     def close(self) -> None:
         """Drop the JSBSim instance."""

@@ -165,18 +165,23 @@ def test_crosswind_start_and_course_hold(mav85_dir):
 
 
 @pytest.mark.slow
-def test_turbulence_is_flyable_and_repeatable(mav85_dir):
-    def run() -> list[AircraftState]:
-        veh = vehicle(mav85_dir, wind=Wind(east_mps=2.0, turbulence="light", seed=7))
+def test_turbulence_is_flyable_repeatable_and_scaled(mav85_dir):
+    import statistics
+
+    def run(level: str, seed: int = 7) -> list[AircraftState]:
+        veh = vehicle(mav85_dir, wind=Wind(east_mps=2.0, turbulence=level, seed=seed))
         out = fly(veh, 20.0, 0.0, 13.41, n=6)
         veh.close()
         return out
 
-    a, b = run(), run()
+    a, b = run("light"), run("light")
     assert a == b
+    assert run("light", seed=8) != a
     assert max(abs(s.altitude_m - ALT_M) for s in a) < 5.0
-    # Turbulence moves the aircraft: airspeed is not constant.
-    assert max(s.airspeed_mps for s in a) - min(s.airspeed_mps for s in a) > 0.1
+    calm = fly(vehicle(mav85_dir, wind=Wind(east_mps=2.0)), 20.0, 0.0, 13.41, n=6)
+    spread = [statistics.pstdev(s.airspeed_mps for s in r[60:])
+              for r in (calm, a, run("moderate"))]
+    assert spread[0] < 0.01 < spread[1] < spread[2]
 
 
 def test_divergence_is_raised_not_returned(mav85_dir):
