@@ -70,14 +70,14 @@ class ZoneSet:
         return len(self.radii_m) == 0 and len(self.polygons) == 0
 
     def _circle_pairs(self, geoms: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(geometry, circle) index pairs within the radii (radii of shape (G, C))."""
+        """(geometry, circle) index pairs within the radii (shape (C,) or (G, C))."""
         if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        if radii.size <= _DIRECT_PAIRS:
+        if len(geoms) * len(self.radii_m) <= _DIRECT_PAIRS:
             # Few pairs: one vectorised dwithin over all of them beats a tree query.
             return np.nonzero(shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii))
         gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
-        keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], radii[gi, ci])
+        keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], _pick(radii, gi, ci))
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -89,8 +89,8 @@ class ZoneSet:
         return gi[keep], pi[keep]
 
     def _radii(self, n: int, radii_m: np.ndarray | None) -> np.ndarray:
-        radii = self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
-        return np.broadcast_to(radii, (n, len(self.radii_m)))
+        """Radii as given: shape (C,) for all geometries, or (n, C)."""
+        return self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
 
     def hits(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (geometry index, owner index) where a geometry touches a circle or polygon.
@@ -183,11 +183,16 @@ class ZoneSet:
         for circle, g, mi, seg in work:
             ln = lines[slot[seg]]
             if circle:
-                hit = shapely.dwithin(ln, self._cache["points"][mi], radii[g, mi])
+                hit = shapely.dwithin(ln, self._cache["points"][mi], _pick(radii, g, mi))
             else:
                 hit = shapely.intersects(self.polygons[mi], ln)
             out[seg[hit]] = True
         return out
+
+
+def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Radius of circle ``c`` for geometry ``g`` (radii of shape (C,) or (G, C))."""
+    return radii[c] if radii.ndim == 1 else radii[g, c]
 
 
 def _zone_set(zones: tuple[Zone, ...], margins_m: list[float]) -> ZoneSet:
