@@ -233,6 +233,16 @@ class PathFollower:
         aircraft steers straight at the end point (usually a target), seconds; 0 disables
         it. The line field needs about a second to take out a cross-track error; with less
         time to go an uncaptured line would pass beside the target.
+    course_ki_ratio_per_s : float
+        The autopilot's course loop integral-to-proportional gain ratio ``ki/kp``, 1/s
+        (0: do not compensate). A PI course loop integrates the course error the lead asks
+        for through every turn and banks the aircraft off the next line afterwards; with
+        this set, the follower keeps a copy of that integral and takes it off the error it
+        commands, so the loop acts as a proportional one for the guidance.
+    bank_limit_rad : float, optional
+        The autopilot's bank limit, for the copy's anti-windup (the autopilot stops
+        integrating while its bank command is on the limit). Default: the bank of a
+        minimum-radius turn at ``airspeed_mps``.
 
     Raises
     ------
@@ -249,7 +259,9 @@ class PathFollower:
                  lead_s: float = LEAD_S, preview_s: float = PREVIEW_S,
                  preview_window_s: float = PREVIEW_WINDOW_S, stall_s: float | None = None,
                  stall_progress_m: float = STALL_PROGRESS_M,
-                 miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S) -> None:
+                 miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S,
+                 course_ki_ratio_per_s: float = 0.0,
+                 bank_limit_rad: float | None = None) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not min_turn_radius_m > 0:
@@ -273,6 +285,16 @@ class PathFollower:
         self.stall_progress_m = float(stall_progress_m)
         self.miss_tol_m = float(miss_tol_m)
         self.home_s = float(home_s)
+        if course_ki_ratio_per_s < 0 or (course_ki_ratio_per_s > 0 and self.lead_s <= 0):
+            raise ValueError("course_ki_ratio_per_s must be >= 0, and needs lead_s > 0")
+        self.course_ki_ratio_per_s = float(course_ki_ratio_per_s)
+        self.bank_limit_rad = (math.atan(self.airspeed_mps ** 2
+                                         / (G_MPS2 * self.min_turn_radius_m))
+                               if bank_limit_rad is None else float(bank_limit_rad))
+        #: Mirror of the autopilot's course-error integral, rad*s, and the last command
+        #: (time, course command, course error commanded).
+        self._ap_integral = 0.0
+        self._ap_last: tuple[float, float, float] | None = None
         self._issues: list[GuidanceIssue] = []
         self._t_s = 0.0
         self._set_path(path, speeds_mps)
@@ -403,6 +425,8 @@ class PathFollower:
                 bearing = math.atan2(ex - x_m, ey - y_m)
                 if abs(wrap_pi(bearing - seg.course_rad)) < _HALF_PI:
                     chi_c = bearing
+        if self.course_ki_ratio_per_s > 0.0:
+            chi_c = self._cancel_integral(t_s, course_rad, chi_c, self._airspeed_at(seg, s_local))
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self._airspeed_at(seg, s_local), e,
                                seg.src_s0_m + seg.src_scale * s_local, seg.src_index(s_local),
@@ -459,6 +483,24 @@ class PathFollower:
         # Left turns have the centre on the left: outside the circle is right of the path.
         return (self._progress_rad * seg.radius_m,
                 seg.direction * (math.hypot(dx, dy) - seg.radius_m))
+
+    def _cancel_integral(self, t_s: float, course_rad: float, chi_c: float,
+                         airspeed_mps: float) -> float:
+        """``chi_c`` less the autopilot's integral term, as a course error (rad)."""
+        z = self.course_ki_ratio_per_s
+        if self._ap_last is not None:
+            t0, cmd0, e0 = self._ap_last
+            # The autopilot held cmd0 since t0 and integrated its error at every step: the
+            # mean of the error then and now is close to what it added.
+            e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
+            kp = airspeed_mps / (G_MPS2 * self.lead_s)
+            bank = kp * (e_mid + z * self._ap_integral)
+            if not (abs(bank) >= 0.999 * self.bank_limit_rad and bank * e_mid > 0.0):
+                self._ap_integral += e_mid * max(t_s - t0, 0.0)
+        e_cmd = wrap_pi(chi_c - course_rad) - z * self._ap_integral
+        cmd = course_rad + e_cmd
+        self._ap_last = (t_s, cmd, e_cmd)
+        return cmd
 
     def _airspeed_at(self, seg: ManagedSegment, s_m: float) -> float:
         if self._speeds is None:

@@ -12,7 +12,9 @@ The default numbers mimic the mav85 and its autopilot design (``aircraft/mav85/
 design_spec.yaml``): 13.41 m/s, the autopilot's 75 deg bank limit (a 5.0 m circle at this
 speed, so 6.5 m turns leave about 30 % margin in turn rate), a 0.05 s bank lag (the bank
 loop's 20 rad/s) and a 1.6 1/s course loop (its crossover). The autopilot's course
-integrator is left out: this model is for the guidance, not for the autopilot.
+integrator is off by default (``k_course_i_per_s2`` turns it on, with the autopilot's
+conditional-integration anti-windup): it is what the guidance's integral compensation is
+tested against.
 """
 
 from __future__ import annotations
@@ -42,8 +44,10 @@ class KinematicUav:
     tau_bank_s: float = 0.05
     k_course_per_s: float = 1.6
     wind_mps: tuple[float, float] = (0.0, 0.0)
+    k_course_i_per_s2: float = 0.0
     bank_rad: float = 0.0
     t_s: float = 0.0
+    course_integral_rad_s: float = 0.0
 
     @property
     def velocity_mps(self) -> tuple[float, float]:
@@ -72,8 +76,13 @@ class KinematicUav:
             self.airspeed_mps = airspeed_cmd_mps
         v = self.airspeed_mps
         err = (course_cmd_rad - self.course_rad + math.pi) % (2 * math.pi) - math.pi
-        bank_cmd = v * self.k_course_per_s / G_MPS2 * err
-        bank_cmd = max(-self.bank_max_rad, min(self.bank_max_rad, bank_cmd))
+        kp = v * self.k_course_per_s / G_MPS2
+        raw = kp * err + v * self.k_course_i_per_s2 / G_MPS2 * self.course_integral_rad_s
+        # Conditional integration, as the autopilot's: not while the bank command is on its
+        # limit and the error pushes it further.
+        if not (abs(raw) >= self.bank_max_rad and raw * err > 0):
+            self.course_integral_rad_s += err * dt_s
+        bank_cmd = max(-self.bank_max_rad, min(self.bank_max_rad, raw))
         # Exact first-order response over the step.
         self.bank_rad = bank_cmd + (self.bank_rad - bank_cmd) * math.exp(-dt_s / self.tau_bank_s)
         self.heading_rad += G_MPS2 * math.tan(self.bank_rad) / v * dt_s

@@ -268,6 +268,28 @@ def test_end_point_homing_when_the_last_line_is_not_captured():
     assert misses[1.2] < 1.0
 
 
+def test_autopilot_course_integrator_is_compensated():
+    """A PI course loop integrates the lead's course error through every turn and banks the
+    aircraft off the next leg (2.4 m here, on gentle 9.5 m fillets the bank limit does not
+    stop). With the loop's ki/kp given, the follower takes its copy of the integral off the
+    commanded error and the flight is as good as with a proportional loop (0.2 m)."""
+    z_per_s = 0.267  # the mav85 autopilot's course_ki / course_kp
+    xt = {}
+    for ki_on, comp in [(False, 0.0), (True, 0.0), (True, z_per_s)]:
+        f = _follower(SQUARE, min_turn_radius_m=9.5, course_ki_ratio_per_s=comp,
+                      bank_limit_rad=math.radians(75.0))
+        uav = KinematicUav(-10.0, -4.0, math.pi / 2,
+                           k_course_i_per_s2=z_per_s * 1.6 if ki_on else 0.0)
+        track, cmd = fly(f, uav, t_max_s=60.0)
+        assert cmd.done
+        xt[(ki_on, comp)] = _xtrack_after_capture(track, f.managed_path)[0]
+    assert xt[(True, 0.0)] > 1.5
+    assert xt[(True, z_per_s)] < 0.5
+    assert xt[(True, z_per_s)] == pytest.approx(xt[(False, 0.0)], abs=0.1)
+    with pytest.raises(ValueError):
+        _follower(SQUARE, course_ki_ratio_per_s=0.2, lead_s=0.0)
+
+
 def test_stall_in_a_headwind_stronger_than_the_airspeed():
     path = Path.polyline([(0, 0), (100, 0)])
     f = _follower(path)
