@@ -231,8 +231,14 @@ class JSBSimAdapter:
         self.node(si_name).set(value)
 
     def set_property(self, prop: str, value: float) -> None:
-        """Write a dimensionless or already-SI JSBSim property (e.g. ``ap/...``)."""
-        self.fdm.set_property_value(prop, float(value))
+        """Write an existing dimensionless or already-SI JSBSim property (e.g. ``ap/...``).
+
+        Raises
+        ------
+        FlightError
+            If the property does not exist (JSBSim would silently create it).
+        """
+        self.raw_node(prop).set_raw(float(value))
 
     def get_property(self, prop: str) -> float:
         """Read a dimensionless or already-SI JSBSim property."""

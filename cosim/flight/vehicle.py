@@ -27,11 +27,12 @@ from cosim.scenario.model import Origin
 _TWO_PI = 2.0 * math.pi
 
 #: Divergence limits: bank, pitch, altitude error (m) and airspeed as a fraction of the
-#: envelope's slowest steady speed.
+#: envelope's slowest steady speed (which is flown at 75 % of the stall incidence, so 0.8 of
+#: it is about the 1 g stall speed).
 DIVERGE_BANK_RAD = math.radians(85.0)
 DIVERGE_PITCH_RAD = math.radians(60.0)
 DIVERGE_ALT_ERR_M = 30.0
-DIVERGE_SPEED_FRACTION = 0.7
+DIVERGE_SPEED_FRACTION = 0.8
 
 
 class FlightDiverged(FlightError):
@@ -225,8 +226,8 @@ class Vehicle:
         Raises
         ------
         FlightDiverged
-            On NaN, airspeed below 70 % of the slowest steady speed, bank beyond 85 deg,
-            pitch beyond 60 deg, or an altitude error 30 m larger than the smallest since the
+            On NaN, airspeed below 80 % of the slowest steady speed (about the stall), bank
+            beyond 85 deg, pitch beyond 60 deg, or an altitude error 30 m larger than the smallest since the
             altitude command last changed.
         """
         if self._closed:

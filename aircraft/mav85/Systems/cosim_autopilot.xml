@@ -27,6 +27,7 @@
   <property value="0">ap/theta_trim_rad</property>
   <property value="0">ap/elevator_turn_rad</property>
   <property value="0">ap/throttle_turn</property>
+  <property value="0">ap/theta_turn_rad</property>
   <property value="0">ap/bank_rate_rps</property>
   <property value="0">ap/alpha_limit_rad</property>
   <property value="0">ap/alpha_kp</property>
@@ -98,7 +99,7 @@
       <trigger>ap/alt-windup</trigger>
     </pid>
     <fcs_function name="ap/theta-cmd-rad">
-      <function><sum><property>ap/theta_trim_rad</property><property>ap/theta-pi-rad</property><product><property>ap/theta_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product></sum></function>
+      <function><sum><property>ap/theta_trim_rad</property><property>ap/theta-pi-rad</property><product><property>ap/theta_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/theta_turn_rad</property><difference><quotient><value>1.0</value><cos><max><min><property>attitude/phi-rad</property><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product></sum></function>
       <clipto> <min>-ap/pitch_limit_rad</min> <max>ap/pitch_limit_rad</max> </clipto>
     </fcs_function>
     <fcs_function name="ap/q-ff-rad_sec">
