@@ -227,8 +227,8 @@ class Vehicle:
         ------
         FlightDiverged
             On NaN, airspeed below 80 % of the slowest steady speed (about the stall), bank
-            beyond 85 deg, pitch beyond 60 deg, or an altitude error 30 m larger than the smallest since the
-            altitude command last changed.
+            beyond 85 deg, pitch beyond 60 deg, or an altitude error 30 m larger than the
+            smallest since the altitude command last changed.
         """
         if self._closed:
             raise FlightError("step() on a closed Vehicle")
