@@ -194,6 +194,15 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: turn radius "
                          f"reduced to {r:.2f} m (below the {radius_m:g} m minimum)")
         path, arcs, used = build_path(p, radii)
+    else:
+        # Out of attempts: the corners whose arcs still enter a zone stay sharp (their legs
+        # clear the inflated zones, so the corner itself is outside every zone).
+        for j, z in _bad_arcs(arcs, obst):
+            radii[j] = 0.0
+            v = p[j + 1]
+            notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {obst.zone_ids[z]}: "
+                         "flown as a sharp corner")
+        path, arcs, used = build_path(p, radii)
     for j, r in enumerate(used):
         if r < radii[j] - 1e-6 and theta_ok(p, j):
             v = p[j + 1]
