@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from cosim.errors import NoPlanError
-from cosim.planners.decoupled.allocation import assign_multi, assign_one_per_uav, make_slots
+from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import Candidate, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
@@ -20,7 +20,7 @@ from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
-from cosim.scenario.model import Scenario, Target, Uav, Zone
+from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
 
 
 def check_terminals(uavs: tuple[Uav, ...], targets: tuple[Target, ...], zones: tuple[Zone, ...]) -> None:
@@ -42,6 +42,63 @@ def _infeasible_reason(cost: np.ndarray, uav_ids: list[str], target_ids: list[st
     for i, uid in enumerate(uav_ids):
         if not np.isfinite(cost[i]).any():
             raise NoPlanError(f"UAV {uid} is boxed in: no flyable path to any target")
+
+
+def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Target], planned: list[int],
+              slots: Slots | None, cands: dict[tuple[int, int], Candidate], cost: np.ndarray
+              ) -> list[tuple[int, ...]]:
+    """Target sequence per UAV (indices into ``ptargets``)."""
+    nu, npt = cost.shape
+    if npt == 0:
+        return [() for _ in uavs]
+    speed = np.array([u.speed_mps for u in uavs], dtype=float)
+    if opts.allocation != "multi":
+        _infeasible_reason(cost, [u.id for u in uavs], [t.id for t in ptargets])
+        col = [planned.index(k) for k in slots.slots]  # type: ignore[union-attr]
+        cs = cost[:, col]
+        choice = assign_one_per_uav(cs, cs / speed[:, None], opts.objective)
+        return [(col[int(s)],) for s in choice]
+    for j, t in enumerate(ptargets):
+        if not np.isfinite(cost[:, j]).any():
+            raise NoPlanError(f"no flyable path reaches target {t.id} (enclosed by no-fly zones, "
+                              "or every roadmap path crosses one)")
+    legs = np.full((npt, npt), np.inf)
+    for (i, j), c in cands.items():
+        if i >= nu:
+            legs[i - nu, j] = c.cost
+    return assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
+
+
+def _uav_plan(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
+              home: np.ndarray, end: np.ndarray, turn_in: bool) -> UavPlan:
+    """One UAV's plan: its legs joined, or its path home when it has no target."""
+    notes: list[str] = []
+    if target_ids:
+        path = Path(tuple(s for c in chain for s in c.path.segments))  # type: ignore[union-attr]
+        s_m = tuple(np.cumsum([c.length_m for c in chain]).tolist())
+        for k, c in enumerate(chain):
+            where = u.id if k == 0 else target_ids[k - 1]
+            notes.extend(f"{where} -> {target_ids[k]}: {n}" for n in c.notes)
+            if k > 0:
+                jn = junction_note(chain[k - 1].path, c.path, target_ids[k - 1])  # type: ignore[arg-type]
+                if jn:
+                    notes.append(jn)
+    else:
+        s_m = ()
+        notes.append("no target assigned: the path leads home")
+        if back is not None and back.path is not None:
+            path = back.path
+        else:
+            path = Path.polyline([u.position_m])
+            notes.append(f"no flyable path home to ({home[0]:g}, {home[1]:g}) from "
+                         f"({end[0]:.1f}, {end[1]:.1f}): it stays at its start")
+    if not turn_in:
+        cn = course_note(path, u.velocity_mps)
+        if cn:
+            notes.append(cn)
+    return UavPlan(uav_id=u.id, targets=tuple(target_ids), path=path, waypoints_m=path.waypoints(1.0),
+                   target_s_m=s_m, return_path=back.path if back is not None else None,
+                   notes=tuple(notes))
 
 
 def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
@@ -92,74 +149,20 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     cands: dict[tuple[int, int], Candidate] = dict(zip(pairs, refined))
 
     cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
-    speed = np.array([u.speed_mps for u in uavs], dtype=float)
-    if npt and not multi:
-        _infeasible_reason(cost, [u.id for u in uavs], [t.id for t in ptargets])
-    sequences: list[tuple[int, ...]]
-    if npt == 0:
-        sequences = [() for _ in uavs]
-    elif multi:
-        legs = np.full((npt, npt), np.inf)
-        for (i, j), c in cands.items():
-            if i >= nu:
-                legs[i - nu, j] = c.cost
-        for j, t in enumerate(ptargets):
-            if not np.isfinite(cost[:, j]).any():
-                raise NoPlanError(f"no flyable path reaches target {t.id} (enclosed by no-fly zones, "
-                                  "or every roadmap path crosses one)")
-        sequences = assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
-    else:
-        col = [planned.index(k) for k in slots.slots]  # type: ignore[union-attr]
-        cs = cost[:, col]
-        choice = assign_one_per_uav(cs, cs / speed[:, None], opts.objective)
-        sequences = [(col[int(s)],) for s in choice]
+    sequences = _allocate(opts, uavs, ptargets, planned, slots, cands, cost)
 
-    uav_plans: dict[str, UavPlan] = {}
-    ends = []
-    legs_used: list[list[Candidate]] = []
-    for i, u in enumerate(uavs):
-        seq = sequences[i]
-        chain = [cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in zip(seq, seq[1:])] if seq else []
-        legs_used.append(chain)
-        ends.append(tgt_xy[seq[-1]] if seq else uav_xy[i])
+    chains = [([cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in zip(seq, seq[1:])]) if seq else []
+              for i, seq in enumerate(sequences)]
+    ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
     # the mission layer knows where they finished (a replan may change it before then).
     idle = [i for i in range(nu) if not sequences[i]]
     home_c: list[Candidate | None] = [None] * nu
-    for i, c in zip(idle, home_candidates(ctx, np.array([ends[i] for i in idle]).reshape(-1, 2), home)):
+    for i, c in zip(idle, home_candidates(ctx, ends[idle], home)):
         home_c[i] = c
-    for i, u in enumerate(uavs):
-        seq = sequences[i]
-        chain = legs_used[i]
-        back = home_c[i]
-        notes: list[str] = []
-        if seq:
-            segs = tuple(s for c in chain for s in c.path.segments)  # type: ignore[union-attr]
-            path = Path(segs)
-            s_m = tuple(np.cumsum([c.length_m for c in chain]).tolist())
-            for k, c in enumerate(chain):
-                where = f"{u.id}" if k == 0 else f"{ptargets[seq[k - 1]].id}"
-                notes.extend(f"{where} -> {ptargets[seq[k]].id}: {n}" for n in c.notes)
-                if k > 0:
-                    jn = junction_note(chain[k - 1].path, c.path, ptargets[seq[k - 1]].id)  # type: ignore[arg-type]
-                    if jn:
-                        notes.append(jn)
-        else:
-            assert back is not None
-            path = back.path if back.feasible else Path.polyline([u.position_m])
-            s_m = ()
-            notes.append("no target assigned: the path leads home")
-            if not back.feasible:
-                notes.append(f"no flyable path home to ({home[0]:g}, {home[1]:g}) from "
-                             f"({ends[i][0]:.1f}, {ends[i][1]:.1f}): it stays at its start")
-        if not opts.turn_in:
-            cn = course_note(path, u.velocity_mps)
-            if cn:
-                notes.append(cn)
-        uav_plans[u.id] = UavPlan(
-            uav_id=u.id, targets=tuple(ptargets[k].id for k in seq), path=path,
-            waypoints_m=path.waypoints(1.0), target_s_m=s_m,
-            return_path=back.path if back is not None else None, notes=tuple(notes))
+    uav_plans = {u.id: _uav_plan(u, [ptargets[k].id for k in sequences[i]], chains[i], home_c[i],
+                                 home, ends[i], opts.turn_in)
+                 for i, u in enumerate(uavs)}
 
     plan_notes = list(ctx.obst.notes)
     details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c)

@@ -153,3 +153,13 @@ def test_benchmark_quick_runs():
     plan = plan_decoupled(sc)
     assert sorted(t for up in plan.uavs.values() for t in up.targets) == sorted(t.id for t in sc.targets)
     assert callable(run)
+
+
+def test_pop_up_zone_is_unknown_until_it_appears(parse):
+    sc = parse(HEAD + "nfz:\n  - {id: pop, center: [25.5, 21.5], radius_m: 2, appears_s: 5}\n")
+    straight = np.hypot(9.5, 12.0)
+    assert plan_decoupled(sc).cost_m == pytest.approx(straight)
+    later = plan_decoupled(sc, known_at_s=10.0)
+    assert later.cost_m > straight
+    pts = later.uavs["uav1"].path.sample(0.05, 0.05)
+    assert (np.linalg.norm(pts - [25.5, 21.5], axis=1) >= 2 - 1e-6).all()
