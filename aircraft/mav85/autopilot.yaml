@@ -47,44 +47,58 @@ design:
       gm_db: inf
       pm_deg: 71.458
       crossover_rps: 66.673
-      bandwidth_rps: 103.167
+      bandwidth_rps: 25.388
       stable: true
+      step_rise_s: 0.092
+      step_overshoot_pct: 0.699
     yaw damper:
       gm_db: inf
       pm_deg: 96.556
       crossover_rps: 23.916
-      bandwidth_rps: 251.654
+      bandwidth_rps: inf
       stable: true
+      step_rise_s: inf
+      step_overshoot_pct: inf
     sideslip:
       gm_db: 50.358
       pm_deg: 90.162
       crossover_rps: 3.017
       bandwidth_rps: 3.009
       stable: true
+      step_rise_s: 0.758
+      step_overshoot_pct: 0.0
     course:
       gm_db: 43.957
       pm_deg: 74.329
       crossover_rps: 1.601
       bandwidth_rps: 2.014
       stable: true
+      step_rise_s: 0.942
+      step_overshoot_pct: 10.98
     pitch:
       gm_db: inf
       pm_deg: 81.826
       crossover_rps: 47.596
-      bandwidth_rps: 61.374
+      bandwidth_rps: 15.22
       stable: true
+      step_rise_s: 0.158
+      step_overshoot_pct: 1.314
     altitude:
       gm_db: 24.364
       pm_deg: 68.573
       crossover_rps: 1.501
       bandwidth_rps: 2.22
       stable: true
+      step_rise_s: 0.85
+      step_overshoot_pct: 12.031
     airspeed:
       gm_db: inf
       pm_deg: 109.071
       crossover_rps: 1.502
       bandwidth_rps: 0.843
       stable: true
+      step_rise_s: 4.742
+      step_overshoot_pct: 0.0
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

@@ -47,32 +47,42 @@ design:
       gm_db: inf
       pm_deg: 76.96
       crossover_rps: 27.088
-      bandwidth_rps: 34.062
+      bandwidth_rps: 10.28
       stable: true
+      step_rise_s: 0.22
+      step_overshoot_pct: 0.712
     course:
       gm_db: 47.766
       pm_deg: 79.127
       crossover_rps: 0.6
       bandwidth_rps: 0.708
       stable: true
+      step_rise_s: 2.75
+      step_overshoot_pct: 10.488
     pitch:
       gm_db: inf
       pm_deg: 71.061
       crossover_rps: 22.489
-      bandwidth_rps: 34.17
+      bandwidth_rps: 17.515
       stable: true
+      step_rise_s: 0.41
+      step_overshoot_pct: 1.532
     altitude:
       gm_db: 26.562
       pm_deg: 76.336
       crossover_rps: 0.7
       bandwidth_rps: 1.0
       stable: true
+      step_rise_s: 2.14
+      step_overshoot_pct: 7.533
     airspeed:
       gm_db: inf
       pm_deg: 98.785
       crossover_rps: 0.8
       bandwidth_rps: 0.719
       stable: true
+      step_rise_s: 3.15
+      step_overshoot_pct: 0.539
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 190.37

@@ -116,11 +116,15 @@ class LoopReport:
     wc_rps: float
     bandwidth_rps: float
     stable: bool
+    rise_s: float = math.nan
+    overshoot_pct: float = math.nan
 
     def as_dict(self) -> dict:
         return {"gm_db": _finite(self.gm_db), "pm_deg": _finite(self.pm_deg),
                 "crossover_rps": _finite(self.wc_rps),
-                "bandwidth_rps": _finite(self.bandwidth_rps), "stable": self.stable}
+                "bandwidth_rps": _finite(self.bandwidth_rps), "stable": self.stable,
+                "step_rise_s": _finite(self.rise_s),
+                "step_overshoot_pct": _finite(self.overshoot_pct)}
 
 
 def _finite(x: float) -> float | str:
@@ -150,12 +154,16 @@ class Design:
 
 
 # ---------------------------------------------------------------------------------------
-def loop_margins(name: str, L: ct.LTI) -> LoopReport:
+def loop_margins(name: str, L: ct.LTI, reference: ct.LTI | None = None,
+                 regulator: bool = False) -> LoopReport:
     """Margins of the negative-feedback loop ``L`` (discrete or continuous).
 
     The gain margin is the upper one (the factor by which the gain may grow); for loops that
     are stable only above some gain (an unstable open loop) the lower one is not reported.
-    ``bandwidth_rps`` is where the closed loop ``L/(1+L)`` falls 3 dB below its DC gain.
+    ``bandwidth_rps`` (where the command response falls 3 dB below its DC gain) and the step
+    rise time and overshoot are those of ``reference``, the command-to-output closed loop
+    (default ``L/(1+L)``, right for unity-feedback loops); a ``regulator`` (the yaw damper)
+    has no command and reports neither.
     """
     dt = L.dt if L.isdtime() else None
     wmax = math.pi / dt * 0.999 if dt else 1e4
@@ -177,10 +185,20 @@ def loop_margins(name: str, L: ct.LTI) -> LoopReport:
     T = ct.feedback(L, 1)
     poles = T.poles()
     stable = bool(np.all(np.abs(poles) < 1.0)) if dt else bool(np.all(poles.real < 0))
-    Tm = np.abs(np.asarray(ct.frequency_response(T, w).complex).reshape(-1))
-    below = np.nonzero(Tm < Tm[0] / math.sqrt(2.0))[0]
-    bw = float(w[below[0]]) if len(below) else math.nan
-    return LoopReport(name, gm, pm, wc, bw, stable)
+    bw = rise = over = math.nan
+    if stable and not regulator:
+        R = T if reference is None else reference
+        Tm = np.abs(np.asarray(ct.frequency_response(R, w).complex).reshape(-1))
+        below = np.nonzero(Tm < Tm[0] / math.sqrt(2.0))[0]
+        bw = float(w[below[0]]) if len(below) else math.nan
+        # Step metrics over 30 time constants of the bandwidth, against the value reached
+        # then: loops that leave the altitude free settle their DC gain only over hours.
+        horizon_s = 30.0 / bw if math.isfinite(bw) else 30.0 / wc
+        t = np.arange(0.0, horizon_s, dt) if dt else np.linspace(0.0, horizon_s, 3000)
+        y = np.asarray(ct.step_response(R, t).outputs).reshape(-1)
+        info = ct.step_info(y, T=t, yfinal=float(y[-1]))
+        rise, over = float(info["RiseTime"]), float(info["Overshoot"])
+    return LoopReport(name, gm, pm, wc, bw, stable, rise, over)
 
 
 def _gain_for_crossover(P: ct.LTI, wc: float, zero_ratio: float | None = None
@@ -281,8 +299,9 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     ba, br = Bl[:, 0], Bl[:, 1]
     roll_kp, roll_kd = _attitude_pd(Al, ba, 3, 1, spec.roll_rate_wc_rps, spec.roll_wc_rps)
     Kr = np.array([0.0, roll_kd, 0.0, roll_kp])               # d_a = roll_kp phi_c - Kr x
-    loops["roll"] = loop_margins("roll", zoh(_ss(Al, ba, Kr)))
     Acl_r = Al - np.outer(ba, Kr)
+    loops["roll"] = loop_margins("roll", zoh(_ss(Al, ba, Kr)),
+                                 reference=zoh(_ss(Acl_r, ba * roll_kp, np.eye(4)[3])))
 
     Cb = np.array([1.0 / V, 0.0, 0.0, 0.0])
     n = 4
@@ -291,7 +310,8 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         # closed); then the sideslip PI on top of it.
         er = np.array([0.0, 0.0, 1.0, 0.0])
         yaw_kd = _yaw_damper(Acl_r, br, er, spec.max_yaw_kd)
-        loops["yaw damper"] = loop_margins("yaw damper", zoh(_ss(Acl_r, br, yaw_kd * er)))
+        loops["yaw damper"] = loop_margins("yaw damper", zoh(_ss(Acl_r, br, yaw_kd * er)),
+                                           regulator=True)
         Acl_r = Acl_r - yaw_kd * np.outer(br, er)
         # Sideslip beta = v/V to the rudder, PI on -beta.
         P_beta = _ss(Acl_r, br, Cb)
@@ -329,8 +349,9 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     pitch_kp, pitch_kd = _attitude_pd(Ao, be, 3, 2, spec.pitch_rate_wc_rps, spec.pitch_wc_rps)
     Kp = np.array([0.0, 0.0, pitch_kd, pitch_kp, 0.0])
     iq_ = 2
-    loops["pitch"] = loop_margins("pitch", zoh(_ss(Ao, be, Kp)))
     Acl_p = Ao - np.outer(be, Kp)
+    loops["pitch"] = loop_margins("pitch", zoh(_ss(Ao, be, Kp)),
+                                  reference=zoh(_ss(Acl_p, be * pitch_kp, np.eye(5)[3])))
 
     # Altitude: theta_c -> h with the pitch loop closed.
     Ch = np.array([0.0, 0.0, 0.0, 0.0, 1.0])
@@ -438,10 +459,12 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{folder.name}: trim at {d.trim.airspeed_mps:.2f} m/s: alpha "
           f"{math.degrees(d.trim.alpha_rad):.2f} deg, elevator "
           f"{math.degrees(d.trim.elevator_rad):.2f} deg, throttle {d.trim.throttle:.3f}")
-    print(f"{'loop':10s} {'GM dB':>8s} {'PM deg':>8s} {'wc rad/s':>9s} {'BW rad/s':>9s}")
+    print(f"{'loop':10s} {'GM dB':>8s} {'PM deg':>8s} {'wc rad/s':>9s} {'BW rad/s':>9s} "
+          f"{'rise s':>7s} {'over %':>7s}")
     for r in d.loops.values():
         print(f"{r.name:10s} {r.gm_db:8.1f} {r.pm_deg:8.1f} {r.wc_rps:9.2f} "
-              f"{r.bandwidth_rps:9.2f} {'stable' if r.stable else 'UNSTABLE'}")
+              f"{r.bandwidth_rps:9.2f} {r.rise_s:7.3f} {r.overshoot_pct:7.1f} "
+              f"{'stable' if r.stable else 'UNSTABLE'}")
     print(f"bank limit {math.degrees(d.gains.bank_limit_rad):.1f} deg; wrote {path}")
     return 0
 
