@@ -18,9 +18,10 @@ import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles
 
-#: Fractions tried for each move, from the neighbour (or the chord) back to the corner; the
-#: best one is refined on an equally fine grid between it and its blocked neighbour.
+#: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
+#: Points of the finer grid between the best coarse fraction and its blocked neighbour.
+FINE = len(PULL)
 
 
 def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
@@ -96,7 +97,7 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(idx), len(PULL))))
             fine = np.flatnonzero((k > 0) & np.isfinite(length))
             if len(fine):
-                grid = np.linspace(PULL[k[fine] - 1], PULL[k[fine]], len(PULL), axis=1)
+                grid = np.linspace(PULL[k[fine] - 1], PULL[k[fine]], FINE, axis=1)
                 l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid)
                 better = l2 < length[fine]
                 length[fine[better]] = l2[better]
