@@ -48,13 +48,16 @@ class Candidate:
     roadmap_cost : float
         Its Eq. 4 cost (>= 1e30: it crosses an inflated zone; ``inf``: none).
     shortened_m : ndarray
-        After line-of-sight shortening (and any fillet detour).
+        After line-of-sight shortening, tightening and any fillet detour: the polyline the
+        fillets were put in.
     path : Path or None
         Shortened and filleted; ``None`` if infeasible.
     length_m : float
     cost : float
         Updated cost (length plus threat penalty), ``inf`` if infeasible.
     notes : tuple of str
+    los_m : ndarray or None
+        The thesis's greedy line-of-sight result, before tightening.
     """
 
     raw_m: np.ndarray
@@ -64,6 +67,7 @@ class Candidate:
     length_m: float
     cost: float
     notes: tuple[str, ...] = ()
+    los_m: np.ndarray | None = None
 
     @property
     def feasible(self) -> bool:
@@ -127,6 +131,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     out: list[Candidate | None] = [None] * n
     short: dict[int, np.ndarray] = {}
     ranges: dict[int, np.ndarray] = {}
+    los: dict[int, np.ndarray] = {}
     inf = float("inf")
     for k, raw in enumerate(raws):
         if len(raw) == 0:
@@ -139,6 +144,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
                                ("every roadmap path crosses an inflated no-fly zone",))
             continue
         short[k] = pts
+        los[k] = pts
         ranges[k] = rng
     keys = [k for k in short if len(short[k]) > 2]
     if ctx.opts.tighten and keys:
@@ -177,10 +183,11 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
             path, poly, notes = built[k]
             if bad[r]:
                 out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
-                                   tuple(notes + ["no fillet keeps this path out of the no-fly zones"]))
+                                   tuple(notes + ["no fillet keeps this path out of the no-fly zones"]),
+                                   los[k])
             else:
                 out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, float(costs[r]),
-                                   tuple(notes))
+                                   tuple(notes), los[k])
     return out  # type: ignore[return-value]
 
 

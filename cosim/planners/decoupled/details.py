@@ -9,8 +9,9 @@ roadmap : dict
     ``inflated_zones`` (each inflated zone: ``id`` with ``center`` and ``radius_m``, or ``polygon``).
 candidates : list of dict
     Per UAV-target pair (and target-target for ``multi``): ``from``, ``to``, ``raw``
-    (Dijkstra's path), ``roadmap_cost``, ``shortened``, ``filleted`` (waypoints), ``length_m``,
-    ``cost`` (``None``: infeasible), ``notes``.
+    (Dijkstra's path), ``roadmap_cost``, ``line_of_sight`` (the thesis's greedy shortening),
+    ``shortened`` (tightened, with any fillet detour: the polyline that was filleted),
+    ``filleted`` (waypoints), ``length_m``, ``cost`` (``None``: infeasible), ``notes``.
 cost_matrix : dict
     ``uavs``, ``targets``, ``cost`` (rows UAVs, ``None`` = no path).
 assignment : dict
@@ -43,6 +44,7 @@ def candidate_details(c: Candidate, src: str, dst: str) -> dict[str, Any]:
         "from": src, "to": dst,
         "raw": np.asarray(c.raw_m).tolist(),
         "roadmap_cost": _f(c.roadmap_cost),
+        "line_of_sight": np.asarray(c.los_m).tolist() if c.los_m is not None else None,
         "shortened": np.asarray(c.shortened_m).tolist(),
         "filleted": c.path.waypoints(1.0).tolist() if c.path is not None else None,
         "length_m": _f(c.length_m),
