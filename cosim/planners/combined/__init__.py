@@ -17,6 +17,7 @@ import numpy as np
 
 from cosim.errors import CosimError, NoPlanError
 from cosim.planners.combined import solve as _solve
+from cosim.planners.combined.completion import complete_start
 from cosim.planners.combined.decode import uav_plans, visits
 from cosim.planners.combined.diagnose import explain_infeasible, precheck
 from cosim.planners.combined.improved import build_improved
@@ -27,6 +28,8 @@ from cosim.planners.combined.warmstart import visit_start
 from cosim.planners.plan import Plan
 from cosim.scenario.model import Scenario
 
+#: Share of ``time_limit_s`` the single-UAV solves that complete a warm start may use.
+COMPLETION_SHARE = 0.3
 #: Time limit of each one-target re-solve when explaining an infeasible model, seconds.
 DIAGNOSE_TIME_LIMIT_S = 5.0
 
@@ -107,6 +110,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     build_s = time.perf_counter() - t0
 
     notes: list[str] = list(milp.info.get("notes", ()))
+    completion_s = 0.0
     details: dict[str, Any] = {}
     if o.formulation == "thesis":
         ignored = [k for k, default in (("one_target_per_uav", False), ("vmin_mps", None), ("threat_cost", 0.0))
@@ -114,6 +118,9 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
         if ignored:
             notes.append(f"ignored by the thesis formulation: {', '.join(ignored)}")
     else:
+        if o.tie_break >= o.epsilon > 0.0:
+            notes.append(f"tie_break ({o.tie_break:g}) is not below epsilon ({o.epsilon:g}): the path-length "
+                         "term may trade a completion step for distance")
         start_plan, why = warm_start, ""
         ws_s = 0.0
         if start_plan is None and o.warm_start:
@@ -124,10 +131,21 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
             start = visit_start(milp, pb, start_plan)
             if start is None:
                 why = "the decoupled plan does not map onto the steps (too long or repeated visits)"
-            elif _solve.set_start(h, *start):
-                why = "given"
+            else:
+                b = np.zeros(milp.blocks["b"].shape)
+                b.flat[np.searchsorted(milp.blocks["b"].ravel(), start[0])] = start[1]
+                full = complete_start(milp, pb, b, COMPLETION_SHARE * o.time_limit_s)
+                if full is not None:
+                    completion_s = full[2]
+                    why = "given" if _solve.set_start(h, full[0], full[1]) else "rejected"
+                    # The completion's solves count against the user's time limit.
+                    h.setOptionValue("time_limit", max(o.time_limit_s - completion_s, 0.01 * o.time_limit_s))
+                else:
+                    # Not the visits alone: HiGHS's own completion of a partial start runs
+                    # outside its time limit (9.4 s measured at 4 UAVs, 30 steps).
+                    why = "not completed within its time share"
             details["warm_start"] = {"source": start_plan.planner, "status": why or "rejected",
-                                     "decoupled_s": round(ws_s, 6)}
+                                     "decoupled_s": round(ws_s, 6), "completion_s": round(completion_s, 6)}
         elif why:
             details["warm_start"] = {"source": None, "status": why}
 
@@ -155,8 +173,9 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     })
     if milp.info.get("symmetric_groups"):
         details["symmetric_groups"] = milp.info["symmetric_groups"]
+    # solve_s: HiGHS's time, including the small single-UAV solves that completed the start.
     return Plan(
-        scenario=scenario.name, planner="combined", status=sol.status, solve_s=sol.run_s,
+        scenario=scenario.name, planner="combined", status=sol.status, solve_s=sol.run_s + completion_s,
         uavs=plans, objective=sol.objective, gap=sol.gap, notes=tuple(notes), details=details,
     )
 

@@ -113,7 +113,7 @@ def build_improved(pb: Problem) -> Milp:
         L = bcast(bx.pos_lo_m[None, :, 1:, axis], (nw, nv, nt)).ravel()
         H = bcast(bx.pos_hi_m[None, :, 1:, axis], (nw, nv, nt)).ravel()
         at_point(rows, "target", coord, b.ravel(), val, L, H, big_r)
-    rows.add("hit_target", b.reshape(nw, -1), 1.0, g, g)
+    rows.add("hit_target", b.reshape(nw, nv * nt), 1.0, g, g)
     if g > 1:
         rows.add("distinct_steps", b.transpose(0, 2, 1).reshape(nw * nt, nv), 1.0, -INF, 1.0)
     if o.one_target_per_uav:

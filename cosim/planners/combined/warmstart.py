@@ -2,8 +2,9 @@
 
 The decoupled path is sampled at the step times at cruise speed (the UAV's initial speed,
 within the speed limits): the step at which it reaches each of its targets becomes that
-visit binary. Only the visit binaries are given; HiGHS fixes them and completes the rest
-(zone faces, trajectories) with a small sub-MIP, and ignores a start it cannot complete.
+visit binary. :mod:`.completion` turns these visits into values for every integer column
+(one small MILP per UAV); HiGHS then only solves an LP to accept the start, and ignores a
+start that is infeasible for the whole model.
 """
 
 from __future__ import annotations

@@ -1,0 +1,138 @@
+"""Complete a visit assignment into a full MIP start, one UAV at a time.
+
+Given the visit binaries (from the decoupled plan, :mod:`.warmstart`), the improved model
+falls apart into independent single-UAV models: nothing but ``tbar`` and the symmetry rows
+couples the UAVs. Each single-UAV model, with its visits fixed, is a small MILP that HiGHS
+solves far faster than the whole model with the visits fixed (measured: 9.4 s for four UAVs
+at 30 steps through HiGHS's own completion of a partial start). From the UAVs' trajectories
+every integer column of the whole model follows directly (a face each segment clears, a
+face of the minimum-speed polygon each step clears, the threat faces), so HiGHS is given
+all integer values and only has to solve one LP to accept the start.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from cosim.planners.combined import solve as _solve
+from cosim.planners.combined.bounds import StepBoxes
+from cosim.planners.combined.model import Milp
+from cosim.planners.combined.problem import Problem
+from cosim.planners.combined.rowlib import polygon_coefficients
+
+#: Slack (m or m/s) below which a face counts as not cleared by a start's point.
+_TOL = 1e-7
+
+
+def _single_uav(pb: Problem, p: int, targets: list[int]) -> Problem:
+    bx = pb.boxes
+    boxes = StepBoxes(bx.pos_lo_m[p:p + 1], bx.pos_hi_m[p:p + 1], bx.vel_lo_mps[p:p + 1], bx.vel_hi_mps[p:p + 1])
+    return dataclasses.replace(
+        pb, uav_ids=(pb.uav_ids[p],), p0_m=pb.p0_m[p:p + 1], v0_mps=pb.v0_mps[p:p + 1],
+        target_ids=tuple(pb.target_ids[i] for i in targets), targets_m=pb.targets_m[targets].reshape(-1, 2),
+        values=pb.values[targets], boxes=boxes,
+        options=dataclasses.replace(pb.options, one_target_per_uav=False, warm_start=False))
+
+
+def _trajectory(pb: Problem, p: int, b: np.ndarray, time_limit_s: float) -> tuple[np.ndarray, float] | None:
+    """States (Nt+1, 4) of UAV ``p`` flying the visits ``b`` (Nw, Nt), and the HiGHS time."""
+    from cosim.planners.combined.improved import build_improved  # improved imports this module's users
+
+    targets = [i for i in range(pb.nw) if b[i].any()]
+    sub = _single_uav(pb, p, targets)
+    milp = build_improved(sub)
+    cols = milp.blocks["b"]                                               # (len(targets), 1, nt)
+    want = b[targets][:, None, :]
+    if np.any(want > milp.col_hi[cols] + 0.5):
+        return None  # a visit the bounds already rule out
+    lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+    lo[cols] = hi[cols] = want
+    h = _solve.load(dataclasses.replace(milp, col_lo=lo, col_hi=hi), time_limit_s=time_limit_s)
+    h.setOptionValue("mip_max_improving_sols", 1)  # any trajectory will do as a start
+    sol = _solve.run(h)
+    if sol.x is None:
+        return None
+    return sol.x[milp.blocks["s"]][0], sol.run_s
+
+
+def _clear_face(normals: np.ndarray, offsets: np.ndarray, *points: np.ndarray) -> int | None:
+    """The face (index) that every point in ``points`` is beyond, with the most slack."""
+    slack = np.min([normals @ q - offsets for q in points], axis=0)
+    k = int(np.argmax(slack))
+    return k if slack[k] >= -_TOL else None
+
+
+def complete_start(milp: Milp, pb: Problem, b: np.ndarray, time_limit_s: float) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """All integer columns of ``milp`` for the visits ``b`` (Nw, Nv, Nt), and the HiGHS time.
+
+    None when a UAV's trajectory cannot be found within ``time_limit_s`` (shared by the
+    UAVs) or the result would break a symmetry row.
+    """
+    o = pb.options
+    nv, nt = pb.nv, pb.steps
+    t0 = time.perf_counter()
+    states = np.zeros((nv, nt + 1, 4))
+    run_s = 0.0
+    for p in range(nv):
+        left = time_limit_s - (time.perf_counter() - t0)
+        if left <= 0.0:
+            return None
+        # Each UAV may use what is left: single-UAV models differ a lot in difficulty.
+        got = _trajectory(pb, p, b[:, p, :], left)
+        if got is None:
+            return None
+        states[p], dt = got
+        run_s += dt
+    pos, vel = states[..., 0:2], states[..., 2:4]
+    x: dict[str, np.ndarray] = {"b": b}
+    step = np.arange(1, nt + 1)
+    last = np.where(b.any(axis=0).any(axis=1), (b.any(axis=0) * step).max(axis=1), 0)
+    for grp in milp.info.get("symmetric_groups", []):
+        idx = [pb.uav_ids.index(u) for u in grp]
+        if np.any(np.diff(last[idx]) > 0):
+            return None  # tp must not increase along a group of identical UAVs
+    x["tp"] = last.astype(float)
+    x["tbar"] = np.array(float(last.max()))
+    for j, pc in enumerate(pb.pieces):
+        d = np.ones((pc.faces, nv, nt))
+        for p in range(nv):
+            start_inside = pc.contains(tuple(pb.p0_m[p]))
+            for t in range(nt):
+                ends = (pos[p, t + 1],) if (t == 0 and start_inside) else (pos[p, t], pos[p, t + 1])
+                k = _clear_face(pc.normals, pc.offsets_m, *ends)
+                if k is None:
+                    return None
+                d[k, p, t] = 0.0
+        x[f"d{j}"] = d
+    if "vmin" in milp.blocks:
+        u = polygon_coefficients(o.polygon_sides)
+        proj = np.einsum("mk,ptk->ptm", u, vel[:, 1:])                    # (nv, nt, M)
+        c = np.zeros_like(proj)
+        best = proj.argmax(axis=-1)
+        np.put_along_axis(c, best[..., None], 1.0, axis=-1)
+        if np.any(np.take_along_axis(proj, best[..., None], axis=-1) < o.vmin_mps - _TOL):
+            return None
+        x["vmin"] = c
+    for j, (pc, _pok) in enumerate(pb.threat_pieces):
+        name = f"threat{j}_face"
+        if name not in milp.blocks:
+            continue
+        near = milp.col_hi[milp.blocks[name]] > 0.5                        # (K, nv, nt)
+        e = np.ones((pc.faces, nv, nt))
+        for p in range(nv):
+            for t in range(nt):
+                k = _clear_face(pc.normals, pc.offsets_m, pos[p, t + 1])
+                if k is not None:
+                    e[k, p, t] = 0.0
+        x[name] = e * near
+    idx, val = [], []
+    for name, v in x.items():
+        cols = milp.blocks[name]
+        idx.append(cols.ravel())
+        val.append(np.asarray(v, float).ravel())
+    idx_a, val_a = np.concatenate(idx), np.concatenate(val)
+    keep = milp.integrality[idx_a] == 1
+    return idx_a[keep], val_a[keep], run_s
