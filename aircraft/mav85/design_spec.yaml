@@ -7,7 +7,8 @@ altitude_m: 350.0       # design altitude above sea level (300 m ground + 50 m)
 roll_rate_wc_rps: 60.0  # roll-rate loop; the open-loop roll mode is about 24 rad/s
 roll_wc_rps: 20.0       # bank loop
 beta_wc_rps: 3.0
-course_wc_rps: 1.6      # about 12x below the bank loop: a closer course loop limit-cycled
+course_wc_rps: 1.6      # 12.5x below the bank loop (a course loop only 5-7x slower than
+                        # the roll loop limit-cycled in the shared notes' experiments)
 course_zero_ratio: 6.0
 pitch_rate_wc_rps: 40.0
 pitch_wc_rps: 14.0
