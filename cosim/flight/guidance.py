@@ -58,35 +58,36 @@ _HALF_PI = 0.5 * math.pi
 #: by 0.3 %, far below what the lead needs).
 G_MPS2 = 9.80665
 
-#: Default gains, tuned in JSBSim for the mav85 and its autopilot (PI course loop with a
-#: 1.6 rad/s crossover, 20 rad/s bank loop, 200 deg/s roll-rate and 75 deg bank limits;
-#: ``aircraft/mav85/design_spec.yaml``) at 13.41 m/s on 6.5 m fillets, guidance at 20-60 Hz:
-#: the square and figure eight of the tests were flown within 0.9 m from four starts.
+#: Default gains: the mav85 and its autopilot (PI course loop kp = 2.26, ki = 0.60, 1.6 rad/s
+#: crossover; 20 rad/s bank loop; 200 deg/s roll-rate and 74 deg bank limits;
+#: ``aircraft/mav85/autopilot.yaml`` and ``envelope.yaml``) at 13.41 m/s, tuned in JSBSim on
+#: squares filleted at 6.5, 8 and 9.5 m and the figure eight, guidance at 20-60 Hz. For
+#: another aircraft take the first three from its autopilot with :func:`autopilot_gains`.
+#: Lead, s: the course loop's time constant V/(g*kp) at cruise. A proportional course loop
+#: needs a course error to hold a turn; the lead supplies it from the path's curvature
+#: ahead instead of from a cross-track error.
+LEAD_S = 0.62
+#: The autopilot's course ki/kp, 1/s: its integral is compensated (see ``PathFollower``).
+COURSE_KI_RATIO_PER_S = 0.267
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
 CHI_INF_RAD = math.radians(60.0)
-#: Line field gain, 1/m. Stiffer than a pure proportional course loop would want (0.08):
-#: it must also pull back the drift the autopilot's course integrator, wound up through
-#: each turn by the lead's course error, leaves on the next leg.
+#: Line field gain, 1/m (the approach bends over about 3 m). Stiffer lines ring after turns.
 K_PATH_PER_M = 0.32
 #: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Soft, because at
-#: 6.5 m the aircraft banks 70 of its 75 deg and has little turn rate left to correct with.
+#: 6.5 m the aircraft banks 70 of its 74 deg and has little turn rate left to correct with.
 K_ORBIT = 1.0
-#: Lead, s: the course loop's time constant (1/1.6 rad/s) at the airspeed command. A
-#: proportional course loop needs a course error of (course rate)*T to hold a turn; the
-#: lead supplies it from the path's curvature ahead instead of from a cross-track error.
-LEAD_S = 0.62
 #: Preview: the lead uses the path's mean course rate over a window of ground travel centred
 #: this far ahead, s. It starts each turn early by about the roll-in time (70 deg at
-#: 200 deg/s is 0.35 s, centred 0.2 s ahead), which the lead itself cannot cover.
-PREVIEW_S = 0.2
-PREVIEW_WINDOW_S = 0.2
-#: Progress along the path below this in ``stall_s`` counts as none, metres.
-STALL_PROGRESS_M = 0.5
+#: 200 deg/s is 0.35 s), which the lead itself cannot cover.
+PREVIEW_S = 0.15
+PREVIEW_WINDOW_S = 0.3
 #: Time to go below which the last line is flown straight at its end point, s: about the
 #: line field's convergence time (V*(2/pi)*chi_inf*k_path is about 2.9 rad/s) plus margin.
 #: On s4 (first legs 52 deg off the initial course, 15 m long) it takes the misses from
 #: 0.8 and 1.9 m to 0.5 and 0.1 m.
 HOME_S = 1.2
+#: Progress along the path below this in ``stall_s`` counts as none, metres.
+STALL_PROGRESS_M = 0.5
 #: Passing a segment end farther than this from the path is an overshoot issue, metres.
 MISS_TOL_M = 2.0
 
@@ -193,6 +194,34 @@ def _lead_rad(rate_rps: float, vg_mps: float, va_mps: float, lead_s: float) -> f
     return math.atan(vg_mps * rate_rps / G_MPS2) * G_MPS2 * lead_s / va_mps
 
 
+def autopilot_gains(course_kp: float, course_ki: float, bank_limit_rad: float,
+                    airspeed_mps: float) -> dict[str, float]:
+    """The follower's keywords that must match the autopilot's course loop.
+
+    Parameters
+    ----------
+    course_kp : float
+        Bank command per course error, rad/rad (``phi_c = kp * e + ki * int(e)``).
+    course_ki : float
+        Bank command per integrated course error, rad/(rad s).
+    bank_limit_rad : float
+        The autopilot's bank limit, radians.
+    airspeed_mps : float
+        The airspeed the follower commands (cruise), m/s.
+
+    Returns
+    -------
+    dict
+        ``lead_s``, ``course_ki_ratio_per_s`` and ``bank_limit_rad``, to pass to
+        :class:`PathFollower` as keywords.
+    """
+    if not course_kp > 0:
+        raise ValueError(f"course_kp must be positive, got {course_kp!r}")
+    return {"lead_s": airspeed_mps / (G_MPS2 * course_kp),
+            "course_ki_ratio_per_s": course_ki / course_kp,
+            "bank_limit_rad": float(bank_limit_rad)}
+
+
 class PathFollower:
     """Follow a planned path with vector-field guidance.
 
@@ -235,7 +264,7 @@ class PathFollower:
         time to go an uncaptured line would pass beside the target.
     course_ki_ratio_per_s : float
         The autopilot's course loop integral-to-proportional gain ratio ``ki/kp``, 1/s
-        (0: do not compensate). A PI course loop integrates the course error the lead asks
+        (0: do not compensate; for an autopilot without a course integrator). A PI course loop integrates the course error the lead asks
         for through every turn and banks the aircraft off the next line afterwards; with
         this set, the follower keeps a copy of that integral and takes it off the error it
         commands, so the loop acts as a proportional one for the guidance.
@@ -260,7 +289,7 @@ class PathFollower:
                  preview_window_s: float = PREVIEW_WINDOW_S, stall_s: float | None = None,
                  stall_progress_m: float = STALL_PROGRESS_M,
                  miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S,
-                 course_ki_ratio_per_s: float = 0.0,
+                 course_ki_ratio_per_s: float = COURSE_KI_RATIO_PER_S,
                  bank_limit_rad: float | None = None) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
@@ -610,3 +639,7 @@ class OrbitFollower:
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self.airspeed_mps, e, self._progress_rad * o.radius_m, 0,
                                False)
+
+
+__all__ = ["GuidanceCommand", "GuidanceIssue", "Orbit", "OrbitFollower", "PathFollower",
+           "autopilot_gains", "wrap_pi"]

@@ -26,10 +26,12 @@ G_MPS2 = 9.80665
 
 #: Guidance gains for this aircraft (the lead and approach angle are the defaults, which
 #: match its course loop). The defaults of :mod:`cosim.flight.guidance` are tuned in JSBSim,
-#: whose autopilot also has a course integrator and a roll-rate limit: they start turns
-#: earlier and pull harder towards lines (1.2 m here). A pure proportional loop does best
-#: with a short preview and a soft line field (0.2 m).
-GAINS = {"preview_s": 0.05, "preview_window_s": 0.2, "k_path_per_m": 0.08, "k_orbit": 3.0}
+#: whose autopilot also has a course integrator (compensated by default; this loop has
+#: none) and a roll-rate limit: they start turns earlier and pull harder towards lines
+#: (1.2 m here). A pure proportional loop does best with a short preview and a soft line
+#: field (0.2 m).
+GAINS = {"preview_s": 0.05, "preview_window_s": 0.2, "k_path_per_m": 0.08, "k_orbit": 3.0,
+         "course_ki_ratio_per_s": 0.0}
 
 
 @dataclass
@@ -99,6 +101,7 @@ class TrackPoint:
     t_s: float
     x_m: float
     y_m: float
+    course_rad: float
     course_cmd_rad: float
     airspeed_cmd_mps: float
     xtrack_m: float
@@ -123,6 +126,35 @@ def fly(follower, uav: KinematicUav, *, t_max_s: float, guidance_hz: float = 50.
             break
         for _ in range(substeps):
             uav.step(cmd.course_cmd_rad, dt / substeps, cmd.airspeed_cmd_mps)
-        track.append(TrackPoint(uav.t_s, uav.x_m, uav.y_m, cmd.course_cmd_rad,
+        track.append(TrackPoint(uav.t_s, uav.x_m, uav.y_m, uav.course_rad, cmd.course_cmd_rad,
                                 cmd.airspeed_cmd_mps, cmd.xtrack_m, cmd.s_m, cmd.segment))
     return track, cmd
+
+
+def xtrack_after_capture(points, path, capture_m: float = 0.2,
+                         capture_course_rad: float = math.radians(10.0)) -> tuple[float, int]:
+    """Max distance of flown ``points`` (x, y, course) from ``path`` after capture.
+
+    Capture is the first point within ``capture_m`` of the path with its course within
+    ``capture_course_rad`` of the path's there: crossing the path at an angle is not being on
+    it. Distances are to the path as a shapely line, independent of any follower.
+
+    Returns
+    -------
+    max_m : float
+    index : int
+        Index of the capture point.
+    """
+    from shapely.geometry import Point
+
+    line = path.linestring(0.05)
+    d = [line.distance(Point(x, y)) for x, y, _ in points]
+    for k, (x, y, chi) in enumerate(points):
+        if d[k] < capture_m:
+            s = line.project(Point(x, y))
+            a = line.interpolate(max(s - 0.05, 0.0))
+            b = line.interpolate(min(s + 0.05, line.length))
+            path_course = math.atan2(b.x - a.x, b.y - a.y)
+            if abs((chi - path_course + math.pi) % (2 * math.pi) - math.pi) < capture_course_rad:
+                return max(d[k:]), k
+    raise AssertionError("never captured the path")

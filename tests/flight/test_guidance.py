@@ -2,7 +2,8 @@
 
 Cross-track errors are measured independently of the follower: the distance from the flown
 position to the managed (filleted) path as a shapely line, not the follower's own
-``xtrack_m``. "After capture" starts at the first point within 0.2 m of the path.
+``xtrack_m``. "After capture" starts at the first point within 0.2 m of the path flying within 10 deg of
+its course.
 """
 
 from __future__ import annotations
@@ -17,11 +18,11 @@ from cosim.flight.guidance import (GuidanceCommand, Orbit, OrbitFollower, PathFo
                                    wrap_pi)
 from cosim.flight.path_manager import GuidanceIssue, manage
 from cosim.planners.path import Arc, Line, Path
-from kinematic import GAINS, KinematicUav, fly  # this folder is on sys.path (no __init__.py)
+from kinematic import (GAINS, KinematicUav, fly,  # this folder is on sys.path (no __init__.py)
+                       xtrack_after_capture)
 
 V_MPS = 13.41
 R_M = 6.5
-CAPTURE_M = 0.2
 
 SQUARE = Path.polyline([(0, 0), (40, 0), (40, 40), (0, 40), (0, 0), (40, 0)])
 #: A bow tie: two lobes turning opposite ways, 135 deg corners, 40 m and 56.6 m legs.
@@ -36,10 +37,7 @@ def _follower(path: Path, **kw) -> PathFollower:
 
 def _xtrack_after_capture(track, path: Path) -> tuple[float, int]:
     """Max distance from the flown track to ``path`` after capture, and the capture index."""
-    line = path.linestring(0.05)
-    d = [line.distance(Point(p.x_m, p.y_m)) for p in track]
-    cap = next(k for k, v in enumerate(d) if v < CAPTURE_M)
-    return max(d[cap:]), cap
+    return xtrack_after_capture([(p.x_m, p.y_m, p.course_rad) for p in track], path)
 
 
 def _uncovered_m(track, path: Path, from_s_m: float) -> float:

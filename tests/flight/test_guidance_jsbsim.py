@@ -2,7 +2,7 @@
 
 Cross-track errors are measured independently of the follower (distance from the flown
 position to the filleted path as a shapely line); "after capture" starts at the first point
-within 0.2 m of the path. Target misses are the closest approach of the flown track (the
+within 0.2 m of the path flying within 10 deg of its course. Target misses are the closest approach of the flown track (the
 positions at every guidance step joined by straight lines) to the target.
 """
 
@@ -14,14 +14,18 @@ import numpy as np
 import pytest
 from shapely.geometry import LineString, Point
 
+from cosim.flight.autopilot import load_gains
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import PathFollower
+from cosim.flight.guidance import (COURSE_KI_RATIO_PER_S, LEAD_S, PathFollower,
+                                   autopilot_gains)
+from cosim.flight.path_manager import manage, managed_path
 from cosim.flight.vehicle import Vehicle
 from cosim.planners import make_plan
 from cosim.planners.path import Path
 from cosim.scenario.aircraft_path import REPO_ROOT
 from cosim.scenario.load import load_scenario
 from cosim.scenario.model import Origin
+from kinematic import xtrack_after_capture  # this folder is on sys.path (no __init__.py)
 
 pytestmark = pytest.mark.slow
 
@@ -32,26 +36,34 @@ GUIDANCE_HZ = 40.0
 V_MPS = 13.41
 #: The thesis's fillet radius, which the decoupled planner uses.
 R_M = 6.5
-CAPTURE_M = 0.2
 
 SQUARE = Path.polyline([(0, 0), (40, 0), (40, 40), (0, 40), (0, 0), (40, 0)])
 EIGHT = Path.polyline([(0, 0), (40, 0), (0, 40), (40, 40), (0, 0), (40, 0)])
 
 
+def _filleted(path: Path, radius_m: float = R_M) -> Path:
+    """``path`` with its corners filleted at ``radius_m``, as the decoupled planner does."""
+    segments, issues = manage(path, radius_m)
+    assert issues == []
+    return managed_path(segments)
+
+
 def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
          t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR,
-         min_turn_radius_m: float = R_M, speeds_mps=None):
-    """Fly ``path`` from ``start_m``; returns the follower and the track (t, x, y, h)."""
+         speeds_mps=None):
+    """Fly ``path`` from ``start_m`` as the co-simulation does (default gains, the
+    envelope's minimum turn radius); returns the follower and the track
+    (t, x, y, altitude, course)."""
     v = Vehicle(aircraft_dir, origin=origin, position_m=start_m, altitude_m=ALTITUDE_M,
                 course_rad=course_rad, airspeed_mps=V_MPS)
     try:
-        f = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=min_turn_radius_m,
-                         speeds_mps=speeds_mps)
+        f = PathFollower(path, airspeed_mps=V_MPS,
+                         min_turn_radius_m=v.envelope.min_turn_radius_m, speeds_mps=speeds_mps)
         n = round(1.0 / (v.dt_s * GUIDANCE_HZ))
         track = []
         while True:
             st = v.state()
-            track.append((st.t_s, st.x_m, st.y_m, st.altitude_m))
+            track.append((st.t_s, st.x_m, st.y_m, st.altitude_m, st.course_rad))
             cmd = f.update(st.t_s, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
             if cmd.done or st.t_s > t_max_s:
                 break
@@ -61,26 +73,37 @@ def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
     return f, track
 
 
-@pytest.mark.parametrize("path", [SQUARE, EIGHT], ids=["square", "figure-eight"])
+def test_default_gains_match_the_mav85_autopilot():
+    """The defaults are the mav85 autopilot's course loop: redesigning it must update them."""
+    g = load_gains(AIRCRAFT_DIR)
+    env = load_envelope(AIRCRAFT_DIR)
+    matched = autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps)
+    assert matched["lead_s"] == pytest.approx(LEAD_S, rel=0.03)
+    assert matched["course_ki_ratio_per_s"] == pytest.approx(COURSE_KI_RATIO_PER_S, rel=0.03)
+    # The bank limit the follower derives from the minimum turn radius is the envelope's.
+    f = PathFollower(SQUARE, airspeed_mps=env.cruise_mps,
+                     min_turn_radius_m=env.min_turn_radius_m)
+    assert f.bank_limit_rad == pytest.approx(env.bank_limit_rad, abs=math.radians(1.0))
+
+
+@pytest.mark.parametrize("path", [_filleted(SQUARE), _filleted(EIGHT), _filleted(SQUARE, 9.5)],
+                         ids=["square", "figure-eight", "square-9.5m"])
 @pytest.mark.parametrize("start", [(-20.0, -4.0), (-15.0, -8.0)], ids=["4m-off", "8m-off"])
 def test_filleted_paths_flown_within_1_m(path, start):
     f, track = _fly(path, start, math.pi / 2)
     assert f.done and f.issues == ()
     assert track[-1][0] < 30.0  # done at the end, not by the 60 s limit
-    line = f.managed_path.linestring(0.05)
-    d = [line.distance(Point(x, y)) for _, x, y, _ in track]
-    cap = next(k for k, v in enumerate(d) if v < CAPTURE_M)
-    xt = max(d[cap:])
+    xt, _ = xtrack_after_capture([(x, y, chi) for _, x, y, _, chi in track], f.managed_path)
     assert xt < 1.0, f"max cross-track after capture {xt:.2f} m"
     # The whole path was flown: every point of it beyond the first 15 m is near the track.
-    flown = LineString([(x, y) for _, x, y, _ in track])
+    flown = LineString([(x, y) for _, x, y, *_ in track])
     s, worst = 15.0, 0.0
     while s <= f.managed_path.length_m:
         worst = max(worst, flown.distance(Point(f.managed_path.point_at(s))))
         s += 0.5
     assert worst < 1.0
     # And the autopilot held its altitude through 70 deg banks.
-    assert max(abs(h - ALTITUDE_M) for *_, h in track) < 2.0
+    assert max(abs(h - ALTITUDE_M) for _, _, _, h, _ in track) < 2.0
 
 
 def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
@@ -92,13 +115,13 @@ def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
         f, track = _fly(up.path, u.position_m, u.course_rad, t_max_s=20.0, origin=sc.origin,
                         aircraft_dir=sc.aircraft_dir)
         assert f.done and not [i for i in f.issues if i.kind == "stall"]
-        flown = LineString([(x, y) for _, x, y, _ in track])
+        flown = LineString([(x, y) for _, x, y, *_ in track])
         for tid in up.targets:
             miss = flown.distance(Point(sc.target(tid).position_m))
             assert miss < 2.0, f"{u.id} missed {tid} by {miss:.2f} m"
         # Never into the true no-fly zone.
         for z in sc.nfz:
-            assert min(z.signed_distance_m((x, y)) for _, x, y, _ in track) > 0.0
+            assert min(z.signed_distance_m((x, y)) for _, x, y, *_ in track) > 0.0
 
 
 @pytest.mark.parametrize("name", ["s1", "s2", "s3", "s4", "s5"])
@@ -117,10 +140,9 @@ def test_combined_plans_polylines_and_speeds_are_flown_to_the_end(scenarios_dir,
         speeds = [seg.length_m / dt for seg, dt in zip(up.path.segments, np.diff(up.times_s))]
         assert len(speeds) == len(up.path.segments)
         f, track = _fly(up.path, u.position_m, u.course_rad, t_max_s=30.0, origin=sc.origin,
-                        aircraft_dir=sc.aircraft_dir, min_turn_radius_m=r_min,
-                        speeds_mps=speeds)
+                        aircraft_dir=sc.aircraft_dir, speeds_mps=speeds)
         assert f.done and "stall" not in [i.kind for i in f.issues]
         assert track[-1][0] < 3 * plan.uavs[u.id].path.length_m / min(speeds)
-        flown = LineString([u.position_m] + [(x, y) for _, x, y, _ in track])
+        flown = LineString([u.position_m] + [(x, y) for _, x, y, *_ in track])
         for tid in up.targets:
             assert flown.distance(Point(sc.target(tid).position_m)) < r_min
