@@ -9,7 +9,6 @@ the thesis; ``solve_s`` is HiGHS's run alone, the build time is in ``details``.
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from typing import Any
 

@@ -42,20 +42,24 @@ def test_no_segment_cuts_a_true_zone_and_every_target_is_visited(seed):
             assert Point(up.path.point_at(s_m)).distance(Point(sc.target(tid).position_m)) < 1e-4
 
 
-def test_thesis_formulation_cuts_corners_the_improved_one_does_not():
-    """Seen in the notes: the thesis checks zones at the steps only and uses inscribed
-    rectangles. This asserts that the improved formulation never does, on the same case
-    where the thesis one does (so the check above is not vacuous)."""
+def test_thesis_zones_leave_room_inside_the_circle_the_improved_ones_do_not():
+    """The thesis's inscribed rectangles let a step point sit inside the true circle (the
+    notes measured 0.40 m); the improved formulation's polygon contains the circle, and on
+    s4 its plan stays out of the circle everywhere, segments included."""
+    from cosim.planners.combined.zones import thesis_rectangles
+
+    zone = CircleZone("nfz1", (19.0, 19.0), 3.0)
+    gap_point = (19.0 + 2.9 * math.cos(math.radians(15)), 19.0 + 2.9 * math.sin(math.radians(15)))
+    assert zone.signed_distance_m(gap_point) < 0.0
+    assert not any(r.contains(gap_point) for r in thesis_rectangles(zone))
     sc = load_scenario("scenarios/s4.yaml")
-    thesis = plan_combined(sc)
-    depth = max(segment_incursion_m(a, b, sc.nfz[0])
-                for st in thesis.details["steps"].values() for a, b in zip(st[:-1], st[1:]))
+    improved_pb = prepare(_options(sc, formulation="improved"))
+    assert any(pc.contains(gap_point) for pc in improved_pb.pieces)
     improved = plan_combined(_options(sc, formulation="improved", warm_start=False))
-    depth_improved = max(segment_incursion_m(a, b, sc.nfz[0])
-                         for st in improved.details["steps"].values() for a, b in zip(st[:-1], st[1:]))
-    assert depth_improved == 0.0
-    assert depth >= 0.0  # reported for the record; the thesis plan is allowed to cut
     assert improved.status == "optimal"
+    for st in improved.details["steps"].values():
+        for a, b in zip(st[:-1], st[1:]):
+            assert segment_incursion_m(a, b, sc.nfz[0]) == 0.0
 
 
 def test_minimum_speed_holds_at_every_step():
@@ -194,3 +198,19 @@ def test_circle_zone_in_the_improved_plan_details():
     assert Polygon(poly[0]["vertices_m"]).contains(Point(hill.center_m).buffer(hill.radius_m))
     assert len([u for u in used if u["zone"] == "ridge"]) >= 2
     assert plan.details["formulation"] == "improved"
+
+
+def test_target_values_order_the_visits():
+    """Mirror-image targets: the more valuable one is served first, whichever it is."""
+    from cosim.scenario.model import Battlefield, CombinedOptions, PlannerOptions, Scenario, Target, Uav
+
+    def first_visit(values):
+        sc = Scenario(name="values", battlefield=Battlefield(0, 0, 60, 60), altitude_m=50, aircraft="mav85",
+                      uavs=(Uav("uav1", (10.0, 30.0), (13.41, 0.0)),),
+                      targets=(Target("north", (25.0, 36.0), values[0]), Target("south", (25.0, 24.0), values[1])),
+                      planner=PlannerOptions(combined=CombinedOptions(formulation="improved", time_steps=5,
+                                                                      warm_start=False)))
+        return plan_combined(sc).uavs["uav1"].targets[0]
+
+    assert first_visit((300.0, 100.0)) == "north"
+    assert first_visit((100.0, 300.0)) == "south"
