@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -37,7 +38,8 @@ targets:
 nfz:
   - {id: nfz1, center: [28, 28], radius_m: 8}
 """)
-    path = plan_home(sc, position_m=(45.0, 45.0))
+    path = plan_home(sc, (45.0, 45.0), math.radians(45.0))
+    assert plan_home(sc, position_m=(45.0, 45.0)).length_m == pytest.approx(path.length_m)
     assert np.allclose(path.end_m, (5.0, 5.0))
     assert _clear(sc, path) >= -1e-6
     straight = np.hypot(40, 40)
@@ -71,3 +73,17 @@ nfz:
 """)
     with pytest.raises(NoPlanError, match="base"):
         plan_home(sc, "uav1")
+
+
+def test_home_turn_in_from_the_current_course(thesis):
+    from cosim.planners.decoupled.heading import initial_direction
+
+    sc = thesis["s4"]
+    sc = dataclasses.replace(sc, planner=dataclasses.replace(
+        sc.planner, decoupled=dataclasses.replace(sc.planner.decoupled, turn_in=True)))
+    course = math.radians(90.0)  # flying east, home is south-west
+    path = plan_home(sc, (30.0, 27.0), course)
+    assert type(path.segments[0]).__name__ == "Arc"
+    assert np.allclose(initial_direction(path), (1.0, 0.0), atol=1e-9)
+    assert np.allclose(path.end_m, (0.0, 0.0))
+    assert _clear(sc, path) >= -1e-6
