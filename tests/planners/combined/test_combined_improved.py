@@ -214,3 +214,15 @@ def test_target_values_order_the_visits():
 
     assert first_visit((300.0, 100.0)) == "north"
     assert first_visit((100.0, 300.0)) == "south"
+
+
+def test_three_visits_with_one_target_per_uav():
+    sc = random_scenario(2, n_uavs=2, n_zones=1, visits=3, time_steps=6, one_target_per_uav=True)
+    sc = dataclasses.replace(sc, targets=sc.targets[:2])
+    plan = plan_combined(sc)
+    per_target: dict[str, list[int]] = {}
+    for step, uid, tid in plan.details["visits"]:
+        per_target.setdefault(tid, []).append(step)
+    assert sorted(per_target) == sorted(t.id for t in sc.targets)
+    assert all(len(v) == 3 and len(set(v)) == 3 for v in per_target.values())
+    assert all(len(set(u.targets)) <= 1 for u in plan.uavs.values())

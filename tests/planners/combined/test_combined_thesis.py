@@ -229,3 +229,23 @@ def test_plan_record(repo_root):
     assert plan.details["model"]["build_s"] > 0
     js = plan.to_json()
     assert js["objective"] == pytest.approx(2.004) and js["planner"] == "combined"
+
+
+def test_thesis_formulation_avoids_a_polygon_zone_at_the_steps(repo_root):
+    """The thesis had rectangles only; a polygon zone is split into convex pieces and Eq. 16
+    is applied to each piece's faces, checked at the time steps like the thesis."""
+    from shapely.geometry import Point
+
+    from cosim.scenario.model import PolygonZone
+
+    sc = load_scenario(repo_root / "scenarios" / "s4.yaml")
+    wedge = PolygonZone("wedge", ((22.0, 18.0), (29.0, 18.0), (29.0, 24.0), (26.0, 24.0), (26.0, 21.0), (22.0, 21.0)))
+    sc = dataclasses.replace(sc, nfz=(wedge,))
+    pb = prepare(sc)
+    assert len(pb.pieces) >= 2 and all(pc.zone_id == "wedge" for pc in pb.pieces)
+    plan = plan_combined(sc)
+    assert plan.status == "optimal"
+    for steps in plan.details["steps"].values():
+        for q in steps[1:]:
+            assert not wedge.polygon.buffer(-1e-6).contains(Point(q))
+    assert len(plan.details["zones_used"]) == len(pb.pieces)
