@@ -69,6 +69,8 @@ G_MPS2 = 9.80665
 LEAD_S = 0.62
 #: The autopilot's course ki/kp, 1/s: its integral is compensated (see ``PathFollower``).
 COURSE_KI_RATIO_PER_S = 0.267
+#: The autopilot's bank limit (the envelope's), rad: for the compensation's anti-windup.
+BANK_LIMIT_RAD = math.radians(74.0)
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
 CHI_INF_RAD = math.radians(60.0)
 #: Line field gain, 1/m (the approach bends over about 3 m). Stiffer lines ring after turns.
@@ -268,10 +270,9 @@ class PathFollower:
         for through every turn and banks the aircraft off the next line afterwards; with
         this set, the follower keeps a copy of that integral and takes it off the error it
         commands, so the loop acts as a proportional one for the guidance.
-    bank_limit_rad : float, optional
-        The autopilot's bank limit, for the copy's anti-windup (the autopilot stops
-        integrating while its bank command is on the limit). Default: the bank of a
-        minimum-radius turn at ``airspeed_mps``.
+    bank_limit_rad : float
+        The autopilot's bank limit, radians, for the copy's anti-windup (the autopilot
+        stops integrating while its bank command is on the limit).
 
     Raises
     ------
@@ -290,7 +291,7 @@ class PathFollower:
                  stall_progress_m: float = STALL_PROGRESS_M,
                  miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S,
                  course_ki_ratio_per_s: float = COURSE_KI_RATIO_PER_S,
-                 bank_limit_rad: float | None = None) -> None:
+                 bank_limit_rad: float = BANK_LIMIT_RAD) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not min_turn_radius_m > 0:
@@ -317,9 +318,7 @@ class PathFollower:
         if course_ki_ratio_per_s < 0 or (course_ki_ratio_per_s > 0 and self.lead_s <= 0):
             raise ValueError("course_ki_ratio_per_s must be >= 0, and needs lead_s > 0")
         self.course_ki_ratio_per_s = float(course_ki_ratio_per_s)
-        self.bank_limit_rad = (math.atan(self.airspeed_mps ** 2
-                                         / (G_MPS2 * self.min_turn_radius_m))
-                               if bank_limit_rad is None else float(bank_limit_rad))
+        self.bank_limit_rad = float(bank_limit_rad)
         #: Mirror of the autopilot's course-error integral, rad*s, and the last command
         #: (time, course command, course error commanded).
         self._ap_integral = 0.0

@@ -16,10 +16,11 @@ from shapely.geometry import LineString, Point
 
 from cosim.flight.autopilot import load_gains
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import (COURSE_KI_RATIO_PER_S, LEAD_S, PathFollower,
-                                   autopilot_gains)
+from cosim.flight.guidance import (BANK_LIMIT_RAD, COURSE_KI_RATIO_PER_S, LEAD_S,
+                                   PathFollower, autopilot_gains)
 from cosim.flight.path_manager import manage, managed_path
 from cosim.flight.vehicle import Vehicle
+from cosim.flight.wind import Wind
 from cosim.planners import make_plan
 from cosim.planners.path import Path
 from cosim.scenario.aircraft_path import REPO_ROOT
@@ -50,12 +51,12 @@ def _filleted(path: Path, radius_m: float = R_M) -> Path:
 
 def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
          t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR,
-         speeds_mps=None):
+         speeds_mps=None, wind: Wind | None = None):
     """Fly ``path`` from ``start_m`` as the co-simulation does (default gains, the
     envelope's minimum turn radius); returns the follower and the track
     (t, x, y, altitude, course)."""
     v = Vehicle(aircraft_dir, origin=origin, position_m=start_m, altitude_m=ALTITUDE_M,
-                course_rad=course_rad, airspeed_mps=V_MPS)
+                course_rad=course_rad, airspeed_mps=V_MPS, wind=wind)
     try:
         f = PathFollower(path, airspeed_mps=V_MPS,
                          min_turn_radius_m=v.envelope.min_turn_radius_m, speeds_mps=speeds_mps)
@@ -80,10 +81,7 @@ def test_default_gains_match_the_mav85_autopilot():
     matched = autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps)
     assert matched["lead_s"] == pytest.approx(LEAD_S, rel=0.03)
     assert matched["course_ki_ratio_per_s"] == pytest.approx(COURSE_KI_RATIO_PER_S, rel=0.03)
-    # The bank limit the follower derives from the minimum turn radius is the envelope's.
-    f = PathFollower(SQUARE, airspeed_mps=env.cruise_mps,
-                     min_turn_radius_m=env.min_turn_radius_m)
-    assert f.bank_limit_rad == pytest.approx(env.bank_limit_rad, abs=math.radians(1.0))
+    assert BANK_LIMIT_RAD == pytest.approx(env.bank_limit_rad, abs=math.radians(0.5))
 
 
 @pytest.mark.parametrize("path", [_filleted(SQUARE), _filleted(EIGHT), _filleted(SQUARE, 9.5)],
@@ -104,6 +102,17 @@ def test_filleted_paths_flown_within_1_m(path, start):
     assert worst < 1.0
     # And the autopilot held its altitude through 70 deg banks.
     assert max(abs(h - ALTITUDE_M) for _, _, _, h, _ in track) < 2.0
+
+
+@pytest.mark.parametrize("wind", [(3.0, 0.0), (0.0, 3.0), (-3.0, 0.0), (0.0, -3.0), (2.1, -2.1)])
+def test_square_in_wind_with_fillets_for_the_groundspeed(wind):
+    """3 m/s of wind: downwind the groundspeed is 16.4 m/s and a 6.5 m circle needs more
+    than the 74 deg bank limit (2.4 m off measured), so the square is filleted at 9.5 m."""
+    f, track = _fly(_filleted(SQUARE, 9.5), (-20.0, -4.0), math.pi / 2,
+                    wind=Wind(east_mps=wind[0], north_mps=wind[1]))
+    assert f.done and f.issues == ()
+    xt, _ = xtrack_after_capture([(x, y, chi) for _, x, y, _, chi in track], f.managed_path)
+    assert xt < 1.0, f"max cross-track after capture {xt:.2f} m in wind {wind}"
 
 
 def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
