@@ -166,13 +166,14 @@ def test_warm_start_from_a_decoupled_plan(monkeypatch):
 
 def test_warm_start_from_the_decoupled_planner_when_it_exists():
     pytest.importorskip("cosim.planners.decoupled")
-    sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved")
+    sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved", time_steps=12, dt_s=0.25)
     plan = plan_combined(sc)
     ws = plan.details["warm_start"]
-    assert ws["source"] in ("decoupled", None)
-    if ws["source"] == "decoupled":
-        assert ws["status"] in ("given", "rejected") or ws["status"].startswith("the decoupled plan")
-    assert plan.status == "optimal"
+    assert ws["source"] == "decoupled" and ws["status"] == "given", ws
+    assert ws["completion_s"] > 0.0 and plan.solve_s >= ws["completion_s"]
+    cold = plan_combined(_options(sc, warm_start=False))
+    assert plan.status == cold.status == "optimal"
+    assert plan.objective == pytest.approx(cold.objective, rel=1e-5)
 
 
 def test_circles_are_circumscribed_and_polygons_split_convex():
