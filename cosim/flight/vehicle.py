@@ -19,9 +19,7 @@ from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.trim import SETTLE_STEPS
 from cosim.flight.wind import Wind
-from cosim.geo import _A as _WGS84_A
-from cosim.geo import _E2 as _WGS84_E2
-from cosim.geo import local_to_geodetic
+from cosim.geo import LocalFrame
 from cosim.scenario.model import Origin
 
 _TWO_PI = 2.0 * math.pi
@@ -75,33 +73,6 @@ class AircraftState:
     throttle: float
 
 
-class _LocalFrame:
-    """Geodetic (radians, m) -> local ENU (m): :func:`cosim.geo.geodetic_to_local` in plain
-    floats with the origin's terms precomputed, since the sim loop asks at every command."""
-
-    def __init__(self, origin: Origin) -> None:
-        lat0, lon0 = math.radians(origin.lat_deg), math.radians(origin.lon_deg)
-        self.x0, self.y0, self.z0 = self._ecef(lat0, lon0, origin.ground_m)
-        sl, cl, so, co = math.sin(lat0), math.cos(lat0), math.sin(lon0), math.cos(lon0)
-        self.e = (-so, co, 0.0)
-        self.n = (-sl * co, -sl * so, cl)
-        self.u = (cl * co, cl * so, sl)
-
-    @staticmethod
-    def _ecef(lat: float, lon: float, h: float) -> tuple[float, float, float]:
-        sl = math.sin(lat)
-        n = _WGS84_A / math.sqrt(1.0 - _WGS84_E2 * sl * sl)
-        c = (n + h) * math.cos(lat)
-        return c * math.cos(lon), c * math.sin(lon), (n * (1.0 - _WGS84_E2) + h) * sl
-
-    def local(self, lat_rad: float, lon_rad: float, h_m: float) -> tuple[float, float, float]:
-        x, y, z = self._ecef(lat_rad, lon_rad, h_m)
-        dx, dy, dz = x - self.x0, y - self.y0, z - self.z0
-        e, n, u = self.e, self.n, self.u
-        return (e[0] * dx + e[1] * dy, n[0] * dx + n[1] * dy + n[2] * dz,
-                u[0] * dx + u[1] * dy + u[2] * dz)
-
-
 class Vehicle:
     """A UAV in JSBSim with its autopilot engaged.
 
@@ -148,7 +119,7 @@ class Vehicle:
         self.dt_s = 1.0 / rate
         self.origin = origin
         self.wind = wind
-        self._frame = _LocalFrame(origin)
+        self._frame = LocalFrame(origin.lat_deg, origin.lon_deg, origin.ground_m)
         self._fdm = fdm = JSBSimAdapter(aircraft_dir, self.dt_s)
         fdm.set_property("ap/enabled", 0.0)
         g = self.gains
@@ -160,8 +131,7 @@ class Vehicle:
                          wind.turbulence_w20_mps, wind.seed)
 
         x, y = float(position_m[0]), float(position_m[1])
-        lat, lon, _ = local_to_geodetic(origin.lat_deg, origin.lon_deg, origin.ground_m,
-                                        x, y, altitude_m)
+        lat, lon, _ = self._frame.to_geodetic(x, y, altitude_m)
         h_sl = origin.ground_m + altitude_m
         heading = _heading_for_course(course_rad, airspeed_mps, wind)
         alpha = _trim_alpha(g, airspeed_mps)
@@ -272,7 +242,7 @@ class Vehicle:
         lat = self._lat()
         lon = self._lon()
         h = self._h()
-        x, y, _ = self._frame.local(lat, lon, h)
+        x, y, _ = self._frame.to_local(lat, lon, h)
         vn = self._vn.get()
         ve = self._ve.get()
         return AircraftState(

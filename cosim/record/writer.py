@@ -38,7 +38,7 @@ from foxglove.messages import (
 
 from cosim import __version__
 from cosim.errors import RecordError
-from cosim.geo import local_to_geodetic
+from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion
@@ -181,6 +181,7 @@ class Recorder:
     def _setup(self, scenario: Scenario, scenario_text: str) -> None:
         """Channels, the run's metadata record, the scenario attachment and the UAV markers."""
         self._origin = scenario.origin
+        self._frame = LocalFrame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.ground_m)
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
         self._uav_ids = tuple(u.id for u in scenario.uavs)
@@ -350,7 +351,7 @@ class Recorder:
             self._tf_pending_ids.add(uav_id)
             self._tf_pending_ns = ns
             o = self._origin
-            lat, lon, _ = local_to_geodetic(o.lat_deg, o.lon_deg, o.ground_m, s.x_m, s.y_m, s.altitude_m)
+            lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
             fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
                                    altitude=o.ground_m + s.altitude_m,
                                    color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),

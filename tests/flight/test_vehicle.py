@@ -120,18 +120,6 @@ def test_start_state_matches_the_request(mav85_dir):
     assert (x, y) == pytest.approx((s.x_m, s.y_m), abs=1e-6)
 
 
-def test_local_frame_matches_cosim_geo_far_out(mav85_dir):
-    # The Vehicle's float-only conversion against cosim.geo, 5 km out.
-    from cosim.flight.vehicle import _LocalFrame
-    from cosim.geo import local_to_geodetic
-
-    frame = _LocalFrame(ORIGIN)
-    lat, lon, h = local_to_geodetic(ORIGIN.lat_deg, ORIGIN.lon_deg, ORIGIN.ground_m,
-                                    4000.0, -3000.0, 120.0)
-    e, n, u = frame.local(math.radians(lat), math.radians(lon), h)
-    assert (e, n, u) == pytest.approx((4000.0, -3000.0, 120.0), abs=1e-6)
-
-
 def test_rate_and_steps(mav85_dir):
     veh = vehicle(mav85_dir, rate_hz=240.0)
     assert veh.dt_s == pytest.approx(1 / 240)
