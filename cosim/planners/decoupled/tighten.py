@@ -70,7 +70,7 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
 
 
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
-                 sweeps: int = 6, tol_m: float = 1e-2) -> list[np.ndarray]:
+                 sweeps: int = 3, tol_m: float = 1e-2) -> list[np.ndarray]:
     """Tighten every polyline (each with its own line-of-sight radii, see
     :meth:`Obstacles.los_radii`); returns new arrays.
 
