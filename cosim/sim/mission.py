@@ -101,11 +101,12 @@ class DynamicMission(StaticMission):
     # -- what the planners see -------------------------------------------------------------
     def known_world(self) -> Scenario:
         sc = self.scenario
+        # What has appeared is simply known now: planners see no pop-up times.
         return replace(
             sc,
-            targets=tuple(s.target for s in self.targets.values() if s.active),
-            threats=tuple(s.threat for s in self.threats.values() if s.known and s.active),
-            nfz=tuple(z for z in sc.nfz if self.zones_known[z.id]),
+            targets=tuple(replace(s.target, appears_s=0.0, state=s.state) for s in self.targets.values() if s.active),
+            threats=tuple(replace(s.threat, appears_s=0.0) for s in self.threats.values() if s.known and s.active),
+            nfz=tuple(replace(z, appears_s=0.0) for z in sc.nfz if self.zones_known[z.id]),
         )
 
     def snapshot(self, sim: "CoSimulation") -> Scenario:
@@ -237,7 +238,10 @@ class DynamicMission(StaticMission):
             return
         flying = [a for a in sim.agents.values() if a.flying]
         if not flying:
-            self._end(sim, t, "no UAV left")
+            if any(a.status == "timeout" for a in sim.agents.values()):
+                self._end(sim, t, f"mission time limit {self.options.time_limit_s:g} s")
+            else:
+                self._end(sim, t, "no UAV left")
         elif not any(s.active or not s.known for s in self.targets.values()) and all(
                 a.phase in ("home-loiter",) for a in flying):
             for a in flying:
