@@ -24,7 +24,7 @@ from cosim.scenario.model import CIRCLE_QUAD_SEGS, CircleZone, Scenario, Threat,
 TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
 #: Up to this many geometry-circle pairs are tested directly rather than through the tree.
-_DIRECT_PAIRS = 4096
+DIRECT_PAIRS = 4096
 
 
 @dataclass(frozen=True)
@@ -73,7 +73,7 @@ class ZoneSet:
         """(geometry, circle) index pairs within the radii (shape (C,) or (G, C))."""
         if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        if len(geoms) * len(self.radii_m) <= _DIRECT_PAIRS:
+        if len(geoms) * len(self.radii_m) <= DIRECT_PAIRS:
             # Few pairs: one vectorised dwithin over all of them beats a tree query.
             return np.nonzero(shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii))
         gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
@@ -156,8 +156,11 @@ class ZoneSet:
         if len(a) == 0 or self.empty:
             return out
         group = np.asarray(group, dtype=int)
+        radii = self._radii(0, radii_m)
+        if len(a) * len(self.radii_m) <= DIRECT_PAIRS and members is None:
+            # Small problems: testing every segment directly is cheaper than the regions.
+            return self.blocked(a, b, radii if radii.ndim == 1 else radii[group])
         regions = np.asarray(regions, dtype=object).reshape(-1)
-        radii = self._radii(len(regions), radii_m)
         order = np.argsort(group, kind="stable")
         counts = np.bincount(group, minlength=len(regions))
         first = np.concatenate([[0], np.cumsum(counts)[:-1]])

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 
 
 #: Nodes tested per round when looking for the farthest visible one.
@@ -93,7 +93,9 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
     moves_c, moves_p = [np.zeros(m, dtype=int) + np.arange(m)], [np.zeros(m, dtype=int)]
-    members = obst.los.region_members(hulls, radii)
+    # The regions' obstacles are found once, unless the problem is small enough to test all.
+    members = (obst.los.region_members(hulls, radii)
+               if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS else None)
     while active.any():
         idx = np.flatnonzero(active)
         lo = np.maximum(pos[idx] + 1, hi[idx] - LOS_CHUNK + 1)
