@@ -48,7 +48,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from cosim.flight.path_manager import GuidanceIssue, ManagedSegment, manage, managed_path
-from cosim.planners.path import Path
+from cosim.planners.path import Arc, Path
 
 Vec2 = tuple[float, float]
 
@@ -88,6 +88,8 @@ PREVIEW_WINDOW_S = 0.3
 #: On s4 (first legs 52 deg off the initial course, 15 m long) it takes the misses from
 #: 0.8 and 1.9 m to 0.5 and 0.1 m.
 HOME_S = 1.2
+#: Sweep of the loiter circle, rad: a million turns, which is to say until replaced.
+LOITER_SWEEP_RAD = 2.0e6 * math.pi
 #: Progress along the path below this in ``stall_s`` counts as none, metres.
 STALL_PROGRESS_M = 0.5
 #: Passing a segment end farther than this from the path is an overshoot issue, metres.
@@ -224,6 +226,50 @@ def autopilot_gains(course_kp: float, course_ki: float, bank_limit_rad: float,
             "bank_limit_rad": float(bank_limit_rad)}
 
 
+class _IntegralCompensator:
+    """A copy of the autopilot's course-error integral, taken off the commanded error.
+
+    The autopilot banks ``kp * e + ki * int(e)``; commanding ``e = e_wanted - (ki/kp) * I``
+    with ``I`` this copy of ``int(e)`` leaves it banking ``kp * e_wanted``: a proportional
+    loop, which is what the lead assumes. Its anti-windup is copied too (no integration while
+    the bank command sits on the limit and the error pushes it further).
+    """
+
+    __slots__ = ("ratio_per_s", "bank_limit_rad", "lead_s", "integral_rad_s", "last")
+
+    def __init__(self, ratio_per_s: float, bank_limit_rad: float, lead_s: float) -> None:
+        self.ratio_per_s = ratio_per_s
+        self.bank_limit_rad = bank_limit_rad
+        self.lead_s = lead_s
+        self.integral_rad_s = 0.0
+        #: The last command: time, course command, course error commanded.
+        self.last: tuple[float, float, float] | None = None
+
+    def command(self, t_s: float, course_rad: float, chi_c: float, airspeed_mps: float) -> float:
+        """``chi_c`` less the autopilot's integral term, as a course command (rad)."""
+        z = self.ratio_per_s
+        if self.last is not None:
+            t0, cmd0, e0 = self.last
+            # The autopilot held cmd0 since t0 and integrated its error at every step: the
+            # mean of the error then and now is close to what it added.
+            e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
+            kp = airspeed_mps / (G_MPS2 * self.lead_s)
+            bank = kp * (e_mid + z * self.integral_rad_s)
+            if not (abs(bank) >= 0.999 * self.bank_limit_rad and bank * e_mid > 0.0):
+                self.integral_rad_s += e_mid * max(t_s - t0, 0.0)
+        e_cmd = wrap_pi(chi_c - course_rad) - z * self.integral_rad_s
+        cmd = course_rad + e_cmd
+        self.last = (t_s, cmd, e_cmd)
+        return cmd
+
+
+def _compensator(ratio_per_s: float, bank_limit_rad: float, lead_s: float
+                 ) -> _IntegralCompensator | None:
+    if ratio_per_s < 0 or (ratio_per_s > 0 and lead_s <= 0):
+        raise ValueError("course_ki_ratio_per_s must be >= 0, and needs lead_s > 0")
+    return _IntegralCompensator(ratio_per_s, bank_limit_rad, lead_s) if ratio_per_s > 0 else None
+
+
 class PathFollower:
     """Follow a planned path with vector-field guidance.
 
@@ -315,14 +361,9 @@ class PathFollower:
         self.stall_progress_m = float(stall_progress_m)
         self.miss_tol_m = float(miss_tol_m)
         self.home_s = float(home_s)
-        if course_ki_ratio_per_s < 0 or (course_ki_ratio_per_s > 0 and self.lead_s <= 0):
-            raise ValueError("course_ki_ratio_per_s must be >= 0, and needs lead_s > 0")
         self.course_ki_ratio_per_s = float(course_ki_ratio_per_s)
         self.bank_limit_rad = float(bank_limit_rad)
-        #: Mirror of the autopilot's course-error integral, rad*s, and the last command
-        #: (time, course command, course error commanded).
-        self._ap_integral = 0.0
-        self._ap_last: tuple[float, float, float] | None = None
+        self._comp = _compensator(self.course_ki_ratio_per_s, self.bank_limit_rad, self.lead_s)
         self._issues: list[GuidanceIssue] = []
         self._t_s = 0.0
         self._set_path(path, speeds_mps)
@@ -336,7 +377,48 @@ class PathFollower:
 
     @property
     def done(self) -> bool:
+        """The end of the path has been passed (or the follower gave up on it)."""
         return self._done
+
+    def loiter(self, direction: int = 1, radius_m: float | None = None) -> Orbit:
+        """Loiter mode: carry on past the end of the path round :meth:`loiter_orbit`.
+
+        Best called before the end is reached (at once, say): the circle is then part of
+        the path the lead previews, so the aircraft rolls into it like into a fillet
+        instead of overshooting it. ``done`` still turns true at the end of the path; the
+        commands then keep the aircraft on the circle until the path is replaced.
+
+        Parameters
+        ----------
+        direction : int
+            +1 left (counter-clockwise), -1 right.
+        radius_m : float, optional
+            Default: the minimum turn radius; it may not be smaller.
+
+        Returns
+        -------
+        Orbit
+            The circle.
+        """
+        orbit = self.loiter_orbit(direction, radius_m)
+        if orbit.radius_m < self.min_turn_radius_m * (1 - 1e-6):
+            raise ValueError(f"loiter radius {orbit.radius_m:.2f} m is below the minimum turn "
+                             f"radius {self.min_turn_radius_m:.2f} m")
+        last = self._segs[self._last_path]
+        end = last.geometry.end_m
+        start = math.atan2(end[1] - orbit.center_m[1], end[0] - orbit.center_m[0])
+        arc = Arc(orbit.center_m, orbit.radius_m, start, direction * LOITER_SWEEP_RAD)
+        n_src = len(self._path.segments) - 1
+        del self._segs[self._last_path + 1:]
+        del self._starts_m[self._last_path + 1:]
+        self._starts_m.append(self._path_length_m())
+        self._segs.append(ManagedSegment(arc, n_src, n_src, self._path_src_length_m, 1.0))
+        if self._hold and self._i == self._last_path:
+            # Already past the end and holding: start circling from here.
+            self._hold = False
+            self._i = self._last_path + 1
+            self._entered = False
+        return orbit
 
     @property
     def path(self) -> Path:
@@ -345,8 +427,8 @@ class PathFollower:
 
     @property
     def managed_path(self) -> Path:
-        """The path actually followed: ``path`` with its corners filleted."""
-        return managed_path(self._segs)
+        """The path actually followed: ``path`` with its corners filleted (no loiter)."""
+        return managed_path(self._segs[:self._last_path + 1])
 
     def replace_path(self, path: Path, speeds_mps: Sequence[float] | None = None) -> None:
         """Follow ``path`` from now on (replanning); issues so far are kept.
@@ -366,11 +448,27 @@ class PathFollower:
         radius_m : float, optional
             Default: the minimum turn radius.
         """
-        last = self._segs[-1]
+        last = self._segs[self._last_path]
         end = last.geometry.end_m
         return Orbit.tangent_to(end, last.course_at(last.length_m),
                                 self.min_turn_radius_m if radius_m is None else radius_m,
                                 direction)
+
+    def loiter_follower(self, direction: int = 1, radius_m: float | None = None
+                        ) -> "OrbitFollower":
+        """Loiter mode: an :class:`OrbitFollower` on :meth:`loiter_orbit`, same gains.
+
+        It carries on this follower's copy of the autopilot's integral, which the
+        autopilot keeps through the switch.
+        """
+        o = OrbitFollower(self.loiter_orbit(direction, radius_m),
+                          airspeed_mps=self._speeds[-1] if self._speeds else self.airspeed_mps,
+                          min_turn_radius_m=self.min_turn_radius_m, k_orbit=self.k_orbit,
+                          lead_s=self.lead_s, chi_inf_rad=self.chi_inf_rad,
+                          course_ki_ratio_per_s=self.course_ki_ratio_per_s,
+                          bank_limit_rad=self.bank_limit_rad)
+        o._comp = self._comp
+        return o
 
     def update(self, t_s: float, x_m: float, y_m: float, course_rad: float,
                groundspeed_mps: float) -> GuidanceCommand:
@@ -393,7 +491,7 @@ class PathFollower:
         i = self._i
         seg = segs[i]
         along, e = self._locate(seg, x_m, y_m)
-        if not self._done:
+        if not self._hold:
             entered_now = False
             while along >= seg.length_m or seg.length_m == 0.0:
                 if abs(e) > self.miss_tol_m:
@@ -404,8 +502,10 @@ class PathFollower:
                     self._issue(seg, "skipped",
                                 f"segment {seg.src_b} was behind the aircraft when it got there",
                                 (x_m, y_m))
+                if i >= self._last_path:
+                    self._done = True  # the end of the path is behind
                 if i == last:
-                    self._done = True
+                    self._hold = True
                     break
                 i += 1
                 seg = segs[i]
@@ -413,11 +513,11 @@ class PathFollower:
                 along, e = self._locate(seg, x_m, y_m)
                 entered_now = True
             self._i = i
-            if not self._done:
+            if not self._hold:
                 self._check_stall(t_s, i, seg, along, x_m, y_m)
 
         s_local = min(max(along, 0.0), seg.length_m)
-        if self._done:
+        if self._hold:
             chi_c = seg.course_at(seg.length_m)
             if not seg.is_arc:
                 chi_c += self._line_correction(e)
@@ -436,6 +536,7 @@ class PathFollower:
             # travel). The rate is capped at what a minimum-radius turn gives, because the
             # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
             # that would point the field away from the path.
+            lead = 0.0
             if self.lead_s > 0.0 and vg > 0.0:
                 half = 0.5 * self.preview_window_s
                 turn = self._turn_ahead(i, along + vg * (self.preview_s - half),
@@ -443,18 +544,21 @@ class PathFollower:
                 rate = turn / (2.0 * half)
                 cap = vg / self.min_turn_radius_m
                 rate = max(-cap, min(cap, rate))
-                chi_c += _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
-            if i == last and not seg.is_arc and seg.length_m - along < vg * self.home_s:
+                lead = _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
+            chi_c += lead
+            if (i == self._last_path and not seg.is_arc
+                    and seg.length_m - along < vg * self.home_s):
                 # The end of the path is usually a target. Close to it, a line that has not
                 # been captured (a first leg that ignores the initial heading, say) would be
                 # passed beside the target: steer straight at the end instead, unless it is
-                # behind. On the line the two commands agree, so the switch is seamless.
+                # behind. On the line the two commands agree, so the switch is seamless; the
+                # lead stays, for a loiter circle after the end.
                 ex, ey = seg.geometry.end_m
                 bearing = math.atan2(ex - x_m, ey - y_m)
                 if abs(wrap_pi(bearing - seg.course_rad)) < _HALF_PI:
-                    chi_c = bearing
-        if self.course_ki_ratio_per_s > 0.0:
-            chi_c = self._cancel_integral(t_s, course_rad, chi_c, self._airspeed_at(seg, s_local))
+                    chi_c = bearing + lead
+        if self._comp is not None:
+            chi_c = self._comp.command(t_s, course_rad, chi_c, self._airspeed_at(seg, s_local))
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self._airspeed_at(seg, s_local), e,
                                seg.src_s0_m + seg.src_scale * s_local, seg.src_index(s_local),
@@ -476,13 +580,19 @@ class PathFollower:
         else:
             self._speeds = None
         self._path = path
+        self._path_src_length_m = path.length_m
         self._segs, geometry_issues = manage(path, self.min_turn_radius_m, self._t_s)
         self._issues.extend(geometry_issues)
         self._starts_m = [0.0] * len(self._segs)
         for k in range(1, len(self._segs)):
             self._starts_m[k] = self._starts_m[k - 1] + self._segs[k - 1].length_m
         self._i = 0
+        #: Index of the path's last managed segment (a loiter circle may follow it).
+        self._last_path = len(self._segs) - 1
+        #: The end of the path is behind (GuidanceCommand.done) ...
         self._done = False
+        #: ... and nothing is left to follow (no loiter, or a stall): hold the last course.
+        self._hold = False
         self._theta_prev = 0.0
         self._progress_rad = 0.0
         self._entered = False
@@ -511,24 +621,6 @@ class PathFollower:
         # Left turns have the centre on the left: outside the circle is right of the path.
         return (self._progress_rad * seg.radius_m,
                 seg.direction * (math.hypot(dx, dy) - seg.radius_m))
-
-    def _cancel_integral(self, t_s: float, course_rad: float, chi_c: float,
-                         airspeed_mps: float) -> float:
-        """``chi_c`` less the autopilot's integral term, as a course error (rad)."""
-        z = self.course_ki_ratio_per_s
-        if self._ap_last is not None:
-            t0, cmd0, e0 = self._ap_last
-            # The autopilot held cmd0 since t0 and integrated its error at every step: the
-            # mean of the error then and now is close to what it added.
-            e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
-            kp = airspeed_mps / (G_MPS2 * self.lead_s)
-            bank = kp * (e_mid + z * self._ap_integral)
-            if not (abs(bank) >= 0.999 * self.bank_limit_rad and bank * e_mid > 0.0):
-                self._ap_integral += e_mid * max(t_s - t0, 0.0)
-        e_cmd = wrap_pi(chi_c - course_rad) - z * self._ap_integral
-        cmd = course_rad + e_cmd
-        self._ap_last = (t_s, cmd, e_cmd)
-        return cmd
 
     def _airspeed_at(self, seg: ManagedSegment, s_m: float) -> float:
         if self._speeds is None:
@@ -568,9 +660,14 @@ class PathFollower:
         elif t_s - self._t_best_s > self.stall_s:
             self._issue(seg, "stall",
                         f"no progress along the path for {t_s - self._t_best_s:.1f} s "
-                        f"(at {s:.1f} m of {self._starts_m[-1] + self._segs[-1].length_m:.1f} m "
+                        f"(at {s:.1f} m of {self._path_length_m():.1f} m "
                         f"of the filleted path); giving up", (x_m, y_m))
             self._done = True
+            self._hold = True
+
+    def _path_length_m(self) -> float:
+        k = self._last_path
+        return self._starts_m[k] + self._segs[k].length_m
 
     def _issue(self, seg: ManagedSegment, kind: str, detail: str, where: Vec2) -> None:
         self._issues.append(GuidanceIssue(self._t_s, seg.src_b, kind, detail,
@@ -587,7 +684,7 @@ class OrbitFollower:
     min_turn_radius_m : float
         The orbit must be at least this wide (else ``ValueError``): a loiter the aircraft
         cannot fly would never settle.
-    k_orbit, lead_s : float
+    k_orbit, lead_s, chi_inf_rad, course_ki_ratio_per_s, bank_limit_rad : float
         As for :class:`PathFollower`.
 
     Notes
@@ -598,7 +695,9 @@ class OrbitFollower:
 
     def __init__(self, orbit: Orbit, *, airspeed_mps: float, min_turn_radius_m: float,
                  k_orbit: float = K_ORBIT, lead_s: float = LEAD_S,
-                 chi_inf_rad: float = CHI_INF_RAD) -> None:
+                 chi_inf_rad: float = CHI_INF_RAD,
+                 course_ki_ratio_per_s: float = COURSE_KI_RATIO_PER_S,
+                 bank_limit_rad: float = BANK_LIMIT_RAD) -> None:
         if orbit.radius_m < min_turn_radius_m * (1 - 1e-6):
             raise ValueError(f"orbit radius {orbit.radius_m:.2f} m is below the minimum turn "
                              f"radius {min_turn_radius_m:.2f} m")
@@ -609,6 +708,8 @@ class OrbitFollower:
         self.k_orbit = float(k_orbit)
         self.lead_s = float(lead_s)
         self.chi_inf_rad = float(chi_inf_rad)
+        self._comp = _compensator(float(course_ki_ratio_per_s), float(bank_limit_rad),
+                                  self.lead_s)
         self._theta_prev: float | None = None
         self._progress_rad = 0.0
 
@@ -635,6 +736,8 @@ class OrbitFollower:
                  + _orbit_correction(e, o.radius_m, self.k_orbit, self.chi_inf_rad)
                  + _lead_rad(-o.direction * vg / o.radius_m, vg, self.airspeed_mps,
                              self.lead_s))
+        if self._comp is not None:
+            chi_c = self._comp.command(t_s, course_rad, chi_c, self.airspeed_mps)
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, self.airspeed_mps, e, self._progress_rad * o.radius_m, 0,
                                False)

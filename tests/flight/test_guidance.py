@@ -366,7 +366,8 @@ def test_loiter_after_the_path():
     assert math.dist(orbit.center_m, end) == pytest.approx(R_M)
     assert orbit.center_m == pytest.approx((40.0, R_M))  # left of the eastbound last leg
     o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M,
-                      k_orbit=GAINS["k_orbit"])
+                      k_orbit=GAINS["k_orbit"],
+                      course_ki_ratio_per_s=GAINS["course_ki_ratio_per_s"])
     t0 = uav.t_s
     radii = []
     while uav.t_s < t0 + 20.0:
@@ -383,11 +384,56 @@ def test_loiter_after_the_path():
     assert cmd.s_m == pytest.approx(20.0 * V_MPS, rel=0.05)
 
 
+@pytest.mark.parametrize("direction", [1, -1])
+def test_loiter_mode_rolls_into_the_circle_like_a_fillet(direction):
+    """Set before the end, the loiter circle is previewed like any fillet."""
+    f = _follower(SQUARE)
+    orbit = f.loiter(direction=direction, radius_m=1.2 * R_M)
+    uav = KinematicUav(-10.0, -4.0, math.pi / 2)
+    t_done, radii, cmd = None, [], None
+    while uav.t_s < 60.0:
+        cmd = f.update(uav.t_s, uav.x_m, uav.y_m, uav.course_rad, uav.groundspeed_mps)
+        if cmd.done and t_done is None:
+            t_done = uav.t_s
+        if t_done is not None:
+            radii.append((uav.t_s - t_done, math.dist((uav.x_m, uav.y_m), orbit.center_m)))
+            if uav.t_s > t_done + 15.0:
+                break
+        for _ in range(4):
+            uav.step(cmd.course_cmd_rad, 0.005)
+    assert t_done is not None and cmd.done and f.issues == ()
+    assert t_done == pytest.approx(SQUARE.length_m / V_MPS, rel=0.1)  # done at the path's end
+    assert max(abs(r - orbit.radius_m) for _, r in radii) < 0.5
+    assert max(abs(r - orbit.radius_m) for t, r in radii if t > 5.0) < 0.1
+    assert cmd.s_m > SQUARE.length_m + 150.0  # s keeps growing round the circle
+    # The filleted path reported excludes the circle.
+    assert f.managed_path.length_m < SQUARE.length_m
+
+
+def test_loiter_after_holding_at_the_end():
+    f = _follower(Path.polyline([(0, 0), (20, 0)]))
+    uav = KinematicUav(0.0, 0.0, math.pi / 2)
+    track, cmd = fly(f, uav, t_max_s=10.0)
+    assert cmd.done
+    orbit = f.loiter(direction=-1)
+    radii = []
+    while uav.t_s < 20.0:
+        cmd = f.update(uav.t_s, uav.x_m, uav.y_m, uav.course_rad, uav.groundspeed_mps)
+        for _ in range(4):
+            uav.step(cmd.course_cmd_rad, 0.005)
+        radii.append(math.dist((uav.x_m, uav.y_m), orbit.center_m))
+    assert cmd.done
+    assert max(abs(r - R_M) for r in radii[-200:]) < 0.2
+    with pytest.raises(ValueError):
+        f.loiter(radius_m=R_M / 2)
+
+
 @pytest.mark.parametrize("start", [(30.0, -5.0, 0.0), (2.0, 1.0, 1.0), (-20.0, 20.0, 2.0)])
 def test_orbit_capture_from_anywhere(start):
     orbit = Orbit((0.0, 0.0), 1.2 * R_M, -1)
     o = OrbitFollower(orbit, airspeed_mps=V_MPS, min_turn_radius_m=R_M,
-                      k_orbit=GAINS["k_orbit"])
+                      k_orbit=GAINS["k_orbit"],
+                      course_ki_ratio_per_s=GAINS["course_ki_ratio_per_s"])
     uav = KinematicUav(*start)
     errors = []
     while uav.t_s < 20.0:

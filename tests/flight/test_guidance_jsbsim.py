@@ -115,6 +115,35 @@ def test_square_in_wind_with_fillets_for_the_groundspeed(wind):
     assert xt < 1.0, f"max cross-track after capture {xt:.2f} m in wind {wind}"
 
 
+@pytest.mark.parametrize("direction", [1, -1])
+def test_loiter_after_the_square(direction):
+    """The co-simulation loiters on 1.2 times the minimum radius after the last target."""
+    v = Vehicle(AIRCRAFT_DIR, origin=ORIGIN, position_m=(-20.0, -4.0), altitude_m=ALTITUDE_M,
+                course_rad=math.pi / 2, airspeed_mps=V_MPS)
+    try:
+        r_min = v.envelope.min_turn_radius_m
+        f = PathFollower(_filleted(SQUARE), airspeed_mps=V_MPS, min_turn_radius_m=r_min)
+        orbit = f.loiter(direction=direction, radius_m=1.2 * r_min)
+        n = round(1.0 / (v.dt_s * GUIDANCE_HZ))
+        t_done, radii = None, []
+        while True:
+            st = v.state()
+            cmd = f.update(st.t_s, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
+            if cmd.done and t_done is None:
+                t_done = st.t_s
+            if t_done is not None:
+                radii.append((st.t_s - t_done, math.dist((st.x_m, st.y_m), orbit.center_m)))
+                if st.t_s > t_done + 20.0:
+                    break
+            assert st.t_s < 60.0
+            v.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, ALTITUDE_M, n=n)
+    finally:
+        v.close()
+    assert f.issues == ()
+    # Measured: 0.83 m (left) and 0.59 m (right) rolling in, 0.3-0.6 m once settled.
+    assert max(abs(r - orbit.radius_m) for _, r in radii) < 1.0
+
+
 def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
     sc = load_scenario(scenarios_dir / "s4.yaml")
     plan = make_plan(sc, "decoupled")
