@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
@@ -56,10 +56,13 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     An, Bn = np.broadcast_to(A, (m, n, 2)), np.broadcast_to(B, (m, n, 2))
     starts = np.concatenate([slide_a, An, An, pull], axis=1).reshape(-1, 2)
     ends = np.concatenate([Bn, slide_b, pull, Bn], axis=1).reshape(-1, 2)
-    # Every tried leg lies in the triangle a-v-b: only obstacles touching it can block.
-    hull = shapely.polygons(np.stack([a, v, b, a], axis=1))
-    hit = obst.los.blocked_grouped(starts, ends, np.repeat(np.arange(m), 4 * n), hull,
-                                   radii).reshape(m, 4 * n)
+    if len(starts) * len(obst.los.radii_m) <= DIRECT_PAIRS:
+        hit = obst.los.blocked(starts, ends, np.repeat(radii, 4 * n, axis=0)).reshape(m, 4 * n)
+    else:
+        # Every tried leg lies in the triangle a-v-b: only obstacles touching it can block.
+        hull = shapely.polygons(np.stack([a, v, b, a], axis=1))
+        hit = obst.los.blocked_grouped(starts, ends, np.repeat(np.arange(m), 4 * n), hull,
+                                       radii).reshape(m, 4 * n)
     ok = np.concatenate([~hit[:, :n], ~hit[:, n:2 * n], ~(hit[:, 2 * n:3 * n] | hit[:, 3 * n:])], axis=1)
     cand = np.concatenate([slide_a, slide_b, pull], axis=1)
     length = np.linalg.norm(cand - A, axis=2) + np.linalg.norm(B - cand, axis=2)
