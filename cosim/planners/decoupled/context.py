@@ -2,8 +2,8 @@
 
 :func:`make_context` builds what every path of a snapshot shares (the inflated obstacles, the
 Voronoi roadmap and its edge costs); :func:`roadmap_paths` connects a set of endpoints into
-the roadmap and runs Dijkstra; :func:`refine` turns one roadmap path into a flyable candidate
-(line-of-sight shortening, fillets, updated cost). The task planner and the return-to-base
+the roadmap and runs Dijkstra; :func:`refine_many` turns roadmap paths into flyable candidates
+(line-of-sight shortening, tightening, fillets, updated cost), all paths of a snapshot at once. The task planner and the return-to-base
 planner both use these, so a path home is planned exactly like a path to a target.
 """
 

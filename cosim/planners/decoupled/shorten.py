@@ -41,14 +41,6 @@ def los_threat_ranges(raw_m: np.ndarray, obst: Obstacles) -> np.ndarray:
     return ranges
 
 
-def los_blocked(obst: Obstacles, a_m: np.ndarray, b_m: np.ndarray, threat_ranges_m: np.ndarray
-                ) -> np.ndarray:
-    """Per segment: does it touch an inflated zone, or come within a threat's range?"""
-    b = np.asarray(b_m, dtype=float).reshape(-1, 2)
-    a = np.broadcast_to(np.asarray(a_m, dtype=float), b.shape)
-    return obst.los.blocked(a, b, obst.los_radii(threat_ranges_m))
-
-
 def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
                  ) -> list[tuple[np.ndarray, bool, np.ndarray]]:
     """Shorten roadmap paths by line of sight, all paths stepping together.

@@ -37,3 +37,20 @@ def test_reference_lower_bound_is_below_the_inflated_optimum():
     for seed in SEEDS[:6]:
         sc = random_scenario(seed)
         assert optimal_cost(sc, 1.0) <= optimal_cost(sc, 1.15) + 1e-9
+
+
+def _polyline_length(points):
+    p = np.asarray(points, dtype=float)
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
+
+
+@pytest.mark.parametrize("seed", SEEDS[:8])
+def test_each_stage_shortens(seed):
+    """Roadmap path >= greedy line of sight >= tightened polyline >= filleted path."""
+    plan = plan_decoupled(random_scenario(seed))
+    for c in plan.details["candidates"]:
+        if c["cost"] is None or any("detour" in n for n in c["notes"]):
+            continue
+        raw, los, tight = (_polyline_length(c[k]) for k in ("raw", "line_of_sight", "shortened"))
+        assert raw >= los - 1e-9 and los >= tight - 1e-9
+        assert c["length_m"] <= tight + 1e-9
