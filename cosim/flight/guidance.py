@@ -312,10 +312,11 @@ class PathFollower:
         time to go an uncaptured line would pass beside the target.
     course_ki_ratio_per_s : float
         The autopilot's course loop integral-to-proportional gain ratio ``ki/kp``, 1/s
-        (0: do not compensate; for an autopilot without a course integrator). A PI course loop integrates the course error the lead asks
-        for through every turn and banks the aircraft off the next line afterwards; with
-        this set, the follower keeps a copy of that integral and takes it off the error it
-        commands, so the loop acts as a proportional one for the guidance.
+        (0: do not compensate, for an autopilot without a course integrator). A PI course
+        loop integrates the course error the lead asks for through every turn and banks the
+        aircraft off the next line afterwards; with this set, the follower keeps a copy of
+        that integral and takes it off the error it commands, so the loop acts as a
+        proportional one for the guidance.
     bank_limit_rad : float
         The autopilot's bank limit, radians, for the copy's anti-windup (the autopilot
         stops integrating while its bank command is on the limit).
@@ -723,7 +724,7 @@ class OrbitFollower:
 
     def update(self, t_s: float, x_m: float, y_m: float, course_rad: float,
                groundspeed_mps: float) -> GuidanceCommand:
-        """The command for the aircraft at ``(x_m, y_m)``; arguments as :meth:`PathFollower.update`."""
+        """The command for the aircraft at ``(x_m, y_m)``; as :meth:`PathFollower.update`."""
         o = self.orbit
         dx, dy = x_m - o.center_m[0], y_m - o.center_m[1]
         th = math.atan2(dy, dx)

@@ -2,8 +2,11 @@
 
 Cross-track errors are measured independently of the follower: the distance from the flown
 position to the managed (filleted) path as a shapely line, not the follower's own
-``xtrack_m``. "After capture" starts at the first point within 0.2 m of the path flying within 10 deg of
-its course.
+``xtrack_m``. "After capture" starts at the first point within 0.2 m of the path flying
+within 10 deg of its course.
+
+The kinematic aircraft has a proportional course loop; it flies with ``kinematic.GAINS``
+(the defaults are tuned for the mav85's PI autopilot in JSBSim).
 """
 
 from __future__ import annotations

@@ -2,8 +2,10 @@
 
 Cross-track errors are measured independently of the follower (distance from the flown
 position to the filleted path as a shapely line); "after capture" starts at the first point
-within 0.2 m of the path flying within 10 deg of its course. Target misses are the closest approach of the flown track (the
-positions at every guidance step joined by straight lines) to the target.
+within 0.2 m of the path flying within 10 deg of its course. Target misses are the closest
+approach of the flown track (the positions at every guidance step joined by straight
+lines) to the target. The follower runs with its defaults and the envelope's minimum turn
+radius, as the co-simulation loop builds it.
 """
 
 from __future__ import annotations
