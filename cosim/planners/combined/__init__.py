@@ -133,12 +133,14 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
             else:
                 b = np.zeros(milp.blocks["b"].shape)
                 b.flat[np.searchsorted(milp.blocks["b"].ravel(), start[0])] = start[1]
+                t1 = time.perf_counter()
                 full = complete_start(milp, pb, b, COMPLETION_SHARE * o.time_limit_s)
+                # The completion is HiGHS solving small models: it counts as solve time and
+                # against the user's time limit, whether or not it succeeded.
+                completion_s = time.perf_counter() - t1
+                h.setOptionValue("time_limit", max(o.time_limit_s - completion_s, 0.01 * o.time_limit_s))
                 if full is not None:
-                    completion_s = full[2]
                     why = "given" if _solve.set_start(h, full[0], full[1]) else "rejected"
-                    # The completion's solves count against the user's time limit.
-                    h.setOptionValue("time_limit", max(o.time_limit_s - completion_s, 0.01 * o.time_limit_s))
                 else:
                     # Not the visits alone: HiGHS's own completion of a partial start runs
                     # outside its time limit (9.4 s measured at 4 UAVs, 30 steps).

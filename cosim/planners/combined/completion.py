@@ -1,8 +1,9 @@
 """Complete a visit assignment into a full MIP start, one UAV at a time.
 
-Given the visit binaries (from the decoupled plan, :mod:`.warmstart`), the improved model
-falls apart into independent single-UAV models: nothing but ``tbar`` and the symmetry rows
-couples the UAVs. Each single-UAV model, with its visits fixed, is a small MILP that HiGHS
+Given which UAV visits which target (from the decoupled plan, :mod:`.warmstart`), the
+improved model falls apart into independent single-UAV models: nothing but ``tbar``, the
+symmetry rows and one-target-per-UAV couple the UAVs. Each single-UAV model, visiting its
+own targets at steps of its choosing, is a small MILP that HiGHS
 solves far faster than the whole model with the visits fixed (measured: 9.4 s for four UAVs
 at 30 steps through HiGHS's own completion of a partial start). From the UAVs' trajectories
 every integer column of the whole model follows directly (a face each segment clears, a
@@ -37,25 +38,31 @@ def _single_uav(pb: Problem, p: int, targets: list[int]) -> Problem:
         options=dataclasses.replace(pb.options, one_target_per_uav=False, warm_start=False))
 
 
-def _trajectory(pb: Problem, p: int, b: np.ndarray, time_limit_s: float) -> tuple[np.ndarray, float] | None:
-    """States (Nt+1, 4) of UAV ``p`` flying the visits ``b`` (Nw, Nt), and the HiGHS time."""
+def _trajectory(pb: Problem, p: int, targets: list[int], steps: np.ndarray | None, time_limit_s: float
+                ) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """UAV ``p`` alone visiting ``targets`` (indices): its states (Nt+1, 4), its visits
+    (len(targets), Nt) and the HiGHS time; None if HiGHS finds no trajectory in time.
+
+    ``steps`` (len(targets), Nt), when given, fixes the visit steps (the decoupled plan's
+    steps at cruise speed: quick when they fit); without it the model picks them.
+    """
     from cosim.planners.combined.improved import build_improved  # improved imports this module's users
 
-    targets = [i for i in range(pb.nw) if b[i].any()]
-    sub = _single_uav(pb, p, targets)
-    milp = build_improved(sub)
-    cols = milp.blocks["b"]                                               # (len(targets), 1, nt)
-    want = b[targets][:, None, :]
-    if np.any(want > milp.col_hi[cols] + 0.5):
-        return None  # a visit the bounds already rule out
-    lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
-    lo[cols] = hi[cols] = want
-    h = _solve.load(dataclasses.replace(milp, col_lo=lo, col_hi=hi), time_limit_s=time_limit_s)
+    milp = build_improved(_single_uav(pb, p, targets))
+    if steps is not None:
+        cols = milp.blocks["b"]
+        want = steps[:, None, :]
+        if np.any(want > milp.col_hi[cols] + 0.5):
+            return None  # a visit the implied bounds already rule out
+        lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+        lo[cols] = hi[cols] = want
+        milp = dataclasses.replace(milp, col_lo=lo, col_hi=hi)
+    h = _solve.load(milp, time_limit_s=time_limit_s)
     h.setOptionValue("mip_max_improving_sols", 1)  # any trajectory will do as a start
     sol = _solve.run(h)
     if sol.x is None:
         return None
-    return sol.x[milp.blocks["s"]][0], sol.run_s
+    return sol.x[milp.blocks["s"]][0], np.round(sol.x[milp.blocks["b"]][:, 0, :]), sol.run_s
 
 
 def _clear_face(normals: np.ndarray, offsets: np.ndarray, *points: np.ndarray) -> int | None:
@@ -65,26 +72,43 @@ def _clear_face(normals: np.ndarray, offsets: np.ndarray, *points: np.ndarray) -
     return k if slack[k] >= -_TOL else None
 
 
-def complete_start(milp: Milp, pb: Problem, b: np.ndarray, time_limit_s: float) -> tuple[np.ndarray, np.ndarray, float] | None:
-    """All integer columns of ``milp`` for the visits ``b`` (Nw, Nv, Nt), and the HiGHS time.
+def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: float
+                   ) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """All integer columns of ``milp`` for the visits ``b_start``, and the HiGHS time.
 
-    None when a UAV's trajectory cannot be found within ``time_limit_s`` (shared by the
-    UAVs) or the result would break a symmetry row.
+    Parameters
+    ----------
+    b_start : ndarray, shape (Nw, Nv, Nt)
+        The visits to start from (each target by one UAV at one step); a UAV whose steps
+        do not fit its dynamics keeps its targets at steps of its own choosing.
+    time_limit_s : float
+        Shared by the single-UAV solves.
+
+    Returns None when a UAV's trajectory is not found in time or the result would break a
+    symmetry row.
     """
     o = pb.options
     nv, nt = pb.nv, pb.steps
     t0 = time.perf_counter()
     states = np.zeros((nv, nt + 1, 4))
+    b = np.zeros((pb.nw, nv, nt))
     run_s = 0.0
     for p in range(nv):
+        if time_limit_s - (time.perf_counter() - t0) <= 0.0:
+            return None
         left = time_limit_s - (time.perf_counter() - t0)
         if left <= 0.0:
             return None
+        targets = [int(i) for i in np.flatnonzero(b_start[:, p].any(axis=1))]
         # Each UAV may use what is left: single-UAV models differ a lot in difficulty.
-        got = _trajectory(pb, p, b[:, p, :], left)
+        # First at the decoupled plan's steps, then (if those do not fit) at any steps.
+        t1 = time.perf_counter()
+        got = _trajectory(pb, p, targets, b_start[targets, p, :], left)
+        if got is None:
+            got = _trajectory(pb, p, targets, None, left - (time.perf_counter() - t1))
         if got is None:
             return None
-        states[p], dt = got
+        states[p], b[targets, p, :], dt = got
         run_s += dt
     pos, vel = states[..., 0:2], states[..., 2:4]
     x: dict[str, np.ndarray] = {"b": b}

@@ -8,14 +8,20 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
   both ends lie beyond the *same* face of every piece, so no straight segment cuts a zone.
   One binary per face and segment, as many as the thesis's per-point binaries.
 * Visits: with g > 1, ``tp[p] >= t b[i, p, t]`` per step (the thesis's ``sum_t t b`` adds
-  the steps of repeated visits, wrong for g = 3; with g = 1 it is kept, being valid there), visits of one target at distinct steps, and optionally
-  one target per UAV (parity with the decoupled allocation).
+  the steps of repeated visits, wrong for g = 3; with g = 1 it is kept, being valid there
+  and tighter) and the visits of one target at distinct steps; optionally one target per
+  UAV (parity with the decoupled allocation). Visits before the first step at which a UAV
+  can be over a target (implied bounds; for 8 steps or more small LPs, :mod:`.reach`) are
+  fixed to 0, and ``tbar`` starts at the latest of these first steps.
 * Objective (in steps, like the thesis): ``tbar + epsilon * sum_p tp``, plus, when target
-  values differ, ``epsilon * sum_i w_i * mean visit step of i`` with ``w_i = value_i / mean
-  value`` (a high-value target is served earlier among equally short missions), ``+ threat_cost * sum pok * (steps inside a
-  threat's range)``, ``+ tie_break * (1-norm path length) / (its largest possible value)``,
-  so the distance term never exceeds ``tie_break`` and cannot buy a time step while
-  ``tie_break < epsilon``: among the time-optimal plans it picks the shortest.
+  values differ, ``epsilon * sum_i w_i * mean visit step of i`` with ``w_i = value_i /
+  mean value`` (a high-value target is served earlier among equally short missions), plus
+  ``threat_cost * sum pok * (steps inside a threat's range)``, plus ``tie_break * (1-norm
+  path length) / (its largest possible value)``: the distance term never exceeds
+  ``tie_break``, so while ``tie_break < epsilon`` it cannot buy a time step and picks the
+  shortest among the time-optimal plans (within HiGHS's gap, 1e-5 relative).
+* Zones, the speed floor and the distance term hold for all Nt steps, also after a UAV's
+  last visit (the plan to Nt is clean, and no binaries are spent on "finished").
 * Minimum speed (Richards & How): at every step the velocity lies beyond at least one face
   of the inner M-gon whose faces are at ``vmin``, so ``|v| >= vmin`` exactly at the steps.
 * Big-M from the field: every big-M row uses the smallest M valid over the implied bounds.
@@ -31,7 +37,7 @@ import math
 
 import numpy as np
 
-from cosim.planners.combined.model import INF, bcast, Columns, Milp, Rows, assemble
+from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end
 from cosim.planners.combined.reach import LP_REACH_MIN_STEPS, earliest_steps
 from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_coefficients, \

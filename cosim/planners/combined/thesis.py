@@ -16,16 +16,23 @@ The no-fly-zone rows follow Eq. 16's meaning (the AMPL listing's subscripts are 
 
 With ``tighten`` (the default) the structure is unchanged but the bounds are the implied
 ones (:mod:`.bounds`), each big-M row uses the smallest valid M (capped by R), ``tp`` and
-``tbar`` are bounded by Nt instead of 30 and 35, and visit binaries that cannot be 1 are
-fixed to 0. None of this removes an integer-feasible solution with tp, tbar <= Nt, which
-every solution attains at the optimum, so the optimum is Appendix C's.
+``tbar`` are bounded by Nt instead of 30 and 35, visit binaries that cannot be 1 are fixed
+to 0, and ``tbar`` starts at the first step by which every target can be reached at all.
+None of this removes an integer-feasible solution with tp, tbar <= Nt, which every
+solution attains at the optimum, so the optimum is Appendix C's (the tests compare it with
+a literal, untightened Appendix C model).
+
+Zones: a circle is Chapter 4's three inscribed rectangles; a polygon zone (the thesis had
+none) is split into convex pieces, each avoided through its own faces (:mod:`.zones`).
+Threats, target values, minimum speed and one-target-per-UAV are not part of Appendix C
+and are ignored here (the plan's notes say so).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from cosim.planners.combined.model import INF, bcast, Columns, Milp, Rows, assemble
+from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end, piece_groups
 from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_limit
 
