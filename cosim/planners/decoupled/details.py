@@ -58,7 +58,6 @@ def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: l
                   sequences: list[tuple[int, ...]], slots: Slots | None,
                   targets: tuple[Target, ...], home: list[Candidate | None]) -> dict[str, Any]:
     """The plan's ``details`` mapping (see the module docstring for the keys)."""
-    nu = len(uavs)
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     return {
         "roadmap": roadmap_details(ctx, graph),
@@ -66,7 +65,7 @@ def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: l
         "cost_matrix": {
             "uavs": [u.id for u in uavs],
             "targets": [t.id for t in ptargets],
-            "cost": [[_f(x) for x in row] for row in np.asarray(cost).reshape(nu, -1)],
+            "cost": [[_f(x) for x in row] for row in np.asarray(cost)],
         },
         "assignment": {u.id: [ptargets[k].id for k in sequences[i]] for i, u in enumerate(uavs)},
         "hidden_targets": [targets[k].id for k in slots.hidden] if slots else [],

@@ -163,3 +163,13 @@ def test_pop_up_zone_is_unknown_until_it_appears(parse):
     assert later.cost_m > straight
     pts = later.uavs["uav1"].path.sample(0.05, 0.05)
     assert (np.linalg.norm(pts - [25.5, 21.5], axis=1) >= 2 - 1e-6).all()
+
+
+def test_degenerate_snapshots(thesis):
+    sc = thesis["s4"]
+    assert plan_decoupled(dataclasses.replace(sc, uavs=())).details["hidden_targets"] == ["targ1", "targ2"]
+    on_target = dataclasses.replace(sc.uavs[0], position_m=(30.0, 27.0))
+    plan = plan_decoupled(dataclasses.replace(sc, uavs=(on_target, sc.uavs[1])))
+    assert plan.uavs["uav1"].targets == ("targ1",) and plan.uavs["uav1"].length_m == pytest.approx(0.0)
+    open_field = dataclasses.replace(sc, nfz=(), threats=())
+    assert plan_decoupled(open_field).cost_m == pytest.approx(2 * np.hypot(9.5, 12.0))
