@@ -90,6 +90,8 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
     if len(p) < 2:
         return None
     h = np.asarray(velocity_mps, dtype=float)
+    if not np.hypot(*h) > 0:
+        return None
     h = h / np.linalg.norm(h)
     q = p[1]
     rel = q - p[0]

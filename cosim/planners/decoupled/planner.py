@@ -51,7 +51,8 @@ def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Targ
     nu, npt = cost.shape
     if npt == 0:
         return [() for _ in uavs]
-    speed = np.array([u.speed_mps for u in uavs], dtype=float)
+    # A snapshot may carry a UAV at (near) zero speed: keep the completion times finite.
+    speed = np.maximum(np.array([u.speed_mps for u in uavs], dtype=float), 1e-6)
     if opts.allocation != "multi":
         _infeasible_reason(cost, [u.id for u in uavs], [t.id for t in ptargets])
         col = [planned.index(k) for k in slots.slots]  # type: ignore[union-attr]
