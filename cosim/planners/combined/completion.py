@@ -84,8 +84,8 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
     time_limit_s : float
         Shared by the single-UAV solves.
 
-    Returns None when a UAV's trajectory is not found in time or the result would break a
-    symmetry row.
+    Returns None when a UAV's trajectory is not found in time. Identical UAVs swap plans
+    where the symmetry rows need it.
     """
     o = pb.options
     nv, nt = pb.nv, pb.steps
@@ -94,8 +94,6 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
     b = np.zeros((pb.nw, nv, nt))
     run_s = 0.0
     for p in range(nv):
-        if time_limit_s - (time.perf_counter() - t0) <= 0.0:
-            return None
         left = time_limit_s - (time.perf_counter() - t0)
         if left <= 0.0:
             return None
@@ -110,14 +108,15 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
             return None
         states[p], b[targets, p, :], dt = got
         run_s += dt
-    pos, vel = states[..., 0:2], states[..., 2:4]
-    x: dict[str, np.ndarray] = {"b": b}
     step = np.arange(1, nt + 1)
     last = np.where(b.any(axis=0).any(axis=1), (b.any(axis=0) * step).max(axis=1), 0)
     for grp in milp.info.get("symmetric_groups", []):
-        idx = [pb.uav_ids.index(u) for u in grp]
-        if np.any(np.diff(last[idx]) > 0):
-            return None  # tp must not increase along a group of identical UAVs
+        # Identical UAVs may swap plans; the symmetry rows want tp non-increasing in a group.
+        idx = np.array([pb.uav_ids.index(u) for u in grp])
+        order = idx[np.argsort(-last[idx], kind="stable")]
+        states[idx], b[:, idx], last[idx] = states[order], b[:, order], last[order]
+    pos, vel = states[..., 0:2], states[..., 2:4]
+    x: dict[str, np.ndarray] = {"b": b}
     x["tp"] = last.astype(float)
     x["tbar"] = np.array(float(last.max()))
     for j, pc in enumerate(pb.pieces):

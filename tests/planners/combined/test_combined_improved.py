@@ -227,3 +227,34 @@ def test_three_visits_with_one_target_per_uav():
     assert sorted(per_target) == sorted(t.id for t in sc.targets)
     assert all(len(v) == 3 and len(set(v)) == 3 for v in per_target.values())
     assert all(len(set(u.targets)) <= 1 for u in plan.uavs.values())
+
+
+def test_completed_start_is_feasible_for_the_whole_model():
+    """The per-UAV completion gives every integer column; HiGHS accepts it at once."""
+    from cosim.planners.combined import solve as highs
+    from cosim.planners.combined.completion import complete_start
+
+    sc = random_scenario(3, n_uavs=3, n_zones=3, vmin_mps=6.0,
+                         threats=(Threat("sam", (20.0, 15.0), 3.0, 0.5),), threat_cost=0.5)
+    twin = dataclasses.replace(sc.uavs[0], id="twin")
+    sc = dataclasses.replace(sc, uavs=(*sc.uavs, twin))
+    pb = prepare(sc)
+    milp = build(pb)
+    b = np.zeros(milp.blocks["b"].shape)
+    for i in range(pb.nw):             # every target to the twin pair's first UAV, then spread
+        p = i % pb.nv
+        t = int(np.flatnonzero(milp.col_hi[milp.blocks["b"]][i, p] > 0.5)[-1])
+        b[i, p, t] = 1.0
+    got = complete_start(milp, pb, b, 20.0)
+    assert got is not None
+    idx, val, _ = got
+    assert np.all(milp.integrality[idx] == 1)
+    assert set(idx) == set(np.flatnonzero(milp.integrality == 1))
+    # With every integer fixed to the start, what is left is an LP: it must be feasible.
+    lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+    lo[idx] = hi[idx] = val
+    sol = highs.run(highs.load(dataclasses.replace(milp, col_lo=lo, col_hi=hi), time_limit_s=20.0))
+    assert sol.status == "optimal"
+    # ... and as a MIP start HiGHS takes it.
+    h = highs.load(milp, time_limit_s=20.0)
+    assert highs.set_start(h, idx, val)
