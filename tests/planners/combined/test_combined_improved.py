@@ -241,8 +241,11 @@ def test_completed_start_is_feasible_for_the_whole_model():
     pb = prepare(sc)
     milp = build(pb)
     b = np.zeros(milp.blocks["b"].shape)
-    for i in range(pb.nw):             # every target to the twin pair's first UAV, then spread
-        p = i % pb.nv
+    # The first target to "twin" and none to its identical uav1, so the completion must swap
+    # their plans to satisfy the symmetry row (tp[uav1] >= tp[twin]).
+    assert milp.info["symmetric_groups"] == [[sc.uavs[0].id, "twin"]]
+    for i in range(pb.nw):
+        p = (3, 1, 2)[i]
         t = int(np.flatnonzero(milp.col_hi[milp.blocks["b"]][i, p] > 0.5)[-1])
         b[i, p, t] = 1.0
     got = complete_start(milp, pb, b, 20.0)
