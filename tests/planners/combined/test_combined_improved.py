@@ -140,9 +140,16 @@ def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
 
 
 def test_time_limit_reports_the_best_plan_and_its_gap():
-    # Four UAVs, three zones, six steps: a plan within a second, the proof takes minutes.
+    # Four UAVs, three zones, six steps: the proof takes minutes. A straight-line start
+    # (completed per UAV) makes sure there is a plan to report however slow the machine.
     sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=6, dt_s=1.0, time_limit_s=2.5)
-    plan = plan_combined(sc)
+    uavs = {}
+    for k, t in enumerate(sc.targets):
+        u = sc.uavs[k]
+        path = Path.polyline([u.position_m, t.position_m])
+        uavs[u.id] = UavPlan(u.id, (t.id,), path, path.waypoints(), target_s_m=(path.length_m,))
+    plan = plan_combined(sc, warm_start=Plan(sc.name, "decoupled", "optimal", 0.0, uavs))
+    assert plan.details["warm_start"]["status"] == "given"
     assert plan.status == "time_limit"
     assert plan.gap is not None and plan.gap > 0.0
     assert plan.details["bound"] < plan.objective
