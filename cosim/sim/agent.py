@@ -11,6 +11,10 @@ from cosim.planners.path import Path
 from cosim.sim.track import TrackRecorder
 
 
+#: Loiter circles are a little wider than the tightest turn, so wind and roll-in have margin.
+LOITER_RADIUS_FACTOR = 1.2
+
+
 @dataclass
 class UavAgent:
     """Mutable run-time state of one UAV (the loop owns it; nothing else mutates it)."""
@@ -41,12 +45,19 @@ class UavAgent:
     def flying(self) -> bool:
         return self.status == "flying"
 
-    def follow(self, t_s: float, path: Path, targets: tuple[str, ...], phase: str = "mission") -> None:
-        """Switch to a new path (a plan or a replan)."""
+    def follow(self, t_s: float, path: Path, targets: tuple[str, ...], phase: str = "mission",
+               loiter: bool = False) -> None:
+        """Switch to a new path (a plan or a replan); with ``loiter``, orbit at its end."""
         self.follower.replace_path(path)
+        if loiter:
+            self.start_loiter()
         self.paths.append((t_s, path))
         self.targets = targets
         self.phase = phase
+
+    def start_loiter(self) -> None:
+        """Carry on round a circle after the end of the current path (entered like a fillet)."""
+        self.follower.loiter(-1, LOITER_RADIUS_FACTOR * self.follower.min_turn_radius_m)
 
     def end(self, status: str, reason: str, t_s: float) -> None:
         if self.flying:

@@ -22,7 +22,7 @@ import time
 from typing import Protocol
 
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import PathFollower
+from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import FlightDiverged, Vehicle
 from cosim.errors import NoPlanError
 from cosim.planners import make_plan
@@ -98,8 +98,12 @@ class CoSimulation:
             env = vehicle.envelope
             up = plan.uavs.get(u.id)
             path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)
-            follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m)
+            g = vehicle.gains
+            follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m,
+                                    **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps))
             agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
+            if opt.after == "loiter" and not self.mission.dynamic:
+                agent.start_loiter()
             agent.paths.append((0.0, path))
             agent.targets = up.targets if up is not None else ()
             self.agents[u.id] = agent
@@ -122,8 +126,7 @@ class CoSimulation:
         rec = self.recorder
         self._record_world(0.0)
         rec.plan(0.0, plan)
-        self.event(0.0, "plan", plan.planner, f"{plan.status}, cost {plan.cost_m:.1f} m, "
-                    f"solve {plan.solve_s * 1e3:.1f} ms")
+        self.event(0.0, "plan", plan.planner, _plan_outcome(plan))
         self._launch(plan)
         pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
         n = self._steps_per_tick
@@ -189,18 +192,23 @@ class CoSimulation:
             if a.mission_done_s is None:
                 a.mission_done_s = t
             if self.mission.dynamic:
-                a.follow(t, self._home_path(a), (), phase="home")
+                # Passing a target is not finishing it (three visits): fly home unless the
+                # replan finds this UAV something to do.
+                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
+                if self.mission.has_work():
+                    self.replan(t, f"{a.uav_id} finished its path")
             elif opt.after == "stop":
                 a.end("done", "", t)
             elif opt.after == "loiter":
-                a.follow(t, _orbit_path(a, t), (), phase="loiter")
+                # The follower already carries on round the loiter circle (set at launch).
+                a.phase = "loiter"
                 a.loiter_until_s = t + opt.loiter_s
             else:
-                a.follow(t, self._home_path(a), (), phase="home")
+                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
         elif a.phase == "home":
             self.event(t, "home", a.uav_id, "returned to base")
             if self.mission.dynamic:
-                a.follow(t, _orbit_path(a, t), (), phase="home-loiter")
+                a.phase = "home-loiter"  # orbiting the base until re-tasked or the mission ends
             else:
                 a.end("done", "", t)
         elif a.phase == "loiter" and t >= a.loiter_until_s:
@@ -210,7 +218,7 @@ class CoSimulation:
         from cosim.planners.decoupled import plan_home
 
         st = a.last_state
-        return plan_home(self.scenario, (st.x_m, st.y_m), st.course_rad)
+        return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad)
 
     # -- replanning ------------------------------------------------------------------------
     def replan(self, t: float, trigger: str) -> None:
@@ -223,7 +231,7 @@ class CoSimulation:
         if not snapshot.targets:
             for a in flying:
                 if a.phase not in ("home", "home-loiter"):
-                    a.follow(t, self._home_path(a), (), phase="home")
+                    a.follow(t, self._home_path(a), (), phase="home", loiter=True)
             self.replans.append(Replan(t, trigger, "home", 0.0, "no target left"))
             self.event(t, "replan", "home", f"{trigger}: no target left, every UAV returns to base")
             self._record_world(t)
@@ -242,9 +250,8 @@ class CoSimulation:
                 a.follow(t, up.path, up.targets, phase="mission")
                 a.mission_done_s = None
             elif a.phase not in ("home", "home-loiter"):
-                a.follow(t, self._home_path(a), (), phase="home")
-        self.event(t, "replan", planner, f"{trigger}: {plan.status}, cost {plan.cost_m:.1f} m, "
-                   f"solve {plan.solve_s * 1e3:.1f} ms")
+                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
+        self.event(t, "replan", planner, f"{trigger}: {_plan_outcome(plan)}")
         self.recorder.plan(t, plan)
         self._record_world(t)
 
@@ -278,6 +285,12 @@ class CoSimulation:
                             mission=self.mission.summary())
 
 
+def _plan_outcome(plan: Plan) -> str:
+    """What a plan decided, without its wall-clock solve time (events are deterministic)."""
+    tasks = ", ".join(f"{uid} -> {' -> '.join(u.targets) or 'home'}" for uid, u in plan.uavs.items())
+    return f"{plan.status}, cost {plan.cost_m:.1f} m: {tasks}"
+
+
 def _all_targets(plans: list[tuple[float, Plan]], uid: str) -> tuple[str, ...]:
     """Every target any plan gave this UAV, in the order first given."""
     ids: dict[str, None] = {}
@@ -289,18 +302,3 @@ def _all_targets(plans: list[tuple[float, Plan]], uid: str) -> tuple[str, ...]:
 
 def _straight_ahead(p: tuple[float, float], course_rad: float, length_m: float = 50.0) -> Path:
     return Path.polyline([p, (p[0] + length_m * math.sin(course_rad), p[1] + length_m * math.cos(course_rad))])
-
-
-def _orbit_path(a: UavAgent, t: float) -> Path:
-    from cosim.planners.path import Arc
-
-    st = a.last_state
-    r = a.follower.min_turn_radius_m * 1.2
-    # Orbit to the right of the current course, through the current position.
-    cx = st.x_m + r * math.cos(st.course_rad)
-    cy = st.y_m - r * math.sin(st.course_rad)
-    start = math.atan2(st.y_m - cy, st.x_m - cx)
-    return Path((Arc((cx, cy), r, start, -2 * math.pi * 20),))
-
-
-__all__ = ["CoSimulation"]

@@ -73,6 +73,10 @@ class StaticMission:
     def finished(self, sim: "CoSimulation") -> bool:
         return not any(a.flying for a in sim.agents.values())
 
+    def has_work(self) -> bool:
+        """Whether a known target still needs a visit."""
+        return False
+
     def summary(self) -> dict:
         return {}
 
@@ -254,6 +258,9 @@ class DynamicMission(StaticMission):
 
     def finished(self, sim: "CoSimulation") -> bool:
         return self.ended_s is not None or not any(a.flying for a in sim.agents.values())
+
+    def has_work(self) -> bool:
+        return any(s.active for s in self.targets.values())
 
     # -- reporting -------------------------------------------------------------------------
     def target_states(self) -> dict[str, str]:

@@ -82,9 +82,10 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
             obst: Obstacles) -> tuple[Arc, np.ndarray] | None:
     """A minimum-radius arc from the initial course onto a tangent line to ``points_m[1]``.
 
-    Returns the arc and the polyline that follows it (starting at the arc's end), or ``None``
-    when the first corner lies inside the turn circle or the turn or the new leg would cross
-    a zone (the caller keeps the path without a turn-in and says so).
+    The turn goes towards the corner, or the other way round when the corner lies inside that
+    turn circle. Returns the arc and the polyline that follows it (starting at the arc's end),
+    or ``None`` when neither turn works, because the corner is inside the circle or the turn
+    or the new leg would cross a zone (the caller keeps the path without a turn-in and says so).
     """
     p = np.asarray(points_m, dtype=float)
     if len(p) < 2:
@@ -98,19 +99,23 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
     cross = h[0] * rel[1] - h[1] * rel[0]
     if abs(cross) < 1e-9 * max(np.linalg.norm(rel), 1e-9) and np.dot(h, rel) > 0:
         return None
-    s = 1.0 if cross > 0 else -1.0
-    c = p[0] + radius_m * s * np.array([-h[1], h[0]])
-    dist = np.linalg.norm(q - c)
-    if dist <= radius_m * (1 + 1e-9):
-        return None
-    phi = math.atan2(q[1] - c[1], q[0] - c[0])
-    beta = phi - s * math.acos(radius_m / dist)
-    beta0 = math.atan2(p[0][1] - c[1], p[0][0] - c[0])
-    sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
-    arc = Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
-    t = np.array(arc.end_m)
-    if obst.true.touched(shapely.linestrings(arc.sample(0.25))).any():
-        return None
-    if obst.inflated.blocked(t[None, :], q[None, :]).any():
-        return None
-    return arc, np.vstack([t, p[1:]])
+    # Turn towards the corner; if it lies inside that turn circle (a target just passed, say)
+    # no tangent exists, and the aircraft must go round the other way.
+    first = 1.0 if cross > 0 else -1.0
+    for s in (first, -first):
+        c = p[0] + radius_m * s * np.array([-h[1], h[0]])
+        dist = np.linalg.norm(q - c)
+        if dist <= radius_m * (1 + 1e-9):
+            continue
+        phi = math.atan2(q[1] - c[1], q[0] - c[0])
+        beta = phi - s * math.acos(radius_m / dist)
+        beta0 = math.atan2(p[0][1] - c[1], p[0][0] - c[0])
+        sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
+        arc = Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
+        t = np.array(arc.end_m)
+        if obst.true.touched(shapely.linestrings(arc.sample(0.25))).any():
+            continue
+        if obst.inflated.blocked(t[None, :], q[None, :]).any():
+            continue
+        return arc, np.vstack([t, p[1:]])
+    return None
