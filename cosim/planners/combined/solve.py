@@ -8,6 +8,7 @@ enables callbacks in its constructor, which makes HiGHS print its banner on stdo
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass
 
@@ -77,6 +78,25 @@ class Solution:
     model_status: str
 
 
+_pool_lock = threading.Lock()
+_pool_threads: int | None = None
+
+
+def _ensure_pool(h: _HighsCore, threads: int) -> None:
+    """Size HiGHS's process-wide thread pool for ``threads``, once per process.
+
+    HiGHS fixes its pool at the first ``run()`` of the process, and ``run()`` fails when a
+    later instance asks for another count; rebuilding the pool while another thread is
+    solving would pull it from under that solve, so it is rebuilt once, under a lock, and
+    again only if a ``run()`` reports the mismatch (:func:`run` retries then).
+    """
+    global _pool_threads
+    with _pool_lock:
+        if _pool_threads != threads:
+            h.resetGlobalScheduler(True)
+            _pool_threads = threads
+
+
 def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS) -> _HighsCore:
     """A HiGHS instance holding ``milp`` (one ``passModel`` call) with cosim's options."""
     h = _HighsCore()
@@ -87,10 +107,8 @@ def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS) -> _
     for key, value in HEURISTICS.items():
         h.setOptionValue(key, value)
     if threads is not None:
-        # HiGHS fixes its thread pool at the first run() of the process; a different count
-        # later needs the pool rebuilt, or run() fails.
         h.setOptionValue("threads", int(threads))
-        h.resetGlobalScheduler(True)
+        _ensure_pool(h, int(threads))
     a = milp.a
     # One call with the raw arrays (row-wise matrix, int32 integrality): the HighsLp route
     # needs a Python object per column for the integrality.
@@ -118,8 +136,16 @@ def set_start(h: _HighsCore, index: np.ndarray, value: np.ndarray) -> bool:
 
 def run(h: _HighsCore) -> Solution:
     """Run HiGHS on a loaded model and read status, solution, objective and gap."""
+    global _pool_threads
     c0, t0 = time.process_time(), time.perf_counter()
     call = h.run()
+    if call == highspy.HighsStatus.kError and h.getModelStatus() == _STATUS.kNotset:
+        # Someone else in this process rebuilt HiGHS's pool for another thread count.
+        with _pool_lock:
+            h.resetGlobalScheduler(True)
+            _pool_threads = None
+        c0, t0 = time.process_time(), time.perf_counter()
+        call = h.run()
     run_s = time.perf_counter() - t0
     cpu_s = time.process_time() - c0
     ms = h.getModelStatus()
