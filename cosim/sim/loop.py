@@ -144,22 +144,14 @@ class CoSimulation:
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.sample(st, cmd)
-        if t >= a.next_pose_s:
+        recorded = t >= a.next_pose_s
+        if recorded:
             a.next_pose_s = t + pose_dt
-            self.recorder.uav(t, a.uav_id, UavSample(
-                x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
-                pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
-                course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
-                xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad)))
-        if self._check_zones(a, t):
-            return
-        if cmd.done:
-            self._path_done(a, t)
-            if not a.flying:
-                return
-        if t >= self._time_limit_s:
-            a.end("timeout", f"time limit {self._time_limit_s:.1f} s reached before the end of the path", t)
-            self.event(t, "timeout", a.uav_id, a.reason)
+            self._record_pose(a)
+        self._check(a, t, cmd.done)
+        if not a.flying:
+            if not recorded:
+                self._record_pose(a)  # the log ends where the flight ended
             return
         try:
             a.vehicle.step(cmd.course_cmd_rad, a.airspeed_cmd_mps, a.altitude_cmd_m, n=n)
@@ -167,6 +159,26 @@ class CoSimulation:
             a.end("diverged", str(exc), t)
             self.event(t, "diverged", a.uav_id, str(exc), level="error")
             self.mission.on_lost(self, a.uav_id, t)
+
+    def _record_pose(self, a: UavAgent) -> None:
+        st, cmd = a.last_state, a.last_cmd
+        self.recorder.uav(st.t_s, a.uav_id, UavSample(
+            x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
+            pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
+            course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
+            xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad)))
+
+    def _check(self, a: UavAgent, t: float, done: bool) -> None:
+        """Status changes of one UAV at one tick: zones, end of path, time limit."""
+        if self._check_zones(a, t):
+            return
+        if done:
+            self._path_done(a, t)
+            if not a.flying:
+                return
+        if t >= self._time_limit_s:
+            a.end("timeout", f"time limit {self._time_limit_s:.1f} s reached before the end of the path", t)
+            self.event(t, "timeout", a.uav_id, a.reason)
 
     def _check_zones(self, a: UavAgent, t: float) -> bool:
         """Online no-fly-zone check; True when the UAV was lost."""

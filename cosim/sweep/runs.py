@@ -14,7 +14,12 @@ from typing import Any
 import numpy as np
 
 from cosim.errors import CosimError, NoPlanError
+from cosim.flight.wind import Wind
 from cosim.scenario import Scenario, Uav, load_scenario
+# Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners
+# already loaded instead of each importing them again.
+from cosim.sim.options import FlyOptions
+from cosim.sim.run import fly
 
 
 @dataclass(frozen=True)
@@ -46,8 +51,6 @@ class RunSpec:
 
 
 def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> tuple[Scenario, Any]:
-    from cosim.flight.wind import Wind
-
     p = spec.perturbation
     uavs = []
     for u in scenario.uavs:
@@ -74,9 +77,6 @@ def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> t
 
 def run_one(spec: RunSpec) -> dict[str, Any]:
     """Fly one run and return its flat result row (JSON-safe)."""
-    from cosim.sim.options import FlyOptions
-    from cosim.sim.run import fly
-
     scenario = load_scenario(spec.scenario_path)
     rng = np.random.default_rng([spec.seed, spec.index, 0x5EED])
     scenario, wind = _perturbed(scenario, spec, rng)

@@ -1,0 +1,123 @@
+"""``cosim fly`` through the CLI: the contract's JSON, the log it writes, and metrics that the
+log itself reproduces."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from cosim.record.reader import iter_messages, read_log
+from cosim.scenario import load_scenario
+from cosim.sim.metrics import signed_distances_m
+
+pytestmark = pytest.mark.slow
+
+FLIGHT_KEYS = {"status", "flown_m", "xtrack_max_m", "xtrack_mean_m", "nfz_incursions", "nfz_time_s",
+               "nfz_depth_max_m", "threat_time_s", "p_kill", "targets"}
+
+
+@pytest.fixture(scope="module")
+def s4_flight(tmp_path_factory, request):
+    """One real ``cosim fly`` process, its stdout parsed, shared by the tests below."""
+    out = tmp_path_factory.mktemp("logs")
+    repo = request.config.rootpath
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli.main", "fly", str(repo / "scenarios" / "s4.yaml"),
+                           "--planner", "decoupled", "--json", "--out", str(out), "--nfz-policy", "fly-through"],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout), proc.stderr, out
+
+
+def test_json_is_the_contract(s4_flight):
+    doc, err, out = s4_flight
+    assert set(doc) >= {"plan", "flight", "mcap"}
+    plan = doc["plan"]
+    assert set(plan) >= {"scenario", "planner", "status", "solve_s", "cost_m", "objective", "uavs"}
+    assert plan["scenario"] == "s4" and plan["planner"] == "decoupled" and plan["objective"] is None
+    fl = doc["flight"]
+    assert set(fl) >= {"sim_s", "wall_s", "rate_hz", "uavs"} and fl["rate_hz"] == 120
+    for uid, u in fl["uavs"].items():
+        assert FLIGHT_KEYS <= set(u), uid
+        assert u["status"] == "done"
+        for tid, tp in u["targets"].items():
+            assert set(tp) == {"miss_m", "time_s"} and tp["miss_m"] <= 3.0
+    # stdout holds the JSON only; the log is where the contract says.
+    assert doc["mcap"].startswith(str(out)) and doc["mcap"].endswith(".mcap")
+    name = doc["mcap"].rsplit("/", 1)[1]
+    assert name.startswith("s4-decoupled-") and name[len("s4-decoupled-"):-5].endswith("Z")
+
+
+def test_the_log_holds_the_run(s4_flight):
+    doc, _, _ = s4_flight
+    log = read_log(doc["mcap"])
+    assert log.status == "complete" and log.finished
+    assert log.summary["flight"]["uavs"].keys() == doc["flight"]["uavs"].keys()
+    for topic in ("/tf", "/scene", "/plan", "/events", "/uav/uav1/fix", "/uav/uav1/state", "/uav/uav2/state"):
+        assert topic in log.topics and log.topics[topic].messages > 0, topic
+    assert "battlefield: [0, 0, 50, 50]" in log.scenario_text
+
+
+def test_metrics_recomputed_from_the_recorded_track(s4_flight, repo_root):
+    """The recorded 20 Hz states reproduce the JSON metrics (which the loop computed at 40 Hz)."""
+    doc, _, _ = s4_flight
+    sc = load_scenario(repo_root / "scenarios" / "s4.yaml")
+    for uid, u in doc["flight"]["uavs"].items():
+        rows = [m.message for m in iter_messages(doc["mcap"], [f"/uav/{uid}/state"])]
+        t = np.array([r["t_s"] for r in rows])
+        xy = np.array([[r["x_m"], r["y_m"]] for r in rows])
+        assert np.all(np.diff(t) > 0)
+        flown = float(np.sum(np.hypot(*np.diff(xy, axis=0).T)))
+        # 20 Hz samples against the 40 Hz track: lengths agree to a fraction of a sample step.
+        assert flown == pytest.approx(u["flown_m"], abs=13.41 / 20 + 0.05)
+        xt = np.array([r["xtrack_m"] for r in rows])
+        assert abs(xt).max() == pytest.approx(u["xtrack_max_m"], abs=0.3)
+        for tid, tp in u["targets"].items():
+            # Closest approach of the recorded polyline, computed here from scratch.
+            p = np.array(sc.target(tid).position_m)
+            a, b = xy[:-1], xy[1:]
+            ab = b - a
+            f = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.einsum("ij,ij->i", ab, ab), 0, 1)
+            d = np.hypot(*(a + ab * f[:, None] - p).T)
+            i = int(d.argmin())
+            assert d[i] == pytest.approx(tp["miss_m"], abs=0.1)
+            assert t[i] + f[i] * (t[i + 1] - t[i]) == pytest.approx(tp["time_s"], abs=0.06)
+        inside = signed_distances_m(sc.nfz[0], xy) < 0
+        assert u["nfz_incursions"] == 0 and not inside.any()
+
+
+def test_human_summary_and_inspect(tmp_path, run_cli, repo_root):
+    code, out, err = run_cli("fly", repo_root / "scenarios" / "s4.yaml", "--planner", "combined", "--out", tmp_path)
+    assert code == 0, err
+    assert "s4: combined plan optimal" in out and "uav1" in out and "log:" in out
+    log = next(tmp_path.glob("s4-combined-*.mcap"))
+    code, out, err = run_cli("inspect", log)
+    assert code == 0 and "s4" in out and "combined" in out
+
+
+def test_no_record_writes_nothing(tmp_path, run_cli, repo_root):
+    code, out, _ = run_cli("fly", repo_root / "scenarios" / "s4.yaml", "--planner", "decoupled", "--json",
+                           "--no-record", "--out", tmp_path)
+    assert code == 0
+    assert json.loads(out)["mcap"] is None and not list(tmp_path.iterdir())
+
+
+def test_bad_flags_exit_2(run_cli, repo_root):
+    s4 = repo_root / "scenarios" / "s4.yaml"
+    for argv, field in ((["--wind", "3"], "--wind"), (["--rate-hz", "-5"], "--rate-hz"),
+                        (["--time-limit", "0"], "--time-limit")):
+        code, out, err = run_cli("fly", s4, "--planner", "decoupled", "--no-record", *argv)
+        assert code == 2 and err.startswith(f"error: {field}: ") and len(err.strip().splitlines()) == 1
+
+
+def test_wind_moves_the_flight(run_cli, repo_root):
+    s4 = repo_root / "scenarios" / "s4.yaml"
+    calm = json.loads(run_cli("fly", s4, "--planner", "decoupled", "--json", "--no-record")[1])
+    windy = json.loads(run_cli("fly", s4, "--planner", "decoupled", "--json", "--no-record", "--wind", "0,-3")[1])
+    a = calm["flight"]["uavs"]["uav1"]["flown_m"]
+    b = windy["flight"]["uavs"]["uav1"]["flown_m"]
+    assert math.isfinite(a) and math.isfinite(b) and a != b
