@@ -94,7 +94,7 @@ class CoSimulation:
             vehicle = Vehicle(sc.aircraft_dir, origin=sc.origin, position_m=u.position_m,
                               altitude_m=sc.altitude_m, course_rad=u.course_rad,
                               airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=opt.wind,
-                              envelope=envelope)
+                              envelope=envelope, gains=opt.gains)
             env = vehicle.envelope
             up = plan.uavs.get(u.id)
             path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from cosim.flight.autopilot import Gains
 from cosim.flight.wind import Wind
 
 NFZ_POLICIES = ("crash", "fly-through")
@@ -37,6 +38,9 @@ class FlyOptions:
         Steady wind and turbulence.
     seed : int
         Seed of every random draw (turbulence, mission events).
+    gains : Gains or None
+        Autopilot gains of every UAV; ``None`` reads ``autopilot.yaml`` of the aircraft
+        folder. For what-if and regression runs (e.g. a deliberately detuned autopilot).
     """
 
     rate_hz: float | None = None
@@ -48,6 +52,7 @@ class FlyOptions:
     loiter_s: float = 10.0
     wind: Wind | None = None
     seed: int = 0
+    gains: Gains | None = None
 
     def __post_init__(self) -> None:
         if self.nfz_policy not in NFZ_POLICIES:
