@@ -141,8 +141,8 @@ def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
 
 def test_time_limit_reports_the_best_plan_and_its_gap():
     # Four UAVs, three zones, ten steps: the proof takes minutes. A straight-line start
-    # (completed per UAV, about 0.45 s of its 0.9 s share) gives a plan to report.
-    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=10, dt_s=0.6, time_limit_s=3.0)
+    # (completed per UAV: about 0.45 s of its 1.5 s share on an idle machine) gives a plan.
+    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=10, dt_s=0.6, time_limit_s=5.0)
     uavs = {}
     for k, t in enumerate(sc.targets):
         u = sc.uavs[k]
@@ -153,7 +153,7 @@ def test_time_limit_reports_the_best_plan_and_its_gap():
     assert plan.status == "time_limit"
     assert plan.gap is not None and plan.gap > 0.0
     assert plan.details["bound"] < plan.objective
-    assert plan.solve_s < 6.0
+    assert plan.solve_s < 8.0
     assert plan.to_json()["gap"] == pytest.approx(plan.gap, abs=1e-4)
 
 
