@@ -146,7 +146,7 @@ def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats
     out_dir : Path, optional
         Record each flight's MCAP log here.
     """
-    from cosim.planners.combined import equal_optima_cost_range
+    from cosim.compare.optima import equal_optima_cost_range
 
     rows: list[ComparisonRow] = []
     scenarios = [load_scenario(p) for p in paths]  # all input errors before any work
