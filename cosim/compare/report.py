@@ -78,8 +78,8 @@ def notes(rows: Sequence[ComparisonRow]) -> list[str]:
                    f"solutions, ±{REPRODUCED_TOLERANCE_M} m): {', '.join(ok) or 'none'}.")
         out.append("The combined MILP minimises the completion time in steps, not the path length: many solutions "
                    "share the optimal objective and their lengths differ. The thesis's combined costs are one "
-                   "arbitrary pick among them; 'combined range' is the span of lengths over equally optimal "
-                   "solutions found by re-solving with the objective fixed at its optimum.")
+                   "arbitrary pick among them; 'combined range' is the span of lengths of the equally optimal "
+                   "solutions HiGHS returned under 12 random seeds (a lower bound on the true span).")
     out.append("Table 4's thesis times were measured on a Pentium 4 (MATLAB, student AMPL/CPLEX); only the "
                "ratio between the planners compares across machines.")
     for r in rows:
