@@ -1,10 +1,11 @@
 # A kilometre-scale dynamic mission in the thesis's spirit (Chapter 2.2), flown by the Zagi
 # flying wing: four UAVs, six targets of different values, three no-fly zones, catalogue
-# threats with their ranges scaled to the 2 km field, a pop-up target and a pop-up threat.
+# threats with their ranges scaled to the 2 km field; one of the targets and one of the threats
+# pop up during the flight.
 # Invented for cosim (not from the thesis); the threat ranges are the catalogue's divided by
 # about 15, their POKs are the catalogue's.
 name: m1
-description: "Dynamic mission: 4 Zagi UAVs, 6 targets, 3 no-fly zones, catalogue threats, pop-ups"
+description: "Dynamic mission: 4 Zagi UAVs, 6 targets (one pop-up), 3 no-fly zones, catalogue threats (one pop-up)"
 battlefield: [0, 0, 2000, 2000]
 origin: {lat_deg: 39.65, lon_deg: -79.95, ground_m: 300}
 altitude_m: 120
@@ -21,7 +22,6 @@ targets:
   - {id: bridge, position: [800, 1500], value: 80}
   - {id: convoy, position: [1100, 400], value: 40}
   - {id: bunker, position: [500, 1000], value: 30}
-  - {id: truck, position: [1800, 1200], value: 20}
   - {id: launcher, position: [1300, 1000], value: 90, appears_s: 40}
 nfz:
   - {id: town, center: [900, 900], radius_m: 180}
