@@ -23,6 +23,7 @@ def progress(msg: str) -> None:
 
 
 def positive_int(text: str) -> int:
+    """argparse type: a whole number of at least 1."""
     import argparse
 
     try:
@@ -31,18 +32,6 @@ def positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
     if v < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1, got {v}")
-    return v
-
-
-def nonneg_int(text: str) -> int:
-    import argparse
-
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f"must not be negative, got {v}")
     return v
 
 
@@ -57,3 +46,14 @@ def nonneg_float(text: str) -> float:
     if not math.isfinite(v) or v < 0:
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
     return v
+
+
+def run_aircraft_tool(aircraft: str, main) -> int:  # noqa: ANN001 - a module's main(argv)
+    """Resolve an aircraft argument (name or folder) and run a flight tool's ``main`` on it."""
+    from cosim.errors import InputError
+    from cosim.scenario.aircraft_path import resolve_aircraft
+
+    folder = resolve_aircraft(aircraft)
+    if folder is None:
+        raise InputError(aircraft, "aircraft", f"no aircraft folder '{aircraft}' under aircraft/")
+    return main([str(folder)])

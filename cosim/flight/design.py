@@ -443,17 +443,14 @@ def _turn_feedforward(turns: list[TrimPoint], tp: TrimPoint) -> tuple[float, flo
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: regenerate ``autopilot.yaml`` and print each loop's margins."""
-    from cosim.scenario.aircraft_path import find_aircraft
+    from cosim.scenario.aircraft_path import resolve_aircraft
 
     ap = argparse.ArgumentParser(prog="python -m cosim.flight.design", description=__doc__)
     ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
     args = ap.parse_args(argv)
-    folder = Path(args.aircraft)
-    if not (folder / f"{folder.name}.xml").is_file():
-        found = find_aircraft(args.aircraft)
-        if found is None:
-            raise SystemExit(f"error: no aircraft {args.aircraft!r}")
-        folder = found
+    folder = resolve_aircraft(args.aircraft)
+    if folder is None:
+        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
     d = design(folder)
     path = dump_gains(folder, d.gains, d.report())
     print(f"{folder.name}: trim at {d.trim.airspeed_mps:.2f} m/s: alpha "

@@ -298,17 +298,14 @@ def measure(aircraft_dir: Path) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: measure and write ``envelope.yaml``; print the turn table."""
-    from cosim.scenario.aircraft_path import find_aircraft
+    from cosim.scenario.aircraft_path import resolve_aircraft
 
     ap = argparse.ArgumentParser(prog="python -m cosim.flight.envelope", description=__doc__)
     ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
     args = ap.parse_args(argv)
-    folder = Path(args.aircraft)
-    if not (folder / f"{folder.name}.xml").is_file():
-        found = find_aircraft(args.aircraft)
-        if found is None:
-            raise SystemExit(f"error: no aircraft {args.aircraft!r}")
-        folder = found
+    folder = resolve_aircraft(args.aircraft)
+    if folder is None:
+        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
     doc = measure(folder)
     (folder / ENVELOPE_FILE).write_text(yaml.safe_dump(doc, sort_keys=False))
     print(f"{folder.name}: level flight {doc['min_speed_mps']:.1f}-{doc['max_speed_mps']:.1f} "

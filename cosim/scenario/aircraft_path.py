@@ -35,3 +35,11 @@ def find_aircraft(name: str, scenario_dir: Path | None = None) -> Path | None:
         if (folder / f"{name}.xml").is_file():
             return folder.resolve()
     return None
+
+
+def resolve_aircraft(arg: str) -> Path | None:
+    """A command-line aircraft: a folder holding ``<folder name>.xml``, or a name to find."""
+    folder = Path(arg)
+    if (folder / f"{folder.name}.xml").is_file():
+        return folder.resolve()
+    return find_aircraft(arg)
