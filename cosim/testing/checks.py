@@ -1,36 +1,66 @@
 """Pre-flight checks of a plan against the aircraft's measured envelope and the world.
 
 Each check reports where it fails (UAV, place, numbers), so that a planner change that cuts
-a zone or asks for a turn the aircraft cannot fly is found before anything flies.
+a zone or asks for a turn the aircraft cannot fly is found before anything flies:
+
+- ``curvature``: every arc, and every corner of a path without arcs, within the aircraft's
+  measured minimum turn radius (``envelope.yaml``, not the planner's option);
+- ``speed``: every planned per-step speed (combined planner) within the measured level-flight
+  speed range;
+- ``no-fly zone``: no part of the path inside a true (not inflated) zone;
+- ``target``: the path passes each assigned target, and no target lies inside a zone.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Iterable
 
 import numpy as np
 import shapely
 
+from cosim.flight.envelope import Envelope
 from cosim.planners.path import Arc
 from cosim.planners.plan import Plan
-from cosim.scenario.model import Scenario
+from cosim.scenario.model import Scenario, Zone
+
+#: The checks, in report order (their names as printed).
+CHECKS = ("curvature", "speed", "no-fly zone", "target")
+
+#: Points per zone crossing used to find its deepest point (the entry and exit points of a
+#: chord lie on the boundary; the deepest point is inside the crossing).
+_DEPTH_SAMPLES = 200
 
 
 @dataclass(frozen=True)
 class PlanIssue:
-    """One place where a plan is not flyable."""
+    """One place where a plan is not flyable.
+
+    Attributes
+    ----------
+    uav_id : str
+    check : str
+        One of :data:`CHECKS`.
+    where : str
+        The place: a point ``(x, y)`` in metres, a step, or a target id.
+    detail : str
+        What is wrong, with the numbers.
+    plan_s : float
+        Simulated time the plan was made (0 for the first plan, later for replans), s.
+    """
 
     uav_id: str
     check: str
     where: str
     detail: str
+    plan_s: float = 0.0
 
     def __str__(self) -> str:
         return f"{self.uav_id}: {self.check} at {self.where}: {self.detail}"
 
 
-def _xy(p) -> str:  # noqa: ANN001
+def _xy(p) -> str:  # noqa: ANN001 - any 2-sequence
     return f"({p[0]:.2f}, {p[1]:.2f})"
 
 
@@ -50,13 +80,23 @@ def corner_radius_limit_m(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> float:
     return min(lu, lv) / 2.0 / math.tan(theta / 2.0)
 
 
+def zone_depth_m(zone: Zone, inside: shapely.Geometry) -> float:
+    """Deepest point of a path's part ``inside`` a zone, metres from the zone's true boundary."""
+    step = max(inside.length / _DEPTH_SAMPLES, 1e-6)
+    pts = shapely.get_coordinates(shapely.segmentize(inside, step))
+    return max([0.0] + [-zone.signed_distance_m((float(x), float(y))) for x, y in pts])
+
+
 def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_speed_mps: float,
                max_speed_mps: float, target_tolerance_m: float = 0.5,
-               radius_tolerance: float = 0.01) -> list[PlanIssue]:
+               radius_tolerance: float = 0.01, plan_s: float = 0.0) -> list[PlanIssue]:
     """Every place where ``plan`` is not flyable by an aircraft with this envelope.
 
     Parameters
     ----------
+    plan : Plan
+    scenario : Scenario
+        The world the plan is checked against (its no-fly zones and targets).
     min_turn_radius_m : float
         The aircraft's measured minimum turn radius at cruise, m.
     min_speed_mps, max_speed_mps : float
@@ -65,41 +105,48 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
         How close the planned path must pass each assigned target, m.
     radius_tolerance : float
         Relative slack on the turn radius (planners round), e.g. 0.01 = 1 %.
+    plan_s : float
+        When the plan was made, s (carried into each issue).
+
+    Returns
+    -------
+    list of PlanIssue
+        UAVs with no assigned target are not checked (they fly home, not this plan).
     """
     issues: list[PlanIssue] = []
-    zones = [(z.id, z.geometry()) for z in scenario.nfz]
     r_ok = min_turn_radius_m * (1.0 - radius_tolerance)
     for uid, up in plan.uavs.items():
         if not up.targets:
             continue
+        found: list[PlanIssue] = []
         for seg in up.path.segments:
             if isinstance(seg, Arc) and seg.length_m > 1e-6 and seg.radius_m < r_ok:
-                issues.append(PlanIssue(uid, "curvature", _xy(seg.start_m),
-                                        f"arc of radius {seg.radius_m:.2f} m; the aircraft turns no tighter than "
-                                        f"{min_turn_radius_m:.2f} m"))
+                found.append(PlanIssue(uid, "curvature", _xy(seg.start_m),
+                                       f"arc of radius {seg.radius_m:.2f} m; the aircraft turns no tighter than "
+                                       f"{min_turn_radius_m:.2f} m"))
         wp = np.asarray(up.waypoints_m, dtype=float)
-        has_arcs = any(isinstance(s, Arc) for s in up.path.segments)
-        if not has_arcs:
+        if not any(isinstance(s, Arc) for s in up.path.segments):
             for i in range(1, len(wp) - 1):
                 rmax = corner_radius_limit_m(wp[i - 1], wp[i], wp[i + 1])
                 if rmax < r_ok:
-                    issues.append(PlanIssue(uid, "curvature", _xy(wp[i]),
-                                            f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
-                                            f"needs {min_turn_radius_m:.2f} m"))
+                    found.append(PlanIssue(uid, "curvature", _xy(wp[i]),
+                                           f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
+                                           f"needs {min_turn_radius_m:.2f} m"))
         if up.velocities_mps is not None:
             speeds = np.hypot(*np.asarray(up.velocities_mps, dtype=float).T)
             for i, s in enumerate(speeds[: len(wp)]):
                 if s < min_speed_mps * 0.999 or s > max_speed_mps * 1.001:
-                    issues.append(PlanIssue(uid, "speed", f"step {i} {_xy(wp[min(i, len(wp) - 1)])}",
-                                            f"{s:.2f} m/s outside the envelope {min_speed_mps:.2f}-{max_speed_mps:.2f} m/s"))
+                    found.append(PlanIssue(uid, "speed", f"step {i} {_xy(wp[min(i, len(wp) - 1)])}",
+                                           f"{s:.2f} m/s outside the envelope {min_speed_mps:.2f}-"
+                                           f"{max_speed_mps:.2f} m/s"))
         line = up.path.linestring()
-        for zid, geom in zones:
-            inter = line.intersection(geom)
-            if not inter.is_empty and inter.length > 1e-6:
-                pts = np.asarray(shapely.get_coordinates(inter))
-                depth = max(-z.signed_distance_m(tuple(p)) for z in scenario.nfz if z.id == zid for p in pts)
-                issues.append(PlanIssue(uid, "no-fly zone", _xy(pts[0]),
-                                        f"{inter.length:.2f} m of path inside {zid}, up to {max(depth, 0.0):.2f} m deep"))
+        for zone in scenario.nfz:
+            inside = line.intersection(zone.geometry())
+            if not inside.is_empty and inside.length > 1e-6:
+                entry = shapely.get_coordinates(inside)[0]
+                found.append(PlanIssue(uid, "no-fly zone", _xy(entry),
+                                       f"{inside.length:.2f} m of path inside {zone.id}, up to "
+                                       f"{zone_depth_m(zone, inside):.2f} m deep"))
         for tid in up.targets:
             try:
                 t = scenario.target(tid)
@@ -107,17 +154,41 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
                 continue  # duplicates of a target carry derived ids; they are checked as the original
             d = line.distance(shapely.Point(t.position_m))
             if d > target_tolerance_m:
-                issues.append(PlanIssue(uid, "target", tid, f"the path passes {d:.2f} m from it"))
-            inside = [z.id for z in scenario.nfz if z.signed_distance_m(t.position_m) <= 0]
-            if inside:
-                issues.append(PlanIssue(uid, "target", tid, f"inside no-fly zone {', '.join(inside)}: unreachable"))
+                found.append(PlanIssue(uid, "target", tid, f"the path passes {d:.2f} m from it"))
+            zones = [z.id for z in scenario.nfz if z.signed_distance_m(t.position_m) <= 0]
+            if zones:
+                found.append(PlanIssue(uid, "target", tid, f"inside no-fly zone {', '.join(zones)}: unreachable"))
+        issues += [replace(i, plan_s=plan_s) for i in found]
     return issues
 
 
+def check_plan_envelope(plan: Plan, scenario: Scenario, envelope: Envelope, *,
+                        plan_s: float = 0.0) -> list[PlanIssue]:
+    """:func:`check_plan` against an aircraft's measured :class:`Envelope`."""
+    return check_plan(plan, scenario, min_turn_radius_m=envelope.min_turn_radius_m,
+                      min_speed_mps=envelope.min_speed_mps, max_speed_mps=envelope.max_speed_mps,
+                      plan_s=plan_s)
+
+
+def check_key(uav_id: str, check: str) -> str:
+    """Golden-file name of a count of issues, e.g. ``preflight.uav1.no_fly_zone``."""
+    return f"preflight.{uav_id}.{check.replace('-', '_').replace(' ', '_')}"
+
+
+def issue_counts(issues: Iterable[PlanIssue], uav_ids: Iterable[str]) -> dict[str, int]:
+    """Issues per UAV and check, zeros included (so that a new issue changes a number)."""
+    counts = {check_key(u, c): 0 for u in uav_ids for c in CHECKS}
+    for i in issues:
+        counts[check_key(i.uav_id, i.check)] = counts.get(check_key(i.uav_id, i.check), 0) + 1
+    return counts
+
+
 def format_issues(title: str, issues: list[PlanIssue]) -> str:
+    """A table of issues: UAV, check, plan time, where, detail."""
     lines = [f"{title}: {len(issues)} pre-flight issue(s)"]
     if issues:
         w = max(len(i.where) for i in issues)
-        lines.append(f"  {'uav':<8}{'check':<14}{'where':<{w + 2}}detail")
-        lines.extend(f"  {i.uav_id:<8}{i.check:<14}{i.where:<{w + 2}}{i.detail}" for i in issues)
+        lines.append(f"  {'uav':<8}{'check':<14}{'plan at':>9}  {'where':<{w + 2}}detail")
+        lines.extend(f"  {i.uav_id:<8}{i.check:<14}{i.plan_s:>7.2f} s  {i.where:<{w + 2}}{i.detail}"
+                     for i in issues)
     return "\n".join(lines)
