@@ -230,7 +230,7 @@ def golden_failures(r: CaseResult) -> list[str]:
         return [f"{c.id}: no golden file {c.golden_path}; write it with: {c.regenerate}"]
     if not r.moved:
         return []
-    out = [format_table(f"{c.id} against {c.golden_path}", r.moved, only_failures=True)]
+    out = [format_table(f"{c.id} against {c.golden_path}", list(r.rows), only_failures=True)]
     # A count that grew means new issues: list them, with where, for the UAVs and checks that grew.
     grew = {m.name for m in r.moved if m.name.startswith("preflight.")
             and (not isinstance(m.golden, int) or not isinstance(m.now, int) or m.now > m.golden)}
