@@ -71,6 +71,8 @@ LEAD_S = 0.62
 COURSE_KI_RATIO_PER_S = 0.267
 #: The autopilot's bank limit (the envelope's), rad: for the compensation's anti-windup.
 BANK_LIMIT_RAD = math.radians(74.0)
+#: The autopilot's bank-command rate limit, rad/s (mav85: 200 deg/s): how fast it rolls out.
+BANK_RATE_RPS = math.radians(200.0)
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
 CHI_INF_RAD = math.radians(60.0)
 #: Line field gain, 1/m (the approach bends over about 3 m). Stiffer lines ring after turns.
@@ -187,6 +189,34 @@ def _orbit_correction(e_m: float, radius_m: float, k_orbit: float, chi_inf_rad: 
     return -chi_inf_rad * (2.0 / math.pi) * math.atan(k_orbit * e_m / radius_m)
 
 
+def _log_sec(phi_rad: float) -> float:
+    """``L(phi) = -ln(cos(phi))``, the integral of ``tan`` from 0 to ``phi``: even, with slope
+    ``tan(phi)`` (bank capped at 85 deg)."""
+    return -math.log(math.cos(min(abs(phi_rad), 1.48)))
+
+
+def _rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
+                        bank_rate_rps: float) -> float:
+    """Course the aircraft still turns, beyond the path's, while it rolls to the path's bank.
+
+    Rolling from ``bank_rad`` to ``bank_ref_rad`` at the autopilot's bank-rate limit
+    ``p`` takes ``|bank - bank_ref| / p``; the course rate ``g * tan(phi) / V_g`` meanwhile
+    exceeds the one the path asks (``g * tan(bank_ref) / V_g``) by an integral of ``tan``:
+    ``(g / (V_g p)) * (L(bank) - L(bank_ref) - tan(bank_ref) * (bank - bank_ref))`` with
+    ``L = -ln cos``, signed like ``bank - bank_ref``. Zero when the bank is the path's; small
+    (quadratic) for small excesses; 15 deg for the mav85 rolling out of 74 deg.
+    """
+    if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
+        return 0.0
+    b = max(-1.48, min(1.48, bank_rad))
+    r = max(-1.48, min(1.48, bank_ref_rad))
+    # L is convex with slope tan: the gap below its tangent at the path's bank is the
+    # integral of the excess course rate over the roll, times the rate limit.
+    gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
+    gap = math.copysign(gap, b - r)
+    return G_MPS2 / (vg_mps * bank_rate_rps) * gap
+
+
 def _lead_rad(rate_rps: float, vg_mps: float, va_mps: float, lead_s: float) -> float:
     """The course error a proportional course-to-bank loop needs to turn at ``rate_rps``.
 
@@ -199,7 +229,8 @@ def _lead_rad(rate_rps: float, vg_mps: float, va_mps: float, lead_s: float) -> f
 
 
 def autopilot_gains(course_kp: float, course_ki: float, bank_limit_rad: float,
-                    airspeed_mps: float) -> dict[str, float]:
+                    airspeed_mps: float, bank_rate_rps: float | None = None
+                    ) -> dict[str, float]:
     """The follower's keywords that must match the autopilot's course loop.
 
     Parameters
@@ -212,18 +243,24 @@ def autopilot_gains(course_kp: float, course_ki: float, bank_limit_rad: float,
         The autopilot's bank limit, radians.
     airspeed_mps : float
         The airspeed the follower commands (cruise), m/s.
+    bank_rate_rps : float, optional
+        The autopilot's bank-command rate limit, rad/s (``Gains.bank_rate_rps``); the
+        follower's default (the mav85's) when omitted.
 
     Returns
     -------
     dict
-        ``lead_s``, ``course_ki_ratio_per_s`` and ``bank_limit_rad``, to pass to
-        :class:`PathFollower` as keywords.
+        ``lead_s``, ``course_ki_ratio_per_s``, ``bank_limit_rad`` (and ``bank_rate_rps``
+        when given), to pass to :class:`PathFollower` as keywords.
     """
     if not course_kp > 0:
         raise ValueError(f"course_kp must be positive, got {course_kp!r}")
-    return {"lead_s": airspeed_mps / (G_MPS2 * course_kp),
-            "course_ki_ratio_per_s": course_ki / course_kp,
-            "bank_limit_rad": float(bank_limit_rad)}
+    out = {"lead_s": airspeed_mps / (G_MPS2 * course_kp),
+           "course_ki_ratio_per_s": course_ki / course_kp,
+           "bank_limit_rad": float(bank_limit_rad)}
+    if bank_rate_rps is not None:
+        out["bank_rate_rps"] = float(bank_rate_rps)
+    return out
 
 
 class _IntegralCompensator:
@@ -338,7 +375,14 @@ class PathFollower:
                  stall_progress_m: float = STALL_PROGRESS_M,
                  miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S,
                  course_ki_ratio_per_s: float = COURSE_KI_RATIO_PER_S,
-                 bank_limit_rad: float = BANK_LIMIT_RAD) -> None:
+                 bank_limit_rad: float = BANK_LIMIT_RAD,
+                 bank_rate_rps: float = BANK_RATE_RPS) -> None:
+        if bank_rate_rps < 0:
+            raise ValueError(f"bank_rate_rps must be >= 0, got {bank_rate_rps!r}")
+        self.bank_rate_rps = float(bank_rate_rps)
+        #: The last measured course and its time, for the course-rate (bank) estimate.
+        self._course_prev: tuple[float, float] | None = None
+        self._bank_est_rad = 0.0
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not min_turn_radius_m > 0:
@@ -486,6 +530,14 @@ class PathFollower:
         groundspeed_mps : float
             Groundspeed, m/s.
         """
+        if self._course_prev is not None and t_s > self._course_prev[0]:
+            # The bank, from the course rate of a coordinated turn (the follower is given no
+            # attitude): one guidance step late, which the roll-out term (quadratic in the
+            # bank's excess over the path's) tolerates.
+            t0, c0 = self._course_prev
+            self._bank_est_rad = math.atan(max(groundspeed_mps, 0.0)
+                                           * wrap_pi(course_rad - c0) / (t_s - t0) / G_MPS2)
+        self._course_prev = (t_s, course_rad)
         self._t_s = t_s
         segs = self._segs
         last = len(segs) - 1
@@ -538,6 +590,7 @@ class PathFollower:
             # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
             # that would point the field away from the path.
             lead = 0.0
+            rate = 0.0
             if self.lead_s > 0.0 and vg > 0.0:
                 half = 0.5 * self.preview_window_s
                 turn = self._turn_ahead(i, along + vg * (self.preview_s - half),
@@ -547,6 +600,7 @@ class PathFollower:
                 rate = max(-cap, min(cap, rate))
                 lead = _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
             chi_c += lead
+            homing = False
             if (i == self._last_path and not seg.is_arc
                     and seg.length_m - along < vg * self.home_s):
                 # The end of the path is usually a target. Close to it, a line that has not
@@ -558,6 +612,20 @@ class PathFollower:
                 bearing = math.atan2(ex - x_m, ey - y_m)
                 if abs(wrap_pi(bearing - seg.course_rad)) < _HALF_PI:
                     chi_c = bearing + lead
+                    homing = True
+            if self.bank_rate_rps > 0.0 and vg > 0.0 and not homing:
+                # Roll-out anticipation: the autopilot can change the bank only at its rate
+                # limit, so the aircraft keeps turning while it rolls out of a bank steeper
+                # than the path's. Taking that course off the command makes the roll-out
+                # start early enough to end on the field's course instead of overshooting
+                # it (the capture from a release 33-48 deg off the first leg overshot the
+                # line by as much as it first deviated). Not when homing on a point: its
+                # bearing swings into the turn as the aircraft closes, which the plain
+                # pursuit's late roll-out matches (s4's misses grow from 0.6 to 2 m
+                # otherwise).
+                bank_ref = math.atan(vg * rate / G_MPS2)
+                chi_c -= _rollout_course_rad(self._bank_est_rad, bank_ref, vg,
+                                             self.bank_rate_rps)
         if self._comp is not None:
             chi_c = self._comp.command(t_s, course_rad, chi_c, self._airspeed_at(seg, s_local))
         chi_c = course_rad + wrap_pi(chi_c - course_rad)

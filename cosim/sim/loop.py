@@ -100,7 +100,8 @@ class CoSimulation:
             path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)
             g = vehicle.gains
             follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m,
-                                    **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps))
+                                    **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps,
+                                                      g.bank_rate_rps))
             agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
             if opt.after == "loiter" and not self.mission.dynamic:
                 agent.start_loiter()

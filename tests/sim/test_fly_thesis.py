@@ -1,0 +1,71 @@
+"""The thesis scenarios' decoupled plans flown in JSBSim (GitHub issue 6's done-criterion).
+
+Each of s1-s5 is planned with the thesis's decoupled options (no turn-in, zones inflated by
+1.15) and flown by the mav85 through the project's guidance and autopilot, flying on
+through any zone (``nfz_policy="fly-through"``) so that an incursion is measured, not fatal.
+
+s1's uav2 cannot stay out of the true zone with the autopilot's limits, whatever the plan
+or guidance: it is released 4.3 m from the zone's edge with its centre 15 deg right of its
+course, and rolling into a hard left turn at the 200 deg/s bank-rate limit to the 74 deg
+bank limit takes 0.37 s, while the edge is reached in 0.32 s. The best roll-limited
+manoeuvre of an ideal coordinated-turn aircraft still ends 0.12-0.15 m inside (0.35 m
+inside if it must end on the first leg's course). Its zone test is therefore an expected
+failure (strict: it is reported the day it passes).
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import pytest
+
+from cosim.scenario import load_scenario
+from cosim.sim.options import FlyOptions
+from cosim.sim.result import FlightResult
+from cosim.sim.run import fly
+
+pytestmark = pytest.mark.slow
+
+SCENARIOS = ("s1", "s2", "s3", "s4", "s5")
+#: Issue 6: every target passed within this, metres.
+MISS_TOL_M = 3.0
+
+
+@functools.lru_cache(maxsize=None)
+def _flight(scenarios_dir: Path, name: str) -> FlightResult:
+    """The decoupled plan of ``name`` flown once per test session (both tests use it)."""
+    scenario = load_scenario(scenarios_dir / f"{name}.yaml")
+    return fly(scenario, "decoupled", options=FlyOptions(nfz_policy="fly-through"),
+               mcap_path=None)
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_thesis_plan_is_flown_to_the_end_past_every_target(scenarios_dir, name):
+    r = _flight(scenarios_dir, name)
+    assert r.status == "complete"
+    for uid, u in r.uavs.items():
+        assert u.status == "done", f"{uid}: {u.status} {u.reason}"
+        assert u.metrics.targets, f"{uid} had no target"
+        for tid, passed in u.metrics.targets.items():
+            assert passed.miss_m <= MISS_TOL_M, f"{uid} passed {tid} {passed.miss_m:.2f} m off"
+
+
+_S1_REASON = ("s1 uav2 starts 4.3 m from the zone's edge heading 15 deg off its centre: at the "
+              "autopilot's 200 deg/s bank-rate limit it cannot turn away in time")
+
+
+@pytest.mark.parametrize("name", [pytest.param("s1", marks=pytest.mark.xfail(
+    strict=True, reason=_S1_REASON)), "s2", "s3", "s4", "s5"])
+def test_thesis_plan_is_flown_clear_of_the_true_zone(scenarios_dir, name):
+    r = _flight(scenarios_dir, name)
+    for uid, u in r.uavs.items():
+        m = u.metrics
+        assert m.nfz_incursions == 0, (f"{uid} entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m "
+                                       f"deep")
+
+
+def test_s1_uav1_is_flown_clear_of_the_true_zone(scenarios_dir):
+    """s1's other UAV has room to turn: only uav2's incursion is the expected one."""
+    m = _flight(scenarios_dir, "s1").uavs["uav1"].metrics
+    assert m.nfz_incursions == 0, f"entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m deep"
