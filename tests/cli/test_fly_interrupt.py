@@ -1,0 +1,36 @@
+"""A ``cosim fly`` stopped mid-run (SIGTERM, Ctrl-C) still leaves a finished, readable log."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from cosim.record.reader import read_log
+
+pytestmark = pytest.mark.slow
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
+    proc = subprocess.Popen([sys.executable, "-m", "cosim.cli.main", "fly", str(repo_root / "scenarios" / "m1.yaml"),
+                             "--planner", "decoupled", "--out", str(tmp_path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # Wait until the log exists and the flight is under way.
+    deadline = time.monotonic() + 120
+    while not list(tmp_path.glob("*.mcap")) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    time.sleep(2.0)
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "interrupted at t = " in err and "Traceback" not in err
+    (log,) = tmp_path.glob("m1-decoupled-*.mcap")
+    run = read_log(log)
+    assert run.finished and run.status == "interrupted"
+    assert run.summary is not None and run.summary["flight"]["status"] == "interrupted"
+    assert run.topics["/uav/uav1/state"].messages > 10
+    assert all(u["status"] in ("interrupted", "lost", "done") for u in run.summary["flight"]["uavs"].values())
