@@ -198,3 +198,20 @@ def test_parse_scenario_raises_scenario_error():
     with pytest.raises(ScenarioError) as e:
         parse_scenario("uavs: 3\n", source="inline.yaml")
     assert str(e.value).startswith("inline.yaml: ")
+
+
+def test_wind_section(tmp_path):
+    data = mutate("wind", {"east_mps": -3, "north_mps": 1.5, "turbulence": "light"})
+    s = load_scenario(_write(tmp_path, data))
+    assert (s.wind.east_mps, s.wind.north_mps, s.wind.down_mps, s.wind.turbulence) == (-3.0, 1.5, 0.0, "light")
+
+
+@pytest.mark.parametrize("wind,field,words", [
+    ({"east": 3}, "wind.east", "did you mean 'east_mps'"),
+    ({"turbulence": "gale"}, "wind.turbulence", "must be one of light, moderate, severe"),
+    ({"north_mps": 99}, "wind.north_mps", "at most 60"),
+])
+def test_bad_wind_exits_2(tmp_path, run_cli, wind, field, words):
+    f = _write(tmp_path, mutate("wind", wind))
+    code, _, err = run_cli("plan", f, "--planner", "decoupled")
+    assert code == 2 and err.startswith(f"error: {f}: {field}: ") and words in err

@@ -15,11 +15,12 @@ from cosim.scenario.model import (
     Target,
     Threat,
     Uav,
+    WindSpec,
     Zone,
 )
 
 __all__ = [
     "THREAT_TYPES", "ThreatType", "load_scenario", "parse_scenario", "Battlefield", "CircleZone",
     "CombinedOptions", "DecoupledOptions", "MissionOptions", "Origin", "PlannerOptions", "PolygonZone", "Scenario",
-    "Target", "Threat", "Uav", "Zone",
+    "Target", "Threat", "Uav", "WindSpec", "Zone",
 ]

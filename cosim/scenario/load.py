@@ -28,6 +28,7 @@ from cosim.scenario.model import (
     DecoupledOptions,
     MissionOptions,
     Origin,
+    WindSpec,
     PlannerOptions,
     PolygonZone,
     Scenario,
@@ -39,7 +40,7 @@ from cosim.scenario.model import (
 
 _TOP_KEYS = {
     "name", "description", "battlefield", "origin", "altitude_m", "aircraft", "uavs",
-    "targets", "nfz", "threats", "planner", "base", "mission",
+    "targets", "nfz", "threats", "planner", "base", "mission", "wind",
 }
 _REQUIRED_TOP = ("battlefield", "altitude_m", "aircraft", "uavs", "targets")
 
@@ -53,6 +54,8 @@ _CHOICES = {
     "state": ("unclassified", "classified"),
 }
 _PROBABILITIES = ("p_misidentify", "p_survive_attack")
+#: MIL-F-8785C intensities the flight model knows (cosim.flight.wind).
+TURBULENCE_LEVELS = ("light", "moderate", "severe")
 
 
 class _Checker:
@@ -249,10 +252,11 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
 
     planner = _planner(c, data.get("planner"))
     mission = _options(c, data.get("mission"), "mission", MissionOptions)
+    wind = _wind(c, data["wind"]) if data.get("wind") is not None else None
     return Scenario(
         name=name, description=description, battlefield=field_, origin=origin,
         altitude_m=altitude_m, aircraft=aircraft, uavs=uavs, targets=targets, nfz=nfz,
-        threats=threats, planner=planner, mission=mission, base_m=base, source=file_path, aircraft_dir=aircraft_dir,
+        threats=threats, planner=planner, mission=mission, wind=wind, base_m=base, source=file_path, aircraft_dir=aircraft_dir,
     )
 
 
@@ -334,6 +338,17 @@ def _threat(c: _Checker, d: Any, field: str) -> Threat:
         c.fail(f"{field}.pok", "missing (give pok, or a catalogue type)")
     return Threat(_id(c, d, field), c.vec(d["position"], f"{field}.position"), range_m, pok,
                   type=ttype, appears_s=_appears(c, d, field))
+
+
+def _wind(c: _Checker, d: Any) -> WindSpec:
+    c.keys(d, "wind", {"east_mps", "north_mps", "down_mps", "turbulence"})
+    turbulence = None
+    if d.get("turbulence") is not None:
+        turbulence = c.string(d["turbulence"], "wind.turbulence")
+        if turbulence not in TURBULENCE_LEVELS:
+            c.fail("wind.turbulence", f"must be one of {', '.join(TURBULENCE_LEVELS)}, got '{turbulence}'")
+    speeds = {k: c.number(d.get(k, 0.0), f"wind.{k}", lo=-60.0, hi=60.0) for k in ("east_mps", "north_mps", "down_mps")}
+    return WindSpec(**speeds, turbulence=turbulence)
 
 
 def _planner(c: _Checker, d: Any) -> PlannerOptions:

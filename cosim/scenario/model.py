@@ -284,6 +284,17 @@ class CombinedOptions:
 
 
 @dataclass(frozen=True)
+class WindSpec:
+    """Wind of a scenario: the air's velocity over the ground (the direction it blows to), m/s,
+    and MIL-F-8785C turbulence (``"light"``, ``"moderate"``, ``"severe"`` or ``None``)."""
+
+    east_mps: float = 0.0
+    north_mps: float = 0.0
+    down_mps: float = 0.0
+    turbulence: str | None = None
+
+
+@dataclass(frozen=True)
 class MissionOptions:
     """The dynamic mission of the thesis (Chapter 2.2), flown by ``cosim fly``.
 
@@ -341,6 +352,7 @@ class Scenario:
     origin: Origin = field(default_factory=Origin)
     planner: PlannerOptions = field(default_factory=PlannerOptions)
     mission: MissionOptions = field(default_factory=MissionOptions)
+    wind: WindSpec | None = None
     base_m: Vec2 | None = None
     source: Path | None = field(default=None, compare=False)
     #: Absolute path of the aircraft folder (``aircraft/<name>``), resolved at load time.

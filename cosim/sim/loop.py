@@ -19,9 +19,11 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from typing import Protocol
 
 from cosim.flight.envelope import load_envelope
+from cosim.flight.wind import Wind
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import FlightDiverged, Vehicle
 from cosim.errors import NoPlanError
@@ -88,12 +90,12 @@ class CoSimulation:
     def _launch(self, plan: Plan) -> None:
         sc, opt = self.scenario, self.options
         envelope = load_envelope(sc.aircraft_dir)
-        for u in sc.uavs:
+        for i, u in enumerate(sc.uavs):
             # The aircraft flies at its cruise speed whatever the scenario's initial speed
             # (the thesis's UAVs fly at constant speed); the initial velocity gives the course.
             vehicle = Vehicle(sc.aircraft_dir, origin=sc.origin, position_m=u.position_m,
                               altitude_m=sc.altitude_m, course_rad=u.course_rad,
-                              airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=opt.wind,
+                              airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(i),
                               envelope=envelope, gains=opt.gains)
             env = vehicle.envelope
             up = plan.uavs.get(u.id)
@@ -119,6 +121,18 @@ class CoSimulation:
             longest = max((a.paths[0][1].length_m for a in self.agents.values()), default=0.0)
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
             self._time_limit_s = 2.0 * longest / cruise + 30.0
+
+    def _wind(self, index: int) -> Wind | None:
+        """The run's wind (``--wind`` over the scenario's), with its own turbulence seed per
+        aircraft so that they do not fly through the same gusts."""
+        wind = self.options.wind
+        spec = self.scenario.wind
+        if wind is None and spec is not None:
+            wind = Wind(east_mps=spec.east_mps, north_mps=spec.north_mps, down_mps=spec.down_mps,
+                        turbulence=spec.turbulence)
+        if wind is not None and wind.turbulence_w20_mps > 0 and wind.seed is None:
+            wind = replace(wind, seed=self.options.seed * 1009 + index + 1)
+        return wind
 
     # -- the loop --------------------------------------------------------------------------
     def run(self) -> FlightResult:

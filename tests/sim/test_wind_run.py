@@ -1,0 +1,56 @@
+"""Wind from the scenario or the options, and turbulence that a seed reproduces."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from cosim.flight.wind import Wind
+from cosim.record.writer import NullRecorder
+from cosim.scenario import WindSpec, load_scenario
+from cosim.sim.loop import CoSimulation
+from cosim.sim.options import FlyOptions
+
+pytestmark = pytest.mark.slow
+
+
+def flight(sc, **kw):
+    return CoSimulation(sc, "decoupled", options=FlyOptions(nfz_policy="fly-through", **kw),
+                        recorder=NullRecorder()).run()
+
+
+@pytest.fixture(scope="module")
+def s4(request):
+    return load_scenario(request.config.rootpath / "scenarios" / "s4.yaml")
+
+
+def test_scenario_wind_changes_the_flight_and_options_override_it(s4):
+    calm = flight(s4)
+    windy_sc = replace(s4, wind=WindSpec(east_mps=0.0, north_mps=-3.0))
+    windy = flight(windy_sc)
+    assert windy.uavs["uav1"].track.data.shape != calm.uavs["uav1"].track.data.shape or \
+        (windy.uavs["uav1"].track.data != calm.uavs["uav1"].track.data).any()
+    # Groundspeed into a 3 m/s headwind component is lower: the flight north takes longer.
+    assert windy.uavs["uav2"].metrics.flight_s > calm.uavs["uav2"].metrics.flight_s
+    overridden = flight(windy_sc, wind=Wind())
+    assert (overridden.uavs["uav1"].track.data == calm.uavs["uav1"].track.data).all()
+
+
+def test_turbulence_is_reproducible_by_seed(s4):
+    sc = replace(s4, wind=WindSpec(turbulence="light"))
+    a, b, c = flight(sc, seed=1), flight(sc, seed=1), flight(sc, seed=2)
+    assert (a.uavs["uav1"].track.data == b.uavs["uav1"].track.data).all()
+    assert (a.uavs["uav1"].track.data.shape != c.uavs["uav1"].track.data.shape
+            or (a.uavs["uav1"].track.data != c.uavs["uav1"].track.data).any())
+    calm = flight(s4, seed=1)
+    assert (a.uavs["uav1"].track.data.shape != calm.uavs["uav1"].track.data.shape
+            or (a.uavs["uav1"].track.data != calm.uavs["uav1"].track.data).any())
+
+
+def test_each_aircraft_gets_its_own_gusts(s4):
+    sim = CoSimulation(replace(s4, wind=WindSpec(turbulence="moderate")), "decoupled",
+                       options=FlyOptions(seed=5), recorder=NullRecorder())
+    seeds = {sim._wind(i).seed for i in range(3)}
+    assert len(seeds) == 3 and None not in seeds
+    assert CoSimulation(s4, "decoupled", options=FlyOptions(seed=5), recorder=NullRecorder())._wind(0) is None
