@@ -21,6 +21,21 @@ growing cross-track error. In gentle turns it is ``rate * T``. Set ``lead_s = T`
 (``0`` gives the plain vector fields). The cap keeps it sane round corners tighter than
 the aircraft can turn.
 
+The autopilot changes its bank command at no more than ``p`` (200 deg/s for the mav85):
+rolling out of the bank limit takes 0.37 s, in which the course turns on by 15 deg. A
+capture from a release 30-50 deg off the first leg rolls to the limit, and a course loop
+that starts to roll out only when its error has shrunk overshoots the line by about as
+much as the aircraft first deviated. So the follower estimates the bank ``phi`` from the
+course rate and takes off its command the course still to be turned while rolling back to
+the path's bank ``phi_p`` (the lead's) at the rate limit::
+
+    chi_c -= g / (V_g * p) * sign(phi - phi_p) * (L(phi) - L(phi_p) - tan(phi_p) * (phi - phi_p)),
+    L(phi) = -ln(cos(phi))
+
+zero on the path, quadratic in the excess bank (negligible in gentle corrections), 15 deg
+out of 74 deg. When homing on the end point (below) it is left out: the bearing to a
+point swings into the turn as the aircraft closes, which a late roll-out matches.
+
 Everything works on the *ground* track: the aircraft's measured course (``atan2(v_east,
 v_north)``) and groundspeed. That is the wind-aware form: commands are ground courses (the
 autopilot closes its loop on ground course, not heading), and the turn's bank follows from
@@ -357,6 +372,12 @@ class PathFollower:
     bank_limit_rad : float
         The autopilot's bank limit, radians, for the copy's anti-windup (the autopilot
         stops integrating while its bank command is on the limit).
+    bank_rate_rps : float
+        The autopilot's bank-command rate limit, rad/s, for the roll-out anticipation
+        (0 turns it off). The bank is estimated from the measured course rate; the course
+        the aircraft will still turn while it rolls back to the path's bank at this rate
+        is taken off the command, so that a capture ends on the field's course instead of
+        overshooting it.
 
     Raises
     ------

@@ -18,7 +18,7 @@ import pytest
 from shapely.geometry import LineString, Point
 
 from cosim.flight.guidance import (GuidanceCommand, Orbit, OrbitFollower, PathFollower,
-                                   wrap_pi)
+                                   _rollout_course_rad, wrap_pi)
 from cosim.flight.path_manager import GuidanceIssue, manage
 from cosim.planners.path import Arc, Line, Path
 from kinematic import (GAINS, KinematicUav, fly,  # this folder is on sys.path (no __init__.py)
@@ -116,6 +116,38 @@ def test_arc_courses_follow_the_turn_direction():
     c = _follower(right, lead_s=0.0).update(0.0, 0.0, 11.0, math.pi / 2, V_MPS)
     assert c.xtrack_m == pytest.approx(-1.0)  # outside a right turn is left of the path
     assert c.course_cmd_rad > math.pi / 2     # so steer right, towards the circle
+
+
+@pytest.mark.parametrize("bank_deg, path_bank_deg", [(74.0, 0.0), (-74.0, 0.0), (30.0, 0.0),
+                                                    (70.0, 70.0), (10.0, 70.0), (-40.0, 25.0)])
+def test_rollout_course_is_the_course_turned_while_rolling_at_the_rate_limit(bank_deg,
+                                                                            path_bank_deg):
+    """The roll-out anticipation's course, against a step-by-step roll at 200 deg/s from the
+    bank to the path's bank, less the path's own turn meanwhile (15.5 deg out of 74 deg)."""
+    p, vg = math.radians(200.0), V_MPS
+    b, r = math.radians(bank_deg), math.radians(path_bank_deg)
+    n = 20000
+    dt = abs(b - r) / p / n
+    turned = sum(9.80665 / vg * (math.tan(b + (r - b) * (k + 0.5) / n) - math.tan(r)) * dt
+                 for k in range(n))
+    got = _rollout_course_rad(b, r, vg, p)
+    assert got == pytest.approx(turned, rel=1e-4, abs=1e-9)
+    if bank_deg == 74.0:
+        assert math.degrees(got) == pytest.approx(15.5, abs=0.1)
+
+
+def test_no_rollout_anticipation_without_a_rate_limit():
+    """``bank_rate_rps = 0`` is the plain follower (nothing taken off the command)."""
+    line = Path.polyline([(0, 0), (0, 50)])
+    plain, anticipating = _follower(line, bank_rate_rps=0.0), _follower(line)
+    # Turning hard right at 2.5 rad/s (a 74 deg bank): only the anticipating one rolls out.
+    for f in (plain, anticipating):
+        f.update(0.0, 1.0, 5.0, 0.3, V_MPS)
+    c_plain = plain.update(0.025, 1.0, 5.3, 0.3 + 2.5 * 0.025, V_MPS).course_cmd_rad
+    c_ant = anticipating.update(0.025, 1.0, 5.3, 0.3 + 2.5 * 0.025, V_MPS).course_cmd_rad
+    assert c_ant < c_plain - math.radians(10.0)
+    with pytest.raises(ValueError):
+        _follower(line, bank_rate_rps=-1.0)
 
 
 def test_unknown_keywords_are_rejected():

@@ -18,8 +18,8 @@ from shapely.geometry import LineString, Point
 
 from cosim.flight.autopilot import load_gains
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import (BANK_LIMIT_RAD, COURSE_KI_RATIO_PER_S, LEAD_S,
-                                   PathFollower, autopilot_gains)
+from cosim.flight.guidance import (BANK_LIMIT_RAD, BANK_RATE_RPS, COURSE_KI_RATIO_PER_S,
+                                   LEAD_S, PathFollower, autopilot_gains)
 from cosim.flight.path_manager import manage, managed_path
 from cosim.flight.vehicle import Vehicle
 from cosim.flight.wind import Wind
@@ -53,7 +53,7 @@ def _filleted(path: Path, radius_m: float = R_M) -> Path:
 
 def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
          t_max_s: float = 60.0, origin: Origin = ORIGIN, aircraft_dir=AIRCRAFT_DIR,
-         speeds_mps=None, wind: Wind | None = None):
+         speeds_mps=None, wind: Wind | None = None, **follower_kw):
     """Fly ``path`` from ``start_m`` as the co-simulation does (default gains, the
     envelope's minimum turn radius); returns the follower and the track
     (t, x, y, altitude, course)."""
@@ -61,7 +61,8 @@ def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *,
                 course_rad=course_rad, airspeed_mps=V_MPS, wind=wind)
     try:
         f = PathFollower(path, airspeed_mps=V_MPS,
-                         min_turn_radius_m=v.envelope.min_turn_radius_m, speeds_mps=speeds_mps)
+                         min_turn_radius_m=v.envelope.min_turn_radius_m, speeds_mps=speeds_mps,
+                         **follower_kw)
         n = round(1.0 / (v.dt_s * GUIDANCE_HZ))
         track = []
         while True:
@@ -84,6 +85,10 @@ def test_default_gains_match_the_mav85_autopilot():
     assert matched["lead_s"] == pytest.approx(LEAD_S, rel=0.03)
     assert matched["course_ki_ratio_per_s"] == pytest.approx(COURSE_KI_RATIO_PER_S, rel=0.03)
     assert BANK_LIMIT_RAD == pytest.approx(env.bank_limit_rad, abs=math.radians(0.5))
+    # The roll-out anticipation assumes the autopilot's bank-rate limit.
+    assert BANK_RATE_RPS == pytest.approx(g.bank_rate_rps, rel=0.01)
+    assert autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps,
+                           g.bank_rate_rps)["bank_rate_rps"] == g.bank_rate_rps
 
 
 @pytest.mark.parametrize("path", [_filleted(SQUARE), _filleted(EIGHT), _filleted(SQUARE, 9.5)],
@@ -144,6 +149,33 @@ def test_loiter_after_the_square(direction):
     assert f.issues == ()
     # Measured: 0.83 m (left) and 0.59 m (right) rolling in, 0.3-0.6 m once settled.
     assert max(abs(r - orbit.radius_m) for _, r in radii) < 1.0
+
+
+@pytest.mark.parametrize("side", [1, -1], ids=["left-of-line", "right-of-line"])
+@pytest.mark.parametrize("off_deg", [20.0, 33.0, 48.0, 60.0])
+def test_capture_from_a_release_off_the_line_is_damped(off_deg, side):
+    """Released at the start of a line but ``off_deg`` off its course (the thesis's first
+    legs ignore the initial heading: 13-52 deg on s1-s5), the aircraft first deviates to
+    that side, unavoidably; rolling out early enough for the autopilot's 200 deg/s bank-rate
+    limit, it then crosses over to the other side by less than 0.4 of that. Measured: 0.26-0.36
+    of it (0.7 m after 2.3 m at 33 deg; the small offsets are the line field's own damping).
+    Without the roll-out anticipation it was up to 0.87 (2.0 m after 2.3 m at 33 deg), which
+    is what took the s2 and s5 flights into the zone."""
+    line = Path.polyline([(0.0, 0.0), (60.0, 0.0)])  # due east
+    course = math.pi / 2 - side * math.radians(off_deg)  # side 1: heading left (north) of it
+
+    def excursions(**follower_kw) -> tuple[float, float]:
+        f, track = _fly(line, (0.0, 0.0), course, t_max_s=10.0, **follower_kw)
+        assert f.done and f.issues == ()
+        offsets = [side * y for _, _, y, *_ in track]
+        return max(offsets), -min(offsets)
+
+    first_m, over_m = excursions()
+    assert over_m < 0.4 * first_m, f"{over_m:.2f} m back over after {first_m:.2f} m"
+    if off_deg in (33.0, 48.0):
+        # The anticipation is what damps it: the plain follower overshoots more.
+        _, plain_over_m = excursions(bank_rate_rps=0.0)
+        assert plain_over_m > over_m + 0.2
 
 
 def test_s4_decoupled_plan_passes_both_targets_within_2_m(scenarios_dir):
