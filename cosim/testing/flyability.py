@@ -227,10 +227,10 @@ def golden_failures(r: CaseResult) -> list[str]:
     """What moved beyond tolerance against the golden file, with the new pre-flight issues."""
     c = r.case
     if r.golden is None:
-        return [f"{c.id}: no golden file {c.golden_path}; write it with: {c.regenerate}"]
+        return [f"{c.id}: no golden file {_shown(c.golden_path)}; write it with: {c.regenerate}"]
     if not r.moved:
         return []
-    out = [format_table(f"{c.id} against {c.golden_path}", list(r.rows), only_failures=True)]
+    out = [format_table(f"{c.id} against {_shown(c.golden_path)}", list(r.rows), only_failures=True)]
     # A count that grew means new issues: list them, with where, for the UAVs and checks that grew.
     grew = {m.name for m in r.moved if m.name.startswith("preflight.")
             and (not isinstance(m.golden, int) or not isinstance(m.now, int) or m.now > m.golden)}
@@ -252,3 +252,11 @@ def update_golden(r: CaseResult) -> bool:
     c = r.case
     return write_golden(c.golden_path, merge_for_update(r.golden, r.values), scenario=c.scenario_path.stem,
                         planner=c.planner, regenerate=c.regenerate, note=c.override.why if c.override else "")
+
+
+def _shown(path: Path) -> str:
+    """A path as the user typed it: relative to the working folder when inside it."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)

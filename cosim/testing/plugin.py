@@ -17,14 +17,15 @@ from the package: ``python -m pytest --pyargs cosim.testing.suite --scenarios DI
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
 
-from cosim.errors import NoPlanError
-from cosim.scenario.aircraft_path import REPO_ROOT
-from cosim.testing.flyability import (OVERRIDES_FILE, PLANNERS, Case, CaseResult, golden_failures, hard_failures,
-                                      load_overrides, run_case, update_golden)
-from cosim.testing.golden import REGENERATE
+if TYPE_CHECKING:
+    from cosim.testing.flyability import Case, CaseResult
+
+# The flight stack (JSBSim, planners) is imported only when a flyability test is collected:
+# the plugin is loaded by every pytest run in an environment where cosim is installed.
 
 _WRITTEN = pytest.StashKey[list]()
 
@@ -56,6 +57,9 @@ def scenarios_dir(config: pytest.Config) -> Path | None:
 
 def flyability_cases(config: pytest.Config, default_golden_dir: Path | None) -> list[Case]:
     """Every (scenario file, planner) of the suite, with its golden file and override."""
+    from cosim.scenario.aircraft_path import REPO_ROOT
+    from cosim.testing.flyability import OVERRIDES_FILE, PLANNERS, Case, load_overrides
+
     user_dir = scenarios_dir(config)
     sdir = user_dir if user_dir is not None else REPO_ROOT / "scenarios"
     if config.getoption("--golden"):
@@ -78,6 +82,8 @@ def flyability_cases(config: pytest.Config, default_golden_dir: Path | None) -> 
 
 def _regenerate_command(config: pytest.Config) -> str:
     """The command that regenerates the golden files of this run's suite."""
+    from cosim.testing.golden import REGENERATE
+
     if not config.getoption("--scenarios") and not config.getoption("--golden"):
         return REGENERATE
     args = ["python -m pytest"]
@@ -116,6 +122,8 @@ class FlyabilityCase:
 
     def run(self) -> CaseResult:
         """Plan, check, fly and compare (see :func:`cosim.testing.flyability.run_case`)."""
+        from cosim.testing.flyability import run_case
+
         return run_case(self.case)
 
     def verify(self) -> CaseResult:
@@ -124,6 +132,9 @@ class FlyabilityCase:
         Hard failures (a decoupled plan with a pre-flight issue, a diverged aircraft) fail
         even with ``--update-golden``: a golden file cannot bless them.
         """
+        from cosim.errors import NoPlanError
+        from cosim.testing.flyability import golden_failures, hard_failures, update_golden
+
         o = self.case.override
         try:
             r = self.run()

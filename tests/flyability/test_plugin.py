@@ -27,7 +27,8 @@ def test_scenarios_dir_golden_files_written_then_compared(tmp_path: Path, scenar
     first = _pytest(tmp_path, "--scenarios", str(mine))
     assert first.returncode == 1, first.stdout
     assert "2 failed" in first.stdout
-    assert f"no golden file {mine / 'golden' / 's4-decoupled.json'}" in first.stdout
+    # Paths are shown relative to the working folder.
+    assert f"no golden file {Path('mine', 'golden', 's4-decoupled.json')}" in first.stdout
     assert f"python -m pytest --scenarios {mine} --update-golden" in first.stdout
 
     update = _pytest(tmp_path, "--scenarios", str(mine), "--update-golden")
