@@ -144,11 +144,8 @@ class Vehicle:
                 / g.elevator_max_rad)
         fdm.set("throttle_cmd", _trim_throttle(g, airspeed_mps))
         fdm.freeze(True)
-        for _ in range(SETTLE_STEPS):
+        for _ in range(SETTLE_STEPS - 1):
             fdm.run()
-        fdm.freeze(False)
-
-        self._t0 = fdm.get("t_s")
         self._course_cmd = fdm.raw_node("ap/course-cmd-rad").set_raw
         self._speed_cmd = fdm.raw_node("ap/airspeed-cmd-mps").set_raw
         self._h_cmd = fdm.raw_node("ap/h-cmd-m").set_raw
@@ -156,6 +153,13 @@ class Vehicle:
         self._speed_cmd(airspeed_mps)
         self._h_cmd(h_sl)
         fdm.set_property("ap/enabled", 1.0)
+        # One frame with the autopilot engaged on the current state while still frozen:
+        # JSBSim's actuators take their first input as their output, so engaging on the first
+        # real command would let the bank jump past its rate limit at release.
+        fdm.run()
+        fdm.freeze(False)
+
+        self._t0 = fdm.get("t_s")
         self._run = fdm.fdm.run
         n = fdm.node
         self._t = n("t_s").get_raw
