@@ -27,8 +27,10 @@ def s4_case(scenarios_dir: Path) -> Case:
     return Case(scenarios_dir / "s4.yaml", "decoupled", GOLDEN_DIR)
 
 
-def test_design_gains_match_the_golden_file(s4_case: Case) -> None:
+def test_design_gains_match_the_golden_file(s4_case: Case, request: pytest.FixtureRequest) -> None:
     # The control for the two tests below: the unmodified plan and autopilot pass.
+    if request.config.getoption("--update-golden"):
+        pytest.skip("the golden files are being rewritten in this run")
     r = run_case(s4_case)
     assert hard_failures(r) == []
     assert golden_failures(r) == []
