@@ -21,6 +21,14 @@ growing cross-track error. In gentle turns it is ``rate * T``. Set ``lead_s = T`
 (``0`` gives the plain vector fields). The cap keeps it sane round corners tighter than
 the aircraft can turn.
 
+The same loop lags the field itself: closing on the path, the pull term turns the field's
+course at ``(d pull / d e) * e_dot`` (``e_dot = V_g * sin(chi - chi_q)`` for a line), up to
+2.9 rad/s at the line gains below, faster than the 1.6 rad/s course loop. A fraction
+``field_lead`` of that rate is added to the lead's ``rate`` (before the cap), so the
+aircraft starts to straighten out as the field does instead of crossing the line still
+turning in. Only a fraction, because ``e_dot`` is measured: all of it would cancel the
+field's damping.
+
 The autopilot changes its bank command at no more than ``p`` (200 deg/s for the mav85):
 rolling out of the bank limit takes 0.37 s, in which the course turns on by 15 deg. A
 capture from a release 30-50 deg off the first leg rolls to the limit, and a course loop
@@ -105,6 +113,17 @@ PREVIEW_WINDOW_S = 0.3
 #: On s4 (first legs 52 deg off the initial course, 15 m long) it takes the misses from
 #: 0.8 and 1.9 m to 0.5 and 0.1 m.
 HOME_S = 1.2
+#: Fraction of the field's own turn rate that the lead covers (dimensionless; 0 is B&M's
+#: plain field). Closing on a line at the stiff K_PATH_PER_M, the pull term turns the field
+#: at up to V * k_path * chi_inf * 2/pi = 2.9 rad/s, faster than the 1.6 rad/s course loop
+#: follows, so the aircraft crosses the line still turning in. Measured in JSBSim with the
+#: bank-rate limit holding from release (20-60 deg off a line): the crossing after the first
+#: excursion falls from 0.22-0.35 of it to 0.08-0.24 at 0.3; the figure eight's worst
+#: cross-track from 0.80 to 0.70 m, the loiter roll-in from 1.12 to 0.63 m. Above about 0.4
+#: the small (20 deg) captures ring (0.52 of the excursion back over at 0.5, 1.44 at 1.0):
+#: the cross-track rate it uses is the measured one, so leading all of it cancels the
+#: field's damping.
+FIELD_LEAD = 0.3
 #: Sweep of the loiter circle, rad: a million turns, which is to say until replaced.
 LOITER_SWEEP_RAD = 2.0e6 * math.pi
 #: Progress along the path below this in ``stall_s`` counts as none, metres.
@@ -372,6 +391,11 @@ class PathFollower:
     bank_limit_rad : float
         The autopilot's bank limit, radians, for the copy's anti-windup (the autopilot
         stops integrating while its bank command is on the limit).
+    field_lead : float
+        Fraction of the field's own turn rate (its pull term's slope times the measured
+        cross-track rate) added to the lead's course rate, dimensionless (0: B&M's plain
+        field). Not while homing on the end point, whose bearing is flown instead of the
+        line's field.
     bank_rate_rps : float
         The autopilot's bank-command rate limit, rad/s, for the roll-out anticipation
         (0 turns it off). The bank is estimated from the measured course rate; the course
@@ -397,7 +421,8 @@ class PathFollower:
                  miss_tol_m: float = MISS_TOL_M, home_s: float = HOME_S,
                  course_ki_ratio_per_s: float = COURSE_KI_RATIO_PER_S,
                  bank_limit_rad: float = BANK_LIMIT_RAD,
-                 bank_rate_rps: float = BANK_RATE_RPS) -> None:
+                 bank_rate_rps: float = BANK_RATE_RPS,
+                 field_lead: float = FIELD_LEAD) -> None:
         if bank_rate_rps < 0:
             raise ValueError(f"bank_rate_rps must be >= 0, got {bank_rate_rps!r}")
         self.bank_rate_rps = float(bank_rate_rps)
@@ -418,6 +443,9 @@ class PathFollower:
         self.k_path_per_m = float(k_path_per_m)
         self.k_orbit = float(k_orbit)
         self.lead_s = float(lead_s)
+        if not field_lead >= 0:
+            raise ValueError(f"field_lead must be >= 0, got {field_lead!r}")
+        self.field_lead = float(field_lead)
         if not preview_window_s > 0:
             raise ValueError(f"preview_window_s must be positive, got {preview_window_s!r}")
         self.preview_s = float(preview_s)
@@ -610,17 +638,14 @@ class PathFollower:
             # travel). The rate is capped at what a minimum-radius turn gives, because the
             # aircraft cannot turn faster, and an uncapped lead round a corner tighter than
             # that would point the field away from the path.
-            lead = 0.0
-            rate = 0.0
+            va = self._airspeed_at(seg, s_local)
+            cap = vg / self.min_turn_radius_m
+            path_rate = 0.0
             if self.lead_s > 0.0 and vg > 0.0:
                 half = 0.5 * self.preview_window_s
                 turn = self._turn_ahead(i, along + vg * (self.preview_s - half),
                                         along + vg * (self.preview_s + half))
-                rate = turn / (2.0 * half)
-                cap = vg / self.min_turn_radius_m
-                rate = max(-cap, min(cap, rate))
-                lead = _lead_rad(rate, vg, self._airspeed_at(seg, s_local), self.lead_s)
-            chi_c += lead
+                path_rate = turn / (2.0 * half)
             homing = False
             if (i == self._last_path and not seg.is_arc
                     and seg.length_m - along < vg * self.home_s):
@@ -628,12 +653,27 @@ class PathFollower:
                 # been captured (a first leg that ignores the initial heading, say) would be
                 # passed beside the target: steer straight at the end instead, unless it is
                 # behind. On the line the two commands agree, so the switch is seamless; the
-                # lead stays, for a loiter circle after the end.
+                # path's lead stays, for a loiter circle after the end.
                 ex, ey = seg.geometry.end_m
                 bearing = math.atan2(ex - x_m, ey - y_m)
                 if abs(wrap_pi(bearing - seg.course_rad)) < _HALF_PI:
-                    chi_c = bearing + lead
+                    chi_c = bearing
                     homing = True
+            rate = path_rate
+            if self.field_lead > 0.0 and self.lead_s > 0.0 and vg > 0.0 and not homing:
+                # Part of the field's own turn rate: closing on the path, the pull term
+                # turns the field's course at (d pull / d e) * e_dot, which a proportional
+                # loop follows only with a course error of that rate times its time
+                # constant, so it crosses the line still turning in and overshoots (a
+                # release 48 deg off a line crossed back over by 1.3 m). Leading a fraction of
+                # it (FIELD_LEAD) removes most of that lag; leading all of it cancels the
+                # field's damping (e_dot is measured) and rings. Not when homing: the
+                # line's field is then not what is flown.
+                rate += self.field_lead * self._field_rate_rps(seg, e, x_m, y_m, course_rad,
+                                                               vg)
+            rate = max(-cap, min(cap, rate))
+            if self.lead_s > 0.0 and vg > 0.0:
+                chi_c += _lead_rad(rate, vg, va, self.lead_s)
             if self.bank_rate_rps > 0.0 and vg > 0.0 and not homing:
                 # Roll-out anticipation: the autopilot can change the bank only at its rate
                 # limit, so the aircraft keeps turning while it rolls out of a bank steeper
@@ -737,6 +777,23 @@ class PathFollower:
             a_m = max(a_m, 0.0)
             i += 1
         return turn
+
+    def _field_rate_rps(self, seg: ManagedSegment, e_m: float, x_m: float, y_m: float,
+                        course_rad: float, vg_mps: float) -> float:
+        """The rate at which the field's pull term turns as the aircraft closes on the path,
+        rad/s (clockwise +): its slope in the cross-track times the cross-track rate."""
+        if seg.is_arc:
+            dx, dy = x_m - seg.x0_m, y_m - seg.y0_m
+            d = math.hypot(dx, dy)
+            if d <= 0.0:
+                return 0.0
+            e_dot = seg.direction * vg_mps * (dx * math.sin(course_rad)
+                                              + dy * math.cos(course_rad)) / d
+            k = self.k_orbit / seg.radius_m
+        else:
+            e_dot = vg_mps * math.sin(course_rad - seg.course_rad)
+            k = self.k_path_per_m
+        return -self.chi_inf_rad * (2.0 / math.pi) * k / (1.0 + (k * e_m) ** 2) * e_dot
 
     def _line_correction(self, e_m: float) -> float:
         return -self.chi_inf_rad * (2.0 / math.pi) * math.atan(self.k_path_per_m * e_m)

@@ -29,9 +29,12 @@ G_MPS2 = 9.80665
 #: whose autopilot also has a course integrator (compensated by default; this loop has
 #: none) and a roll-rate limit: they start turns earlier and pull harder towards lines
 #: (1.2 m here). A pure proportional loop does best with a short preview and a soft line
-#: field (0.2 m).
+#: field (0.2 m). The soft field converges at V * k_path * chi_inf * 2/pi = 0.72 rad/s,
+#: well inside the 1.6 1/s course loop, so there is little of its turn rate to lead: the
+#: field lead (``field_lead``, for the stiff JSBSim field) is off here, where it only
+#: delays the capture on the square (to 33.9 m, past the first fillet's start at 33.5 m).
 GAINS = {"preview_s": 0.05, "preview_window_s": 0.2, "k_path_per_m": 0.08, "k_orbit": 3.0,
-         "course_ki_ratio_per_s": 0.0}
+         "course_ki_ratio_per_s": 0.0, "field_lead": 0.0}
 
 
 @dataclass

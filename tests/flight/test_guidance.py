@@ -18,7 +18,7 @@ import pytest
 from shapely.geometry import LineString, Point
 
 from cosim.flight.guidance import (GuidanceCommand, Orbit, OrbitFollower, PathFollower,
-                                   _rollout_course_rad, wrap_pi)
+                                   _lead_rad, _orbit_correction, _rollout_course_rad, wrap_pi)
 from cosim.flight.path_manager import GuidanceIssue, manage
 from cosim.planners.path import Arc, Line, Path
 from kinematic import (GAINS, KinematicUav, fly,  # this folder is on sys.path (no __init__.py)
@@ -148,6 +148,67 @@ def test_no_rollout_anticipation_without_a_rate_limit():
     assert c_ant < c_plain - math.radians(10.0)
     with pytest.raises(ValueError):
         _follower(line, bank_rate_rps=-1.0)
+
+
+def test_field_lead_is_the_rate_of_the_fields_pull_along_the_motion():
+    """The field lead leads the pull term's rate of change as the aircraft moves: checked
+    against a finite difference of the pull along the velocity, on a line and an orbit."""
+    lead_s, vg = 0.62, V_MPS
+    # Plain kwargs: no integral copy, no roll-out term, no homing; only the lead differs.
+    kw = {"course_ki_ratio_per_s": 0.0, "bank_rate_rps": 0.0, "home_s": 0.0,
+          "lead_s": lead_s, "preview_s": 0.0, "preview_window_s": 0.01}
+    line = Path.polyline([(0, 0), (0, 200)])  # due north, straight: no curvature to lead
+    arc = Path((Arc((0.0, 0.0), 10.0, 0.0, 1.5 * math.pi),))  # left, from (10, 0) northwards
+    # (path, position, course): right of the line closing at 30 deg; outside the orbit
+    # closing on it.
+    cases = [(line, (2.0, 50.0), -math.radians(30.0)), (arc, (8.0, 12.0), math.radians(-80.0))]
+    for path, (x, y), chi in cases:
+        f0 = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=R_M, field_lead=0.0, **kw)
+        f1 = PathFollower(path, airspeed_mps=V_MPS, min_turn_radius_m=R_M, field_lead=1.0, **kw)
+        c0 = f0.update(0.0, x, y, chi, vg)
+        c1 = f1.update(0.0, x, y, chi, vg)
+        # The pull term at two points a short step apart along the ground velocity.
+        dt = 1e-4
+        x2, y2 = x + vg * math.sin(chi) * dt, y + vg * math.cos(chi) * dt
+        if path is line:
+            pull = [f0._line_correction(x), f0._line_correction(x2)]
+        else:
+            k = f0.k_orbit
+            pull = [_orbit_correction(math.hypot(px, py) - 10.0, 10.0, k, f0.chi_inf_rad)
+                    for px, py in ((x, y), (x2, y2))]
+        rate = (pull[1] - pull[0]) / dt
+        assert abs(rate) > 0.3  # closing fast: there is a rate to lead
+        # The lead is of the total rate (the orbit's own, left, plus the pull's), which is
+        # within the minimum-radius cap here; the lead is nonlinear in it.
+        path_rate = 0.0 if path is line else -vg / 10.0
+        assert abs(path_rate + rate) < vg / R_M
+        expected = (_lead_rad(path_rate + rate, vg, V_MPS, lead_s)
+                    - _lead_rad(path_rate, vg, V_MPS, lead_s))
+        assert wrap_pi(c1.course_cmd_rad - c0.course_cmd_rad) == pytest.approx(expected,
+                                                                               rel=1e-3)
+    with pytest.raises(ValueError):
+        PathFollower(line, airspeed_mps=V_MPS, min_turn_radius_m=R_M, field_lead=-0.1)
+
+
+@pytest.mark.parametrize("off_deg", [20.0, 33.0, 48.0, 60.0])
+def test_field_lead_damps_a_capture_with_the_stiff_default_field(off_deg):
+    """The JSBSim defaults' stiff line field (2.9 rad/s closing) on the kinematic aircraft's
+    1.6 1/s proportional loop (no integrator to compensate, no rate limit to anticipate):
+    released on a line ``off_deg`` off its course, the plain field crosses back over by
+    0.28-0.33 of the first excursion (measured), leading 0.3 of its turn rate by 0.12-0.13."""
+    line = Path.polyline([(0.0, 0.0), (60.0, 0.0)])  # due east
+
+    def ratio(field_lead: float) -> float:
+        f = PathFollower(line, airspeed_mps=V_MPS, min_turn_radius_m=R_M,
+                         course_ki_ratio_per_s=0.0, bank_rate_rps=0.0, field_lead=field_lead)
+        track, cmd = fly(f, KinematicUav(0.0, 0.0, math.pi / 2 - math.radians(off_deg)),
+                         t_max_s=10.0)
+        assert cmd.done
+        offsets = [p.y_m for p in track]
+        return -min(offsets) / max(offsets)
+
+    assert ratio(0.0) > 0.25
+    assert ratio(0.3) < 0.2
 
 
 def test_unknown_keywords_are_rejected():

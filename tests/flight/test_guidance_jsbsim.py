@@ -147,7 +147,9 @@ def test_loiter_after_the_square(direction):
     finally:
         v.close()
     assert f.issues == ()
-    # Measured: 0.83 m (left) and 0.59 m (right) rolling in, 0.3-0.6 m once settled.
+    # Measured (bank-rate limit holding from release, field lead 0.3): 0.63 m (left) and
+    # 0.34 m (right) rolling in, 0.26-0.36 m once settled; without the field lead the left
+    # roll-in was 1.12 m.
     assert max(abs(r - orbit.radius_m) for _, r in radii) < 1.0
 
 
@@ -156,11 +158,14 @@ def test_loiter_after_the_square(direction):
 def test_capture_from_a_release_off_the_line_is_damped(off_deg, side):
     """Released at the start of a line but ``off_deg`` off its course (the thesis's first
     legs ignore the initial heading: 13-52 deg on s1-s5), the aircraft first deviates to
-    that side, unavoidably; rolling out early enough for the autopilot's 200 deg/s bank-rate
-    limit, it then crosses over to the other side by less than 0.4 of that. Measured: 0.26-0.36
-    of it (0.7 m after 2.3 m at 33 deg; the small offsets are the line field's own damping).
-    Without the roll-out anticipation it was up to 0.87 (2.0 m after 2.3 m at 33 deg), which
-    is what took the s2 and s5 flights into the zone."""
+    that side, unavoidably (1.8-6.6 m: the bank-rate limit holds from release, so rolling in
+    to 74 deg takes 0.37 s); rolling out early enough for the autopilot's 200 deg/s bank-rate
+    limit, and leading part of the field's own turn rate, it then crosses over to the other
+    side by less than 0.4 of that. Measured: 0.08-0.24 of it (0.63 m after 3.27 m at 33 deg
+    left). Without the roll-out anticipation it crosses back 0.90-2.59 m at 33 and 48 deg
+    (0.60-1.96 m more); before the field lead, the anticipation alone made 48 deg right of
+    the line worse (1.31 m against 1.07 m), because rolling out early left the aircraft on
+    a steep field it then followed too late."""
     line = Path.polyline([(0.0, 0.0), (60.0, 0.0)])  # due east
     course = math.pi / 2 - side * math.radians(off_deg)  # side 1: heading left (north) of it
 
