@@ -34,8 +34,10 @@ threats:
   - {id: popup-sam, type: SA-7, position: [1600, 1000], range_m: 150, appears_s: 30}
 planner:
   decoupled: {min_turn_radius_m: 30}
+  # A node limit, not only a clock: the plan is then the same on every machine (a 10 s limit
+  # stopped the first solve at a load-dependent point).
   combined: {formulation: improved, time_steps: 12, dt_s: 15, mass_kg: 1.56, vmax_mps: 18,
-             vmin_mps: 12.5, fmax_n: 16.8, time_limit_s: 10}
+             vmin_mps: 12.5, fmax_n: 16.8, time_limit_s: 60, max_nodes: 500}
 mission:
   dynamic: true
   sensor_radius_m: 25

@@ -263,6 +263,9 @@ class CombinedOptions:
         (improved) Weight of the 1-norm path length that picks the shortest time-optimal path.
     warm_start : bool
         (improved) Start HiGHS from the decoupled plan.
+    max_nodes : int or None
+        Branch-and-bound node limit of each HiGHS solve. A plan stopped by it is the same on
+        every machine, while one stopped by ``time_limit_s`` depends on the machine's speed.
     """
 
     formulation: str = "thesis"
@@ -281,6 +284,7 @@ class CombinedOptions:
     threat_cost: float = 0.0
     tie_break: float = 1e-4
     warm_start: bool = True
+    max_nodes: int | None = None
 
 
 @dataclass(frozen=True)

@@ -105,7 +105,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
         raise NoPlanError("no known targets to plan for")
     precheck(pb, pb.visit_ub)
     milp = build(pb)
-    h = _solve.load(milp, time_limit_s=o.time_limit_s)
+    h = _solve.load(milp, time_limit_s=o.time_limit_s, max_nodes=o.max_nodes)
     build_s = time.perf_counter() - t0
 
     notes: list[str] = list(milp.info.get("notes", ()))

@@ -57,7 +57,7 @@ def _trajectory(pb: Problem, p: int, targets: list[int], steps: np.ndarray | Non
         lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
         lo[cols] = hi[cols] = want
         milp = dataclasses.replace(milp, col_lo=lo, col_hi=hi)
-    h = _solve.load(milp, time_limit_s=time_limit_s)
+    h = _solve.load(milp, time_limit_s=time_limit_s, max_nodes=pb.options.max_nodes)
     h.setOptionValue("mip_max_improving_sols", 1)  # any trajectory will do as a start
     sol = _solve.run(h)
     if sol.x is None:

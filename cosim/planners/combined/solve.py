@@ -97,10 +97,17 @@ def _ensure_pool(h: _HighsCore, threads: int) -> None:
             _pool_threads = threads
 
 
-def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS) -> _HighsCore:
-    """A HiGHS instance holding ``milp`` (one ``passModel`` call) with cosim's options."""
+def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS,
+         max_nodes: int | None = None) -> _HighsCore:
+    """A HiGHS instance holding ``milp`` (one ``passModel`` call) with cosim's options.
+
+    ``max_nodes`` bounds the branch-and-bound work (HiGHS ``mip_max_nodes``): unlike the
+    wall-clock ``time_limit_s`` it stops every run at the same point, on any machine.
+    """
     h = _HighsCore()
     h.setOptionValue("output_flag", False)
+    if max_nodes is not None:
+        h.setOptionValue("mip_max_nodes", int(max_nodes))
     h.setOptionValue("random_seed", RANDOM_SEED)
     h.setOptionValue("mip_rel_gap", MIP_REL_GAP)
     h.setOptionValue("time_limit", float(time_limit_s))

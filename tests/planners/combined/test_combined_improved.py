@@ -268,3 +268,19 @@ def test_completed_start_is_feasible_for_the_whole_model():
     # ... and as a MIP start HiGHS takes it.
     h = highs.load(milp, time_limit_s=20.0)
     assert highs.set_start(h, idx, val)
+
+
+def test_node_limit_is_accepted_and_reproducible():
+    """A node limit stops every run at the same point: the same plan twice."""
+    from dataclasses import replace as _replace
+
+    from cosim.planners import make_plan
+    from cosim.scenario import load_scenario
+    from cosim.scenario.aircraft_path import REPO_ROOT
+
+    sc = load_scenario(REPO_ROOT / "scenarios" / "s4.yaml")
+    sc = _replace(sc, planner=_replace(sc.planner, combined=_replace(
+        sc.planner.combined, formulation="improved", time_steps=8, dt_s=0.5, max_nodes=1)))
+    a, b = make_plan(sc, "combined"), make_plan(sc, "combined")
+    assert a.status in ("optimal", "feasible")
+    assert [u.waypoints_m.tolist() for u in a.uavs.values()] == [u.waypoints_m.tolist() for u in b.uavs.values()]
