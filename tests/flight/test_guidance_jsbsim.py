@@ -162,7 +162,7 @@ def test_capture_from_a_release_off_the_line_is_damped(off_deg, side):
     to 74 deg takes 0.37 s); rolling out early enough for the autopilot's 200 deg/s bank-rate
     limit, and leading part of the field's own turn rate, it then crosses over to the other
     side by less than 0.4 of that. Measured: 0.08-0.24 of it (0.63 m after 3.27 m at 33 deg
-    left). Without the roll-out anticipation it crosses back 0.90-2.59 m at 33 and 48 deg
+    left). Without the roll-out anticipation it crosses back 1.11-2.59 m at 33 and 48 deg
     (0.60-1.96 m more); before the field lead, the anticipation alone made 48 deg right of
     the line worse (1.31 m against 1.07 m), because rolling out early left the aircraft on
     a steep field it then followed too late."""
