@@ -46,20 +46,20 @@ def run_benchmarks(*, quick: bool = False, only: Sequence[str] | None = None) ->
 
 def _planner_ratio(dec: dict, comb: dict) -> dict:
     """The thesis found the decoupled planner 7.8x slower; the target reverses that (< 1/4)."""
+    import re
     import statistics
 
-    def med(r: dict, pred) -> float | None:  # noqa: ANN001
-        vals = [row["median_s"] for row in r["rows"] if pred(row)]
-        return statistics.median(vals) if vals else None
-
-    d = med(dec, lambda row: str(row.get("case", "")).startswith("s") and len(str(row["case"])) == 2)
-    c = med(comb, lambda row: row.get("formulation") == "thesis" and str(row.get("case", "")).startswith("s")
-            and len(str(row["case"])) == 2)
+    thesis = re.compile(r"^(thesis )?s[1-5]$")
+    d_times = [r["median_s"] for r in dec["rows"] if thesis.match(str(r.get("case", "")))]
+    c_times = [r["solve_s"] for r in comb["rows"]
+               if r.get("formulation") == "thesis" and thesis.match(str(r.get("case", ""))) and "solve_s" in r]
+    d = statistics.median(d_times) if d_times else None
+    c = statistics.median(c_times) if c_times else None
     ratio = d / c if d is not None and c else None
     return {"key": "planners", "name": "decoupled vs combined on s1-s5",
             "rows": [{"decoupled_median_s": d, "combined_median_s": c, "ratio": ratio}],
             "targets": [{"what": "decoupled / combined planning time on s1-s5", "value": ratio,
-                         "limit": 0.25, "ok": ratio is not None and ratio < 0.25}]}
+                         "limit": 0.25, "cmp": "<", "ok": ratio is not None and ratio < 0.25}]}
 
 
 def format_results(results: list[dict[str, Any]]) -> str:
