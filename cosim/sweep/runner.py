@@ -50,12 +50,29 @@ def _read_done(path: Path) -> dict[int, dict[str, Any]]:
     return done
 
 
+#: The worker's native thread-pool limits, kept alive for the life of the worker process.
+_LIMITS: Any = None
+
+
+def _one_native_thread() -> None:
+    """Worker initialiser: one BLAS/OpenMP thread per process.
+
+    The sweep's parallelism is across processes; each process's OpenBLAS would otherwise start
+    a thread per core and the workers would fight over the cores (measured: 2 workers no
+    faster than 1 on 2 cores).
+    """
+    global _LIMITS
+    from threadpoolctl import threadpool_limits
+
+    _LIMITS = threadpool_limits(limits=1)
+
+
 def _local(specs: list[RunSpec], workers: int) -> Iterator[dict[str, Any]]:
     if workers == 1:
         for s in specs:
             yield run_one(s)
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    with ProcessPoolExecutor(max_workers=workers, initializer=_one_native_thread) as pool:
         futures = [pool.submit(run_one, s) for s in specs]
         try:
             for f in as_completed(futures):
