@@ -66,21 +66,21 @@ def _corners(p: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, 
     with np.errstate(over="ignore"):
         half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0)
     want = radii * half_tan
-    # Share each leg between the tangent lengths of the corners at its two ends.
+    # Share each leg between the tangent lengths of the corners at its two ends: corner c
+    # ends leg c and starts leg c + 1; the first and last legs serve one corner each.
     n = len(theta)
-    allow = np.full(n, np.inf)
-    for k in range(len(L)):
-        left = k - 1 if k >= 1 else None      # corner at the segment's start
-        right = k if k <= n - 1 else None     # corner at the segment's end
-        if left is not None and right is not None:
-            tot = want[left] + want[right]
-            if tot > L[k]:
-                allow[left] = min(allow[left], L[k] * want[left] / tot)
-                allow[right] = min(allow[right], L[k] * want[right] / tot)
-        elif left is not None:
-            allow[left] = min(allow[left], L[k])
-        elif right is not None:
-            allow[right] = min(allow[right], L[k])
+    from_end = np.full(n, np.inf)     # limit from the leg the corner ends (leg c)
+    from_start = np.full(n, np.inf)   # limit from the leg the corner starts (leg c + 1)
+    from_end[0] = L[0]
+    from_start[n - 1] = L[n]
+    if n > 1:
+        k = np.arange(1, n)
+        tot = want[:-1] + want[1:]
+        over = tot > L[k]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            from_end[1:] = np.where(over, L[k] * want[1:] / tot, np.inf)
+            from_start[:-1] = np.where(over, L[k] * want[:-1] / tot, np.inf)
+    allow = np.minimum(from_end, from_start)
     d = np.minimum(want, allow)
     r = np.where(half_tan > 0, d / np.where(half_tan > 0, half_tan, 1.0), 0.0)
     return theta, side, d, r
@@ -130,9 +130,32 @@ def _arc_line(arc: Arc) -> shapely.LineString:
     return shapely.linestrings(arc.sample(min(0.25, max(arc.length_m / 4, 1e-3))))
 
 
+def _near_zone(arcs: list[Arc], obst: Obstacles) -> np.ndarray:
+    """Whether each arc can touch a true zone at all (a conservative test).
+
+    A sampled arc (points on the arc and chords between them) stays in the disc of its
+    circle, so an arc whose circle is clear of every zone's circle, and whose circle's
+    bounding box misses every polygon's bounding box, cannot enter a zone.
+    """
+    c = np.array([a.center_m for a in arcs], dtype=float).reshape(-1, 2)
+    r = np.array([a.radius_m for a in arcs], dtype=float)
+    slack = 1e-9 * (1.0 + r) + 1e-6
+    out = np.zeros(len(arcs), dtype=bool)
+    t = obst.true
+    if len(t.radii_m):
+        d = np.hypot(c[:, 0, None] - t.centres_m[:, 0], c[:, 1, None] - t.centres_m[:, 1])
+        out |= (d <= r[:, None] + t.radii_m + slack[:, None]).any(axis=1)
+    if len(t.polygons):
+        bb = t.polygon_bounds
+        lo, hi = c - (r + slack)[:, None], c + (r + slack)[:, None]
+        out |= ((lo[:, 0, None] <= bb[:, 2]) & (hi[:, 0, None] >= bb[:, 0])
+                & (lo[:, 1, None] <= bb[:, 3]) & (hi[:, 1, None] >= bb[:, 1])).any(axis=1)
+    return out
+
+
 def _arc_zone(arc: Arc | None, obst: Obstacles) -> int | None:
     """Index of a true zone the arc enters, or ``None``."""
-    if arc is None or obst.true.empty:
+    if arc is None or obst.true.empty or not _near_zone([arc], obst)[0]:
         return None
     _, zone = obst.true.hits(np.array([_arc_line(arc)], dtype=object))
     return int(zone[0]) if len(zone) else None
@@ -142,6 +165,11 @@ def _bad_arcs(arcs: list[Arc | None], obst: Obstacles) -> list[tuple[int, int]]:
     """(corner, zone) for every arc that enters a true zone, tested in one call."""
     idx = [j for j, a in enumerate(arcs) if a is not None]
     if not idx or obst.true.empty:
+        return []
+    # Only arcs near some zone are sampled and tested.
+    near = _near_zone([arcs[j] for j in idx], obst)  # type: ignore[misc]
+    idx = [j for j, ok in zip(idx, near) if ok]
+    if not idx:
         return []
     gi, zi = obst.true.hits(np.array([_arc_line(arcs[j]) for j in idx], dtype=object))  # type: ignore[arg-type]
     first: dict[int, int] = {}

@@ -61,6 +61,13 @@ class ZoneSet:
         return self._cache[key]
 
     @property
+    def polygon_bounds(self) -> np.ndarray:
+        """Bounding boxes of the polygons, shape (P, 4): xmin, ymin, xmax, ymax."""
+        if "bounds" not in self._cache:
+            self._cache["bounds"] = shapely.bounds(self.polygons).reshape(-1, 4)
+        return self._cache["bounds"]
+
+    @property
     def points(self) -> np.ndarray:
         """The circle centres as shapely points."""
         return self._cache["points"]
@@ -118,7 +125,18 @@ class ZoneSet:
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
         if len(a) == 0 or self.empty:
             return np.zeros(len(a), dtype=bool)
-        return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
+        if len(a) * len(self.radii_m) > DIRECT_PAIRS:
+            return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
+        # Few pairs: the circles in plain numpy (no shapely geometries to build), the
+        # polygons, if any, still with shapely.
+        radii = self._radii(len(a), radii_m)
+        out = np.zeros(len(a), dtype=bool)
+        if len(self.radii_m) and radii.max() > 0:
+            out = segments_within(a, b, self.centres_m, radii).any(axis=1)
+        if len(self.polygons):
+            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
+            out[gp] = True
+        return out
 
 
     def region_members(self, regions: np.ndarray, radii_m: np.ndarray | None = None) -> list:
@@ -191,6 +209,50 @@ class ZoneSet:
                 hit = shapely.intersects(self.polygons[mi], ln)
             out[seg[hit]] = True
         return out
+
+
+def segments_within(a_m: np.ndarray, b_m: np.ndarray, centres_m: np.ndarray,
+                    radii_m: np.ndarray) -> np.ndarray:
+    """Is circle ``c``'s centre within its radius of segment ``a_m[s]``-``b_m[s]``?
+
+    The same test as ``shapely.dwithin(line, centre, radius)`` (see :func:`within`).
+
+    Parameters
+    ----------
+    a_m, b_m : ndarray, shape (..., 2)
+        Segment ends, metres.
+    centres_m : ndarray, shape (C, 2)
+    radii_m : ndarray, broadcastable to shape (..., C)
+
+    Returns
+    -------
+    ndarray of bool, shape (..., C)
+    """
+    return within(a_m[..., 0, None], a_m[..., 1, None], b_m[..., 0, None], b_m[..., 1, None],
+                  centres_m[:, 0], centres_m[:, 1], radii_m)
+
+
+def within(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: np.ndarray,
+           py: np.ndarray, radius: np.ndarray) -> np.ndarray:
+    """Is point ``p`` within ``radius`` of segment ``a``-``b`` (all broadcast together)?
+
+    The test of ``shapely.dwithin`` (distance <= radius) with GEOS's point-to-segment
+    distance (``Distance::pointToSegment``) evaluated in the same order, so that a borderline
+    case comes out as in the shapely test it replaces.
+    """
+    dx, dy = bx - ax, by - ay
+    len2 = dx * dx + dy * dy
+    safe = np.where(len2 > 0, len2, 1.0)
+    r = ((px - ax) * dx + (py - ay) * dy) / safe
+    s = ((ay - py) * dx - (ax - px) * dy) / safe
+    inner = np.abs(s) * np.sqrt(len2)
+    ex, ey = px - ax, py - ay
+    da = np.sqrt(ex * ex + ey * ey)
+    ex, ey = px - bx, py - by
+    db = np.sqrt(ex * ex + ey * ey)
+    # A zero-length segment is its point; otherwise GEOS's three cases by the projection.
+    d = np.where((len2 == 0) | (r <= 0.0), da, np.where(r >= 1.0, db, inner))
+    return d <= radius
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:

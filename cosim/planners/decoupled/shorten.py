@@ -74,7 +74,6 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     # Every line of sight joins two of a path's points: only obstacles touching their convex
     # hull can block it.
     lens = np.array([len(p) for p in pts_l], dtype=int)
-    hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
     radii = np.array([obst.los_radii(r) for r in ranges_l], dtype=float).reshape(m, -1)
     pts = np.vstack(pts_l)
     base = np.concatenate([[0], np.cumsum(lens)[:-1]])
@@ -86,8 +85,13 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     active = lens >= 2
     moves_c, moves_p = [np.zeros(m, dtype=int) + np.arange(m)], [np.zeros(m, dtype=int)]
     # The regions' obstacles are found once, unless the problem is small enough to test all.
-    members = (obst.los.region_members(hulls, radii)
-               if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS else None)
+    # A round tests at most LOS_CHUNK * m segments, so below that size blocked_grouped tests
+    # them directly and never looks at the regions: the hulls are then not built at all.
+    if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS:
+        hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
+        members = obst.los.region_members(hulls, radii)
+    else:
+        hulls, members = np.full(m, None, dtype=object), None
     while active.any():
         idx = np.flatnonzero(active)
         lo = np.maximum(pos[idx] + 1, hi[idx] - LOS_CHUNK + 1)

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, within
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
@@ -24,8 +24,60 @@ PULL = np.linspace(0.0, 1.0, 7)
 FINE = len(PULL)
 
 
+#: Steps of the fine grid, as ``np.linspace(0, FINE - 1, FINE)`` would make them.
+_FINE_STEPS = np.arange(FINE, dtype=float)
+
+
+def fine_grid(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``np.linspace(lo, hi, FINE, axis=1)`` without its per-call overhead.
+
+    The same arithmetic as numpy's (``start + arange * step``, the last point set to
+    ``stop``), so the fractions, and with them the tightened paths, are bit-identical.
+
+    Parameters
+    ----------
+    lo, hi : ndarray, shape (m,)
+        First and last fraction of each row.
+
+    Returns
+    -------
+    ndarray, shape (m, FINE)
+    """
+    step = (hi - lo) / (FINE - 1)
+    out = _FINE_STEPS[None, :] * step[:, None] + lo[:, None]
+    out[:, -1] = hi
+    return out
+
+
+def near_circles(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray,
+                 b: np.ndarray) -> np.ndarray:
+    """Which line-of-sight circles may block a move of each corner (conservatively).
+
+    Every leg a move tries lies in the triangle ``a``-``v``-``b``, so a circle farther from
+    the triangle's bounding box than its radius cannot block any of them. The test is
+    slightly generous (a relative and absolute slack), so it never drops a circle that the
+    exact test would count.
+
+    Parameters
+    ----------
+    radii : ndarray, shape (m, C)
+    a, v, b : ndarray, shape (m, 2)
+
+    Returns
+    -------
+    ndarray of bool, shape (m, C)
+    """
+    lo = np.minimum(np.minimum(a, v), b)
+    hi = np.maximum(np.maximum(a, v), b)
+    c = obst.los.centres_m
+    gx = np.maximum(np.maximum(lo[:, 0:1] - c[:, 0], c[:, 0] - hi[:, 0:1]), 0.0)
+    gy = np.maximum(np.maximum(lo[:, 1:2] - c[:, 1], c[:, 1] - hi[:, 1:2]), 0.0)
+    return gx * gx + gy * gy <= (radii * (1.0 + 1e-9) + 1e-9) ** 2
+
+
 def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
-          f: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+          f: np.ndarray, near: np.ndarray | None = None
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The shortest clear move of each corner.
 
     Parameters
@@ -36,6 +88,9 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
         Previous point, corner, next point.
     f : ndarray, shape (m, n)
         Fractions to try per corner.
+    near : ndarray of bool, shape (m, C), optional
+        The only circles that can block each corner (see :func:`near_circles`); only given
+        when the line-of-sight set has no polygons, only used when the problem is small.
 
     Returns
     -------
@@ -46,27 +101,55 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     m, n = f.shape
     ab = b - a
     L2 = np.einsum("ij,ij->i", ab, ab)
-    t = np.clip(np.einsum("ij,ij->i", v - a, ab) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+    # minimum/maximum rather than np.clip: the same values, a fraction of its call overhead.
+    t = np.minimum(np.maximum(np.einsum("ij,ij->i", v - a, ab) / np.where(L2 > 0, L2, 1.0), 0.0), 1.0)
     w = a + t[:, None] * ab
     fc = f[:, :, None]
     A, B = a[:, None, :], b[:, None, :]
     slide_a = A + fc * (v - a)[:, None, :]
     slide_b = B + fc * (v - b)[:, None, :]
     pull = w[:, None, :] + fc * (v - w)[:, None, :]
-    An, Bn = np.broadcast_to(A, (m, n, 2)), np.broadcast_to(B, (m, n, 2))
-    starts = np.concatenate([slide_a, An, An, pull], axis=1).reshape(-1, 2)
-    ends = np.concatenate([Bn, slide_b, pull, Bn], axis=1).reshape(-1, 2)
-    if len(starts) * len(obst.los.radii_m) <= DIRECT_PAIRS:
+    # Filled in place: broadcasting a and b into the buffers is cheaper than broadcast_to and
+    # concatenate on these small arrays.
+    starts3 = np.empty((m, 4 * n, 2))
+    ends3 = np.empty((m, 4 * n, 2))
+    starts3[:, :n] = slide_a
+    starts3[:, n:3 * n] = A
+    starts3[:, 3 * n:] = pull
+    ends3[:, :n] = B
+    ends3[:, n:2 * n] = slide_b
+    ends3[:, 2 * n:3 * n] = pull
+    ends3[:, 3 * n:] = B
+    starts, ends = starts3.reshape(-1, 2), ends3.reshape(-1, 2)
+    if near is not None and len(starts) * len(obst.los.radii_m) <= DIRECT_PAIRS:
+        # Each corner's legs only against the circles near it: the others cannot block them.
+        hit = np.zeros((m, 4 * n), dtype=bool)
+        ci, cj = np.nonzero(near)
+        if len(ci):
+            c = obst.los.centres_m[cj]
+            h = within(starts3[ci, :, 0], starts3[ci, :, 1], ends3[ci, :, 0], ends3[ci, :, 1],
+                       c[:, 0, None], c[:, 1, None], radii[ci, cj][:, None])
+            # ci is sorted: OR the pairs of each corner together.
+            starts_row = np.empty(len(ci), dtype=bool)
+            starts_row[0] = True
+            np.not_equal(ci[1:], ci[:-1], out=starts_row[1:])
+            first = np.flatnonzero(starts_row)
+            hit[ci[first]] = np.logical_or.reduceat(h, first, axis=0)
+    elif len(starts) * len(obst.los.radii_m) <= DIRECT_PAIRS:
         hit = obst.los.blocked(starts, ends, np.repeat(radii, 4 * n, axis=0)).reshape(m, 4 * n)
     else:
         # Every tried leg lies in the triangle a-v-b: only obstacles touching it can block.
         hull = shapely.polygons(np.stack([a, v, b, a], axis=1))
         hit = obst.los.blocked_grouped(starts, ends, np.repeat(np.arange(m), 4 * n), hull,
                                        radii).reshape(m, 4 * n)
-    ok = np.concatenate([~hit[:, :n], ~hit[:, n:2 * n], ~(hit[:, 2 * n:3 * n] | hit[:, 3 * n:])], axis=1)
+    blocked = hit[:, :3 * n].copy()
+    blocked[:, 2 * n:] |= hit[:, 3 * n:]
     cand = np.concatenate([slide_a, slide_b, pull], axis=1)
-    length = np.linalg.norm(cand - A, axis=2) + np.linalg.norm(B - cand, axis=2)
-    length[~ok] = np.inf
+    # The same sums of squares as np.linalg.norm, without its overhead.
+    da, db = cand - A, B - cand
+    length = np.sqrt(da[..., 0] * da[..., 0] + da[..., 1] * da[..., 1]) + \
+        np.sqrt(db[..., 0] * db[..., 0] + db[..., 1] * db[..., 1])
+    length[blocked] = np.inf
     k = np.argmin(length, axis=1)
     rows = np.arange(m)
     return length[rows, k], k // n, k % n, cand[rows, k]
@@ -97,11 +180,15 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             b = np.array([ps[c][j + 1] for c in idx])
             old = np.linalg.norm(v - a, axis=1) + np.linalg.norm(b - v, axis=1)
             radii = radii_all[idx]
-            length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(idx), len(PULL))))
+            near = (near_circles(obst, radii, a, v, b)
+                    if not len(obst.los.polygons) and len(obst.los.radii_m) else None)
+            length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(idx), len(PULL))),
+                                           near)
             fine = np.flatnonzero((k > 0) & np.isfinite(length))
             if len(fine):
-                grid = np.linspace(PULL[k[fine] - 1], PULL[k[fine]], FINE, axis=1)
-                l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid)
+                grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
+                l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
+                                     None if near is None else near[fine])
                 better = l2 < length[fine]
                 length[fine[better]] = l2[better]
                 point[fine[better]] = p2[better]
@@ -119,6 +206,9 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             for r in np.flatnonzero(gone):
                 ps[idx[r]] = np.delete(ps[idx[r]], j, axis=0)
             j += 1
-        length = np.array([np.linalg.norm(np.diff(p, axis=0), axis=1).sum() for p in ps])
-        active &= gained >= np.maximum(tol_m, 1e-5 * length)
+        # Only the active paths' lengths matter (an inactive path stays inactive); the sums
+        # of squares are np.linalg.norm's, without its overhead.
+        for c in np.flatnonzero(active):
+            d = np.diff(ps[c], axis=0)
+            active[c] = gained[c] >= max(tol_m, 1e-5 * float(np.sqrt((d * d).sum(axis=1)).sum()))
     return ps
