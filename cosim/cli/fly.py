@@ -24,8 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--turbulence", choices=("light", "moderate", "severe"), help="add turbulence")
     p.add_argument("--nfz-policy", choices=("crash", "fly-through"), default="crash",
                    help="a UAV entering a true no-fly zone crashes (default) or flies on, measured")
-    p.add_argument("--after", choices=("stop", "loiter", "return"), default="stop",
-                   help="after the last target: stop (default), loiter, or return to base")
+    p.add_argument("--after", choices=("stop", "loiter", "return"),
+                   help="after the last target: stop, loiter, or return to base "
+                        "(default: the scenario's mission.after, else stop)")
     p.add_argument("--rate-hz", type=float, help="JSBSim step rate (default: the aircraft's)")
     p.add_argument("--pose-rate-hz", type=float, default=20.0, help="recorded pose rate (default 20)")
     p.add_argument("--time-limit", type=float, metavar="S", help="simulated-time limit, s")

@@ -51,6 +51,7 @@ _CHOICES = {
     "objective": ("min-sum", "min-max"),
     "threats_fire": ("once", "always"),
     "replan_planner": ("decoupled", "combined"),
+    "after": ("stop", "loiter", "return"),
     "state": ("unclassified", "classified"),
 }
 _PROBABILITIES = ("p_misidentify", "p_survive_attack")

@@ -323,6 +323,9 @@ class MissionOptions:
         Simulated-time limit of the whole mission, s.
     replan_planner : str or None
         Planner for the replans; ``None``: the one the run was started with.
+    after : str
+        What a UAV does after its last target in a static run: ``"stop"`` (the thesis's
+        comparison), ``"loiter"`` or ``"return"`` (to ``base``). ``cosim fly --after`` overrides it.
     """
 
     dynamic: bool = False
@@ -332,6 +335,7 @@ class MissionOptions:
     threats_fire: str = "once"
     time_limit_s: float = 600.0
     replan_planner: str | None = None
+    after: str = "stop"
 
 
 @dataclass(frozen=True)

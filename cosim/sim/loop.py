@@ -70,6 +70,8 @@ class CoSimulation:
         self.recorder = recorder
         self.plan: Plan | None = plan
         self.mission = make_mission(scenario, self.options.seed)
+        #: What a UAV does after its last target: the options', else the scenario's.
+        self._after = self.options.after or scenario.mission.after
         #: Every plan flown, with the time it was made (the first at t = 0, then the replans).
         self.plans: list[tuple[float, Plan]] = []
         self.agents: dict[str, UavAgent] = {}
@@ -105,7 +107,7 @@ class CoSimulation:
                                     **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps,
                                                       g.bank_rate_rps))
             agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
-            if opt.after == "loiter" and not self.mission.dynamic:
+            if self._after == "loiter" and not self.mission.dynamic:
                 agent.start_loiter()
             agent.paths.append((0.0, path))
             agent.targets = up.targets if up is not None else ()
@@ -224,9 +226,9 @@ class CoSimulation:
                 a.follow(t, self._home_path(a), (), phase="home", loiter=True)
                 if self.mission.has_work():
                     self.replan(t, f"{a.uav_id} finished its path")
-            elif opt.after == "stop":
+            elif self._after == "stop":
                 a.end("done", "", t)
-            elif opt.after == "loiter":
+            elif self._after == "loiter":
                 # The follower already carries on round the loiter circle (set at launch).
                 a.phase = "loiter"
                 a.loiter_until_s = t + opt.loiter_s

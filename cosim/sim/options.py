@@ -29,9 +29,10 @@ class FlyOptions:
     nfz_policy : str
         ``"crash"``: a UAV entering a true no-fly zone is lost (the thesis);
         ``"fly-through"``: it flies on and the incursion is only measured.
-    after : str
+    after : str or None
         After the last target: ``"stop"`` (the flight ends, the thesis's comparison),
-        ``"loiter"`` (orbit the last target for ``loiter_s``) or ``"return"`` (fly home).
+        ``"loiter"`` (orbit the last target for ``loiter_s``) or ``"return"`` (fly home);
+        ``None`` takes the scenario's ``mission.after``.
     loiter_s : float
         Loiter time after the last target with ``after="loiter"``, s.
     wind : Wind or None
@@ -48,7 +49,7 @@ class FlyOptions:
     pose_rate_hz: float = 20.0
     time_limit_s: float | None = None
     nfz_policy: str = "crash"
-    after: str = "stop"
+    after: str | None = None
     loiter_s: float = 10.0
     wind: Wind | None = None
     seed: int = 0
@@ -57,7 +58,7 @@ class FlyOptions:
     def __post_init__(self) -> None:
         if self.nfz_policy not in NFZ_POLICIES:
             raise ValueError(f"nfz_policy must be one of {NFZ_POLICIES}, got {self.nfz_policy!r}")
-        if self.after not in AFTER_CHOICES:
+        if self.after is not None and self.after not in AFTER_CHOICES:
             raise ValueError(f"after must be one of {AFTER_CHOICES}, got {self.after!r}")
         for name in ("guidance_hz", "pose_rate_hz"):
             if getattr(self, name) <= 0:

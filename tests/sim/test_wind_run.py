@@ -54,3 +54,21 @@ def test_each_aircraft_gets_its_own_gusts(s4):
     seeds = {sim._wind(i).seed for i in range(3)}
     assert len(seeds) == 3 and None not in seeds
     assert CoSimulation(s4, "decoupled", options=FlyOptions(seed=5), recorder=NullRecorder())._wind(0) is None
+
+
+@pytest.mark.parametrize("after", ["loiter", "return"])
+def test_scenario_says_what_follows_the_last_target(s4, after):
+    from cosim.scenario import MissionOptions
+
+    sc = replace(s4, mission=MissionOptions(after=after))
+    r = CoSimulation(sc, "decoupled", options=FlyOptions(nfz_policy="fly-through"), recorder=NullRecorder()).run()
+    stop = CoSimulation(s4, "decoupled", options=FlyOptions(nfz_policy="fly-through"), recorder=NullRecorder()).run()
+    for uid, u in r.uavs.items():
+        assert u.status == "done"
+        assert u.metrics.flown_m > stop.uavs[uid].metrics.flown_m + 10.0
+    kinds = [e.kind for e in r.events]
+    assert ("home" in kinds) == (after == "return")
+    # Options override the scenario.
+    o = CoSimulation(sc, "decoupled", options=FlyOptions(nfz_policy="fly-through", after="stop"),
+                     recorder=NullRecorder()).run()
+    assert o.uavs["uav1"].metrics.flown_m == pytest.approx(stop.uavs["uav1"].metrics.flown_m)
