@@ -22,7 +22,7 @@ import math
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, within
 from cosim.planners.path import Arc, Line, Path, Segment
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
@@ -153,11 +153,40 @@ def _near_zone(arcs: list[Arc], obst: Obstacles) -> np.ndarray:
     return out
 
 
+def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]:
+    """(arc index, zone index) pairs where a sampled arc touches a true zone.
+
+    As ``obst.true.hits`` on the arcs' sampled lines. When the true zones are circles only
+    and the problem is small (where ``hits`` tests every pair directly), the sampled lines'
+    segments are tested in numpy with GEOS's distance (:func:`within`); the pairs come in
+    the same order, arc by arc and circle by circle.
+    """
+    t = obst.true
+    if len(t.polygons) or not len(t.radii_m) or len(arcs) * len(t.radii_m) > DIRECT_PAIRS:
+        return t.hits(np.array([_arc_line(a) for a in arcs], dtype=object))
+    pts = [a.sample(min(0.25, max(a.length_m / 4, 1e-3))) for a in arcs]
+    n = np.array([len(q) - 1 for q in pts])
+    q = np.vstack(pts)
+    # Segment ends: every point but each arc's last, and every point but each arc's first.
+    last = np.cumsum(n + 1) - 1
+    keep = np.ones(len(q), dtype=bool)
+    keep[last] = False
+    a = q[keep]
+    keep[:] = True
+    keep[last - n] = False
+    b = q[keep]
+    h = within(a[:, 0, None], a[:, 1, None], b[:, 0, None], b[:, 1, None],
+               t.centres_m[:, 0], t.centres_m[:, 1], t.radii_m)
+    per_arc = np.logical_or.reduceat(h, np.cumsum(n) - n, axis=0)
+    gi, ci = np.nonzero(per_arc)
+    return gi, t.circle_owner[ci]
+
+
 def _arc_zone(arc: Arc | None, obst: Obstacles) -> int | None:
     """Index of a true zone the arc enters, or ``None``."""
     if arc is None or obst.true.empty or not _near_zone([arc], obst)[0]:
         return None
-    _, zone = obst.true.hits(np.array([_arc_line(arc)], dtype=object))
+    _, zone = _arc_hits([arc], obst)
     return int(zone[0]) if len(zone) else None
 
 
@@ -171,7 +200,7 @@ def _bad_arcs(arcs: list[Arc | None], obst: Obstacles) -> list[tuple[int, int]]:
     idx = [j for j, ok in zip(idx, near) if ok]
     if not idx:
         return []
-    gi, zi = obst.true.hits(np.array([_arc_line(arcs[j]) for j in idx], dtype=object))  # type: ignore[arg-type]
+    gi, zi = _arc_hits([arcs[j] for j in idx], obst)  # type: ignore[misc]
     first: dict[int, int] = {}
     for g, z in zip(gi, zi):
         first.setdefault(idx[int(g)], int(z))

@@ -24,6 +24,8 @@ PULL = np.linspace(0.0, 1.0, 7)
 FINE = len(PULL)
 
 
+#: Most (corner-circle pair x tried leg) tests done directly in numpy per call.
+NEAR_WORK = 4 * DIRECT_PAIRS
 #: Steps of the fine grid, as ``np.linspace(0, FINE - 1, FINE)`` would make them.
 _FINE_STEPS = np.arange(FINE, dtype=float)
 
@@ -75,10 +77,9 @@ def near_circles(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarra
     return gx * gx + gy * gy <= (radii * (1.0 + 1e-9) + 1e-9) ** 2
 
 
-def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
-          f: np.ndarray, near: np.ndarray | None = None
-          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The shortest clear move of each corner.
+def _moves(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
+           f: np.ndarray, near: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Every tried move of each corner: its new length of the two legs and its point.
 
     Parameters
     ----------
@@ -94,9 +95,11 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
 
     Returns
     -------
-    length, kind, index, point
-        Per corner: new length of the two legs (``inf``: no clear move), the move (0 slide
-        along a-v, 1 slide along v-b, 2 pull to the chord), the fraction's index and the point.
+    length : ndarray, shape (m, 3 n)
+        New length of the two legs (``inf``: blocked) of each move: slides along a-v, slides
+        along v-b, pulls to the chord, each over the fractions ``f``.
+    point : ndarray, shape (m, 3 n, 2)
+        The moved corner.
     """
     m, n = f.shape
     ab = b - a
@@ -121,7 +124,7 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     ends3[:, 2 * n:3 * n] = pull
     ends3[:, 3 * n:] = B
     starts, ends = starts3.reshape(-1, 2), ends3.reshape(-1, 2)
-    if near is not None and len(starts) * len(obst.los.radii_m) <= DIRECT_PAIRS:
+    if near is not None and int(near.sum()) * 4 * n <= NEAR_WORK:
         # Each corner's legs only against the circles near it: the others cannot block them.
         hit = np.zeros((m, 4 * n), dtype=bool)
         ci, cj = np.nonzero(near)
@@ -150,9 +153,68 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     length = np.sqrt(da[..., 0] * da[..., 0] + da[..., 1] * da[..., 1]) + \
         np.sqrt(db[..., 0] * db[..., 0] + db[..., 1] * db[..., 1])
     length[blocked] = np.inf
+    return length, cand
+
+
+def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
+          f: np.ndarray, near: np.ndarray | None = None
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The shortest clear move of each corner (parameters as :func:`_moves`).
+
+    Returns
+    -------
+    length, kind, index, point
+        Per corner: new length of the two legs (``inf``: no clear move), the move (0 slide
+        along a-v, 1 slide along v-b, 2 pull to the chord), the fraction's index and the point.
+    """
+    n = f.shape[1]
+    length, cand = _moves(obst, radii, a, v, b, f, near)
     k = np.argmin(length, axis=1)
-    rows = np.arange(m)
+    rows = np.arange(len(a))
     return length[rows, k], k // n, k % n, cand[rows, k]
+
+
+#: Coarse fractions followed by the fine grid of every coarse interval (see :func:`_both`).
+_ALL = np.concatenate([PULL] + [fine_grid(PULL[k - 1:k], PULL[k:k + 1])[0] for k in range(1, len(PULL))])
+
+
+def _both(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
+          near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The coarse search and its refinement of :func:`tighten_many` in one pass.
+
+    The fine grid of every coarse interval is tried along with the coarse fractions, so one
+    vectorised call replaces two (on a small snapshot the calls' overhead, not the
+    arithmetic, is what costs). Each move is computed exactly as in the two-pass search and
+    the minima are taken over the same candidates in the same order, so the result is the
+    same.
+
+    Returns
+    -------
+    length, point
+        Per corner: the new length of its two legs (``inf``: no clear move) and its point.
+    """
+    m, n = len(a), len(PULL)
+    na = len(_ALL)
+    length, cand = _moves(obst, radii, a, v, b, np.broadcast_to(_ALL, (m, na)), near)
+    length = length.reshape(m, 3, na)
+    cand = cand.reshape(m, 3, na, 2)
+    rows = np.arange(m)
+    coarse = length[:, :, :n].reshape(m, 3 * n)
+    kc = np.argmin(coarse, axis=1)
+    best = coarse[rows, kc]
+    point = cand[rows, kc // n, kc % n]
+    k = kc % n
+    fine = np.flatnonzero((k > 0) & np.isfinite(best))
+    if len(fine):
+        cols = n + (k[fine] - 1)[:, None] * FINE + np.arange(FINE)[None, :]
+        fl = length[fine[:, None, None], np.arange(3)[None, :, None], cols[:, None, :]].reshape(len(fine), 3 * FINE)
+        kf = np.argmin(fl, axis=1)
+        l2 = fl[np.arange(len(fine)), kf]
+        p2 = cand[fine, kf // FINE, cols[np.arange(len(fine)), kf % FINE]]
+        better = l2 < best[fine]
+        best[fine[better]] = l2[better]
+        point[fine[better]] = p2[better]
+    return best, point
 
 
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
@@ -182,16 +244,19 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             radii = radii_all[idx]
             near = (near_circles(obst, radii, a, v, b)
                     if not len(obst.los.polygons) and len(obst.los.radii_m) else None)
-            length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(idx), len(PULL))),
-                                           near)
-            fine = np.flatnonzero((k > 0) & np.isfinite(length))
-            if len(fine):
-                grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
-                l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
-                                     None if near is None else near[fine])
-                better = l2 < length[fine]
-                length[fine[better]] = l2[better]
-                point[fine[better]] = p2[better]
+            if near is not None and int(near.sum()) * 4 * len(_ALL) <= NEAR_WORK:
+                length, point = _both(obst, radii, a, v, b, near)
+            else:
+                length, kind, k, point = _best(obst, radii, a, v, b,
+                                               np.broadcast_to(PULL, (len(idx), len(PULL))), near)
+                fine = np.flatnonzero((k > 0) & np.isfinite(length))
+                if len(fine):
+                    grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
+                    l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
+                                         None if near is None else near[fine])
+                    better = l2 < length[fine]
+                    length[fine[better]] = l2[better]
+                    point[fine[better]] = p2[better]
             better = np.isfinite(length) & (length < old - 1e-9)
             np.add.at(gained, idx[better], (old - length)[better])
             u, w = point - a, b - point
