@@ -1,0 +1,102 @@
+"""The numpy fast paths of the decoupled planner against the shapely and two-pass versions
+they replace on small snapshots."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from cosim.planners.decoupled import fillets, tighten
+from cosim.planners.decoupled.obstacles import build_obstacles, segments_within
+from cosim.planners.path import Arc
+from cosim.scenario.model import CircleZone, PolygonZone, Threat
+
+
+def _obstacles(with_polygon: bool):
+    zones = (CircleZone("z1", (20.0, 20.0), 6.0), CircleZone("z2", (42.0, 30.0), 4.0))
+    if with_polygon:
+        zones = zones + (PolygonZone("p1", ((5.0, 35.0), (15.0, 35.0), (15.0, 45.0), (5.0, 45.0))),)
+    threats = (Threat("t1", (30.0, 8.0), 5.0, 0.5),)
+    return build_obstacles(zones, threats, 1.15, np.array([[0.0, 0.0], [50.0, 50.0]]), ["u", "t"])
+
+
+def test_segments_within_is_shapely_dwithin():
+    rng = np.random.default_rng(7)
+    a = rng.uniform(-50, 50, (300, 2))
+    b = rng.uniform(-50, 50, (300, 2))
+    b[:20] = a[:20]  # zero-length segments are their point
+    c = rng.uniform(-50, 50, (6, 2))
+    r = rng.uniform(0, 40, (300, 6))
+    ref = shapely.dwithin(shapely.linestrings(np.stack([a, b], axis=1))[:, None],
+                          shapely.points(c)[None, :], r)
+    assert np.array_equal(segments_within(a, b, c, r), ref)
+    assert ref.any() and not ref.all()
+
+
+def test_blocked_matches_the_shapely_test():
+    rng = np.random.default_rng(3)
+    for with_polygon in (False, True):
+        obst = _obstacles(with_polygon)
+        a = rng.uniform(0, 50, (200, 2))
+        b = rng.uniform(0, 50, (200, 2))
+        radii = rng.uniform(0.5, 1.5, (200, len(obst.los.radii_m))) * obst.los.radii_m
+        ref = obst.los.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii)
+        got = obst.los.blocked(a, b, radii)
+        assert np.array_equal(got, ref)
+        assert ref.any() and not ref.all()
+
+
+def test_fine_grid_is_linspace():
+    lo = tighten.PULL[:-1]
+    hi = tighten.PULL[1:]
+    assert np.array_equal(tighten.fine_grid(lo, hi), np.linspace(lo, hi, tighten.FINE, axis=1))
+
+
+def test_near_circles_keeps_every_blocking_circle():
+    rng = np.random.default_rng(11)
+    obst = _obstacles(False)
+    a, v, b = (rng.uniform(0, 50, (400, 2)) for _ in range(3))
+    radii = np.broadcast_to(obst.los.radii_m, (400, len(obst.los.radii_m)))
+    near = tighten.near_circles(obst, radii, a, v, b)
+    # Any leg inside the triangle: the three sides and legs to interior points.
+    w = (a + v + b) / 3.0
+    for p, q in ((a, v), (v, b), (a, b), (a, w), (w, b)):
+        hit = segments_within(p, q, obst.los.centres_m, radii)
+        assert not (hit & ~near).any()
+    assert not near.all()
+
+
+def test_one_pass_tightening_step_is_the_two_pass_one():
+    rng = np.random.default_rng(5)
+    obst = _obstacles(False)
+    m = 60
+    a, v, b = (rng.uniform(5, 45, (m, 2)) for _ in range(3))
+    radii = np.broadcast_to(obst.los.radii_m, (m, len(obst.los.radii_m))).copy()
+    near = tighten.near_circles(obst, radii, a, v, b)
+    length, point = tighten._both(obst, radii, a, v, b, near)
+    # The two-pass search through shapely (no circle filter).
+    l1, _, k, p1 = tighten._best(obst, radii, a, v, b, np.broadcast_to(tighten.PULL, (m, tighten.FINE)))
+    fine = np.flatnonzero((k > 0) & np.isfinite(l1))
+    grid = np.linspace(tighten.PULL[k[fine] - 1], tighten.PULL[k[fine]], tighten.FINE, axis=1)
+    l2, _, _, p2 = tighten._best(obst, radii[fine], a[fine], v[fine], b[fine], grid)
+    better = l2 < l1[fine]
+    l1[fine[better]] = l2[better]
+    p1[fine[better]] = p2[better]
+    assert np.array_equal(length, l1)
+    assert np.array_equal(point, p1)
+    assert np.isinf(l1).any() and np.isfinite(l1).any() and len(fine) > 0
+
+
+def test_arc_hits_match_the_shapely_test():
+    obst = _obstacles(False)
+    rng = np.random.default_rng(2)
+    arcs = [Arc((float(x), float(y)), float(r), float(s), float(w))
+            for x, y, r, s, w in zip(rng.uniform(5, 45, 80), rng.uniform(5, 45, 80), rng.uniform(1, 8, 80),
+                                     rng.uniform(-3, 3, 80), rng.uniform(-2.5, 2.5, 80))]
+    gi, zi = fillets._arc_hits(arcs, obst)
+    rg, rz = obst.true.hits(np.array([fillets._arc_line(a) for a in arcs], dtype=object))
+    assert np.array_equal(gi, rg) and np.array_equal(zi, rz)
+    assert len(gi) > 0
+    # The pre-filter never drops an arc that touches a zone.
+    near = fillets._near_zone(arcs, obst)
+    assert near[gi].all() and not near.all()
