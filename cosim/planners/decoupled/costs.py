@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import Obstacles, threat_penalty
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, segments_within, threat_penalty
 from cosim.planners.path import Path
 
 #: Eq. 2's factor on the length of an edge through an inflated no-fly zone.
@@ -37,8 +37,27 @@ def edge_costs(a_m: np.ndarray, b_m: np.ndarray, obst: Obstacles, penalty: float
     nfz = obst.inflated.blocked(a, b)
     cost = np.where(nfz, length * NFZ_FACTOR, length)
     if not obst.threats.empty and len(a):
-        cost = cost + threat_penalty(obst, shapely.linestrings(np.stack([a, b], axis=1)), penalty)
+        cost = cost + _segment_threat_penalty(a, b, obst, penalty)
     return cost, length, nfz
+
+
+def _segment_threat_penalty(a: np.ndarray, b: np.ndarray, obst: Obstacles, penalty: float) -> np.ndarray:
+    """Eq. 3's penalty per segment: :func:`threat_penalty` of the segments' lines.
+
+    Few segment-threat pairs are tested in numpy with GEOS's distance (as the direct test
+    of :meth:`ZoneSet.hits`); the penalties are added threat by threat, the order in which
+    ``threat_penalty`` adds them, so the sums are the same.
+    """
+    ranges = obst.threats.radii_m
+    if len(a) * len(ranges) > DIRECT_PAIRS:
+        return threat_penalty(obst, shapely.linestrings(np.stack([a, b], axis=1)), penalty)
+    out = np.zeros(len(a))
+    if ranges.max() <= 0:
+        return out
+    hit = segments_within(a, b, obst.threats.centres_m, ranges)
+    for t in range(len(ranges)):
+        out = out + np.where(hit[:, t], penalty * obst.threat_pok[t], 0.0)
+    return out
 
 
 def path_costs(paths: list[Path], obst: Obstacles, penalty: float,

@@ -41,7 +41,11 @@ class Graph:
         first = np.ones(len(key), dtype=bool)
         first[1:] = key[1:] != key[:-1]
         key, w = key[first], w[first]
-        return csr_matrix((w, (key // n, key % n)), shape=(n, n))
+        # The keys are unique and sorted row by row: the CSR arrays directly, as the COO
+        # conversion would make them, without its overhead.
+        rows = key // n
+        indptr = np.searchsorted(rows, np.arange(n + 1))
+        return csr_matrix((w, key % n, indptr), shape=(n, n))
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
