@@ -236,9 +236,19 @@ def within(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: n
            py: np.ndarray, radius: np.ndarray) -> np.ndarray:
     """Is point ``p`` within ``radius`` of segment ``a``-``b`` (all broadcast together)?
 
-    The test of ``shapely.dwithin`` (distance <= radius) with GEOS's point-to-segment
-    distance (``Distance::pointToSegment``) evaluated in the same order, so that a borderline
-    case comes out as in the shapely test it replaces.
+    The test of ``shapely.dwithin`` (distance <= radius) with the distance of
+    :func:`point_segment_distance`.
+    """
+    return point_segment_distance(ax, ay, bx, by, px, py) <= radius
+
+
+def point_segment_distance(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray,
+                           px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """Distance from point ``p`` to segment ``a``-``b`` (all broadcast together), metres.
+
+    GEOS's ``Distance::pointToSegment`` evaluated in the same order, so that the values
+    are those of ``shapely.distance`` and a borderline case comes out as in the shapely test
+    it replaces.
     """
     dx, dy = bx - ax, by - ay
     len2 = dx * dx + dy * dy
@@ -251,8 +261,7 @@ def within(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: n
     ex, ey = px - bx, py - by
     db = np.sqrt(ex * ex + ey * ey)
     # A zero-length segment is its point; otherwise GEOS's three cases by the projection.
-    d = np.where((len2 == 0) | (r <= 0.0), da, np.where(r >= 1.0, db, inner))
-    return d <= radius
+    return np.where((len2 == 0) | (r <= 0.0), da, np.where(r >= 1.0, db, inner))
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:

@@ -42,6 +42,28 @@ class Roadmap:
     edges: np.ndarray
 
 
+def unique_rows(x: np.ndarray, return_inverse: bool = False
+                ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """``np.unique(x, axis=0)`` for an (n, 2) array, by a lexicographic sort.
+
+    The same rows in the same (lexicographic) order and the same inverse, without the
+    structured-array machinery that makes ``np.unique(axis=0)`` slow on small arrays.
+    """
+    x = np.asarray(x)
+    if len(x) == 0:
+        return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
+    order = np.lexsort((x[:, 1], x[:, 0]))
+    s = x[order]
+    new = np.empty(len(s), dtype=bool)
+    new[0] = True
+    new[1:] = (s[1:, 0] != s[:-1, 0]) | (s[1:, 1] != s[:-1, 1])
+    if not return_inverse:
+        return s[new]
+    inverse = np.empty(len(x), dtype=np.intp)
+    inverse[order] = np.cumsum(new) - 1
+    return s[new], inverse
+
+
 def zone_sites(zone: Zone) -> np.ndarray:
     """Voronoi sites of one zone: a circle's centre; a polygon's boundary points."""
     if isinstance(zone, CircleZone):
@@ -69,7 +91,7 @@ def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
         np.column_stack([xs, np.full(4, lo[1])]),
         np.column_stack([xs, np.full(4, hi[1])]),
     ])
-    return np.unique(nodes, axis=0)
+    return unique_rows(nodes)
 
 
 def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
@@ -89,7 +111,7 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     parts.append(np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2))
     objects = np.concatenate(parts + [np.asarray(terminals_m, dtype=float).reshape(-1, 2)])
     sites = np.concatenate(parts + [border_nodes(objects, margin_m)])
-    sites = np.unique(np.round(sites, 9), axis=0)
+    sites = unique_rows(np.round(sites, 9))
     try:
         vor = Voronoi(sites)
     except QhullError as exc:
@@ -98,11 +120,11 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     ridges = ridges[(ridges >= 0).all(axis=1)]
     # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
-    verts, inverse = np.unique(np.round(vor.vertices, 6), axis=0, return_inverse=True)
+    verts, inverse = unique_rows(np.round(vor.vertices, 6), return_inverse=True)
     inverse = inverse.reshape(-1)
     e = inverse[ridges]
     e = np.sort(e[e[:, 0] != e[:, 1]], axis=1)
-    e = np.unique(e, axis=0)
+    e = unique_rows(e)
     used = np.unique(e)
     remap = np.full(len(verts), -1)
     remap[used] = np.arange(len(used))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, point_segment_distance
 
 
 #: Nodes tested per round when looking for the farthest visible one.
@@ -34,8 +34,13 @@ def los_threat_ranges(raw_m: np.ndarray, obst: Obstacles) -> np.ndarray:
     ranges = obst.threat_range_m.copy()
     if len(ranges) == 0:
         return ranges
-    line = shapely.linestrings(raw_m) if len(raw_m) > 1 else shapely.points(raw_m[0])
-    d = shapely.distance(line, obst.threats.points)
+    # The path's distance to each threat, as shapely.distance of its line (the minimum over
+    # its segments of GEOS's point-to-segment distance), without building the line.
+    a = raw_m[:-1] if len(raw_m) > 1 else raw_m[:1]
+    b = raw_m[1:] if len(raw_m) > 1 else raw_m[:1]
+    c = obst.threat_xy_m
+    d = point_segment_distance(a[:, 0, None], a[:, 1, None], b[:, 0, None], b[:, 1, None],
+                               c[:, 0], c[:, 1]).min(axis=0)
     inside = d < ranges
     ranges[inside] = 0.995 * d[inside]
     return ranges

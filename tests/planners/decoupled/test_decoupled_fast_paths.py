@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled import fillets, tighten
-from cosim.planners.decoupled.obstacles import build_obstacles, segments_within
+from cosim.planners.decoupled import fillets, roadmap, tighten
+from cosim.planners.decoupled.obstacles import build_obstacles, point_segment_distance, segments_within
 from cosim.planners.path import Arc
 from cosim.scenario.model import CircleZone, PolygonZone, Threat
 
@@ -100,3 +100,22 @@ def test_arc_hits_match_the_shapely_test():
     # The pre-filter never drops an arc that touches a zone.
     near = fillets._near_zone(arcs, obst)
     assert near[gi].all() and not near.all()
+
+
+def test_unique_rows_is_numpy_unique():
+    rng = np.random.default_rng(4)
+    for x in (np.round(rng.uniform(-3, 3, (200, 2)), 0), rng.integers(0, 6, (150, 2)), np.zeros((0, 2))):
+        u, inv = roadmap.unique_rows(x, return_inverse=True)
+        ru, rinv = np.unique(x, axis=0, return_inverse=True)
+        assert np.array_equal(u, ru) and np.array_equal(inv, rinv.reshape(-1))
+        assert np.array_equal(roadmap.unique_rows(x), ru)
+
+
+def test_point_segment_distance_is_shapely_distance():
+    rng = np.random.default_rng(9)
+    pts = rng.uniform(0, 100, (40, 2))
+    pts[5] = pts[4]  # a repeated point: a zero-length segment
+    c = rng.uniform(0, 100, (30, 2))
+    d = point_segment_distance(pts[:-1, 0, None], pts[:-1, 1, None], pts[1:, 0, None], pts[1:, 1, None],
+                               c[:, 0], c[:, 1]).min(axis=0)
+    assert np.array_equal(d, shapely.distance(shapely.linestrings(pts), shapely.points(c)))
