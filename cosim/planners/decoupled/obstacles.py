@@ -251,17 +251,19 @@ def point_segment_distance(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: n
     it replaces.
     """
     dx, dy = bx - ax, by - ay
+    ex, ey = px - ax, py - ay
     len2 = dx * dx + dy * dy
     safe = np.where(len2 > 0, len2, 1.0)
-    r = ((px - ax) * dx + (py - ay) * dy) / safe
-    s = ((ay - py) * dx - (ax - px) * dy) / safe
-    inner = np.abs(s) * np.sqrt(len2)
-    ex, ey = px - ax, py - ay
+    r = (ex * dx + ey * dy) / safe
+    # GEOS's s = ((ay - py) dx - (ax - px) dy) / len2: the same value up to its sign, which
+    # the absolute value drops (IEEE negation and subtraction are exact mirror images).
+    inner = np.abs(ex * dy - ey * dx) / safe * np.sqrt(len2)
     da = np.sqrt(ex * ex + ey * ey)
-    ex, ey = px - bx, py - by
-    db = np.sqrt(ex * ex + ey * ey)
-    # A zero-length segment is its point; otherwise GEOS's three cases by the projection.
-    return np.where((len2 == 0) | (r <= 0.0), da, np.where(r >= 1.0, db, inner))
+    fx, fy = px - bx, py - by
+    db = np.sqrt(fx * fx + fy * fy)
+    # A zero-length segment has r = 0: it is its point. Otherwise GEOS's three cases by the
+    # projection.
+    return np.where(r <= 0.0, da, np.where(r >= 1.0, db, inner))
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
