@@ -13,11 +13,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from shapely.geometry import LineString
 
 from cosim.planners.decoupled.costs import edge_costs, path_costs
 from cosim.planners.decoupled.fillets import fillet
 from cosim.planners.decoupled.heading import turn_in
-from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles, polylines_within
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many
@@ -171,14 +172,12 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         built[k] = (path, poly, notes)
     ks = list(built)
     if ks:
-        lines = [built[k][0].linestring(arc_step_m=0.25) for k in ks]
         legs_a = np.vstack([built[k][1][:-1] for k in ks] + [np.zeros((0, 2))])
         legs_b = np.vstack([built[k][1][1:] for k in ks] + [np.zeros((0, 2))])
         owner = np.concatenate([np.full(max(len(built[k][1]) - 1, 0), r) for r, k in enumerate(ks)] + [np.zeros(0)])
-        bad = ctx.obst.true.touched(np.array(lines, dtype=object))
+        bad, costs = _check_and_cost([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty)
         leg_hit = ctx.obst.inflated.blocked(legs_a, legs_b)
         bad[owner[leg_hit].astype(int)] = True
-        costs = path_costs([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty, lines)
         for r, k in enumerate(ks):
             path, poly, notes = built[k]
             if bad[r]:
@@ -189,6 +188,34 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
                 out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, float(costs[r]),
                                    tuple(notes), los[k])
     return out  # type: ignore[return-value]
+
+
+def _check_and_cost(paths: list[Path], obst: Obstacles, penalty: float) -> tuple[np.ndarray, np.ndarray]:
+    """Whether each path (arcs sampled every 0.25 m) touches a true zone, and its cost.
+
+    As ``obst.true.touched`` and :func:`path_costs` of the paths' lines. When every zone is a
+    circle and the problem is small (where shapely would test every pair directly), the
+    sampled polylines are tested in numpy with GEOS's distance, and the threat penalties are
+    added threat by threat, in the order ``threat_penalty`` adds them.
+    """
+    pts = [p.sample(line_step_m=None, arc_step_m=0.25) for p in paths]
+    pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in pts]
+    t, th = obst.true, obst.threats
+    if len(t.polygons) or len(th.polygons) or len(paths) * max(len(t.radii_m), len(th.radii_m)) > DIRECT_PAIRS:
+        lines = [LineString(q) for q in pts]
+        return (t.touched(np.array(lines, dtype=object)),
+                path_costs(paths, obst, penalty, lines))
+    bad = np.zeros(len(paths), dtype=bool)
+    if len(t.radii_m) and t.radii_m.max() > 0:
+        bad = polylines_within(pts, t.centres_m, t.radii_m).any(axis=1)
+    costs = np.array([p.length_m for p in paths], dtype=float)
+    if len(th.radii_m) and th.radii_m.max() > 0:
+        hit = polylines_within(pts, th.centres_m, th.radii_m)
+        pen = np.zeros(len(paths))
+        for k in range(len(th.radii_m)):
+            pen = pen + np.where(hit[:, k], penalty * obst.threat_pok[k], 0.0)
+        costs = costs + pen
+    return bad, costs
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,

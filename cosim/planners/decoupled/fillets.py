@@ -22,7 +22,7 @@ import math
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, polylines_within
 from cosim.planners.path import Arc, Line, Path, Segment
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
@@ -165,19 +165,7 @@ def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]
     if len(t.polygons) or not len(t.radii_m) or len(arcs) * len(t.radii_m) > DIRECT_PAIRS:
         return t.hits(np.array([_arc_line(a) for a in arcs], dtype=object))
     pts = [a.sample(min(0.25, max(a.length_m / 4, 1e-3))) for a in arcs]
-    n = np.array([len(q) - 1 for q in pts])
-    q = np.vstack(pts)
-    # Segment ends: every point but each arc's last, and every point but each arc's first.
-    last = np.cumsum(n + 1) - 1
-    keep = np.ones(len(q), dtype=bool)
-    keep[last] = False
-    a = q[keep]
-    keep[:] = True
-    keep[last - n] = False
-    b = q[keep]
-    h = within(a[:, 0, None], a[:, 1, None], b[:, 0, None], b[:, 1, None],
-               t.centres_m[:, 0], t.centres_m[:, 1], t.radii_m)
-    per_arc = np.logical_or.reduceat(h, np.cumsum(n) - n, axis=0)
+    per_arc = polylines_within(pts, t.centres_m, t.radii_m)
     gi, ci = np.nonzero(per_arc)
     return gi, t.circle_owner[ci]
 

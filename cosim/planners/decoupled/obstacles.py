@@ -232,6 +232,31 @@ def segments_within(a_m: np.ndarray, b_m: np.ndarray, centres_m: np.ndarray,
                   centres_m[:, 0], centres_m[:, 1], radii_m)
 
 
+def polylines_within(polylines_m: list[np.ndarray], centres_m: np.ndarray, radii_m: np.ndarray) -> np.ndarray:
+    """Is circle ``c``'s centre within its radius of polyline ``g`` (each of >= 2 points)?
+
+    As ``shapely.dwithin`` of the polylines' lines (their distance is the least over their
+    segments), with the distance of :func:`point_segment_distance`.
+
+    Returns
+    -------
+    ndarray of bool, shape (G, C)
+    """
+    n = np.array([len(q) - 1 for q in polylines_m])
+    q = np.vstack(polylines_m)
+    # Segment starts: every point but each polyline's last; ends: every point but its first.
+    last = np.cumsum(n + 1) - 1
+    keep = np.ones(len(q), dtype=bool)
+    keep[last] = False
+    a = q[keep]
+    keep[:] = True
+    keep[last - n] = False
+    b = q[keep]
+    h = within(a[:, 0, None], a[:, 1, None], b[:, 0, None], b[:, 1, None],
+               centres_m[:, 0], centres_m[:, 1], radii_m)
+    return np.logical_or.reduceat(h, np.cumsum(n) - n, axis=0)
+
+
 def within(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: np.ndarray,
            py: np.ndarray, radius: np.ndarray) -> np.ndarray:
     """Is point ``p`` within ``radius`` of segment ``a``-``b`` (all broadcast together)?

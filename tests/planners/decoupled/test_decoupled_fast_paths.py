@@ -7,7 +7,8 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled import fillets, roadmap, tighten
-from cosim.planners.decoupled.obstacles import build_obstacles, point_segment_distance, segments_within
+from cosim.planners.decoupled.obstacles import (build_obstacles, point_segment_distance, polylines_within,
+                                                  segments_within)
 from cosim.planners.path import Arc
 from cosim.scenario.model import CircleZone, PolygonZone, Threat
 
@@ -119,3 +120,29 @@ def test_point_segment_distance_is_shapely_distance():
     d = point_segment_distance(pts[:-1, 0, None], pts[:-1, 1, None], pts[1:, 0, None], pts[1:, 1, None],
                                c[:, 0], c[:, 1]).min(axis=0)
     assert np.array_equal(d, shapely.distance(shapely.linestrings(pts), shapely.points(c)))
+
+
+def test_polylines_within_is_shapely_dwithin():
+    rng = np.random.default_rng(12)
+    lines = [rng.uniform(0, 100, (int(k), 2)) for k in rng.integers(2, 9, 50)]
+    c = rng.uniform(0, 100, (8, 2))
+    r = rng.uniform(2, 25, 8)
+    ref = shapely.dwithin(np.array([shapely.LineString(q) for q in lines])[:, None],
+                          shapely.points(c)[None, :], r)
+    got = polylines_within(lines, c, r)
+    assert np.array_equal(got, ref)
+    assert ref.any() and not ref.all()
+
+
+def test_path_check_and_cost_match_the_shapely_ones():
+    from cosim.planners.decoupled.context import _check_and_cost
+    from cosim.planners.decoupled.costs import path_costs
+    obst = _obstacles(False)
+    rng = np.random.default_rng(6)
+    paths = [fillets.fillet(rng.uniform(0, 50, (4, 2)), 2.0, obst)[0] for _ in range(40)]
+    bad, costs = _check_and_cost(paths, obst, 100.0)
+    lines = [p.linestring(arc_step_m=0.25) for p in paths]
+    assert np.array_equal(bad, obst.true.touched(np.array(lines, dtype=object)))
+    assert np.array_equal(costs, path_costs(paths, obst, 100.0, lines))
+    assert bad.any() and not bad.all()
+    assert (costs > np.array([p.length_m for p in paths])).any()
