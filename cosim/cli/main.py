@@ -6,7 +6,7 @@ import argparse
 import signal
 import sys
 import traceback
-from typing import Sequence
+from typing import NoReturn, Sequence
 
 from cosim import __version__
 from cosim.errors import CosimError
@@ -24,7 +24,7 @@ class UsageError(Exception):
 class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one ``error:`` line and exit 2, as the contract says."""
 
-    def error(self, message: str) -> "NoReturn":  # type: ignore[name-defined]  # noqa: F821
+    def error(self, message: str) -> NoReturn:
         raise UsageError(f"{self.prog}: {message}")
 
 

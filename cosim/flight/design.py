@@ -14,7 +14,6 @@ folder; they are choices, not results, and say so there.
 
 from __future__ import annotations
 
-import argparse
 import cmath
 import dataclasses
 import math
@@ -443,14 +442,9 @@ def _turn_feedforward(turns: list[TrimPoint], tp: TrimPoint) -> tuple[float, flo
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: regenerate ``autopilot.yaml`` and print each loop's margins."""
-    from cosim.scenario.aircraft_path import resolve_aircraft
+    from cosim.scenario.aircraft_path import aircraft_from_argv
 
-    ap = argparse.ArgumentParser(prog="python -m cosim.flight.design", description=__doc__)
-    ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
-    args = ap.parse_args(argv)
-    folder = resolve_aircraft(args.aircraft)
-    if folder is None:
-        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
+    folder = aircraft_from_argv("python -m cosim.flight.design", __doc__, argv)
     d = design(folder)
     path = dump_gains(folder, d.gains, d.report())
     print(f"{folder.name}: trim at {d.trim.airspeed_mps:.2f} m/s: alpha "

@@ -10,7 +10,6 @@ is a few percent wider than the formula.
 
 from __future__ import annotations
 
-import argparse
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -298,14 +297,9 @@ def measure(aircraft_dir: Path) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: measure and write ``envelope.yaml``; print the turn table."""
-    from cosim.scenario.aircraft_path import resolve_aircraft
+    from cosim.scenario.aircraft_path import aircraft_from_argv
 
-    ap = argparse.ArgumentParser(prog="python -m cosim.flight.envelope", description=__doc__)
-    ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
-    args = ap.parse_args(argv)
-    folder = resolve_aircraft(args.aircraft)
-    if folder is None:
-        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
+    folder = aircraft_from_argv("python -m cosim.flight.envelope", __doc__, argv)
     doc = measure(folder)
     (folder / ENVELOPE_FILE).write_text(yaml.safe_dump(doc, sort_keys=False))
     print(f"{folder.name}: level flight {doc['min_speed_mps']:.1f}-{doc['max_speed_mps']:.1f} "

@@ -43,3 +43,16 @@ def resolve_aircraft(arg: str) -> Path | None:
     if (folder / f"{folder.name}.xml").is_file():
         return folder.resolve()
     return find_aircraft(arg)
+
+
+def aircraft_from_argv(prog: str, description: str | None, argv: list[str] | None) -> Path:
+    """The aircraft folder named on a tool's command line (``python -m cosim.flight.design``...)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog=prog, description=description)
+    ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
+    args = ap.parse_args(argv)
+    folder = resolve_aircraft(args.aircraft)
+    if folder is None:
+        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
+    return folder
