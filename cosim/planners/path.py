@@ -135,11 +135,9 @@ class Path:
 
     def sample(self, line_step_m: float | None = 1.0, arc_step_m: float = 1.0) -> np.ndarray:
         """Points along the whole path (lines every ``line_step_m``, or only their ends)."""
-        parts = []
-        for i, s in enumerate(self.segments):
-            pts = s.sample(line_step_m) if isinstance(s, Line) else s.sample(arc_step_m)
-            parts.append(pts if i == 0 else pts[1:])
-        return np.vstack(parts) if parts else np.zeros((0, 2))
+        if line_step_m is None and self.segments:
+            return _sample_ends_and_arcs(self.segments, arc_step_m)
+        return _sample_reference(self.segments, line_step_m, arc_step_m)
 
     def linestring(self, arc_step_m: float = 0.25) -> LineString:
         """The path as a shapely line (arcs sampled finely), for distances and intersections."""
@@ -160,3 +158,154 @@ class Path:
         from shapely.geometry import Point
 
         return float(self.linestring(arc_step_m).project(Point(p)))
+
+
+#: Up to this many arc points, angles are built in Python floats (numpy calls cost more).
+_PYTHON_ARC_POINTS = 400
+
+
+def _assemble_small(segments: tuple[Segment, ...], arcs: list[Arc], arc_n: list[int],
+                    line_rows: list[tuple[float, float]], n_out: int) -> np.ndarray:
+    """The output of :func:`_sample_ends_and_arcs` with the arcs' angles in Python floats.
+
+    ``linspace``'s arithmetic is repeated float by float (``k * step``, or ``k / n * sweep``
+    when the step is zero; ``+ 0.0``; the last angle is the sweep; then ``start +``), which
+    gives the same IEEE results; only cos/sin and the centre offsets run in numpy, on one
+    array of every output row (line rows carry dummy angles and are taken as they are).
+    """
+    ang: list[float] = []
+    cx: list[float] = []
+    cy: list[float] = []
+    rad: list[float] = []
+    lx: list[float] = []
+    ly: list[float] = []
+    is_arc: list[bool] = []
+    li = 0
+    ai = 0
+    for i, s in enumerate(segments):
+        if isinstance(s, Line):
+            for _ in range(2 if i == 0 else 1):
+                x, y = line_rows[li]
+                li += 1
+                ang.append(0.0)
+                cx.append(0.0)
+                cy.append(0.0)
+                rad.append(0.0)
+                lx.append(x)
+                ly.append(y)
+                is_arc.append(False)
+            continue
+        a = arcs[ai]
+        n = arc_n[ai]
+        ai += 1
+        sweep = float(a.sweep_rad)
+        sa = float(a.start_angle_rad)
+        st = sweep / n
+        c0, c1, r = float(a.center_m[0]), float(a.center_m[1]), float(a.radius_m)
+        for k in range(0 if i == 0 else 1, n + 1):
+            if k == n:
+                yk = sweep
+            elif st == 0:
+                yk = float(k) / n * sweep + 0.0
+            else:
+                yk = float(k) * st + 0.0
+            ang.append(sa + yk)
+            cx.append(c0)
+            cy.append(c1)
+            rad.append(r)
+            lx.append(0.0)
+            ly.append(0.0)
+            is_arc.append(True)
+    m = np.array((ang, cx, cy, rad, lx, ly))
+    arc_rows = np.array(is_arc)
+    out = np.empty((n_out, 2))
+    out[:, 0] = np.where(arc_rows, m[1] + m[3] * np.cos(m[0]), m[4])
+    out[:, 1] = np.where(arc_rows, m[2] + m[3] * np.sin(m[0]), m[5])
+    return out
+
+
+def _sample_reference(segments: tuple[Segment, ...], line_step_m: float | None,
+                      arc_step_m: float) -> np.ndarray:
+    """Segment by segment, each segment's own ``sample``: the definition of :meth:`Path.sample`."""
+    parts = []
+    for i, s in enumerate(segments):
+        pts = s.sample(line_step_m) if isinstance(s, Line) else s.sample(arc_step_m)
+        parts.append(pts if i == 0 else pts[1:])
+    return np.vstack(parts) if parts else np.zeros((0, 2))
+
+
+def _sample_ends_and_arcs(segments: tuple[Segment, ...], arc_step_m: float) -> np.ndarray:
+    """:func:`_sample_reference` with lines by their ends only, to the last bit, in few numpy calls.
+
+    The per-segment ``linspace``/``column_stack``/``vstack`` calls cost more than the
+    arithmetic on these short paths. Line ends are computed in Python floats with the same
+    IEEE operations as :meth:`Line.sample` (``start + f * (end - start)``, ``f`` = 0 and 1).
+    All arcs' angles are built in one array exactly as ``np.linspace`` builds each one
+    (``k * step``, or ``k / n * sweep`` when the step underflows to zero; ``+ 0.0``; the
+    last angle set to the sweep), then added to the start angle; cos/sin act elementwise.
+    """
+    step = 1.0 if arc_step_m is None else arc_step_m
+    line_dest: list[int] = []
+    line_rows: list[tuple[float, float]] = []
+    arcs: list[Arc] = []
+    arc_n: list[int] = []
+    arc_dest: list[int] = []   # output index of each arc's first kept point
+    pos = 0
+    for i, s in enumerate(segments):
+        if isinstance(s, Line):
+            sx, sy = float(s.start_m[0]), float(s.start_m[1])
+            dx, dy = float(s.end_m[0]) - sx, float(s.end_m[1]) - sy
+            if i == 0:
+                line_dest.append(pos)
+                line_rows.append((sx + 0.0 * dx, sy + 0.0 * dy))
+                pos += 1
+            line_dest.append(pos)
+            line_rows.append((sx + 1.0 * dx, sy + 1.0 * dy))
+            pos += 1
+        else:
+            n = max(1, math.ceil(s.length_m / step))
+            arcs.append(s)
+            arc_n.append(n)
+            arc_dest.append(pos)
+            # A later arc drops its first point (the previous segment's end).
+            pos += n + 1 if i == 0 else n
+    if not arcs:
+        return np.array(line_rows, dtype=float)
+    if sum(arc_n) <= _PYTHON_ARC_POINTS:
+        return _assemble_small(segments, arcs, arc_n, line_rows, pos)
+    out = np.empty((pos, 2))
+    if line_rows:
+        out[line_dest] = line_rows
+    n_arr = np.array(arc_n)
+    cnt = n_arr + 1
+    first = np.cumsum(cnt) - cnt                     # each arc's offset in the batch
+    k = (np.arange(int(cnt.sum())) - np.repeat(first, cnt)).astype(float)
+    sweep = np.array([a.sweep_rad for a in arcs], dtype=float)
+    n_f = n_arr.astype(float)
+    st = sweep / n_f
+    y = k * np.repeat(st, cnt)
+    zero = st == 0
+    if zero.any():
+        # linspace's branch for steps that underflow: divide first, then scale.
+        zr = np.repeat(zero, cnt)
+        y[zr] = k[zr] / np.repeat(n_f, cnt)[zr] * np.repeat(sweep, cnt)[zr]
+    y += 0.0
+    y[first + n_arr] = sweep
+    ang = np.repeat(np.array([a.start_angle_rad for a in arcs], dtype=float), cnt) + y
+    cx = np.repeat(np.array([a.center_m[0] for a in arcs], dtype=float), cnt)
+    cy = np.repeat(np.array([a.center_m[1] for a in arcs], dtype=float), cnt)
+    r = np.repeat(np.array([a.radius_m for a in arcs], dtype=float), cnt)
+    px = cx + r * np.cos(ang)
+    py = cy + r * np.sin(ang)
+    # Every arc drops its first point except an arc that starts the path.
+    keep = np.ones(len(k), dtype=bool)
+    keep[first] = False
+    kept = cnt - 1
+    if isinstance(segments[0], Arc):
+        keep[0] = True
+        kept[0] = cnt[0]
+    kfirst = np.cumsum(kept) - kept
+    dest = np.arange(int(kept.sum())) - np.repeat(kfirst, kept) + np.repeat(np.array(arc_dest), kept)
+    out[dest, 0] = px[keep]
+    out[dest, 1] = py[keep]
+    return out

@@ -16,14 +16,14 @@ import numpy as np
 from shapely.geometry import LineString
 
 from cosim.planners.decoupled.costs import edge_costs, path_costs
-from cosim.planners.decoupled.fillets import fillet
+from cosim.planners.decoupled.fillets import fillet_many
 from cosim.planners.decoupled.heading import turn_in
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles, polylines_within
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many
 from cosim.planners.decoupled.tighten import tighten_many
-from cosim.planners.path import Path
+from cosim.planners.path import Arc, Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
 
@@ -152,6 +152,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
         short.update(zip(keys, taut))
     built: dict[int, tuple[Path, np.ndarray, list[str]]] = {}
+    leads: dict[int, tuple[Arc | None, np.ndarray, list[str]]] = {}
     for k, pts in short.items():
         notes: list[str] = []
         lead = None
@@ -165,7 +166,12 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
                 lead, pts = ti
                 notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
                              f"from the initial course ({lead.length_m:.1f} m)")
-        path, fnotes, poly = fillet(pts, ctx.opts.min_turn_radius_m, ctx.obst)
+        leads[k] = (lead, pts, notes)
+    # All paths filleted together: their first arc tests are one batch.
+    fks = list(leads)
+    for k, (path, fnotes, poly) in zip(fks, fillet_many([leads[k][1] for k in fks],
+                                                        ctx.opts.min_turn_radius_m, ctx.obst)):
+        lead, _, notes = leads[k]
         notes.extend(fnotes)
         if lead is not None:
             path = Path((lead,) + path.segments)

@@ -248,12 +248,72 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {obst.zone_ids[z]}: "
                          "flown as a sharp corner")
         path, arcs, used = build_path(p, radii)
+    notes.extend(_short_leg_notes(p, radii, used, radius_m))
+    return path, notes, p
+
+
+def _short_leg_notes(p: np.ndarray, radii: np.ndarray, used: np.ndarray, radius_m: float) -> list[str]:
+    """Notes for the corners flown below their radius because their legs are too short."""
+    notes: list[str] = []
     for j, r in enumerate(used):
         if r < radii[j] - 1e-6 and theta_ok(p, j):
             v = p[j + 1]
             notes.append(f"turn at ({v[0]:.1f}, {v[1]:.1f}) m flown at {r:.2f} m radius: the legs "
                          f"are too short for {radius_m:g} m")
-    return path, notes, p
+    return notes
+
+
+def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
+                obst: Obstacles) -> list[tuple[Path, list[str], np.ndarray]]:
+    """:func:`fillet` of every polyline, the first arc test of all of them in one call.
+
+    Most paths' first fillets clear every zone, so one zone test of all their arcs
+    replaces one per path (its fixed cost dominates on small snapshots). Only when that
+    batch takes the direct numpy test (circles only, few pairs; the per-path tests would
+    take it too, and it is elementwise, so the answers are the same) is it batched; a path
+    with an arc entering a zone, and every path otherwise, goes through :func:`fillet`.
+
+    Parameters
+    ----------
+    polylines_m : list of ndarray, shape (n, 2)
+    radius_m : float
+    obst : Obstacles
+
+    Returns
+    -------
+    list of (Path, list of str, ndarray)
+        As :func:`fillet` of each polyline.
+    """
+    out: list[tuple[Path, list[str], np.ndarray] | None] = [None] * len(polylines_m)
+    built: list[tuple[int, np.ndarray, np.ndarray, Path, list[Arc | None], np.ndarray]] = []
+    for k, pts in enumerate(polylines_m):
+        p = clean_polyline(pts)
+        if len(p) < 3:
+            out[k] = (Path.polyline(p), [], p)
+            continue
+        radii = np.full(len(p) - 2, float(radius_m))
+        path, arcs, used = build_path(p, radii)
+        built.append((k, p, radii, path, arcs, used))
+    t = obst.true
+    tested = [a for b in built for a in b[4] if a is not None]
+    if (t.empty or not tested or len(t.polygons) or not len(t.radii_m)
+            or len(tested) * len(t.radii_m) > DIRECT_PAIRS):
+        for k, _, _, _, _, _ in built:
+            out[k] = fillet(polylines_m[k], radius_m, obst)
+        return out  # type: ignore[return-value]
+    near = _near_zone(tested, obst)
+    owner = np.array([r for r, b in enumerate(built) for a in b[4] if a is not None])
+    hit = np.zeros(len(built), dtype=bool)
+    if near.any():
+        sel = np.flatnonzero(near)
+        gi, _ = _arc_hits([tested[i] for i in sel], obst)
+        hit[owner[sel[gi]]] = True
+    for r, (k, p, radii, path, _, used) in enumerate(built):
+        if hit[r]:
+            out[k] = fillet(polylines_m[k], radius_m, obst)
+        else:
+            out[k] = (path, _short_leg_notes(p, radii, used, radius_m), p)
+    return out  # type: ignore[return-value]
 
 
 def theta_ok(p: np.ndarray, j: int) -> bool:

@@ -4,6 +4,7 @@ they replace on small snapshots."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import shapely
 
 from cosim.planners.decoupled import fillets, roadmap, tighten
@@ -146,3 +147,34 @@ def test_path_check_and_cost_match_the_shapely_ones():
     assert np.array_equal(costs, path_costs(paths, obst, 100.0, lines))
     assert bad.any() and not bad.all()
     assert (costs > np.array([p.length_m for p in paths])).any()
+
+
+
+def _same_fillet(a, b) -> bool:
+    (pa, na, qa), (pb, nb, qb) = a, b
+    return pa == pb and na == nb and qa.shape == qb.shape and qa.tobytes() == qb.tobytes()
+
+
+@pytest.mark.parametrize("direct_pairs", [4096, 8])
+def test_fillet_many_is_fillet_of_each(direct_pairs, monkeypatch):
+    # The batched first arc test against the per-path fillet: circles only (the batch), with
+    # a polygon, and with too many pairs (both per-path fallbacks); random corners often
+    # enter a zone, which sends that path through fillet itself.
+    monkeypatch.setattr(fillets, "DIRECT_PAIRS", direct_pairs)
+    rng = np.random.default_rng(5)
+    seen_hit = False
+    for with_polygon in (False, True):
+        obst = _obstacles(with_polygon)
+        for n_paths in (1, 6, 60):
+            polys = [rng.uniform(0, 50, (int(rng.integers(1, 6)), 2)) for _ in range(n_paths)]
+            polys.append(np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 1.0]]))  # repeated point
+            many = fillets.fillet_many(polys, 3.0, obst)
+            each = [fillets.fillet(p, 3.0, obst) for p in polys]
+            assert len(many) == len(each)
+            assert all(_same_fillet(a, b) for a, b in zip(many, each))
+            seen_hit |= any("would enter" in n for _, ns, _ in each for n in ns)
+    assert seen_hit
+    empty = build_obstacles((), (), 1.15, np.array([[0.0, 0.0], [50.0, 50.0]]), ["u", "t"])
+    polys = [rng.uniform(0, 50, (4, 2)) for _ in range(5)]
+    assert all(_same_fillet(a, b) for a, b in zip(fillets.fillet_many(polys, 3.0, empty),
+                                                   [fillets.fillet(p, 3.0, empty) for p in polys]))
