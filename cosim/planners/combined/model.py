@@ -46,10 +46,10 @@ class Columns:
     def __init__(self) -> None:
         self.n = 0
         self.blocks: dict[str, np.ndarray] = {}
-        self._lo: list[np.ndarray] = []
-        self._hi: list[np.ndarray] = []
-        self._kinds: list[tuple[int, int, bool]] = []     # (size, integrality, binary) per block
-        self._cost: list[np.ndarray] = []
+        # (size, shape, lo, hi, integrality, binary, cost) per block, values as given: they
+        # are broadcast into the final arrays once, in arrays(), because the build's cost is
+        # per numpy call, not per element.
+        self._specs: list[tuple[int, tuple[int, ...], Any, Any, int, bool, Any]] = []
 
     def add(self, name: str, shape: tuple[int, ...], lo: float | np.ndarray, hi: float | np.ndarray,
             integer: bool = False, cost: float | np.ndarray = 0.0, binary: bool = False) -> np.ndarray:
@@ -62,21 +62,29 @@ class Columns:
         idx = np.arange(self.n, self.n + size).reshape(shape)
         self.n += size
         self.blocks[name] = idx
-        self._lo.append(_floats(lo, shape).ravel())
-        self._hi.append(_floats(hi, shape).ravel())
-        self._kinds.append((size, 1 if (integer or binary) else 0, binary))
-        self._cost.append(_floats(cost, shape).ravel())
+        self._specs.append((size, shape, lo, hi, 1 if (integer or binary) else 0, binary, cost))
         return idx
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(lower, upper, integrality, cost, is_binary), each of length ``n``."""
-        cat = np.concatenate
-        if not self._lo:
+        if not self._specs:
             return np.zeros(0), np.zeros(0), np.zeros(0, np.int32), np.zeros(0), np.zeros(0, bool)
-        sizes = [k[0] for k in self._kinds]
-        integ = np.repeat(np.array([k[1] for k in self._kinds], dtype=np.int32), sizes)
-        binary = np.repeat(np.array([k[2] for k in self._kinds], dtype=bool), sizes)
-        return cat(self._lo), cat(self._hi), integ, cat(self._cost), binary
+        n = self.n
+        lo, hi, cost = np.empty(n), np.empty(n), np.empty(n)
+        integ = np.empty(n, dtype=np.int32)
+        binary = np.empty(n, dtype=bool)
+        start = 0
+        for size, shape, blo, bhi, kind, is_bin, bcost in self._specs:
+            end = start + size
+            # Slice assignment broadcasts and converts to float exactly as
+            # np.asarray(x, float) followed by broadcasting did.
+            lo[start:end].reshape(shape)[...] = blo
+            hi[start:end].reshape(shape)[...] = bhi
+            cost[start:end].reshape(shape)[...] = bcost
+            integ[start:end] = kind
+            binary[start:end] = is_bin
+            start = end
+        return lo, hi, integ, cost, binary
 
 
 class Rows:
@@ -85,11 +93,10 @@ class Rows:
     def __init__(self) -> None:
         self.n = 0
         self.families: dict[str, tuple[int, int]] = {}
-        self._r: list[tuple[int, int]] = []
-        self._c: list[np.ndarray] = []
-        self._v: list[np.ndarray] = []
-        self._lo: list[np.ndarray] = []
-        self._hi: list[np.ndarray] = []
+        # (rows, terms, cols, vals, lo, hi) per family, as given; broadcast into the CSR
+        # arrays once, in matrix() (one allocation per array instead of several per family).
+        self._specs: list[tuple[int, int, np.ndarray, Any, Any, Any]] = []
+        self._nnz = 0
 
     def add(self, name: str, cols: np.ndarray, vals: np.ndarray | float,
             lo: np.ndarray | float, hi: np.ndarray | float) -> None:
@@ -112,11 +119,8 @@ class Rows:
         nr, nk = cols.shape
         if nr == 0:
             return
-        self._r.append((nr, nk))                     # rows are consecutive: lengths suffice
-        self._c.append(cols.ravel())
-        self._v.append(_floats(vals, (nr, nk)).ravel())
-        self._lo.append(_floats(lo, (nr,)))
-        self._hi.append(_floats(hi, (nr,)))
+        self._specs.append((nr, nk, cols, vals, lo, hi))
+        self._nnz += nr * nk
         start = self.families.get(name, (self.n, self.n))[0]
         self.families[name] = (start, self.n + nr)
         self.n += nr
@@ -124,18 +128,31 @@ class Rows:
     def matrix(self, ncols: int) -> tuple[sp.csr_matrix, np.ndarray, np.ndarray]:
         """(A as CSR, row lower, row upper).
 
-        Rows are added whole and in order, so the CSR arrays are the concatenated terms and
+        Rows are added whole and in order, so the CSR arrays are the terms in order and
         the cumulative row lengths; no sort. Zero coefficients (a big-M that the bounds
         made 0) are kept: HiGHS drops them itself. A row never names a column twice.
         """
-        if not self._r:
+        if not self._specs:
             return sp.csr_matrix((0, ncols)), np.zeros(0), np.zeros(0)
-        cat = np.concatenate
+        data = np.empty(self._nnz)
+        indices = np.empty(self._nnz, dtype=np.int32)
+        rlo, rhi = np.empty(self.n), np.empty(self.n)
+        lengths = np.empty(self.n, dtype=np.int32)
+        r = e = 0
+        for nr, nk, cols, vals, lo, hi in self._specs:
+            r1, e1 = r + nr, e + nr * nk
+            # Slice assignment broadcasts and casts like the explicit np.full/broadcast +
+            # concatenate + astype(int32) it replaces (same values, same dtypes).
+            indices[e:e1].reshape(nr, nk)[...] = cols
+            data[e:e1].reshape(nr, nk)[...] = vals
+            rlo[r:r1] = lo
+            rhi[r:r1] = hi
+            lengths[r:r1] = nk
+            r, e = r1, e1
         indptr = np.zeros(self.n + 1, dtype=np.int32)
-        lengths = np.repeat(np.array([k for _, k in self._r]), [n for n, _ in self._r])
         np.cumsum(lengths, out=indptr[1:])
-        a = sp.csr_matrix((cat(self._v), cat(self._c).astype(np.int32), indptr), shape=(self.n, ncols))
-        return a, cat(self._lo), cat(self._hi)
+        a = sp.csr_matrix((data, indices, indptr), shape=(self.n, ncols))
+        return a, rlo, rhi
 
 
 @dataclass(frozen=True)

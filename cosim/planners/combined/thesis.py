@@ -30,11 +30,15 @@ and are ignored here (the plan's notes say so).
 
 from __future__ import annotations
 
+import threading
+from dataclasses import dataclass
+
 import numpy as np
+import scipy.sparse as sp
 
 from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end, piece_groups
-from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_limit
+from cosim.planners.combined.rowlib import box_min, dynamics, polygon_limit
 
 #: Appendix D's relaxation constant R.
 THESIS_R = 1e5
@@ -43,8 +47,50 @@ THESIS_TP_MAX = 30
 THESIS_TBAR_MAX = 35
 
 
-def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
-    """Appendix C's MILP for ``pb`` (see the module docstring)."""
+def _zone_values(pb: Problem, js: list[int], lo: np.ndarray, hi: np.ndarray,
+                 big_r: float) -> tuple[np.ndarray, np.ndarray]:
+    """Coefficients (rows, 3) and lower bounds (rows,) of Eq. 16's face rows of pieces ``js``.
+
+    The rows are (j, k, p, t) with terms (x, y, d): ``n . p - c >= -M d`` as in
+    :func:`~cosim.planners.combined.rowlib.outside_face`, computed on broadcast inputs
+    (same element-wise operations, so the same values); ``lo``/``hi`` are the positions'
+    implied bounds, shape (Nv, Nt, 2).
+    """
+    k = pb.pieces[js[0]].faces
+    shape = (len(js), k) + lo.shape[:2]
+    n = np.array([pb.pieces[j].normals for j in js])[:, :, None, None, :]       # (nj, k, 1, 1, 2)
+    c = np.array([pb.pieces[j].offsets_m for j in js])[:, :, None, None]        # (nj, k, 1, 1)
+    m = np.clip(c - box_min(n, lo, hi), 0.0, big_r)                           # (nj, k, nv, nt)
+    vals = np.empty(shape + (3,))
+    vals[..., 0:2] = n
+    vals[..., 2] = m
+    return vals.reshape(-1, 3), np.broadcast_to(c, shape).ravel()
+
+
+def _target_values(pb: Problem, lo: np.ndarray, hi: np.ndarray,
+                   big_r: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. 17's rows (axis, i, p, t) as :func:`~cosim.planners.combined.rowlib.at_point` has them.
+
+    Returns the coefficients (rows, 2) and upper bounds of the ``q - w <= M (1 - b)`` rows,
+    then the coefficients and lower bounds of the ``q - w >= -M (1 - b)`` rows.
+    """
+    w = pb.targets_m.T[:, :, None, None]                                    # (2, nw, 1, 1)
+    val = np.broadcast_to(w, (2, pb.nw) + lo.shape[:2]).ravel()
+    m_up = np.clip(hi.transpose(2, 0, 1)[:, None] - w, 0.0, big_r).ravel()
+    m_dn = np.clip(w - lo.transpose(2, 0, 1)[:, None], 0.0, big_r).ravel()
+    up = np.ones((val.shape[0], 2))
+    up[:, 1] = m_up
+    dn = np.ones((val.shape[0], 2))
+    dn[:, 1] = -m_dn
+    return up, val + m_up, dn, val - m_dn
+
+
+def build_thesis_reference(pb: Problem, *, tighten: bool = True) -> Milp:
+    """Appendix C's MILP for ``pb`` built family by family (see the module docstring).
+
+    :func:`build_thesis` returns the same model; this construction is its reference (and
+    the template it fills in).
+    """
     o = pb.options
     nv, nw, nt = pb.nv, pb.nw, pb.steps
     big_r = float(o.big_m) if o.big_m is not None else THESIS_R
@@ -84,27 +130,25 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     polygon_limit(rows, "max_velocity", s[:, :, 2:4], o.polygon_sides, o.vmax_mps)
 
     pos = s[:, 1:, 0:2]                                                   # (nv, nt, 2)
-    lo = np.ascontiguousarray(s_lo[:, 1:, 0:2])
-    hi = np.ascontiguousarray(s_hi[:, 1:, 0:2])
+    lo = s_lo[:, 1:, 0:2]
+    hi = s_hi[:, 1:, 0:2]
     # Eq. 16 for all pieces with the same number of faces at once: rows (j, k, p, t).
     for (k, js), d in zip(groups, d_blocks):
-        nj = len(js)
-        shape = (nj, k, nv, nt)
-        n = bcast(np.stack([pb.pieces[j].normals for j in js])[:, :, None, None, :], shape + (2,)).reshape(-1, 2)
-        c = bcast(np.stack([pb.pieces[j].offsets_m for j in js])[:, :, None, None], shape).ravel()
-        P = bcast(pos, shape + (2,)).reshape(-1, 2)
-        L = bcast(lo, shape + (2,)).reshape(-1, 2)
-        H = bcast(hi, shape + (2,)).reshape(-1, 2)
-        outside_face(rows, "noflyzone", P, d.ravel(), n, c, L, H, big_r)
+        fcols = np.empty(d.shape + (3,), dtype=np.int64)
+        fcols[..., 0:2] = pos
+        fcols[..., 2] = d
+        fvals, fc = _zone_values(pb, js, lo, hi, big_r)
+        rows.add("noflyzone", fcols.reshape(-1, 3), fvals, fc, INF)
         rows.add("noflyzone", d.transpose(0, 2, 3, 1).reshape(-1, k), 1.0, -INF, k - 1)
 
     # Eq. 17 for both coordinates at once: rows (axis, i, p, t).
-    shape = (2, nw, nv, nt)
-    coord = bcast(pos.transpose(2, 0, 1)[:, None], shape).ravel()
-    val = bcast(pb.targets_m.T[:, :, None, None], shape).ravel()
-    L = bcast(lo.transpose(2, 0, 1)[:, None], shape).ravel()
-    H = bcast(hi.transpose(2, 0, 1)[:, None], shape).ravel()
-    at_point(rows, "target", coord, bcast(b, shape).ravel(), val, L, H, big_r)
+    tcols = np.empty((2, nw, nv, nt, 2), dtype=np.int64)
+    tcols[..., 0] = pos.transpose(2, 0, 1)[:, None]
+    tcols[..., 1] = b
+    tcols = tcols.reshape(-1, 2)
+    up, up_hi, dn, dn_lo = _target_values(pb, lo, hi, big_r)
+    rows.add("target", tcols, up, -INF, up_hi)
+    rows.add("target", tcols, dn, dn_lo, INF)
 
     rows.add("hit_target", b.reshape(nw, -1), 1.0, o.visits, o.visits)
     steps = np.arange(1, nt + 1, dtype=float)
@@ -113,3 +157,109 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     rows.add("vehicle_completion_t", vc_cols.reshape(nv * nw, nt + 1), np.r_[1.0, -steps], 0.0, INF)
     rows.add("mission_completion_t", np.column_stack((np.full(nv, tbar), tp)), np.array([1.0, -1.0]), 0.0, INF)
     return assemble(cols, rows, info={"formulation": "thesis", "big_r": big_r, "tighten": tighten})
+
+
+def _template_key(pb: Problem) -> tuple:
+    """Everything but the data :func:`build_thesis` fills in per call: shapes and options.
+
+    Two problems with the same key have models that differ only in the column bounds of
+    ``b``, ``tbar`` and ``s``, the ``initial_cond`` bounds and the ``noflyzone`` face and
+    ``target`` rows' coefficients and bounds.
+    """
+    o = pb.options
+    groups = tuple((k, len(js)) for k, js in piece_groups(pb.pieces))
+    return (pb.nv, pb.nw, pb.steps, groups, o.polygon_sides, pb.pm.dt_s, pb.pm.mass_kg, float(o.fmax_n),
+            float(o.vmax_mps), o.big_m, float(o.epsilon), o.visits)
+
+
+@dataclass(frozen=True)
+class _Template:
+    """A reference model and where its per-problem data sit (data offsets are CSR positions)."""
+
+    milp: Milp
+    zone_terms: tuple[tuple[int, int, int, int], ...]    # (data start, data end, row start, row end)
+    target_terms: tuple[int, int, int, int, int]         # data start, mid, end; row start, mid
+    init_rows: tuple[int, int]
+
+
+_templates: dict[tuple, _Template] = {}
+_templates_lock = threading.Lock()
+#: Templates kept (one per model shape and options; a few kB each).
+TEMPLATE_CACHE_SIZE = 64
+
+
+def _template(pb: Problem) -> _Template:
+    key = _template_key(pb)
+    t = _templates.get(key)
+    if t is not None:
+        return t
+    milp = build_thesis_reference(pb)
+    ptr = milp.a.indptr
+    nv, nw, nt = pb.nv, pb.nw, pb.steps
+    r = milp.families["noflyzone"][0] if "noflyzone" in milp.families else 0
+    zone_terms = []
+    for k, js in piece_groups(pb.pieces):
+        face_rows = len(js) * k * nv * nt
+        zone_terms.append((int(ptr[r]), int(ptr[r + face_rows]), r, r + face_rows))
+        r += face_rows + len(js) * nv * nt                    # then the "at most K - 1" rows
+    t0 = milp.families["target"][0]
+    half = 2 * nw * nv * nt
+    target_terms = (int(ptr[t0]), int(ptr[t0 + half]), int(ptr[t0 + 2 * half]), t0, t0 + half)
+    for arr in (milp.cost, milp.col_lo, milp.col_hi, milp.integrality, milp.is_binary, milp.row_lo,
+                milp.row_hi, milp.a.data, milp.a.indices, milp.a.indptr, *milp.blocks.values()):
+        arr.setflags(write=False)                              # shared: copied before any change
+    t = _Template(milp, tuple(zone_terms), target_terms, milp.families["initial_cond"])
+    with _templates_lock:
+        if len(_templates) >= TEMPLATE_CACHE_SIZE:
+            _templates.clear()
+        _templates[key] = t
+    return t
+
+
+def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
+    """Appendix C's MILP for ``pb`` (see the module docstring).
+
+    The model's structure and most coefficients depend only on the shapes and options
+    (:func:`_template_key`); they are built once by :func:`build_thesis_reference` and
+    only the problem's data are written into copies of them here. The result equals
+    :func:`build_thesis_reference`'s (tested): the build's cost was per numpy call, and
+    this makes far fewer.
+    """
+    if not tighten or pb.nw == 0:
+        return build_thesis_reference(pb, tighten=tighten)
+    t = _template(pb)
+    ref = t.milp
+    bx = pb.boxes
+    blocks = ref.blocks
+    col_lo, col_hi = ref.col_lo.copy(), ref.col_hi.copy()
+    b_hi = pb.visit_ub
+    col_hi[blocks["b"].ravel()] = b_hi.ravel()
+    col_lo[blocks["tbar"]] = earliest_mission_end(b_hi)
+    s_idx = blocks["s"]
+    s_lo = np.concatenate((bx.pos_lo_m, bx.vel_lo_mps), axis=-1)
+    s_hi = np.concatenate((bx.pos_hi_m, bx.vel_hi_mps), axis=-1)
+    col_lo[s_idx[0, 0, 0]:s_idx[-1, -1, -1] + 1] = s_lo.ravel()      # s is one contiguous block
+    col_hi[s_idx[0, 0, 0]:s_idx[-1, -1, -1] + 1] = s_hi.ravel()
+
+    data = ref.a.data.copy()
+    row_lo, row_hi = ref.row_lo.copy(), ref.row_hi.copy()
+    r0, r1 = t.init_rows
+    init = np.concatenate((pb.p0_m, pb.v0_mps), axis=1).ravel()
+    row_lo[r0:r1] = init
+    row_hi[r0:r1] = init
+    lo = s_lo[:, 1:, 0:2]
+    hi = s_hi[:, 1:, 0:2]
+    big_r = ref.info["big_r"]
+    for (_, js), (e0, e1, q0, q1) in zip(piece_groups(pb.pieces), t.zone_terms):
+        fvals, fc = _zone_values(pb, js, lo, hi, big_r)
+        data[e0:e1] = fvals.ravel()
+        row_lo[q0:q1] = fc
+    e0, e1, e2, q0, q1 = t.target_terms
+    up, up_hi, dn, dn_lo = _target_values(pb, lo, hi, big_r)
+    data[e0:e1] = up.ravel()
+    data[e1:e2] = dn.ravel()
+    row_hi[q0:q1] = up_hi
+    row_lo[q1:q1 + (q1 - q0)] = dn_lo
+    a = sp.csr_matrix((data, ref.a.indices.copy(), ref.a.indptr.copy()), shape=ref.a.shape)
+    return Milp(ref.cost.copy(), col_lo, col_hi, ref.integrality.copy(), ref.is_binary.copy(), a, row_lo, row_hi,
+                dict(blocks), dict(ref.families), ref.offset, dict(ref.info))

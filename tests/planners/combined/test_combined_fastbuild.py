@@ -1,0 +1,139 @@
+"""The fast model construction against the family-by-family construction it replaced.
+
+:func:`build_thesis` fills a cached template in; :func:`build_thesis_reference` builds
+every row family. Both must give the same model, bit for bit, also when the template was
+made from another problem of the same shape (the data must all be overwritten). The
+lazily broadcast :class:`Rows`/:class:`Columns` must give the arrays the explicit
+broadcast-and-concatenate construction gave.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+from cosim.planners.combined import thesis
+from cosim.planners.combined.model import Columns, Milp, Rows
+from cosim.planners.combined.problem import prepare
+from cosim.scenario.load import load_scenario
+
+from combined_cases import random_scenario
+
+SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
+
+
+def _same(a: np.ndarray, b: np.ndarray) -> bool:
+    """Equal dtype, shape and values, signed zeros and infinities included."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.dtype != b.dtype or a.shape != b.shape:
+        return False
+    if a.dtype.kind == "f":
+        return bool(np.array_equal(a, b) and np.array_equal(np.signbit(a), np.signbit(b)))
+    return bool(np.array_equal(a, b))
+
+
+def assert_same_milp(x: Milp, y: Milp) -> None:
+    for name in ("cost", "col_lo", "col_hi", "integrality", "is_binary", "row_lo", "row_hi"):
+        assert _same(getattr(x, name), getattr(y, name)), name
+    assert isinstance(x.a, sp.csr_matrix) and x.a.shape == y.a.shape
+    for name in ("data", "indices", "indptr"):
+        assert _same(getattr(x.a, name), getattr(y.a, name)), name
+    assert x.blocks.keys() == y.blocks.keys()
+    assert all(_same(x.blocks[k], y.blocks[k]) for k in x.blocks)
+    assert dict(x.families) == dict(y.families)
+    assert x.offset == y.offset and dict(x.info) == dict(y.info)
+
+
+def _scenario(name: str):
+    return load_scenario(SCENARIOS / f"{name}.yaml")
+
+
+@pytest.mark.parametrize("name", ["s1", "s2", "s3", "s4", "s5"])
+def test_fast_thesis_build_equals_reference(name: str) -> None:
+    pb = prepare(_scenario(name))
+    assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
+
+
+def test_template_from_another_problem_is_overwritten() -> None:
+    # Same shapes and options, other positions, velocities, targets and zones.
+    thesis._templates.clear()
+    first = prepare(_scenario("s4"))
+    thesis.build_thesis(first)
+    sc = _scenario("s4")
+    moved = dataclasses.replace(
+        sc,
+        uavs=tuple(dataclasses.replace(u, position_m=(u.position_m[0] + 1.5, u.position_m[1] - 0.7),
+                                       velocity_mps=(u.velocity_mps[1], u.velocity_mps[0])) for u in sc.uavs),
+        targets=tuple(dataclasses.replace(t, position_m=(t.position_m[0] - 2.0, t.position_m[1] + 1.0))
+                      for t in sc.targets),
+        nfz=tuple(dataclasses.replace(z, center_m=(z.center_m[0] + 1.0, z.center_m[1])) for z in sc.nfz))
+    pb = prepare(moved)
+    assert thesis._template_key(pb) == thesis._template_key(first)
+    assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("steps", [3, 6])
+def test_fast_thesis_build_random(seed: int, steps: int) -> None:
+    sc = random_scenario(seed, formulation="thesis", time_steps=steps, dt_s=3.0 / steps)
+    pb = prepare(sc)
+    assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
+    assert_same_milp(thesis.build_thesis(pb, tighten=False), thesis.build_thesis_reference(pb, tighten=False))
+
+
+def test_fast_build_result_is_independent_of_the_template() -> None:
+    pb = prepare(_scenario("s1"))
+    m = thesis.build_thesis(pb)
+    m.col_hi[:] = 0.0
+    m.a.data[:] = 0.0
+    assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
+
+
+def _explicit_rows(specs, ncols):
+    """The construction Rows.matrix replaced: np.full/broadcast each family, concatenate."""
+    cs, vs, los, his, lengths = [], [], [], [], []
+    for cols, vals, lo, hi in specs:
+        cols = np.asarray(cols)
+        cols = cols[:, None] if cols.ndim == 1 else cols
+        nr, nk = cols.shape
+        cs.append(cols.ravel())
+        vs.append(np.broadcast_to(np.asarray(vals, dtype=float), (nr, nk)).ravel())
+        los.append(np.broadcast_to(np.asarray(lo, dtype=float), (nr,)).copy())
+        his.append(np.broadcast_to(np.asarray(hi, dtype=float), (nr,)).copy())
+        lengths += [nk] * nr
+    indptr = np.zeros(len(lengths) + 1, dtype=np.int32)
+    np.cumsum(lengths, out=indptr[1:])
+    a = sp.csr_matrix((np.concatenate(vs), np.concatenate(cs).astype(np.int32), indptr), shape=(len(lengths), ncols))
+    return a, np.concatenate(los), np.concatenate(his)
+
+
+def test_rows_and_columns_equal_explicit_broadcast() -> None:
+    rng = np.random.default_rng(3)
+    cols = Columns()
+    xlo, xcost = rng.normal(size=(3, 1)), rng.normal(size=4)
+    x = cols.add("x", (3, 4), xlo, 5, cost=xcost)
+    y = cols.add("y", (2,), -np.inf, np.array([1.0, 2.0]), integer=True, cost=1)
+    z = cols.add("z", (), 0.0, 1.0, binary=True)
+    lo, hi, integ, cost, binary = cols.arrays()
+    assert _same(lo, np.r_[np.broadcast_to(xlo, (3, 4)).ravel(), -np.inf, -np.inf, 0.0])
+    assert _same(hi, np.r_[np.full(12, 5.0), 1.0, 2.0, 1.0])
+    assert _same(integ, np.r_[np.zeros(12, np.int32), np.ones(3, np.int32)].astype(np.int32))
+    assert _same(binary, np.r_[np.zeros(14, bool), True])
+    assert _same(cost, np.r_[np.broadcast_to(xcost, (3, 4)).ravel(), 1.0, 1.0, 0.0])
+    specs = [(x.reshape(-1, 2), rng.normal(size=(6, 2)), rng.normal(size=6), np.inf),
+             (np.r_[y, z], 1, -np.inf, 3),
+             (x[:, :3], np.array([1.0, -1.0, 0.5]), 0, 0),
+             (x[:0], 1.0, 0.0, 0.0)]
+    rows = Rows()
+    for i, spec in enumerate(specs):
+        rows.add(f"f{i % 2}", *spec)
+    a, rlo, rhi = rows.matrix(cols.n)
+    b, blo, bhi = _explicit_rows([s for s in specs if np.asarray(s[0]).shape[0]], cols.n)
+    for name in ("data", "indices", "indptr"):
+        assert _same(getattr(a, name), getattr(b, name))
+    assert _same(rlo, blo) and _same(rhi, bhi)
+    assert rows.families == {"f0": (0, 12), "f1": (6, 9)}
