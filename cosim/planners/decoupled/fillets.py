@@ -220,6 +220,17 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
         return Path.polyline(p), notes, p
     radii = np.full(len(p) - 2, float(radius_m))
     path, arcs, used = build_path(p, radii)
+    return _resolve(p, radii, path, arcs, used, radius_m, obst)
+
+
+def _resolve(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
+             radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
+    """The rest of :func:`fillet` from its first fillets of the cleaned polyline ``p``.
+
+    Detours and reduced radii until no arc enters a true zone, then the notes of corners
+    flown below ``radius_m`` because their legs are too short.
+    """
+    notes: list[str] = []
     for _ in range(3 * len(radii) + 2):
         bad = _bad_arcs(arcs, obst)
         if not bad:
@@ -271,7 +282,8 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
     replaces one per path (its fixed cost dominates on small snapshots). Only when that
     batch takes the direct numpy test (circles only, few pairs; the per-path tests would
     take it too, and it is elementwise, so the answers are the same) is it batched; a path
-    with an arc entering a zone, and every path otherwise, goes through :func:`fillet`.
+    with an arc entering a zone resumes :func:`fillet` from its first fillets, and every
+    path goes through :func:`fillet` when the batch is not taken.
 
     Parameters
     ----------
@@ -308,9 +320,10 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
         sel = np.flatnonzero(near)
         gi, _ = _arc_hits([tested[i] for i in sel], obst)
         hit[owner[sel[gi]]] = True
-    for r, (k, p, radii, path, _, used) in enumerate(built):
+    for r, (k, p, radii, path, arcs, used) in enumerate(built):
         if hit[r]:
-            out[k] = fillet(polylines_m[k], radius_m, obst)
+            # Resumed from the fillets already built: what fillet would do next.
+            out[k] = _resolve(p, radii, path, arcs, used, radius_m, obst)
         else:
             out[k] = (path, _short_leg_notes(p, radii, used, radius_m), p)
     return out  # type: ignore[return-value]
