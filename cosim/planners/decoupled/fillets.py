@@ -32,7 +32,31 @@ _STRAIGHT_RAD = 1e-7
 
 
 def clean_polyline(points_m: np.ndarray) -> np.ndarray:
-    """Drop repeated points and vertices where the path does not turn."""
+    """Drop repeated points and vertices where the path does not turn.
+
+    Usually nothing is dropped: that is checked on all legs and corners at once (the same
+    elementwise ``hypot`` and cross products as the loops of :func:`_clean_polyline_loop`,
+    which compare each point with the last one kept, i.e. its predecessor while nothing
+    is dropped); otherwise the loops decide.
+    """
+    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    if len(p) < 2:
+        return _clean_polyline_loop(p)
+    seg = p[1:] - p[:-1]
+    h = np.hypot(seg[:, 0], seg[:, 1])
+    if not (h > 1e-9).all():
+        return _clean_polyline_loop(p)
+    if len(p) < 3:
+        return p.copy()
+    cross = seg[:-1, 0] * seg[1:, 1] - seg[:-1, 1] * seg[1:, 0]
+    # Where the turn test holds the loop keeps the vertex without its dot-product test.
+    if (np.abs(cross) > 1e-9 * h[:-1] * h[1:]).all():
+        return p.copy()
+    return _clean_polyline_loop(p)
+
+
+def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
+    """:func:`clean_polyline` point by point (the reference)."""
     p = np.asarray(points_m, dtype=float).reshape(-1, 2)
     if len(p) == 0:
         return p

@@ -178,3 +178,28 @@ def test_fillet_many_is_fillet_of_each(direct_pairs, monkeypatch):
     polys = [rng.uniform(0, 50, (4, 2)) for _ in range(5)]
     assert all(_same_fillet(a, b) for a, b in zip(fillets.fillet_many(polys, 3.0, empty),
                                                    [fillets.fillet(p, 3.0, empty) for p in polys]))
+
+
+def test_clean_polyline_is_the_point_by_point_loop():
+    # Random corners with repeated points, collinear and reversing vertices mixed in.
+    rng = np.random.default_rng(9)
+    seen = {"fast": 0, "loop": 0}
+    for _ in range(3000):
+        n = int(rng.integers(0, 7))
+        p = rng.uniform(-50, 50, (n, 2))
+        for i in range(1, n):
+            kind = rng.random()
+            if kind < 0.1:
+                p[i] = p[i - 1]                                   # repeated point
+            elif kind < 0.2 and i >= 2:
+                p[i] = p[i - 1] + rng.uniform(-2, 2) * (p[i - 1] - p[i - 2])  # straight or back
+            elif kind < 0.23:
+                p[i] = p[i - 1] + rng.uniform(-1e-10, 1e-10, 2)   # within the tolerance
+        fast, ref = fillets.clean_polyline(p), fillets._clean_polyline_loop(p)
+        assert fast.shape == ref.shape and fast.tobytes() == ref.tobytes()
+        seen["fast" if len(ref) == n else "loop"] += 1
+    assert seen["fast"] and seen["loop"]
+    q = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]])
+    out = fillets.clean_polyline(q)
+    out[0, 0] = 5.0
+    assert q[0, 0] == 0.0  # a copy, as the loop returns
