@@ -39,11 +39,19 @@ def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
         for p in np.flatnonzero(bad):
             raise NoPlanError(f"{pb.uav_ids[p]}'s initial speed {np.hypot(*pb.v0_mps[p]):.2f} m/s is beyond "
                               f"vmax_mps = {o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
-    for pc in pb.pieces:
-        inside = np.all(pb.targets_m @ pc.normals.T < pc.offsets_m + 1e-9, axis=1)
-        for i in np.flatnonzero(inside):
+    if pb.pieces and pb.nw:
+        # All pieces' faces in one product (this runs before every build, whose cost is per
+        # numpy call); the same comparisons as piece by piece, and the first piece (then
+        # target) found inside raises, as the loop over pieces did.
+        normals = np.concatenate([pc.normals for pc in pb.pieces])
+        offsets = np.concatenate([pc.offsets_m for pc in pb.pieces])
+        starts = np.cumsum([0] + [pc.faces for pc in pb.pieces[:-1]])
+        inside = np.logical_and.reduceat(pb.targets_m @ normals.T < offsets + 1e-9, starts, axis=1)
+        if inside.any():
+            j = int(np.flatnonzero(inside.any(axis=0))[0])
+            i = int(np.flatnonzero(inside[:, j])[0])
             raise NoPlanError(f"{pb.target_ids[i]} lies inside the polygon the {o.formulation} formulation uses "
-                              f"for no-fly zone {pc.zone_id}; no plan can visit it")
+                              f"for no-fly zone {pb.pieces[j].zone_id}; no plan can visit it")
     if visit_ub.any(axis=(1, 2)).all() and (o.formulation != "improved" or o.visits == 1) \
             and not (o.formulation == "improved" and o.one_target_per_uav and pb.nw > pb.nv):
         return  # the common case, without building any message

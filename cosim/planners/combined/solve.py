@@ -118,13 +118,14 @@ def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS,
         _ensure_pool(h, int(threads))
     a = milp.a
     # One call with the raw arrays (row-wise matrix, int32 integrality): the HighsLp route
-    # needs a Python object per column for the integrality.
+    # needs a Python object per column for the integrality. HiGHS copies them, so arrays
+    # of the right dtype are passed as they are (no astype copies).
     status = h.passModel(
         milp.columns, milp.rows, int(a.nnz), int(highspy.MatrixFormat.kRowwise.value),
         int(highspy.ObjSense.kMinimize.value), float(milp.offset),
         milp.cost, milp.col_lo, milp.col_hi, milp.row_lo, milp.row_hi,
-        a.indptr.astype(np.int32), a.indices.astype(np.int32), a.data.astype(float),
-        milp.integrality.astype(np.int32))
+        np.asarray(a.indptr, dtype=np.int32), np.asarray(a.indices, dtype=np.int32),
+        np.asarray(a.data, dtype=float), np.asarray(milp.integrality, dtype=np.int32))
     if status == highspy.HighsStatus.kError:
         raise RuntimeError("HiGHS rejected the model (passModel failed)")
     return h

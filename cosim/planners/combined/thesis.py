@@ -30,11 +30,11 @@ and are ignored here (the plan's notes say so).
 
 from __future__ import annotations
 
+import copy
 import threading
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end, piece_groups
@@ -60,11 +60,15 @@ def _zone_values(pb: Problem, js: list[int], lo: np.ndarray, hi: np.ndarray,
     shape = (len(js), k) + lo.shape[:2]
     n = np.array([pb.pieces[j].normals for j in js])[:, :, None, None, :]       # (nj, k, 1, 1, 2)
     c = np.array([pb.pieces[j].offsets_m for j in js])[:, :, None, None]        # (nj, k, 1, 1)
-    m = np.clip(c - box_min(n, lo, hi), 0.0, big_r)                           # (nj, k, nv, nt)
+    # rowlib.box_min's terms with both axes at once: the same products, minima and sum.
+    low = np.minimum(n * lo, n * hi)                                          # (nj, k, nv, nt, 2)
+    m = np.clip(c - (low[..., 0] + low[..., 1]), 0.0, big_r)                  # (nj, k, nv, nt)
     vals = np.empty(shape + (3,))
     vals[..., 0:2] = n
     vals[..., 2] = m
-    return vals.reshape(-1, 3), np.broadcast_to(c, shape).ravel()
+    rlo = np.empty(shape)
+    rlo[...] = c
+    return vals.reshape(-1, 3), rlo.ravel()
 
 
 def _target_values(pb: Problem, lo: np.ndarray, hi: np.ndarray,
@@ -75,14 +79,18 @@ def _target_values(pb: Problem, lo: np.ndarray, hi: np.ndarray,
     then the coefficients and lower bounds of the ``q - w >= -M (1 - b)`` rows.
     """
     w = pb.targets_m.T[:, :, None, None]                                    # (2, nw, 1, 1)
-    val = np.broadcast_to(w, (2, pb.nw) + lo.shape[:2]).ravel()
-    m_up = np.clip(hi.transpose(2, 0, 1)[:, None] - w, 0.0, big_r).ravel()
+    shape = (2, pb.nw) + lo.shape[:2]
+    val = np.empty(shape)
+    val[...] = w
+    val = val.ravel()
+    up = np.empty((val.shape[0], 2))
+    up[:, 0] = 1.0
+    up[:, 1] = np.clip(hi.transpose(2, 0, 1)[:, None] - w, 0.0, big_r).ravel()
+    dn = np.empty((val.shape[0], 2))
+    dn[:, 0] = 1.0
     m_dn = np.clip(w - lo.transpose(2, 0, 1)[:, None], 0.0, big_r).ravel()
-    up = np.ones((val.shape[0], 2))
-    up[:, 1] = m_up
-    dn = np.ones((val.shape[0], 2))
     dn[:, 1] = -m_dn
-    return up, val + m_up, dn, val - m_dn
+    return up, val + up[:, 1], dn, val - m_dn
 
 
 def build_thesis_reference(pb: Problem, *, tighten: bool = True) -> Milp:
@@ -159,7 +167,7 @@ def build_thesis_reference(pb: Problem, *, tighten: bool = True) -> Milp:
     return assemble(cols, rows, info={"formulation": "thesis", "big_r": big_r, "tighten": tighten})
 
 
-def _template_key(pb: Problem) -> tuple:
+def _template_key(pb: Problem, groups: list[tuple[int, list[int]]]) -> tuple:
     """Everything but the data :func:`build_thesis` fills in per call: shapes and options.
 
     Two problems with the same key have models that differ only in the column bounds of
@@ -167,8 +175,8 @@ def _template_key(pb: Problem) -> tuple:
     ``target`` rows' coefficients and bounds.
     """
     o = pb.options
-    groups = tuple((k, len(js)) for k, js in piece_groups(pb.pieces))
-    return (pb.nv, pb.nw, pb.steps, groups, o.polygon_sides, pb.pm.dt_s, pb.pm.mass_kg, float(o.fmax_n),
+    shapes = tuple((k, len(js)) for k, js in groups)
+    return (pb.nv, pb.nw, pb.steps, shapes, o.polygon_sides, pb.pm.dt_s, pb.pm.mass_kg, float(o.fmax_n),
             float(o.vmax_mps), o.big_m, float(o.epsilon), o.visits)
 
 
@@ -188,8 +196,9 @@ _templates_lock = threading.Lock()
 TEMPLATE_CACHE_SIZE = 64
 
 
-def _template(pb: Problem) -> _Template:
-    key = _template_key(pb)
+def _template(pb: Problem, groups: list[tuple[int, list[int]]]) -> _Template:
+    """The template of ``pb``'s shape and options (``groups``: its :func:`piece_groups`)."""
+    key = _template_key(pb, groups)
     t = _templates.get(key)
     if t is not None:
         return t
@@ -198,7 +207,7 @@ def _template(pb: Problem) -> _Template:
     nv, nw, nt = pb.nv, pb.nw, pb.steps
     r = milp.families["noflyzone"][0] if "noflyzone" in milp.families else 0
     zone_terms = []
-    for k, js in piece_groups(pb.pieces):
+    for k, js in groups:
         face_rows = len(js) * k * nv * nt
         zone_terms.append((int(ptr[r]), int(ptr[r + face_rows]), r, r + face_rows))
         r += face_rows + len(js) * nv * nt                    # then the "at most K - 1" rows
@@ -227,7 +236,8 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     """
     if not tighten or pb.nw == 0:
         return build_thesis_reference(pb, tighten=tighten)
-    t = _template(pb)
+    groups = piece_groups(pb.pieces)
+    t = _template(pb, groups)
     ref = t.milp
     bx = pb.boxes
     blocks = ref.blocks
@@ -250,7 +260,7 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     lo = s_lo[:, 1:, 0:2]
     hi = s_hi[:, 1:, 0:2]
     big_r = ref.info["big_r"]
-    for (_, js), (e0, e1, q0, q1) in zip(piece_groups(pb.pieces), t.zone_terms):
+    for (_, js), (e0, e1, q0, q1) in zip(groups, t.zone_terms):
         fvals, fc = _zone_values(pb, js, lo, hi, big_r)
         data[e0:e1] = fvals.ravel()
         row_lo[q0:q1] = fc
@@ -260,6 +270,9 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     data[e1:e2] = dn.ravel()
     row_hi[q0:q1] = up_hi
     row_lo[q1:q1 + (q1 - q0)] = dn_lo
-    a = sp.csr_matrix((data, ref.a.indices.copy(), ref.a.indptr.copy()), shape=ref.a.shape)
+    # A shallow copy of the template's matrix with its own arrays: the structure is the
+    # template's (already checked by scipy), so the constructor's checks are skipped.
+    a = copy.copy(ref.a)
+    a.data, a.indices, a.indptr = data, ref.a.indices.copy(), ref.a.indptr.copy()
     return Milp(ref.cost.copy(), col_lo, col_hi, ref.integrality.copy(), ref.is_binary.copy(), a, row_lo, row_hi,
                 dict(blocks), dict(ref.families), ref.offset, dict(ref.info))

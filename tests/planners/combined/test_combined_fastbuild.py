@@ -18,7 +18,7 @@ import scipy.sparse as sp
 
 from cosim.planners.combined import thesis
 from cosim.planners.combined.model import Columns, Milp, Rows
-from cosim.planners.combined.problem import prepare
+from cosim.planners.combined.problem import piece_groups, prepare
 from cosim.scenario.load import load_scenario
 
 from combined_cases import random_scenario
@@ -72,7 +72,7 @@ def test_template_from_another_problem_is_overwritten() -> None:
                       for t in sc.targets),
         nfz=tuple(dataclasses.replace(z, center_m=(z.center_m[0] + 1.0, z.center_m[1])) for z in sc.nfz))
     pb = prepare(moved)
-    assert thesis._template_key(pb) == thesis._template_key(first)
+    assert thesis._template_key(pb, piece_groups(pb.pieces)) == thesis._template_key(first, piece_groups(first.pieces))
     assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
 
 
