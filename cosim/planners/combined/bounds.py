@@ -56,20 +56,26 @@ def step_boxes(p0_m: np.ndarray, v0_mps: np.ndarray, steps: int, pm: PointMass,
     """
     nv = p0_m.shape[0]
     k = pm.vel_per_force_mps_per_n * fbox_n          # most velocity change per step, m/s
-    t = np.arange(steps + 1)[None, :, None]
-    vlo = np.maximum(v0_mps[:, None, :] - t * k, -vbox_mps)
-    vhi = np.minimum(v0_mps[:, None, :] + t * k, vbox_mps)
-    vlo[:, 0], vhi[:, 0] = v0_mps, v0_mps
+    # Lower and upper bounds side by side on axis 0 (lo, hi): the same operations as one
+    # bound at a time, in half the numpy calls (this runs before every model build).
+    tk = np.arange(steps + 1)[:, None] * k
+    v = np.empty((2, nv, steps + 1, 2))
+    np.subtract(v0_mps[:, None, :], tk, out=v[0])
+    np.add(v0_mps[:, None, :], tk, out=v[1])
+    np.maximum(v[0], -vbox_mps, out=v[0])
+    np.minimum(v[1], vbox_mps, out=v[1])
+    v[:, :, 0] = v0_mps
     # One step moves dt * (v[t] + v[t+1]) / 2 (the exact ZOH update of a double integrator).
     half = 0.5 * pm.dt_s
-    dlo = half * (vlo[:, :-1] + vlo[:, 1:])
-    dhi = half * (vhi[:, :-1] + vhi[:, 1:])
-    plo = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dlo, axis=1)), axis=1) + p0_m[:, None, :]
-    phi = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dhi, axis=1)), axis=1) + p0_m[:, None, :]
-    plo = np.maximum(plo, field_lo_m)
-    phi = np.minimum(phi, field_hi_m)
-    plo[:, 0], phi[:, 0] = p0_m, p0_m
-    return StepBoxes(plo, phi, vlo, vhi)
+    d = half * (v[:, :, :-1] + v[:, :, 1:])
+    p = np.empty((2, nv, steps + 1, 2))
+    p[:, :, 0] = 0.0
+    np.cumsum(d, axis=2, out=p[:, :, 1:])
+    p += p0_m[:, None, :]
+    np.maximum(p[0], field_lo_m, out=p[0])
+    np.minimum(p[1], field_hi_m, out=p[1])
+    p[:, :, 0] = p0_m
+    return StepBoxes(p[0], p[1], v[0], v[1])
 
 
 def max_distance_m(speed0_mps: float, steps: int, dt_s: float, vmax_mps: float) -> float:

@@ -137,3 +137,40 @@ def test_rows_and_columns_equal_explicit_broadcast() -> None:
         assert _same(getattr(a, name), getattr(b, name))
     assert _same(rlo, blo) and _same(rhi, bhi)
     assert rows.families == {"f0": (0, 12), "f1": (6, 9)}
+
+
+def _step_boxes_one_at_a_time(p0_m, v0_mps, steps, pm, vbox_mps, fbox_n, field_lo_m, field_hi_m):
+    """step_boxes as it was written before the bounds were stacked (one bound at a time)."""
+    nv = p0_m.shape[0]
+    k = pm.vel_per_force_mps_per_n * fbox_n
+    t = np.arange(steps + 1)[None, :, None]
+    vlo = np.maximum(v0_mps[:, None, :] - t * k, -vbox_mps)
+    vhi = np.minimum(v0_mps[:, None, :] + t * k, vbox_mps)
+    vlo[:, 0], vhi[:, 0] = v0_mps, v0_mps
+    half = 0.5 * pm.dt_s
+    dlo = half * (vlo[:, :-1] + vlo[:, 1:])
+    dhi = half * (vhi[:, :-1] + vhi[:, 1:])
+    plo = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dlo, axis=1)), axis=1) + p0_m[:, None, :]
+    phi = np.concatenate((np.zeros((nv, 1, 2)), np.cumsum(dhi, axis=1)), axis=1) + p0_m[:, None, :]
+    plo = np.maximum(plo, field_lo_m)
+    phi = np.minimum(phi, field_hi_m)
+    plo[:, 0], phi[:, 0] = p0_m, p0_m
+    return plo, phi, vlo, vhi
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_step_boxes_equal_one_bound_at_a_time(seed: int) -> None:
+    from cosim.planners.combined.bounds import step_boxes
+    from cosim.planners.combined.discretise import point_mass
+
+    rng = np.random.default_rng(seed)
+    nv, steps = int(rng.integers(1, 5)), int(rng.integers(1, 31))
+    p0 = rng.uniform(-5.0, 45.0, (nv, 2))
+    v0 = rng.uniform(-20.0, 20.0, (nv, 2))
+    v0[0, 0] = 0.0
+    pm = point_mass(float(rng.uniform(0.1, 1.0)), 1.7)
+    args = (p0, v0, steps, pm, 13.41, float(rng.uniform(0.5, 3.0)), np.array([0.0, -2.0]), np.array([40.0, 50.0]))
+    got = step_boxes(*args)
+    want = _step_boxes_one_at_a_time(*args)
+    for g, w in zip((got.pos_lo_m, got.pos_hi_m, got.vel_lo_mps, got.vel_hi_mps), want):
+        assert _same(g, w)
