@@ -377,9 +377,29 @@ def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[
         if obst.inflated.blocked(np.array([a, q[j + 1]]), np.array([q[j + 1], c])).any():
             continue
         _, arcs, _ = build_path(q, radii)
-        if all(_arc_zone(arcs[i], obst) is None for i in range(max(0, j - 1), min(len(arcs), j + 2))):
+        if _all_clear(arcs[max(0, j - 1):j + 2], obst):
             return delta, q
     return None
+
+
+def _all_clear(arcs: list[Arc | None], obst: Obstacles) -> bool:
+    """Whether no arc enters a true zone: ``all(_arc_zone(a, obst) is None for a in arcs)``.
+
+    The arcs are tested in one call when that call takes the direct numpy test (circles
+    only, few pairs), as each single-arc call would; the test is elementwise, so the answer
+    is the same. Otherwise arc by arc.
+    """
+    t = obst.true
+    live = [a for a in arcs if a is not None]
+    if not live or t.empty:
+        return True
+    if len(t.polygons) or not len(t.radii_m) or len(live) * len(t.radii_m) > DIRECT_PAIRS:
+        return all(_arc_zone(a, obst) is None for a in arcs)
+    near = _near_zone(live, obst)
+    if not near.any():
+        return True
+    gi, _ = _arc_hits([a for a, ok in zip(live, near) if ok], obst)
+    return len(gi) == 0
 
 
 def _largest_clear_radius(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> float:

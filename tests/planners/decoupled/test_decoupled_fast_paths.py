@@ -203,3 +203,22 @@ def test_clean_polyline_is_the_point_by_point_loop():
     out = fillets.clean_polyline(q)
     out[0, 0] = 5.0
     assert q[0, 0] == 0.0  # a copy, as the loop returns
+
+
+@pytest.mark.parametrize("direct_pairs", [4096, 1])
+def test_all_clear_is_every_arc_zone_none(direct_pairs, monkeypatch):
+    # One call for a window of arcs against the arc-by-arc test it replaces in the detour.
+    monkeypatch.setattr(fillets, "DIRECT_PAIRS", direct_pairs)
+    rng = np.random.default_rng(13)
+    seen = set()
+    empty = build_obstacles((), (), 1.15, np.array([[0.0, 0.0], [50.0, 50.0]]), ["u", "t"])
+    for obst in (_obstacles(False), _obstacles(True), empty):
+        for _ in range(300):
+            window = [None if rng.random() < 0.2 else
+                      Arc((float(rng.uniform(0, 50)), float(rng.uniform(0, 50))), float(rng.uniform(0.5, 8)),
+                          float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)))
+                      for _ in range(int(rng.integers(0, 4)))]
+            ref = all(fillets._arc_zone(a, obst) is None for a in window)
+            assert fillets._all_clear(window, obst) == ref
+            seen.add(ref)
+    assert seen == {True, False}
