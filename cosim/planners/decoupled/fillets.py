@@ -370,11 +370,24 @@ def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[
     if n < 1e-12:
         return None
     out /= n
-    for k in DETOUR_STEPS:
-        delta = k * radii[j]
+    deltas = [k * radii[j] for k in DETOUR_STEPS]
+    moved = [v + delta * out for delta in deltas]
+    infl = obst.inflated
+    if 2 * len(moved) * len(infl.radii_m) <= DIRECT_PAIRS:
+        # Both legs of every step in one call: it takes the direct (elementwise) test, as
+        # each step's own call would, so the same steps are blocked.
+        starts = np.array([x for w in moved for x in (a, w)])
+        ends = np.array([x for w in moved for x in (w, c)])
+        step_blocked = infl.blocked(starts, ends).reshape(-1, 2).any(axis=1)
+    else:
+        step_blocked = None
+    for s, (delta, w) in enumerate(zip(deltas, moved)):
         q = p.copy()
-        q[j + 1] = v + delta * out
-        if obst.inflated.blocked(np.array([a, q[j + 1]]), np.array([q[j + 1], c])).any():
+        q[j + 1] = w
+        if step_blocked is not None:
+            if step_blocked[s]:
+                continue
+        elif infl.blocked(np.array([a, q[j + 1]]), np.array([q[j + 1], c])).any():
             continue
         _, arcs, _ = build_path(q, radii)
         if _all_clear(arcs[max(0, j - 1):j + 2], obst):

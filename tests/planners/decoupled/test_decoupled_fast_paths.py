@@ -222,3 +222,45 @@ def test_all_clear_is_every_arc_zone_none(direct_pairs, monkeypatch):
             assert fillets._all_clear(window, obst) == ref
             seen.add(ref)
     assert seen == {True, False}
+
+
+def _detour_step_by_step(p, radii, j, obst):
+    """The detour as it was: each step's legs tested in their own call, arc by arc."""
+    a, v, c = p[j], p[j + 1], p[j + 2]
+    u1 = (v - a) / np.linalg.norm(v - a)
+    u2 = (c - v) / np.linalg.norm(c - v)
+    out = u1 - u2
+    n = np.linalg.norm(out)
+    if n < 1e-12:
+        return None
+    out /= n
+    for k in fillets.DETOUR_STEPS:
+        delta = k * radii[j]
+        q = p.copy()
+        q[j + 1] = v + delta * out
+        if obst.inflated.blocked(np.array([a, q[j + 1]]), np.array([q[j + 1], c])).any():
+            continue
+        _, arcs, _ = fillets.build_path(q, radii)
+        if all(fillets._arc_zone(arcs[i], obst) is None for i in range(max(0, j - 1), min(len(arcs), j + 2))):
+            return delta, q
+    return None
+
+
+@pytest.mark.parametrize("direct_pairs", [4096, 1])
+def test_detour_is_the_step_by_step_detour(direct_pairs, monkeypatch):
+    # All steps' legs in one blocked call (and the per-step fallback) against the old loop.
+    monkeypatch.setattr(fillets, "DIRECT_PAIRS", direct_pairs)
+    rng = np.random.default_rng(17)
+    found = {True: 0, False: 0}
+    for with_polygon in (False, True):
+        obst = _obstacles(with_polygon)
+        for _ in range(150):
+            p = rng.uniform(0, 50, (int(rng.integers(3, 6)), 2))
+            radii = rng.uniform(1.0, 8.0, len(p) - 2)
+            j = int(rng.integers(0, len(p) - 2))
+            got, ref = fillets._detour(p, radii, j, obst), _detour_step_by_step(p, radii, j, obst)
+            assert (got is None) == (ref is None)
+            if ref is not None:
+                assert got[0] == ref[0] and got[1].tobytes() == ref[1].tobytes()
+            found[ref is not None] += 1
+    assert found[True] and found[False]
