@@ -10,6 +10,7 @@ the target that cannot be served at all, or says that they cannot all be served 
 from __future__ import annotations
 
 import dataclasses
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
@@ -17,6 +18,14 @@ import numpy as np
 from cosim.errors import NoPlanError
 from cosim.planners.combined.problem import Problem, reach_table
 from cosim.planners.combined.rowlib import polygon_coefficients
+
+
+@lru_cache(maxsize=16)
+def _speed_faces(sides: int) -> np.ndarray:
+    """The ``sides``-gon's face directions and the four unit vectors, as columns (2, sides + 4)."""
+    faces = np.column_stack((polygon_coefficients(sides).T, [[1.0, -1.0, 0.0, 0.0], [0.0, 0.0, 1.0, -1.0]]))
+    faces.setflags(write=False)
+    return faces
 
 
 def _steps_text(pb: Problem) -> str:
@@ -35,7 +44,13 @@ def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
     o = pb.options
     if o.formulation == "thesis":
         coef = polygon_coefficients(o.polygon_sides)
-        bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
+        # One product for the common case (every UAV within its polygon and the box): the
+        # box's faces are the unit vectors, whose products are the velocity components.
+        if (pb.v0_mps @ _speed_faces(o.polygon_sides) <= o.vmax_mps + 1e-9).all():
+            bad = np.zeros(pb.nv, bool)
+        else:
+            bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | \
+                np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
         for p in np.flatnonzero(bad):
             raise NoPlanError(f"{pb.uav_ids[p]}'s initial speed {np.hypot(*pb.v0_mps[p]):.2f} m/s is beyond "
                               f"vmax_mps = {o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")

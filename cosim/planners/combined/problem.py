@@ -9,6 +9,7 @@ has room to turn (the 6.5 m turn radius fits well inside it).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -131,11 +132,13 @@ def reach_table(pb: Problem) -> np.ndarray:
     per-axis bounds (|v| <= sqrt(2) vmax); the first step starts from the UAV's own speed.
     """
     o = pb.options
-    top = min(pb.vmax_poly_mps, np.sqrt(2.0) * o.vmax_mps)
+    # Scalars in Python (same correctly rounded values as numpy's): this runs before every
+    # model build, whose cost is per numpy call.
+    top = min(pb.vmax_poly_mps, math.sqrt(2.0) * o.vmax_mps)
     speed0 = np.hypot(pb.v0_mps[:, 0], pb.v0_mps[:, 1])
-    t = np.arange(1, pb.steps + 1)
+    t_minus_1 = np.arange(pb.steps)                                  # t - 1 for t = 1..Nt
     # max_distance_m, vectorised: the first step averages the initial and the top speed.
-    return o.dt_s * 0.5 * (speed0[:, None] + top) + (t[None, :] - 1) * o.dt_s * top
+    return o.dt_s * 0.5 * (speed0[:, None] + top) + t_minus_1[None, :] * o.dt_s * top
 
 
 def visit_upper_bounds(pb: Problem) -> np.ndarray:

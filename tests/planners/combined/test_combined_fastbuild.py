@@ -174,3 +174,27 @@ def test_step_boxes_equal_one_bound_at_a_time(seed: int) -> None:
     want = _step_boxes_one_at_a_time(*args)
     for g, w in zip((got.pos_lo_m, got.pos_hi_m, got.vel_lo_mps, got.vel_hi_mps), want):
         assert _same(g, w)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_precheck_speed_test_equals_per_face_test(seed: int) -> None:
+    """The one-product speed check raises exactly when the polygon-or-box test it replaced does."""
+    from cosim.errors import NoPlanError
+    from cosim.planners.combined.diagnose import precheck
+    from cosim.planners.combined.rowlib import polygon_coefficients
+
+    rng = np.random.default_rng(seed)
+    sc = _scenario("s4")
+    o = sc.planner.combined
+    speed = o.vmax_mps * rng.uniform(0.9, 1.1)
+    heading = rng.uniform(0.0, 2.0 * np.pi)
+    v = (speed * np.cos(heading), speed * np.sin(heading))
+    sc = dataclasses.replace(sc, uavs=(dataclasses.replace(sc.uavs[0], velocity_mps=v), *sc.uavs[1:]))
+    pb = prepare(sc)
+    coef = polygon_coefficients(o.polygon_sides)
+    bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
+    if bad.any():
+        with pytest.raises(NoPlanError, match="initial speed"):
+            precheck(pb, pb.visit_ub)
+    else:
+        precheck(pb, pb.visit_ub)
