@@ -188,6 +188,9 @@ class _Template:
     zone_terms: tuple[tuple[int, int, int, int], ...]    # (data start, data end, row start, row end)
     target_terms: tuple[int, int, int, int, int]         # data start, mid, end; row start, mid
     init_rows: tuple[int, int]
+    b_cols: tuple[int, int]                              # the contiguous column ranges of b, s
+    s_cols: tuple[int, int]
+    tbar_col: int
 
 
 _templates: dict[tuple, _Template] = {}
@@ -216,8 +219,11 @@ def _template(pb: Problem, groups: list[tuple[int, list[int]]]) -> _Template:
     target_terms = (int(ptr[t0]), int(ptr[t0 + half]), int(ptr[t0 + 2 * half]), t0, t0 + half)
     for arr in (milp.cost, milp.col_lo, milp.col_hi, milp.integrality, milp.is_binary, milp.row_lo,
                 milp.row_hi, milp.a.data, milp.a.indices, milp.a.indptr, *milp.blocks.values()):
-        arr.setflags(write=False)                              # shared: copied before any change
-    t = _Template(milp, tuple(zone_terms), target_terms, milp.families["initial_cond"])
+        arr.setflags(write=False)                              # shared by every model of this shape
+    b, s_block = milp.blocks["b"], milp.blocks["s"]
+    t = _Template(milp, tuple(zone_terms), target_terms, milp.families["initial_cond"],
+                  (int(b.flat[0]), int(b.flat[-1]) + 1), (int(s_block.flat[0]), int(s_block.flat[-1]) + 1),
+                  int(milp.blocks["tbar"]))
     with _templates_lock:
         if len(_templates) >= TEMPLATE_CACHE_SIZE:
             _templates.clear()
@@ -230,7 +236,7 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
 
     The model's structure and most coefficients depend only on the shapes and options
     (:func:`_template_key`); they are built once by :func:`build_thesis_reference` and
-    only the problem's data are written into copies of them here. The result equals
+    only the problem's data are written into copies of the arrays they change here. The result equals
     :func:`build_thesis_reference`'s (tested): the build's cost was per numpy call, and
     this makes far fewer.
     """
@@ -240,16 +246,15 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     t = _template(pb, groups)
     ref = t.milp
     bx = pb.boxes
-    blocks = ref.blocks
     col_lo, col_hi = ref.col_lo.copy(), ref.col_hi.copy()
     b_hi = pb.visit_ub
-    col_hi[blocks["b"].ravel()] = b_hi.ravel()
-    col_lo[blocks["tbar"]] = earliest_mission_end(b_hi)
-    s_idx = blocks["s"]
-    s_lo = np.concatenate((bx.pos_lo_m, bx.vel_lo_mps), axis=-1)
-    s_hi = np.concatenate((bx.pos_hi_m, bx.vel_hi_mps), axis=-1)
-    col_lo[s_idx[0, 0, 0]:s_idx[-1, -1, -1] + 1] = s_lo.ravel()      # s is one contiguous block
-    col_hi[s_idx[0, 0, 0]:s_idx[-1, -1, -1] + 1] = s_hi.ravel()
+    # Blocks are contiguous column ranges in their own order (Columns.add).
+    col_hi[t.b_cols[0]:t.b_cols[1]] = b_hi.ravel()
+    col_lo[t.tbar_col] = earliest_mission_end(b_hi)
+    s_lo = col_lo[t.s_cols[0]:t.s_cols[1]].reshape(pb.nv, pb.steps + 1, 4)
+    s_hi = col_hi[t.s_cols[0]:t.s_cols[1]].reshape(pb.nv, pb.steps + 1, 4)
+    s_lo[..., 0:2], s_lo[..., 2:4] = bx.pos_lo_m, bx.vel_lo_mps
+    s_hi[..., 0:2], s_hi[..., 2:4] = bx.pos_hi_m, bx.vel_hi_mps
 
     data = ref.a.data.copy()
     row_lo, row_hi = ref.row_lo.copy(), ref.row_hi.copy()
@@ -270,9 +275,11 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     data[e1:e2] = dn.ravel()
     row_hi[q0:q1] = up_hi
     row_lo[q1:q1 + (q1 - q0)] = dn_lo
-    # A shallow copy of the template's matrix with its own arrays: the structure is the
-    # template's (already checked by scipy), so the constructor's checks are skipped.
+    # A shallow copy of the template's matrix with its own coefficients: the structure is
+    # the template's (already checked by scipy), so the constructor's checks are skipped.
+    # The arrays no problem changes (costs, integrality, the sparsity pattern) are the
+    # template's own, read-only, like the blocks: nothing writes to a model's arrays.
     a = copy.copy(ref.a)
-    a.data, a.indices, a.indptr = data, ref.a.indices.copy(), ref.a.indptr.copy()
-    return Milp(ref.cost.copy(), col_lo, col_hi, ref.integrality.copy(), ref.is_binary.copy(), a, row_lo, row_hi,
-                dict(blocks), dict(ref.families), ref.offset, dict(ref.info))
+    a.data = data
+    return Milp(ref.cost, col_lo, col_hi, ref.integrality, ref.is_binary, a, row_lo, row_hi,
+                dict(ref.blocks), dict(ref.families), ref.offset, dict(ref.info))

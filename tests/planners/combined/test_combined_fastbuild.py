@@ -89,7 +89,14 @@ def test_fast_build_result_is_independent_of_the_template() -> None:
     pb = prepare(_scenario("s1"))
     m = thesis.build_thesis(pb)
     m.col_hi[:] = 0.0
+    m.col_lo[:] = 0.0
+    m.row_lo[:] = 0.0
+    m.row_hi[:] = 0.0
     m.a.data[:] = 0.0
+    # What every model of the shape shares cannot be written to.
+    for shared in (m.cost, m.integrality, m.is_binary, m.a.indices, m.a.indptr, *m.blocks.values()):
+        with pytest.raises(ValueError):
+            shared[...] = 0
     assert_same_milp(thesis.build_thesis(pb), thesis.build_thesis_reference(pb))
 
 
