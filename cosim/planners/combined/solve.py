@@ -38,6 +38,11 @@ HEURISTICS = {"mip_heuristic_run_shifting": True}
 MIP_REL_GAP = 1e-5
 
 _STATUS = highspy.HighsModelStatus
+# passModel's enum arguments as ints, looked up once: pybind enum attribute lookups cost
+# about as much as a small numpy call each, and load() runs in every plan's build time.
+_ROWWISE = int(highspy.MatrixFormat.kRowwise.value)
+_MINIMIZE = int(highspy.ObjSense.kMinimize.value)
+_ERROR = highspy.HighsStatus.kError
 
 
 @dataclass(frozen=True)
@@ -121,12 +126,11 @@ def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS,
     # needs a Python object per column for the integrality. HiGHS copies them, so arrays
     # of the right dtype are passed as they are (no astype copies).
     status = h.passModel(
-        milp.columns, milp.rows, int(a.nnz), int(highspy.MatrixFormat.kRowwise.value),
-        int(highspy.ObjSense.kMinimize.value), float(milp.offset),
+        milp.columns, milp.rows, int(a.nnz), _ROWWISE, _MINIMIZE, float(milp.offset),
         milp.cost, milp.col_lo, milp.col_hi, milp.row_lo, milp.row_hi,
         np.asarray(a.indptr, dtype=np.int32), np.asarray(a.indices, dtype=np.int32),
         np.asarray(a.data, dtype=float), np.asarray(milp.integrality, dtype=np.int32))
-    if status == highspy.HighsStatus.kError:
+    if status == _ERROR:
         raise RuntimeError("HiGHS rejected the model (passModel failed)")
     return h
 
