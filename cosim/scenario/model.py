@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Union
 
@@ -130,8 +131,9 @@ class PolygonZone:
     vertices_m: tuple[Vec2, ...]
     appears_s: float = 0.0
 
-    @property
+    @cached_property
     def polygon(self) -> Polygon:
+        # Built once: the flight loop asks for it at every guidance tick.
         return Polygon(self.vertices_m)
 
     @property
