@@ -15,10 +15,9 @@ from pathlib import Path
 from typing import Any
 
 from cosim.bench.workloads import write_fleet_scenario
-from cosim.record.writer import NullRecorder, Recorder
 from cosim.scenario import load_scenario
-from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
+from cosim.sim.run import fly
 
 #: Largest allowed wall-time ratio, recorded / not recorded (issue 6).
 MAX_RECORD_OVERHEAD = 1.25
@@ -27,12 +26,8 @@ MAX_RECORD_OVERHEAD = 1.25
 def _flight(path: Path, mcap: Path | None) -> tuple[float, float]:
     """(wall s, simulated s) of planning and flying ``path``."""
     sc = load_scenario(path)
-    rec = (Recorder(mcap, scenario=sc, scenario_text=path.read_text()) if mcap is not None
-           else NullRecorder())
     t0 = time.perf_counter()
-    sim = CoSimulation(sc, "decoupled", options=FlyOptions(), recorder=rec)
-    result = sim.run()
-    rec.close(result.to_json())
+    result = fly(sc, "decoupled", options=FlyOptions(), mcap_path=mcap, scenario_text=path.read_text())
     return time.perf_counter() - t0, result.sim_s
 
 

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import datetime as _dt
 from pathlib import Path
 
 from cosim.cli._common import PLANNER_CHOICES, print_json, progress
@@ -47,21 +46,10 @@ def _wind(args: argparse.Namespace):  # noqa: ANN202
     return Wind(east_mps=east, north_mps=north, turbulence=args.turbulence)
 
 
-def log_path(out_dir: Path, scenario: str, planner: str) -> Path:
-    """``DIR/<scenario>-<planner>-<UTC time>.mcap``, never an existing file."""
-    stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    path = out_dir / f"{scenario}-{planner}-{stamp}.mcap"
-    k = 1
-    while path.exists():
-        path = out_dir / f"{scenario}-{planner}-{stamp}-{k}.mcap"
-        k += 1
-    return path
-
-
 def run(args: argparse.Namespace) -> int:
     from cosim.scenario import load_scenario
     from cosim.sim.options import FlyOptions
-    from cosim.sim.run import fly
+    from cosim.sim.run import fly, log_path
 
     scenario = load_scenario(args.scenario)
     for name in ("rate_hz", "pose_rate_hz", "time_limit"):

@@ -92,26 +92,16 @@ def _timed_plan(scenario: Scenario, planner: str, repeats: int) -> Plan:
 
 def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
          out_dir: Path | None) -> tuple[FlownSummary, Any]:
-    from cosim.record.writer import NullRecorder, Recorder
-    from cosim.sim.loop import CoSimulation
     from cosim.sim.options import FlyOptions
+    from cosim.sim.run import fly, log_path
 
-    options = FlyOptions(nfz_policy=nfz_policy)
+    mcap = None
     if out_dir is not None:
-        from cosim.cli.fly import log_path
-
         out_dir.mkdir(parents=True, exist_ok=True)
-        text = scenario.source.read_text(encoding="utf-8") if scenario.source else ""
-        recorder = Recorder(log_path(out_dir, scenario.name, planner), scenario=scenario, scenario_text=text)
-    else:
-        recorder = NullRecorder()
-    sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan)
-    try:
-        result = sim.run()
-    except BaseException as exc:
-        recorder.close({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"}, status="failed")
-        raise
-    recorder.close(result.to_json(), status=result.status)
+        mcap = log_path(out_dir, scenario.name, planner)
+    text = scenario.source.read_text(encoding="utf-8") if scenario.source else ""
+    result = fly(scenario, planner, options=FlyOptions(nfz_policy=nfz_policy), mcap_path=mcap,
+                 scenario_text=text, plan=plan)
     u = list(result.uavs.values())
     times = [tp.time_s for r in u for tp in r.metrics.targets.values()]
     misses = [tp.miss_m for r in u for tp in r.metrics.targets.values()]

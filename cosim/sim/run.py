@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import datetime as _dt
 from dataclasses import replace
 from pathlib import Path
 from typing import Callable
 
 from cosim.errors import CosimError, RunFailed, RunInterrupted
+from cosim.planners.plan import Plan
 from cosim.record.writer import NullRecorder, Recorder
 from cosim.scenario.model import Scenario
 from cosim.sim.loop import CoSimulation
@@ -15,9 +17,11 @@ from cosim.sim.result import FlightResult
 
 
 def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
-        mcap_path: Path | None = None, scenario_text: str = "",
+        mcap_path: Path | None = None, scenario_text: str = "", plan: Plan | None = None,
         on_progress: Callable[[str], None] | None = None) -> FlightResult:
     """Plan and fly ``scenario``; record to ``mcap_path`` unless it is ``None``.
+
+    With ``plan``, that plan is flown instead of planning (e.g. a plan being compared).
 
     The log is finished whatever happens: on Ctrl-C or SIGTERM (status ``interrupted``,
     :class:`RunInterrupted` raised), on an error (status ``failed``, the error re-raised),
@@ -26,7 +30,7 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     options = options or FlyOptions()
     recorder = (Recorder(mcap_path, scenario=scenario, scenario_text=scenario_text,
                          pose_rate_hz=options.pose_rate_hz) if mcap_path is not None else NullRecorder())
-    sim = CoSimulation(scenario, planner, options=options, recorder=recorder)
+    sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan)
     mcap = str(mcap_path) if mcap_path is not None else None
     try:
         result = sim.run()
@@ -47,6 +51,17 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     _finish(recorder, sim.t_s, result.to_json(), "complete",
             "end of run: " + ", ".join(f"{k} {v.status}" for k, v in result.uavs.items()))
     return result
+
+
+def log_path(out_dir: Path, scenario: str, planner: str) -> Path:
+    """``DIR/<scenario>-<planner>-<UTC time>.mcap``, never an existing file."""
+    stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    path = out_dir / f"{scenario}-{planner}-{stamp}.mcap"
+    k = 1
+    while path.exists():
+        path = out_dir / f"{scenario}-{planner}-{stamp}-{k}.mcap"
+        k += 1
+    return path
 
 
 def _finish(recorder, t_s: float, summary: dict | None, status: str, text: str) -> None:  # noqa: ANN001
