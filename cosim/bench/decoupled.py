@@ -1,5 +1,8 @@
 """Benchmark of the partially decoupled planner: thesis scenarios s1-s5 and a large
-generated scenario (20 UAVs, 20 targets, 15 no-fly zones, 10 threats, fixed seed)."""
+generated scenario (20 UAVs, 20 targets, 15 no-fly zones, 10 threats, fixed seed).
+
+The s1-s5 target (a quarter of the combined planner's time) is a ratio of two planners, so
+:mod:`cosim.bench` checks it from both benchmarks' rows, measured in the same run."""
 
 from __future__ import annotations
 
@@ -82,14 +85,11 @@ def run(quick: bool = False) -> dict[str, Any]:
     big = large_scenario()
     t_big = _median_s(big, large_n)
     rows.append({"case": "large 20x20, 15 zones, 10 threats", "median_s": t_big, "repeats": large_n})
-    worst_small = max(r["median_s"] for r in rows[:5])
     return {
         "name": "decoupled planner",
         "rows": rows,
         "targets": [
             {"what": "large scenario median < 0.5 s", "value": t_big, "limit": LARGE_LIMIT_S,
              "ok": t_big < LARGE_LIMIT_S},
-            {"what": "s1-s5 median < 5 ms (a quarter of the combined planner's ~20 ms)",
-             "value": worst_small, "limit": 0.005, "ok": worst_small < 0.005},
         ],
     }
