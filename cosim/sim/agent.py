@@ -35,6 +35,8 @@ class UavAgent:
     last_cmd: GuidanceCommand | None = None
     last_state: AircraftState | None = None
     next_pose_s: float = 0.0
+    #: Time of the last pose written to the log.
+    recorded_s: float | None = None
     #: Zones the UAV is inside now (fly-through policy: one event per entry).
     inside_zones: set[str] = field(default_factory=set)
     #: When the mission path's end was passed; cross-track error counts until then.

@@ -153,6 +153,8 @@ class CoSimulation:
                     self._tick(agent, n, pose_dt)
             self.t_s = max((a.last_state.t_s for a in self.agents.values() if a.last_state), default=0.0)
             self.mission.tick(self, self.t_s)
+            if self.mission.dynamic:
+                self._record_ended()  # a UAV shot down by the mission ends in the log too
         return self.result()
 
     def _tick(self, a: UavAgent, n: int, pose_dt: float) -> None:
@@ -177,8 +179,14 @@ class CoSimulation:
             self.event(t, "diverged", a.uav_id, str(exc), level="error")
             self.mission.on_lost(self, a.uav_id, t)
 
+    def _record_ended(self) -> None:
+        for a in self.agents.values():
+            if not a.flying and a.last_state is not None and a.recorded_s != a.last_state.t_s:
+                self._record_pose(a)
+
     def _record_pose(self, a: UavAgent) -> None:
         st, cmd = a.last_state, a.last_cmd
+        a.recorded_s = st.t_s
         self.recorder.uav(st.t_s, a.uav_id, UavSample(
             x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
             pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
