@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from cosim.flight.guidance import GuidanceCommand, PathFollower
 from cosim.flight.vehicle import AircraftState, Vehicle
 from cosim.planners.path import Path
+from cosim.sim.release import Escape
 from cosim.sim.track import TrackRecorder
 
 
@@ -42,6 +43,8 @@ class UavAgent:
     #: When the mission path's end was passed; cross-track error counts until then.
     mission_done_s: float | None = None
     loiter_until_s: float = math.inf
+    #: Its best escape from the release state (:mod:`cosim.sim.release`).
+    release: Escape | None = None
 
     @property
     def flying(self) -> bool:

@@ -36,6 +36,7 @@ from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.metrics import compute_metrics
 from cosim.sim.mission import make_mission
 from cosim.sim.options import FlyOptions
+from cosim.sim.release import best_escape
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
 
 
@@ -107,6 +108,11 @@ class CoSimulation:
                                     **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps,
                                                       g.bank_rate_rps))
             agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
+            agent.release = best_escape(u.position_m, u.course_rad, [z for z in sc.nfz if z.appears_s <= 0.0],
+                                        speed_mps=env.cruise_mps, bank_limit_rad=env.bank_limit_rad,
+                                        bank_rate_rps=g.bank_rate_rps)
+            if agent.release.unavoidable:
+                self.event(0.0, "release", u.id, agent.release.describe(), level="warning")
             if self._after == "loiter" and not self.mission.dynamic:
                 agent.start_loiter()
             agent.paths.append((0.0, path))
@@ -315,7 +321,7 @@ class CoSimulation:
                                       following_until_s=a.mission_done_s)
             status_ = a.status if a.status != "flying" else ("timeout" if status == "complete" else "interrupted")
             issues = tuple(f"{i.kind}: {i.detail}" for i in getattr(a.follower, "issues", ()))
-            uavs[uid] = UavResult(uid, status_, a.reason, metrics, track, issues)
+            uavs[uid] = UavResult(uid, status_, a.reason, metrics, track, issues, release=a.release)
         return FlightResult(plan=self.plan, uavs=uavs, sim_s=self.t_s,
                             wall_s=time.perf_counter() - self._wall0, rate_hz=round(self._rate_hz, 3),
                             status=status, events=tuple(self.events), replans=tuple(self.replans),

@@ -7,6 +7,7 @@ from typing import Any, Mapping
 
 from cosim.planners.plan import Plan
 from cosim.sim.metrics import UavMetrics
+from cosim.sim.release import Escape
 from cosim.sim.track import Track
 
 #: UAV end states (contract): done, timeout, lost (shot down or crashed), diverged.
@@ -21,6 +22,8 @@ class UavResult:
     metrics: UavMetrics
     track: Track
     guidance_issues: tuple[str, ...] = ()
+    #: The best escape from the release state; reported when no manoeuvre stays clear.
+    release: Escape | None = None
 
     def to_json(self) -> dict[str, Any]:
         m = self.metrics.to_json()
@@ -30,6 +33,8 @@ class UavResult:
         out.update(m)
         if self.guidance_issues:
             out["guidance_issues"] = list(self.guidance_issues)
+        if self.release is not None and self.release.unavoidable:
+            out["release"] = self.release.to_json()
         return out
 
 

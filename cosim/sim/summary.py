@@ -28,8 +28,11 @@ def format_result(result: FlightResult) -> str:
             lines.append(f"  {uid} -> {tid}: {tp.miss_m:.2f} m at t = {tp.time_s:.2f} s")
     notes = [(uid, r) for uid, u in result.uavs.items() if u.reason for r in [u.reason]]
     issues = [(uid, i) for uid, u in result.uavs.items() for i in u.guidance_issues]
-    if notes or issues:
+    released = [(uid, u.release) for uid, u in result.uavs.items()
+                if u.release is not None and u.release.unavoidable]
+    if notes or issues or released:
         lines.append("")
+        lines.extend(f"  {uid}: {e.describe()}" for uid, e in released)
         lines.extend(f"  {uid}: {r}" for uid, r in notes)
         lines.extend(f"  {uid}: guidance: {i}" for uid, i in issues)
     if result.events and (result.replans or len(result.events) > 2):

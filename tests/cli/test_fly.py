@@ -121,3 +121,26 @@ def test_wind_moves_the_flight(run_cli, repo_root):
     a = calm["flight"]["uavs"]["uav1"]["flown_m"]
     b = windy["flight"]["uavs"]["uav1"]["flown_m"]
     assert math.isfinite(a) and math.isfinite(b) and a != b
+
+
+def test_an_unavoidable_incursion_is_reported_before_the_flight(run_cli, tmp_path, scenarios_dir):
+    """s1's uav2 is released where no turn at the autopilot's limits stays out of nfz1: the
+    JSON, the summary and the log's /events say so, and the log puts it at t = 0 as a warning."""
+    code, out, err = run_cli("fly", scenarios_dir / "s1.yaml", "--planner", "decoupled", "--json",
+                             "--out", tmp_path, "--nfz-policy", "fly-through")
+    assert code == 0, err
+    doc = json.loads(out)
+    rel = doc["flight"]["uavs"]["uav2"]["release"]
+    assert rel["unavoidable_nfz"] == "nfz1" and rel["best"] == "left"
+    assert 0 < rel["depth_m"] <= doc["flight"]["uavs"]["uav2"]["nfz_depth_max_m"]
+    assert set(rel["depths_m"]) == {"straight", "left", "right"}
+    assert "release" not in doc["flight"]["uavs"]["uav1"]
+    events = [m.message for m in iter_messages(doc["mcap"], ("/events",))]
+    warn = [e for e in events if "no turn keeps it out of nfz1" in e.message]
+    assert len(warn) == 1 and warn[0].name == "release" and "uav2" in warn[0].message
+    assert warn[0].timestamp == events[0].timestamp  # the first plan's, t = 0
+    assert warn[0].level == 3  # foxglove.Log.Level.WARNING
+    code, out, _ = run_cli("fly", scenarios_dir / "s1.yaml", "--planner", "decoupled", "--no-record",
+                           "--nfz-policy", "fly-through")
+    assert code == 0
+    assert "uav2: released where no turn keeps it out of nfz1: even the hardest left turn goes 0.15 m" in out

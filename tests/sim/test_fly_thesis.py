@@ -7,10 +7,13 @@ through any zone (``nfz_policy="fly-through"``) so that an incursion is measured
 s1's uav2 cannot stay out of the true zone with the autopilot's limits, whatever the plan
 or guidance: it is released 4.3 m from the zone's edge with its centre 15 deg right of its
 course, and rolling into a hard left turn at the 200 deg/s bank-rate limit to the 74 deg
-bank limit takes 0.37 s, while the edge is reached in 0.32 s. The best roll-limited
-manoeuvre of an ideal coordinated-turn aircraft still ends 0.12-0.15 m inside (0.35 m
-inside if it must end on the first leg's course). Its zone test is therefore an expected
-failure (strict: it is reported the day it passes).
+bank limit takes 0.37 s, while the edge is reached in 0.32 s. The release check
+(:mod:`cosim.sim.release`) finds that even the ideal hardest left turn ends 0.15 m inside,
+and says so before the flight. (The mav85 flown in JSBSim at its hardest left ends 0.6 m
+inside at 200 deg/s, 0.1 m at 400 deg/s, and clears by 7 cm only at 560 deg/s, about what its
+assumed ailerons give at full deflection: no plan could keep it out robustly.) Its zone test
+is therefore an expected failure (strict: it is reported the day it passes); the test below
+checks that the release check accounts for every incursion.
 """
 
 from __future__ import annotations
@@ -69,3 +72,22 @@ def test_s1_uav1_is_flown_clear_of_the_true_zone(scenarios_dir):
     """s1's other UAV has room to turn: only uav2's incursion is the expected one."""
     m = _flight(scenarios_dir, "s1").uavs["uav1"].metrics
     assert m.nfz_incursions == 0, f"entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m deep"
+
+
+#: UAVs the release check must flag (released where no turn at the autopilot's limits keeps
+#: them out of a zone).
+UNAVOIDABLE = {"s1": {"uav2"}}
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_every_incursion_is_one_the_release_check_called_unavoidable(scenarios_dir, name):
+    r = _flight(scenarios_dir, name)
+    flagged = {uid for uid, u in r.uavs.items() if u.release is not None and u.release.unavoidable}
+    assert flagged == UNAVOIDABLE.get(name, set())
+    for uid, u in r.uavs.items():
+        m = u.metrics
+        if uid in flagged:
+            # The check's ideal turn is a lower bound of what the aircraft flies.
+            assert m.nfz_incursions >= 1 and m.nfz_depth_max_m >= u.release.depth_m > 0
+        else:
+            assert m.nfz_incursions == 0, f"{uid} entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m deep"
