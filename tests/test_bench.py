@@ -10,19 +10,22 @@ import json
 
 import pytest
 
-from cosim.bench import _planner_ratio, format_results
+from cosim.bench import format_results
+from cosim.bench.planners import summarise
 
 
-def test_planner_ratio_reads_both_benchmarks():
-    dec = {"rows": [{"case": f"s{n}", "median_s": 0.002} for n in range(1, 6)] +
-                   [{"case": "large", "median_s": 0.3}]}
-    comb = {"rows": [{"case": f"thesis s{n}", "formulation": "thesis", "solve_s": 0.010} for n in range(1, 6)] +
-                    [{"case": "scaling", "formulation": "improved", "solve_s": 5.0}]}
-    r = _planner_ratio(dec, comb)
-    assert r["rows"][0]["ratio"] == pytest.approx(0.2)
+def test_planner_ratio_is_the_ratio_of_the_medians_over_s1_s5():
+    rows = [{"case": f"s{n}", "decoupled_s": 0.001 * n, "combined_s": 0.010 * (6 - n),
+             "combined_highs_s": 0.009, "ratio": 0.1 * n / (6 - n)} for n in range(1, 6)]
+    r = summarise(rows)
+    # Medians: decoupled 3 ms, combined 30 ms (not the median of per-scenario ratios, 1.0).
+    assert r["rows"][-1]["ratio"] == pytest.approx(0.1)
     assert r["targets"][0]["ok"] is True
     text = format_results([r])
-    assert "[ok  ] decoupled / combined planning time on s1-s5: 0.2 (< 0.25)" in text
+    assert "[ok  ] decoupled / combined median planning time on s1-s5: 0.1 (< 0.25)" in text
+    slow = summarise([dict(row, decoupled_s=0.01) for row in rows])
+    assert slow["targets"][0]["ok"] is False
+    assert "[MISS] decoupled / combined median planning time on s1-s5: 0.3333 (< 0.25)" in format_results([slow])
 
 
 def test_unknown_benchmark_is_input_error(run_cli):
@@ -32,12 +35,18 @@ def test_unknown_benchmark_is_input_error(run_cli):
 
 @pytest.mark.slow
 def test_bench_cli_json_shape(run_cli):
-    code, out, err = run_cli("bench", "--only", "decoupled", "--only", "combined", "--quick", "--json")
+    code, out, err = run_cli("bench", "--only", "decoupled", "--only", "combined", "--only", "planners",
+                             "--quick", "--json")
     assert code == 0, err
     doc = json.loads(out)
     keys = [b["key"] for b in doc["benchmarks"]]
     assert keys == ["decoupled", "combined", "planners"]
     for b in doc["benchmarks"]:
         assert b["rows"] and b["targets"]
+    side = doc["benchmarks"][2]["rows"]
+    assert [r["case"] for r in side] == ["s1", "s2", "s3", "s4", "s5", "median s1-s5"]
+    for r in side:
+        # The combined planner's whole time includes its HiGHS time.
+        assert r["combined_s"] >= r["combined_highs_s"] > 0 and r["decoupled_s"] > 0
         for t in b["targets"]:
             assert {"what", "value", "limit", "ok"} <= set(t)

@@ -1,8 +1,8 @@
 """Benchmark of the partially decoupled planner: thesis scenarios s1-s5 and a large
 generated scenario (20 UAVs, 20 targets, 15 no-fly zones, 10 threats, fixed seed).
 
-The s1-s5 target (a quarter of the combined planner's time) is a ratio of two planners, so
-:mod:`cosim.bench` checks it from both benchmarks' rows, measured in the same run."""
+The s1-s5 target (a quarter of the combined planner's time) is a ratio of two planners:
+:mod:`cosim.bench.planners` measures it, calling both in turn."""
 
 from __future__ import annotations
 
