@@ -308,6 +308,21 @@ class CoSimulation:
         self.events.append(Event(t, kind, subject, outcome))
         self.recorder.event(t, f"{kind} {subject}: {outcome}", level=level, kind=kind, subject=subject)
 
+    def check_escapes(self, t: float, zone_id: str) -> None:
+        """Warn (``/events``, kind ``escape``) of every flying UAV that no turn can keep out of
+        a zone that has just appeared (:mod:`cosim.sim.release`, from its bank and course now)."""
+        zone = next(z for z in self.scenario.nfz if z.id == zone_id)
+        for uid, a in self.agents.items():
+            st = a.last_state
+            if not a.flying or st is None:
+                continue
+            env = a.vehicle.envelope
+            e = best_escape((st.x_m, st.y_m), st.course_rad, [zone], speed_mps=st.groundspeed_mps,
+                            bank_limit_rad=env.bank_limit_rad, bank_rate_rps=a.vehicle.gains.bank_rate_rps,
+                            bank0_rad=st.bank_rad)
+            if e.unavoidable:
+                self.event(t, "escape", uid, e.describe(f"when {zone_id} appeared,"), level="warning")
+
     def result(self, status: str = "complete") -> FlightResult:
         """The result so far (callable after an interruption too)."""
         sc = self.scenario

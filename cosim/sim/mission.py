@@ -158,6 +158,7 @@ class DynamicMission(StaticMission):
                 self.zones_known[z.id] = True
                 out.append(f"pop-up no-fly zone {z.id}")
                 sim.event(t, "popup-zone", z.id, "appeared")
+                sim.check_escapes(t, z.id)
         return out
 
     def _threats(self, sim: "CoSimulation", t: float) -> list[str]:

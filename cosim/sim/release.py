@@ -14,6 +14,9 @@ extremal manoeuvres are tried (straight on, hardest left, hardest right) over th
 plus half a turn at the limit, after which a turning aircraft has reversed its course; the best
 of them is the escape. These bang-bang turns are the escape manoeuvres of a convex zone ahead;
 the check does not search for cleverer ones between several zones.
+
+The same question is asked in the dynamic mission when a zone pops up, from the aircraft's
+bank, course and ground speed at that moment (:meth:`cosim.sim.loop.CoSimulation.check_escapes`).
 """
 
 from __future__ import annotations
@@ -68,14 +71,14 @@ class Escape:
         """True when every manoeuvre enters a zone."""
         return self.zone_id is not None
 
-    def describe(self) -> str:
-        """One line for a summary, e.g. ``no turn keeps it out of nfz1 ...``."""
+    def describe(self, situation: str = "released where") -> str:
+        """One line for a summary, e.g. ``released where no turn keeps it out of nfz1 ...``."""
         limits = (f"{self.bank_limit_deg:.0f} deg bank reached at {self.bank_rate_dps:.0f} deg/s, "
                   f"{self.speed_mps:.2f} m/s")
         how = _WORDS[self.manoeuvre]
         if not self.unavoidable:
             return f"released clear: {how} keeps out of every zone ({limits})"
-        return (f"released where no turn keeps it out of {self.zone_id}: even {how} goes "
+        return (f"{situation} no turn keeps it out of {self.zone_id}: even {how} goes "
                 f"{self.depth_m:.2f} m inside ({limits})")
 
     def to_json(self) -> dict:
@@ -85,8 +88,10 @@ class Escape:
 
 def manoeuvre_track(position_m: tuple[float, float], course_rad: float, turn: int, *,
                     speed_mps: float, bank_limit_rad: float, bank_rate_rps: float,
-                    horizon_s: float | None = None, dt_s: float = DT_S) -> np.ndarray:
-    """Ground track of one extremal manoeuvre from wings level.
+                    bank0_rad: float = 0.0, horizon_s: float | None = None,
+                    dt_s: float = DT_S) -> np.ndarray:
+    """Ground track of one extremal manoeuvre: roll at the rate limit from ``bank0_rad`` to
+    wings level (straight on) or to the bank limit (turns), then hold it.
 
     Parameters
     ----------
@@ -100,8 +105,10 @@ def manoeuvre_track(position_m: tuple[float, float], course_rad: float, turn: in
         Constant ground speed, m/s.
     bank_limit_rad, bank_rate_rps : float
         Bank limit, rad, and the rate it is reached at, rad/s.
+    bank0_rad : float
+        Bank at the start, rad, positive right wing down (0: released wings level).
     horizon_s : float, optional
-        How long to fly; default :func:`horizon_s`.
+        How long to fly; default :func:`release_horizon_s` plus the roll from ``bank0_rad``.
     dt_s : float
         Integration step, s.
 
@@ -114,11 +121,15 @@ def manoeuvre_track(position_m: tuple[float, float], course_rad: float, turn: in
         raise ValueError(f"turn must be -1, 0 or 1, got {turn!r}")
     if not (speed_mps > 0 and 0 < bank_limit_rad < math.pi / 2 and bank_rate_rps > 0 and dt_s > 0):
         raise ValueError("speed_mps, bank_rate_rps and dt_s must be > 0 and bank_limit_rad in (0, pi/2)")
+    if not abs(bank0_rad) <= bank_limit_rad:
+        raise ValueError(f"bank0_rad {bank0_rad} beyond the bank limit {bank_limit_rad}")
     t_end = horizon_s if horizon_s is not None else release_horizon_s(
-        speed_mps=speed_mps, bank_limit_rad=bank_limit_rad, bank_rate_rps=bank_rate_rps)
+        speed_mps=speed_mps, bank_limit_rad=bank_limit_rad, bank_rate_rps=bank_rate_rps) \
+        + abs(bank0_rad) / bank_rate_rps
     n = int(math.ceil(t_end / dt_s)) + 1
     t = np.arange(n) * dt_s
-    bank = turn * np.minimum(bank_rate_rps * t, bank_limit_rad)
+    goal = turn * bank_limit_rad
+    bank = goal + np.sign(bank0_rad - goal) * np.maximum(abs(bank0_rad - goal) - bank_rate_rps * t, 0.0)
     rate = G_MPS2 * np.tan(bank) / speed_mps
     # Trapezoidal integration of the course rate, then of the velocity.
     course = course_rad + np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * dt_s)])
@@ -148,7 +159,7 @@ def zone_depth_along_m(track_m: np.ndarray, zone: Zone) -> float:
 
 def best_escape(position_m: tuple[float, float], course_rad: float, zones: Iterable[Zone], *,
                 speed_mps: float, bank_limit_rad: float, bank_rate_rps: float,
-                dt_s: float = DT_S) -> Escape:
+                bank0_rad: float = 0.0, dt_s: float = DT_S) -> Escape:
     """The manoeuvre of :data:`MANOEUVRES` that goes least deep into the zones.
 
     Parameters
@@ -161,6 +172,8 @@ def best_escape(position_m: tuple[float, float], course_rad: float, zones: Itera
         Speed of the manoeuvres, m/s (the aircraft's cruise).
     bank_limit_rad, bank_rate_rps : float
         The autopilot's bank limit, rad, and bank-rate limit, rad/s.
+    bank0_rad : float
+        Bank at the start, rad, positive right wing down (clipped to the limit).
     dt_s : float
         Integration step, s.
 
@@ -173,7 +186,8 @@ def best_escape(position_m: tuple[float, float], course_rad: float, zones: Itera
     worst: dict[str, str | None] = {}
     for name, turn in zip(MANOEUVRES, (0, -1, 1)):
         track = manoeuvre_track(position_m, course_rad, turn, speed_mps=speed_mps,
-                                bank_limit_rad=bank_limit_rad, bank_rate_rps=bank_rate_rps, dt_s=dt_s)
+                                bank_limit_rad=bank_limit_rad, bank_rate_rps=bank_rate_rps,
+                                bank0_rad=max(-bank_limit_rad, min(bank_limit_rad, bank0_rad)), dt_s=dt_s)
         d, zid = 0.0, None
         for z in zones:
             dz = zone_depth_along_m(track, z)

@@ -128,6 +128,20 @@ def test_popup_zone_in_the_way_crashes_the_uav():
     assert r.uavs["uav1"].status == "lost" and "no-fly zone wall" in r.uavs["uav1"].reason
     assert kinds(r, "wall") == ["popup-zone"]
     assert r.mission["end"] == "no UAV left"
+    # The release check, run from the aircraft's state when the zone appears, says so at once.
+    esc = [e for e in r.events if e.kind == "escape"]
+    assert [e.subject for e in esc] == ["uav1"] and esc[0].time_s == pytest.approx(1.0, abs=0.05)
+    assert esc[0].outcome.startswith("when wall appeared, no turn keeps it out of wall: even the hardest")
+
+
+def test_popup_zone_with_room_to_turn_gives_no_escape_warning():
+    # The same zone appearing 20 m further ahead leaves room: no warning, and the replan avoids it.
+    sc = scenario(targets=[{"id": "t1", "position": [60, 30]}],
+                  nfz=[{"id": "wall", "center": [44, 30], "radius_m": 3, "appears_s": 1.0}],
+                  mission={**SURE, "time_limit_s": 20})
+    r = fly(sc)
+    assert not [e for e in r.events if e.kind == "escape"]
+    assert r.uavs["uav1"].metrics.nfz_incursions == 0
 
 
 def test_same_seed_same_mission_other_seed_differs():

@@ -115,3 +115,16 @@ def test_the_ideal_escape_is_a_lower_bound_of_what_the_mav85_flies(scenarios_dir
     finally:
         v.close()
     assert depth >= ideal.depth_m
+
+
+def test_an_aircraft_already_banked_away_escapes_sooner():
+    zone = [CircleZone("z", (1.0, 5.5), 3.0)]
+    level = best_escape((0.0, 0.0), 0.0, zone, **LIMITS)
+    banked_left = best_escape((0.0, 0.0), 0.0, zone, **LIMITS, bank0_rad=-math.radians(60))
+    banked_right = best_escape((0.0, 0.0), 0.0, zone, **LIMITS, bank0_rad=math.radians(60))
+    assert banked_left.depths_m["left"] < level.depths_m["left"] < banked_right.depths_m["left"]
+    # Rolling from 60 deg right to 74 deg left takes 0.67 s; the horizon grows by the roll.
+    t = manoeuvre_track((0.0, 0.0), 0.0, -1, **LIMITS, bank0_rad=math.radians(60), dt_s=0.01)
+    assert len(t) == pytest.approx((release_horizon_s(**LIMITS) + math.radians(60) / RATE) / 0.01, abs=2)
+    with pytest.raises(ValueError, match="bank0_rad"):
+        manoeuvre_track((0.0, 0.0), 0.0, -1, **LIMITS, bank0_rad=math.radians(80))
