@@ -13,9 +13,12 @@ path in one vectorised shapely call.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 
+from cosim.planners.decoupled.corner_step import near_rows, small_step
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, within
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
@@ -223,57 +226,101 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
     :meth:`Obstacles.los_radii`); returns new arrays.
 
     A path stops after ``sweeps`` passes or when a pass gains less than ``tol_m`` or 1e-5 of
-    its length.
+    its length. The bookkeeping is per corner in Python floats (a snapshot has few paths);
+    the moves are tried by :func:`.corner_step.small_step` when few corner-circle pairs are
+    involved, else by the vectorised search (:func:`_step`).
     """
-    ps = [np.asarray(p, dtype=float).copy() for p in polylines]
+    ps = [np.asarray(p, dtype=float).reshape(-1, 2).tolist() for p in polylines]
     radii_all = np.array(los_radii, dtype=float).reshape(len(ps), -1)
-    active = np.array([len(p) > 2 for p in ps], dtype=bool)
+    radii_rows = radii_all.tolist()
+    centres = obst.los.centres_m.tolist()
+    # The near-circle filter needs circles only (see near_circles).
+    use_near = not len(obst.los.polygons) and len(centres) > 0
+    active = [len(p) > 2 for p in ps]
     for _ in range(sweeps):
-        if not active.any():
+        if not any(active):
             break
-        gained = np.zeros(len(ps))
+        gained = [0.0] * len(ps)
         j = 1
         while True:
-            idx = np.array([c for c in np.flatnonzero(active) if j < len(ps[c]) - 1], dtype=int)
-            if len(idx) == 0:
+            idx = [c for c in range(len(ps)) if active[c] and j < len(ps[c]) - 1]
+            if not idx:
                 break
-            a = np.array([ps[c][j - 1] for c in idx])
-            v = np.array([ps[c][j] for c in idx])
-            b = np.array([ps[c][j + 1] for c in idx])
-            old = np.linalg.norm(v - a, axis=1) + np.linalg.norm(b - v, axis=1)
-            radii = radii_all[idx]
-            near = (near_circles(obst, radii, a, v, b)
-                    if not len(obst.los.polygons) and len(obst.los.radii_m) else None)
-            if near is not None and int(near.sum()) * 4 * len(_ALL) <= NEAR_WORK:
-                length, point = _both(obst, radii, a, v, b, near)
+            a = [ps[c][j - 1] for c in idx]
+            v = [ps[c][j] for c in idx]
+            b = [ps[c][j + 1] for c in idx]
+            radii = [radii_rows[c] for c in idx]
+            near = near_rows(centres, radii, a, v, b) if use_near else None
+            if near is not None and sum(len(r) for r in near) * 4 * len(_ALL) <= NEAR_WORK:
+                length, point = small_step(_ALL, centres, radii, near, a, v, b)
             else:
-                length, kind, k, point = _best(obst, radii, a, v, b,
-                                               np.broadcast_to(PULL, (len(idx), len(PULL))), near)
-                fine = np.flatnonzero((k > 0) & np.isfinite(length))
-                if len(fine):
-                    grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
-                    l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
-                                         None if near is None else near[fine])
-                    better = l2 < length[fine]
-                    length[fine[better]] = l2[better]
-                    point[fine[better]] = p2[better]
-            better = np.isfinite(length) & (length < old - 1e-9)
-            np.add.at(gained, idx[better], (old - length)[better])
-            u, w = point - a, b - point
-            cross = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
-            nu, nw = np.linalg.norm(u, axis=1), np.linalg.norm(w, axis=1)
-            # A corner that reaches a neighbour or the chord disappears.
-            gone = better & ((nu < 1e-9) | (nw < 1e-9) |
-                             ((np.abs(cross) <= 1e-9 * np.maximum(nu * nw, 1e-12))
-                              & (np.einsum("ij,ij->i", u, w) >= 0)))
-            for r in np.flatnonzero(better & ~gone):
-                ps[idx[r]][j] = point[r]
-            for r in np.flatnonzero(gone):
-                ps[idx[r]] = np.delete(ps[idx[r]], j, axis=0)
+                length, point = _step(obst, radii_all[idx], np.array(a), np.array(v), np.array(b), near)
+            for r, c in enumerate(idx):
+                (ax, ay), (vx, vy), (bx, by) = a[r], v[r], b[r]
+                old = _norm(vx - ax, vy - ay) + _norm(bx - vx, by - vy)
+                new = length[r]
+                if not (math.isfinite(new) and new < old - 1e-9):
+                    continue
+                gained[c] += old - new
+                px, py = point[r]
+                ux, uy, wx, wy = px - ax, py - ay, bx - px, by - py
+                cross = ux * wy - uy * wx
+                nu, nw = _norm(ux, uy), _norm(wx, wy)
+                # A corner that reaches a neighbour or the chord disappears.
+                if (nu < 1e-9 or nw < 1e-9 or
+                        (abs(cross) <= 1e-9 * max(nu * nw, 1e-12) and ux * wx + uy * wy >= 0)):
+                    del ps[c][j]
+                else:
+                    ps[c][j] = [px, py]
             j += 1
-        # Only the active paths' lengths matter (an inactive path stays inactive); the sums
-        # of squares are np.linalg.norm's, without its overhead.
-        for c in np.flatnonzero(active):
-            d = np.diff(ps[c], axis=0)
-            active[c] = gained[c] >= max(tol_m, 1e-5 * float(np.sqrt((d * d).sum(axis=1)).sum()))
-    return ps
+        # Only the active paths' lengths matter (an inactive path stays inactive).
+        for c in range(len(ps)):
+            if active[c]:
+                active[c] = gained[c] >= max(tol_m, 1e-5 * _polyline_length(ps[c]))
+    return [np.array(p, dtype=float).reshape(-1, 2) for p in ps]
+
+
+def _norm(x: float, y: float) -> float:
+    """``np.linalg.norm`` of one 2-vector: the same sum of squares and square root."""
+    return math.sqrt(x * x + y * y)
+
+
+def _polyline_length(p: list[list[float]]) -> float:
+    """Length of a polyline as ``np.sqrt((d * d).sum(axis=1)).sum()`` of its differences.
+
+    numpy adds fewer than eight terms one after the other (as here) and more by pairwise
+    summation, which is left to numpy.
+    """
+    legs = [_norm(q[0] - o[0], q[1] - o[1]) for o, q in zip(p, p[1:])]
+    if len(legs) >= 8:
+        return float(np.array(legs).sum())
+    total = 0.0
+    for x in legs:
+        total += x
+    return total
+
+
+def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
+          near: list[list[int]] | None) -> tuple[list[float], list[tuple[float, float]]]:
+    """The vectorised search of one corner of every path: the coarse fractions through
+    :func:`_best`, then the fine grid of the best interval (or both at once with
+    :func:`_both` when the near circles are few)."""
+    near_m = None
+    if near is not None:
+        near_m = np.zeros(radii.shape, dtype=bool)
+        for r, cs in enumerate(near):
+            near_m[r, cs] = True
+    if near_m is not None and int(near_m.sum()) * 4 * len(_ALL) <= NEAR_WORK:
+        length, point = _both(obst, radii, a, v, b, near_m)
+    else:
+        length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(a), len(PULL))),
+                                       near_m)
+        fine = np.flatnonzero((k > 0) & np.isfinite(length))
+        if len(fine):
+            grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
+            l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
+                                 None if near_m is None else near_m[fine])
+            better = l2 < length[fine]
+            length[fine[better]] = l2[better]
+            point[fine[better]] = p2[better]
+    return length.tolist(), [tuple(q) for q in point.tolist()]
