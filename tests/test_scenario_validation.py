@@ -117,6 +117,7 @@ CASES = [
     ("mission-probability", mutate("mission", {"p_misidentify": 1.2}), "mission.p_misidentify", "at most 1"),
     ("mission-choice", mutate("mission", {"threats_fire": "twice"}), "mission.threats_fire", "must be one of"),
     ("mission-radius", mutate("mission", {"sensor_radius_m": 0}), "mission.sensor_radius_m", "must be positive"),
+    ("mission-turn-in", mutate("mission", {"replan_turn_in": "yes"}), "mission.replan_turn_in", "must be true or false"),
     ("target-state", mutate("targets.0.state", "destroyed"), "targets[0].state", "must be one of"),
     ("appears-negative", mutate("targets.0.appears_s", -2), "targets[0].appears_s", "must not be negative"),
 ]

@@ -325,6 +325,13 @@ class MissionOptions:
         Simulated-time limit of the whole mission, s.
     replan_planner : str or None
         Planner for the replans; ``None``: the one the run was started with.
+    replan_turn_in : bool
+        Decoupled replans start each path with a minimum-radius turn from the aircraft's
+        course at that moment (``planner.decoupled.turn_in`` for every replan; the first plan
+        keeps the scenario's setting). Without it a replan ignores the heading of an aircraft
+        in flight: a UAV that must revisit the target it has just passed is given a path of a
+        metre or less, passes its end at once and replans again, tick after tick, until it has
+        drifted out of the sensor radius.
     after : str
         What a UAV does after its last target in a static run: ``"stop"`` (the thesis's
         comparison), ``"loiter"`` or ``"return"`` (to ``base``). ``cosim fly --after`` overrides it.
@@ -337,6 +344,7 @@ class MissionOptions:
     threats_fire: str = "once"
     time_limit_s: float = 600.0
     replan_planner: str | None = None
+    replan_turn_in: bool = True
     after: str = "stop"
 
 

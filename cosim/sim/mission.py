@@ -114,7 +114,8 @@ class DynamicMission(StaticMission):
         )
 
     def snapshot(self, sim: "CoSimulation") -> Scenario:
-        """The known world with every flying UAV at its current position and velocity."""
+        """The known world with every flying UAV at its current position and velocity (and,
+        with ``replan_turn_in``, decoupled paths that start from its course)."""
         uavs = []
         for a in sim.agents.values():
             if a.flying and a.last_state is not None:
@@ -123,7 +124,11 @@ class DynamicMission(StaticMission):
                 if math.hypot(*v) < 1e-3:
                     v = (math.sin(st.course_rad), math.cos(st.course_rad))
                 uavs.append(Uav(a.uav_id, (st.x_m, st.y_m), v))
-        return replace(self.known_world(), uavs=tuple(uavs))
+        world = replace(self.known_world(), uavs=tuple(uavs))
+        if self.options.replan_turn_in and not world.planner.decoupled.turn_in:
+            world = replace(world, planner=replace(world.planner, decoupled=replace(
+                world.planner.decoupled, turn_in=True)))
+        return world
 
     # -- events ----------------------------------------------------------------------------
     def tick(self, sim: "CoSimulation", t_s: float) -> None:

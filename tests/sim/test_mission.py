@@ -171,3 +171,27 @@ def test_combined_planner_replans_from_current_states():
     states = r.mission["targets"]
     assert set(states) == {"t1", "t2"}
     assert any(s != "unclassified" for s in states.values())
+
+
+@pytest.mark.parametrize("turn_in", [True, False])
+def test_replans_start_from_the_aircraft_course(turn_in):
+    """A UAV that must revisit the target it has just classified. Replans that ignore its
+    heading give it a path of a metre or less, whose end it passes at once, again and again;
+    replans that start with a turn from its course loop it back in one go."""
+    sc = scenario(targets=[{"id": "t1", "position": [60, 30]}],
+                  nfz=[{"id": "wall", "center": [38, 30], "radius_m": 3, "appears_s": 1.0}],
+                  mission={**SURE, "time_limit_s": 20, "replan_turn_in": turn_in},
+                  planner={"decoupled": {"turn_in": False}})
+    sim = CoSimulation(sc, "decoupled", options=FlyOptions(seed=0), recorder=NullRecorder())
+    r = sim.run()
+    completes = kinds(r, "uav1").count("path-complete")
+    if turn_in:
+        assert r.mission["end"] == "every target destroyed or dismissed; every UAV home"
+        assert completes <= 2 and len(r.replans) <= 6
+        # Every replan's path for uav1 starts with its turn-in (the first plan has none).
+        replans = [p for t, p in sim.plans if t > 0]
+        assert replans and all("turn-in" in " ".join(p.uavs["uav1"].notes) for p in replans)
+        assert "turn-in" not in " ".join(sim.plans[0][1].uavs["uav1"].notes)
+    else:
+        assert r.mission["end"] == "mission time limit 20 s"
+        assert completes >= 10
