@@ -46,6 +46,62 @@ def los_threat_ranges(raw_m: np.ndarray, obst: Obstacles) -> np.ndarray:
     return ranges
 
 
+def prepared_paths(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
+                   ) -> tuple[list[np.ndarray], np.ndarray]:
+    """Split nodes and line-of-sight threat ranges of every roadmap path, all paths at once.
+
+    Per path the same as :func:`split_polyline` (with repeated points dropped) and
+    :func:`los_threat_ranges`: the operations act elementwise on the concatenated segments,
+    and the closest approach to a threat is a minimum (exact in any order).
+
+    Returns
+    -------
+    points : list of ndarray, shape (n_k, 2)
+        Each path's split nodes without repeats.
+    ranges : ndarray, shape (m, T)
+        Each path's threat ranges for line of sight.
+    """
+    raws = [np.asarray(r, dtype=float).reshape(-1, 2) for r in raws_m]
+    m = len(raws)
+    nseg = [len(r) - 1 for r in raws]
+    a = np.vstack([r[:-1] for r in raws])
+    b = np.vstack([r[1:] for r in raws])
+    ranges = np.broadcast_to(obst.threat_range_m, (m, len(obst.threat_range_m))).copy()
+    if ranges.shape[1]:
+        # A one-point path is its point (a zero-length segment), as in los_threat_ranges.
+        one = [k for k in range(m) if nseg[k] < 1]
+        sa, sb, first = a, b, np.cumsum([0] + nseg[:-1])
+        if one:
+            sa = np.vstack([r[:-1] if len(r) > 1 else r[:1] for r in raws])
+            sb = np.vstack([r[1:] if len(r) > 1 else r[:1] for r in raws])
+            first = np.cumsum([0] + [max(n, 1) for n in nseg[:-1]])
+        c = obst.threat_xy_m
+        d = point_segment_distance(sa[:, 0, None], sa[:, 1, None], sb[:, 0, None], sb[:, 1, None],
+                                   c[:, 0], c[:, 1])
+        d = np.minimum.reduceat(d, first, axis=0)
+        inside = d < ranges
+        ranges[inside] = 0.995 * d[inside]
+    if split_segments > 1 and len(a):
+        f = (np.arange(split_segments) / split_segments)[None, :, None]
+        inner = (a[:, None, :] + f * (b[:, None, :] - a[:, None, :])).reshape(len(a), split_segments, 2)
+    parts, at = [], 0
+    for r, n in zip(raws, nseg):
+        if n >= 1 and split_segments > 1:
+            parts.append(inner[at:at + n].reshape(-1, 2))
+            parts.append(r[-1:])
+        else:
+            parts.append(r)
+        at += max(n, 0)
+    sizes = [len(r) if n < 1 or split_segments <= 1 else n * split_segments + 1 for r, n in zip(raws, nseg)]
+    q = np.vstack(parts)
+    keep = np.ones(len(q), dtype=bool)
+    keep[1:] = np.any(np.abs(np.diff(q, axis=0)) > 1e-12, axis=1)
+    # Each path's first node is kept (its predecessor in q belongs to the path before).
+    ends = np.cumsum(sizes)
+    keep[ends[:-1]] = True
+    return [q[e - k:e][keep[e - k:e]] for e, k in zip(ends.tolist(), sizes)], ranges
+
+
 def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
                  ) -> list[tuple[np.ndarray, bool, np.ndarray]]:
     """Shorten roadmap paths by line of sight, all paths stepping together.
@@ -67,36 +123,95 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     """
     if not raws_m:
         return []
-    pts_l, ranges_l = [], []
-    for raw in raws_m:
-        raw = np.asarray(raw, dtype=float).reshape(-1, 2)
-        pts = split_polyline(raw, split_segments)
-        keep = np.ones(len(pts), dtype=bool)
-        keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
-        pts_l.append(pts[keep])
-        ranges_l.append(los_threat_ranges(raw, obst))
+    pts_l, ranges = prepared_paths(raws_m, obst, split_segments)
+    radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(pts_l), len(obst.inflated.radii_m))),
+                            ranges], axis=1)
+    m = len(pts_l)
+    if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS:
+        moves, clear = _walk_grouped(pts_l, radii, obst)
+    else:
+        moves, clear = _walk_small(pts_l, radii, obst)
+    return [(pts_l[k][moves[k]] if len(pts_l[k]) >= 2 else pts_l[k], clear[k], ranges[k]) for k in range(m)]
+
+
+def _walk_small(pts_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles
+                ) -> tuple[list[list[int]], list[bool]]:
+    """The line-of-sight walk of every path (see :func:`_walk_grouped`), bookkept in Python.
+
+    For snapshots where a round's segments are few enough for :meth:`ZoneSet.blocked`'s
+    direct test, which :meth:`ZoneSet.blocked_grouped` then takes: each round is one such
+    call, the chunks and steps around it are plain Python on a handful of paths.
+    """
+    lens = [len(p) for p in pts_l]
+    pts = np.vstack(pts_l)
+    base = np.concatenate([[0], np.cumsum(lens)[:-1]]).tolist()
+    pos = [0] * len(lens)
+    hi = [n - 1 for n in lens]
+    clear = [True] * len(lens)
+    moves = [[0] for _ in lens]
+    active = [k for k, n in enumerate(lens) if n >= 2]
+    while active:
+        starts, ends, rows, spans = [], [], [], []
+        for k in active:
+            lo = max(pos[k] + 1, hi[k] - LOS_CHUNK + 1)
+            spans.append((k, lo, len(starts)))
+            for node in range(lo, hi[k] + 1):
+                starts.append(base[k] + pos[k])
+                ends.append(base[k] + node)
+                rows.append(k)
+        hit = obst.los.blocked(pts[starts], pts[ends], radii[rows]).tolist()
+        still = []
+        for k, lo, at in spans:
+            n_try = hi[k] - lo + 1
+            free = [i for i in range(n_try) if not hit[at + i]]
+            if free:
+                pos[k] = lo + free[-1]
+            elif lo > pos[k] + 1:
+                # Nothing visible in this chunk: the next chunk towards the current node.
+                hi[k] = lo - 1
+                still.append(k)
+                continue
+            else:
+                # Not even the next node is visible: follow the roadmap edge.
+                pos[k] += 1
+                clear[k] = False
+            hi[k] = lens[k] - 1
+            moves[k].append(pos[k])
+            if pos[k] < lens[k] - 1:
+                still.append(k)
+        active = still
+    return moves, clear
+
+
+def _walk_grouped(pts_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles
+                  ) -> tuple[list[np.ndarray], list[bool]]:
+    """The line-of-sight walk of every path, all paths stepping together in numpy.
+
+    From each path's current node, the farthest node with a clear line is looked for in
+    chunks from the goal backwards: the first chunk with a visible node holds the farthest
+    one, and most steps end in the first chunk. A step with no visible node follows the
+    roadmap edge to the next node (the path is then not clear).
+
+    Returns
+    -------
+    moves : list of ndarray of int
+        Per path, the indices of the nodes it keeps.
+    clear : list of bool
+    """
     m = len(pts_l)
     # Every line of sight joins two of a path's points: only obstacles touching their convex
     # hull can block it.
     lens = np.array([len(p) for p in pts_l], dtype=int)
-    radii = np.array([obst.los_radii(r) for r in ranges_l], dtype=float).reshape(m, -1)
     pts = np.vstack(pts_l)
     base = np.concatenate([[0], np.cumsum(lens)[:-1]])
     pos = np.zeros(m, dtype=int)
-    # The farthest visible node is looked for in chunks from the goal backwards: the first
-    # chunk with a visible node holds the farthest one, and most steps end in the first chunk.
     hi = lens - 1
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
     moves_c, moves_p = [np.zeros(m, dtype=int) + np.arange(m)], [np.zeros(m, dtype=int)]
-    # The regions' obstacles are found once, unless the problem is small enough to test all.
-    # A round tests at most LOS_CHUNK * m segments, so below that size blocked_grouped tests
-    # them directly and never looks at the regions: the hulls are then not built at all.
-    if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS:
-        hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
-        members = obst.los.region_members(hulls, radii)
-    else:
-        hulls, members = np.full(m, None, dtype=object), None
+    # The regions' obstacles are found once.
+    hulls = shapely.convex_hull(shapely.multipoints(np.vstack(pts_l), indices=np.repeat(np.arange(m), lens)))
+    members = obst.los.region_members(hulls, radii)
     while active.any():
         idx = np.flatnonzero(active)
         lo = np.maximum(pos[idx] + 1, hi[idx] - LOS_CHUNK + 1)
@@ -125,8 +240,7 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     order = np.argsort(mc, kind="stable")
     mc, mp = mc[order], mp[order]
     cuts = np.searchsorted(mc, np.arange(m + 1))
-    return [(pts_l[k][mp[cuts[k]:cuts[k + 1]]] if lens[k] >= 2 else pts_l[k], bool(clear[k]), ranges_l[k])
-            for k in range(m)]
+    return [mp[cuts[k]:cuts[k + 1]] for k in range(m)], clear.tolist()
 
 
 def shorten(raw_m: np.ndarray, obst: Obstacles, split_segments: int) -> tuple[np.ndarray, bool]:

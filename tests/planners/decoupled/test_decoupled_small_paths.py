@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.planners.decoupled import corner_step, tighten
+from cosim.planners.decoupled import corner_step, shorten, tighten
 from cosim.planners.decoupled.obstacles import build_obstacles
 from cosim.scenario.model import CircleZone, Threat
 
@@ -47,3 +47,36 @@ def test_tightening_is_the_vectorised_one(monkeypatch):
     ref = tighten.tighten_many(polys, obst, radii)
     assert all(np.array_equal(g, r) for g, r in zip(got, ref))
     assert any(len(g) != len(p) or not np.array_equal(g, p) for g, p in zip(got, polys))
+
+
+def _roadmap_like_paths(rng, k):
+    paths = [np.vstack([[1.0, 1.0], rng.uniform(3, 47, (int(n), 2)), [49.0, 49.0]]) for n in rng.integers(0, 6, k)]
+    paths.append(np.array([[10.0, 10.0]]))        # a one-point path
+    paths.append(np.array([[3.0, 3.0], [3.0, 3.0], [30.0, 3.0]]))  # a repeated node
+    return paths
+
+
+def test_prepared_paths_are_split_and_ranged_path_by_path():
+    rng = np.random.default_rng(31)
+    obst = _obstacles()
+    raws = _roadmap_like_paths(rng, 20)
+    for parts in (1, 10):
+        pts, ranges = shorten.prepared_paths(raws, obst, parts)
+        for raw, p, r in zip(raws, pts, ranges):
+            q = shorten.split_polyline(raw, parts)
+            keep = np.ones(len(q), dtype=bool)
+            keep[1:] = np.any(np.abs(np.diff(q, axis=0)) > 1e-12, axis=1)
+            assert np.array_equal(p, q[keep])
+            assert np.array_equal(r, shorten.los_threat_ranges(raw, obst))
+    assert (ranges < obst.threat_range_m).any()
+
+
+def test_small_walk_is_the_grouped_walk():
+    rng = np.random.default_rng(32)
+    obst = _obstacles()
+    pts, ranges = shorten.prepared_paths(_roadmap_like_paths(rng, 12), obst, 10)
+    radii = np.array([obst.los_radii(r) for r in ranges])
+    small, clear_s = shorten._walk_small(pts, radii, obst)
+    grouped, clear_g = shorten._walk_grouped(pts, radii, obst)
+    assert [list(s) for s in small] == [g.tolist() for g in grouped]
+    assert clear_s == clear_g and not all(clear_s)
