@@ -207,7 +207,21 @@ def test_wind_section(tmp_path):
     assert (s.wind.east_mps, s.wind.north_mps, s.wind.down_mps, s.wind.turbulence) == (-3.0, 1.5, 0.0, "light")
 
 
+def test_wind_gusts(tmp_path):
+    gusts = [{"start_s": 1, "east_mps": 3}, {"start_s": 4, "north_mps": -2, "rise_s": 0.5, "hold_s": 0, "fall_s": 2}]
+    s = load_scenario(_write(tmp_path, mutate("wind", {"gusts": gusts})))
+    a, b = s.wind.gusts
+    assert (a.start_s, a.east_mps, a.rise_s, a.hold_s, a.fall_s) == (1.0, 3.0, 1.0, 1.0, 1.0)
+    assert (b.start_s, b.north_mps, b.rise_s, b.hold_s, b.fall_s) == (4.0, -2.0, 0.5, 0.0, 2.0)
+
+
 @pytest.mark.parametrize("wind,field,words", [
+    ({"gusts": [{"east_mps": 3}]}, "wind.gusts[0].start_s", "missing required key"),
+    ({"gusts": [{"start_s": 1, "speed": 3}]}, "wind.gusts[0].speed", "unknown key"),
+    ({"gusts": [{"start_s": 1, "rise_s": 0}]}, "wind.gusts[0].rise_s", "must be positive"),
+    ({"gusts": [{"start_s": -1}]}, "wind.gusts[0].start_s", "must not be negative"),
+    ({"gusts": [{"start_s": 1}, {"start_s": 2}]}, "wind.gusts[1].start_s", "before gust 0 ends at 4 s"),
+    ({"gusts": {"start_s": 1}}, "wind.gusts", "must be a list"),
     ({"east": 3}, "wind.east", "did you mean 'east_mps'"),
     ({"turbulence": "gale"}, "wind.turbulence", "must be one of light, moderate, severe"),
     ({"north_mps": 99}, "wind.north_mps", "at most 60"),

@@ -21,6 +21,9 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP log")
     p.add_argument("--wind", metavar="E,N", help="steady wind, m/s east and north (e.g. 2,-1)")
     p.add_argument("--turbulence", choices=("light", "moderate", "severe"), help="add turbulence")
+    p.add_argument("--gust", action="append", metavar="T,E,N[,RISE,HOLD,FALL]",
+                   help="a 1-cos gust starting at T s, of E,N m/s east and north (rise, hold and "
+                        "fall 1 s unless given); repeatable, one after another")
     p.add_argument("--nfz-policy", choices=("crash", "fly-through"), default="crash",
                    help="a UAV entering a true no-fly zone crashes (default) or flies on, measured")
     p.add_argument("--after", choices=("stop", "loiter", "return"),
@@ -32,18 +35,42 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     return p
 
 
-def _wind(args: argparse.Namespace):  # noqa: ANN202
-    from cosim.flight.wind import Wind
+def _wind(args: argparse.Namespace, spec):  # noqa: ANN001, ANN202 - WindSpec or None
+    """The run's wind: each of --wind, --turbulence and --gust replaces its part of the
+    scenario's; ``None`` when none is given (the scenario's wind as it is)."""
+    from dataclasses import replace
 
-    if args.wind is None and args.turbulence is None:
+    from cosim.flight.wind import Gust, Wind, wind_from_spec
+
+    if args.wind is None and args.turbulence is None and not args.gust:
         return None
-    east = north = 0.0
+    wind = wind_from_spec(spec) if spec is not None else Wind()
     if args.wind is not None:
         try:
             east, north = (float(v) for v in args.wind.split(","))
         except ValueError:
             raise InputError("--wind", "", f"must be E,N in m/s, got {args.wind!r}") from None
-    return Wind(east_mps=east, north_mps=north, turbulence=args.turbulence)
+        wind = replace(wind, east_mps=east, north_mps=north)
+    if args.turbulence is not None:
+        wind = replace(wind, turbulence=args.turbulence)
+    if args.gust:
+        gusts = []
+        for text in args.gust:
+            try:
+                v = [float(x) for x in text.split(",")]
+                if len(v) not in (3, 6):
+                    raise ValueError(f"expected 3 or 6 numbers, got {len(v)}")
+                t, e, n = v[:3]
+                shape = dict(zip(("rise_s", "hold_s", "fall_s"), v[3:]))
+                gusts.append(Gust(start_s=t, east_mps=e, north_mps=n, **shape))
+            except ValueError as exc:
+                raise InputError("--gust", "", f"must be T,E,N or T,E,N,RISE,HOLD,FALL (s, m/s), "
+                                               f"got {text!r}: {exc}") from None
+        try:
+            wind = replace(wind, gusts=tuple(sorted(gusts, key=lambda g: g.start_s)))
+        except ValueError as exc:
+            raise InputError("--gust", "", str(exc)) from None
+    return wind
 
 
 def run(args: argparse.Namespace) -> int:
@@ -57,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
         if v is not None and not v > 0:
             raise InputError(f"--{name.replace('_', '-')}", "", f"must be positive, got {v}")
     options = FlyOptions(rate_hz=args.rate_hz, pose_rate_hz=args.pose_rate_hz, time_limit_s=args.time_limit,
-                         nfz_policy=args.nfz_policy, after=args.after, wind=_wind(args), seed=args.seed)
+                         nfz_policy=args.nfz_policy, after=args.after, wind=_wind(args, scenario.wind),
+                         seed=args.seed)
     mcap = None
     if not args.no_record:
         out = Path(args.out)

@@ -148,6 +148,10 @@ SI_PROPERTIES: dict[str, tuple[str, float]] = {
     "wind_north_mps": ("atmosphere/wind-north-fps", M_PER_FT),
     "wind_east_mps": ("atmosphere/wind-east-fps", M_PER_FT),
     "wind_down_mps": ("atmosphere/wind-down-fps", M_PER_FT),
+    # Steady wind plus gust plus turbulence: the air the airframe flies in.
+    "total_wind_north_mps": ("atmosphere/total-wind-north-fps", M_PER_FT),
+    "total_wind_east_mps": ("atmosphere/total-wind-east-fps", M_PER_FT),
+    "total_wind_down_mps": ("atmosphere/total-wind-down-fps", M_PER_FT),
 }
 
 
@@ -340,6 +344,28 @@ class JSBSimAdapter:
             self.raw_node("atmosphere/turbulence/milspec/severity").set_raw(severity)
         else:
             turb.set_raw(0)
+
+    def start_gust(self, east_mps: float, north_mps: float, down_mps: float, *, rise_s: float,
+                   hold_s: float, fall_s: float) -> None:
+        """Start a "1 - cos" gust now (JSBSim's ``atmosphere/cosine-gust``, in the local frame).
+
+        Parameters
+        ----------
+        east_mps, north_mps, down_mps : float
+            Full gust velocity, m/s (the direction the air moves to).
+        rise_s, hold_s, fall_s : float
+            Durations of the rise, the steady part and the fall, s.
+        """
+        speed = math.sqrt(east_mps ** 2 + north_mps ** 2 + down_mps ** 2)
+        if speed == 0.0:
+            return
+        g = "atmosphere/cosine-gust/"
+        # Frame 3 is JSBSim's local north-east-down frame; X, Y, Z are a direction (any length).
+        for prop, value in (("frame", 3), ("X-velocity-ft_sec", north_mps), ("Y-velocity-ft_sec", east_mps),
+                            ("Z-velocity-ft_sec", down_mps), ("magnitude-ft_sec", speed / M_PER_FT),
+                            ("startup-duration-sec", rise_s), ("steady-duration-sec", hold_s),
+                            ("end-duration-sec", fall_s), ("start", 1)):
+            self.raw_node(g + prop).set_raw(value)
 
     def close(self) -> None:
         """Drop the JSBSim instance."""

@@ -93,7 +93,7 @@ class Vehicle:
     rate_hz : float, optional
         JSBSim step rate; default the rate the autopilot was designed for.
     wind : Wind, optional
-        Steady wind and turbulence.
+        Steady wind, gusts (started at their times) and turbulence.
     gains : Gains, optional
         Autopilot gains; default ``autopilot.yaml`` of the folder.
     envelope : Envelope, optional
@@ -180,6 +180,8 @@ class Vehicle:
         self._h_cmd_last = h_sl
         self._h_err_ref = 0.0
         self._closed = False
+        #: Gusts still to start, in time order.
+        self._gusts = list(wind.gusts) if wind is not None else []
 
     # ---------------------------------------------------------------------------------
     def step(self, course_cmd_rad: float, airspeed_cmd_mps: float, altitude_cmd_m: float,
@@ -216,8 +218,18 @@ class Vehicle:
             self._h_err_ref = abs(self._h() - h_cmd)
         self._h_cmd(h_cmd)
         run = self._run
-        for _ in range(n):
-            run()
+        gusts = self._gusts
+        if gusts and gusts[0].start_s < self._t() - self._t0 + (n + 0.5) * self.dt_s:
+            # A gust starts within these steps: start it at its own step, not at the tick's.
+            for _ in range(n):
+                while gusts and gusts[0].start_s <= self._t() - self._t0 + 0.5 * self.dt_s:
+                    g = gusts.pop(0)
+                    self._fdm.start_gust(g.east_mps, g.north_mps, g.down_mps, rise_s=g.rise_s,
+                                         hold_s=g.hold_s, fall_s=g.fall_s)
+                run()
+        else:
+            for _ in range(n):
+                run()
         self._check(h_cmd)
 
     def _check(self, h_cmd: float) -> None:

@@ -1,8 +1,13 @@
-"""Wind for the flight model: a steady vector plus optional Dryden turbulence."""
+"""Wind for the flight model: a steady vector, discrete gusts and Dryden turbulence."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from cosim.scenario.model import WindSpec
 
 #: MIL-F-8785C low-altitude turbulence: wind speed at 6 m (20 ft) for each intensity, m/s
 #: (15, 30 and 45 knots).
@@ -10,8 +15,70 @@ TURBULENCE_W20_MPS = {"light": 7.72, "moderate": 15.43, "severe": 23.15}
 
 
 @dataclass(frozen=True)
+class Gust:
+    """A discrete gust of the "1 - cos" shape (MIL-F-8785C), flown by JSBSim's cosine gust.
+
+    The gust velocity rises from zero to its full value over ``rise_s`` as
+    ``(1 - cos(pi t / rise_s)) / 2``, holds for ``hold_s`` and falls back over ``fall_s``;
+    it adds to the steady wind and the turbulence. The flight model starts it at the step
+    nearest ``start_s``.
+
+    Attributes
+    ----------
+    start_s : float
+        Simulated time the gust starts, s after release.
+    east_mps, north_mps, down_mps : float
+        Full gust velocity (the direction the air moves to), m/s.
+    rise_s, hold_s, fall_s : float
+        Durations of the rise, the steady part and the fall, s.
+    """
+
+    start_s: float
+    east_mps: float = 0.0
+    north_mps: float = 0.0
+    down_mps: float = 0.0
+    rise_s: float = 1.0
+    hold_s: float = 1.0
+    fall_s: float = 1.0
+
+    def __post_init__(self) -> None:
+        values = (self.start_s, self.east_mps, self.north_mps, self.down_mps, self.rise_s,
+                  self.hold_s, self.fall_s)
+        if not all(math.isfinite(v) for v in values):
+            raise ValueError("gust values must be finite")
+        if self.start_s < 0:
+            raise ValueError(f"gust start_s must be >= 0 s, got {self.start_s}")
+        # JSBSim divides by the rise and fall times; a zero hold is a plain 1 - cos pulse.
+        if not (self.rise_s > 0 and self.fall_s > 0 and self.hold_s >= 0):
+            raise ValueError("gust rise_s and fall_s must be > 0 s and hold_s >= 0 s")
+
+    @property
+    def end_s(self) -> float:
+        """When the gust has died away, s."""
+        return self.start_s + self.rise_s + self.hold_s + self.fall_s
+
+    @property
+    def speed_mps(self) -> float:
+        """Full gust speed, m/s."""
+        return math.sqrt(self.east_mps ** 2 + self.north_mps ** 2 + self.down_mps ** 2)
+
+    def velocity_mps(self, t_s: float) -> tuple[float, float, float]:
+        """The gust's (east, north, down) velocity at simulated time ``t_s``, m/s."""
+        t = t_s - self.start_s
+        if t <= 0 or t >= self.rise_s + self.hold_s + self.fall_s:
+            f = 0.0
+        elif t < self.rise_s:
+            f = 0.5 * (1.0 - math.cos(math.pi * t / self.rise_s))
+        elif t <= self.rise_s + self.hold_s:
+            f = 1.0
+        else:
+            f = 0.5 * (1.0 + math.cos(math.pi * (t - self.rise_s - self.hold_s) / self.fall_s))
+        return (f * self.east_mps, f * self.north_mps, f * self.down_mps)
+
+
+@dataclass(frozen=True)
 class Wind:
-    """Steady wind and turbulence.
+    """Steady wind, discrete gusts and turbulence.
 
     Attributes
     ----------
@@ -22,6 +89,9 @@ class Wind:
         of the Dryden model in m/s; ``None`` or 0 for none.
     seed : int or None
         Seed of JSBSim's random generator, for repeatable turbulence.
+    gusts : tuple of Gust
+        Discrete gusts, in time order and one at a time (JSBSim flies one cosine gust at
+        a time: a second one would restart the first).
     """
 
     east_mps: float = 0.0
@@ -29,8 +99,13 @@ class Wind:
     down_mps: float = 0.0
     turbulence: str | float | None = None
     seed: int | None = None
+    gusts: tuple[Gust, ...] = ()
 
     def __post_init__(self) -> None:
+        for a, b in zip(self.gusts, self.gusts[1:]):
+            if b.start_s < a.end_s:
+                raise ValueError(f"gusts must follow one another: one starts at {b.start_s:g} s, "
+                                 f"before the previous one ends at {a.end_s:g} s")
         t = self.turbulence
         if isinstance(t, str) and t not in TURBULENCE_W20_MPS:
             raise ValueError(f"turbulence must be one of {sorted(TURBULENCE_W20_MPS)} or m/s, "
@@ -47,3 +122,20 @@ class Wind:
         if isinstance(t, str):
             return TURBULENCE_W20_MPS[t]
         return float(t)
+
+    def velocity_mps(self, t_s: float) -> tuple[float, float, float]:
+        """Steady wind plus the gusts at ``t_s`` (no turbulence), (east, north, down) m/s."""
+        e, n, d = self.east_mps, self.north_mps, self.down_mps
+        for g in self.gusts:
+            ge, gn, gd = g.velocity_mps(t_s)
+            e, n, d = e + ge, n + gn, d + gd
+        return (e, n, d)
+
+
+def wind_from_spec(spec: WindSpec) -> Wind:
+    """The flight model's :class:`Wind` of a scenario's ``wind:`` section."""
+    return Wind(east_mps=spec.east_mps, north_mps=spec.north_mps, down_mps=spec.down_mps,
+                turbulence=spec.turbulence,
+                gusts=tuple(Gust(start_s=g.start_s, east_mps=g.east_mps, north_mps=g.north_mps,
+                                 down_mps=g.down_mps, rise_s=g.rise_s, hold_s=g.hold_s, fall_s=g.fall_s)
+                            for g in spec.gusts))

@@ -290,14 +290,31 @@ class CombinedOptions:
 
 
 @dataclass(frozen=True)
+class GustSpec:
+    """A discrete "1 - cos" gust of a scenario (see :class:`cosim.flight.wind.Gust`): it starts
+    at ``start_s``, rises to its full velocity (m/s, the direction the air moves to) over
+    ``rise_s``, holds for ``hold_s`` and falls over ``fall_s``."""
+
+    start_s: float
+    east_mps: float = 0.0
+    north_mps: float = 0.0
+    down_mps: float = 0.0
+    rise_s: float = 1.0
+    hold_s: float = 1.0
+    fall_s: float = 1.0
+
+
+@dataclass(frozen=True)
 class WindSpec:
     """Wind of a scenario: the air's velocity over the ground (the direction it blows to), m/s,
-    and MIL-F-8785C turbulence (``"light"``, ``"moderate"``, ``"severe"`` or ``None``)."""
+    MIL-F-8785C turbulence (``"light"``, ``"moderate"``, ``"severe"`` or ``None``) and
+    discrete gusts, one after another."""
 
     east_mps: float = 0.0
     north_mps: float = 0.0
     down_mps: float = 0.0
     turbulence: str | None = None
+    gusts: tuple[GustSpec, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -23,7 +23,7 @@ from dataclasses import replace
 from typing import Protocol
 
 from cosim.flight.envelope import load_envelope
-from cosim.flight.wind import Wind
+from cosim.flight.wind import Wind, wind_from_spec
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import FlightDiverged, Vehicle
 from cosim.errors import NoPlanError
@@ -136,8 +136,7 @@ class CoSimulation:
         wind = self.options.wind
         spec = self.scenario.wind
         if wind is None and spec is not None:
-            wind = Wind(east_mps=spec.east_mps, north_mps=spec.north_mps, down_mps=spec.down_mps,
-                        turbulence=spec.turbulence)
+            wind = wind_from_spec(spec)
         if wind is not None and wind.turbulence_w20_mps > 0 and wind.seed is None:
             wind = replace(wind, seed=self.options.seed * 1009 + index + 1)
         return wind
@@ -153,11 +152,16 @@ class CoSimulation:
         self._launch(plan)
         pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
         n = self._steps_per_tick
+        wind = self._wind(0)
+        gusts = list(wind.gusts) if wind is not None else []
         while not self.mission.finished(self):
             for agent in self.agents.values():
                 if agent.flying:
                     self._tick(agent, n, pose_dt)
             self.t_s = max((a.last_state.t_s for a in self.agents.values() if a.last_state), default=0.0)
+            while gusts and gusts[0].start_s <= self.t_s:
+                g = gusts.pop(0)
+                self.event(g.start_s, "gust", "wind", _gust_text(g))
             self.mission.tick(self, self.t_s)
             if self.mission.dynamic:
                 self._record_ended()  # a UAV shot down by the mission ends in the log too
@@ -341,6 +345,12 @@ class CoSimulation:
                             wall_s=time.perf_counter() - self._wall0, rate_hz=round(self._rate_hz, 3),
                             status=status, events=tuple(self.events), replans=tuple(self.replans),
                             mission=self.mission.summary())
+
+
+def _gust_text(g) -> str:  # noqa: ANN001 - a cosim.flight.wind.Gust
+    to = math.degrees(math.atan2(g.east_mps, g.north_mps)) % 360.0
+    return (f"1 - cos gust of {g.speed_mps:.1f} m/s blowing to {to:03.0f} deg "
+            f"(rise {g.rise_s:g} s, hold {g.hold_s:g} s, fall {g.fall_s:g} s)")
 
 
 def _plan_outcome(plan: Plan) -> str:

@@ -109,7 +109,9 @@ def test_no_record_writes_nothing(tmp_path, run_cli, repo_root):
 def test_bad_flags_exit_2(run_cli, repo_root):
     s4 = repo_root / "scenarios" / "s4.yaml"
     for argv, field in ((["--wind", "3"], "--wind"), (["--rate-hz", "-5"], "--rate-hz"),
-                        (["--time-limit", "0"], "--time-limit")):
+                        (["--time-limit", "0"], "--time-limit"), (["--gust", "1,2"], "--gust"),
+                        (["--gust", "1,2,x"], "--gust"), (["--gust", "1,2,0,0,1,1"], "--gust"),
+                        (["--gust", "1,2,0", "--gust", "2,0,2"], "--gust")):
         code, out, err = run_cli("fly", s4, "--planner", "decoupled", "--no-record", *argv)
         assert code == 2 and err.startswith(f"error: {field}: ") and len(err.strip().splitlines()) == 1
 
@@ -144,3 +146,39 @@ def test_an_unavoidable_incursion_is_reported_before_the_flight(run_cli, tmp_pat
                            "--nfz-policy", "fly-through")
     assert code == 0
     assert "uav2: released where no turn keeps it out of nfz1: even the hardest left turn goes 0.15 m" in out
+
+
+def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
+    """--gust adds gusts and keeps the scenario's steady wind; --wind replaces only the steady
+    part; --turbulence only the turbulence."""
+    from cosim.cli.fly import _wind
+    from cosim.cli.main import build_parser
+    from cosim.scenario.model import GustSpec, WindSpec
+
+    spec = WindSpec(east_mps=2.0, north_mps=-1.0, turbulence="light", gusts=(GustSpec(5.0, east_mps=1.0),))
+    parse = lambda *a: build_parser().parse_args(["fly", "x.yaml", "--planner", "decoupled", *a])  # noqa: E731
+    assert _wind(parse(), spec) is None   # the scenario's wind, as it is
+    w = _wind(parse("--gust", "1,0,3", "--gust", "0,3,0,0.5,0,0.5"), spec)
+    assert (w.east_mps, w.north_mps, w.turbulence) == (2.0, -1.0, "light")
+    assert [(g.start_s, g.east_mps, g.north_mps, g.rise_s) for g in w.gusts] == [(0.0, 3.0, 0.0, 0.5), (1.0, 0.0, 3.0, 1.0)]
+    w = _wind(parse("--wind", "0,4"), spec)
+    assert (w.east_mps, w.north_mps, w.turbulence, len(w.gusts)) == (0.0, 4.0, "light", 1)
+    w = _wind(parse("--turbulence", "severe"), None)
+    assert (w.east_mps, w.north_mps, w.turbulence, w.gusts) == (0.0, 0.0, "severe", ())
+
+
+def test_a_gust_moves_the_flight(run_cli, repo_root):
+    s2 = repo_root / "scenarios" / "s2.yaml"
+    calm = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record")[1])
+    # 3 m/s towards the south, 0.5 s after release: both flights change, and uav2 is pushed
+    # into nfz1's edge.
+    gusty = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record",
+                               "--nfz-policy", "fly-through", "--gust", "0.5,0,-3,0.5,1,0.5")[1])
+    for uid, u in calm["flight"]["uavs"].items():
+        g = gusty["flight"]["uavs"][uid]
+        assert g["status"] == "done" and g["xtrack_mean_m"] != u["xtrack_mean_m"]
+    assert calm["flight"]["uavs"]["uav2"]["nfz_incursions"] == 0
+    assert gusty["flight"]["uavs"]["uav2"]["nfz_incursions"] == 1
+    gust = [e for e in gusty["events"] if e["kind"] == "gust"]
+    assert gust == [{"time_s": 0.5, "kind": "gust", "subject": "wind",
+                     "outcome": "1 - cos gust of 3.0 m/s blowing to 180 deg (rise 0.5 s, hold 1 s, fall 0.5 s)"}]
