@@ -99,6 +99,10 @@ def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
         if u.get("reason"):
             row += f"  reason: {u['reason']}"
         lines.append(row)
+        rel = u.get("release")
+        if isinstance(rel, dict) and rel.get("unavoidable_nfz"):
+            lines.append(f"    release      no turn keeps it out of {rel['unavoidable_nfz']}: even the best "
+                         f"({rel.get('best', '?')}) goes {_num(rel.get('depth_m'), '.2f', ' m')} inside")
         targets = u.get("targets") if isinstance(u.get("targets"), dict) else {}
         for tid, t in targets.items():
             if isinstance(t, dict):

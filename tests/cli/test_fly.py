@@ -142,6 +142,9 @@ def test_an_unavoidable_incursion_is_reported_before_the_flight(run_cli, tmp_pat
     assert len(warn) == 1 and warn[0].name == "release" and "uav2" in warn[0].message
     assert warn[0].timestamp == events[0].timestamp  # the first plan's, t = 0
     assert warn[0].level == 3  # foxglove.Log.Level.WARNING
+    code, text, _ = run_cli("inspect", doc["mcap"])
+    assert code == 0
+    assert "    release      no turn keeps it out of nfz1: even the best (left) goes 0.15 m inside" in text
     code, out, _ = run_cli("fly", scenarios_dir / "s1.yaml", "--planner", "decoupled", "--no-record",
                            "--nfz-policy", "fly-through")
     assert code == 0
