@@ -135,7 +135,4 @@ class Wind:
 def wind_from_spec(spec: WindSpec) -> Wind:
     """The flight model's :class:`Wind` of a scenario's ``wind:`` section."""
     return Wind(east_mps=spec.east_mps, north_mps=spec.north_mps, down_mps=spec.down_mps,
-                turbulence=spec.turbulence,
-                gusts=tuple(Gust(start_s=g.start_s, east_mps=g.east_mps, north_mps=g.north_mps,
-                                 down_mps=g.down_mps, rise_s=g.rise_s, hold_s=g.hold_s, fall_s=g.fall_s)
-                            for g in spec.gusts))
+                turbulence=spec.turbulence, gusts=spec.gusts)

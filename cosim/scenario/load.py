@@ -19,6 +19,7 @@ from shapely.geometry import Polygon
 from shapely.validation import explain_validity
 
 from cosim.errors import ScenarioError
+from cosim.flight.wind import Gust
 from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.catalogue import THREAT_TYPES
 from cosim.scenario.model import (
@@ -26,7 +27,6 @@ from cosim.scenario.model import (
     CircleZone,
     CombinedOptions,
     DecoupledOptions,
-    GustSpec,
     MissionOptions,
     Origin,
     WindSpec,
@@ -342,21 +342,21 @@ def _threat(c: _Checker, d: Any, field: str) -> Threat:
                   type=ttype, appears_s=_appears(c, d, field))
 
 
-def _gusts(c: _Checker, v: Any) -> tuple[GustSpec, ...]:
-    gusts: list[GustSpec] = []
+def _gusts(c: _Checker, v: Any) -> tuple[Gust, ...]:
+    gusts: list[Gust] = []
     for i, d in enumerate(c.items(v, "wind.gusts", allow_empty=True)):
         f = f"wind.gusts[{i}]"
         c.keys(d, f, {"start_s", "east_mps", "north_mps", "down_mps", "rise_s", "hold_s", "fall_s"},
                ("start_s",))
         speeds = {k: c.number(d.get(k, 0.0), f"{f}.{k}", lo=-60.0, hi=60.0)
                   for k in ("east_mps", "north_mps", "down_mps")}
-        g = GustSpec(start_s=c.number(d["start_s"], f"{f}.start_s", nonneg=True), **speeds,
+        g = Gust(start_s=c.number(d["start_s"], f"{f}.start_s", nonneg=True), **speeds,
                      rise_s=c.number(d.get("rise_s", 1.0), f"{f}.rise_s", positive=True),
                      hold_s=c.number(d.get("hold_s", 1.0), f"{f}.hold_s", nonneg=True),
                      fall_s=c.number(d.get("fall_s", 1.0), f"{f}.fall_s", positive=True))
         if gusts:
             prev = gusts[-1]
-            end = prev.start_s + prev.rise_s + prev.hold_s + prev.fall_s
+            end = prev.end_s
             if g.start_s < end:
                 # JSBSim flies one cosine gust at a time: a second would restart the first.
                 c.fail(f"{f}.start_s", f"starts at {_fmt(g.start_s)} s, before gust {i - 1} ends at "

@@ -18,6 +18,8 @@ import shapely
 from shapely.geometry import Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
+from cosim.flight.wind import Gust
+
 Vec2 = tuple[float, float]
 
 #: Vertices used when a circle must be a polygon (shapely ``quad_segs`` per quarter).
@@ -290,31 +292,16 @@ class CombinedOptions:
 
 
 @dataclass(frozen=True)
-class GustSpec:
-    """A discrete "1 - cos" gust of a scenario (see :class:`cosim.flight.wind.Gust`): it starts
-    at ``start_s``, rises to its full velocity (m/s, the direction the air moves to) over
-    ``rise_s``, holds for ``hold_s`` and falls over ``fall_s``."""
-
-    start_s: float
-    east_mps: float = 0.0
-    north_mps: float = 0.0
-    down_mps: float = 0.0
-    rise_s: float = 1.0
-    hold_s: float = 1.0
-    fall_s: float = 1.0
-
-
-@dataclass(frozen=True)
 class WindSpec:
     """Wind of a scenario: the air's velocity over the ground (the direction it blows to), m/s,
     MIL-F-8785C turbulence (``"light"``, ``"moderate"``, ``"severe"`` or ``None``) and
-    discrete gusts, one after another."""
+    discrete "1 - cos" gusts (:class:`cosim.flight.wind.Gust`), one after another."""
 
     east_mps: float = 0.0
     north_mps: float = 0.0
     down_mps: float = 0.0
     turbulence: str | None = None
-    gusts: tuple[GustSpec, ...] = ()
+    gusts: tuple[Gust, ...] = ()
 
 
 @dataclass(frozen=True)

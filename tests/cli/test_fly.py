@@ -156,9 +156,10 @@ def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
     part; --turbulence only the turbulence."""
     from cosim.cli.fly import _wind
     from cosim.cli.main import build_parser
-    from cosim.scenario.model import GustSpec, WindSpec
+    from cosim.flight.wind import Gust
+    from cosim.scenario.model import WindSpec
 
-    spec = WindSpec(east_mps=2.0, north_mps=-1.0, turbulence="light", gusts=(GustSpec(5.0, east_mps=1.0),))
+    spec = WindSpec(east_mps=2.0, north_mps=-1.0, turbulence="light", gusts=(Gust(5.0, east_mps=1.0),))
     parse = lambda *a: build_parser().parse_args(["fly", "x.yaml", "--planner", "decoupled", *a])  # noqa: E731
     assert _wind(parse(), spec) is None   # the scenario's wind, as it is
     w = _wind(parse("--gust", "1,0,3", "--gust", "0,3,0,0.5,0,0.5"), spec)
