@@ -17,18 +17,15 @@ Two things the thesis did not handle are resolved and reported:
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, polylines_within
-from cosim.planners.path import Arc, Line, Path, Segment
+from cosim.planners.decoupled.fillet_geometry import arc_samples, build_path
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, points_within
+from cosim.planners.path import Arc, Path
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
 DETOUR_STEPS = (0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
-#: Turns below this angle (radians) are treated as straight.
-_STRAIGHT_RAD = 1e-7
 
 
 def clean_polyline(points_m: np.ndarray) -> np.ndarray:
@@ -78,78 +75,6 @@ def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def _corners(p: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Turn angle, side, tangent length and radius at each interior vertex of ``p``."""
-    seg = np.diff(p, axis=0)
-    L = np.linalg.norm(seg, axis=1)
-    u = seg / L[:, None]
-    u1, u2 = u[:-1], u[1:]
-    cross = u1[:, 0] * u2[:, 1] - u1[:, 1] * u2[:, 0]
-    theta = np.arctan2(np.abs(cross), np.einsum("ij,ij->i", u1, u2))
-    side = np.where(cross >= 0, 1.0, -1.0)
-    with np.errstate(over="ignore"):
-        half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0)
-    want = radii * half_tan
-    # Share each leg between the tangent lengths of the corners at its two ends: corner c
-    # ends leg c and starts leg c + 1; the first and last legs serve one corner each.
-    n = len(theta)
-    from_end = np.full(n, np.inf)     # limit from the leg the corner ends (leg c)
-    from_start = np.full(n, np.inf)   # limit from the leg the corner starts (leg c + 1)
-    from_end[0] = L[0]
-    from_start[n - 1] = L[n]
-    if n > 1:
-        k = np.arange(1, n)
-        tot = want[:-1] + want[1:]
-        over = tot > L[k]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            from_end[1:] = np.where(over, L[k] * want[1:] / tot, np.inf)
-            from_start[:-1] = np.where(over, L[k] * want[:-1] / tot, np.inf)
-    allow = np.minimum(from_end, from_start)
-    d = np.minimum(want, allow)
-    r = np.where(half_tan > 0, d / np.where(half_tan > 0, half_tan, 1.0), 0.0)
-    return theta, side, d, r
-
-
-def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
-    """Lines and fillet arcs through ``points_m`` with the requested radius at each corner.
-
-    Returns the path, the arc at each interior vertex (``None`` where it stays a corner) and
-    the radii actually used (smaller where the legs are too short).
-    """
-    p = np.asarray(points_m, dtype=float)
-    if len(p) < 3:
-        return Path.polyline(p), [], np.zeros(0)
-    theta, side, d, r = _corners(p, np.asarray(radii, dtype=float))
-    segs: list[Segment] = []
-    arcs: list[Arc | None] = []
-    cur = tuple(p[0])
-    for j in range(1, len(p) - 1):
-        if theta[j - 1] < _STRAIGHT_RAD or r[j - 1] < 1e-9:
-            arcs.append(None)
-            nxt = tuple(p[j])
-            if np.hypot(nxt[0] - cur[0], nxt[1] - cur[1]) > 1e-12:
-                segs.append(Line(cur, nxt))  # type: ignore[arg-type]
-            cur = nxt
-            continue
-        u_in = (p[j] - p[j - 1]) / np.linalg.norm(p[j] - p[j - 1])
-        u_out = (p[j + 1] - p[j]) / np.linalg.norm(p[j + 1] - p[j])
-        t1 = p[j] - d[j - 1] * u_in
-        t2 = p[j] + d[j - 1] * u_out
-        normal = side[j - 1] * np.array([-u_in[1], u_in[0]])
-        c = t1 + r[j - 1] * normal
-        arc = Arc((float(c[0]), float(c[1])), float(r[j - 1]),
-                  math.atan2(t1[1] - c[1], t1[0] - c[0]), float(side[j - 1] * theta[j - 1]))
-        if np.hypot(t1[0] - cur[0], t1[1] - cur[1]) > 1e-12:
-            segs.append(Line(cur, (float(t1[0]), float(t1[1]))))
-        segs.append(arc)
-        arcs.append(arc)
-        cur = (float(t2[0]), float(t2[1]))
-    end = tuple(p[-1])
-    if np.hypot(end[0] - cur[0], end[1] - cur[1]) > 1e-12 or not segs:
-        segs.append(Line(cur, end))  # type: ignore[arg-type]
-    return Path(tuple(segs)), arcs, r
-
-
 def _arc_line(arc: Arc) -> shapely.LineString:
     return shapely.linestrings(arc.sample(min(0.25, max(arc.length_m / 4, 1e-3))))
 
@@ -188,8 +113,8 @@ def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]
     t = obst.true
     if len(t.polygons) or not len(t.radii_m) or len(arcs) * len(t.radii_m) > DIRECT_PAIRS:
         return t.hits(np.array([_arc_line(a) for a in arcs], dtype=object))
-    pts = [a.sample(min(0.25, max(a.length_m / 4, 1e-3))) for a in arcs]
-    per_arc = polylines_within(pts, t.centres_m, t.radii_m)
+    pts, counts = arc_samples(arcs, [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs])
+    per_arc = points_within(pts, counts, t.centres_m, t.radii_m)
     gi, ci = np.nonzero(per_arc)
     return gi, t.circle_owner[ci]
 

@@ -242,8 +242,27 @@ def polylines_within(polylines_m: list[np.ndarray], centres_m: np.ndarray, radii
     -------
     ndarray of bool, shape (G, C)
     """
-    n = np.array([len(q) - 1 for q in polylines_m])
-    q = np.vstack(polylines_m)
+    return points_within(np.vstack(polylines_m), [len(q) for q in polylines_m], centres_m, radii_m)
+
+
+def points_within(points_m: np.ndarray, counts: list[int], centres_m: np.ndarray,
+                  radii_m: np.ndarray) -> np.ndarray:
+    """:func:`polylines_within` of polylines given one after the other in ``points_m``.
+
+    Parameters
+    ----------
+    points_m : ndarray, shape (N, 2)
+    counts : list of int
+        Points of each polyline (each >= 2), in order.
+    centres_m : ndarray, shape (C, 2)
+    radii_m : ndarray, broadcastable to shape (C,)
+
+    Returns
+    -------
+    ndarray of bool, shape (G, C)
+    """
+    n = np.array(counts) - 1
+    q = points_m
     # Segment starts: every point but each polyline's last; ends: every point but its first.
     last = np.cumsum(n + 1) - 1
     keep = np.ones(len(q), dtype=bool)

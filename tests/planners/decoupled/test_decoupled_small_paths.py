@@ -3,10 +3,14 @@ versions they stand in for (bit for bit)."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from cosim.planners.decoupled import corner_step, shorten, tighten
+from cosim.planners.decoupled import corner_step, fillet_geometry, shorten, tighten
+from cosim.planners.decoupled.fillet_geometry import STRAIGHT_RAD
 from cosim.planners.decoupled.obstacles import build_obstacles
+from cosim.planners.path import Arc, Line, Path, Segment
 from cosim.scenario.model import CircleZone, Threat
 
 
@@ -80,3 +84,112 @@ def test_small_walk_is_the_grouped_walk():
     grouped, clear_g = shorten._walk_grouped(pts, radii, obst)
     assert [list(s) for s in small] == [g.tolist() for g in grouped]
     assert clear_s == clear_g and not all(clear_s)
+
+
+# The numpy construction of the fillets as it was, the reference for fillet_geometry.
+def _corners_ref(p: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Turn angle, side, tangent length and radius at each interior vertex of ``p``."""
+    seg = np.diff(p, axis=0)
+    L = np.linalg.norm(seg, axis=1)
+    u = seg / L[:, None]
+    u1, u2 = u[:-1], u[1:]
+    cross = u1[:, 0] * u2[:, 1] - u1[:, 1] * u2[:, 0]
+    theta = np.arctan2(np.abs(cross), np.einsum("ij,ij->i", u1, u2))
+    side = np.where(cross >= 0, 1.0, -1.0)
+    with np.errstate(over="ignore"):
+        half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0)
+    want = radii * half_tan
+    # Share each leg between the tangent lengths of the corners at its two ends: corner c
+    # ends leg c and starts leg c + 1; the first and last legs serve one corner each.
+    n = len(theta)
+    from_end = np.full(n, np.inf)     # limit from the leg the corner ends (leg c)
+    from_start = np.full(n, np.inf)   # limit from the leg the corner starts (leg c + 1)
+    from_end[0] = L[0]
+    from_start[n - 1] = L[n]
+    if n > 1:
+        k = np.arange(1, n)
+        tot = want[:-1] + want[1:]
+        over = tot > L[k]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            from_end[1:] = np.where(over, L[k] * want[1:] / tot, np.inf)
+            from_start[:-1] = np.where(over, L[k] * want[:-1] / tot, np.inf)
+    allow = np.minimum(from_end, from_start)
+    d = np.minimum(want, allow)
+    r = np.where(half_tan > 0, d / np.where(half_tan > 0, half_tan, 1.0), 0.0)
+    return theta, side, d, r
+
+
+def _build_path_ref(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
+    """Lines and fillet arcs through ``points_m`` with the requested radius at each corner.
+
+    Returns the path, the arc at each interior vertex (``None`` where it stays a corner) and
+    the radii actually used (smaller where the legs are too short).
+    """
+    p = np.asarray(points_m, dtype=float)
+    if len(p) < 3:
+        return Path.polyline(p), [], np.zeros(0)
+    theta, side, d, r = _corners_ref(p, np.asarray(radii, dtype=float))
+    segs: list[Segment] = []
+    arcs: list[Arc | None] = []
+    cur = tuple(p[0])
+    for j in range(1, len(p) - 1):
+        if theta[j - 1] < STRAIGHT_RAD or r[j - 1] < 1e-9:
+            arcs.append(None)
+            nxt = tuple(p[j])
+            if np.hypot(nxt[0] - cur[0], nxt[1] - cur[1]) > 1e-12:
+                segs.append(Line(cur, nxt))  # type: ignore[arg-type]
+            cur = nxt
+            continue
+        u_in = (p[j] - p[j - 1]) / np.linalg.norm(p[j] - p[j - 1])
+        u_out = (p[j + 1] - p[j]) / np.linalg.norm(p[j + 1] - p[j])
+        t1 = p[j] - d[j - 1] * u_in
+        t2 = p[j] + d[j - 1] * u_out
+        normal = side[j - 1] * np.array([-u_in[1], u_in[0]])
+        c = t1 + r[j - 1] * normal
+        arc = Arc((float(c[0]), float(c[1])), float(r[j - 1]),
+                  math.atan2(t1[1] - c[1], t1[0] - c[0]), float(side[j - 1] * theta[j - 1]))
+        if np.hypot(t1[0] - cur[0], t1[1] - cur[1]) > 1e-12:
+            segs.append(Line(cur, (float(t1[0]), float(t1[1]))))
+        segs.append(arc)
+        arcs.append(arc)
+        cur = (float(t2[0]), float(t2[1]))
+    end = tuple(p[-1])
+    if np.hypot(end[0] - cur[0], end[1] - cur[1]) > 1e-12 or not segs:
+        segs.append(Line(cur, end))  # type: ignore[arg-type]
+    return Path(tuple(segs)), arcs, r
+
+
+def _random_corners(rng, n_paths):
+    out = []
+    for _ in range(n_paths):
+        p = rng.uniform(0, 50, (int(rng.integers(3, 8)), 2))
+        kind = rng.random()
+        if kind < 0.2:
+            p[2] = p[1] + (p[1] - p[0]) * rng.uniform(0.1, 2)     # a straight corner
+        elif kind < 0.3:
+            p[1] = p[0] + (p[1] - p[0]) * 1e-3                      # a very short leg
+        out.append(p)
+    return out
+
+
+def test_build_path_is_the_numpy_construction():
+    rng = np.random.default_rng(41)
+    for p in _random_corners(rng, 400):
+        radii = rng.uniform(0.0, 12.0, len(p) - 2)
+        radii[rng.random(len(radii)) < 0.2] = 0.0                   # sharp corners
+        got, ref = fillet_geometry.build_path(p, radii), _build_path_ref(p, radii)
+        assert got[0] == ref[0] and got[1] == ref[1]
+        assert got[2].tobytes() == ref[2].tobytes()
+
+
+def test_arc_samples_are_each_arcs_sample():
+    rng = np.random.default_rng(42)
+    arcs = [Arc((float(x), float(y)), float(r), float(s), float(w))
+            for x, y, r, s, w in zip(rng.uniform(0, 50, 60), rng.uniform(0, 50, 60), rng.uniform(1e-3, 9, 60),
+                                     rng.uniform(-3, 3, 60), rng.uniform(-3, 3, 60))]
+    arcs += [Arc((1.0, 2.0), 3.0, 0.5, 1e-320), Arc((1.0, 2.0), 3.0, 0.5, 0.0)]  # tiny and zero steps
+    steps = [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs]
+    pts, counts = fillet_geometry.arc_samples(arcs, steps)
+    ref = [a.sample(s) for a, s in zip(arcs, steps)]
+    assert counts == [len(q) for q in ref]
+    assert pts.tobytes() == np.vstack(ref).tobytes()
