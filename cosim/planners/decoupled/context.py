@@ -10,7 +10,7 @@ planner both use these, so a path home is planned exactly like a path to a targe
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from shapely.geometry import LineString
@@ -18,10 +18,12 @@ from shapely.geometry import LineString
 from cosim.planners.decoupled.costs import edge_costs, path_costs
 from cosim.planners.decoupled.fillets import fillet_many
 from cosim.planners.decoupled.heading import turn_in
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles, polylines_within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles, points_within
+from cosim.planners.decoupled.path_samples import sample_paths
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
-from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
+from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap
 from cosim.planners.decoupled.shorten import shorten_many
+from cosim.planners.decoupled.terminals import join_terminals
 from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Arc, Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
@@ -29,13 +31,33 @@ from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
 @dataclass(frozen=True)
 class Context:
-    """What all paths of one snapshot share."""
+    """What all paths of one snapshot share.
+
+    The roadmap edges' costs are computed with the first terminals joined to the roadmap
+    (their zone tests share one call, see :mod:`.terminals`) and kept for later ones.
+    """
 
     opts: DecoupledOptions
     obst: Obstacles
     roadmap: Roadmap
-    vertex_cost: np.ndarray
-    vertex_nfz: np.ndarray
+    _edges: dict = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def vertex_cost(self) -> np.ndarray:
+        """Eq. 4's cost of each roadmap edge."""
+        return self._roadmap_costs()[0]
+
+    @property
+    def vertex_nfz(self) -> np.ndarray:
+        """Whether each roadmap edge touches an inflated no-fly zone."""
+        return self._roadmap_costs()[1]
+
+    def _roadmap_costs(self) -> tuple[np.ndarray, np.ndarray]:
+        if "costs" not in self._edges:
+            v, e = self.roadmap.vertices_m, self.roadmap.edges
+            cost, _, nfz = edge_costs(v[e[:, 0]], v[e[:, 1]], self.obst, self.opts.threat_penalty)
+            self._edges["costs"] = (cost, nfz)
+        return self._edges["costs"]
 
 
 @dataclass(frozen=True)
@@ -91,9 +113,7 @@ def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: Dec
     """
     obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
     rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
-    v = rm.vertices_m
-    cost, _, nfz = edge_costs(v[rm.edges[:, 0]], v[rm.edges[:, 1]], obst, opts.threat_penalty)
-    return Context(opts=opts, obst=obst, roadmap=rm, vertex_cost=cost, vertex_nfz=nfz)
+    return Context(opts=opts, obst=obst, roadmap=rm)
 
 
 def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
@@ -101,8 +121,8 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
     t = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
     k = len(t)
     v = ctx.roadmap.vertices_m
-    pairs = connect(v, t, ctx.obst, ctx.opts.connect_vertices)
-    ccost, _, _ = edge_costs(t[pairs[:, 0]], v[pairs[:, 1]], ctx.obst, ctx.opts.threat_penalty)
+    pairs, ccost, ctx._edges["costs"] = join_terminals(v, ctx.roadmap.edges, t, ctx.obst, ctx.opts.connect_vertices,
+                                                       ctx.opts.threat_penalty, ctx._edges.get("costs"))
     edges = np.vstack([ctx.roadmap.edges + k, np.column_stack([pairs[:, 0], pairs[:, 1] + k])])
     return Graph(nodes_m=np.vstack([t, v]), edges=edges.astype(int),
                  cost=np.concatenate([ctx.vertex_cost, ccost]))
@@ -178,12 +198,8 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         built[k] = (path, poly, notes)
     ks = list(built)
     if ks:
-        legs_a = np.vstack([built[k][1][:-1] for k in ks] + [np.zeros((0, 2))])
-        legs_b = np.vstack([built[k][1][1:] for k in ks] + [np.zeros((0, 2))])
-        owner = np.concatenate([np.full(max(len(built[k][1]) - 1, 0), r) for r, k in enumerate(ks)] + [np.zeros(0)])
-        bad, costs = _check_and_cost([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty)
-        leg_hit = ctx.obst.inflated.blocked(legs_a, legs_b)
-        bad[owner[leg_hit].astype(int)] = True
+        bad, costs = _check_and_cost([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty,
+                                     [built[k][1] for k in ks])
         for r, k in enumerate(ks):
             path, poly, notes = built[k]
             if bad[r]:
@@ -196,32 +212,77 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     return out  # type: ignore[return-value]
 
 
-def _check_and_cost(paths: list[Path], obst: Obstacles, penalty: float) -> tuple[np.ndarray, np.ndarray]:
+def _check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
+                    polylines: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Whether each path (arcs sampled every 0.25 m) touches a true zone, and its cost.
 
     As ``obst.true.touched`` and :func:`path_costs` of the paths' lines. When every zone is a
     circle and the problem is small (where shapely would test every pair directly), the
     sampled polylines are tested in numpy with GEOS's distance, and the threat penalties are
     added threat by threat, in the order ``threat_penalty`` adds them.
+
+    ``polylines`` (each path's filleted polyline) adds ``obst.inflated.blocked`` of their
+    legs: a path with a leg through an inflated zone counts as touching. On the numpy path
+    the zones, the threats and these legs are one elementwise test.
     """
-    pts = [p.sample(line_step_m=None, arc_step_m=0.25) for p in paths]
-    pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in pts]
-    t, th = obst.true, obst.threats
+    flat, counts = sample_paths(paths, 0.25)
+    if min(counts, default=2) < 2:
+        # A one-point path is tested as a zero-length line: its point twice.
+        pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in _split(flat, counts)]
+        flat, counts = np.vstack(pts), [len(q) for q in pts]
+    t, th, inf = obst.true, obst.threats, obst.inflated
+    legs = _legs(polylines) if polylines is not None else None
     if len(t.polygons) or len(th.polygons) or len(paths) * max(len(t.radii_m), len(th.radii_m)) > DIRECT_PAIRS:
-        lines = [LineString(q) for q in pts]
-        return (t.touched(np.array(lines, dtype=object)),
-                path_costs(paths, obst, penalty, lines))
+        lines = [LineString(q) for q in _split(flat, counts)]
+        bad = t.touched(np.array(lines, dtype=object))
+        if legs is not None:
+            bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
+        return bad, path_costs(paths, obst, penalty, lines)
     bad = np.zeros(len(paths), dtype=bool)
-    if len(t.radii_m) and t.radii_m.max() > 0:
-        bad = polylines_within(pts, t.centres_m, t.radii_m).any(axis=1)
     costs = np.array([p.length_m for p in paths], dtype=float)
-    if len(th.radii_m) and th.radii_m.max() > 0:
-        hit = polylines_within(pts, th.centres_m, th.radii_m)
-        pen = np.zeros(len(paths))
+    zones_on = bool(len(t.radii_m) and t.radii_m.max() > 0)
+    threats_on = bool(len(th.radii_m) and th.radii_m.max() > 0)
+    # The legs join the call where blocked would test them directly, circle by circle.
+    legs_on = (legs is not None and 0 < len(legs[0]) * len(inf.radii_m) <= DIRECT_PAIRS
+               and inf.radii_m.max() > 0)
+    if legs is not None and not legs_on:
+        bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
+    sets = [z for z, on in ((t, zones_on), (th, threats_on), (inf, legs_on)) if on]
+    if not sets:
+        return bad, costs
+    if legs_on:
+        ends = np.empty((2 * len(legs[0]), 2))
+        ends[0::2], ends[1::2] = legs[0], legs[1]
+        flat, counts = np.vstack([flat, ends]), counts + [2] * len(legs[0])
+    hit = points_within(flat, counts, np.vstack([z.centres_m for z in sets]),
+                        np.concatenate([z.radii_m for z in sets]))
+    n = len(paths)
+    nz = len(t.radii_m) if zones_on else 0
+    if zones_on:
+        bad |= hit[:n, :nz].any(axis=1)
+    if threats_on:
+        pen = np.zeros(n)
         for k in range(len(th.radii_m)):
-            pen = pen + np.where(hit[:, k], penalty * obst.threat_pok[k], 0.0)
+            pen = pen + np.where(hit[:n, nz + k], penalty * obst.threat_pok[k], 0.0)
         costs = costs + pen
+    if legs_on:
+        bad[legs[2][hit[n:, -len(inf.radii_m):].any(axis=1)]] = True
     return bad, costs
+
+
+def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Starts, ends and owner (polyline index) of every leg of the polylines."""
+    a = np.vstack([q[:-1] for q in polylines] + [np.zeros((0, 2))])
+    b = np.vstack([q[1:] for q in polylines] + [np.zeros((0, 2))])
+    owner = np.concatenate([np.full(max(len(q) - 1, 0), r, dtype=int) for r, q in enumerate(polylines)]
+                           + [np.zeros(0, dtype=int)])
+    return a, b, owner
+
+
+def _split(points_m: np.ndarray, counts: list[int]) -> list[np.ndarray]:
+    """Consecutive blocks of ``counts`` rows."""
+    ends = np.cumsum(counts).tolist()
+    return [points_m[e - c:e] for e, c in zip(ends, counts)]
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,

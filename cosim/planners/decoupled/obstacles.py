@@ -133,8 +133,13 @@ class ZoneSet:
         out = np.zeros(len(a), dtype=bool)
         if len(self.radii_m) and radii.max() > 0:
             out = segments_within(a, b, self.centres_m, radii).any(axis=1)
-        if len(self.polygons):
-            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
+        return out | self.polygons_blocked(a, b)
+
+    def polygons_blocked(self, a_m: np.ndarray, b_m: np.ndarray) -> np.ndarray:
+        """Boolean per segment: does it intersect a polygon member (shapely)?"""
+        out = np.zeros(len(a_m), dtype=bool)
+        if len(self.polygons) and len(a_m):
+            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a_m, b_m], axis=1)))
             out[gp] = True
         return out
 

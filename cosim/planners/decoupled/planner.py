@@ -18,6 +18,7 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.decoupled.path_samples import waypoints_of
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -70,9 +71,11 @@ def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Targ
     return assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
 
 
-def _uav_plan(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
-              home: np.ndarray, end: np.ndarray, turn_in: bool) -> UavPlan:
-    """One UAV's plan: its legs joined, or its path home when it has no target."""
+def _uav_route(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
+               home: np.ndarray, end: np.ndarray, turn_in: bool
+               ) -> tuple[Path, tuple[float, ...], list[str]]:
+    """One UAV's path (its legs joined, or its path home when it has no target), the distance
+    along it to each target and its notes."""
     notes: list[str] = []
     if target_ids:
         path = Path(tuple(s for c in chain for s in c.path.segments))  # type: ignore[union-attr]
@@ -97,9 +100,7 @@ def _uav_plan(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candi
         cn = course_note(path, u.velocity_mps)
         if cn:
             notes.append(cn)
-    return UavPlan(uav_id=u.id, targets=tuple(target_ids), path=path, waypoints_m=path.waypoints(1.0),
-                   target_s_m=s_m, return_path=back.path if back is not None else None,
-                   notes=tuple(notes))
+    return path, s_m, notes
 
 
 def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
@@ -161,12 +162,21 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     home_c: list[Candidate | None] = [None] * nu
     for i, c in zip(idle, home_candidates(ctx, ends[idle], home)):
         home_c[i] = c
-    uav_plans = {u.id: _uav_plan(u, [ptargets[k].id for k in sequences[i]], chains[i], home_c[i],
-                                 home, ends[i], opts.turn_in)
-                 for i, u in enumerate(uavs)}
+    routes = [_uav_route(u, [ptargets[k].id for k in sequences[i]], chains[i], home_c[i], home, ends[i],
+                         opts.turn_in) for i, u in enumerate(uavs)]
+    # Every path's waypoints (the plan's and the details') sampled in one batch.
+    waypoints = waypoints_of([r[0] for r in routes]
+                             + [c.path for c in cands.values() if c.path is not None]
+                             + [c.path for c in home_c if c is not None and c.path is not None])
+    uav_plans = {u.id: UavPlan(uav_id=u.id, targets=tuple(ptargets[k].id for k in sequences[i]), path=path,
+                               waypoints_m=waypoints[path].copy(), target_s_m=s_m,
+                               return_path=home_c[i].path if home_c[i] is not None else None,  # type: ignore[union-attr]
+                               notes=tuple(notes))
+                 for i, (u, (path, s_m, notes)) in enumerate(zip(uavs, routes))}
 
     plan_notes = list(ctx.obst.notes)
-    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c)
+    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c,
+                            waypoints)
     if slots is not None and slots.hidden:
         plan_notes.append("hidden until a visible target is done: "
                           + ", ".join(targets[k].id for k in slots.hidden))

@@ -6,8 +6,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
-from cosim.planners.decoupled import corner_step, fillet_geometry, shorten, tighten
+from cosim.planners.decoupled import (context, corner_step, costs, fillet_geometry, fillets, obstacles,
+                                       path_samples, roadmap, shorten, terminals, tighten)
 from cosim.planners.decoupled.fillet_geometry import STRAIGHT_RAD
 from cosim.planners.decoupled.obstacles import build_obstacles
 from cosim.planners.path import Arc, Line, Path, Segment
@@ -193,3 +195,64 @@ def test_arc_samples_are_each_arcs_sample():
     ref = [a.sample(s) for a, s in zip(arcs, steps)]
     assert counts == [len(q) for q in ref]
     assert pts.tobytes() == np.vstack(ref).tobytes()
+
+
+def _mixed_paths(rng, obst, n):
+    """Filleted paths (lines and arcs), a one-line path and a single point."""
+    paths = [fillets.fillet(rng.uniform(0, 50, (int(rng.integers(2, 6)), 2)), 2.0, obst)[0] for _ in range(n)]
+    return paths + [Path.polyline([(1.0, 1.0), (9.0, 4.0)]), Path.polyline([(3.0, 3.0)])]
+
+
+def test_sampled_paths_are_path_sample():
+    rng = np.random.default_rng(51)
+    paths = _mixed_paths(rng, _obstacles(), 30)
+    for step in (0.25, 1.0):
+        pts, counts = path_samples.sample_paths(paths, step)
+        ref = [p.sample(line_step_m=None, arc_step_m=step) for p in paths]
+        assert counts == [len(q) for q in ref]
+        assert pts.tobytes() == np.vstack(ref).tobytes()
+    wps = path_samples.waypoints_of(paths + paths[:2])
+    assert all(wps[p].tobytes() == p.waypoints(1.0).tobytes() for p in paths)
+
+
+def test_check_with_legs_is_check_and_blocked_legs():
+    rng = np.random.default_rng(52)
+    for obst in (_obstacles(), _obstacles_with_polygon()):
+        polys = [rng.uniform(0, 50, (int(rng.integers(2, 6)), 2)) for _ in range(30)]
+        paths = [fillets.fillet(q, 2.0, obst)[0] for q in polys]
+        bad, costs = context._check_and_cost(paths, obst, 100.0, polys)
+        ref_bad, ref_costs = context._check_and_cost(paths, obst, 100.0)
+        for r, q in enumerate(polys):
+            ref_bad[r] |= obst.inflated.blocked(q[:-1], q[1:]).any()
+        assert np.array_equal(bad, ref_bad) and np.array_equal(costs, ref_costs)
+        assert bad.any() and not bad.all()
+
+
+def _obstacles_with_polygon():
+    from cosim.scenario.model import PolygonZone
+    zones = (CircleZone("z1", (20.0, 20.0), 6.0), PolygonZone("p1", ((5.0, 35.0), (15.0, 35.0), (15.0, 45.0))))
+    threats = (Threat("t1", (30.0, 8.0), 5.0, 0.5), Threat("t2", (40.0, 40.0), 6.0, 0.2))
+    return build_obstacles(zones, threats, 1.15, np.array([[0.0, 0.0], [50.0, 50.0]]), ["u", "t"])
+
+
+@pytest.mark.parametrize("direct_pairs", [4096, 40, 1])
+def test_joined_terminals_are_connect_and_edge_costs(direct_pairs, monkeypatch):
+    """One zone test for roadmap edges and connections against connect and edge_costs."""
+    monkeypatch.setattr(costs, "DIRECT_PAIRS", direct_pairs)
+    monkeypatch.setattr(obstacles, "DIRECT_PAIRS", direct_pairs)
+    rng = np.random.default_rng(53)
+    for obst in (_obstacles(), _obstacles_with_polygon()):
+        v = rng.uniform(0, 50, (25, 2))
+        edges = rng.integers(0, 25, (40, 2))
+        pts = rng.uniform(0, 50, (6, 2))
+        pairs, cost, (rcost, rnfz) = terminals.join_terminals(v, edges, pts, obst, 3, 100.0)
+        ref_pairs = roadmap.connect(v, pts, obst, 3)
+        ref_cost, _, _ = costs.edge_costs(pts[ref_pairs[:, 0]], v[ref_pairs[:, 1]], obst, 100.0)
+        ref_rcost, _, ref_rnfz = costs.edge_costs(v[edges[:, 0]], v[edges[:, 1]], obst, 100.0)
+        assert np.array_equal(pairs, ref_pairs) and np.array_equal(cost, ref_cost)
+        assert np.array_equal(rcost, ref_rcost) and np.array_equal(rnfz, ref_rnfz)
+        free_len = np.linalg.norm(v[edges[:, 1]] - v[edges[:, 0]], axis=1)
+        assert rnfz.any() and ((rcost > free_len + 1.0) & ~rnfz).any()  # zones and threats hit
+        again, cost2, known = terminals.join_terminals(v, edges, pts[:2], obst, 3, 100.0, (rcost, rnfz))
+        assert known[0] is rcost and np.array_equal(again, ref_pairs[ref_pairs[:, 0] < 2])
+        assert np.array_equal(cost2, ref_cost[:len(again)])
