@@ -28,8 +28,15 @@ class Graph:
     cost: np.ndarray
 
     def matrix(self) -> csr_matrix:
-        """Sparse adjacency (upper triangle; csgraph reads it undirected). Repeated edges keep
-        the cheapest, self-loops are dropped."""
+        """Sparse adjacency, both ways: Dijkstra on it as a directed graph is csgraph's
+        undirected Dijkstra on the upper triangle. Repeated edges keep the cheapest,
+        self-loops are dropped.
+
+        csgraph's undirected search scans a node's row of the upper triangle, then its row
+        of the transpose (sorted by column); each row here holds those entries in that
+        order, so the directed search relaxes the same edges in the same order (and skips
+        building the transpose).
+        """
         n = len(self.nodes_m)
         i = np.minimum(self.edges[:, 0], self.edges[:, 1])
         j = np.maximum(self.edges[:, 0], self.edges[:, 1])
@@ -41,11 +48,14 @@ class Graph:
         first = np.ones(len(key), dtype=bool)
         first[1:] = key[1:] != key[:-1]
         key, w = key[first], w[first]
-        # The keys are unique and sorted row by row: the CSR arrays directly, as the COO
-        # conversion would make them, without its overhead.
-        rows = key // n
+        up_r, up_c = key // n, key % n
+        # Each row: its upper entries (ascending columns), then its lower ones (ascending).
+        rows = np.concatenate([up_r, up_c])
+        cols = np.concatenate([up_c, up_r])
+        order = np.lexsort((cols, cols < rows, rows))
+        rows, cols = rows[order], cols[order]
         indptr = np.searchsorted(rows, np.arange(n + 1))
-        return csr_matrix((w, key % n, indptr), shape=(n, n))
+        return csr_matrix((np.concatenate([w, w])[order], cols, indptr), shape=(n, n))
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
@@ -70,19 +80,23 @@ def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
     goals = np.asarray(goals, dtype=int)
     if len(sources) == 0:
         return np.zeros((0, len(goals))), []
-    dist, pred = csgraph.dijkstra(graph.matrix(), directed=False, indices=sources,
+    dist, pred = csgraph.dijkstra(graph.matrix(), directed=True, indices=sources,
                                   return_predecessors=True)
     cost = dist[:, goals]
+    # The walks back along the predecessors in Python lists (numpy scalars cost more).
+    finite = np.isfinite(cost).tolist()
+    preds = pred.tolist()
     nodes: list[list[list[int]]] = []
-    for i, s in enumerate(sources):
+    for i, s in enumerate(sources.tolist()):
         row = []
-        for g in goals:
-            if not np.isfinite(dist[i, g]):
+        back = preds[i]
+        for ok, g in zip(finite[i], goals.tolist()):
+            if not ok:
                 row.append([])
                 continue
-            seq = [int(g)]
+            seq = [g]
             while seq[-1] != s:
-                seq.append(int(pred[i, seq[-1]]))
+                seq.append(back[seq[-1]])
             row.append(seq[::-1])
         nodes.append(row)
     return cost, nodes

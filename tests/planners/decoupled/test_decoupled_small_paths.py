@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cosim.planners.decoupled import (context, corner_step, costs, fillet_geometry, fillets, obstacles,
-                                       path_samples, roadmap, shorten, terminals, tighten)
+                                       path_samples, paths, roadmap, shorten, terminals, tighten)
 from cosim.planners.decoupled.fillet_geometry import STRAIGHT_RAD
 from cosim.planners.decoupled.obstacles import build_obstacles
 from cosim.planners.path import Arc, Line, Path, Segment
@@ -256,3 +256,22 @@ def test_joined_terminals_are_connect_and_edge_costs(direct_pairs, monkeypatch):
         again, cost2, known = terminals.join_terminals(v, edges, pts[:2], obst, 3, 100.0, (rcost, rnfz))
         assert known[0] is rcost and np.array_equal(again, ref_pairs[ref_pairs[:, 0] < 2])
         assert np.array_equal(cost2, ref_cost[:len(again)])
+
+
+def test_both_way_matrix_is_csgraphs_undirected_search():
+    """Dijkstra on Graph.matrix (directed) against csgraph's undirected search on the upper
+    triangle, on graphs with repeated edges, self-loops and many equal costs."""
+    from scipy.sparse import csgraph, csr_matrix
+    rng = np.random.default_rng(61)
+    for t in range(400):
+        n = int(rng.integers(2, 30))
+        edges = rng.integers(0, n, (int(rng.integers(1, 4 * n)), 2))
+        cost = rng.integers(1, 4, len(edges)).astype(float) if t % 2 else rng.uniform(0, 10, len(edges))
+        g = paths.Graph(nodes_m=np.zeros((n, 2)), edges=edges, cost=cost)
+        m = g.matrix()
+        upper = csr_matrix((m.data, m.indices, m.indptr), shape=m.shape)
+        upper = csr_matrix(np.triu(upper.toarray()))
+        src = rng.choice(n, size=min(n, 3), replace=False)
+        ref = csgraph.dijkstra(upper, directed=False, indices=src, return_predecessors=True)
+        got = csgraph.dijkstra(m, directed=True, indices=src, return_predecessors=True)
+        assert np.array_equal(ref[0], got[0]) and np.array_equal(ref[1], got[1])
