@@ -42,16 +42,30 @@ class Roadmap:
     edges: np.ndarray
 
 
+#: Up to this many rows (or ridges), the roadmap's bookkeeping runs on Python tuples.
+SMALL_ROWS = 256
+
+
 def unique_rows(x: np.ndarray, return_inverse: bool = False
                 ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
     """``np.unique(x, axis=0)`` for an (n, 2) array, by a lexicographic sort.
 
     The same rows in the same (lexicographic) order and the same inverse, without the
-    structured-array machinery that makes ``np.unique(axis=0)`` slow on small arrays.
+    structured-array machinery that makes ``np.unique(axis=0)`` slow on small arrays. A few
+    rows are sorted as Python tuples (the same order; equal rows, -0.0 and 0.0 included,
+    keep their first occurrence, as the stable sort does).
     """
     x = np.asarray(x)
     if len(x) == 0:
         return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
+    if len(x) <= SMALL_ROWS:
+        rows = [tuple(r) for r in x.tolist()]
+        keys = sorted(set(rows))
+        u = np.array(keys, dtype=x.dtype).reshape(-1, 2)
+        if not return_inverse:
+            return u
+        index = {k: i for i, k in enumerate(keys)}
+        return u, np.array([index[r] for r in rows], dtype=np.intp)
     order = np.lexsort((x[:, 1], x[:, 0]))
     s = x[order]
     new = np.empty(len(s), dtype=bool)
@@ -82,16 +96,13 @@ def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
     """
     lo = points_m.min(axis=0) - margin_m
     hi = points_m.max(axis=0) + margin_m
-    f = np.arange(1, 5) / 4.0
-    xs = lo[0] + (hi[0] - lo[0]) * f
-    ys = lo[1] + (hi[1] - lo[1]) * f
-    nodes = np.concatenate([
-        np.column_stack([np.full(4, lo[0]), ys]),
-        np.column_stack([np.full(4, hi[0]), ys]),
-        np.column_stack([xs, np.full(4, lo[1])]),
-        np.column_stack([xs, np.full(4, hi[1])]),
-    ])
-    return unique_rows(nodes)
+    (x0, y0), (x1, y1) = lo.tolist(), hi.tolist()
+    # lo + (hi - lo) * f for f = 1/4 .. 1, as numpy evaluates it.
+    xs = [x0 + (x1 - x0) * f for f in (0.25, 0.5, 0.75, 1.0)]
+    ys = [y0 + (y1 - y0) * f for f in (0.25, 0.5, 0.75, 1.0)]
+    nodes = ([(x0, y) for y in ys] + [(x1, y) for y in ys] + [(x, y0) for x in xs]
+             + [(x, y1) for x in xs])
+    return unique_rows(np.array(nodes, dtype=float))
 
 
 def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
@@ -116,11 +127,13 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
         vor = Voronoi(sites)
     except QhullError as exc:
         raise NoPlanError(f"the Voronoi roadmap could not be built ({str(exc).splitlines()[0]})") from None
-    ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
-    ridges = ridges[(ridges >= 0).all(axis=1)]
     # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
     verts, inverse = unique_rows(np.round(vor.vertices, 6), return_inverse=True)
+    if len(vor.ridge_vertices) <= SMALL_ROWS:
+        return _small_roadmap(sites, verts, inverse.tolist(), vor.ridge_vertices)
+    ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
+    ridges = ridges[(ridges >= 0).all(axis=1)]
     inverse = inverse.reshape(-1)
     e = inverse[ridges]
     e = np.sort(e[e[:, 0] != e[:, 1]], axis=1)
@@ -129,6 +142,23 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     remap = np.full(len(verts), -1)
     remap[used] = np.arange(len(used))
     return Roadmap(sites_m=sites, vertices_m=verts[used], edges=remap[e].reshape(-1, 2))
+
+
+def _small_roadmap(sites: np.ndarray, verts: np.ndarray, inverse: list[int], ridges: list) -> Roadmap:
+    """The end of :func:`build_roadmap` on Python tuples, for a few ridges: the finite
+    ridges between distinct merged vertices, each once with its smaller end first, in
+    lexicographic order; the vertices they use, renumbered in order."""
+    pairs = set()
+    for i, j in ridges:
+        if i >= 0 and j >= 0:
+            a, b = inverse[i], inverse[j]
+            if a != b:
+                pairs.add((a, b) if a < b else (b, a))
+    e = sorted(pairs)
+    used = sorted({x for pair in e for x in pair})
+    remap = {u: k for k, u in enumerate(used)}
+    return Roadmap(sites_m=sites, vertices_m=verts[used],
+                   edges=np.array([(remap[a], remap[b]) for a, b in e], dtype=int).reshape(-1, 2))
 
 
 def connect(vertices_m: np.ndarray, points_m: np.ndarray, obst: Obstacles, k: int = 3) -> np.ndarray:

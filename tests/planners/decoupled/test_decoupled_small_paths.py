@@ -275,3 +275,23 @@ def test_both_way_matrix_is_csgraphs_undirected_search():
         ref = csgraph.dijkstra(upper, directed=False, indices=src, return_predecessors=True)
         got = csgraph.dijkstra(m, directed=True, indices=src, return_predecessors=True)
         assert np.array_equal(ref[0], got[0]) and np.array_equal(ref[1], got[1])
+
+
+def test_small_roadmap_bookkeeping_is_numpys(monkeypatch):
+    rng = np.random.default_rng(71)
+    x = np.round(rng.uniform(-3, 3, (600, 2)), 0)
+    x[::7] = -0.0
+    ref_u, ref_inv = np.unique(x, axis=0, return_inverse=True)
+    for small in (0, 10_000):
+        monkeypatch.setattr(roadmap, "SMALL_ROWS", small)
+        u, inv = roadmap.unique_rows(x, return_inverse=True)
+        assert np.array_equal(u, ref_u) and np.array_equal(inv, ref_inv.reshape(-1))
+    zones = tuple(CircleZone(f"z{k}", tuple(rng.uniform(10, 90, 2)), float(rng.uniform(1, 5))) for k in range(12))
+    threats = (Threat("t1", (30.0, 8.0), 5.0, 0.5),)
+    for n_zones in (1, 4, 12):
+        maps = []
+        for small in (0, 10_000):
+            monkeypatch.setattr(roadmap, "SMALL_ROWS", small)
+            maps.append(roadmap.build_roadmap(zones[:n_zones], threats, np.array([[0.0, 0.0], [99.0, 99.0]])))
+        assert all(np.array_equal(getattr(maps[0], f), getattr(maps[1], f)) for f in ("sites_m", "vertices_m", "edges"))
+        assert maps[0].edges.dtype == maps[1].edges.dtype
