@@ -20,50 +20,64 @@ from cosim.planners.path import Arc, Line, Path, Segment
 STRAIGHT_RAD = 1e-7
 
 
-def corners(p: list[list[float]], radii: list[float]
-            ) -> tuple[list[float], list[float], list[float], list[float], list[float]]:
-    """Turn angle, side, tangent length and radius at each interior vertex of ``p``.
-
-    Parameters
-    ----------
-    p : list of [x, y]
-        The polyline, metres (at least three points, no repeated ones).
-    radii : list of float
-        Wanted turn radius at each interior vertex, metres.
-
-    Returns
-    -------
-    theta, side, d, r, legs
-        Per corner: turn (rad, 0..pi), +1 left / -1 right, tangent length (m), radius used
-        (m); and the length of each leg (m), as ``np.linalg.norm(np.diff(p), axis=1)``.
-    """
+def _corner_terms(p: list[list[float]]) -> tuple[list[tuple[float, float]], list[float], list[float], list[float]]:
+    """Legs (vectors and lengths) of a polyline and the cross and dot products of its unit legs."""
     seg = [(q[0] - o[0], q[1] - o[1]) for o, q in zip(p, p[1:])]
     legs = [math.sqrt(x * x + y * y) for x, y in seg]
     # A zero-length leg gives NaN directions, as numpy's division does.
     u = [(x / n, y / n) if n > 0 else (math.nan, math.nan) for (x, y), n in zip(seg, legs)]
     cross = [a[0] * b[1] - a[1] * b[0] for a, b in zip(u, u[1:])]
     dot = [a[0] * b[0] + a[1] * b[1] for a, b in zip(u, u[1:])]
-    theta = np.arctan2(np.abs(cross), dot)
-    side = [1.0 if c >= 0 else -1.0 for c in cross]
+    return seg, legs, cross, dot
+
+
+def corners_many(ps: list[list[list[float]]], radii: list[list[float]]
+                 ) -> list[tuple[list[float], list[float], list[float], list[float], list[float]]]:
+    """Turn angle, side, tangent length and radius at each interior vertex of each polyline.
+
+    Parameters
+    ----------
+    ps : list of list of [x, y]
+        The polylines, metres (each of at least three points, no repeated ones).
+    radii : list of list of float
+        Wanted turn radius at each interior vertex of each polyline, metres.
+
+    Returns
+    -------
+    list of (theta, side, d, r, legs)
+        Per polyline and corner: turn (rad, 0..pi), +1 left / -1 right, tangent length
+        (m), radius used (m); and the length of each leg (m), as
+        ``np.linalg.norm(np.diff(p), axis=1)``.
+    """
+    terms = [_corner_terms(p) for p in ps]
+    theta_all = np.arctan2(np.abs([c for t in terms for c in t[2]]), [d for t in terms for d in t[3]])
     # At most tan(pi / 2 - 5e-10) ~ 2e9: no overflow to guard against.
-    half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0).tolist()
-    want = [r * h for r, h in zip(radii, half_tan)]
-    # Share each leg between the tangent lengths of the corners at its two ends: corner c
-    # ends leg c and starts leg c + 1; the first and last legs serve one corner each.
-    n = len(want)
+    half_all = np.tan(np.minimum(theta_all, math.pi - 1e-9) / 2.0).tolist()
+    theta_all = theta_all.tolist()
+    out = []
+    at = 0
     inf = math.inf
-    from_end = [inf] * n      # limit from the leg the corner ends (leg c)
-    from_start = [inf] * n    # limit from the leg the corner starts (leg c + 1)
-    from_end[0] = legs[0]
-    from_start[n - 1] = legs[n]
-    for c in range(1, n):
-        tot = want[c - 1] + want[c]
-        if tot > legs[c]:
-            from_end[c] = legs[c] * want[c] / tot
-            from_start[c - 1] = legs[c] * want[c - 1] / tot
-    d = [min(w, min(e, s)) for w, e, s in zip(want, from_end, from_start)]
-    r = [x / h if h > 0 else 0.0 for x, h in zip(d, half_tan)]
-    return theta.tolist(), side, d, r, legs
+    for (_, legs, cross, _), rad in zip(terms, radii):
+        n = len(cross)
+        theta, half_tan = theta_all[at:at + n], half_all[at:at + n]
+        at += n
+        side = [1.0 if c >= 0 else -1.0 for c in cross]
+        want = [r * h for r, h in zip(rad, half_tan)]
+        # Share each leg between the tangent lengths of the corners at its two ends: corner
+        # c ends leg c and starts leg c + 1; the first and last legs serve one corner each.
+        from_end = [inf] * n      # limit from the leg the corner ends (leg c)
+        from_start = [inf] * n    # limit from the leg the corner starts (leg c + 1)
+        from_end[0] = legs[0]
+        from_start[n - 1] = legs[n]
+        for c in range(1, n):
+            tot = want[c - 1] + want[c]
+            if tot > legs[c]:
+                from_end[c] = legs[c] * want[c] / tot
+                from_start[c - 1] = legs[c] * want[c - 1] / tot
+        d = [min(w, min(e, s)) for w, e, s in zip(want, from_end, from_start)]
+        r = [x / h if h > 0 else 0.0 for x, h in zip(d, half_tan)]
+        out.append((theta, side, d, r, legs))
+    return out
 
 
 def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
@@ -84,20 +98,63 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
     used : ndarray, shape (n - 2,)
         The radii actually used (smaller where the legs are too short), metres.
     """
-    pa = np.asarray(points_m, dtype=float)
-    if len(pa) < 3:
-        return Path.polyline(pa), [], np.zeros(0)
-    p = pa.tolist()
-    theta, side, d, r, _ = corners(p, np.asarray(radii, dtype=float).tolist())
+    return build_paths([points_m], [radii])[0]
+
+
+def build_paths(points_m: list[np.ndarray], radii: list[np.ndarray]
+                ) -> list[tuple[Path, list[Arc | None], np.ndarray]]:
+    """:func:`build_path` of every polyline, the numpy calls of all of them together."""
+    out: list[tuple[Path, list[Arc | None], np.ndarray] | None] = [None] * len(points_m)
+    todo = []
+    for k, (pts, rad) in enumerate(zip(points_m, radii)):
+        pa = np.asarray(pts, dtype=float)
+        if len(pa) < 3:
+            out[k] = (Path.polyline(pa), [], np.zeros(0))
+        else:
+            todo.append((k, pa.tolist(), np.asarray(rad, dtype=float).tolist()))
+    if not todo:
+        return out  # type: ignore[return-value]
+    cs = corners_many([t[1] for t in todo], [t[2] for t in todo])
     # A corner's unit legs divide by np.linalg.norm of the leg vector, i.e. sqrt(v.dot(v)),
     # which np.vecdot computes with the same dot.
-    seg = pa[1:] - pa[:-1]
-    unit = (seg / np.sqrt(np.vecdot(seg, seg))[:, None]).tolist()
-    # First the points and arcs, then one hypot for every "is there a line before it" test.
+    seg = np.array([(q[0] - o[0], q[1] - o[1]) for _, p, _ in todo for o, q in zip(p, p[1:])], dtype=float)
+    unit_all = (seg / np.sqrt(np.vecdot(seg, seg))[:, None]).tolist()
+    plans, gaps = [], []
+    at = 0
+    for (k, p, _), (theta, side, d, r, _) in zip(todo, cs):
+        unit = unit_all[at:at + len(p) - 1]
+        at += len(p) - 1
+        plans.append(_plan(p, theta, side, d, r, unit, gaps))
+    # One hypot for every "is there a line before it" test of all paths.
+    g = np.array(gaps, dtype=float)
+    gap_ok = (np.hypot(g[:, 0], g[:, 1]) > 1e-12).tolist()
+    at = 0
+    for (k, p, _), (plan, arcs), (_, _, _, r, _) in zip(todo, plans, cs):
+        ok = gap_ok[at:at + len(plan) + 1]
+        at += len(plan) + 1
+        segs: list[Segment] = []
+        cur = (p[0][0], p[0][1])
+        for (head, arc, tail), line_first in zip(plan, ok):
+            if line_first:
+                segs.append(Line(cur, head))
+            if arc is not None:
+                segs.append(arc)
+            cur = tail
+        if ok[-1] or not segs:
+            segs.append(Line(cur, (p[-1][0], p[-1][1])))
+        out[k] = (Path(tuple(segs)), arcs, np.array(r, dtype=float))
+    return out  # type: ignore[return-value]
+
+
+def _plan(p: list[list[float]], theta: list[float], side: list[float], d: list[float], r: list[float],
+          unit: list[list[float]], gaps: list[tuple[float, float]]
+          ) -> tuple[list[tuple[tuple[float, float], Arc | None, tuple[float, float]]], list[Arc | None]]:
+    """Each corner's (point the line before it ends at, arc or None, point the path goes on
+    from), and the arcs; appends to ``gaps`` the vector from the previous point to each of
+    those line ends, then to the path's end."""
     plan: list[tuple[tuple[float, float], Arc | None, tuple[float, float]]] = []
     arcs: list[Arc | None] = []
     cur = (p[0][0], p[0][1])
-    gaps: list[tuple[float, float]] = []
     for j in range(1, len(p) - 1):
         c = j - 1
         if theta[c] < STRAIGHT_RAD or r[c] < 1e-9:
@@ -117,21 +174,8 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
         plan.append((t1, arc, t2))
         arcs.append(arc)
         cur = t2
-    end = (p[-1][0], p[-1][1])
-    gaps.append((end[0] - cur[0], end[1] - cur[1]))
-    g = np.array(gaps, dtype=float)
-    gap_ok = (np.hypot(g[:, 0], g[:, 1]) > 1e-12).tolist()
-    segs: list[Segment] = []
-    cur = (p[0][0], p[0][1])
-    for (head, arc, tail), ok in zip(plan, gap_ok):
-        if ok:
-            segs.append(Line(cur, head))
-        if arc is not None:
-            segs.append(arc)
-        cur = tail
-    if gap_ok[-1] or not segs:
-        segs.append(Line(cur, end))
-    return Path(tuple(segs)), arcs, np.array(r, dtype=float)
+    gaps.append((p[-1][0] - cur[0], p[-1][1] - cur[1]))
+    return plan, arcs
 
 
 def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list[int]]:

@@ -17,10 +17,12 @@ Two things the thesis did not handle are resolved and reported:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.fillet_geometry import arc_samples, build_path
+from cosim.planners.decoupled.fillet_geometry import arc_samples, build_path, build_paths
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, points_within
 from cosim.planners.path import Arc, Path
 
@@ -36,20 +38,31 @@ def clean_polyline(points_m: np.ndarray) -> np.ndarray:
     which compare each point with the last one kept, i.e. its predecessor while nothing
     is dropped); otherwise the loops decide.
     """
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
-    if len(p) < 2:
-        return _clean_polyline_loop(p)
-    seg = p[1:] - p[:-1]
-    h = np.hypot(seg[:, 0], seg[:, 1])
-    if not (h > 1e-9).all():
-        return _clean_polyline_loop(p)
-    if len(p) < 3:
-        return p.copy()
-    cross = seg[:-1, 0] * seg[1:, 1] - seg[:-1, 1] * seg[1:, 0]
-    # Where the turn test holds the loop keeps the vertex without its dot-product test.
-    if (np.abs(cross) > 1e-9 * h[:-1] * h[1:]).all():
-        return p.copy()
-    return _clean_polyline_loop(p)
+    return clean_polylines([points_m])[0]
+
+
+def clean_polylines(polylines_m: list[np.ndarray]) -> list[np.ndarray]:
+    """:func:`clean_polyline` of every polyline, one ``hypot`` call for all their legs."""
+    ps = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
+    lists = [q.tolist() for q in ps]
+    seg = [[(b[0] - a[0], b[1] - a[1]) for a, b in zip(q, q[1:])] for q in lists]
+    flat = np.array([v for s in seg for v in s], dtype=float).reshape(-1, 2)
+    h_all = np.hypot(flat[:, 0], flat[:, 1]).tolist()
+    out, at = [], 0
+    for p, sg in zip(ps, seg):
+        h = h_all[at:at + len(sg)]
+        at += len(sg)
+        if len(p) < 2 or not all(x > 1e-9 for x in h):
+            out.append(_clean_polyline_loop(p))
+        elif len(p) < 3:
+            out.append(p.copy())
+        # Where the turn test holds the loop keeps the vertex without its dot-product test.
+        elif all(abs(u[0] * w[1] - u[1] * w[0]) > 1e-9 * hu * hw
+                 for u, w, hu, hw in zip(sg, sg[1:], h, h[1:])):
+            out.append(p.copy())
+        else:
+            out.append(_clean_polyline_loop(p))
+    return out
 
 
 def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
@@ -84,22 +97,25 @@ def _near_zone(arcs: list[Arc], obst: Obstacles) -> np.ndarray:
 
     A sampled arc (points on the arc and chords between them) stays in the disc of its
     circle, so an arc whose circle is clear of every zone's circle, and whose circle's
-    bounding box misses every polygon's bounding box, cannot enter a zone.
+    bounding box misses every polygon's bounding box, cannot enter a zone. The slack keeps
+    the test conservative against rounding (math.hypot and np.hypot may differ in the last
+    bit: an arc so near the limit is farther than the slack from the zone, and the exact
+    test it is spared would find it clear).
     """
-    c = np.array([a.center_m for a in arcs], dtype=float).reshape(-1, 2)
-    r = np.array([a.radius_m for a in arcs], dtype=float)
-    slack = 1e-9 * (1.0 + r) + 1e-6
-    out = np.zeros(len(arcs), dtype=bool)
     t = obst.true
-    if len(t.radii_m):
-        d = np.hypot(c[:, 0, None] - t.centres_m[:, 0], c[:, 1, None] - t.centres_m[:, 1])
-        out |= (d <= r[:, None] + t.radii_m + slack[:, None]).any(axis=1)
-    if len(t.polygons):
-        bb = t.polygon_bounds
-        lo, hi = c - (r + slack)[:, None], c + (r + slack)[:, None]
-        out |= ((lo[:, 0, None] <= bb[:, 2]) & (hi[:, 0, None] >= bb[:, 0])
-                & (lo[:, 1, None] <= bb[:, 3]) & (hi[:, 1, None] >= bb[:, 1])).any(axis=1)
-    return out
+    centres = list(zip(t.centres_m.tolist(), t.radii_m.tolist()))
+    boxes = t.polygon_bounds.tolist() if len(t.polygons) else []
+    out = []
+    for a in arcs:
+        cx, cy = a.center_m
+        r = a.radius_m
+        slack = 1e-9 * (1.0 + r) + 1e-6
+        near = any(math.hypot(cx - zx, cy - zy) <= r + zr + slack for (zx, zy), zr in centres)
+        if not near and boxes:
+            lox, loy, hix, hiy = cx - (r + slack), cy - (r + slack), cx + (r + slack), cy + (r + slack)
+            near = any(lox <= b[2] and hix >= b[0] and loy <= b[3] and hiy >= b[1] for b in boxes)
+        out.append(near)
+    return np.array(out, dtype=bool)
 
 
 def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]:
@@ -247,14 +263,14 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
     """
     out: list[tuple[Path, list[str], np.ndarray] | None] = [None] * len(polylines_m)
     built: list[tuple[int, np.ndarray, np.ndarray, Path, list[Arc | None], np.ndarray]] = []
-    for k, pts in enumerate(polylines_m):
-        p = clean_polyline(pts)
+    todo = []
+    for k, p in enumerate(clean_polylines(polylines_m)):
         if len(p) < 3:
             out[k] = (Path.polyline(p), [], p)
-            continue
-        radii = np.full(len(p) - 2, float(radius_m))
-        path, arcs, used = build_path(p, radii)
-        built.append((k, p, radii, path, arcs, used))
+        else:
+            todo.append((k, p, np.full(len(p) - 2, float(radius_m))))
+    first = build_paths([p for _, p, _ in todo], [radii for _, _, radii in todo])
+    built = [(k, p, radii, path, arcs, used) for (k, p, radii), (path, arcs, used) in zip(todo, first)]
     t = obst.true
     tested = [a for b in built for a in b[4] if a is not None]
     if (t.empty or not tested or len(t.polygons) or not len(t.radii_m)

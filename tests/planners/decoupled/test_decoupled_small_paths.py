@@ -295,3 +295,15 @@ def test_small_roadmap_bookkeeping_is_numpys(monkeypatch):
             maps.append(roadmap.build_roadmap(zones[:n_zones], threats, np.array([[0.0, 0.0], [99.0, 99.0]])))
         assert all(np.array_equal(getattr(maps[0], f), getattr(maps[1], f)) for f in ("sites_m", "vertices_m", "edges"))
         assert maps[0].edges.dtype == maps[1].edges.dtype
+
+
+def test_batched_fillets_are_each_paths():
+    rng = np.random.default_rng(81)
+    polys = _random_corners(rng, 60) + [np.array([[0.0, 0.0], [1.0, 1.0]]), np.array([[2.0, 2.0], [2.0, 2.0], [3.0, 5.0]])]
+    cleaned = fillets.clean_polylines(polys)
+    assert all(c.tobytes() == fillets._clean_polyline_loop(p).tobytes() for c, p in zip(cleaned, polys))
+    radii = [rng.uniform(0.0, 9.0, max(len(p) - 2, 0)) for p in cleaned]
+    many = fillet_geometry.build_paths(cleaned, radii)
+    for (path, arcs, used), p, r in zip(many, cleaned, radii):
+        ref = _build_path_ref(p, r) if len(p) >= 3 else fillet_geometry.build_path(p, r)
+        assert path == ref[0] and arcs == ref[1] and used.tobytes() == ref[2].tobytes()
