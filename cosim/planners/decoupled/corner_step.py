@@ -90,7 +90,7 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
     # Per corner: the bases and directions of the slide along a-v (a + f (v - a)), the slide
     # along v-b (b + f (v - b)) and the pull to the chord (w + f (v - w)), then a and b with
     # no direction (a + f 0 is a), so that one product and one sum give every point.
-    table = []
+    base_x, base_y, dir_x, dir_y = [], [], [], []
     for pa, pv, pb in zip(a, v, b):
         ax, ay = pa[0], pa[1]
         bx, by = pb[0], pb[1]
@@ -99,26 +99,27 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
         t = ((pv[0] - ax) * abx + (pv[1] - ay) * aby) / (l2 if l2 > 0 else 1.0)
         t = min(max(t, 0.0), 1.0)
         wx, wy = ax + t * abx, ay + t * aby
-        table.append((((ax, ay), (bx, by), (wx, wy), (ax, ay), (bx, by)),
-                      ((pv[0] - ax, pv[1] - ay), (pv[0] - bx, pv[1] - by), (pv[0] - wx, pv[1] - wy),
-                       (0.0, 0.0), (0.0, 0.0))))
-    g = np.array(table, dtype=float)                       # (m, 2, 5, 2)
-    # Fractions last: numpy's inner loops then run over them, not over x and y.
-    pts = g[:, 0, :, :, None] + fractions * g[:, 1, :, :, None]   # (m, 5, 2, na)
-    cand = pts[:, :3]
+        base_x.append((ax, bx, wx, ax, bx))
+        base_y.append((ay, by, wy, ay, by))
+        dir_x.append((pv[0] - ax, pv[0] - bx, pv[0] - wx, 0.0, 0.0))
+        dir_y.append((pv[1] - ay, pv[1] - by, pv[1] - wy, 0.0, 0.0))
+    # x and y planes first and the fractions last, so that every array numpy works on is
+    # contiguous (its loops then run once per operation, not once per row).
+    g = np.array([[base_x, base_y], [dir_x, dir_y]], dtype=float)       # (2, 2, m, 5)
+    pts = g[0, :, :, :, None] + fractions * g[1, :, :, :, None]        # (2, m, 5, na)
+    cand = pts[:, :, :3]
     ci = [r for r in range(m) for _ in near[r]]
     cj = [c for r in range(m) for c in near[r]]
     hit = np.zeros((m, 4, na), dtype=bool)
     if ci:
         # The legs, in _moves's order: slid point -> b, a -> slid point, a -> pulled point,
         # pulled point -> b.
-        s, e = pts[:, _LEG_START], pts[:, _LEG_END]
+        s, e = pts[:, :, _LEG_START], pts[:, :, _LEG_END]
         if len(ci) != m:
-            s, e = s[ci], e[ci]
+            s, e = s[:, ci], e[:, ci]
         cxy = np.array([centres[c] for c in cj], dtype=float)
         rad = np.array([[[radii[r][c]]] for r, c in zip(ci, cj)], dtype=float)
-        h = within(s[:, :, 0], s[:, :, 1], e[:, :, 0], e[:, :, 1], cxy[:, 0, None, None],
-                   cxy[:, 1, None, None], rad)
+        h = within(s[0], s[1], e[0], e[1], cxy[:, 0, None, None], cxy[:, 1, None, None], rad)
         if len(ci) == m and len(set(ci)) == m:
             hit = h
         else:
@@ -126,11 +127,11 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
                 hit[r] |= h[p]
     blocked = hit[:, :3].copy()
     blocked[:, 2] |= hit[:, 3]
-    da = cand - pts[:, 3:4]
-    db = pts[:, 4:5] - cand
+    da = cand - pts[:, :, 3:4]
+    db = pts[:, :, 4:5] - cand
     da *= da
     db *= db
-    length = np.sqrt(da[:, :, 0] + da[:, :, 1]) + np.sqrt(db[:, :, 0] + db[:, :, 1])
+    length = np.sqrt(da[0] + da[1]) + np.sqrt(db[0] + db[1])
     length[blocked] = np.inf
     rows = length.tolist()
     out_len: list[float] = []
@@ -150,7 +151,7 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
             if fine[kf] < best:
                 best = fine[kf]
                 kind, col = kf // fine_n, lo + kf % fine_n
-        px, py = cand[r, kind, :, col].tolist()
+        px, py = cand[:, r, kind, col].tolist()
         out_len.append(best)
         out_pt.append((px, py))
     return out_len, out_pt
