@@ -272,10 +272,9 @@ def _check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
 
 def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Starts, ends and owner (polyline index) of every leg of the polylines."""
-    a = np.vstack([q[:-1] for q in polylines] + [np.zeros((0, 2))])
-    b = np.vstack([q[1:] for q in polylines] + [np.zeros((0, 2))])
-    owner = np.concatenate([np.full(max(len(q) - 1, 0), r, dtype=int) for r, q in enumerate(polylines)]
-                           + [np.zeros(0, dtype=int)])
+    a = np.concatenate([q[:-1] for q in polylines] + [np.zeros((0, 2))])
+    b = np.concatenate([q[1:] for q in polylines] + [np.zeros((0, 2))])
+    owner = np.repeat(np.arange(len(polylines)), [max(len(q) - 1, 0) for q in polylines])
     return a, b, owner
 
 

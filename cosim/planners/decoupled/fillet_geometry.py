@@ -202,18 +202,25 @@ def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list
     """
     n = [max(1, math.ceil(a.length_m / s)) for a, s in zip(arcs, steps_m)]
     counts = [k + 1 for k in n]
-    k = np.concatenate([np.arange(c, dtype=float) for c in counts]) if arcs else np.zeros(0)
-    st = [a.sweep_rad / m for a, m in zip(arcs, n)]
-    y = k * np.repeat(st, counts)
-    zero = [i for i, s in enumerate(st) if s == 0]
-    at = np.cumsum([0] + counts)
-    for i in zero:
-        y[at[i]:at[i + 1]] = k[at[i]:at[i + 1]] / n[i] * arcs[i].sweep_rad
+    if not arcs:
+        return np.zeros((0, 2)), counts
+    # Per point: its arc's step, start angle, radius and centre (one repeat of one table).
+    rep = np.repeat(np.array([(a.sweep_rad / m, a.start_angle_rad, a.radius_m, a.center_m[0], a.center_m[1])
+                              for a, m in zip(arcs, n)], dtype=float), counts, axis=0)
+    first = [0]
+    for c in counts[:-1]:
+        first.append(first[-1] + c)
+    # k = 0 .. n of every arc, as floats (small integers: exact).
+    k = np.arange(len(rep), dtype=float) - np.repeat(first, counts)
+    y = k * rep[:, 0]
+    for i, m in enumerate(n):
+        if rep[first[i], 0] == 0:
+            # linspace's branch for steps that underflow: divide first, then scale.
+            y[first[i]:first[i] + m + 1] = k[first[i]:first[i] + m + 1] / m * arcs[i].sweep_rad
     y += 0.0
-    y[at[1:] - 1] = [a.sweep_rad for a in arcs]
-    ang = np.repeat([a.start_angle_rad for a in arcs], counts) + y
-    r = np.repeat([a.radius_m for a in arcs], counts)
+    y[[f + c - 1 for f, c in zip(first, counts)]] = [a.sweep_rad for a in arcs]
+    ang = rep[:, 1] + y
     out = np.empty((len(ang), 2))
-    out[:, 0] = np.repeat([a.center_m[0] for a in arcs], counts) + r * np.cos(ang)
-    out[:, 1] = np.repeat([a.center_m[1] for a in arcs], counts) + r * np.sin(ang)
+    out[:, 0] = rep[:, 3] + rep[:, 2] * np.cos(ang)
+    out[:, 1] = rep[:, 4] + rep[:, 2] * np.sin(ang)
     return out, counts

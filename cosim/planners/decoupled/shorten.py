@@ -61,45 +61,83 @@ def prepared_paths(raws_m: list[np.ndarray], obst: Obstacles, split_segments: in
     ranges : ndarray, shape (m, T)
         Each path's threat ranges for line of sight.
     """
+    flat, counts, ranges = _prepared(raws_m, obst, split_segments)
+    return _blocks(flat, counts), ranges
+
+
+def _blocks(flat: np.ndarray, counts: list[int]) -> list[np.ndarray]:
+    """Consecutive row blocks of ``counts`` rows (views)."""
+    out, at = [], 0
+    for c in counts:
+        out.append(flat[at:at + c])
+        at += c
+    return out
+
+
+def _prepared(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
+              ) -> tuple[np.ndarray, list[int], np.ndarray]:
+    """:func:`prepared_paths` with the points of all paths one after the other in one array."""
     raws = [np.asarray(r, dtype=float).reshape(-1, 2) for r in raws_m]
     m = len(raws)
-    nseg = [len(r) - 1 for r in raws]
-    a = np.vstack([r[:-1] for r in raws])
-    b = np.vstack([r[1:] for r in raws])
+    lens = [len(r) for r in raws]
+    base = [0]
+    for n in lens[:-1]:
+        base.append(base[-1] + n)
+    every = np.concatenate(raws)
+    # Segment ends in ``every``; a one-point path has none.
+    ia = [i for b0, n in zip(base, lens) for i in range(b0, b0 + n - 1)]
+    a, b = every[ia], every[[i + 1 for i in ia]]
     ranges = np.broadcast_to(obst.threat_range_m, (m, len(obst.threat_range_m))).copy()
     if ranges.shape[1]:
         # A one-point path is its point (a zero-length segment), as in los_threat_ranges.
-        one = [k for k in range(m) if nseg[k] < 1]
-        sa, sb, first = a, b, np.cumsum([0] + nseg[:-1])
-        if one:
-            sa = np.vstack([r[:-1] if len(r) > 1 else r[:1] for r in raws])
-            sb = np.vstack([r[1:] if len(r) > 1 else r[:1] for r in raws])
-            first = np.cumsum([0] + [max(n, 1) for n in nseg[:-1]])
+        sa, sb = a, b
+        first = [0]
+        for n in lens[:-1]:
+            first.append(first[-1] + max(n - 1, 1))
+        if min(lens) < 2:
+            ja = [i for b0, n in zip(base, lens) for i in (range(b0, b0 + n - 1) if n > 1 else [b0])]
+            jb = [i + 1 if n > 1 else i for b0, n in zip(base, lens)
+                  for i in (range(b0, b0 + n - 1) if n > 1 else [b0])]
+            sa, sb = every[ja], every[jb]
         c = obst.threat_xy_m
         d = point_segment_distance(sa[:, 0, None], sa[:, 1, None], sb[:, 0, None], sb[:, 1, None],
                                    c[:, 0], c[:, 1])
         d = np.minimum.reduceat(d, first, axis=0)
         inside = d < ranges
         ranges[inside] = 0.995 * d[inside]
-    if split_segments > 1 and len(a):
-        f = (np.arange(split_segments) / split_segments)[None, :, None]
-        inner = (a[:, None, :] + f * (b[:, None, :] - a[:, None, :])).reshape(len(a), split_segments, 2)
-    parts, at = [], 0
-    for r, n in zip(raws, nseg):
-        if n >= 1 and split_segments > 1:
-            parts.append(inner[at:at + n].reshape(-1, 2))
-            parts.append(r[-1:])
+    parts = split_segments if split_segments > 1 else 1
+    if parts > 1 and len(a):
+        f = (np.arange(parts) / parts)[None, :, None]
+        inner = (a[:, None, :] + f * (b[:, None, :] - a[:, None, :])).reshape(-1, 2)
+        table = np.concatenate([inner, every])
+    else:
+        table = every
+    # Every path's split nodes (its segments' parts, then its last node) as rows of table.
+    off = len(table) - len(every)
+    rows, sizes, seg = [], [], 0
+    for b0, n in zip(base, lens):
+        if n >= 2 and parts > 1:
+            rows.extend(range(seg * parts, (seg + n - 1) * parts))
+            rows.append(off + b0 + n - 1)
+            sizes.append((n - 1) * parts + 1)
         else:
-            parts.append(r)
-        at += max(n, 0)
-    sizes = [len(r) if n < 1 or split_segments <= 1 else n * split_segments + 1 for r, n in zip(raws, nseg)]
-    q = np.vstack(parts)
+            rows.extend(range(off + b0, off + b0 + n))
+            sizes.append(n)
+        seg += max(n - 1, 0)
+    q = table[rows]
     keep = np.ones(len(q), dtype=bool)
     keep[1:] = np.any(np.abs(np.diff(q, axis=0)) > 1e-12, axis=1)
     # Each path's first node is kept (its predecessor in q belongs to the path before).
-    ends = np.cumsum(sizes)
-    keep[ends[:-1]] = True
-    return [q[e - k:e][keep[e - k:e]] for e, k in zip(ends.tolist(), sizes)], ranges
+    at = 0
+    for k in sizes[:-1]:
+        at += k
+        keep[at] = True
+    kept = keep.tolist()
+    counts, at = [], 0
+    for k in sizes:
+        counts.append(sum(kept[at:at + k]))
+        at += k
+    return q[keep], counts, ranges
 
 
 def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
@@ -123,49 +161,56 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
     """
     if not raws_m:
         return []
-    pts_l, ranges = prepared_paths(raws_m, obst, split_segments)
+    flat, counts, ranges = _prepared(raws_m, obst, split_segments)
+    pts_l = _blocks(flat, counts)
     radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(pts_l), len(obst.inflated.radii_m))),
                             ranges], axis=1)
     m = len(pts_l)
     if LOS_CHUNK * m * len(obst.los.radii_m) > DIRECT_PAIRS:
         moves, clear = _walk_grouped(pts_l, radii, obst)
     else:
-        moves, clear = _walk_small(pts_l, radii, obst)
+        moves, clear = _walk_small(flat, counts, radii, obst)
     return [(pts_l[k][moves[k]] if len(pts_l[k]) >= 2 else pts_l[k], clear[k], ranges[k]) for k in range(m)]
 
 
-def _walk_small(pts_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles
+def _walk_small(pts: np.ndarray, lens: list[int], radii: np.ndarray, obst: Obstacles
                 ) -> tuple[list[list[int]], list[bool]]:
-    """The line-of-sight walk of every path (see :func:`_walk_grouped`), bookkept in Python.
+    """The line-of-sight walk of every path (see :func:`_walk_grouped`), bookkept in Python;
+    the paths' nodes come one after the other in ``pts`` (``lens`` of each).
 
     For snapshots where a round's segments are few enough for :meth:`ZoneSet.blocked`'s
     direct test, which :meth:`ZoneSet.blocked_grouped` then takes: each round is one such
-    call, the chunks and steps around it are plain Python on a handful of paths.
+    call, the chunks and steps around it are plain Python on a handful of paths. While
+    every node ahead of every path fits in one direct call, a round looks at all of them at
+    once: the farthest visible node is the same as the chunks find, without the rounds
+    that only step back a chunk.
     """
-    lens = [len(p) for p in pts_l]
-    pts = np.vstack(pts_l)
-    base = np.concatenate([[0], np.cumsum(lens)[:-1]]).tolist()
+    base = [0]
+    for n in lens[:-1]:
+        base.append(base[-1] + n)
     pos = [0] * len(lens)
     hi = [n - 1 for n in lens]
     clear = [True] * len(lens)
     moves = [[0] for _ in lens]
     active = [k for k, n in enumerate(lens) if n >= 2]
+    n_circ = len(obst.los.radii_m)
     while active:
         starts, ends, rows, spans = [], [], [], []
+        whole = sum(lens[k] - 1 - pos[k] for k in active) * n_circ <= DIRECT_PAIRS
         for k in active:
-            lo = max(pos[k] + 1, hi[k] - LOS_CHUNK + 1)
-            spans.append((k, lo, len(starts)))
-            for node in range(lo, hi[k] + 1):
-                starts.append(base[k] + pos[k])
-                ends.append(base[k] + node)
-                rows.append(k)
+            lo = pos[k] + 1 if whole else max(pos[k] + 1, hi[k] - LOS_CHUNK + 1)
+            n_try = hi[k] - lo + 1
+            spans.append((k, lo, len(starts), n_try))
+            starts.extend([base[k] + pos[k]] * n_try)
+            ends.extend(range(base[k] + lo, base[k] + hi[k] + 1))
+            rows.extend([k] * n_try)
         hit = obst.los.blocked(pts[starts], pts[ends], radii[rows]).tolist()
         still = []
-        for k, lo, at in spans:
-            n_try = hi[k] - lo + 1
-            free = [i for i in range(n_try) if not hit[at + i]]
-            if free:
-                pos[k] = lo + free[-1]
+        for k, lo, at, n_try in spans:
+            tried = hit[at:at + n_try]
+            if False in tried:
+                # The farthest visible node: the last one not blocked.
+                pos[k] = lo + n_try - 1 - tried[::-1].index(False)
             elif lo > pos[k] + 1:
                 # Nothing visible in this chunk: the next chunk towards the current node.
                 hi[k] = lo - 1

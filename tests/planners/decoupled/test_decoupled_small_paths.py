@@ -82,7 +82,7 @@ def test_small_walk_is_the_grouped_walk():
     obst = _obstacles()
     pts, ranges = shorten.prepared_paths(_roadmap_like_paths(rng, 12), obst, 10)
     radii = np.array([obst.los_radii(r) for r in ranges])
-    small, clear_s = shorten._walk_small(pts, radii, obst)
+    small, clear_s = shorten._walk_small(np.vstack(pts), [len(q) for q in pts], radii, obst)
     grouped, clear_g = shorten._walk_grouped(pts, radii, obst)
     assert [list(s) for s in small] == [g.tolist() for g in grouped]
     assert clear_s == clear_g and not all(clear_s)
