@@ -18,7 +18,8 @@ from shapely.geometry import LineString
 from cosim.planners.decoupled.costs import edge_costs, path_costs
 from cosim.planners.decoupled.fillets import fillet_many
 from cosim.planners.decoupled.heading import turn_in
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles, points_within
+from cosim.planners.decoupled.distances import points_within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles
 from cosim.planners.decoupled.path_samples import sample_paths
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap

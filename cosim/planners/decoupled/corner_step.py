@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from cosim.planners.decoupled.obstacles import within
+from cosim.planners.decoupled.distances import within
 
 #: Coarse fractions per move type (``tighten.PULL``) and fine points per coarse interval.
 N_COARSE = 7

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, segments_within, threat_penalty
+from cosim.planners.decoupled.distances import segments_within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, threat_penalty
 from cosim.planners.path import Path
 
 #: Eq. 2's factor on the length of an edge through an inflated no-fly zone.

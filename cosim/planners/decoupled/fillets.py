@@ -23,7 +23,8 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled.fillet_geometry import arc_samples, build_path, build_paths
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, points_within
+from cosim.planners.decoupled.distances import points_within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 from cosim.planners.path import Arc, Path
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.

@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, point_segment_distance
+from cosim.planners.decoupled.distances import point_segment_distance
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 
 
 #: Nodes tested per round when looking for the farthest visible one.

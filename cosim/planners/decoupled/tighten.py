@@ -19,7 +19,8 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled.corner_step import near_rows, small_step
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, within
+from cosim.planners.decoupled.distances import within
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
