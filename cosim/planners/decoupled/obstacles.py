@@ -54,15 +54,13 @@ class ZoneSet:
     _cache: dict = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        pts = shapely.points(self.centres_m) if len(self.centres_m) else np.array([], dtype=object)
-        self._cache["points"] = pts
         for p in self.polygons:
             shapely.prepare(p)
 
     def _tree(self, key: str) -> STRtree:
         """The circle-centre (``"c"``) or polygon (``"p"``) tree, built on first use."""
         if key not in self._cache:
-            self._cache[key] = STRtree(self._cache["points"] if key == "c" else self.polygons)
+            self._cache[key] = STRtree(self.points if key == "c" else self.polygons)
         return self._cache[key]
 
     @property
@@ -74,7 +72,11 @@ class ZoneSet:
 
     @property
     def points(self) -> np.ndarray:
-        """The circle centres as shapely points."""
+        """The circle centres as shapely points, made on first use (small snapshots test
+        circles in numpy and never need them)."""
+        if "points" not in self._cache:
+            self._cache["points"] = (shapely.points(self.centres_m) if len(self.centres_m)
+                                     else np.array([], dtype=object))
         return self._cache["points"]
 
     @property
@@ -87,9 +89,9 @@ class ZoneSet:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
         if len(geoms) * len(self.radii_m) <= DIRECT_PAIRS:
             # Few pairs: one vectorised dwithin over all of them beats a tree query.
-            return np.nonzero(shapely.dwithin(geoms[:, None], self._cache["points"][None, :], radii))
+            return np.nonzero(shapely.dwithin(geoms[:, None], self.points[None, :], radii))
         gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
-        keep = shapely.dwithin(geoms[gi], self._cache["points"][ci], _pick(radii, gi, ci))
+        keep = shapely.dwithin(geoms[gi], self.points[ci], _pick(radii, gi, ci))
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -214,7 +216,7 @@ class ZoneSet:
         for circle, g, mi, seg in work:
             ln = lines[slot[seg]]
             if circle:
-                hit = shapely.dwithin(ln, self._cache["points"][mi], _pick(radii, g, mi))
+                hit = shapely.dwithin(ln, self.points[mi], _pick(radii, g, mi))
             else:
                 hit = shapely.intersects(self.polygons[mi], ln)
             out[seg[hit]] = True

@@ -55,7 +55,9 @@ class Graph:
         order = np.lexsort((cols, cols < rows, rows))
         rows, cols = rows[order], cols[order]
         indptr = np.searchsorted(rows, np.arange(n + 1))
-        return csr_matrix((np.concatenate([w, w])[order], cols, indptr), shape=(n, n))
+        # int32 indices, which csr_matrix would otherwise make by copying.
+        return csr_matrix((np.concatenate([w, w])[order], cols.astype(np.int32), indptr.astype(np.int32)),
+                          shape=(n, n))
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
