@@ -3,8 +3,9 @@
 :func:`make_context` builds what every path of a snapshot shares (the inflated obstacles, the
 Voronoi roadmap and its edge costs); :func:`roadmap_paths` connects a set of endpoints into
 the roadmap and runs Dijkstra; :func:`refine_many` turns roadmap paths into flyable candidates
-(line-of-sight shortening, tightening, fillets, updated cost), all paths of a snapshot at once. The task planner and the return-to-base
-planner both use these, so a path home is planned exactly like a path to a target.
+(line-of-sight shortening, tightening, fillets, updated cost), all paths of a snapshot at
+once. The task planner and the return-to-base planner both use these, so a path home is
+planned exactly like a path to a target.
 """
 
 from __future__ import annotations
@@ -13,14 +14,11 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from shapely.geometry import LineString
 
-from cosim.planners.decoupled.costs import edge_costs, path_costs
-from cosim.planners.decoupled.fillets import fillet_many
+from cosim.planners.decoupled.checks import check_and_cost, fillet_and_check
+from cosim.planners.decoupled.costs import edge_costs
 from cosim.planners.decoupled.heading import turn_in
-from cosim.planners.decoupled.distances import points_within
-from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles, build_obstacles
-from cosim.planners.decoupled.path_samples import sample_paths
+from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap
 from cosim.planners.decoupled.shorten import shorten_many
@@ -28,6 +26,10 @@ from cosim.planners.decoupled.terminals import join_terminals
 from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Arc, Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
+
+
+#: The final check under the name it had here.
+_check_and_cost = check_and_cost
 
 
 @dataclass(frozen=True)
@@ -172,7 +174,6 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     if ctx.opts.tighten and keys:
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
         short.update(zip(keys, taut))
-    built: dict[int, tuple[Path, np.ndarray, list[str]]] = {}
     leads: dict[int, tuple[Arc | None, np.ndarray, list[str]]] = {}
     for k, pts in short.items():
         notes: list[str] = []
@@ -188,101 +189,19 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
                 notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
                              f"from the initial course ({lead.length_m:.1f} m)")
         leads[k] = (lead, pts, notes)
-    # All paths filleted together: their first arc tests are one batch.
+    # All paths filleted and checked together: their first arc tests and final checks are
+    # one batch.
     fks = list(leads)
-    for k, (path, fnotes, poly) in zip(fks, fillet_many([leads[k][1] for k in fks],
-                                                        ctx.opts.min_turn_radius_m, ctx.obst)):
-        lead, _, notes = leads[k]
-        notes.extend(fnotes)
-        if lead is not None:
-            path = Path((lead,) + path.segments)
-        built[k] = (path, poly, notes)
-    ks = list(built)
-    if ks:
-        bad, costs = _check_and_cost([built[k][0] for k in ks], ctx.obst, ctx.opts.threat_penalty,
-                                     [built[k][1] for k in ks])
-        for r, k in enumerate(ks):
-            path, poly, notes = built[k]
-            if bad[r]:
-                out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
-                                   tuple(notes + ["no fillet keeps this path out of the no-fly zones"]),
-                                   los[k])
-            else:
-                out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, float(costs[r]),
-                                   tuple(notes), los[k])
+    for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
+            [leads[k][1] for k in fks], [leads[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
+            ctx.opts.threat_penalty)):
+        notes = leads[k][2] + fnotes
+        if bad:
+            out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
+                               tuple(notes + ["no fillet keeps this path out of the no-fly zones"]), los[k])
+        else:
+            out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, cost, tuple(notes), los[k])
     return out  # type: ignore[return-value]
-
-
-def _check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
-                    polylines: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Whether each path (arcs sampled every 0.25 m) touches a true zone, and its cost.
-
-    As ``obst.true.touched`` and :func:`path_costs` of the paths' lines. When every zone is a
-    circle and the problem is small (where shapely would test every pair directly), the
-    sampled polylines are tested in numpy with GEOS's distance, and the threat penalties are
-    added threat by threat, in the order ``threat_penalty`` adds them.
-
-    ``polylines`` (each path's filleted polyline) adds ``obst.inflated.blocked`` of their
-    legs: a path with a leg through an inflated zone counts as touching. On the numpy path
-    the zones, the threats and these legs are one elementwise test.
-    """
-    flat, counts = sample_paths(paths, 0.25)
-    if min(counts, default=2) < 2:
-        # A one-point path is tested as a zero-length line: its point twice.
-        pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in _split(flat, counts)]
-        flat, counts = np.vstack(pts), [len(q) for q in pts]
-    t, th, inf = obst.true, obst.threats, obst.inflated
-    legs = _legs(polylines) if polylines is not None else None
-    if len(t.polygons) or len(th.polygons) or len(paths) * max(len(t.radii_m), len(th.radii_m)) > DIRECT_PAIRS:
-        lines = [LineString(q) for q in _split(flat, counts)]
-        bad = t.touched(np.array(lines, dtype=object))
-        if legs is not None:
-            bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
-        return bad, path_costs(paths, obst, penalty, lines)
-    bad = np.zeros(len(paths), dtype=bool)
-    costs = np.array([p.length_m for p in paths], dtype=float)
-    zones_on = bool(len(t.radii_m) and t.radii_m.max() > 0)
-    threats_on = bool(len(th.radii_m) and th.radii_m.max() > 0)
-    # The legs join the call where blocked would test them directly, circle by circle.
-    legs_on = (legs is not None and 0 < len(legs[0]) * len(inf.radii_m) <= DIRECT_PAIRS
-               and inf.radii_m.max() > 0)
-    if legs is not None and not legs_on:
-        bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
-    sets = [z for z, on in ((t, zones_on), (th, threats_on), (inf, legs_on)) if on]
-    if not sets:
-        return bad, costs
-    if legs_on:
-        ends = np.empty((2 * len(legs[0]), 2))
-        ends[0::2], ends[1::2] = legs[0], legs[1]
-        flat, counts = np.vstack([flat, ends]), counts + [2] * len(legs[0])
-    hit = points_within(flat, counts, np.vstack([z.centres_m for z in sets]),
-                        np.concatenate([z.radii_m for z in sets]))
-    n = len(paths)
-    nz = len(t.radii_m) if zones_on else 0
-    if zones_on:
-        bad |= hit[:n, :nz].any(axis=1)
-    if threats_on:
-        pen = np.zeros(n)
-        for k in range(len(th.radii_m)):
-            pen = pen + np.where(hit[:n, nz + k], penalty * obst.threat_pok[k], 0.0)
-        costs = costs + pen
-    if legs_on:
-        bad[legs[2][hit[n:, -len(inf.radii_m):].any(axis=1)]] = True
-    return bad, costs
-
-
-def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Starts, ends and owner (polyline index) of every leg of the polylines."""
-    a = np.concatenate([q[:-1] for q in polylines] + [np.zeros((0, 2))])
-    b = np.concatenate([q[1:] for q in polylines] + [np.zeros((0, 2))])
-    owner = np.repeat(np.arange(len(polylines)), [max(len(q) - 1, 0) for q in polylines])
-    return a, b, owner
-
-
-def _split(points_m: np.ndarray, counts: list[int]) -> list[np.ndarray]:
-    """Consecutive blocks of ``counts`` rows."""
-    ends = np.cumsum(counts).tolist()
-    return [points_m[e - c:e] for e, c in zip(ends, counts)]
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,

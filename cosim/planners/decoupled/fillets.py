@@ -130,7 +130,7 @@ def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]
     t = obst.true
     if len(t.polygons) or not len(t.radii_m) or len(arcs) * len(t.radii_m) > DIRECT_PAIRS:
         return t.hits(np.array([_arc_line(a) for a in arcs], dtype=object))
-    pts, counts = arc_samples(arcs, [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs])
+    pts, counts = arc_samples(arcs, first_arc_steps(arcs))
     per_arc = points_within(pts, counts, t.centres_m, t.radii_m)
     gi, ci = np.nonzero(per_arc)
     return gi, t.circle_owner[ci]
@@ -262,30 +262,72 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
     list of (Path, list of str, ndarray)
         As :func:`fillet` of each polyline.
     """
-    out: list[tuple[Path, list[str], np.ndarray] | None] = [None] * len(polylines_m)
-    built: list[tuple[int, np.ndarray, np.ndarray, Path, list[Arc | None], np.ndarray]] = []
+    done, built = first_fillets(polylines_m, radius_m)
+    return fillets_from(done, built, polylines_m, radius_m, obst)
+
+
+#: A polyline's first fillets: (index, cleaned polyline, radii, path, arcs, radii used).
+Built = tuple[int, np.ndarray, np.ndarray, Path, list[Arc | None], np.ndarray]
+
+
+def first_fillets(polylines_m: list[np.ndarray], radius_m: float
+                  ) -> tuple[list[tuple[Path, list[str], np.ndarray] | None], list[Built]]:
+    """Cleaned polylines and their fillets at ``radius_m``, all built together.
+
+    Returns the final result of each polyline too short for a corner (``None`` for the
+    others) and the first fillets of the others.
+    """
+    done: list[tuple[Path, list[str], np.ndarray] | None] = [None] * len(polylines_m)
     todo = []
     for k, p in enumerate(clean_polylines(polylines_m)):
         if len(p) < 3:
-            out[k] = (Path.polyline(p), [], p)
+            done[k] = (Path.polyline(p), [], p)
         else:
             todo.append((k, p, np.full(len(p) - 2, float(radius_m))))
     first = build_paths([p for _, p, _ in todo], [radii for _, _, radii in todo])
-    built = [(k, p, radii, path, arcs, used) for (k, p, radii), (path, arcs, used) in zip(todo, first)]
+    return done, [(k, p, radii, path, arcs, used) for (k, p, radii), (path, arcs, used) in zip(todo, first)]
+
+
+def first_arcs(built: list[Built], obst: Obstacles) -> tuple[list[Arc], np.ndarray] | None:
+    """The first fillets' arcs that need the zone test, with the index (into ``built``) of
+    the path each belongs to; ``None`` when the test is not batched (see
+    :func:`fillet_many`)."""
     t = obst.true
     tested = [a for b in built for a in b[4] if a is not None]
     if (t.empty or not tested or len(t.polygons) or not len(t.radii_m)
             or len(tested) * len(t.radii_m) > DIRECT_PAIRS):
-        for k, _, _, _, _, _ in built:
-            out[k] = fillet(polylines_m[k], radius_m, obst)
-        return out  # type: ignore[return-value]
+        return None
     near = _near_zone(tested, obst)
     owner = np.array([r for r, b in enumerate(built) for a in b[4] if a is not None])
-    hit = np.zeros(len(built), dtype=bool)
-    if near.any():
-        sel = np.flatnonzero(near)
-        gi, _ = _arc_hits([tested[i] for i in sel], obst)
-        hit[owner[sel[gi]]] = True
+    sel = np.flatnonzero(near)
+    return [tested[i] for i in sel], owner[sel]
+
+
+def first_arc_steps(arcs: list[Arc]) -> list[float]:
+    """The sampling step of each arc in its zone test, metres."""
+    return [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs]
+
+
+def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: list[Built],
+                 polylines_m: list[np.ndarray], radius_m: float, obst: Obstacles,
+                 hit: np.ndarray | None = None) -> list[tuple[Path, list[str], np.ndarray]]:
+    """The rest of :func:`fillet_many` from :func:`first_fillets`.
+
+    ``hit`` may say which built paths have a first arc entering a true zone (the batched
+    test of :func:`first_arcs`' arcs, done elsewhere); otherwise it is done here.
+    """
+    out = list(done)
+    if hit is None:
+        found = first_arcs(built, obst)
+        if found is None:
+            for k, _, _, _, _, _ in built:
+                out[k] = fillet(polylines_m[k], radius_m, obst)
+            return out  # type: ignore[return-value]
+        arcs, owner = found
+        hit = np.zeros(len(built), dtype=bool)
+        if arcs:
+            gi, _ = _arc_hits(arcs, obst)
+            hit[owner[gi]] = True
     for r, (k, p, radii, path, arcs, used) in enumerate(built):
         if hit[r]:
             # Resumed from the fillets already built: what fillet would do next.

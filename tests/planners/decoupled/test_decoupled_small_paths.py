@@ -307,3 +307,28 @@ def test_batched_fillets_are_each_paths():
     for (path, arcs, used), p, r in zip(many, cleaned, radii):
         ref = _build_path_ref(p, r) if len(p) >= 3 else fillet_geometry.build_path(p, r)
         assert path == ref[0] and arcs == ref[1] and used.tobytes() == ref[2].tobytes()
+
+
+@pytest.mark.parametrize("direct_pairs", [4096, 8])
+def test_fillet_and_check_is_fillet_many_then_check(direct_pairs, monkeypatch):
+    """The batched arc test and check (with the resolved paths checked again) against
+    fillet_many followed by check_and_cost; random corners often enter a zone."""
+    from cosim.planners.decoupled import checks
+    for mod in (checks, fillets, obstacles):
+        monkeypatch.setattr(mod, "DIRECT_PAIRS", direct_pairs)
+    rng = np.random.default_rng(91)
+    resolved = 0
+    for obst in (_obstacles(), _obstacles_with_polygon()):
+        for n in (1, 5, 25):
+            polys = [rng.uniform(0, 50, (int(rng.integers(2, 6)), 2)) for _ in range(n)]
+            leads = [None if rng.random() < 0.7 else Arc((float(q[0, 0]) + 3.0, float(q[0, 1])), 3.0, np.pi, -0.5)
+                     for q in polys]
+            got = checks.fillet_and_check(polys, leads, 2.0, obst, 100.0)
+            ref = fillets.fillet_many(polys, 2.0, obst)
+            paths = [p if lead is None else Path((lead,) + p.segments) for lead, (p, _, _) in zip(leads, ref)]
+            bad, cost = checks.check_and_cost(paths, obst, 100.0, [q for _, _, q in ref])
+            for (gp, gn, gq, gb, gc), p, (_, rn, rq), b, c in zip(got, paths, ref, bad, cost):
+                assert gp == p and gn == rn and gq.tobytes() == rq.tobytes() and gb == b and gc == c
+            resolved += sum("would enter" in x for _, ns, _ in ref for x in ns)
+    assert resolved
+    assert checks.fillet_and_check([], [], 2.0, _obstacles(), 100.0) == []

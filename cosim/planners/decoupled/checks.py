@@ -1,0 +1,164 @@
+"""The final check of filleted paths (no true zone entered, legs clear of the inflated
+zones) and their updated cost, batched with the first fillets' arc test.
+
+:func:`.fillets.fillet_many` tests the first fillets' arcs of all paths in one call, and
+:func:`check_and_cost` then tests the finished paths in another. On a small snapshot both are
+the same elementwise numpy test, so :func:`fillet_and_check` makes them one: the finished
+paths are taken to be the first fillets (as they are unless an arc enters a zone) and
+checked along with the arcs; only the paths whose fillets had to be resolved are checked
+again.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from shapely.geometry import LineString
+
+from cosim.planners.decoupled.costs import path_costs
+from cosim.planners.decoupled.distances import points_within
+from cosim.planners.decoupled.fillet_geometry import arc_samples
+from cosim.planners.decoupled.fillets import fillets_from, first_arc_steps, first_arcs, first_fillets
+from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
+from cosim.planners.decoupled.path_samples import sample_paths
+from cosim.planners.path import Arc, Path
+
+
+def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], radius_m: float,
+                     obst: Obstacles, penalty: float
+                     ) -> list[tuple[Path, list[str], np.ndarray, bool, float]]:
+    """:func:`.fillets.fillet_many` of the polylines, each path after its lead arc (a turn-in,
+    or ``None``), then :func:`check_and_cost` of those paths with their filleted polylines.
+
+    Returns
+    -------
+    list of (path, notes, polyline, bad, cost)
+        Per polyline: the path (lead arc included), the fillet notes, the polyline filleted,
+        whether the check failed and the updated cost.
+    """
+    if not polylines_m:
+        return []
+    done, built = first_fillets(polylines_m, radius_m)
+    found = first_arcs(built, obst)
+    t, th = obst.true, obst.threats
+    together = (found is not None and not len(th.polygons)
+                and len(polylines_m) * max(len(t.radii_m), len(th.radii_m)) <= DIRECT_PAIRS)
+    hit = None
+    if together:
+        first = list(done)
+        for k, p, _, path, _, _ in built:
+            first[k] = (path, [], p)
+        bad, costs, arc_hit = _checked([_after(lead, f[0]) for lead, f in zip(leads, first)], obst, penalty,
+                                       [f[2] for f in first], found[0])  # type: ignore[index]
+        hit = np.zeros(len(built), dtype=bool)
+        hit[found[1][arc_hit]] = True  # type: ignore[index]
+    results = fillets_from(done, built, polylines_m, radius_m, obst, hit)
+    paths = [_after(lead, r[0]) for lead, r in zip(leads, results)]
+    polys = [r[2] for r in results]
+    legs = sum(max(len(q) - 1, 0) for q in polys)
+    if together and legs * len(obst.inflated.radii_m) <= DIRECT_PAIRS:
+        # The paths resolved after the batch are checked again, on their own (the check is
+        # elementwise and every call of it stays direct).
+        redo = [b[0] for b, h in zip(built, hit) if h]  # type: ignore[arg-type]
+        if redo:
+            b2, c2 = check_and_cost([paths[k] for k in redo], obst, penalty, [polys[k] for k in redo])
+            bad[redo] = b2
+            costs[redo] = c2
+    else:
+        bad, costs = check_and_cost(paths, obst, penalty, polys)
+    return [(p, r[1], q, bool(b), float(c)) for p, r, q, b, c in zip(paths, results, polys, bad, costs)]
+
+
+def _after(lead: Arc | None, path: Path) -> Path:
+    """``path`` preceded by the arc ``lead``, if any."""
+    return path if lead is None else Path((lead,) + path.segments)
+
+
+def check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
+                   polylines: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Whether each path (arcs sampled every 0.25 m) touches a true zone, and its cost.
+
+    As ``obst.true.touched`` and :func:`path_costs` of the paths' lines. When every zone is a
+    circle and the problem is small (where shapely would test every pair directly), the
+    sampled polylines are tested in numpy with GEOS's distance, and the threat penalties are
+    added threat by threat, in the order ``threat_penalty`` adds them.
+
+    ``polylines`` (each path's filleted polyline) adds ``obst.inflated.blocked`` of their
+    legs: a path with a leg through an inflated zone counts as touching. On the numpy path
+    the zones, the threats and these legs are one elementwise test.
+    """
+    bad, costs, _ = _checked(paths, obst, penalty, polylines, [])
+    return bad, costs
+
+
+def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list[np.ndarray] | None,
+             arcs: list[Arc]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`check_and_cost`, with ``arcs`` (first fillets' arcs, :func:`.fillets.first_arcs`)
+    tested against the true zones in the same call: whether each one enters a zone (as
+    :func:`.fillets._arc_hits`). Arcs only on the numpy path, where both tests are direct."""
+    flat, counts = sample_paths(paths, 0.25)
+    if min(counts, default=2) < 2:
+        # A one-point path is tested as a zero-length line: its point twice.
+        pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in _split(flat, counts)]
+        flat, counts = np.vstack(pts), [len(q) for q in pts]
+    t, th, inf = obst.true, obst.threats, obst.inflated
+    legs = _legs(polylines) if polylines is not None else None
+    if len(t.polygons) or len(th.polygons) or len(paths) * max(len(t.radii_m), len(th.radii_m)) > DIRECT_PAIRS:
+        assert not arcs, "arcs are only tested on the numpy path"
+        lines = [LineString(q) for q in _split(flat, counts)]
+        bad = t.touched(np.array(lines, dtype=object))
+        if legs is not None:
+            bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
+        return bad, path_costs(paths, obst, penalty, lines), np.zeros(0, dtype=bool)
+    bad = np.zeros(len(paths), dtype=bool)
+    costs = np.array([p.length_m for p in paths], dtype=float)
+    zones_on = bool(len(t.radii_m) and t.radii_m.max() > 0)
+    threats_on = bool(len(th.radii_m) and th.radii_m.max() > 0)
+    # The legs join the call where blocked would test them directly, circle by circle.
+    legs_on = (legs is not None and 0 < len(legs[0]) * len(inf.radii_m) <= DIRECT_PAIRS
+               and inf.radii_m.max() > 0)
+    if legs is not None and not legs_on:
+        bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
+    # The arcs' zone test takes every true circle (no radius test), the paths' only
+    # positive ones: the true circles come first when either needs them.
+    true_on = zones_on or bool(arcs)
+    sets = [z for z, on in ((t, true_on), (th, threats_on), (inf, legs_on)) if on]
+    if not sets:
+        return bad, costs, np.zeros(0, dtype=bool)
+    n_arc = len(arcs)
+    if arcs:
+        apts, acounts = arc_samples(arcs, first_arc_steps(arcs))
+        flat, counts = np.vstack([apts, flat]), acounts + counts
+    if legs_on:
+        ends = np.empty((2 * len(legs[0]), 2))
+        ends[0::2], ends[1::2] = legs[0], legs[1]
+        flat, counts = np.vstack([flat, ends]), counts + [2] * len(legs[0])
+    hit = points_within(flat, counts, np.vstack([z.centres_m for z in sets]),
+                        np.concatenate([z.radii_m for z in sets]))
+    arc_hit = hit[:n_arc, :len(t.radii_m)].any(axis=1)
+    hit = hit[n_arc:]
+    n = len(paths)
+    nz = len(t.radii_m) if true_on else 0
+    if zones_on:
+        bad |= hit[:n, :nz].any(axis=1)
+    if threats_on:
+        pen = np.zeros(n)
+        for k in range(len(th.radii_m)):
+            pen = pen + np.where(hit[:n, nz + k], penalty * obst.threat_pok[k], 0.0)
+        costs = costs + pen
+    if legs_on:
+        bad[legs[2][hit[n:, -len(inf.radii_m):].any(axis=1)]] = True
+    return bad, costs, arc_hit
+
+
+def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Starts, ends and owner (polyline index) of every leg of the polylines."""
+    a = np.concatenate([q[:-1] for q in polylines] + [np.zeros((0, 2))])
+    b = np.concatenate([q[1:] for q in polylines] + [np.zeros((0, 2))])
+    owner = np.repeat(np.arange(len(polylines)), [max(len(q) - 1, 0) for q in polylines])
+    return a, b, owner
+
+
+def _split(points_m: np.ndarray, counts: list[int]) -> list[np.ndarray]:
+    """Consecutive blocks of ``counts`` rows."""
+    ends = np.cumsum(counts).tolist()
+    return [points_m[e - c:e] for e, c in zip(ends, counts)]
