@@ -30,6 +30,8 @@ FINE = len(PULL)
 
 #: Most (corner-circle pair x tried leg) tests done directly in numpy per call.
 NEAR_WORK = 4 * DIRECT_PAIRS
+#: Up to this many corner-circle pairs per step, the near-circle filter runs in Python.
+PYTHON_NEAR = 256
 #: Steps of the fine grid, as ``np.linspace(0, FINE - 1, FINE)`` would make them.
 _FINE_STEPS = np.arange(FINE, dtype=float)
 
@@ -251,11 +253,19 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             v = [ps[c][j] for c in idx]
             b = [ps[c][j + 1] for c in idx]
             radii = [radii_rows[c] for c in idx]
-            near = near_rows(centres, radii, a, v, b) if use_near else None
+            near_m = None
+            if not use_near:
+                near = None
+            elif len(idx) * len(centres) <= PYTHON_NEAR:
+                near = near_rows(centres, radii, a, v, b)
+            else:
+                # Many corner-circle pairs: the vectorised filter (the same test).
+                near_m = near_circles(obst, radii_all[idx], np.array(a), np.array(v), np.array(b))
+                near = [np.flatnonzero(r).tolist() for r in near_m]
             if near is not None and sum(len(r) for r in near) * 4 * len(_ALL) <= NEAR_WORK:
                 length, point = small_step(_ALL, centres, radii, near, a, v, b)
             else:
-                length, point = _step(obst, radii_all[idx], np.array(a), np.array(v), np.array(b), near)
+                length, point = _step(obst, radii_all[idx], np.array(a), np.array(v), np.array(b), near, near_m)
             for r, c in enumerate(idx):
                 (ax, ay), (vx, vy), (bx, by) = a[r], v[r], b[r]
                 old = _norm(vx - ax, vy - ay) + _norm(bx - vx, by - vy)
@@ -302,12 +312,13 @@ def _polyline_length(p: list[list[float]]) -> float:
 
 
 def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
-          near: list[list[int]] | None) -> tuple[list[float], list[tuple[float, float]]]:
+          near: list[list[int]] | None, near_m: np.ndarray | None = None
+          ) -> tuple[list[float], list[tuple[float, float]]]:
     """The vectorised search of one corner of every path: the coarse fractions through
     :func:`_best`, then the fine grid of the best interval (or both at once with
-    :func:`_both` when the near circles are few)."""
-    near_m = None
-    if near is not None:
+    :func:`_both` when the near circles are few). ``near_m`` may give ``near`` as the
+    boolean matrix of :func:`near_circles`."""
+    if near is not None and near_m is None:
         near_m = np.zeros(radii.shape, dtype=bool)
         for r, cs in enumerate(near):
             near_m[r, cs] = True

@@ -48,6 +48,9 @@ def test_tightening_is_the_vectorised_one(monkeypatch):
              for k in rng.integers(1, 5, 30)]
     radii = [obst.los_radii(obst.threat_range_m * f) for f in rng.uniform(0.5, 1.0, 30)]
     got = tighten.tighten_many(polys, obst, radii)
+    with monkeypatch.context() as m:
+        m.setattr(tighten, "PYTHON_NEAR", 0)     # the numpy near-circle filter
+        assert all(np.array_equal(g, r) for g, r in zip(got, tighten.tighten_many(polys, obst, radii)))
     monkeypatch.setattr(tighten, "small_step", lambda *a: (_ for _ in ()).throw(AssertionError))
     monkeypatch.setattr(tighten, "NEAR_WORK", -1)
     ref = tighten.tighten_many(polys, obst, radii)
