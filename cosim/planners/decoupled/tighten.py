@@ -253,16 +253,17 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             v = [ps[c][j] for c in idx]
             b = [ps[c][j + 1] for c in idx]
             radii = [radii_rows[c] for c in idx]
-            near_m = None
-            if not use_near:
-                near = None
-            elif len(idx) * len(centres) <= PYTHON_NEAR:
+            near_m, near, n_near = None, None, 0
+            if use_near and len(idx) * len(centres) <= PYTHON_NEAR:
                 near = near_rows(centres, radii, a, v, b)
-            else:
+                n_near = sum(len(r) for r in near)
+            elif use_near:
                 # Many corner-circle pairs: the vectorised filter (the same test).
                 near_m = near_circles(obst, radii_all[idx], np.array(a), np.array(v), np.array(b))
-                near = [np.flatnonzero(r).tolist() for r in near_m]
-            if near is not None and sum(len(r) for r in near) * 4 * len(_ALL) <= NEAR_WORK:
+                n_near = int(near_m.sum())
+            if use_near and n_near * 4 * len(_ALL) <= NEAR_WORK:
+                if near is None:
+                    near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
                 length, point = small_step(_ALL, centres, radii, near, a, v, b)
             else:
                 length, point = _step(obst, radii_all[idx], np.array(a), np.array(v), np.array(b), near, near_m)
