@@ -47,11 +47,12 @@ def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], rad
         first = list(done)
         for k, p, _, path, _, _ in built:
             first[k] = (path, [], p)
-        bad, costs, arc_hit = _checked([_after(lead, f[0]) for lead, f in zip(leads, first)], obst, penalty,
-                                       [f[2] for f in first], found[0])  # type: ignore[index]
+        bad, costs, arc_zone = _checked([_after(lead, f[0]) for lead, f in zip(leads, first)], obst, penalty,
+                                        [f[2] for f in first], found[0])  # type: ignore[index]
         hit = np.zeros(len(built), dtype=bool)
-        hit[found[1][arc_hit]] = True  # type: ignore[index]
-    results = fillets_from(done, built, polylines_m, radius_m, obst, hit)
+        hit[found[1][arc_zone >= 0]] = True  # type: ignore[index]
+        known = {a: (z if z >= 0 else None) for a, z in zip(found[0], arc_zone.tolist())}  # type: ignore[index]
+    results = fillets_from(done, built, polylines_m, radius_m, obst, hit, known if together else None)
     paths = [_after(lead, r[0]) for lead, r in zip(leads, results)]
     polys = [r[2] for r in results]
     legs = sum(max(len(q) - 1, 0) for q in polys)
@@ -93,8 +94,9 @@ def check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
 def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list[np.ndarray] | None,
              arcs: list[Arc]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`check_and_cost`, with ``arcs`` (first fillets' arcs, :func:`.fillets.first_arcs`)
-    tested against the true zones in the same call: whether each one enters a zone (as
-    :func:`.fillets._arc_hits`). Arcs only on the numpy path, where both tests are direct."""
+    tested against the true zones in the same call: the first zone each one enters, -1 for
+    none (as :func:`.fillets._arc_hits`). Arcs only on the numpy path, where both tests are
+    direct."""
     flat, counts = sample_paths(paths, 0.25)
     if min(counts, default=2) < 2:
         # A one-point path is tested as a zero-length line: its point twice.
@@ -108,7 +110,7 @@ def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list
         bad = t.touched(np.array(lines, dtype=object))
         if legs is not None:
             bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
-        return bad, path_costs(paths, obst, penalty, lines), np.zeros(0, dtype=bool)
+        return bad, path_costs(paths, obst, penalty, lines), np.zeros(0, dtype=int)
     bad = np.zeros(len(paths), dtype=bool)
     costs = np.array([p.length_m for p in paths], dtype=float)
     zones_on = bool(len(t.radii_m) and t.radii_m.max() > 0)
@@ -123,7 +125,7 @@ def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list
     true_on = zones_on or bool(arcs)
     sets = [z for z, on in ((t, true_on), (th, threats_on), (inf, legs_on)) if on]
     if not sets:
-        return bad, costs, np.zeros(0, dtype=bool)
+        return bad, costs, np.zeros(0, dtype=int)
     n_arc = len(arcs)
     if arcs:
         apts, acounts = arc_samples(arcs, first_arc_steps(arcs))
@@ -134,7 +136,11 @@ def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list
         flat, counts = np.vstack([flat, ends]), counts + [2] * len(legs[0])
     hit = points_within(flat, counts, np.vstack([z.centres_m for z in sets]),
                         np.concatenate([z.radii_m for z in sets]))
-    arc_hit = hit[:n_arc, :len(t.radii_m)].any(axis=1)
+    # The first circle each arc touches, as np.nonzero lists the pairs (-1: none).
+    arc_zone = np.full(n_arc, -1)
+    if n_arc:
+        on_arc = hit[:n_arc, :len(t.radii_m)]
+        arc_zone = np.where(on_arc.any(axis=1), t.circle_owner[on_arc.argmax(axis=1)], -1)
     hit = hit[n_arc:]
     n = len(paths)
     nz = len(t.radii_m) if true_on else 0
@@ -147,7 +153,7 @@ def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list
         costs = costs + pen
     if legs_on:
         bad[legs[2][hit[n:, -len(inf.radii_m):].any(axis=1)]] = True
-    return bad, costs, arc_hit
+    return bad, costs, arc_zone
 
 
 def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

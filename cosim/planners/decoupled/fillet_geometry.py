@@ -5,7 +5,8 @@ from the vertex; legs too short for the tangent lengths of the corners at both t
 shared in proportion (the radius there is reduced). A fillet's path has a few corners, so the
 construction is plain Python float arithmetic; the transcendental functions and the vector
 norms, whose last bit differs between numpy and :mod:`math`, are numpy's, one call each for
-all corners: the values are those of the numpy construction this replaces.
+all corners: the values are those of the numpy construction this replaces. A polyline is
+first cleaned of repeated points and of vertices where it does not turn.
 """
 
 from __future__ import annotations
@@ -224,3 +225,79 @@ def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list
     out[:, 0] = rep[:, 3] + rep[:, 2] * np.cos(ang)
     out[:, 1] = rep[:, 4] + rep[:, 2] * np.sin(ang)
     return out, counts
+
+
+def clean_polyline(points_m: np.ndarray) -> np.ndarray:
+    """Drop repeated points and vertices where the path does not turn.
+
+    Usually nothing is dropped: that is checked on all legs and corners at once (the same
+    elementwise ``hypot`` and cross products as the loops of :func:`_clean_polyline_loop`,
+    which compare each point with the last one kept, i.e. its predecessor while nothing
+    is dropped); otherwise the loops decide.
+    """
+    return clean_polylines([points_m])[0]
+
+
+def clean_polylines(polylines_m: list[np.ndarray]) -> list[np.ndarray]:
+    """:func:`clean_polyline` of every polyline, one ``hypot`` call for all their legs."""
+    ps = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
+    lists = [q.tolist() for q in ps]
+    seg = [[(b[0] - a[0], b[1] - a[1]) for a, b in zip(q, q[1:])] for q in lists]
+    flat = np.array([v for s in seg for v in s], dtype=float).reshape(-1, 2)
+    h_all = np.hypot(flat[:, 0], flat[:, 1]).tolist()
+    out, at = [], 0
+    for p, sg in zip(ps, seg):
+        h = h_all[at:at + len(sg)]
+        at += len(sg)
+        if len(p) < 2 or not all(x > 1e-9 for x in h):
+            out.append(_clean_polyline_loop(p))
+        elif len(p) < 3:
+            out.append(p.copy())
+        # Where the turn test holds the loop keeps the vertex without its dot-product test.
+        elif all(abs(u[0] * w[1] - u[1] * w[0]) > 1e-9 * hu * hw
+                 for u, w, hu, hw in zip(sg, sg[1:], h, h[1:])):
+            out.append(p.copy())
+        else:
+            out.append(_clean_polyline_loop(p))
+    return out
+
+
+def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
+    """:func:`clean_polyline` point by point (the reference)."""
+    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    if len(p) == 0:
+        return p
+    keep = [0]
+    for i in range(1, len(p)):
+        if np.hypot(*(p[i] - p[keep[-1]])) > 1e-9:
+            keep.append(i)
+    p = p[keep]
+    if len(p) < 3:
+        return p
+    out = [p[0]]
+    for i in range(1, len(p) - 1):
+        u1 = p[i] - out[-1]
+        u2 = p[i + 1] - p[i]
+        cross = u1[0] * u2[1] - u1[1] * u2[0]
+        if abs(cross) > 1e-9 * np.hypot(*u1) * np.hypot(*u2) or np.dot(u1, u2) < 0:
+            out.append(p[i])
+    out.append(p[-1])
+    return np.array(out)
+
+
+def short_leg_notes(p: np.ndarray, radii: np.ndarray, used: np.ndarray, radius_m: float) -> list[str]:
+    """Notes for the corners flown below their radius because their legs are too short."""
+    notes: list[str] = []
+    for j, r in enumerate(used):
+        if r < radii[j] - 1e-6 and theta_ok(p, j):
+            v = p[j + 1]
+            notes.append(f"turn at ({v[0]:.1f}, {v[1]:.1f}) m flown at {r:.2f} m radius: the legs "
+                         f"are too short for {radius_m:g} m")
+    return notes
+
+
+def theta_ok(p: np.ndarray, j: int) -> bool:
+    """Whether interior vertex ``j`` (0-based among the interior ones) really turns."""
+    a, b, c = p[j], p[j + 1], p[j + 2]
+    u1, u2 = b - a, c - b
+    return abs(u1[0] * u2[1] - u1[1] * u2[0]) > 1e-9 * np.linalg.norm(u1) * np.linalg.norm(u2)

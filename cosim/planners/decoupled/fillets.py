@@ -22,71 +22,17 @@ import math
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.fillet_geometry import arc_samples, build_path, build_paths
+from cosim.planners.decoupled import fillet_geometry
+from cosim.planners.decoupled.fillet_geometry import (arc_samples, build_path, build_paths, clean_polyline,
+                                                      clean_polylines, short_leg_notes)
 from cosim.planners.decoupled.distances import points_within
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 from cosim.planners.path import Arc, Path
 
+#: The point-by-point cleaning, the reference of clean_polyline (under its old name here).
+_clean_polyline_loop = fillet_geometry._clean_polyline_loop
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
 DETOUR_STEPS = (0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
-
-
-def clean_polyline(points_m: np.ndarray) -> np.ndarray:
-    """Drop repeated points and vertices where the path does not turn.
-
-    Usually nothing is dropped: that is checked on all legs and corners at once (the same
-    elementwise ``hypot`` and cross products as the loops of :func:`_clean_polyline_loop`,
-    which compare each point with the last one kept, i.e. its predecessor while nothing
-    is dropped); otherwise the loops decide.
-    """
-    return clean_polylines([points_m])[0]
-
-
-def clean_polylines(polylines_m: list[np.ndarray]) -> list[np.ndarray]:
-    """:func:`clean_polyline` of every polyline, one ``hypot`` call for all their legs."""
-    ps = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
-    lists = [q.tolist() for q in ps]
-    seg = [[(b[0] - a[0], b[1] - a[1]) for a, b in zip(q, q[1:])] for q in lists]
-    flat = np.array([v for s in seg for v in s], dtype=float).reshape(-1, 2)
-    h_all = np.hypot(flat[:, 0], flat[:, 1]).tolist()
-    out, at = [], 0
-    for p, sg in zip(ps, seg):
-        h = h_all[at:at + len(sg)]
-        at += len(sg)
-        if len(p) < 2 or not all(x > 1e-9 for x in h):
-            out.append(_clean_polyline_loop(p))
-        elif len(p) < 3:
-            out.append(p.copy())
-        # Where the turn test holds the loop keeps the vertex without its dot-product test.
-        elif all(abs(u[0] * w[1] - u[1] * w[0]) > 1e-9 * hu * hw
-                 for u, w, hu, hw in zip(sg, sg[1:], h, h[1:])):
-            out.append(p.copy())
-        else:
-            out.append(_clean_polyline_loop(p))
-    return out
-
-
-def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
-    """:func:`clean_polyline` point by point (the reference)."""
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
-    if len(p) == 0:
-        return p
-    keep = [0]
-    for i in range(1, len(p)):
-        if np.hypot(*(p[i] - p[keep[-1]])) > 1e-9:
-            keep.append(i)
-    p = p[keep]
-    if len(p) < 3:
-        return p
-    out = [p[0]]
-    for i in range(1, len(p) - 1):
-        u1 = p[i] - out[-1]
-        u2 = p[i + 1] - p[i]
-        cross = u1[0] * u2[1] - u1[1] * u2[0]
-        if abs(cross) > 1e-9 * np.hypot(*u1) * np.hypot(*u2) or np.dot(u1, u2) < 0:
-            out.append(p[i])
-    out.append(p[-1])
-    return np.array(out)
 
 
 def _arc_line(arc: Arc) -> shapely.LineString:
@@ -190,21 +136,35 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
 
 
 def _resolve(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
-             radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
+             radius_m: float, obst: Obstacles, known: dict[Arc, int | None] | None = None
+             ) -> tuple[Path, list[str], np.ndarray]:
     """The rest of :func:`fillet` from its first fillets of the cleaned polyline ``p``.
 
     Detours and reduced radii until no arc enters a true zone, then the notes of corners
-    flown below ``radius_m`` because their legs are too short.
+    flown below ``radius_m`` because their legs are too short. On a small snapshot every
+    arc test here is the direct (elementwise) one, so each arc's answer is kept
+    (:class:`ArcZones`, seeded with ``known``) and a detour's steps are tried together
+    (:func:`_detour_many`); the answers are those of the arc-by-arc tests.
     """
+    t = obst.true
+    memo = None
+    if (not len(t.polygons) and len(t.radii_m)
+            and (len(radii) + 3 * len(DETOUR_STEPS)) * len(t.radii_m) <= DIRECT_PAIRS):
+        memo = ArcZones(obst, known)
     notes: list[str] = []
     for _ in range(3 * len(radii) + 2):
-        bad = _bad_arcs(arcs, obst)
+        bad = _bad_arcs(arcs, obst) if memo is None else memo.bad(arcs)
         if not bad:
             break
         j, z = bad[0]
         v = p[j + 1]
         zid = obst.zone_ids[z]
-        moved = _detour(p, radii, j, obst)
+        fresh = None
+        if memo is None:
+            moved = _detour(p, radii, j, obst)
+        else:
+            found = _detour_many(p, radii, j, obst, memo)
+            moved, fresh = (None, None) if found is None else (found[:2], found[2])
         if moved is not None:
             extra = moved[0]
             p = moved[1]
@@ -215,29 +175,55 @@ def _resolve(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None
             radii[j] = r
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: turn radius "
                          f"reduced to {r:.2f} m (below the {radius_m:g} m minimum)")
-        path, arcs, used = build_path(p, radii)
+        # A detour found by _detour_many comes built already, exactly as here.
+        path, arcs, used = fresh if fresh is not None else build_path(p, radii)
     else:
         # Out of attempts: the corners whose arcs still enter a zone stay sharp (their legs
         # clear the inflated zones, so the corner itself is outside every zone).
-        for j, z in _bad_arcs(arcs, obst):
+        for j, z in (_bad_arcs(arcs, obst) if memo is None else memo.bad(arcs)):
             radii[j] = 0.0
             v = p[j + 1]
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {obst.zone_ids[z]}: "
                          "flown as a sharp corner")
         path, arcs, used = build_path(p, radii)
-    notes.extend(_short_leg_notes(p, radii, used, radius_m))
+    notes.extend(short_leg_notes(p, radii, used, radius_m))
     return path, notes, p
 
 
-def _short_leg_notes(p: np.ndarray, radii: np.ndarray, used: np.ndarray, radius_m: float) -> list[str]:
-    """Notes for the corners flown below their radius because their legs are too short."""
-    notes: list[str] = []
-    for j, r in enumerate(used):
-        if r < radii[j] - 1e-6 and theta_ok(p, j):
-            v = p[j + 1]
-            notes.append(f"turn at ({v[0]:.1f}, {v[1]:.1f}) m flown at {r:.2f} m radius: the legs "
-                         f"are too short for {radius_m:g} m")
-    return notes
+class ArcZones:
+    """The first true zone each arc enters (``None``: none), tested when first asked for and
+    kept, for the arcs of one path's resolution (the same arcs come back after each change).
+
+    An arc's answer is :func:`_bad_arcs`' for it: the pre-filter, then :func:`_arc_hits`'
+    first zone. Only where those tests are direct, so that the answer does not depend on
+    the other arcs tested in the same call.
+    """
+
+    def __init__(self, obst: Obstacles, known: dict[Arc, int | None] | None = None) -> None:
+        self.obst = obst
+        self.zone: dict[Arc, int | None] = dict(known or {})
+
+    def of(self, arcs: list[Arc | None]) -> list[int | None]:
+        """The zone of each arc (``None`` for no arc), the unknown ones tested in one call."""
+        todo = list(dict.fromkeys(a for a in arcs if a is not None and a not in self.zone))
+        if todo:
+            near = _near_zone(todo, self.obst)
+            sel = [a for a, ok in zip(todo, near) if ok]
+            for a, ok in zip(todo, near):
+                if not ok:
+                    self.zone[a] = None
+            if sel:
+                gi, zi = _arc_hits(sel, self.obst)
+                first: dict[int, int] = {}
+                for g, z in zip(gi.tolist(), zi.tolist()):
+                    first.setdefault(g, z)
+                for i, a in enumerate(sel):
+                    self.zone[a] = first.get(i)
+        return [None if a is None else self.zone[a] for a in arcs]
+
+    def bad(self, arcs: list[Arc | None]) -> list[tuple[int, int]]:
+        """:func:`_bad_arcs` of ``arcs``: (corner, zone) of every arc entering a zone."""
+        return [(j, z) for j, z in enumerate(self.of(arcs)) if z is not None]
 
 
 def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
@@ -303,6 +289,14 @@ def first_arcs(built: list[Built], obst: Obstacles) -> tuple[list[Arc], np.ndarr
     return [tested[i] for i in sel], owner[sel]
 
 
+def _first_zones(arcs: list[Arc], gi: list[int], zi: list[int]) -> dict[Arc, int | None]:
+    """Each arc's first zone from :func:`_arc_hits`' pairs (``None``: it enters none)."""
+    first: dict[int, int] = {}
+    for g, z in zip(gi, zi):
+        first.setdefault(g, z)
+    return {a: first.get(i) for i, a in enumerate(arcs)}
+
+
 def first_arc_steps(arcs: list[Arc]) -> list[float]:
     """The sampling step of each arc in its zone test, metres."""
     return [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs]
@@ -310,11 +304,13 @@ def first_arc_steps(arcs: list[Arc]) -> list[float]:
 
 def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: list[Built],
                  polylines_m: list[np.ndarray], radius_m: float, obst: Obstacles,
-                 hit: np.ndarray | None = None) -> list[tuple[Path, list[str], np.ndarray]]:
+                 hit: np.ndarray | None = None, known: dict[Arc, int | None] | None = None
+                 ) -> list[tuple[Path, list[str], np.ndarray]]:
     """The rest of :func:`fillet_many` from :func:`first_fillets`.
 
     ``hit`` may say which built paths have a first arc entering a true zone (the batched
-    test of :func:`first_arcs`' arcs, done elsewhere); otherwise it is done here.
+    test of :func:`first_arcs`' arcs, done elsewhere, with ``known`` the first zone each of
+    those arcs enters, see :func:`_first_zones`); otherwise it is done here.
     """
     out = list(done)
     if hit is None:
@@ -325,23 +321,18 @@ def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: l
             return out  # type: ignore[return-value]
         arcs, owner = found
         hit = np.zeros(len(built), dtype=bool)
+        known = {}
         if arcs:
-            gi, _ = _arc_hits(arcs, obst)
+            gi, zi = _arc_hits(arcs, obst)
             hit[owner[gi]] = True
+            known = _first_zones(arcs, gi.tolist(), zi.tolist())
     for r, (k, p, radii, path, arcs, used) in enumerate(built):
         if hit[r]:
             # Resumed from the fillets already built: what fillet would do next.
-            out[k] = _resolve(p, radii, path, arcs, used, radius_m, obst)
+            out[k] = _resolve(p, radii, path, arcs, used, radius_m, obst, known)
         else:
-            out[k] = (path, _short_leg_notes(p, radii, used, radius_m), p)
+            out[k] = (path, short_leg_notes(p, radii, used, radius_m), p)
     return out  # type: ignore[return-value]
-
-
-def theta_ok(p: np.ndarray, j: int) -> bool:
-    """Whether interior vertex ``j`` (0-based among the interior ones) really turns."""
-    a, b, c = p[j], p[j + 1], p[j + 2]
-    u1, u2 = b - a, c - b
-    return abs(u1[0] * u2[1] - u1[1] * u2[0]) > 1e-9 * np.linalg.norm(u1) * np.linalg.norm(u2)
 
 
 def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
@@ -376,6 +367,44 @@ def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[
         _, arcs, _ = build_path(q, radii)
         if _all_clear(arcs[max(0, j - 1):j + 2], obst):
             return delta, q
+    return None
+
+
+def _detour_many(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles, memo: ArcZones
+                 ) -> tuple[float, np.ndarray, tuple[Path, list[Arc | None], np.ndarray]] | None:
+    """:func:`_detour` with every step built in one batch and their arcs tested in one call
+    (through ``memo``); the first step whose legs and arcs are clear, as :func:`_detour`
+    finds it, with its fillets."""
+    a, v, c = p[j], p[j + 1], p[j + 2]
+    u1 = (v - a) / np.linalg.norm(v - a)
+    u2 = (c - v) / np.linalg.norm(c - v)
+    out = u1 - u2
+    n = np.linalg.norm(out)
+    if n < 1e-12:
+        return None
+    out /= n
+    deltas = [k * radii[j] for k in DETOUR_STEPS]
+    moved = [v + delta * out for delta in deltas]
+    infl = obst.inflated
+    if 2 * len(moved) * len(infl.radii_m) > DIRECT_PAIRS:
+        found = _detour(p, radii, j, obst)
+        return None if found is None else (found[0], found[1], build_path(found[1], radii))
+    # Both legs of every step in one call, as in _detour.
+    starts = np.array([x for w in moved for x in (a, w)])
+    ends = np.array([x for w in moved for x in (w, c)])
+    step_blocked = infl.blocked(starts, ends).reshape(-1, 2).any(axis=1).tolist()
+    steps = [s for s in range(len(moved)) if not step_blocked[s]]
+    qs = []
+    for s in steps:
+        q = p.copy()
+        q[j + 1] = moved[s]
+        qs.append(q)
+    built = build_paths(qs, [radii] * len(qs))
+    windows = [b[1][max(0, j - 1):j + 2] for b in built]
+    memo.of([x for w in windows for x in w])
+    for s, q, b, w in zip(steps, qs, built, windows):
+        if all(z is None for z in memo.of(w)):
+            return deltas[s], q, b
     return None
 
 

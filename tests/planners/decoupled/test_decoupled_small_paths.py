@@ -335,3 +335,18 @@ def test_fillet_and_check_is_fillet_many_then_check(direct_pairs, monkeypatch):
             resolved += sum("would enter" in x for _, ns, _ in ref for x in ns)
     assert resolved
     assert checks.fillet_and_check([], [], 2.0, _obstacles(), 100.0) == []
+
+
+def test_kept_arc_answers_and_batched_detours_change_nothing(monkeypatch):
+    """fillet with the resolution's arc answers kept and its detour steps batched against
+    fillet with neither (a limit that turns both off but keeps every test direct)."""
+    rng = np.random.default_rng(101)
+    obst = _obstacles()
+    polys = [rng.uniform(0, 50, (int(rng.integers(3, 6)), 2)) for _ in range(400)]
+    fast = [fillets.fillet(p, 8.0, obst) for p in polys]
+    monkeypatch.setattr(fillets, "DIRECT_PAIRS", 20)
+    slow = [fillets.fillet(p, 8.0, obst) for p in polys]
+    for (pa, na, qa), (pb, nb, qb) in zip(fast, slow):
+        assert pa == pb and na == nb and qa.tobytes() == qb.tobytes()
+    notes = [n for _, ns, _ in fast for n in ns]
+    assert any("detour" in n for n in notes) and any("reduced" in n for n in notes)
