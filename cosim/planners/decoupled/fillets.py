@@ -33,6 +33,8 @@ from cosim.planners.path import Arc, Path
 _clean_polyline_loop = fillet_geometry._clean_polyline_loop
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
 DETOUR_STEPS = (0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
+#: Detour steps built and tested together, smallest first.
+DETOUR_BATCH = 4
 
 
 def _arc_line(arc: Arc) -> shapely.LineString:
@@ -393,18 +395,21 @@ def _detour_many(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles, memo
     starts = np.array([x for w in moved for x in (a, w)])
     ends = np.array([x for w in moved for x in (w, c)])
     step_blocked = infl.blocked(starts, ends).reshape(-1, 2).any(axis=1).tolist()
-    steps = [s for s in range(len(moved)) if not step_blocked[s]]
-    qs = []
-    for s in steps:
-        q = p.copy()
-        q[j + 1] = moved[s]
-        qs.append(q)
-    built = build_paths(qs, [radii] * len(qs))
-    windows = [b[1][max(0, j - 1):j + 2] for b in built]
-    memo.of([x for w in windows for x in w])
-    for s, q, b, w in zip(steps, qs, built, windows):
-        if all(z is None for z in memo.of(w)):
-            return deltas[s], q, b
+    free = [s for s in range(len(moved)) if not step_blocked[s]]
+    # The small moves first: most detours end there, and the larger ones are only built
+    # when none of those clears.
+    for steps in (free[:DETOUR_BATCH], free[DETOUR_BATCH:]):
+        qs = []
+        for s in steps:
+            q = p.copy()
+            q[j + 1] = moved[s]
+            qs.append(q)
+        built = build_paths(qs, [radii] * len(qs))
+        windows = [b[1][max(0, j - 1):j + 2] for b in built]
+        memo.of([x for w in windows for x in w])
+        for s, q, b, w in zip(steps, qs, built, windows):
+            if all(z is None for z in memo.of(w)):
+                return deltas[s], q, b
     return None
 
 
