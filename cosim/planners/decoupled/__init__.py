@@ -2,8 +2,12 @@
 sight, fillets, allocation, return to base.
 
 Modules, one job each: :mod:`.obstacles` (zones and threats as shapely polygons),
-:mod:`.roadmap` (Voronoi diagram), :mod:`.costs` (Eq. 1-4), :mod:`.paths` (Dijkstra),
-:mod:`.shorten` (line of sight), :mod:`.fillets`, :mod:`.heading` (initial course),
+:mod:`.distances` (GEOS's point-segment distance in numpy, for the direct tests),
+:mod:`.roadmap` (Voronoi diagram), :mod:`.terminals` (endpoints joined to it),
+:mod:`.costs` (Eq. 1-4), :mod:`.paths` (Dijkstra), :mod:`.shorten` (line of sight),
+:mod:`.tighten` and :mod:`.corner_step` (pulling paths taut), :mod:`.fillet_geometry` and
+:mod:`.fillets` (turns kept out of the zones), :mod:`.checks` (final check and cost),
+:mod:`.path_samples` (points of many paths at once), :mod:`.heading` (initial course),
 :mod:`.allocation`, :mod:`.home`, :mod:`.context` (the chain for one snapshot),
 :mod:`.details` and :mod:`.planner`.
 """
