@@ -36,6 +36,8 @@ def check_terminals(uavs: tuple[Uav, ...], targets: tuple[Target, ...], zones: t
 
 def _infeasible_reason(cost: np.ndarray, uav_ids: list[str], target_ids: list[str]) -> None:
     """Name the target no UAV reaches, or the UAV that reaches no target."""
+    if np.isfinite(cost).all():
+        return
     for j, tid in enumerate(target_ids):
         if not np.isfinite(cost[:, j]).any():
             raise NoPlanError(f"no flyable path reaches target {tid} (enclosed by no-fly zones, "
