@@ -129,12 +129,12 @@ def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list
     n_arc = len(arcs)
     if arcs:
         apts, acounts = arc_samples(arcs, first_arc_steps(arcs))
-        flat, counts = np.vstack([apts, flat]), acounts + counts
+        flat, counts = np.concatenate([apts, flat]), acounts + counts
     if legs_on:
         ends = np.empty((2 * len(legs[0]), 2))
         ends[0::2], ends[1::2] = legs[0], legs[1]
-        flat, counts = np.vstack([flat, ends]), counts + [2] * len(legs[0])
-    hit = points_within(flat, counts, np.vstack([z.centres_m for z in sets]),
+        flat, counts = np.concatenate([flat, ends]), counts + [2] * len(legs[0])
+    hit = points_within(flat, counts, np.concatenate([z.centres_m for z in sets]),
                         np.concatenate([z.radii_m for z in sets]))
     # The first circle each arc touches, as np.nonzero lists the pairs (-1: none).
     arc_zone = np.full(n_arc, -1)
@@ -160,7 +160,7 @@ def _legs(polylines: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarr
     """Starts, ends and owner (polyline index) of every leg of the polylines."""
     a = np.concatenate([q[:-1] for q in polylines] + [np.zeros((0, 2))])
     b = np.concatenate([q[1:] for q in polylines] + [np.zeros((0, 2))])
-    owner = np.repeat(np.arange(len(polylines)), [max(len(q) - 1, 0) for q in polylines])
+    owner = np.arange(len(polylines)).repeat([max(len(q) - 1, 0) for q in polylines])
     return a, b, owner
 
 

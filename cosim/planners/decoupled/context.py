@@ -126,8 +126,8 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
     v = ctx.roadmap.vertices_m
     pairs, ccost, ctx._edges["costs"] = join_terminals(v, ctx.roadmap.edges, t, ctx.obst, ctx.opts.connect_vertices,
                                                        ctx.opts.threat_penalty, ctx._edges.get("costs"))
-    edges = np.vstack([ctx.roadmap.edges + k, np.column_stack([pairs[:, 0], pairs[:, 1] + k])])
-    return Graph(nodes_m=np.vstack([t, v]), edges=edges.astype(int),
+    edges = np.concatenate([ctx.roadmap.edges + k, pairs + [0, k]])
+    return Graph(nodes_m=np.concatenate([t, v]), edges=edges.astype(int),
                  cost=np.concatenate([ctx.vertex_cost, ccost]))
 
 

@@ -82,7 +82,7 @@ def segment_tests(a: np.ndarray, b: np.ndarray, obst: Obstacles) -> tuple[np.nda
     hit = None
     if zones_on or threats_on:
         sets = [z for z, on in ((inf, zones_on), (th, threats_on)) if on]
-        h = segments_within(a, b, np.vstack([z.centres_m for z in sets]),
+        h = segments_within(a, b, np.concatenate([z.centres_m for z in sets]),
                             np.concatenate([z.radii_m for z in sets]))
         nz = len(inf.radii_m) if zones_on else 0
         if zones_on:

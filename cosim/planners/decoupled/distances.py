@@ -60,19 +60,25 @@ def points_within(points_m: np.ndarray, counts: list[int], centres_m: np.ndarray
     -------
     ndarray of bool, shape (G, C)
     """
-    n = np.array(counts) - 1
     q = points_m
+    # Each polyline's first point and first segment (in Python: a few numbers).
+    first, seg_first = [], []
+    at = seg = 0
+    for c in counts:
+        first.append(at)
+        seg_first.append(seg)
+        at += c
+        seg += c - 1
     # Segment starts: every point but each polyline's last; ends: every point but its first.
-    last = np.cumsum(n + 1) - 1
     keep = np.ones(len(q), dtype=bool)
-    keep[last] = False
+    keep[[f + c - 1 for f, c in zip(first, counts)]] = False
     a = q[keep]
     keep[:] = True
-    keep[last - n] = False
+    keep[first] = False
     b = q[keep]
     h = within(a[:, 0, None], a[:, 1, None], b[:, 0, None], b[:, 1, None],
                centres_m[:, 0], centres_m[:, 1], radii_m)
-    return np.logical_or.reduceat(h, np.cumsum(n) - n, axis=0)
+    return np.logical_or.reduceat(h, seg_first, axis=0)
 
 
 def within(ax: np.ndarray, ay: np.ndarray, bx: np.ndarray, by: np.ndarray, px: np.ndarray,

@@ -206,13 +206,13 @@ def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list
     if not arcs:
         return np.zeros((0, 2)), counts
     # Per point: its arc's step, start angle, radius and centre (one repeat of one table).
-    rep = np.repeat(np.array([(a.sweep_rad / m, a.start_angle_rad, a.radius_m, a.center_m[0], a.center_m[1])
-                              for a, m in zip(arcs, n)], dtype=float), counts, axis=0)
+    rep = np.array([(a.sweep_rad / m, a.start_angle_rad, a.radius_m, a.center_m[0], a.center_m[1])
+                    for a, m in zip(arcs, n)], dtype=float).repeat(counts, axis=0)
     first = [0]
     for c in counts[:-1]:
         first.append(first[-1] + c)
     # k = 0 .. n of every arc, as floats (small integers: exact).
-    k = np.arange(len(rep), dtype=float) - np.repeat(first, counts)
+    k = np.arange(len(rep), dtype=float) - np.array(first).repeat(counts)
     y = k * rep[:, 0]
     for i, m in enumerate(n):
         if rep[first[i], 0] == 0:

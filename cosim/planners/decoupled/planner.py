@@ -140,9 +140,9 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     uav_xy = np.array([u.position_m for u in uavs], dtype=float).reshape(-1, 2)
     tgt_xy = np.array([t.position_m for t in ptargets], dtype=float).reshape(-1, 2)
     home = np.array(scenario.home_m, dtype=float)
-    terminals = np.vstack([uav_xy, tgt_xy])
+    terminals = np.concatenate([uav_xy, tgt_xy])
     names = [u.id for u in uavs] + [t.id for t in ptargets]
-    ctx = make_context(zones, threats, opts, terminals, np.vstack([terminals, home]), names + ["the base"])
+    ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]), names + ["the base"])
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)

@@ -20,9 +20,16 @@ from cosim.planners.decoupled.roadmap import connect
 
 def _tried(vertices_m: np.ndarray, points_m: np.ndarray, k: int) -> np.ndarray:
     """The vertices :func:`.roadmap.connect` tries for each point, nearest first."""
-    d = np.linalg.norm(points_m[:, None, :] - vertices_m[None, :, :], axis=2)
+    e = points_m[:, None, :] - vertices_m[None, :, :]
+    # np.linalg.norm(e, axis=2): the same sum of squares and root, without its overhead.
+    d = np.sqrt(e[..., 0] * e[..., 0] + e[..., 1] * e[..., 1])
     n_try = min(len(vertices_m), 4 * k)
     return np.argsort(d, axis=1, kind="stable")[:, :n_try]
+
+
+def _lengths(d: np.ndarray) -> np.ndarray:
+    """``np.linalg.norm(d, axis=1)`` of (n, 2) vectors: the same sum of squares and root."""
+    return np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1])
 
 
 def _choose(order: np.ndarray, hit: np.ndarray, k: int) -> tuple[np.ndarray, list[int]]:
@@ -75,18 +82,18 @@ def join_terminals(vertices_m: np.ndarray, edges: np.ndarray, points_m: np.ndarr
     ra, rb = (v[edges[:, 0]], v[edges[:, 1]]) if roadmap_costs is None else (np.zeros((0, 2)),) * 2
     if len(pts) and len(v):
         order = _tried(v, pts, k)
-        ta, tb = np.repeat(pts, order.shape[1], axis=0), v[order.reshape(-1)]
+        ta, tb = pts.repeat(order.shape[1], axis=0), v[order.reshape(-1)]
         if direct_tests(len(ra), obst) and direct_tests(len(ta), obst):
-            nfz, hit = segment_tests(np.vstack([ra, ta]), np.vstack([rb, tb]), obst)
+            nfz, hit = segment_tests(np.concatenate([ra, ta]), np.concatenate([rb, tb]), obst)
             nr = len(ra)
             if roadmap_costs is None:
-                length = np.linalg.norm(rb - ra, axis=1)
+                length = _lengths(rb - ra)
                 rhit = None if hit is None else hit[:nr]
                 roadmap_costs = (costs_from_tests(length, nfz[:nr], rhit, obst, penalty), nfz[:nr])
             pairs, rows = _choose(order, nfz[nr:].reshape(order.shape), k)
             a, b = pts[pairs[:, 0]], v[pairs[:, 1]]
             thit = None if hit is None else hit[nr:][rows]
-            cost = costs_from_tests(np.linalg.norm(b - a, axis=1), nfz[nr:][rows], thit, obst, penalty)
+            cost = costs_from_tests(_lengths(b - a), nfz[nr:][rows], thit, obst, penalty)
             return pairs, cost, roadmap_costs
     if roadmap_costs is None:
         rcost, _, rnfz = edge_costs(ra, rb, obst, penalty)
