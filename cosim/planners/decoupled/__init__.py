@@ -2,7 +2,7 @@
 sight, fillets, allocation, return to base.
 
 Modules, one job each: :mod:`.obstacles` (zones and threats as shapely polygons),
-:mod:`.distances` (GEOS's point-segment distance in numpy, for the direct tests),
+:mod:`.distances` (shapely zone tests of coordinate arrays, for the direct tests),
 :mod:`.roadmap` (Voronoi diagram), :mod:`.terminals` (endpoints joined to it),
 :mod:`.costs` (Eq. 1-4), :mod:`.paths` (Dijkstra), :mod:`.shorten` (line of sight),
 :mod:`.tighten` and :mod:`.corner_step` (pulling paths taut), :mod:`.fillet_geometry` and

@@ -80,8 +80,9 @@ def check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
 
     As ``obst.true.touched`` and :func:`path_costs` of the paths' lines. When every zone is a
     circle and the problem is small (where shapely would test every pair directly), the
-    sampled polylines are tested in numpy with GEOS's distance, and the threat penalties are
-    added threat by threat, in the order ``threat_penalty`` adds them.
+    sampled polylines are tested against the circles in one ``shapely.dwithin`` call
+    (:func:`.distances.points_within`), and the threat penalties are added threat by threat,
+    in the order ``threat_penalty`` adds them.
 
     ``polylines`` (each path's filleted polyline) adds ``obst.inflated.blocked`` of their
     legs: a path with a leg through an inflated zone counts as touching. On the numpy path

@@ -3,9 +3,11 @@
 :func:`cosim.planners.decoupled.tighten._both` on a handful of corners spends most of its
 time in the fixed cost of some hundred numpy calls on tiny arrays. Here everything that is
 one number per corner (the chord, its foot point, the old length, the near circles, the
-choice of the best move) is plain Python float arithmetic, and only the tried moves (147
-per corner) go through numpy: the candidate points in two operations, their legs in two
-gathers, one zone test (:func:`.obstacles.within`) and the leg lengths. Every value is
+choice of the best move) is plain Python float arithmetic, and only the tried moves go
+through numpy and shapely, in two passes as in the two-pass search: the 21 coarse moves of
+every corner, then the 21 of the fine grid where a corner's best coarse move leaves an
+interval to refine (the candidate points in two operations, their legs in two gathers, one
+zone test, :func:`.distances.within`, and the leg lengths). Every value is
 computed with the same IEEE operations in the same order as ``_both``, and minima are taken
 over the same candidates in the same order (first minimum wins, as ``np.argmin``), so the
 result is the same to the last bit.
@@ -86,7 +88,8 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
     point : list of (float, float)
         The moved corner.
     """
-    m, na = len(a), len(fractions)
+    m = len(a)
+    n, fine_n = N_COARSE, N_FINE
     # Per corner: the bases and directions of the slide along a-v (a + f (v - a)), the slide
     # along v-b (b + f (v - b)) and the pull to the chord (w + f (v - w)), then a and b with
     # no direction (a + f 0 is a), so that one product and one sum give every point.
@@ -106,10 +109,65 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
     # x and y planes first and the fractions last, so that every array numpy works on is
     # contiguous (its loops then run once per operation, not once per row).
     g = np.array([[base_x, base_y], [dir_x, dir_y]], dtype=float)       # (2, 2, m, 5)
-    pts = g[0, :, :, :, None] + fractions * g[1, :, :, :, None]        # (2, m, 5, na)
+    # The coarse fractions for every corner, then the fine grid of the interval each corner's
+    # best coarse move leaves open: two zone tests of 21 moves per corner, not one of 147.
+    length, cand = _tried(g, np.broadcast_to(fractions[:n], (m, n)), centres, radii, near,
+                          list(range(m)))
+    rows = length.tolist()
+    out_len: list[float] = []
+    out_pt: list[tuple[float, float]] = []
+    picks: list[tuple[int, int]] = []
+    refine: list[int] = []
+    lows: list[int] = []
+    for r in range(m):
+        lr = rows[r]
+        coarse = lr[0] + lr[1] + lr[2]
+        kc = _argmin(coarse)
+        best = coarse[kc]
+        kind, k = divmod(kc, n)
+        out_len.append(best)
+        picks.append((kind, k))
+        if k > 0 and math.isfinite(best):
+            refine.append(r)
+            lows.append(n + (k - 1) * fine_n)
+    out_pt = [tuple(cand[:, r, kind, k].tolist()) for r, (kind, k) in enumerate(picks)]
+    if refine:
+        fine_fr = np.array([fractions[lo:lo + fine_n] for lo in lows], dtype=float)
+        f_len, f_cand = _tried(g[:, :, refine], fine_fr, centres, radii, near, refine)
+        f_rows = f_len.tolist()
+        for q, r in enumerate(refine):
+            lr = f_rows[q]
+            fine = lr[0] + lr[1] + lr[2]
+            kf = _argmin(fine)
+            if fine[kf] < out_len[r]:
+                out_len[r] = fine[kf]
+                out_pt[r] = tuple(f_cand[:, q, kf // fine_n, kf % fine_n].tolist())
+    return out_len, out_pt
+
+
+def _tried(g: np.ndarray, fractions: np.ndarray, centres: list[list[float]], radii: list[list[float]],
+           near: list[list[int]], corners: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Leg lengths (``inf`` where a leg is blocked) and points of the moves at ``fractions``.
+
+    Parameters
+    ----------
+    g : ndarray, shape (2, 2, m, 5)
+        Bases and directions of the moves of ``m`` corners (see :func:`small_step`).
+    fractions : ndarray, shape (m, na)
+        The fractions tried, per corner.
+    corners : list of int
+        The index of each of the ``m`` corners in ``radii`` and ``near``.
+
+    Returns
+    -------
+    length : ndarray, shape (m, 3, na)
+    cand : ndarray, shape (2, m, 3, na)
+    """
+    m, na = fractions.shape
+    pts = g[0, :, :, :, None] + fractions[None, :, None, :] * g[1, :, :, :, None]  # (2, m, 5, na)
     cand = pts[:, :, :3]
-    ci = [r for r in range(m) for _ in near[r]]
-    cj = [c for r in range(m) for c in near[r]]
+    ci = [q for q, r in enumerate(corners) for _ in near[r]]
+    cj = [c for r in corners for c in near[r]]
     hit = np.zeros((m, 4, na), dtype=bool)
     if ci:
         # The legs, in _moves's order: slid point -> b, a -> slid point, a -> pulled point,
@@ -118,13 +176,13 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
         if len(ci) != m:
             s, e = s[:, ci], e[:, ci]
         cxy = np.array([centres[c] for c in cj], dtype=float)
-        rad = np.array([[[radii[r][c]]] for r, c in zip(ci, cj)], dtype=float)
+        rad = np.array([[[radii[corners[q]][c]]] for q, c in zip(ci, cj)], dtype=float)
         h = within(s[0], s[1], e[0], e[1], cxy[:, 0, None, None], cxy[:, 1, None, None], rad)
         if len(ci) == m and len(set(ci)) == m:
             hit = h
         else:
-            for p, r in enumerate(ci):
-                hit[r] |= h[p]
+            for p, q in enumerate(ci):
+                hit[q] |= h[p]
     blocked = hit[:, :3].copy()
     blocked[:, 2] |= hit[:, 3]
     da = cand - pts[:, :, 3:4]
@@ -133,25 +191,4 @@ def small_step(fractions: np.ndarray, centres: list[list[float]], radii: list[li
     db *= db
     length = np.sqrt(da[0] + da[1]) + np.sqrt(db[0] + db[1])
     length[blocked] = np.inf
-    rows = length.tolist()
-    out_len: list[float] = []
-    out_pt: list[tuple[float, float]] = []
-    n, fine_n = N_COARSE, N_FINE
-    for r in range(m):
-        lr = rows[r]
-        coarse = lr[0][:n] + lr[1][:n] + lr[2][:n]
-        kc = _argmin(coarse)
-        best = coarse[kc]
-        kind, k = divmod(kc, n)
-        col = k
-        if k > 0 and math.isfinite(best):
-            lo = n + (k - 1) * fine_n
-            fine = lr[0][lo:lo + fine_n] + lr[1][lo:lo + fine_n] + lr[2][lo:lo + fine_n]
-            kf = _argmin(fine)
-            if fine[kf] < best:
-                best = fine[kf]
-                kind, col = kf // fine_n, lo + kf % fine_n
-        px, py = cand[:, r, kind, col].tolist()
-        out_len.append(best)
-        out_pt.append((px, py))
-    return out_len, out_pt
+    return length, cand

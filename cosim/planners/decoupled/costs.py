@@ -55,10 +55,10 @@ def direct_tests(n: int, obst: Obstacles) -> bool:
 def segment_tests(a: np.ndarray, b: np.ndarray, obst: Obstacles) -> tuple[np.ndarray, np.ndarray | None]:
     """The inflated-zone and threat tests of :func:`edge_costs` on its direct path, in one call.
 
-    ``obst.inflated.blocked`` tests the circles in numpy (when some radius is positive) and
-    the polygons with shapely, :func:`_segment_threat_penalty` the threat ranges in numpy
-    (when some range is positive); those tests are elementwise, so the circles of both go
-    through one :func:`segments_within`. Only for segments where :func:`direct_tests` holds
+    ``obst.inflated.blocked`` tests the circles (when some radius is positive) and the
+    polygons, :func:`_segment_threat_penalty` the threat ranges (when some range is
+    positive); those tests are elementwise, so the circles of both go through one
+    :func:`segments_within` (one ``shapely.dwithin`` call). Only for segments where :func:`direct_tests` holds
     (or batches of such segments, each of which would).
 
     Parameters
@@ -117,8 +117,8 @@ def costs_from_tests(length: np.ndarray, nfz: np.ndarray, threat_hit: np.ndarray
 def _segment_threat_penalty(a: np.ndarray, b: np.ndarray, obst: Obstacles, penalty: float) -> np.ndarray:
     """Eq. 3's penalty per segment: :func:`threat_penalty` of the segments' lines.
 
-    Few segment-threat pairs are tested in numpy with GEOS's distance (as the direct test
-    of :meth:`ZoneSet.hits`); the penalties are added threat by threat, the order in which
+    Few segment-threat pairs are tested directly with ``shapely.dwithin`` (as in
+    :meth:`ZoneSet.hits`); the penalties are added threat by threat, the order in which
     ``threat_penalty`` adds them, so the sums are the same.
     """
     ranges = obst.threats.radii_m

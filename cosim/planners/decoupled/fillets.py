@@ -71,9 +71,10 @@ def _arc_hits(arcs: list[Arc], obst: Obstacles) -> tuple[np.ndarray, np.ndarray]
     """(arc index, zone index) pairs where a sampled arc touches a true zone.
 
     As ``obst.true.hits`` on the arcs' sampled lines. When the true zones are circles only
-    and the problem is small (where ``hits`` tests every pair directly), the sampled lines'
-    segments are tested in numpy with GEOS's distance (:func:`within`); the pairs come in
-    the same order, arc by arc and circle by circle.
+    and the problem is small (where ``hits`` tests every pair directly), the sampled lines
+    are made from the arcs' samples in one call and tested against the circles in one
+    ``shapely.dwithin`` (:func:`.distances.points_within`); the pairs come in the same order,
+    arc by arc and circle by circle.
     """
     t = obst.true
     if len(t.polygons) or not len(t.radii_m) or len(arcs) * len(t.radii_m) > DIRECT_PAIRS:

@@ -72,8 +72,8 @@ class ZoneSet:
 
     @property
     def points(self) -> np.ndarray:
-        """The circle centres as shapely points, made on first use (small snapshots test
-        circles in numpy and never need them)."""
+        """The circle centres as shapely points, made on first use (the direct tests of small
+        snapshots make their own, see :mod:`.distances`)."""
         if "points" not in self._cache:
             self._cache["points"] = (shapely.points(self.centres_m) if len(self.centres_m)
                                      else np.array([], dtype=object))
@@ -134,8 +134,8 @@ class ZoneSet:
             return np.zeros(len(a), dtype=bool)
         if len(a) * len(self.radii_m) > DIRECT_PAIRS:
             return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
-        # Few pairs: the circles in plain numpy (no shapely geometries to build), the
-        # polygons, if any, still with shapely.
+        # Few pairs: every segment against every circle in one dwithin call (no tree),
+        # then the polygons, if any.
         radii = self._radii(len(a), radii_m)
         out = np.zeros(len(a), dtype=bool)
         if len(self.radii_m) and radii.max() > 0:

@@ -35,8 +35,8 @@ def los_threat_ranges(raw_m: np.ndarray, obst: Obstacles) -> np.ndarray:
     ranges = obst.threat_range_m.copy()
     if len(ranges) == 0:
         return ranges
-    # The path's distance to each threat, as shapely.distance of its line (the minimum over
-    # its segments of GEOS's point-to-segment distance), without building the line.
+    # The path's distance to each threat: the least shapely.distance over its segments
+    # (that of its line).
     a = raw_m[:-1] if len(raw_m) > 1 else raw_m[:1]
     b = raw_m[1:] if len(raw_m) > 1 else raw_m[:1]
     c = obst.threat_xy_m

@@ -28,7 +28,7 @@ PULL = np.linspace(0.0, 1.0, 7)
 FINE = len(PULL)
 
 
-#: Most (corner-circle pair x tried leg) tests done directly in numpy per call.
+#: Most (corner-circle pair x tried leg) tests done directly (one dwithin call, no tree).
 NEAR_WORK = 4 * DIRECT_PAIRS
 #: Up to this many corner-circle pairs per step, the near-circle filter runs in Python.
 PYTHON_NEAR = 256
