@@ -338,8 +338,10 @@ def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: l
     return out  # type: ignore[return-value]
 
 
-def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
-    """Move corner ``j`` outward until its arc clears the true zones, or ``None``."""
+def _detour_steps(p: np.ndarray, radii: np.ndarray, j: int
+                  ) -> tuple[np.ndarray, np.ndarray, list[float], list[np.ndarray]] | None:
+    """Corner ``j``'s neighbours, and the distances and points of its outward detour steps
+    (along the bisector away from the turn), or ``None`` for a straight corner."""
     a, v, c = p[j], p[j + 1], p[j + 2]
     u1 = (v - a) / np.linalg.norm(v - a)
     u2 = (c - v) / np.linalg.norm(c - v)
@@ -349,7 +351,15 @@ def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[
         return None
     out /= n
     deltas = [k * radii[j] for k in DETOUR_STEPS]
-    moved = [v + delta * out for delta in deltas]
+    return a, c, deltas, [v + delta * out for delta in deltas]
+
+
+def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
+    """Move corner ``j`` outward until its arc clears the true zones, or ``None``."""
+    steps = _detour_steps(p, radii, j)
+    if steps is None:
+        return None
+    a, c, deltas, moved = steps
     infl = obst.inflated
     if 2 * len(moved) * len(infl.radii_m) <= DIRECT_PAIRS:
         # Both legs of every step in one call: it takes the direct (elementwise) test, as
@@ -378,16 +388,10 @@ def _detour_many(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles, memo
     """:func:`_detour` with every step built in one batch and their arcs tested in one call
     (through ``memo``); the first step whose legs and arcs are clear, as :func:`_detour`
     finds it, with its fillets."""
-    a, v, c = p[j], p[j + 1], p[j + 2]
-    u1 = (v - a) / np.linalg.norm(v - a)
-    u2 = (c - v) / np.linalg.norm(c - v)
-    out = u1 - u2
-    n = np.linalg.norm(out)
-    if n < 1e-12:
+    steps = _detour_steps(p, radii, j)
+    if steps is None:
         return None
-    out /= n
-    deltas = [k * radii[j] for k in DETOUR_STEPS]
-    moved = [v + delta * out for delta in deltas]
+    a, c, deltas, moved = steps
     infl = obst.inflated
     if 2 * len(moved) * len(infl.radii_m) > DIRECT_PAIRS:
         found = _detour(p, radii, j, obst)
