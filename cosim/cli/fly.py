@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from cosim.cli._common import PLANNER_CHOICES, print_json, progress
 from cosim.errors import InputError
+
+if TYPE_CHECKING:
+    from cosim.flight.wind import Wind
+    from cosim.scenario.model import WindSpec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -35,7 +40,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     return p
 
 
-def _wind(args: argparse.Namespace, spec):  # noqa: ANN001, ANN202 - WindSpec or None
+def _wind(args: argparse.Namespace, spec: WindSpec | None) -> Wind | None:
     """The run's wind: each of --wind, --turbulence and --gust replaces its part of the
     scenario's; ``None`` when none is given (the scenario's wind as it is)."""
     from dataclasses import replace

@@ -23,7 +23,7 @@ from dataclasses import replace
 from typing import Protocol
 
 from cosim.flight.envelope import load_envelope
-from cosim.flight.wind import Wind, wind_from_spec
+from cosim.flight.wind import Gust, Wind, wind_from_spec
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import FlightDiverged, Vehicle
 from cosim.errors import NoPlanError
@@ -347,7 +347,7 @@ class CoSimulation:
                             mission=self.mission.summary())
 
 
-def _gust_text(g) -> str:  # noqa: ANN001 - a cosim.flight.wind.Gust
+def _gust_text(g: Gust) -> str:
     to = math.degrees(math.atan2(g.east_mps, g.north_mps)) % 360.0
     return (f"1 - cos gust of {g.speed_mps:.1f} m/s blowing to {to:03.0f} deg "
             f"(rise {g.rise_s:g} s, hold {g.hold_s:g} s, fall {g.fall_s:g} s)")
