@@ -26,9 +26,9 @@ from dataclasses import dataclass
 from typing import Iterable
 
 import numpy as np
-import shapely
 
 from cosim.scenario.model import Zone
+from cosim.sim.metrics import signed_distances_m
 
 #: Standard gravity, m/s^2.
 G_MPS2 = 9.80665
@@ -146,17 +146,6 @@ def release_horizon_s(*, speed_mps: float, bank_limit_rad: float, bank_rate_rps:
     return bank_limit_rad / bank_rate_rps + math.pi * radius_m / speed_mps
 
 
-def zone_depth_along_m(track_m: np.ndarray, zone: Zone) -> float:
-    """Deepest point of a track inside a zone's true boundary, m (0 when it stays out)."""
-    geom = zone.geometry()
-    x, y = track_m[:, 0], track_m[:, 1]
-    inside = shapely.contains_xy(geom, x, y)
-    if not inside.any():
-        return 0.0
-    return max(-zone.signed_distance_m((float(px), float(py)))
-               for px, py in track_m[inside])
-
-
 def best_escape(position_m: tuple[float, float], course_rad: float, zones: Iterable[Zone], *,
                 speed_mps: float, bank_limit_rad: float, bank_rate_rps: float,
                 bank0_rad: float = 0.0, dt_s: float = DT_S) -> Escape:
@@ -190,7 +179,7 @@ def best_escape(position_m: tuple[float, float], course_rad: float, zones: Itera
                                 bank0_rad=max(-bank_limit_rad, min(bank_limit_rad, bank0_rad)), dt_s=dt_s)
         d, zid = 0.0, None
         for z in zones:
-            dz = zone_depth_along_m(track, z)
+            dz = max(0.0, -float(signed_distances_m(z, track).min()))
             if dz > d:
                 d, zid = dz, z.id
         depths[name], worst[name] = d, zid
