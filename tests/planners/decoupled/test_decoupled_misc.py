@@ -89,36 +89,30 @@ def _ring(center, n=10, dist=6.0, r=2.5):
         f"{center[1] + dist * math.sin(2 * math.pi * k / n):.3f}], radius_m: {r}}}\n" for k in range(n))
 
 
-def test_enclosed_target_is_named(parse):
-    with pytest.raises(NoPlanError, match="targ2"):
-        plan_decoupled(parse("""
+def _ringed(uav2: tuple[int, int], targ2: tuple[int, int]) -> str:
+    """Two UAVs, two targets and a ring of zones round (35, 35)."""
+    return f"""
 battlefield: [0, 0, 60, 60]
 altitude_m: 50
 aircraft: mav85
 uavs:
-  - {id: uav1, position: [5, 5], velocity: [13, 0]}
-  - {id: uav2, position: [5, 50], velocity: [13, 0]}
+  - {{id: uav1, position: [5, 5], velocity: [13, 0]}}
+  - {{id: uav2, position: [{uav2[0]}, {uav2[1]}], velocity: [13, 0]}}
 targets:
-  - {id: targ1, position: [50, 5]}
-  - {id: targ2, position: [35, 35]}
+  - {{id: targ1, position: [50, 5]}}
+  - {{id: targ2, position: [{targ2[0]}, {targ2[1]}]}}
 nfz:
-""" + _ring((35, 35))))
+""" + _ring((35, 35))
+
+
+def test_enclosed_target_is_named(parse):
+    with pytest.raises(NoPlanError, match="targ2"):
+        plan_decoupled(parse(_ringed(uav2=(5, 50), targ2=(35, 35))))
 
 
 def test_boxed_in_uav_is_named(parse):
     with pytest.raises(NoPlanError, match="uav2 is boxed in"):
-        plan_decoupled(parse("""
-battlefield: [0, 0, 60, 60]
-altitude_m: 50
-aircraft: mav85
-uavs:
-  - {id: uav1, position: [5, 5], velocity: [13, 0]}
-  - {id: uav2, position: [35, 35], velocity: [13, 0]}
-targets:
-  - {id: targ1, position: [50, 5]}
-  - {id: targ2, position: [5, 50]}
-nfz:
-""" + _ring((35, 35))))
+        plan_decoupled(parse(_ringed(uav2=(35, 35), targ2=(5, 50))))
 
 
 def test_start_in_zone_is_no_plan(thesis):
