@@ -217,7 +217,9 @@ class DecoupledOptions:
         ignores the initial heading: ``false``).
     tighten : bool
         Pull each line-of-sight path taut around the zones after the greedy shortening
-        (beyond the thesis, whose greedy jumps stop at the roadmap's nodes).
+        (beyond the thesis, whose greedy jumps stop at the roadmap's nodes): each corner
+        moves to the apex of the tangents from its neighbours to the circles it goes round
+        (a search of corner moves where zones are polygons).
     """
 
     min_turn_radius_m: float = 6.5

@@ -2,13 +2,20 @@
 
 Greedy line of sight (``shorten_paths.m``) can only jump between the roadmap path's nodes,
 which lie where the Voronoi diagram put them, often far from the zone the path goes around.
-Each corner ``v`` between ``a`` and ``b`` is replaced by the shortest clear choice among points
-slid along its legs (``a``-``v`` or ``v``-``b``, keeping one leg on the old path) and points
-moved towards the chord ``a``-``b``. By the triangle inequality every move shortens the path,
-and the path keeps its side of every obstacle, so the roadmap still decides the route.
+Each corner ``v`` between ``a`` and ``b`` in turn is moved, sweep after sweep:
 
-All paths of a snapshot are tightened together: each step tests the same corner of every
-path in one vectorised shapely call.
+- where the zones and threat ranges are circles, to the apex of the tangents from ``a`` and
+  ``b`` to the circles in the triangle ``a``-``v``-``b`` (:mod:`.tangent_step`): the shortest
+  single corner that keeps them on the path's side, built rather than searched; the finished
+  paths are then checked against every circle with shapely;
+- otherwise (polygons), or where that construction does not apply, to the shortest clear
+  choice among points slid along its legs (``a``-``v`` or ``v``-``b``, keeping one leg on the
+  old path) and points moved towards the chord ``a``-``b`` (a grid of moves,
+  :mod:`.corner_step`).
+
+Every move shortens the path (triangle inequality) and keeps the corner in its triangle, so
+the roadmap still decides the route. All paths of a snapshot are tightened together: each
+step tests the same corner of every path in one vectorised shapely call.
 """
 
 from __future__ import annotations
@@ -19,8 +26,9 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled.corner_step import near_rows, small_step
-from cosim.planners.decoupled.distances import within
+from cosim.planners.decoupled.distances import polylines_within, within
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
+from cosim.planners.decoupled.tangent_step import tangent_step
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
@@ -224,21 +232,26 @@ def _both(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
 
 
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
-                 sweeps: int = 3, tol_m: float = 1e-2) -> list[np.ndarray]:
+                 sweeps: int = 3, tol_m: float = 1e-2, tangents: bool = True) -> list[np.ndarray]:
     """Tighten every polyline (each with its own line-of-sight radii, see
     :meth:`Obstacles.los_radii`); returns new arrays.
 
     A path stops after ``sweeps`` passes or when a pass gains less than ``tol_m`` or 1e-5 of
-    its length. The bookkeeping is per corner in Python floats (a snapshot has few paths);
-    the moves are tried by :func:`.corner_step.small_step` when few corner-circle pairs are
-    involved, else by the vectorised search (:func:`_step`).
+    its length. The bookkeeping is per corner in Python floats (a snapshot has few paths).
+    Where the line-of-sight set is circles only, each corner is placed at the apex of its
+    chord's tangents (:func:`.tangent_step.tangent_step`) and the tightened paths are checked
+    against every circle with shapely at the end; a path that fails that check, and any corner
+    the construction cannot place, is searched on the grid of moves instead
+    (:func:`.corner_step.small_step` when few corner-circle pairs are involved, else the
+    vectorised :func:`_step`). ``tangents=False`` uses the grid search alone.
     """
     ps = [np.asarray(p, dtype=float).reshape(-1, 2).tolist() for p in polylines]
     radii_all = np.array(los_radii, dtype=float).reshape(len(ps), -1)
     radii_rows = radii_all.tolist()
     centres = obst.los.centres_m.tolist()
-    # The near-circle filter needs circles only (see near_circles).
+    # The near-circle filter and the tangents need circles only (see near_circles).
     use_near = not len(obst.los.polygons) and len(centres) > 0
+    use_tangents = tangents and use_near
     active = [len(p) > 2 for p in ps]
     for _ in range(sweeps):
         if not any(active):
@@ -253,20 +266,8 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
             v = [ps[c][j] for c in idx]
             b = [ps[c][j + 1] for c in idx]
             radii = [radii_rows[c] for c in idx]
-            near_m, near, n_near = None, None, 0
-            if use_near and len(idx) * len(centres) <= PYTHON_NEAR:
-                near = near_rows(centres, radii, a, v, b)
-                n_near = sum(len(r) for r in near)
-            elif use_near:
-                # Many corner-circle pairs: the vectorised filter (the same test).
-                near_m = near_circles(obst, radii_all[idx], np.array(a), np.array(v), np.array(b))
-                n_near = int(near_m.sum())
-            if use_near and n_near * 4 * len(_ALL) <= NEAR_WORK:
-                if near is None:
-                    near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
-                length, point = small_step(_ALL, centres, radii, near, a, v, b)
-            else:
-                length, point = _step(obst, radii_all[idx], np.array(a), np.array(v), np.array(b), near, near_m)
+            length, point = _corner_moves(obst, centres, radii, radii_all[idx], a, v, b, use_near,
+                                          use_tangents)
             for r, c in enumerate(idx):
                 (ax, ay), (vx, vy), (bx, by) = a[r], v[r], b[r]
                 old = _norm(vx - ax, vy - ay) + _norm(bx - vx, by - vy)
@@ -289,7 +290,48 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
         for c in range(len(ps)):
             if active[c]:
                 active[c] = gained[c] >= max(tol_m, 1e-5 * _polyline_length(ps[c]))
-    return [np.array(p, dtype=float).reshape(-1, 2) for p in ps]
+    out = [np.array(p, dtype=float).reshape(-1, 2) for p in ps]
+    if use_tangents:
+        # The tangents are built, not searched: one shapely test of every tightened path
+        # against every circle confirms them, and a path that fails is searched instead.
+        bad = np.flatnonzero(polylines_within(out, obst.los.centres_m, radii_all).any(axis=1)).tolist()
+        if bad:
+            redo = tighten_many([polylines[k] for k in bad], obst, [los_radii[k] for k in bad], sweeps, tol_m,
+                                tangents=False)
+            for k, p in zip(bad, redo):
+                out[k] = p
+    return out
+
+
+def _corner_moves(obst: Obstacles, centres: list[list[float]], radii: list[list[float]], radii_m: np.ndarray,
+                  a: list, v: list, b: list, use_near: bool, use_tangents: bool
+                  ) -> tuple[list[float], list[tuple[float, float]]]:
+    """The best move of one corner of each path (see :func:`tighten_many`): its new length
+    of the two legs (``inf``: none) and its point."""
+    near_m, near, n_near = None, None, 0
+    if use_near and len(a) * len(centres) <= PYTHON_NEAR:
+        near = near_rows(centres, radii, a, v, b)
+        n_near = sum(len(r) for r in near)
+    elif use_near:
+        # Many corner-circle pairs: the vectorised filter (the same test).
+        near_m = near_circles(obst, radii_m, np.array(a), np.array(v), np.array(b))
+        n_near = int(near_m.sum())
+    if use_tangents:
+        if near is None:
+            near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
+        length, point, placed = tangent_step(centres, obst.los.points, radii, near, a, v, b)
+        rest = [r for r, ok in enumerate(placed) if not ok]
+        if rest:
+            l2, p2 = _corner_moves(obst, centres, [radii[r] for r in rest], radii_m[rest], [a[r] for r in rest],
+                                   [v[r] for r in rest], [b[r] for r in rest], use_near, False)
+            for r, q, pq in zip(rest, l2, p2):
+                length[r], point[r] = q, pq
+        return length, point
+    if use_near and n_near * 4 * len(_ALL) <= NEAR_WORK:
+        if near is None:
+            near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
+        return small_step(_ALL, centres, radii, near, a, v, b)
+    return _step(obst, radii_m, np.array(a), np.array(v), np.array(b), near, near_m)
 
 
 def _norm(x: float, y: float) -> float:

@@ -41,19 +41,20 @@ def test_small_step_is_the_one_pass_step():
 
 
 def test_tightening_is_the_vectorised_one(monkeypatch):
-    """tighten_many with its per-corner Python steps against the vectorised search only."""
+    """The grid search of tighten_many: its per-corner Python steps against the vectorised
+    search only."""
     rng = np.random.default_rng(8)
     obst = _obstacles()
     polys = [np.vstack([[2.0, 2.0], rng.uniform(5, 45, (int(k), 2)), [48.0, 48.0]])
              for k in rng.integers(1, 5, 30)]
     radii = [obst.los_radii(obst.threat_range_m * f) for f in rng.uniform(0.5, 1.0, 30)]
-    got = tighten.tighten_many(polys, obst, radii)
+    got = tighten.tighten_many(polys, obst, radii, tangents=False)
     with monkeypatch.context() as m:
         m.setattr(tighten, "PYTHON_NEAR", 0)     # the numpy near-circle filter
-        assert all(np.array_equal(g, r) for g, r in zip(got, tighten.tighten_many(polys, obst, radii)))
+        assert all(np.array_equal(g, r) for g, r in zip(got, tighten.tighten_many(polys, obst, radii, tangents=False)))
     monkeypatch.setattr(tighten, "small_step", lambda *a: (_ for _ in ()).throw(AssertionError))
     monkeypatch.setattr(tighten, "NEAR_WORK", -1)
-    ref = tighten.tighten_many(polys, obst, radii)
+    ref = tighten.tighten_many(polys, obst, radii, tangents=False)
     assert all(np.array_equal(g, r) for g, r in zip(got, ref))
     assert any(len(g) != len(p) or not np.array_equal(g, p) for g, p in zip(got, polys))
 
