@@ -79,11 +79,11 @@ def course_note(path: Path, velocity_mps: tuple[float, float]) -> str | None:
 
 
 def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float,
-            obst: Obstacles) -> tuple[Arc, np.ndarray] | None:
+            obst: Obstacles, both_ways: bool = True) -> tuple[Arc, np.ndarray] | None:
     """A minimum-radius arc from the initial course onto a tangent line to ``points_m[1]``.
 
-    The turn goes towards the corner, or the other way round when the corner lies inside that
-    turn circle. Returns the arc and the polyline that follows it (starting at the arc's end),
+    The turn goes towards the corner, or (unless ``both_ways`` is False) the other way round
+    when the corner lies inside that turn circle or that turn does not fit. Returns the arc and the polyline that follows it (starting at the arc's end),
     or ``None`` when neither turn works, because the corner is inside the circle or the turn
     or the new leg would cross a zone (the caller keeps the path without a turn-in and says so).
     """
@@ -102,7 +102,7 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
     # Turn towards the corner; if it lies inside that turn circle (a target just passed, say)
     # no tangent exists, and the aircraft must go round the other way.
     first = 1.0 if cross > 0 else -1.0
-    for s in (first, -first):
+    for s in ((first, -first) if both_ways else (first,)):
         c = p[0] + radius_m * s * np.array([-h[1], h[0]])
         dist = np.linalg.norm(q - c)
         if dist <= radius_m * (1 + 1e-9):

@@ -66,6 +66,31 @@ def test_turn_in_starts_along_the_initial_velocity(thesis):
     assert plan.cost_m == pytest.approx(sum(up.path.length_m for up in plan.uavs.values()))
 
 
+def test_turn_in_before_a_taut_leg_turns_towards_it(parse):
+    """The taut first leg grazes the zone ahead, so the leg from the end of a short left turn
+    would clip it: the turn goes towards the line-of-sight corner instead of looping round the
+    other way (350 deg, as it did before the fallback)."""
+    sc = parse("""
+battlefield: [0, 0, 80, 60]
+altitude_m: 50
+aircraft: mav85
+uavs:
+  - {id: uav1, position: [18.7, 30], velocity: [13.41, 0]}
+targets:
+  - {id: t1, position: [60, 30]}
+nfz:
+  - {id: wall, center: [38, 30], radius_m: 3}
+planner: {decoupled: {turn_in: true}}
+""")
+    up = plan_decoupled(sc).uavs["uav1"]
+    lead = up.path.segments[0]
+    assert type(lead).__name__ == "Arc" and abs(math.degrees(lead.sweep_rad)) < 30
+    pts = up.path.sample(0.05, 0.05)
+    assert (np.linalg.norm(pts - [38, 30], axis=1) >= 3 - 1e-6).all()
+    # Round the zone, not round a loop: within a few metres of the straight distance.
+    assert up.length_m < 41.3 + 5.0
+
+
 def test_details_are_plain_and_complete(thesis):
     plan = plan_decoupled(thesis["s1"])
     d = plan.details
