@@ -16,9 +16,13 @@ pytestmark = pytest.mark.slow
 
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
 def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
+    # A run started in the background of a shell without job control (as CI runners may
+    # start the tests) inherits SIGINT ignored; the child gets the terminal's default back,
+    # as `cosim fly` typed at a prompt has it.
     proc = subprocess.Popen([sys.executable, "-m", "cosim.cli.main", "fly", str(repo_root / "scenarios" / "m1.yaml"),
                              "--planner", "decoupled", "--out", str(tmp_path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Wait until the log exists and the flight is under way.
     deadline = time.monotonic() + 120
     while not list(tmp_path.glob("*.mcap")) and time.monotonic() < deadline:
@@ -26,7 +30,8 @@ def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
     time.sleep(2.0)
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    # The end of stdout says how far the run got if the signal was missed.
+    assert proc.returncode == 130, (err, out[-1500:])
     assert "interrupted at t = " in err and "Traceback" not in err
     (log,) = tmp_path.glob("m1-decoupled-*.mcap")
     run = read_log(log)
