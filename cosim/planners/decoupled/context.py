@@ -180,7 +180,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         lead = None
         vel = vels[k]
         if ctx.opts.turn_in and vel is not None and len(pts) >= 2:
-            ti = _turn_in(ctx, pts, los[k], ctx.obst.los_radii(ranges[k]), vel)
+            ti = _turn_in(ctx, pts, los[k], ranges[k], vel)
             if ti is None:
                 notes.append("no turn-in from the initial course fits here; the path starts along "
                              "its first leg")
@@ -204,15 +204,15 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     return out  # type: ignore[return-value]
 
 
-def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, los_radii: np.ndarray,
+def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
              velocity_mps: tuple[float, float]) -> tuple[Arc, np.ndarray] | None:
     """The turn-in arc and the polyline after it (see :func:`.heading.turn_in`).
 
     A taut first leg touches the zone it goes around, so the leg from the end of a turn
     towards its corner, which starts beside the old one, can clip that zone. Then the turn
     towards the line-of-sight corner (which has room to spare) is taken, and only the rest of
-    the path, from that corner on, is tightened. Only when neither fits does the aircraft
-    turn the other way round.
+    the path, from that corner on, is tightened (with the path's line-of-sight
+    ``threat_ranges_m``). Only when neither fits does the aircraft turn the other way round.
     """
     r = ctx.opts.min_turn_radius_m
     ti = turn_in(taut, velocity_mps, r, ctx.obst, both_ways=False)
@@ -220,7 +220,8 @@ def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, los_radii: np.ndar
         ti = turn_in(los, velocity_mps, r, ctx.obst, both_ways=False)
         if ti is not None:
             lead, pts = ti
-            rest = tighten_many([pts[1:]], ctx.obst, [los_radii])[0] if len(pts) > 3 else pts[1:]
+            rest = (tighten_many([pts[1:]], ctx.obst, [ctx.obst.los_radii(threat_ranges_m)])[0]
+                    if len(pts) > 3 else pts[1:])
             ti = lead, np.vstack([pts[:1], rest])
     return ti if ti is not None else turn_in(taut, velocity_mps, r, ctx.obst)
 

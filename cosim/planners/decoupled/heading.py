@@ -83,9 +83,10 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
     """A minimum-radius arc from the initial course onto a tangent line to ``points_m[1]``.
 
     The turn goes towards the corner, or (unless ``both_ways`` is False) the other way round
-    when the corner lies inside that turn circle or that turn does not fit. Returns the arc and the polyline that follows it (starting at the arc's end),
-    or ``None`` when neither turn works, because the corner is inside the circle or the turn
-    or the new leg would cross a zone (the caller keeps the path without a turn-in and says so).
+    when the corner lies inside that turn circle or that turn does not fit. Returns the arc
+    and the polyline that follows it (starting at the arc's end), or ``None`` when no turn
+    tried works, because the corner is inside the circle or the turn or the new leg would
+    cross a zone (the caller keeps the path without a turn-in and says so).
     """
     p = np.asarray(points_m, dtype=float)
     if len(p) < 2:

@@ -238,8 +238,8 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
 
     A path stops after ``sweeps`` passes or when a pass gains less than ``tol_m`` or 1e-5 of
     its length. The bookkeeping is per corner in Python floats (a snapshot has few paths).
-    Where the line-of-sight set is circles only, each corner is placed at the apex of its
-    chord's tangents (:func:`.tangent_step.tangent_step`) and the tightened paths are checked
+    Where the line-of-sight set is circles only, each corner is placed at the apex of the
+    tangents around the circles in its triangle (:func:`.tangent_step.tangent_step`) and the tightened paths are checked
     against every circle with shapely at the end; a path that fails that check, and any corner
     the construction cannot place, is searched on the grid of moves instead
     (:func:`.corner_step.small_step` when few corner-circle pairs are involved, else the
