@@ -107,37 +107,27 @@ def _prepared(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
         inside = d < ranges
         ranges[inside] = 0.995 * d[inside]
     parts = split_segments if split_segments > 1 else 1
-    if parts > 1 and len(a):
-        f = (np.arange(parts) / parts)[None, :, None]
-        inner = (a[:, None, :] + f * (b[:, None, :] - a[:, None, :])).reshape(-1, 2)
-        table = np.concatenate([inner, every])
-    else:
-        table = every
-    # Every path's split nodes (its segments' parts, then its last node) as rows of table.
-    off = len(table) - len(every)
-    rows, sizes, seg = [], [], 0
+    inner = ((a[:, None, :] + (np.arange(parts) / parts)[None, :, None] * (b[:, None, :] - a[:, None, :]))
+             .reshape(-1, 2) if parts > 1 and len(a) else None)
+    # Every path's split nodes: its segments' parts, then its last node (or its nodes as
+    # they are), one block each.
+    blocks, sizes, seg = [], [], 0
     for b0, n in zip(base, lens):
-        if n >= 2 and parts > 1:
-            rows.extend(range(seg * parts, (seg + n - 1) * parts))
-            rows.append(off + b0 + n - 1)
+        if n >= 2 and inner is not None:
+            blocks.append(inner[seg * parts:(seg + n - 1) * parts])
+            blocks.append(every[b0 + n - 1:b0 + n])
             sizes.append((n - 1) * parts + 1)
         else:
-            rows.extend(range(off + b0, off + b0 + n))
+            blocks.append(every[b0:b0 + n])
             sizes.append(n)
         seg += max(n - 1, 0)
-    q = table[rows]
+    q = np.concatenate(blocks)
     keep = np.ones(len(q), dtype=bool)
     keep[1:] = np.any(np.abs(np.diff(q, axis=0)) > 1e-12, axis=1)
     # Each path's first node is kept (its predecessor in q belongs to the path before).
-    at = 0
-    for k in sizes[:-1]:
-        at += k
-        keep[at] = True
-    kept = keep.tolist()
-    counts, at = [], 0
-    for k in sizes:
-        counts.append(sum(kept[at:at + k]))
-        at += k
+    firsts = np.cumsum([0] + sizes[:-1])
+    keep[firsts] = True
+    counts = np.add.reduceat(keep, firsts).tolist() if len(q) else [0] * len(sizes)
     return q[keep], counts, ranges
 
 
