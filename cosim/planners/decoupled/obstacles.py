@@ -292,6 +292,20 @@ def zone_geometry(zone: Zone, margin_m: float) -> shapely.Polygon:
     return poly if margin_m <= 0 else poly.buffer(margin_m, join_style="mitre")
 
 
+#: Relative slack of :func:`_all_clear`'s box test (far above any rounding of the distances).
+_CLEAR_SLACK = 1e-6
+
+
+def _all_clear(zone: Zone, margin_m: float, points_m: list[list[float]]) -> bool:
+    """Whether every point is certainly outside ``zone`` grown by ``margin_m`` (a circle's
+    bounding box with some slack: a point outside it is farther than the margin, so the
+    shapely distances need not be taken). Polygons are always measured."""
+    if not isinstance(zone, CircleZone):
+        return False
+    (cx, cy), reach = zone.center_m, (zone.radius_m + margin_m) * (1.0 + _CLEAR_SLACK) + _CLEAR_SLACK
+    return all(abs(x - cx) > reach or abs(y - cy) > reach for x, y in points_m)
+
+
 def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflate: float,
                     terminals_m: np.ndarray, terminal_names: list[str]) -> Obstacles:
     """Obstacles for one snapshot.
@@ -310,10 +324,14 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
         Names of the terminals, for the notes.
     """
     notes, margins = [], []
-    pts = shapely.points(np.asarray(terminals_m, dtype=float).reshape(-1, 2))
+    xy = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
+    rows = xy.tolist()
+    pts = None
     for z in zones:
         margin = (inflate - 1.0) * z.equivalent_radius_m
-        if len(pts) and margin > 0:
+        if rows and margin > 0 and not _all_clear(z, margin, rows):
+            if pts is None:
+                pts = shapely.points(xy)
             d = shapely.distance(zone_geometry(z, 0.0) if not isinstance(z, CircleZone)
                                  else Point(z.center_m), pts)
             if isinstance(z, CircleZone):
