@@ -16,10 +16,9 @@ from shapely.geometry import LineString
 
 from cosim.planners.decoupled.costs import path_costs
 from cosim.planners.decoupled.distances import points_within
-from cosim.planners.decoupled.fillet_geometry import arc_samples
 from cosim.planners.decoupled.fillets import fillets_from, first_arc_steps, first_arcs, first_fillets
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
-from cosim.planners.decoupled.path_samples import sample_paths
+from cosim.planners.decoupled.path_samples import Samples, sample_paths
 from cosim.planners.path import Arc, Path
 
 
@@ -49,9 +48,11 @@ def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], rad
             first[k] = (path, [], p)
         bad, costs, arc_zone = _checked([_after(lead, f[0]) for lead, f in zip(leads, first)], obst, penalty,
                                         [f[2] for f in first], found[0])  # type: ignore[index]
-        hit = np.zeros(len(built), dtype=bool)
-        hit[found[1][arc_zone >= 0]] = True  # type: ignore[index]
-        known = {a: (z if z >= 0 else None) for a, z in zip(found[0], arc_zone.tolist())}  # type: ignore[index]
+        hit = [False] * len(built)
+        for r, z in zip(found[1], arc_zone):  # type: ignore[index]
+            if z >= 0:
+                hit[r] = True
+        known = {a: (z if z >= 0 else None) for a, z in zip(found[0], arc_zone)}  # type: ignore[index]
     results = fillets_from(done, built, polylines_m, radius_m, obst, hit, known if together else None)
     paths = [_after(lead, r[0]) for lead, r in zip(leads, results)]
     polys = [r[2] for r in results]
@@ -61,11 +62,11 @@ def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], rad
         # elementwise and every call of it stays direct).
         redo = [b[0] for b, h in zip(built, hit) if h]  # type: ignore[arg-type]
         if redo:
-            b2, c2 = check_and_cost([paths[k] for k in redo], obst, penalty, [polys[k] for k in redo])
-            bad[redo] = b2
-            costs[redo] = c2
+            b2, c2, _ = _checked([paths[k] for k in redo], obst, penalty, [polys[k] for k in redo], [])
+            for k, b, c in zip(redo, b2, c2):
+                bad[k], costs[k] = b, c
     else:
-        bad, costs = check_and_cost(paths, obst, penalty, polys)
+        bad, costs, _ = _checked(paths, obst, penalty, polys, [])
     return [(p, r[1], q, bool(b), float(c)) for p, r, q, b, c in zip(paths, results, polys, bad, costs)]
 
 
@@ -89,71 +90,82 @@ def check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
     the zones, the threats and these legs are one elementwise test.
     """
     bad, costs, _ = _checked(paths, obst, penalty, polylines, [])
-    return bad, costs
+    return np.array(bad, dtype=bool).reshape(-1), np.array(costs, dtype=float).reshape(-1)
 
 
 def _checked(paths: list[Path], obst: Obstacles, penalty: float, polylines: list[np.ndarray] | None,
-             arcs: list[Arc]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`check_and_cost`, with ``arcs`` (first fillets' arcs, :func:`.fillets.first_arcs`)
-    tested against the true zones in the same call: the first zone each one enters, -1 for
-    none (as :func:`.fillets._arc_hits`). Arcs only on the numpy path, where both tests are
-    direct."""
-    flat, counts = sample_paths(paths, 0.25)
-    if min(counts, default=2) < 2:
-        # A one-point path is tested as a zero-length line: its point twice.
-        pts = [q if len(q) >= 2 else np.vstack([q, q]) for q in _split(flat, counts)]
-        flat, counts = np.vstack(pts), [len(q) for q in pts]
+             arcs: list[Arc]) -> tuple[list[bool], list[float], list[int]]:
+    """:func:`check_and_cost` (as lists), with ``arcs`` (first fillets' arcs,
+    :func:`.fillets.first_arcs`) tested against the true zones in the same call: the first
+    zone each one enters, -1 for none (as :func:`.fillets._arc_hits`). Arcs only on the
+    numpy path, where both tests are direct.
+
+    On the numpy path the arcs, the paths and the legs are sampled in one batch
+    (:class:`.path_samples.Samples`), and the answers are read from the one ``dwithin``
+    table in Python: the sums are the same float additions, in the same order, as the
+    elementwise numpy ones.
+    """
     t, th, inf = obst.true, obst.threats, obst.inflated
-    legs = _legs(polylines) if polylines is not None else None
     if len(t.polygons) or len(th.polygons) or len(paths) * max(len(t.radii_m), len(th.radii_m)) > DIRECT_PAIRS:
         assert not arcs, "arcs are only tested on the numpy path"
+        flat, counts = sample_paths(paths, 0.25)
         lines = [LineString(q) for q in _split(flat, counts)]
         bad = t.touched(np.array(lines, dtype=object))
-        if legs is not None:
-            bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
-        return bad, path_costs(paths, obst, penalty, lines), np.zeros(0, dtype=int)
-    bad = np.zeros(len(paths), dtype=bool)
-    costs = np.array([p.length_m for p in paths], dtype=float)
+        if polylines is not None:
+            a, b, owner = _legs(polylines)
+            bad[owner[inf.blocked(a, b)]] = True
+        return bad.tolist(), path_costs(paths, obst, penalty, lines).tolist(), []
+    n = len(paths)
+    bad = [False] * n
+    costs = [p.length_m for p in paths]
     zones_on = bool(len(t.radii_m) and t.radii_m.max() > 0)
     threats_on = bool(len(th.radii_m) and th.radii_m.max() > 0)
+    n_legs = 0 if polylines is None else sum(max(len(q) - 1, 0) for q in polylines)
     # The legs join the call where blocked would test them directly, circle by circle.
-    legs_on = (legs is not None and 0 < len(legs[0]) * len(inf.radii_m) <= DIRECT_PAIRS
+    legs_on = (polylines is not None and 0 < n_legs * len(inf.radii_m) <= DIRECT_PAIRS
                and inf.radii_m.max() > 0)
-    if legs is not None and not legs_on:
-        bad[legs[2][inf.blocked(legs[0], legs[1])]] = True
+    if polylines is not None and not legs_on:
+        a, b, owner = _legs(polylines)
+        for k in owner[inf.blocked(a, b)].tolist():
+            bad[k] = True
     # The arcs' zone test takes every true circle (no radius test), the paths' only
     # positive ones: the true circles come first when either needs them.
     true_on = zones_on or bool(arcs)
     sets = [z for z, on in ((t, true_on), (th, threats_on), (inf, legs_on)) if on]
     if not sets:
-        return bad, costs, np.zeros(0, dtype=int)
-    n_arc = len(arcs)
+        return bad, costs, []
+    s = Samples()
     if arcs:
-        apts, acounts = arc_samples(arcs, first_arc_steps(arcs))
-        flat, counts = np.concatenate([apts, flat]), acounts + counts
+        s.add_arcs(arcs, first_arc_steps(arcs))
+    s.add_paths(paths, 0.25)
     if legs_on:
-        ends = np.empty((2 * len(legs[0]), 2))
-        ends[0::2], ends[1::2] = legs[0], legs[1]
-        flat, counts = np.concatenate([flat, ends]), counts + [2] * len(legs[0])
-    hit = points_within(flat, counts, np.concatenate([z.centres_m for z in sets]),
-                        np.concatenate([z.radii_m for z in sets]))
+        s.add_legs(polylines)  # type: ignore[arg-type]
+    if len(sets) == 1:
+        centres, radii = sets[0].centres_m, sets[0].radii_m
+    else:
+        centres, radii = np.concatenate([z.centres_m for z in sets]), np.concatenate([z.radii_m for z in sets])
+    hit = points_within(s.points(), s.counts, centres, radii).tolist()
+    n_arc, nt = len(arcs), len(t.radii_m)
     # The first circle each arc touches, as np.nonzero lists the pairs (-1: none).
-    arc_zone = np.full(n_arc, -1)
-    if n_arc:
-        on_arc = hit[:n_arc, :len(t.radii_m)]
-        arc_zone = np.where(on_arc.any(axis=1), t.circle_owner[on_arc.argmax(axis=1)], -1)
-    hit = hit[n_arc:]
-    n = len(paths)
-    nz = len(t.radii_m) if true_on else 0
+    owner_of = t.circle_owner.tolist()
+    arc_zone = [next((owner_of[c] for c in range(nt) if row[c]), -1) for row in hit[:n_arc]]
+    rows = hit[n_arc:n_arc + n]
+    nz = nt if true_on else 0
     if zones_on:
-        bad |= hit[:n, :nz].any(axis=1)
+        bad = [b or any(row[:nz]) for b, row in zip(bad, rows)]
     if threats_on:
-        pen = np.zeros(n)
-        for k in range(len(th.radii_m)):
-            pen = pen + np.where(hit[:n, nz + k], penalty * obst.threat_pok[k], 0.0)
-        costs = costs + pen
+        pens = [penalty * p for p in obst.threat_pok[:len(th.radii_m)].tolist()]
+        for k, row in enumerate(rows):
+            pen = 0.0
+            for j, p in enumerate(pens):
+                pen = pen + (p if row[nz + j] else 0.0)
+            costs[k] = costs[k] + pen
     if legs_on:
-        bad[legs[2][hit[n:, -len(inf.radii_m):].any(axis=1)]] = True
+        ni = len(inf.radii_m)
+        leg_owner = [r for r, q in enumerate(polylines) for _ in range(len(q) - 1)]  # type: ignore[arg-type]
+        for r, row in zip(leg_owner, hit[n_arc + n:]):
+            if any(row[-ni:]):
+                bad[r] = True
     return bad, costs, arc_zone
 
 

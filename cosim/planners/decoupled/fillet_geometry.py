@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from cosim.planners.decoupled.path_samples import Samples
 from cosim.planners.path import Arc, Line, Path, Segment
 
 #: Turns below this angle (radians) are treated as straight.
@@ -180,13 +181,8 @@ def _plan(p: list[list[float]], theta: list[float], side: list[float], d: list[f
 
 
 def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list[int]]:
-    """Every arc sampled as ``arc.sample(step)``, all in one array, to the last bit.
-
-    ``Arc.sample`` puts ``n = max(1, ceil(length / step))`` chords on the arc at the angles of
-    ``start + np.linspace(0, sweep, n + 1)``. linspace's arithmetic is repeated on the
-    concatenated angle indices (``k * (sweep / n)``, or ``k / n * sweep`` when that step
-    underflows to zero; ``+ 0.0``; the last angle set to the sweep), then cos and sin act
-    elementwise, as in ``sample``.
+    """Every arc sampled as ``arc.sample(step)``, all in one array, to the last bit
+    (:class:`.path_samples.Samples`).
 
     Parameters
     ----------
@@ -199,32 +195,11 @@ def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list
     points : ndarray, shape (N, 2)
         The arcs' points one after the other.
     counts : list of int
-        Points per arc (``n + 1``).
+        Points per arc (``n + 1`` for ``n`` chords).
     """
-    n = [max(1, math.ceil(a.length_m / s)) for a, s in zip(arcs, steps_m)]
-    counts = [k + 1 for k in n]
-    if not arcs:
-        return np.zeros((0, 2)), counts
-    # Per point: its arc's step, start angle, radius and centre (one repeat of one table).
-    rep = np.array([(a.sweep_rad / m, a.start_angle_rad, a.radius_m, a.center_m[0], a.center_m[1])
-                    for a, m in zip(arcs, n)], dtype=float).repeat(counts, axis=0)
-    first = [0]
-    for c in counts[:-1]:
-        first.append(first[-1] + c)
-    # k = 0 .. n of every arc, as floats (small integers: exact).
-    k = np.arange(len(rep), dtype=float) - np.array(first).repeat(counts)
-    y = k * rep[:, 0]
-    for i, m in enumerate(n):
-        if rep[first[i], 0] == 0:
-            # linspace's branch for steps that underflow: divide first, then scale.
-            y[first[i]:first[i] + m + 1] = k[first[i]:first[i] + m + 1] / m * arcs[i].sweep_rad
-    y += 0.0
-    y[[f + c - 1 for f, c in zip(first, counts)]] = [a.sweep_rad for a in arcs]
-    ang = rep[:, 1] + y
-    out = np.empty((len(ang), 2))
-    out[:, 0] = rep[:, 3] + rep[:, 2] * np.cos(ang)
-    out[:, 1] = rep[:, 4] + rep[:, 2] * np.sin(ang)
-    return out, counts
+    s = Samples()
+    s.add_arcs(arcs, steps_m)
+    return s.points(), s.counts
 
 
 def clean_polyline(points_m: np.ndarray) -> np.ndarray:
