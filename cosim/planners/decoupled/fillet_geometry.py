@@ -22,64 +22,75 @@ from cosim.planners.path import Arc, Line, Path, Segment
 STRAIGHT_RAD = 1e-7
 
 
-def _corner_terms(p: list[list[float]]) -> tuple[list[tuple[float, float]], list[float], list[float], list[float]]:
-    """Legs (vectors and lengths) of a polyline and the cross and dot products of its unit legs."""
-    seg = [(q[0] - o[0], q[1] - o[1]) for o, q in zip(p, p[1:])]
-    legs = [math.sqrt(x * x + y * y) for x, y in seg]
-    # A zero-length leg gives NaN directions, as numpy's division does.
-    u = [(x / n, y / n) if n > 0 else (math.nan, math.nan) for (x, y), n in zip(seg, legs)]
-    cross = [a[0] * b[1] - a[1] * b[0] for a, b in zip(u, u[1:])]
-    dot = [a[0] * b[0] + a[1] * b[1] for a, b in zip(u, u[1:])]
-    return seg, legs, cross, dot
+def _leg_vectors(p: list[list[float]]) -> list[tuple[float, float]]:
+    """The legs of a polyline as vectors, metres."""
+    return [(q[0] - o[0], q[1] - o[1]) for o, q in zip(p, p[1:])]
 
 
-def corners_many(ps: list[list[list[float]]], radii: list[list[float]]
-                 ) -> list[tuple[list[float], list[float], list[float], list[float], list[float]]]:
+#: Corners of many polylines, flat (corner after corner, polyline after polyline): turn
+#: (rad, 0..pi), side (+1 left, -1 right), tangent length (m) and radius used (m).
+Corners = tuple[list[float], list[float], list[float], list[float]]
+
+
+def corners_many(vecs: list[list[tuple[float, float]]], radii: list[list[float]]) -> Corners:
     """Turn angle, side, tangent length and radius at each interior vertex of each polyline.
+
+    All polylines' corners are computed in flat lists, a few Python loops and one numpy
+    call per transcendental function for all of them (per-polyline loops cost more than
+    the arithmetic on these few corners).
 
     Parameters
     ----------
-    ps : list of list of [x, y]
-        The polylines, metres (each of at least three points, no repeated ones).
+    vecs : list of list of (float, float)
+        The legs of each polyline as vectors (:func:`_leg_vectors`), metres (each polyline of
+        at least three points, no repeated ones).
     radii : list of list of float
         Wanted turn radius at each interior vertex of each polyline, metres.
 
     Returns
     -------
-    list of (theta, side, d, r, legs)
-        Per polyline and corner: turn (rad, 0..pi), +1 left / -1 right, tangent length
-        (m), radius used (m); and the length of each leg (m), as
-        ``np.linalg.norm(np.diff(p), axis=1)``.
+    Corners
+        The corners of all polylines, one after the other.
     """
-    terms = [_corner_terms(p) for p in ps]
-    theta_all = np.arctan2(np.abs([c for t in terms for c in t[2]]), [d for t in terms for d in t[3]])
-    # At most tan(pi / 2 - 5e-10) ~ 2e9: no overflow to guard against.
-    half_all = np.tan(np.minimum(theta_all, math.pi - 1e-9) / 2.0).tolist()
-    theta_all = theta_all.tolist()
-    out = []
+    flat = [v for vs in vecs for v in vs]
+    legs = [math.sqrt(x * x + y * y) for x, y in flat]
+    # A zero-length leg gives NaN directions, as numpy's division does.
+    u = [(x / n, y / n) if n > 0 else (math.nan, math.nan) for (x, y), n in zip(flat, legs)]
+    # The leg each corner ends (the next leg is the one it starts).
+    ins: list[int] = []
     at = 0
-    inf = math.inf
-    for (_, legs, cross, _), rad in zip(terms, radii):
-        n = len(cross)
-        theta, half_tan = theta_all[at:at + n], half_all[at:at + n]
-        at += n
-        side = [1.0 if c >= 0 else -1.0 for c in cross]
-        want = [r * h for r, h in zip(rad, half_tan)]
-        # Share each leg between the tangent lengths of the corners at its two ends: corner
-        # c ends leg c and starts leg c + 1; the first and last legs serve one corner each.
-        from_end = [inf] * n      # limit from the leg the corner ends (leg c)
-        from_start = [inf] * n    # limit from the leg the corner starts (leg c + 1)
-        from_end[0] = legs[0]
-        from_start[n - 1] = legs[n]
-        for c in range(1, n):
-            tot = want[c - 1] + want[c]
-            if tot > legs[c]:
-                from_end[c] = legs[c] * want[c] / tot
-                from_start[c - 1] = legs[c] * want[c - 1] / tot
-        d = [min(w, min(e, s)) for w, e, s in zip(want, from_end, from_start)]
-        r = [x / h if h > 0 else 0.0 for x, h in zip(d, half_tan)]
-        out.append((theta, side, d, r, legs))
-    return out
+    for vs in vecs:
+        ins.extend(range(at, at + len(vs) - 1))
+        at += len(vs)
+    cross = [u[i][0] * u[i + 1][1] - u[i][1] * u[i + 1][0] for i in ins]
+    dot = [u[i][0] * u[i + 1][0] + u[i][1] * u[i + 1][1] for i in ins]
+    # abs, min and halving are exact in Python floats: only the arctan2 and tan are numpy's.
+    theta = np.arctan2([abs(c) for c in cross], dot).tolist()
+    # At most tan(pi / 2 - 5e-10) ~ 2e9: no overflow to guard against. min keeps a NaN
+    # turn (its first argument) as np.minimum does.
+    half_tan = np.tan([min(x, math.pi - 1e-9) / 2.0 for x in theta]).tolist()
+    side = [1.0 if c >= 0 else -1.0 for c in cross]
+    want = [r * h for r, h in zip((r for rad in radii for r in rad), half_tan)]
+    # Share each leg between the tangent lengths of the corners at its two ends; the first
+    # and last legs of a polyline serve one corner each.
+    d = []
+    last = len(ins) - 1
+    for k, i in enumerate(ins):
+        w = want[k]
+        lin, lout = legs[i], legs[i + 1]
+        if k == 0 or ins[k - 1] != i - 1:
+            from_end = lin
+        else:
+            tot = want[k - 1] + w
+            from_end = lin * w / tot if tot > lin else math.inf
+        if k == last or ins[k + 1] != i + 1:
+            from_start = lout
+        else:
+            tot = w + want[k + 1]
+            from_start = lout * w / tot if tot > lout else math.inf
+        d.append(min(w, min(from_end, from_start)))
+    r = [x / h if h > 0 else 0.0 for x, h in zip(d, half_tan)]
+    return theta, side, d, r
 
 
 def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
@@ -114,24 +125,44 @@ def build_paths(points_m: list[np.ndarray], radii: list[np.ndarray]
             out[k] = (Path.polyline(pa), [], np.zeros(0))
         else:
             todo.append((k, pa.tolist(), np.asarray(rad, dtype=float).tolist()))
-    if not todo:
-        return out  # type: ignore[return-value]
-    cs = corners_many([t[1] for t in todo], [t[2] for t in todo])
+    for (k, _, _), res in zip(todo, build_lists([t[1] for t in todo], [t[2] for t in todo])):
+        out[k] = res
+    return out  # type: ignore[return-value]
+
+
+def _over_zero(x: float) -> float:
+    """``x / 0.0`` as numpy divides (Python raises instead)."""
+    return math.nan if x == 0 or x != x else math.copysign(math.inf, x)
+
+
+def build_lists(ps: list[list[list[float]]], radii: list[list[float]]
+                ) -> list[tuple[Path, list[Arc | None], np.ndarray]]:
+    """:func:`build_paths` of polylines of at least three points, given (with their radii)
+    as lists."""
+    if not ps:
+        return []
+    vecs = [_leg_vectors(p) for p in ps]
+    cs = corners_many(vecs, radii)
     # A corner's unit legs divide by np.linalg.norm of the leg vector, i.e. sqrt(v.dot(v)),
-    # which np.vecdot computes with the same dot.
-    seg = np.array([(q[0] - o[0], q[1] - o[1]) for _, p, _ in todo for o, q in zip(p, p[1:])], dtype=float)
-    unit_all = (seg / np.sqrt(np.vecdot(seg, seg))[:, None]).tolist()
+    # which np.vecdot computes with the same dot; sqrt and the division are IEEE exact in
+    # Python too.
+    flat = [v for vs in vecs for v in vs]
+    arr = np.array(flat, dtype=float)
+    norms = [math.sqrt(x) for x in np.vecdot(arr, arr).tolist()]
+    unit = [(x / n, y / n) if n else (_over_zero(x), _over_zero(y)) for (x, y), n in zip(flat, norms)]
     plans, gaps = [], []
-    at = 0
-    for (k, p, _), (theta, side, d, r, _) in zip(todo, cs):
-        unit = unit_all[at:at + len(p) - 1]
-        at += len(p) - 1
-        plans.append(_plan(p, theta, side, d, r, unit, gaps))
+    c0 = l0 = 0
+    for p in ps:
+        plans.append(_plan(p, cs, c0, unit, l0, gaps))
+        c0 += len(p) - 2
+        l0 += len(p) - 1
     # One hypot for every "is there a line before it" test of all paths.
-    g = np.array(gaps, dtype=float)
-    gap_ok = (np.hypot(g[:, 0], g[:, 1]) > 1e-12).tolist()
-    at = 0
-    for (k, p, _), (plan, arcs), (_, _, _, r, _) in zip(todo, plans, cs):
+    gap_ok = [h > 1e-12 for h in np.hypot([g[0] for g in gaps], [g[1] for g in gaps]).tolist()]
+    # The radii used, one array for all paths (each path's a slice of it).
+    used_all = np.array(cs[3], dtype=float)
+    out = []
+    at = c0 = 0
+    for p, (plan, arcs) in zip(ps, plans):
         ok = gap_ok[at:at + len(plan) + 1]
         at += len(plan) + 1
         segs: list[Segment] = []
@@ -144,21 +175,24 @@ def build_paths(points_m: list[np.ndarray], radii: list[np.ndarray]
             cur = tail
         if ok[-1] or not segs:
             segs.append(Line(cur, (p[-1][0], p[-1][1])))
-        out[k] = (Path(tuple(segs)), arcs, np.array(r, dtype=float))
-    return out  # type: ignore[return-value]
+        out.append((Path(tuple(segs)), arcs, used_all[c0:c0 + len(plan)]))
+        c0 += len(plan)
+    return out
 
 
-def _plan(p: list[list[float]], theta: list[float], side: list[float], d: list[float], r: list[float],
-          unit: list[list[float]], gaps: list[tuple[float, float]]
+def _plan(p: list[list[float]], cs: Corners, c0: int, unit: list[tuple[float, float]], l0: int,
+          gaps: list[tuple[float, float]]
           ) -> tuple[list[tuple[tuple[float, float], Arc | None, tuple[float, float]]], list[Arc | None]]:
     """Each corner's (point the line before it ends at, arc or None, point the path goes on
-    from), and the arcs; appends to ``gaps`` the vector from the previous point to each of
-    those line ends, then to the path's end."""
+    from), and the arcs, for the polyline ``p`` whose corners start at ``c0`` in ``cs`` and
+    whose unit legs at ``l0`` in ``unit``; appends to ``gaps`` the vector from the previous
+    point to each of those line ends, then to the path's end."""
+    theta, side, d, r = cs
     plan: list[tuple[tuple[float, float], Arc | None, tuple[float, float]]] = []
     arcs: list[Arc | None] = []
     cur = (p[0][0], p[0][1])
     for j in range(1, len(p) - 1):
-        c = j - 1
+        c = c0 + j - 1
         if theta[c] < STRAIGHT_RAD or r[c] < 1e-9:
             nxt = (p[j][0], p[j][1])
             gaps.append((nxt[0] - cur[0], nxt[1] - cur[1]))
@@ -166,7 +200,7 @@ def _plan(p: list[list[float]], theta: list[float], side: list[float], d: list[f
             arcs.append(None)
             cur = nxt
             continue
-        (uix, uiy), (uox, uoy) = unit[j - 1], unit[j]
+        (uix, uiy), (uox, uoy) = unit[l0 + j - 1], unit[l0 + j]
         t1 = (p[j][0] - d[c] * uix, p[j][1] - d[c] * uiy)
         t2 = (p[j][0] + d[c] * uox, p[j][1] + d[c] * uoy)
         nx, ny = side[c] * -uiy, side[c] * uix
@@ -215,25 +249,29 @@ def clean_polyline(points_m: np.ndarray) -> np.ndarray:
 
 def clean_polylines(polylines_m: list[np.ndarray]) -> list[np.ndarray]:
     """:func:`clean_polyline` of every polyline, one ``hypot`` call for all their legs."""
-    ps = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
+    return [p for p, _ in cleaned_lists(polylines_m)]
+
+
+def cleaned_lists(polylines_m: list[np.ndarray]) -> list[tuple[np.ndarray, list[list[float]]]]:
+    """:func:`clean_polylines`, each cleaned polyline with its points as a list too (for
+    :func:`build_lists`)."""
+    ps = [np.array(q, dtype=float, order="C").reshape(-1, 2) for q in polylines_m]
     lists = [q.tolist() for q in ps]
-    seg = [[(b[0] - a[0], b[1] - a[1]) for a, b in zip(q, q[1:])] for q in lists]
-    flat = np.array([v for s in seg for v in s], dtype=float).reshape(-1, 2)
-    h_all = np.hypot(flat[:, 0], flat[:, 1]).tolist()
-    out, at = [], 0
-    for p, sg in zip(ps, seg):
+    seg = [_leg_vectors(q) for q in lists]
+    h_all = np.hypot([v[0] for s in seg for v in s], [v[1] for s in seg for v in s]).tolist()
+    out = []
+    at = 0
+    for p, q, sg in zip(ps, lists, seg):
         h = h_all[at:at + len(sg)]
         at += len(sg)
-        if len(p) < 2 or not all(x > 1e-9 for x in h):
-            out.append(_clean_polyline_loop(p))
-        elif len(p) < 3:
-            out.append(p.copy())
         # Where the turn test holds the loop keeps the vertex without its dot-product test.
-        elif all(abs(u[0] * w[1] - u[1] * w[0]) > 1e-9 * hu * hw
-                 for u, w, hu, hw in zip(sg, sg[1:], h, h[1:])):
-            out.append(p.copy())
+        if (len(p) >= 2 and all(x > 1e-9 for x in h)
+                and all(abs(u[0] * w[1] - u[1] * w[0]) > 1e-9 * hu * hw
+                        for u, w, hu, hw in zip(sg, sg[1:], h, h[1:]))):
+            out.append((p, q))
         else:
-            out.append(_clean_polyline_loop(p))
+            c = _clean_polyline_loop(p)
+            out.append((c, c.tolist()))
     return out
 
 
@@ -260,11 +298,12 @@ def _clean_polyline_loop(points_m: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def short_leg_notes(p: np.ndarray, radii: np.ndarray, used: np.ndarray, radius_m: float) -> list[str]:
+def short_leg_notes(p: np.ndarray, radii: np.ndarray | list[float], used: np.ndarray,
+                    radius_m: float) -> list[str]:
     """Notes for the corners flown below their radius because their legs are too short."""
     notes: list[str] = []
-    for j, r in enumerate(used):
-        if r < radii[j] - 1e-6 and theta_ok(p, j):
+    for j, (r, want) in enumerate(zip(used.tolist(), radii)):
+        if r < want - 1e-6 and theta_ok(p, j):
             v = p[j + 1]
             notes.append(f"turn at ({v[0]:.1f}, {v[1]:.1f}) m flown at {r:.2f} m radius: the legs "
                          f"are too short for {radius_m:g} m")

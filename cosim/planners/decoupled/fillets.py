@@ -23,8 +23,9 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled import fillet_geometry
-from cosim.planners.decoupled.fillet_geometry import (arc_samples, build_path, build_paths, clean_polyline,
-                                                      clean_polylines, short_leg_notes)
+from cosim.planners.decoupled.fillet_geometry import (arc_samples, build_lists, build_path, build_paths,
+                                                      clean_polyline, cleaned_lists, short_leg_notes)
+from cosim.planners.decoupled.fillet_geometry import clean_polylines  # noqa: F401 (part of this module's API)
 from cosim.planners.decoupled.distances import points_within
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 from cosim.planners.path import Arc, Path
@@ -256,7 +257,7 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
 
 
 #: A polyline's first fillets: (index, cleaned polyline, radii, path, arcs, radii used).
-Built = tuple[int, np.ndarray, np.ndarray, Path, list[Arc | None], np.ndarray]
+Built = tuple[int, np.ndarray, list[float], Path, list[Arc | None], np.ndarray]
 
 
 def first_fillets(polylines_m: list[np.ndarray], radius_m: float
@@ -268,16 +269,16 @@ def first_fillets(polylines_m: list[np.ndarray], radius_m: float
     """
     done: list[tuple[Path, list[str], np.ndarray] | None] = [None] * len(polylines_m)
     todo = []
-    for k, p in enumerate(clean_polylines(polylines_m)):
+    for k, (p, q) in enumerate(cleaned_lists(polylines_m)):
         if len(p) < 3:
             done[k] = (Path.polyline(p), [], p)
         else:
-            todo.append((k, p, np.full(len(p) - 2, float(radius_m))))
-    first = build_paths([p for _, p, _ in todo], [radii for _, _, radii in todo])
-    return done, [(k, p, radii, path, arcs, used) for (k, p, radii), (path, arcs, used) in zip(todo, first)]
+            todo.append((k, p, q, [float(radius_m)] * (len(p) - 2)))
+    first = build_lists([t[2] for t in todo], [t[3] for t in todo])
+    return done, [(k, p, radii, path, arcs, used) for (k, p, _, radii), (path, arcs, used) in zip(todo, first)]
 
 
-def first_arcs(built: list[Built], obst: Obstacles) -> tuple[list[Arc], np.ndarray] | None:
+def first_arcs(built: list[Built], obst: Obstacles) -> tuple[list[Arc], list[int]] | None:
     """The first fillets' arcs that need the zone test, with the index (into ``built``) of
     the path each belongs to; ``None`` when the test is not batched (see
     :func:`fillet_many`)."""
@@ -286,10 +287,9 @@ def first_arcs(built: list[Built], obst: Obstacles) -> tuple[list[Arc], np.ndarr
     if (t.empty or not tested or len(t.polygons) or not len(t.radii_m)
             or len(tested) * len(t.radii_m) > DIRECT_PAIRS):
         return None
-    near = _near_zone(tested, obst)
-    owner = np.array([r for r, b in enumerate(built) for a in b[4] if a is not None])
-    sel = np.flatnonzero(near)
-    return [tested[i] for i in sel], owner[sel]
+    owner = [r for r, b in enumerate(built) for a in b[4] if a is not None]
+    sel = [i for i, ok in enumerate(_near_zone(tested, obst).tolist()) if ok]
+    return [tested[i] for i in sel], [owner[i] for i in sel]
 
 
 def _first_zones(arcs: list[Arc], gi: list[int], zi: list[int]) -> dict[Arc, int | None]:
@@ -307,7 +307,7 @@ def first_arc_steps(arcs: list[Arc]) -> list[float]:
 
 def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: list[Built],
                  polylines_m: list[np.ndarray], radius_m: float, obst: Obstacles,
-                 hit: np.ndarray | None = None, known: dict[Arc, int | None] | None = None
+                 hit: list[bool] | None = None, known: dict[Arc, int | None] | None = None
                  ) -> list[tuple[Path, list[str], np.ndarray]]:
     """The rest of :func:`fillet_many` from :func:`first_fillets`.
 
@@ -323,16 +323,17 @@ def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: l
                 out[k] = fillet(polylines_m[k], radius_m, obst)
             return out  # type: ignore[return-value]
         arcs, owner = found
-        hit = np.zeros(len(built), dtype=bool)
+        hit = [False] * len(built)
         known = {}
         if arcs:
             gi, zi = _arc_hits(arcs, obst)
-            hit[owner[gi]] = True
+            for g in gi.tolist():
+                hit[owner[g]] = True
             known = _first_zones(arcs, gi.tolist(), zi.tolist())
     for r, (k, p, radii, path, arcs, used) in enumerate(built):
         if hit[r]:
             # Resumed from the fillets already built: what fillet would do next.
-            out[k] = _resolve(p, radii, path, arcs, used, radius_m, obst, known)
+            out[k] = _resolve(p, np.array(radii), path, arcs, used, radius_m, obst, known)
         else:
             out[k] = (path, short_leg_notes(p, radii, used, radius_m), p)
     return out  # type: ignore[return-value]
