@@ -214,6 +214,33 @@ def _plan(p: list[list[float]], cs: Corners, c0: int, unit: list[tuple[float, fl
     return plan, arcs
 
 
+def _div(x: float, n: float) -> float:
+    """``x / n`` as numpy divides (``x / 0.0`` is not an error)."""
+    return x / n if n else _over_zero(x)
+
+
+def bisector_moves(p: np.ndarray, j: int, deltas_m: list[float]
+                   ) -> tuple[list[float], list[float], list[tuple[float, float]]] | None:
+    """Vertex ``j + 1``'s neighbours and the points ``deltas_m`` metres from it outward along
+    its bisector (away from the turn), or ``None`` for a straight corner.
+
+    The numpy construction (unit legs, their difference normalised, the moves) in Python
+    floats: the norms are ``np.linalg.norm``'s, i.e. the square root of the BLAS dot, which
+    ``np.vecdot`` computes the same; the rest is IEEE exact in Python too.
+    """
+    a, v, c = p[j:j + 3].tolist()
+    legs = np.array(((v[0] - a[0], v[1] - a[1]), (c[0] - v[0], c[1] - v[1])))
+    (x1, y1), (x2, y2) = legs.tolist()
+    n1, n2 = [math.sqrt(x) for x in np.vecdot(legs, legs).tolist()]
+    out = np.array((_div(x1, n1) - _div(x2, n2), _div(y1, n1) - _div(y2, n2)))
+    n = math.sqrt(float(np.vecdot(out, out)))
+    if n < 1e-12:
+        return None
+    ox, oy = out.tolist()
+    ox, oy = _div(ox, n), _div(oy, n)
+    return a, c, [(v[0] + d * ox, v[1] + d * oy) for d in deltas_m]
+
+
 def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list[int]]:
     """Every arc sampled as ``arc.sample(step)``, all in one array, to the last bit
     (:class:`.path_samples.Samples`).

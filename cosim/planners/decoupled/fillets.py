@@ -23,7 +23,7 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled import fillet_geometry
-from cosim.planners.decoupled.fillet_geometry import (arc_samples, build_lists, build_path, build_paths,
+from cosim.planners.decoupled.fillet_geometry import (arc_samples, bisector_moves, build_lists, build_path,
                                                       clean_polyline, cleaned_lists, short_leg_notes)
 from cosim.planners.decoupled.fillet_geometry import clean_polylines  # noqa: F401 (part of this module's API)
 from cosim.planners.decoupled.distances import points_within
@@ -340,19 +340,13 @@ def fillets_from(done: list[tuple[Path, list[str], np.ndarray] | None], built: l
 
 
 def _detour_steps(p: np.ndarray, radii: np.ndarray, j: int
-                  ) -> tuple[np.ndarray, np.ndarray, list[float], list[np.ndarray]] | None:
+                  ) -> tuple[list[float], list[float], list[float], list[tuple[float, float]]] | None:
     """Corner ``j``'s neighbours, and the distances and points of its outward detour steps
     (along the bisector away from the turn), or ``None`` for a straight corner."""
-    a, v, c = p[j], p[j + 1], p[j + 2]
-    u1 = (v - a) / np.linalg.norm(v - a)
-    u2 = (c - v) / np.linalg.norm(c - v)
-    out = u1 - u2
-    n = np.linalg.norm(out)
-    if n < 1e-12:
-        return None
-    out /= n
-    deltas = [k * radii[j] for k in DETOUR_STEPS]
-    return a, c, deltas, [v + delta * out for delta in deltas]
+    r = float(radii[j])
+    deltas = [k * r for k in DETOUR_STEPS]
+    found = bisector_moves(p, j, deltas)
+    return None if found is None else (found[0], found[1], deltas, found[2])
 
 
 def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
@@ -397,24 +391,21 @@ def _detour_many(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles, memo
     if 2 * len(moved) * len(infl.radii_m) > DIRECT_PAIRS:
         found = _detour(p, radii, j, obst)
         return None if found is None else (found[0], found[1], build_path(found[1], radii))
-    # Both legs of every step in one call, as in _detour.
-    starts = np.array([x for w in moved for x in (a, w)])
-    ends = np.array([x for w in moved for x in (w, c)])
-    step_blocked = infl.blocked(starts, ends).reshape(-1, 2).any(axis=1).tolist()
-    free = [s for s in range(len(moved)) if not step_blocked[s]]
+    # Both legs of every step in one call, as in _detour: step s's legs are rows 2s, 2s + 1.
+    legs = np.array([(*a, *w, *w, *c) for w in moved], dtype=float).reshape(-1, 4)
+    blocked = infl.blocked(legs[:, :2], legs[:, 2:]).tolist()
+    free = [s for s in range(len(moved)) if not (blocked[2 * s] or blocked[2 * s + 1])]
+    rows, rad = p.tolist(), radii.tolist()
     # The small moves first: most detours end there, and the larger ones are only built
     # when none of those clears.
     for steps in (free[:DETOUR_BATCH], free[DETOUR_BATCH:]):
-        qs = []
-        for s in steps:
-            q = p.copy()
-            q[j + 1] = moved[s]
-            qs.append(q)
-        built = build_paths(qs, [radii] * len(qs))
+        built = build_lists([rows[:j + 1] + [list(moved[s])] + rows[j + 2:] for s in steps], [rad] * len(steps))
         windows = [b[1][max(0, j - 1):j + 2] for b in built]
         memo.of([x for w in windows for x in w])
-        for s, q, b, w in zip(steps, qs, built, windows):
+        for s, b, w in zip(steps, built, windows):
             if all(z is None for z in memo.of(w)):
+                q = p.copy()
+                q[j + 1] = moved[s]
                 return deltas[s], q, b
     return None
 
