@@ -10,6 +10,9 @@ from scipy.sparse import csgraph, csr_matrix
 #: Added to every edge so that zero-length edges (a UAV on a vertex) stay edges in csgraph.
 _EPS = 1e-9
 
+#: Up to this many edges, :meth:`Graph.matrix` sorts them on Python lists.
+SMALL_EDGES = 256
+
 
 @dataclass(frozen=True)
 class Graph:
@@ -38,6 +41,10 @@ class Graph:
         building the transpose).
         """
         n = len(self.nodes_m)
+        if len(self.edges) <= SMALL_EDGES:
+            data, cols, indptr = _small_rows(n, self.edges.tolist(), self.cost.tolist())
+            return csr_matrix((np.array(data, dtype=float), np.array(cols, dtype=np.int32),
+                               np.array(indptr, dtype=np.int32)), shape=(n, n))
         i = np.minimum(self.edges[:, 0], self.edges[:, 1])
         j = np.maximum(self.edges[:, 0], self.edges[:, 1])
         keep = i != j
@@ -58,6 +65,37 @@ class Graph:
         # int32 indices, which csr_matrix would otherwise make by copying.
         return csr_matrix((np.concatenate([w, w])[order], cols.astype(np.int32), indptr.astype(np.int32)),
                           shape=(n, n))
+
+
+def _small_rows(n: int, edges: list[list[int]], cost: list[float]) -> tuple[list[float], list[int], list[int]]:
+    """:meth:`Graph.matrix`'s rows on Python lists, for a few edges: the same entries in
+    the same order (the same ``cost + _EPS`` floats, the cheapest of repeated edges).
+
+    Returns
+    -------
+    data, cols, indptr : list
+        The csr arrays' contents.
+    """
+    best: dict[tuple[int, int], float] = {}
+    for (a, b), c in zip(edges, cost):
+        if a != b:
+            key = (a, b) if a < b else (b, a)
+            w = c + _EPS
+            if key not in best or w < best[key]:
+                best[key] = w
+    upper: list[list[tuple[int, float]]] = [[] for _ in range(n)]
+    lower: list[list[tuple[int, float]]] = [[] for _ in range(n)]
+    # In key order, each row's upper and lower entries come in ascending columns.
+    for (i, j), w in sorted(best.items()):
+        upper[i].append((j, w))
+        lower[j].append((i, w))
+    data, cols, indptr = [], [], [0]
+    for up, low in zip(upper, lower):
+        for c, w in up + low:
+            cols.append(c)
+            data.append(w)
+        indptr.append(len(cols))
+    return data, cols, indptr
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
