@@ -59,13 +59,9 @@ def unique_rows(x: np.ndarray, return_inverse: bool = False
     if len(x) == 0:
         return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
     if len(x) <= SMALL_ROWS:
-        rows = [tuple(r) for r in x.tolist()]
-        keys = sorted(set(rows))
+        keys, inverse = _unique_tuples(x.tolist())
         u = np.array(keys, dtype=x.dtype).reshape(-1, 2)
-        if not return_inverse:
-            return u
-        index = {k: i for i, k in enumerate(keys)}
-        return u, np.array([index[r] for r in rows], dtype=np.intp)
+        return (u, np.array(inverse, dtype=np.intp)) if return_inverse else u
     order = np.lexsort((x[:, 1], x[:, 0]))
     s = x[order]
     new = np.empty(len(s), dtype=bool)
@@ -78,6 +74,16 @@ def unique_rows(x: np.ndarray, return_inverse: bool = False
     return s[new], inverse
 
 
+def _unique_tuples(rows: list[list[float]]) -> tuple[list[tuple[float, float]], list[int]]:
+    """:func:`unique_rows` of a few rows on Python tuples: the unique rows in lexicographic
+    order (equal rows, -0.0 and 0.0 included, keep their first occurrence) and the index of
+    each row among them."""
+    rows_t = [tuple(r) for r in rows]
+    keys = sorted(set(rows_t))
+    index = {k: i for i, k in enumerate(keys)}
+    return keys, [index[r] for r in rows_t]
+
+
 def zone_sites(zone: Zone) -> np.ndarray:
     """Voronoi sites of one zone: a circle's centre; a polygon's boundary points."""
     if isinstance(zone, CircleZone):
@@ -88,21 +94,55 @@ def zone_sites(zone: Zone) -> np.ndarray:
     return np.asarray(ring.coords, dtype=float)[:-1]
 
 
-def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
+def _object_rows(zones: tuple[Zone, ...], threats: tuple[Threat, ...]) -> list[list[float]]:
+    """The Voronoi sites of the zones (:func:`zone_sites`) and of the threats, as rows
+    ``[x, y]`` (metres): the floats the arrays would hold."""
+    rows = []
+    for z in zones:
+        if isinstance(z, CircleZone):
+            rows.append([float(z.center_m[0]), float(z.center_m[1])])
+        else:
+            rows.extend(zone_sites(z).tolist())
+    rows.extend([float(t.position_m[0]), float(t.position_m[1])] for t in threats)
+    return rows
+
+
+def _box(rows: list[list[float]], margin_m: float) -> tuple[list[float], list[float]]:
+    """Corners ``min - margin`` and ``max + margin`` of the rows' bounding box, metres."""
+    if margin_m == 0.0:
+        # Without a margin the sign of a zero extreme reaches the nodes, and which of -0.0
+        # and 0.0 numpy's min and max pick is numpy's own business.
+        a = np.array(rows, dtype=float)
+        return (a.min(axis=0) - margin_m).tolist(), (a.max(axis=0) + margin_m).tolist()
+    xs, ys = [r[0] for r in rows], [r[1] for r in rows]
+    return [min(xs) - margin_m, min(ys) - margin_m], [max(xs) + margin_m, max(ys) + margin_m]
+
+
+def border_nodes(points_m: list[list[float]], margin_m: float) -> list[tuple[float, float]]:
     """The 16 border nodes of ``vrn_diag_gen.m``: four on each edge of the enlarged box.
 
     As in the thesis, the nodes sit at a quarter, half, three quarters and all of each edge
     (the corner at the minimum is not used, the one at the maximum is shared).
+
+    Parameters
+    ----------
+    points_m : list of [x, y]
+        The objects and terminals the box encloses, metres.
+    margin_m : float
+        Enlargement of the box, metres.
+
+    Returns
+    -------
+    list of (x, y)
+        The distinct nodes in lexicographic order (as :func:`unique_rows`), metres.
     """
-    lo = points_m.min(axis=0) - margin_m
-    hi = points_m.max(axis=0) + margin_m
-    (x0, y0), (x1, y1) = lo.tolist(), hi.tolist()
+    (x0, y0), (x1, y1) = _box(points_m, margin_m)
     # lo + (hi - lo) * f for f = 1/4 .. 1, as numpy evaluates it.
     xs = [x0 + (x1 - x0) * f for f in (0.25, 0.5, 0.75, 1.0)]
     ys = [y0 + (y1 - y0) * f for f in (0.25, 0.5, 0.75, 1.0)]
     nodes = ([(x0, y) for y in ys] + [(x1, y) for y in ys] + [(x, y0) for x in xs]
              + [(x, y1) for x in xs])
-    return unique_rows(np.array(nodes, dtype=float))
+    return _unique_tuples(nodes)[0]
 
 
 def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
@@ -118,20 +158,19 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     margin_m : float
         Enlargement of the box around all objects for the border nodes, metres.
     """
-    parts = [zone_sites(z) for z in zones]
-    parts.append(np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2))
-    objects = np.concatenate(parts + [np.asarray(terminals_m, dtype=float).reshape(-1, 2)])
-    sites = np.concatenate(parts + [border_nodes(objects, margin_m)])
-    sites = unique_rows(np.round(sites, 9))
+    rows = _object_rows(zones, threats)
+    box = rows + np.asarray(terminals_m, dtype=float).reshape(-1, 2).tolist()
+    sites = unique_rows(np.round(np.array(rows + border_nodes(box, margin_m), dtype=float), 9))
     try:
         vor = Voronoi(sites)
     except QhullError as exc:
         raise NoPlanError(f"the Voronoi roadmap could not be built ({str(exc).splitlines()[0]})") from None
     # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
-    verts, inverse = unique_rows(np.round(vor.vertices, 6), return_inverse=True)
+    rounded = np.round(vor.vertices, 6)
     if len(vor.ridge_vertices) <= SMALL_ROWS:
-        return _small_roadmap(sites, verts, inverse.tolist(), vor.ridge_vertices)
+        return _small_roadmap(sites, *_unique_tuples(rounded.tolist()), vor.ridge_vertices)
+    verts, inverse = unique_rows(rounded, return_inverse=True)
     ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
     ridges = ridges[(ridges >= 0).all(axis=1)]
     inverse = inverse.reshape(-1)
@@ -144,10 +183,12 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     return Roadmap(sites_m=sites, vertices_m=verts[used], edges=remap[e].reshape(-1, 2))
 
 
-def _small_roadmap(sites: np.ndarray, verts: np.ndarray, inverse: list[int], ridges: list) -> Roadmap:
+def _small_roadmap(sites: np.ndarray, verts: list[tuple[float, float]], inverse: list[int],
+                   ridges: list) -> Roadmap:
     """The end of :func:`build_roadmap` on Python tuples, for a few ridges: the finite
-    ridges between distinct merged vertices, each once with its smaller end first, in
-    lexicographic order; the vertices they use, renumbered in order."""
+    ridges between distinct merged vertices (``verts``, each Voronoi vertex's index among
+    them in ``inverse``), each once with its smaller end first, in lexicographic order; the
+    vertices they use, renumbered in order."""
     pairs = set()
     for i, j in ridges:
         if i >= 0 and j >= 0:
@@ -157,7 +198,7 @@ def _small_roadmap(sites: np.ndarray, verts: np.ndarray, inverse: list[int], rid
     e = sorted(pairs)
     used = sorted({x for pair in e for x in pair})
     remap = {u: k for k, u in enumerate(used)}
-    return Roadmap(sites_m=sites, vertices_m=verts[used],
+    return Roadmap(sites_m=sites, vertices_m=np.array([verts[u] for u in used], dtype=float).reshape(-1, 2),
                    edges=np.array([(remap[a], remap[b]) for a, b in e], dtype=int).reshape(-1, 2))
 
 

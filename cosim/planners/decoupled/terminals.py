@@ -84,17 +84,16 @@ def join_terminals(vertices_m: np.ndarray, edges: np.ndarray, points_m: np.ndarr
         order = _tried(v, pts, k)
         ta, tb = pts.repeat(order.shape[1], axis=0), v[order.reshape(-1)]
         if direct_tests(len(ra), obst) and direct_tests(len(ta), obst):
-            nfz, hit = segment_tests(np.concatenate([ra, ta]), np.concatenate([rb, tb]), obst)
+            # The tests and costs are elementwise: all segments at once, then the chosen
+            # connections' entries (a connection's segment is the tried one, bit for bit).
+            a, b = np.concatenate([ra, ta]), np.concatenate([rb, tb])
+            nfz, hit = segment_tests(a, b, obst)
+            cost = costs_from_tests(_lengths(b - a), nfz, hit, obst, penalty)
             nr = len(ra)
             if roadmap_costs is None:
-                length = _lengths(rb - ra)
-                rhit = None if hit is None else hit[:nr]
-                roadmap_costs = (costs_from_tests(length, nfz[:nr], rhit, obst, penalty), nfz[:nr])
+                roadmap_costs = (cost[:nr], nfz[:nr])
             pairs, rows = _choose(order, nfz[nr:].reshape(order.shape), k)
-            a, b = pts[pairs[:, 0]], v[pairs[:, 1]]
-            thit = None if hit is None else hit[nr:][rows]
-            cost = costs_from_tests(_lengths(b - a), nfz[nr:][rows], thit, obst, penalty)
-            return pairs, cost, roadmap_costs
+            return pairs, cost[nr:][rows], roadmap_costs
     if roadmap_costs is None:
         rcost, _, rnfz = edge_costs(ra, rb, obst, penalty)
         roadmap_costs = (rcost, rnfz)
