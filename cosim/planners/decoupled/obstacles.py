@@ -228,18 +228,20 @@ def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
     return radii[c] if radii.ndim == 1 else radii[g, c]
 
 
-def _zone_set(zones: tuple[Zone, ...], margins_m: list[float]) -> ZoneSet:
-    ci, cc, cr, pi, pp = [], [], [], [], []
-    for k, (z, m) in enumerate(zip(zones, margins_m)):
-        if isinstance(z, CircleZone):
-            ci.append(k)
-            cc.append(z.center_m)
-            cr.append(z.radius_m + m)
-        else:
-            pi.append(k)
-            pp.append(zone_geometry(z, m))
-    return ZoneSet(np.array(ci, dtype=int), np.array(cc, dtype=float).reshape(-1, 2),
-                   np.array(cr, dtype=float), np.array(pi, dtype=int), np.array(pp, dtype=object))
+def _zone_sets(zones: tuple[Zone, ...], margins_m: list[float], true_margins_m: list[float]
+               ) -> tuple[ZoneSet, ZoneSet]:
+    """The zones grown by ``margins_m`` and by ``true_margins_m`` (metres, per zone); the two
+    sets share their owner and centre arrays, which only the radii and polygons tell apart."""
+    circles = [k for k, z in enumerate(zones) if isinstance(z, CircleZone)]
+    polys = [k for k, z in enumerate(zones) if not isinstance(z, CircleZone)]
+    owner, poly_owner = np.array(circles, dtype=int), np.array(polys, dtype=int)
+    centres = np.array([zones[k].center_m for k in circles], dtype=float).reshape(-1, 2)
+
+    def grown(margins: list[float]) -> ZoneSet:
+        return ZoneSet(owner, centres, np.array([zones[k].radius_m + margins[k] for k in circles], dtype=float),
+                       poly_owner, np.array([zone_geometry(zones[k], margins[k]) for k in polys], dtype=object))
+
+    return grown(margins_m), grown(true_margins_m)
 
 
 @dataclass(frozen=True)
@@ -347,14 +349,14 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
     txy = np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2)
     trange = np.array([t.range_m * inflate for t in threats], dtype=float)
     tset = ZoneSet(np.arange(len(threats)), txy, trange, np.zeros(0, dtype=int), np.array([], dtype=object))
-    inflated = _zone_set(zones, margins)
-    los = ZoneSet(np.concatenate([inflated.circle_owner, -1 - np.arange(len(threats))]),
-                  np.vstack([inflated.centres_m, txy]), np.concatenate([inflated.radii_m, trange]),
+    inflated, true = _zone_sets(zones, margins, [min(g, m) for g, m in zip(guards, margins)])
+    los = ZoneSet(np.concatenate([inflated.circle_owner, np.arange(-1, -1 - len(threats), -1)]),
+                  np.concatenate([inflated.centres_m, txy]), np.concatenate([inflated.radii_m, trange]),
                   inflated.poly_owner, inflated.polygons)
     return Obstacles(
         zone_ids=tuple(z.id for z in zones),
         inflated=inflated,
-        true=_zone_set(zones, [min(g, m) for g, m in zip(guards, margins)]),
+        true=true,
         margins_m=tuple(margins),
         threat_ids=tuple(t.id for t in threats),
         threat_xy_m=txy,
