@@ -89,7 +89,8 @@ def segment_tests(a: np.ndarray, b: np.ndarray, obst: Obstacles) -> tuple[np.nda
             nfz = h[:, :nz].any(axis=1)
         if threats_on:
             hit = h[:, nz:]
-    return nfz | inf.polygons_blocked(a, b), hit
+    # Without polygons there is nothing to add (and no arrays to make for it).
+    return (nfz | inf.polygons_blocked(a, b) if len(inf.polygons) else nfz), hit
 
 
 def costs_from_tests(length: np.ndarray, nfz: np.ndarray, threat_hit: np.ndarray | None,

@@ -140,7 +140,8 @@ class ZoneSet:
         out = np.zeros(len(a), dtype=bool)
         if len(self.radii_m) and radii.max() > 0:
             out = segments_within(a, b, self.centres_m, radii).any(axis=1)
-        return out | self.polygons_blocked(a, b)
+        # Without polygons there is nothing to add (and no arrays to make for it).
+        return (out | self.polygons_blocked(a, b)) if len(self.polygons) else out
 
     def polygons_blocked(self, a_m: np.ndarray, b_m: np.ndarray) -> np.ndarray:
         """Boolean per segment: does it intersect a polygon member (shapely)?"""
