@@ -59,9 +59,9 @@ def unique_rows(x: np.ndarray, return_inverse: bool = False
     if len(x) == 0:
         return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
     if len(x) <= SMALL_ROWS:
-        keys, inverse = _unique_tuples(x.tolist())
+        rows, keys = _unique_tuples(x.tolist())
         u = np.array(keys, dtype=x.dtype).reshape(-1, 2)
-        return (u, np.array(inverse, dtype=np.intp)) if return_inverse else u
+        return (u, np.array(_positions(rows, keys), dtype=np.intp)) if return_inverse else u
     order = np.lexsort((x[:, 1], x[:, 0]))
     s = x[order]
     new = np.empty(len(s), dtype=bool)
@@ -74,14 +74,18 @@ def unique_rows(x: np.ndarray, return_inverse: bool = False
     return s[new], inverse
 
 
-def _unique_tuples(rows: list[list[float]]) -> tuple[list[tuple[float, float]], list[int]]:
-    """:func:`unique_rows` of a few rows on Python tuples: the unique rows in lexicographic
-    order (equal rows, -0.0 and 0.0 included, keep their first occurrence) and the index of
-    each row among them."""
+def _unique_tuples(rows: list[list[float]]) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
+    """The rows as tuples, and :func:`unique_rows` of them on Python tuples: the distinct
+    rows in lexicographic order (equal rows, -0.0 and 0.0 included, keep their first
+    occurrence)."""
     rows_t = [tuple(r) for r in rows]
-    keys = sorted(set(rows_t))
+    return rows_t, sorted(set(rows_t))
+
+
+def _positions(rows: list[tuple[float, float]], keys: list[tuple[float, float]]) -> list[int]:
+    """The index of each row among ``keys`` (:func:`unique_rows`'s inverse)."""
     index = {k: i for i, k in enumerate(keys)}
-    return keys, [index[r] for r in rows_t]
+    return [index[r] for r in rows]
 
 
 def zone_sites(zone: Zone) -> np.ndarray:
@@ -134,15 +138,16 @@ def border_nodes(points_m: list[list[float]], margin_m: float) -> list[tuple[flo
     Returns
     -------
     list of (x, y)
-        The distinct nodes in lexicographic order (as :func:`unique_rows`), metres.
+        The nodes, metres, in the thesis's order, the shared corner twice (and more repeats
+        in a degenerate box): the roadmap's sites go through :func:`unique_rows`, which keeps
+        the first of equal rows.
     """
     (x0, y0), (x1, y1) = _box(points_m, margin_m)
     # lo + (hi - lo) * f for f = 1/4 .. 1, as numpy evaluates it.
     xs = [x0 + (x1 - x0) * f for f in (0.25, 0.5, 0.75, 1.0)]
     ys = [y0 + (y1 - y0) * f for f in (0.25, 0.5, 0.75, 1.0)]
-    nodes = ([(x0, y) for y in ys] + [(x1, y) for y in ys] + [(x, y0) for x in xs]
-             + [(x, y1) for x in xs])
-    return _unique_tuples(nodes)[0]
+    return ([(x0, y) for y in ys] + [(x1, y) for y in ys] + [(x, y0) for x in xs]
+            + [(x, y1) for x in xs])
 
 
 def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
@@ -169,7 +174,8 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
     rounded = np.round(vor.vertices, 6)
     if len(vor.ridge_vertices) <= SMALL_ROWS:
-        return _small_roadmap(sites, *_unique_tuples(rounded.tolist()), vor.ridge_vertices)
+        rows, verts = _unique_tuples(rounded.tolist())
+        return _small_roadmap(sites, verts, _positions(rows, verts), vor.ridge_vertices)
     verts, inverse = unique_rows(rounded, return_inverse=True)
     ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
     ridges = ridges[(ridges >= 0).all(axis=1)]
