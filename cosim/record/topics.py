@@ -76,6 +76,11 @@ STATE_DECIMALS = 4
 _STATE_ORDER = STATE_EXTRA_FIELDS + STATE_FIELDS
 _STATE_TEMPLATE = ('{"timestamp":{"sec":%d,"nsec":%d},'
                    + ",".join(f'"{name}":%s' for name in _STATE_ORDER) + "}")
+#: The same message when every value is finite, the rounding done by the format itself
+#: (``%.Nf`` rounds correctly, as ``round`` does): one formatting call instead of eleven.
+_STATE_FINITE = ('{"timestamp":{"sec":%d,"nsec":%d},'
+                 + ",".join(f'"{name}":%.{9 if name == "t_s" else STATE_DECIMALS}f' for name in _STATE_ORDER)
+                 + "}")
 
 
 def _state_value(x: float, decimals: int) -> str:
@@ -101,8 +106,11 @@ def state_json(log_time_ns: int, values: tuple[float, ...]) -> bytes:
     """
     if len(values) != len(_STATE_ORDER):
         raise ValueError(f"state_json wants {len(_STATE_ORDER)} values, got {len(values)}")
-    parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS) for v in values[1:]]
     sec, nsec = divmod(log_time_ns, 1_000_000_000)
+    # A finite sum means no value is NaN or infinite (either makes the sum so).
+    if math.isfinite(sum(values)):
+        return (_STATE_FINITE % (sec, nsec, *values)).encode("ascii")
+    parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS) for v in values[1:]]
     return (_STATE_TEMPLATE % (sec, nsec, *parts)).encode("ascii")
 
 

@@ -265,6 +265,23 @@ def test_nonfinite_values_never_reach_json(tmp_path: Path, scenario) -> None:  #
     assert states[1]["x_m"] is None and states[1]["y_m"] is not None
 
 
+def test_state_values_are_rounded_alike_with_and_without_nonfinite_ones() -> None:
+    """All-finite states take one fixed-decimals format, the others a value-by-value one:
+    the numbers read back are the same, each rounded to its decimals."""
+    import random
+    rng = random.Random(3)
+    n = len(topics.STATE_EXTRA_FIELDS + topics.STATE_FIELDS)
+    for _ in range(500):
+        values = [rng.uniform(-1e4, 1e4) * 10 ** rng.randint(-6, 0) for _ in range(n)]
+        fast = json.loads(topics.state_json(1_234_567_890, tuple(values)))
+        slow = json.loads(topics.state_json(1_234_567_890, tuple(values[:-1]) + (float("nan"),)))
+        assert fast["t_s"] == round(values[0], 9) == slow["t_s"]
+        for name, v in zip(topics.STATE_EXTRA_FIELDS[1:] + topics.STATE_FIELDS[:-1], values[1:-1]):
+            assert fast[name] == round(v, topics.STATE_DECIMALS) == slow[name], name
+        assert fast["throttle"] == round(values[-1], topics.STATE_DECIMALS) and slow["throttle"] is None
+        assert fast["timestamp"] == {"sec": 1, "nsec": 234_567_890}
+
+
 def test_existing_file_is_never_overwritten(tmp_path: Path, scenario) -> None:  # noqa: ANN001
     path = tmp_path / "old.mcap"
     path.write_bytes(b"precious")
