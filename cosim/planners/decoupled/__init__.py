@@ -5,7 +5,7 @@ Modules, one job each: :mod:`.obstacles` (zones and threats as shapely polygons)
 :mod:`.distances` (shapely zone tests of coordinate arrays, for the direct tests),
 :mod:`.roadmap` (Voronoi diagram), :mod:`.terminals` (endpoints joined to it),
 :mod:`.costs` (Eq. 1-4), :mod:`.paths` (Dijkstra), :mod:`.shorten` (line of sight),
-:mod:`.tighten`, :mod:`.tangent_step` and :mod:`.corner_step` (pulling paths taut),
+:mod:`.tighten` and :mod:`.tangent_step` (pulling paths taut),
 :mod:`.fillet_geometry` and :mod:`.fillets` (turns kept out of the zones), :mod:`.checks`
 (final check and cost), :mod:`.path_samples` (points of many paths at once),
 :mod:`.heading` (initial course),

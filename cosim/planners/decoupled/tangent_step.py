@@ -7,7 +7,7 @@ chord, the shortest is the apex of the two tangents: the ray from ``a`` that jus
 every such circle on ``v``'s side, met by the same ray from ``b``. (The set of such
 corners is the wedge behind that apex, and the length ``|ap| + |pb|`` does not decrease
 along either of its edges, so the apex is the minimum.) This finds in one construction what
-the grid search of :mod:`.corner_step` approaches by trying 42 moves.
+the grid search of :func:`.tighten.tighten_many` approaches by trying 42 moves.
 
 Geometry tests stay with shapely: which circles reach into each triangle is one vectorised
 ``shapely.dwithin`` call, and the tightened paths are checked against every circle once at
@@ -36,6 +36,35 @@ MAX_FREE = 3
 ANGLE_SLACK = 1e-9
 
 
+def near_rows(centres: list[list[float]], radii: list[list[float]], a: list, v: list, b: list
+              ) -> list[list[int]]:
+    """:func:`.tighten.near_circles` as lists: the circles that may reach into each corner's
+    triangle (the prefilter of :func:`tangent_step`, conservative).
+
+    Parameters
+    ----------
+    centres : list of [x, y]
+        Line-of-sight circle centres, metres.
+    radii : list of list of float
+        Per corner, its path's radius of every circle, metres.
+    a, v, b : list of (x, y)
+        Previous point, corner and next point of each corner.
+    """
+    out = []
+    for r, (pa, pv, pb) in enumerate(zip(a, v, b)):
+        lox, loy = min(min(pa[0], pv[0]), pb[0]), min(min(pa[1], pv[1]), pb[1])
+        hix, hiy = max(max(pa[0], pv[0]), pb[0]), max(max(pa[1], pv[1]), pb[1])
+        row = []
+        for c, (cx, cy) in enumerate(centres):
+            gx = max(max(lox - cx, cx - hix), 0.0)
+            gy = max(max(loy - cy, cy - hiy), 0.0)
+            rr = radii[r][c] * (1.0 + 1e-9) + 1e-9
+            if gx * gx + gy * gy <= rr * rr:
+                row.append(c)
+        out.append(row)
+    return out
+
+
 def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[list[float]],
                  near: list[list[int]], a: list, v: list, b: list
                  ) -> tuple[list[float], list[tuple[float, float]], list[bool]]:
@@ -51,7 +80,7 @@ def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[lis
         Per corner, its path's radius of every circle, metres.
     near : list of list of int
         Per corner, the circles that may reach into its triangle (a conservative prefilter
-        such as :func:`.corner_step.near_rows`).
+        such as :func:`near_rows`).
     a, v, b : list of (x, y)
         Previous point, corner and next point of each corner, metres.
 

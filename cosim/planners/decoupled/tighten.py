@@ -10,8 +10,7 @@ Each corner ``v`` between ``a`` and ``b`` in turn is moved, sweep after sweep:
   paths are then checked against every circle with shapely;
 - otherwise (polygons), or where that construction does not apply, to the shortest clear
   choice among points slid along its legs (``a``-``v`` or ``v``-``b``, keeping one leg on the
-  old path) and points moved towards the chord ``a``-``b`` (a grid of moves,
-  :mod:`.corner_step`).
+  old path) and points moved towards the chord ``a``-``b`` (a grid of moves, :func:`_step`).
 
 Every move shortens the path (triangle inequality) and keeps the corner in its triangle, so
 the roadmap still decides the route. All paths of a snapshot are tightened together: each
@@ -25,10 +24,9 @@ import math
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.corner_step import near_rows, small_step
 from cosim.planners.decoupled.distances import polylines_within, within
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
-from cosim.planners.decoupled.tangent_step import tangent_step
+from cosim.planners.decoupled.tangent_step import near_rows, tangent_step
 
 #: Fractions tried for each move, from the neighbour (or the chord) back to the corner.
 PULL = np.linspace(0.0, 1.0, 7)
@@ -38,7 +36,8 @@ FINE = len(PULL)
 
 #: Most (corner-circle pair x tried leg) tests done directly (one dwithin call, no tree).
 NEAR_WORK = 4 * DIRECT_PAIRS
-#: Up to this many corner-circle pairs per step, the near-circle filter runs in Python.
+#: Up to this many corner-circle pairs per step, the near-circle filter runs in Python
+#: (:func:`.tangent_step.near_rows`).
 PYTHON_NEAR = 256
 #: Steps of the fine grid, as ``np.linspace(0, FINE - 1, FINE)`` would make them.
 _FINE_STEPS = np.arange(FINE, dtype=float)
@@ -188,49 +187,6 @@ def _best(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
     return length[rows, k], k // n, k % n, cand[rows, k]
 
 
-#: Coarse fractions followed by the fine grid of every coarse interval (see :func:`_both`).
-_ALL = np.concatenate([PULL] + [fine_grid(PULL[k - 1:k], PULL[k:k + 1])[0] for k in range(1, len(PULL))])
-
-
-def _both(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
-          near: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The coarse search and its refinement of :func:`tighten_many` in one pass.
-
-    The fine grid of every coarse interval is tried along with the coarse fractions, so one
-    vectorised call replaces two (on a small snapshot the calls' overhead, not the
-    arithmetic, is what costs). Each move is computed exactly as in the two-pass search and
-    the minima are taken over the same candidates in the same order, so the result is the
-    same.
-
-    Returns
-    -------
-    length, point
-        Per corner: the new length of its two legs (``inf``: no clear move) and its point.
-    """
-    m, n = len(a), len(PULL)
-    na = len(_ALL)
-    length, cand = _moves(obst, radii, a, v, b, np.broadcast_to(_ALL, (m, na)), near)
-    length = length.reshape(m, 3, na)
-    cand = cand.reshape(m, 3, na, 2)
-    rows = np.arange(m)
-    coarse = length[:, :, :n].reshape(m, 3 * n)
-    kc = np.argmin(coarse, axis=1)
-    best = coarse[rows, kc]
-    point = cand[rows, kc // n, kc % n]
-    k = kc % n
-    fine = np.flatnonzero((k > 0) & np.isfinite(best))
-    if len(fine):
-        cols = n + (k[fine] - 1)[:, None] * FINE + np.arange(FINE)[None, :]
-        fl = length[fine[:, None, None], np.arange(3)[None, :, None], cols[:, None, :]].reshape(len(fine), 3 * FINE)
-        kf = np.argmin(fl, axis=1)
-        l2 = fl[np.arange(len(fine)), kf]
-        p2 = cand[fine, kf // FINE, cols[np.arange(len(fine)), kf % FINE]]
-        better = l2 < best[fine]
-        best[fine[better]] = l2[better]
-        point[fine[better]] = p2[better]
-    return best, point
-
-
 def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[np.ndarray],
                  sweeps: int = 3, tol_m: float = 1e-2, tangents: bool = True) -> list[np.ndarray]:
     """Tighten every polyline (each with its own line-of-sight radii, see
@@ -241,9 +197,8 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
     Where the line-of-sight set is circles only, each corner is placed at the apex of the
     tangents around the circles in its triangle (:func:`.tangent_step.tangent_step`) and the tightened paths are checked
     against every circle with shapely at the end; a path that fails that check, and any corner
-    the construction cannot place, is searched on the grid of moves instead
-    (:func:`.corner_step.small_step` when few corner-circle pairs are involved, else the
-    vectorised :func:`_step`). ``tangents=False`` uses the grid search alone.
+    the construction cannot place, is searched on the grid of moves instead (:func:`_step`).
+    ``tangents=False`` uses the grid search alone.
     """
     ps = [np.asarray(p, dtype=float).reshape(-1, 2).tolist() for p in polylines]
     radii_all = np.array(los_radii, dtype=float).reshape(len(ps), -1)
@@ -308,14 +263,12 @@ def _corner_moves(obst: Obstacles, centres: list[list[float]], radii: list[list[
                   ) -> tuple[list[float], list[tuple[float, float]]]:
     """The best move of one corner of each path (see :func:`tighten_many`): its new length
     of the two legs (``inf``: none) and its point."""
-    near_m, near, n_near = None, None, 0
+    near_m, near = None, None
     if use_near and len(a) * len(centres) <= PYTHON_NEAR:
         near = near_rows(centres, radii, a, v, b)
-        n_near = sum(len(r) for r in near)
     elif use_near:
         # Many corner-circle pairs: the vectorised filter (the same test).
         near_m = near_circles(obst, radii_m, np.array(a), np.array(v), np.array(b))
-        n_near = int(near_m.sum())
     if use_tangents:
         if near is None:
             near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
@@ -327,10 +280,6 @@ def _corner_moves(obst: Obstacles, centres: list[list[float]], radii: list[list[
             for r, q, pq in zip(rest, l2, p2):
                 length[r], point[r] = q, pq
         return length, point
-    if use_near and n_near * 4 * len(_ALL) <= NEAR_WORK:
-        if near is None:
-            near = [np.flatnonzero(r).tolist() for r in near_m]  # type: ignore[union-attr]
-        return small_step(_ALL, centres, radii, near, a, v, b)
     return _step(obst, radii_m, np.array(a), np.array(v), np.array(b), near, near_m)
 
 
@@ -357,25 +306,20 @@ def _polyline_length(p: list[list[float]]) -> float:
 def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
           near: list[list[int]] | None, near_m: np.ndarray | None = None
           ) -> tuple[list[float], list[tuple[float, float]]]:
-    """The vectorised search of one corner of every path: the coarse fractions through
-    :func:`_best`, then the fine grid of the best interval (or both at once with
-    :func:`_both` when the near circles are few). ``near_m`` may give ``near`` as the
-    boolean matrix of :func:`near_circles`."""
+    """The grid search of one corner of every path: the coarse fractions through
+    :func:`_best`, then the fine grid of the best interval. ``near_m`` may give ``near`` as
+    the boolean matrix of :func:`near_circles`."""
     if near is not None and near_m is None:
         near_m = np.zeros(radii.shape, dtype=bool)
         for r, cs in enumerate(near):
             near_m[r, cs] = True
-    if near_m is not None and int(near_m.sum()) * 4 * len(_ALL) <= NEAR_WORK:
-        length, point = _both(obst, radii, a, v, b, near_m)
-    else:
-        length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(a), len(PULL))),
-                                       near_m)
-        fine = np.flatnonzero((k > 0) & np.isfinite(length))
-        if len(fine):
-            grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
-            l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
-                                 None if near_m is None else near_m[fine])
-            better = l2 < length[fine]
-            length[fine[better]] = l2[better]
-            point[fine[better]] = p2[better]
+    length, kind, k, point = _best(obst, radii, a, v, b, np.broadcast_to(PULL, (len(a), len(PULL))), near_m)
+    fine = np.flatnonzero((k > 0) & np.isfinite(length))
+    if len(fine):
+        grid = fine_grid(PULL[k[fine] - 1], PULL[k[fine]])
+        l2, _, _, p2 = _best(obst, radii[fine], a[fine], v[fine], b[fine], grid,
+                             None if near_m is None else near_m[fine])
+        better = l2 < length[fine]
+        length[fine[better]] = l2[better]
+        point[fine[better]] = p2[better]
     return length.tolist(), [tuple(q) for q in point.tolist()]

@@ -68,14 +68,14 @@ def test_near_circles_keeps_every_blocking_circle():
     assert not near.all()
 
 
-def test_one_pass_tightening_step_is_the_two_pass_one():
+def test_filtered_grid_step_is_the_unfiltered_two_pass_search():
     rng = np.random.default_rng(5)
     obst = _obstacles(False)
     m = 60
     a, v, b = (rng.uniform(5, 45, (m, 2)) for _ in range(3))
     radii = np.broadcast_to(obst.los.radii_m, (m, len(obst.los.radii_m))).copy()
     near = tighten.near_circles(obst, radii, a, v, b)
-    length, point = tighten._both(obst, radii, a, v, b, near)
+    length, point = tighten._step(obst, radii, a, v, b, None, near)
     # The two-pass search through shapely (no circle filter).
     l1, _, k, p1 = tighten._best(obst, radii, a, v, b, np.broadcast_to(tighten.PULL, (m, tighten.FINE)))
     fine = np.flatnonzero((k > 0) & np.isfinite(l1))
@@ -84,8 +84,8 @@ def test_one_pass_tightening_step_is_the_two_pass_one():
     better = l2 < l1[fine]
     l1[fine[better]] = l2[better]
     p1[fine[better]] = p2[better]
-    assert np.array_equal(length, l1)
-    assert np.array_equal(point, p1)
+    assert length == l1.tolist()
+    assert [list(q) for q in point] == p1.tolist()
     assert np.isinf(l1).any() and np.isfinite(l1).any() and len(fine) > 0
 
 

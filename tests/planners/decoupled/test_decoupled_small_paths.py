@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-from cosim.planners.decoupled import (context, corner_step, costs, fillet_geometry, fillets, obstacles,
-                                       path_samples, paths, roadmap, shorten, terminals, tighten)
+from cosim.planners.decoupled import (context, costs, fillet_geometry, fillets, obstacles,
+                                       path_samples, paths, roadmap, shorten, tangent_step, terminals, tighten)
 from cosim.planners.decoupled.fillet_geometry import STRAIGHT_RAD
 from cosim.planners.decoupled.obstacles import build_obstacles
 from cosim.planners.path import Arc, Line, Path, Segment
@@ -22,7 +22,7 @@ def _obstacles():
     return build_obstacles(zones, threats, 1.15, np.array([[0.0, 0.0], [50.0, 50.0]]), ["u", "t"])
 
 
-def test_small_step_is_the_one_pass_step():
+def test_near_rows_are_the_near_circle_filter():
     rng = np.random.default_rng(21)
     obst = _obstacles()
     centres = obst.los.centres_m.tolist()
@@ -31,18 +31,13 @@ def test_small_step_is_the_one_pass_step():
         a[0] = b[0] if m > 1 else a[0]  # a zero-length chord
         radii = rng.uniform(0.6, 1.2, (m, len(centres))) * obst.los.radii_m
         near = tighten.near_circles(obst, radii, a, v, b)
-        rows = corner_step.near_rows(centres, radii.tolist(), a.tolist(), v.tolist(), b.tolist())
+        rows = tangent_step.near_rows(centres, radii.tolist(), a.tolist(), v.tolist(), b.tolist())
         assert rows == [list(np.flatnonzero(r)) for r in near]
-        ref_l, ref_p = tighten._both(obst, radii, a, v, b, near)
-        got_l, got_p = corner_step.small_step(tighten._ALL, centres, radii.tolist(), rows,
-                                              a.tolist(), v.tolist(), b.tolist())
-        assert got_l == ref_l.tolist()
-        assert [list(p) for p in got_p] == ref_p.tolist()
 
 
 def test_tightening_is_the_vectorised_one(monkeypatch):
-    """The grid search of tighten_many: its per-corner Python steps against the vectorised
-    search only."""
+    """The grid search of tighten_many: the Python near-circle filter against the numpy one,
+    and the legs tested circle by circle against all at once."""
     rng = np.random.default_rng(8)
     obst = _obstacles()
     polys = [np.vstack([[2.0, 2.0], rng.uniform(5, 45, (int(k), 2)), [48.0, 48.0]])
@@ -52,7 +47,6 @@ def test_tightening_is_the_vectorised_one(monkeypatch):
     with monkeypatch.context() as m:
         m.setattr(tighten, "PYTHON_NEAR", 0)     # the numpy near-circle filter
         assert all(np.array_equal(g, r) for g, r in zip(got, tighten.tighten_many(polys, obst, radii, tangents=False)))
-    monkeypatch.setattr(tighten, "small_step", lambda *a: (_ for _ in ()).throw(AssertionError))
     monkeypatch.setattr(tighten, "NEAR_WORK", -1)
     ref = tighten.tighten_many(polys, obst, radii, tangents=False)
     assert all(np.array_equal(g, r) for g, r in zip(got, ref))
