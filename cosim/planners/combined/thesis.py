@@ -38,7 +38,7 @@ import numpy as np
 
 from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end, piece_groups
-from cosim.planners.combined.rowlib import box_min, dynamics, polygon_limit
+from cosim.planners.combined.rowlib import dynamics, polygon_limit
 
 #: Appendix D's relaxation constant R.
 THESIS_R = 1e5

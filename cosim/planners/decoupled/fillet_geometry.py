@@ -15,7 +15,6 @@ import math
 
 import numpy as np
 
-from cosim.planners.decoupled.path_samples import Samples
 from cosim.planners.path import Arc, Line, Path, Segment
 
 #: Turns below this angle (radians) are treated as straight.
@@ -239,28 +238,6 @@ def bisector_moves(p: np.ndarray, j: int, deltas_m: list[float]
     ox, oy = out.tolist()
     ox, oy = _div(ox, n), _div(oy, n)
     return a, c, [(v[0] + d * ox, v[1] + d * oy) for d in deltas_m]
-
-
-def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list[int]]:
-    """Every arc sampled as ``arc.sample(step)``, all in one array, to the last bit
-    (:class:`.path_samples.Samples`).
-
-    Parameters
-    ----------
-    arcs : list of Arc
-    steps_m : list of float
-        Largest step along each arc, metres.
-
-    Returns
-    -------
-    points : ndarray, shape (N, 2)
-        The arcs' points one after the other.
-    counts : list of int
-        Points per arc (``n + 1`` for ``n`` chords).
-    """
-    s = Samples()
-    s.add_arcs(arcs, steps_m)
-    return s.points(), s.counts
 
 
 def clean_polyline(points_m: np.ndarray) -> np.ndarray:

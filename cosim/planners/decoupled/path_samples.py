@@ -111,6 +111,28 @@ class Samples:
         return circles[:, 1:] + circles[:, :1] * trig
 
 
+def arc_samples(arcs: list[Arc], steps_m: list[float]) -> tuple[np.ndarray, list[int]]:
+    """Every arc sampled as ``arc.sample(step)``, all in one array, to the last bit
+    (:class:`Samples`).
+
+    Parameters
+    ----------
+    arcs : list of Arc
+    steps_m : list of float
+        Largest step along each arc, metres.
+
+    Returns
+    -------
+    points : ndarray, shape (N, 2)
+        The arcs' points one after the other.
+    counts : list of int
+        Points per arc (``n + 1`` for ``n`` chords).
+    """
+    s = Samples()
+    s.add_arcs(arcs, steps_m)
+    return s.points(), s.counts
+
+
 def sample_paths(paths: list[Path], arc_step_m: float) -> tuple[np.ndarray, list[int]]:
     """Every path's ``sample(line_step_m=None, arc_step_m=arc_step_m)``, one after the other.
 

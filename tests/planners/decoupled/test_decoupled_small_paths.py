@@ -189,7 +189,7 @@ def test_arc_samples_are_each_arcs_sample():
                                      rng.uniform(-3, 3, 60), rng.uniform(-3, 3, 60))]
     arcs += [Arc((1.0, 2.0), 3.0, 0.5, 1e-320), Arc((1.0, 2.0), 3.0, 0.5, 0.0)]  # tiny and zero steps
     steps = [min(0.25, max(a.length_m / 4, 1e-3)) for a in arcs]
-    pts, counts = fillet_geometry.arc_samples(arcs, steps)
+    pts, counts = path_samples.arc_samples(arcs, steps)
     ref = [a.sample(s) for a, s in zip(arcs, steps)]
     assert counts == [len(q) for q in ref]
     assert pts.tobytes() == np.vstack(ref).tobytes()
