@@ -113,11 +113,6 @@ def _object_rows(zones: tuple[Zone, ...], threats: tuple[Threat, ...]) -> list[l
 
 def _box(rows: list[list[float]], margin_m: float) -> tuple[list[float], list[float]]:
     """Corners ``min - margin`` and ``max + margin`` of the rows' bounding box, metres."""
-    if margin_m == 0.0:
-        # Without a margin the sign of a zero extreme reaches the nodes, and which of -0.0
-        # and 0.0 numpy's min and max pick is numpy's own business.
-        a = np.array(rows, dtype=float)
-        return (a.min(axis=0) - margin_m).tolist(), (a.max(axis=0) + margin_m).tolist()
     xs, ys = [r[0] for r in rows], [r[1] for r in rows]
     return [min(xs) - margin_m, min(ys) - margin_m], [max(xs) + margin_m, max(ys) + margin_m]
 
