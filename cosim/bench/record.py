@@ -116,10 +116,10 @@ def _pose_frames(sc: Scenario) -> list[tuple[int, list[tuple]]]:
 
 
 def _write_sdk(path: Path, frames: list[tuple[int, list[tuple]]]) -> None:
-    import foxglove
     from foxglove.channels import FrameTransformsChannel, LocationFixChannel
     from foxglove.messages import FrameTransform, FrameTransforms, LocationFix, Quaternion, Vector3
 
+    import foxglove
     from cosim.record import topics
     from cosim.record.scene import timestamp
 

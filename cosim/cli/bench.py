@@ -17,7 +17,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cosim.bench import run_benchmarks, format_results
+    from cosim.bench import format_results, run_benchmarks
     from cosim.cli._common import print_json
 
     results = run_benchmarks(quick=args.quick, only=args.only)

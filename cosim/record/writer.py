@@ -18,7 +18,6 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Mapping
 
-import foxglove
 from foxglove.channels import (
     FrameTransformsChannel,
     LocationFixChannel,
@@ -36,6 +35,7 @@ from foxglove.messages import (
     Vector3,
 )
 
+import foxglove
 from cosim import __version__
 from cosim.errors import RecordError
 from cosim.geo import LocalFrame

@@ -29,13 +29,13 @@ from cosim.scenario.model import (
     DecoupledOptions,
     MissionOptions,
     Origin,
-    WindSpec,
     PlannerOptions,
     PolygonZone,
     Scenario,
     Target,
     Threat,
     Uav,
+    WindSpec,
     Zone,
 )
 

@@ -11,7 +11,6 @@ from cosim.planners.path import Path
 from cosim.sim.release import Escape
 from cosim.sim.track import TrackRecorder
 
-
 #: Loiter circles are a little wider than the tightest turn, so wind and roll-in have margin.
 LOITER_RADIUS_FACTOR = 1.2
 

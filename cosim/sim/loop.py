@@ -22,11 +22,11 @@ import time
 from dataclasses import replace
 from typing import Protocol
 
+from cosim.errors import NoPlanError
 from cosim.flight.envelope import load_envelope
-from cosim.flight.wind import Gust, Wind, wind_from_spec
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import FlightDiverged, Vehicle
-from cosim.errors import NoPlanError
+from cosim.flight.wind import Gust, Wind, wind_from_spec
 from cosim.planners import make_plan
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan

@@ -85,7 +85,8 @@ def _local(specs: list[RunSpec], workers: int) -> Iterator[dict[str, Any]]:
 
 def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
     try:
-        from distributed import Client, as_completed as dask_completed
+        from distributed import Client
+        from distributed import as_completed as dask_completed
     except ImportError:
         raise InputError("--scheduler", "", "needs dask.distributed: pip install 'cosim[cluster]'") from None
     try:

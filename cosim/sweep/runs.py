@@ -16,6 +16,7 @@ import numpy as np
 from cosim.errors import CosimError, NoPlanError
 from cosim.flight.wind import Wind
 from cosim.scenario import Scenario, Uav, load_scenario
+
 # Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners
 # already loaded instead of each importing them again.
 from cosim.sim.options import FlyOptions

@@ -37,8 +37,16 @@ from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
 from cosim.sim.result import FlightResult
 from cosim.testing.checks import PlanIssue, check_key, check_plan_envelope, format_issues, issue_counts
-from cosim.testing.golden import (REGENERATE, Moved, compare, format_table, golden_values, merge_for_update,
-                                  read_golden, write_golden)
+from cosim.testing.golden import (
+    REGENERATE,
+    Moved,
+    compare,
+    format_table,
+    golden_values,
+    merge_for_update,
+    read_golden,
+    write_golden,
+)
 
 #: The planners every scenario is flown with.
 PLANNERS = ("decoupled", "combined")

@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
 from flight_helpers import AIRCRAFT, AIRCRAFT_DIR  # the test folder is on sys.path
 
 

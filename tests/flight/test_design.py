@@ -18,7 +18,6 @@ from cosim.flight.linearise import linearise
 from cosim.flight.trim import Evaluator, trim
 
 
-
 @pytest.fixture(scope="module")
 def designs():
     return {name: design(AIRCRAFT_DIR / name) for name in AIRCRAFT}

@@ -15,14 +15,21 @@ import math
 import time
 
 import pytest
+from kinematic import GAINS, KinematicUav, fly, xtrack_after_capture  # this folder is on sys.path (no __init__.py)
 from shapely.geometry import LineString, Point
 
-from cosim.flight.guidance import (GuidanceCommand, Orbit, OrbitFollower, PathFollower,
-                                   _lead_rad, _orbit_correction, _rollout_course_rad, wrap_pi)
+from cosim.flight.guidance import (
+    GuidanceCommand,
+    Orbit,
+    OrbitFollower,
+    PathFollower,
+    _lead_rad,
+    _orbit_correction,
+    _rollout_course_rad,
+    wrap_pi,
+)
 from cosim.flight.path_manager import GuidanceIssue, manage
 from cosim.planners.path import Arc, Line, Path
-from kinematic import (GAINS, KinematicUav, fly,  # this folder is on sys.path (no __init__.py)
-                       xtrack_after_capture)
 
 V_MPS = 13.41
 R_M = 6.5

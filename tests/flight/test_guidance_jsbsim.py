@@ -14,12 +14,19 @@ import math
 
 import numpy as np
 import pytest
+from kinematic import xtrack_after_capture  # this folder is on sys.path (no __init__.py)
 from shapely.geometry import LineString, Point
 
 from cosim.flight.autopilot import load_gains
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import (BANK_LIMIT_RAD, BANK_RATE_RPS, COURSE_KI_RATIO_PER_S,
-                                   LEAD_S, PathFollower, autopilot_gains)
+from cosim.flight.guidance import (
+    BANK_LIMIT_RAD,
+    BANK_RATE_RPS,
+    COURSE_KI_RATIO_PER_S,
+    LEAD_S,
+    PathFollower,
+    autopilot_gains,
+)
 from cosim.flight.path_manager import manage, managed_path
 from cosim.flight.vehicle import Vehicle
 from cosim.flight.wind import Wind
@@ -28,7 +35,6 @@ from cosim.planners.path import Path
 from cosim.scenario.aircraft_path import REPO_ROOT
 from cosim.scenario.load import load_scenario
 from cosim.scenario.model import Origin
-from kinematic import xtrack_after_capture  # this folder is on sys.path (no __init__.py)
 
 pytestmark = pytest.mark.slow
 

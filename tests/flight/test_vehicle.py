@@ -44,9 +44,9 @@ def test_level_flight_holds_altitude_60_s(aircraft_dir):
 
 @pytest.mark.slow
 def test_mav85_turn_at_bank_limit_is_within_6p5_m(mav85_dir):
-    from cosim.flight.envelope import fit_circle
-
     import numpy as np
+
+    from cosim.flight.envelope import fit_circle
 
     env = load_envelope(mav85_dir)
     assert env.cruise_mps == pytest.approx(13.41)

@@ -5,8 +5,15 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cosim.testing.golden import (compare, format_table, golden_values, merge_for_update, read_golden,
-                                  tolerance_for, write_golden)
+from cosim.testing.golden import (
+    compare,
+    format_table,
+    golden_values,
+    merge_for_update,
+    read_golden,
+    tolerance_for,
+    write_golden,
+)
 
 
 def _fly_json(xtrack_max_m: float = 2.0, mission: dict | None = None) -> dict:

@@ -15,9 +15,8 @@ from mcap.stream_reader import StreamReader
 
 from cosim.errors import RecordError
 from cosim.geo import local_to_geodetic
-from cosim.record import NullRecorder, Recorder, iter_messages, read_log
+from cosim.record import NullRecorder, Recorder, iter_messages, read_log, topics
 from cosim.record import scene as scn
-from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion, rotate
 from cosim.record.topics import EPOCH_NS
 

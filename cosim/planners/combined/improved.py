@@ -40,8 +40,7 @@ import numpy as np
 from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
 from cosim.planners.combined.problem import Problem, earliest_mission_end
 from cosim.planners.combined.reach import LP_REACH_MIN_STEPS, earliest_steps
-from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_coefficients, \
-    polygon_limit
+from cosim.planners.combined.rowlib import at_point, dynamics, outside_face, polygon_coefficients, polygon_limit
 
 
 def symmetric_groups(pb: Problem) -> list[list[int]]:

@@ -27,7 +27,6 @@ from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Arc, Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
-
 #: The final check under the name it had here.
 _check_and_cost = check_and_cost
 

@@ -23,10 +23,16 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled import fillet_geometry
-from cosim.planners.decoupled.fillet_geometry import (bisector_moves, build_lists, build_path, clean_polyline,
-                                                      cleaned_lists, short_leg_notes)
-from cosim.planners.decoupled.fillet_geometry import clean_polylines  # noqa: F401 (part of this module's API)
 from cosim.planners.decoupled.distances import points_within
+from cosim.planners.decoupled.fillet_geometry import (
+    bisector_moves,
+    build_lists,
+    build_path,
+    clean_polyline,
+    clean_polylines,  # noqa: F401 (part of this module's API)
+    cleaned_lists,
+    short_leg_notes,
+)
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 from cosim.planners.decoupled.path_samples import arc_samples
 from cosim.planners.path import Arc, Path

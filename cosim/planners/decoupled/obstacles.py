@@ -17,8 +17,13 @@ import shapely
 from shapely import STRtree
 from shapely.geometry import Point
 
-from cosim.planners.decoupled.distances import (point_segment_distance, points_within, polylines_within,
-                                                segments_within, within)
+from cosim.planners.decoupled.distances import (
+    point_segment_distance,
+    points_within,
+    polylines_within,
+    segments_within,
+    within,
+)
 from cosim.scenario.model import CIRCLE_QUAD_SEGS, CircleZone, Scenario, Threat, Zone
 
 __all__ = ["DIRECT_PAIRS", "Obstacles", "ZoneSet", "build_obstacles", "known_objects", "point_segment_distance",

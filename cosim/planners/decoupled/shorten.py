@@ -15,7 +15,6 @@ import shapely
 from cosim.planners.decoupled.distances import point_segment_distance
 from cosim.planners.decoupled.obstacles import DIRECT_PAIRS, Obstacles
 
-
 #: Nodes tested per round when looking for the farthest visible one.
 LOS_CHUNK = 12
 

@@ -15,13 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import scipy.sparse as sp
+from combined_cases import random_scenario
 
 from cosim.planners.combined import thesis
 from cosim.planners.combined.model import Columns, Milp, Rows
 from cosim.planners.combined.problem import piece_groups, prepare
 from cosim.scenario.load import load_scenario
-
-from combined_cases import random_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[3] / "scenarios"
 

@@ -7,13 +7,13 @@ import math
 
 import numpy as np
 import pytest
+from combined_cases import L_ZONE, random_scenario, segment_incursion_m
 from shapely.geometry import Point, Polygon
 
-from combined_cases import L_ZONE, random_scenario, segment_incursion_m
 from cosim.planners.combined import build, plan_combined, prepare
 from cosim.planners.combined.zones import circumscribed, convex_decomposition
-from cosim.planners.plan import Plan, UavPlan
 from cosim.planners.path import Path
+from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.load import load_scenario
 from cosim.scenario.model import CircleZone, Threat
 

@@ -8,8 +8,12 @@ import pytest
 import shapely
 
 from cosim.planners.decoupled import fillets, roadmap, tighten
-from cosim.planners.decoupled.obstacles import (build_obstacles, point_segment_distance, polylines_within,
-                                                  segments_within)
+from cosim.planners.decoupled.obstacles import (
+    build_obstacles,
+    point_segment_distance,
+    polylines_within,
+    segments_within,
+)
 from cosim.planners.path import Arc
 from cosim.scenario.model import CircleZone, PolygonZone, Threat
 

@@ -11,8 +11,15 @@ from hypothesis import strategies as st
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled import plan_decoupled
 from cosim.scenario.model import (
-    Battlefield, CircleZone, DecoupledOptions, PlannerOptions, PolygonZone, Scenario, Target,
-    Threat, Uav,
+    Battlefield,
+    CircleZone,
+    DecoupledOptions,
+    PlannerOptions,
+    PolygonZone,
+    Scenario,
+    Target,
+    Threat,
+    Uav,
 )
 
 coord = st.floats(0.0, 60.0, allow_nan=False)

@@ -8,8 +8,20 @@ import math
 import numpy as np
 import pytest
 
-from cosim.planners.decoupled import (context, costs, fillet_geometry, fillets, obstacles,
-                                       path_samples, paths, roadmap, shorten, tangent_step, terminals, tighten)
+from cosim.planners.decoupled import (
+    context,
+    costs,
+    fillet_geometry,
+    fillets,
+    obstacles,
+    path_samples,
+    paths,
+    roadmap,
+    shorten,
+    tangent_step,
+    terminals,
+    tighten,
+)
 from cosim.planners.decoupled.fillet_geometry import STRAIGHT_RAD
 from cosim.planners.decoupled.obstacles import build_obstacles
 from cosim.planners.path import Arc, Line, Path, Segment
