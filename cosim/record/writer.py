@@ -13,7 +13,6 @@ on a topic (a :class:`RecordError` says so), so every topic of a log is in time 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Mapping
@@ -44,6 +43,7 @@ from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
+from cosim.sim.sample import UavSample
 
 #: Event levels accepted by :meth:`Recorder.event`.
 LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLevel.Warning,
@@ -59,45 +59,6 @@ _EMPTY: Mapping[str, str] = {}
 #: The state channel's schema as the SDK wants it (its name is the JSON schema's title).
 _STATE_SCHEMA = foxglove.Schema(name=topics.STATE_SCHEMA_NAME, encoding="jsonschema",
                                 data=topics.dumps(topics.STATE_SCHEMA).encode("utf-8"))
-
-
-@dataclass(frozen=True, slots=True)
-class UavSample:
-    """One recorded step of one UAV (local frame: x east, y north; angles in radians).
-
-    Attributes
-    ----------
-    x_m, y_m : float
-        Position, metres.
-    altitude_m : float
-        Height above the origin's ground, metres.
-    roll_rad, pitch_rad : float
-        Attitude: roll positive right wing down, pitch positive nose up.
-    heading_rad : float
-        Heading, clockwise from north.
-    airspeed_mps : float
-    course_deg, course_cmd_deg : float
-        Course over ground and its command, degrees clockwise from north.
-    xtrack_m : float
-        Cross-track distance to the planned path, metres.
-    throttle : float
-        Throttle command, 0..1.
-    bank_deg : float
-        Bank angle, degrees.
-    """
-
-    x_m: float
-    y_m: float
-    altitude_m: float
-    roll_rad: float
-    pitch_rad: float
-    heading_rad: float
-    airspeed_mps: float
-    course_deg: float
-    course_cmd_deg: float
-    xtrack_m: float
-    throttle: float
-    bank_deg: float
 
 
 def _check_rate(pose_rate_hz: float) -> float:

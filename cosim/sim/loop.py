@@ -3,16 +3,20 @@
 One process, one JSBSim ``FGFDMExec`` per aircraft, all advanced together. Each guidance
 tick reads like the block diagram::
 
+    t = the tick's time (every flying UAV's state read)  # JSBSim, SI units
     for every flying UAV:
-        state   = aircraft.state()                       # JSBSim, SI units
         command = guidance.update(state)                 # path following -> course, speed
         track.append(state, command)                     # for the metrics
         recorder.uav(state, command)                     # MCAP, at the pose rate
         checks: no-fly zone, end of path, time limit     # status changes
         aircraft.step(command, n)                        # autopilot + flight model
-    mission.tick(...)                                    # events -> replans
+    events = mission.observe(snapshot at t)              # cosim.sim.mission: records out
+    apply the events; replan once if any asked for it    # from the same snapshot
 
-Everything measured is computed from the tracks after the run (:mod:`cosim.sim.metrics`).
+The mission never calls back into the loop (:mod:`cosim.sim.world` holds the records
+between them), and every event of a tick is stamped with the tick's time, so the event log
+never goes back in time. Everything measured is computed from the tracks after the run
+(:mod:`cosim.sim.metrics`).
 """
 
 from __future__ import annotations
@@ -25,12 +29,12 @@ from typing import Protocol
 from cosim.errors import NoPlanError
 from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance import PathFollower, autopilot_gains
-from cosim.flight.vehicle import FlightDiverged, Vehicle
+from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.flight.wind import Gust, Wind, wind_from_spec
 from cosim.planners import make_plan
+from cosim.planners.decoupled import plan_home
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan
-from cosim.record.writer import UavSample
 from cosim.scenario.model import Scenario
 from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.metrics import compute_metrics
@@ -38,6 +42,8 @@ from cosim.sim.mission import make_mission
 from cosim.sim.options import FlyOptions
 from cosim.sim.release import best_escape
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
+from cosim.sim.sample import UavSample
+from cosim.sim.world import MissionEnd, MissionEvent, PopUp, Shot, UavView, WorldSnapshot
 
 
 class RecorderLike(Protocol):
@@ -71,8 +77,10 @@ class CoSimulation:
         self.recorder = recorder
         self.plan: Plan | None = plan
         self.mission = make_mission(scenario, self.options.seed)
-        #: What a UAV does after its last target: the options', else the scenario's.
-        self._after = self.options.after or scenario.mission.after
+        #: What a UAV does after its last target: the options', else the scenario's, as the
+        #: mission has it (the dynamic mission's UAVs stand by at home).
+        self._after = self.mission.after(self.options.after or scenario.mission.after)
+        self._ended = False
         #: Every plan flown, with the time it was made (the first at t = 0, then the replans).
         self.plans: list[tuple[float, Plan]] = []
         self.agents: dict[str, UavAgent] = {}
@@ -113,7 +121,7 @@ class CoSimulation:
                                         bank_rate_rps=g.bank_rate_rps)
             if agent.release.unavoidable:
                 self.event(0.0, "release", u.id, agent.release.describe(), level="warning")
-            if self._after == "loiter" and not self.mission.dynamic:
+            if self._after == "loiter":
                 agent.start_loiter()
             agent.paths.append((0.0, path))
             agent.targets = up.targets if up is not None else ()
@@ -123,8 +131,8 @@ class CoSimulation:
         self._steps_per_tick = max(1, round(self._rate_hz / opt.guidance_hz))
         if opt.time_limit_s is not None:
             self._time_limit_s = opt.time_limit_s
-        elif self.mission.dynamic:
-            self._time_limit_s = sc.mission.time_limit_s
+        elif self.mission.time_limit_s is not None:
+            self._time_limit_s = self.mission.time_limit_s
         else:
             longest = max((a.paths[0][1].length_m for a in self.agents.values()), default=0.0)
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
@@ -151,24 +159,42 @@ class CoSimulation:
         self.event(0.0, "plan", plan.planner, _plan_outcome(plan))
         self._launch(plan)
         pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
-        n = self._steps_per_tick
         wind = self._wind(0)
         gusts = list(wind.gusts) if wind is not None else []
-        while not self.mission.finished(self):
-            for agent in self.agents.values():
-                if agent.flying:
-                    self._tick(agent, n, pose_dt)
-            self.t_s = max((a.last_state.t_s for a in self.agents.values() if a.last_state), default=0.0)
-            while gusts and gusts[0].start_s <= self.t_s:
-                g = gusts.pop(0)
-                self.event(g.start_s, "gust", "wind", _gust_text(g))
-            self.mission.tick(self, self.t_s)
-            if self.mission.dynamic:
-                self._record_ended()  # a UAV shot down by the mission ends in the log too
+        while not self._ended and any(a.flying for a in self.agents.values()):
+            self._tick(pose_dt, gusts)
         return self.result()
 
-    def _tick(self, a: UavAgent, n: int, pose_dt: float) -> None:
-        st = a.vehicle.state()
+    def _tick(self, pose_dt: float, gusts: list[Gust]) -> None:
+        """One guidance tick: every flying UAV commanded and stepped from its state at the
+        tick's time, then the mission's events, then at most one replan."""
+        flying = [a for a in self.agents.values() if a.flying]
+        states = [a.vehicle.state() for a in flying]
+        # Every event of this tick is stamped with its time (or earlier gusts' start, logged
+        # first), so the event log never goes back in time, even when a replan is cut short.
+        self.t_s = max(st.t_s for st in states)
+        while gusts and gusts[0].start_s <= self.t_s:
+            g = gusts.pop(0)
+            self.event(g.start_s, "gust", "wind", _gust_text(g))
+        finished: set[str] = set()
+        for a, st in zip(flying, states, strict=True):
+            self._fly(a, st, pose_dt, finished)
+        events = self.mission.observe(self._snapshot(finished))
+        triggers = [e.trigger for e in events if e.trigger]
+        end: MissionEnd | None = None
+        for e in events:
+            if isinstance(e, MissionEnd):
+                end = e  # after the replan, as the replan may still send UAVs home
+            else:
+                self._apply(e)
+        if triggers and any(a.flying for a in self.agents.values()):
+            self.replan(self.t_s, "; ".join(triggers))
+        if end is not None:
+            self._apply(end)
+        self._record_ended()  # a UAV shot down or ended by the mission ends in the log too
+
+    def _fly(self, a: UavAgent, st: AircraftState, pose_dt: float, finished: set[str]) -> None:
+        """Guidance, checks and one step of one UAV from its state ``st`` at the tick's time."""
         t = st.t_s
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
@@ -177,17 +203,39 @@ class CoSimulation:
         if recorded:
             a.next_pose_s = t + pose_dt
             self._record_pose(a)
-        self._check(a, t, cmd.done)
+        self._check(a, t, cmd.done, finished)
         if not a.flying:
             if not recorded:
                 self._record_pose(a)  # the log ends where the flight ended
             return
         try:
-            a.vehicle.step(cmd.course_cmd_rad, a.airspeed_cmd_mps, a.altitude_cmd_m, n=n)
+            a.vehicle.step(cmd.course_cmd_rad, a.airspeed_cmd_mps, a.altitude_cmd_m, n=self._steps_per_tick)
         except FlightDiverged as exc:
             a.end("diverged", str(exc), t)
             self.event(t, "diverged", a.uav_id, str(exc), level="error")
-            self.mission.on_lost(self, a.uav_id, t)
+
+    def _snapshot(self, finished: frozenset[str] | set[str] = frozenset()) -> WorldSnapshot:
+        """Every UAV at the tick's time (the state it was commanded from), with its status now."""
+        views = []
+        for a in self.agents.values():
+            st = a.last_state
+            if st is not None:
+                views.append(UavView(a.uav_id, a.status, a.phase, st.x_m, st.y_m, st.vx_mps, st.vy_mps,
+                                     st.course_rad, finished_path=a.uav_id in finished))
+        return WorldSnapshot(self.t_s, tuple(views))
+
+    def _apply(self, e: MissionEvent) -> None:
+        """Log one mission event and apply it to the UAVs."""
+        if isinstance(e, Shot) and e.hit:
+            self.agents[e.uav_id].end("lost", e.reason, e.t_s)
+        elif isinstance(e, MissionEnd):
+            for uid in e.done:
+                self.agents[uid].end("done", "", e.t_s)
+            self._ended = True
+        if e.kind:
+            self.event(e.t_s, e.kind, e.subject, e.outcome, level=e.level)
+        if isinstance(e, PopUp) and e.what == "zone":
+            self._check_escapes(e.t_s, e.object_id)
 
     def _record_ended(self) -> None:
         for a in self.agents.values():
@@ -203,11 +251,14 @@ class CoSimulation:
             course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
             xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad)))
 
-    def _check(self, a: UavAgent, t: float, done: bool) -> None:
-        """Status changes of one UAV at one tick: zones, end of path, time limit."""
+    def _check(self, a: UavAgent, t: float, done: bool, finished: set[str]) -> None:
+        """Status changes of one UAV at one tick: zones, end of path, time limit; the UAVs
+        that passed the end of their mission path are added to ``finished``."""
         if self._check_zones(a, t):
             return
         if done:
+            if a.phase == "mission":
+                finished.add(a.uav_id)
             self._path_done(a, t)
             if not a.flying:
                 return
@@ -223,7 +274,6 @@ class CoSimulation:
                 if self.options.nfz_policy == "crash":
                     a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
                     self.event(t, "crash", a.uav_id, a.reason, level="warning")
-                    self.mission.on_lost(self, a.uav_id, t)
                     return True
                 if z.id not in a.inside_zones:
                     a.inside_zones.add(z.id)
@@ -233,28 +283,23 @@ class CoSimulation:
         return False
 
     def _path_done(self, a: UavAgent, t: float) -> None:
-        opt = self.options
+        """The UAV passed the end of its path: what comes next follows ``after``."""
         if a.phase == "mission":
-            self.event(t, "path-complete", a.uav_id, f"passed the end of its path ({', '.join(a.targets) or 'no target'})")
+            done = ", ".join(a.targets) or "no target"
+            self.event(t, "path-complete", a.uav_id, f"passed the end of its path ({done})")
             if a.mission_done_s is None:
                 a.mission_done_s = t
-            if self.mission.dynamic:
-                # Passing a target is not finishing it (three visits): fly home unless the
-                # replan finds this UAV something to do.
-                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
-                if self.mission.has_work():
-                    self.replan(t, f"{a.uav_id} finished its path")
-            elif self._after == "stop":
+            if self._after == "stop":
                 a.end("done", "", t)
             elif self._after == "loiter":
                 # The follower already carries on round the loiter circle (set at launch).
                 a.phase = "loiter"
-                a.loiter_until_s = t + opt.loiter_s
+                a.loiter_until_s = t + self.options.loiter_s
             else:
                 a.follow(t, self._home_path(a), (), phase="home", loiter=True)
         elif a.phase == "home":
             self.event(t, "home", a.uav_id, "returned to base")
-            if self.mission.dynamic:
+            if self._after == "standby":
                 a.phase = "home-loiter"  # orbiting the base until re-tasked or the mission ends
             else:
                 a.end("done", "", t)
@@ -262,15 +307,13 @@ class CoSimulation:
             a.end("done", "", t)
 
     def _home_path(self, a: UavAgent) -> Path:
-        from cosim.planners.decoupled import plan_home
-
         st = a.last_state
         return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad)
 
     # -- replanning ------------------------------------------------------------------------
     def replan(self, t: float, trigger: str) -> None:
-        """Plan again from every flying UAV's current state, with the world known now."""
-        snapshot = self.mission.snapshot(self)
+        """Plan again from every flying UAV's state at the tick's time, with the world known now."""
+        snapshot = self.mission.planning_world(self._snapshot())
         if not snapshot.uavs:
             return
         planner = self.scenario.mission.replan_planner or self.planner
@@ -312,7 +355,7 @@ class CoSimulation:
         self.events.append(Event(t, kind, subject, outcome))
         self.recorder.event(t, f"{kind} {subject}: {outcome}", level=level, kind=kind, subject=subject)
 
-    def check_escapes(self, t: float, zone_id: str) -> None:
+    def _check_escapes(self, t: float, zone_id: str) -> None:
         """Warn (``/events``, kind ``escape``) of every flying UAV that no turn can keep out of
         a zone that has just appeared (:mod:`cosim.sim.release`, from its bank and course now)."""
         zone = next(z for z in self.scenario.nfz if z.id == zone_id)

@@ -150,7 +150,7 @@ def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[f
 
     xt = np.full(len(t), np.nan)
     starts = [p[0] for p in paths] + [math.inf]
-    for (t0, path), t1 in zip(paths, starts[1:]):
+    for (t0, path), t1 in zip(paths, starts[1:], strict=True):
         sel = (t >= t0) & (t < t1)
         if following_until_s is not None:
             sel &= t <= following_until_s

@@ -1,0 +1,45 @@
+"""The record of one UAV step that the loop produces and the recorder writes (``/uav/<id>/state``,
+``/uav/<id>/fix``, ``/tf``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class UavSample:
+    """One recorded step of one UAV (local frame: x east, y north; angles in radians).
+
+    Attributes
+    ----------
+    x_m, y_m : float
+        Position, metres.
+    altitude_m : float
+        Height above the origin's ground, metres.
+    roll_rad, pitch_rad : float
+        Attitude: roll positive right wing down, pitch positive nose up.
+    heading_rad : float
+        Heading, clockwise from north.
+    airspeed_mps : float
+    course_deg, course_cmd_deg : float
+        Course over ground and its command, degrees clockwise from north.
+    xtrack_m : float
+        Cross-track distance to the planned path, metres.
+    throttle : float
+        Throttle command, 0..1.
+    bank_deg : float
+        Bank angle, degrees.
+    """
+
+    x_m: float
+    y_m: float
+    altitude_m: float
+    roll_rad: float
+    pitch_rad: float
+    heading_rad: float
+    airspeed_mps: float
+    course_deg: float
+    course_cmd_deg: float
+    xtrack_m: float
+    throttle: float
+    bank_deg: float
