@@ -1,4 +1,4 @@
-generated_by: python -m cosim.flight.design mav85
+generated_by: cosim design mav85
 note: generated from the model; do not edit by hand
 gains:
   roll_kp: 3.332890003

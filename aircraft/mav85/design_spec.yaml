@@ -1,4 +1,4 @@
-# Design choices for the mav85 autopilot (inputs of python -m cosim.flight.design mav85).
+# Design choices for the mav85 autopilot (inputs of cosim design mav85).
 # These are engineering choices, not measurements; the margins they give are printed by the
 # design command and recorded in autopilot.yaml.
 rate_hz: 120            # >= 120 Hz: at 60 Hz turn radii of an 85 g aircraft were 6-15 % off

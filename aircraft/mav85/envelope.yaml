@@ -1,4 +1,4 @@
-generated_by: python -m cosim.flight.envelope mav85
+generated_by: cosim envelope mav85
 note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 13.41
 min_speed_mps: 6.91

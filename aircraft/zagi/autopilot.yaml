@@ -1,4 +1,4 @@
-generated_by: python -m cosim.flight.design zagi
+generated_by: cosim design zagi
 note: generated from the model; do not edit by hand
 gains:
   roll_kp: 2.686175258

@@ -1,4 +1,4 @@
-# Design choices for the zagi autopilot (inputs of python -m cosim.flight.design zagi).
+# Design choices for the zagi autopilot (inputs of cosim design zagi).
 # Engineering choices, not measurements; the margins they give are printed by the design
 # command and recorded in autopilot.yaml.
 rate_hz: 100            # a 1.5 kg wing's fastest mode (roll, about 8 rad/s open loop) is far

@@ -1,4 +1,4 @@
-generated_by: python -m cosim.flight.envelope zagi
+generated_by: cosim envelope zagi
 note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 18.0
 min_speed_mps: 12.5

@@ -47,13 +47,3 @@ def nonneg_float(text: str) -> float:
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
     return v
 
-
-def run_aircraft_tool(aircraft: str, main) -> int:  # noqa: ANN001 - a module's main(argv)
-    """Resolve an aircraft argument (name or folder) and run a flight tool's ``main`` on it."""
-    from cosim.errors import InputError
-    from cosim.scenario.aircraft_path import resolve_aircraft
-
-    folder = resolve_aircraft(aircraft)
-    if folder is None:
-        raise InputError(aircraft, "aircraft", f"no aircraft folder '{aircraft}' under aircraft/")
-    return main([str(folder)])

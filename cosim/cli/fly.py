@@ -8,10 +8,10 @@ from typing import TYPE_CHECKING
 
 from cosim.cli._common import PLANNER_CHOICES, print_json, progress
 from cosim.errors import InputError
+from cosim.scenario.wind import TURBULENCE_LEVELS
 
 if TYPE_CHECKING:
-    from cosim.flight.wind import Wind
-    from cosim.scenario.model import WindSpec
+    from cosim.scenario.wind import Wind
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -25,7 +25,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP log")
     p.add_argument("--wind", metavar="E,N", help="steady wind, m/s east and north (e.g. 2,-1)")
-    p.add_argument("--turbulence", choices=("light", "moderate", "severe"), help="add turbulence")
+    p.add_argument("--turbulence", choices=TURBULENCE_LEVELS, help="add turbulence")
     p.add_argument("--gust", action="append", metavar="T,E,N[,RISE,HOLD,FALL]",
                    help="a 1-cos gust starting at T s, of E,N m/s east and north (rise, hold and "
                         "fall 1 s unless given); repeatable, one after another")
@@ -40,16 +40,16 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     return p
 
 
-def _wind(args: argparse.Namespace, spec: WindSpec | None) -> Wind | None:
+def _wind(args: argparse.Namespace, spec: Wind | None) -> Wind | None:
     """The run's wind: each of --wind, --turbulence and --gust replaces its part of the
     scenario's; ``None`` when none is given (the scenario's wind as it is)."""
     from dataclasses import replace
 
-    from cosim.flight.wind import Gust, Wind, wind_from_spec
+    from cosim.scenario.wind import Gust, Wind
 
     if args.wind is None and args.turbulence is None and not args.gust:
         return None
-    wind = wind_from_spec(spec) if spec is not None else Wind()
+    wind = spec if spec is not None else Wind()
     if args.wind is not None:
         try:
             east, north = (float(v) for v in args.wind.split(","))
@@ -66,7 +66,8 @@ def _wind(args: argparse.Namespace, spec: WindSpec | None) -> Wind | None:
                 if len(v) not in (3, 6):
                     raise ValueError(f"expected 3 or 6 numbers, got {len(v)}")
                 t, e, n = v[:3]
-                shape = dict(zip(("rise_s", "hold_s", "fall_s"), v[3:]))
+                # Three numbers give no shape (the defaults), six give all of it.
+                shape = dict(zip(("rise_s", "hold_s", "fall_s"), v[3:], strict=False))
                 gusts.append(Gust(start_s=t, east_mps=e, north_mps=n, **shape))
             except ValueError as exc:
                 raise InputError("--gust", "", f"must be T,E,N or T,E,N,RISE,HOLD,FALL (s, m/s), "

@@ -116,7 +116,7 @@ def load_gains(aircraft_dir: Path) -> Gains:
     """
     path = Path(aircraft_dir) / GAINS_FILE
     if not path.is_file():
-        raise FlightError(f"{path}: missing; run python -m cosim.flight.design "
+        raise FlightError(f"{path}: missing; run cosim design "
                           f"{Path(aircraft_dir).name}")
     doc = yaml.safe_load(path.read_text())
     gains = doc.get("gains") if isinstance(doc, dict) else None
@@ -129,7 +129,7 @@ def load_gains(aircraft_dir: Path) -> Gains:
 def dump_gains(aircraft_dir: Path, gains: Gains, report: dict) -> Path:
     """Write ``autopilot.yaml``: the gains plus the design report (margins, bandwidths)."""
     path = Path(aircraft_dir) / GAINS_FILE
-    doc = {"generated_by": f"python -m cosim.flight.design {Path(aircraft_dir).name}",
+    doc = {"generated_by": f"cosim design {Path(aircraft_dir).name}",
            "note": "generated from the model; do not edit by hand",
            # 10 significant digits: regenerating gives the same file despite round-off.
            "gains": {k: float(f"{v:.10g}") for k, v in dataclasses.asdict(gains).items()},

@@ -1,6 +1,6 @@
 """Autopilot design by successive loop closure, from the aircraft model itself.
 
-``python -m cosim.flight.design <aircraft>`` trims the JSBSim model at cruise
+``cosim design <aircraft>`` (:mod:`cosim.cli.design`) trims the JSBSim model at cruise
 (:mod:`cosim.flight.trim`), linearises it by finite differences (:mod:`cosim.flight.
 linearise`), designs every loop with python-control (Beard & McLain ch. 6: roll, course,
 sideslip, pitch, altitude, airspeed), checks each loop's gain and phase margins on the
@@ -25,7 +25,7 @@ import numpy as np
 import yaml
 
 from cosim.errors import FlightError
-from cosim.flight.autopilot import Gains, dump_gains, write_system
+from cosim.flight.autopilot import Gains, write_system
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.trim import Evaluator, TrimPoint, trim
@@ -438,27 +438,3 @@ def _turn_feedforward(turns: list[TrimPoint], tp: TrimPoint) -> tuple[float, flo
     dt_ = np.array([t.throttle - tp.throttle for t in turns])
     dth = np.array([t.theta_rad - tp.theta_rad for t in turns])
     return float(x @ de / (x @ x)), float(x @ dt_ / (x @ x)), float(x @ dth / (x @ x))
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command line: regenerate ``autopilot.yaml`` and print each loop's margins."""
-    from cosim.scenario.aircraft_path import aircraft_from_argv
-
-    folder = aircraft_from_argv("python -m cosim.flight.design", __doc__, argv)
-    d = design(folder)
-    path = dump_gains(folder, d.gains, d.report())
-    print(f"{folder.name}: trim at {d.trim.airspeed_mps:.2f} m/s: alpha "
-          f"{math.degrees(d.trim.alpha_rad):.2f} deg, elevator "
-          f"{math.degrees(d.trim.elevator_rad):.2f} deg, throttle {d.trim.throttle:.3f}")
-    print(f"{'loop':10s} {'GM dB':>8s} {'PM deg':>8s} {'wc rad/s':>9s} {'BW rad/s':>9s} "
-          f"{'rise s':>7s} {'over %':>7s}")
-    for r in d.loops.values():
-        print(f"{r.name:10s} {r.gm_db:8.1f} {r.pm_deg:8.1f} {r.wc_rps:9.2f} "
-              f"{r.bandwidth_rps:9.2f} {r.rise_s:7.3f} {r.overshoot_pct:7.1f} "
-              f"{'stable' if r.stable else 'UNSTABLE'}")
-    print(f"bank limit {math.degrees(d.gains.bank_limit_rad):.1f} deg; wrote {path}")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -18,7 +18,7 @@ from cosim.flight.autopilot import Gains, load_gains
 from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.trim import SETTLE_STEPS
-from cosim.flight.wind import Wind
+from cosim.scenario.wind import Wind
 from cosim.geo import LocalFrame
 from cosim.scenario.model import Origin
 

@@ -15,12 +15,12 @@ from cosim.scenario.model import (
     Target,
     Threat,
     Uav,
-    WindSpec,
     Zone,
 )
+from cosim.scenario.wind import Gust, Wind
 
 __all__ = [
     "THREAT_TYPES", "ThreatType", "load_scenario", "parse_scenario", "Battlefield", "CircleZone",
     "CombinedOptions", "DecoupledOptions", "MissionOptions", "Origin", "PlannerOptions", "PolygonZone", "Scenario",
-    "Target", "Threat", "Uav", "WindSpec", "Zone",
+    "Target", "Threat", "Uav", "Gust", "Wind", "Zone",
 ]

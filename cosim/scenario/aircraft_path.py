@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from cosim.errors import InputError
+
 #: The repository root of this checkout (holds ``aircraft/``, ``scenarios/``).
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
@@ -45,14 +47,15 @@ def resolve_aircraft(arg: str) -> Path | None:
     return find_aircraft(arg)
 
 
-def aircraft_from_argv(prog: str, description: str | None, argv: list[str] | None) -> Path:
-    """The aircraft folder named on a tool's command line (``python -m cosim.flight.design``...)."""
-    import argparse
+def aircraft_folder(arg: str) -> Path:
+    """The aircraft folder a command line names (see :func:`resolve_aircraft`).
 
-    ap = argparse.ArgumentParser(prog=prog, description=description)
-    ap.add_argument("aircraft", help="aircraft name (folder under aircraft/) or a folder path")
-    args = ap.parse_args(argv)
-    folder = resolve_aircraft(args.aircraft)
+    Raises
+    ------
+    InputError
+        If no such aircraft folder exists.
+    """
+    folder = resolve_aircraft(arg)
     if folder is None:
-        raise SystemExit(f"error: no aircraft {args.aircraft!r}")
+        raise InputError(arg, "aircraft", f"no aircraft folder '{arg}' under aircraft/")
     return folder

@@ -19,7 +19,6 @@ from shapely.geometry import Polygon
 from shapely.validation import explain_validity
 
 from cosim.errors import ScenarioError
-from cosim.flight.wind import Gust
 from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.catalogue import THREAT_TYPES
 from cosim.scenario.model import (
@@ -35,9 +34,9 @@ from cosim.scenario.model import (
     Target,
     Threat,
     Uav,
-    WindSpec,
     Zone,
 )
+from cosim.scenario.wind import TURBULENCE_LEVELS, Gust, Wind, gust_overlap_text, overlapping_gust
 
 _TOP_KEYS = {
     "name", "description", "battlefield", "origin", "altitude_m", "aircraft", "uavs",
@@ -56,8 +55,6 @@ _CHOICES = {
     "state": ("unclassified", "classified"),
 }
 _PROBABILITIES = ("p_misidentify", "p_survive_attack")
-#: MIL-F-8785C intensities the flight model knows (cosim.flight.wind).
-TURBULENCE_LEVELS = ("light", "moderate", "severe")
 
 
 class _Checker:
@@ -354,18 +351,13 @@ def _gusts(c: _Checker, v: Any) -> tuple[Gust, ...]:
                      rise_s=c.number(d.get("rise_s", 1.0), f"{f}.rise_s", positive=True),
                      hold_s=c.number(d.get("hold_s", 1.0), f"{f}.hold_s", nonneg=True),
                      fall_s=c.number(d.get("fall_s", 1.0), f"{f}.fall_s", positive=True))
-        if gusts:
-            prev = gusts[-1]
-            end = prev.end_s
-            if g.start_s < end:
-                # JSBSim flies one cosine gust at a time: a second would restart the first.
-                c.fail(f"{f}.start_s", f"starts at {_fmt(g.start_s)} s, before gust {i - 1} ends at "
-                                       f"{_fmt(end)} s (gusts come one after another)")
         gusts.append(g)
+        if overlapping_gust(gusts) == i:
+            c.fail(f"{f}.start_s", gust_overlap_text(gusts, i))
     return tuple(gusts)
 
 
-def _wind(c: _Checker, d: Any) -> WindSpec:
+def _wind(c: _Checker, d: Any) -> Wind:
     c.keys(d, "wind", {"east_mps", "north_mps", "down_mps", "turbulence", "gusts"})
     turbulence = None
     if d.get("turbulence") is not None:
@@ -373,7 +365,7 @@ def _wind(c: _Checker, d: Any) -> WindSpec:
         if turbulence not in TURBULENCE_LEVELS:
             c.fail("wind.turbulence", f"must be one of {', '.join(TURBULENCE_LEVELS)}, got '{turbulence}'")
     speeds = {k: c.number(d.get(k, 0.0), f"wind.{k}", lo=-60.0, hi=60.0) for k in ("east_mps", "north_mps", "down_mps")}
-    return WindSpec(**speeds, turbulence=turbulence, gusts=_gusts(c, d.get("gusts")))
+    return Wind(**speeds, turbulence=turbulence, gusts=_gusts(c, d.get("gusts")))
 
 
 def _planner(c: _Checker, d: Any) -> PlannerOptions:

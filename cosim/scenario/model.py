@@ -18,7 +18,7 @@ import shapely
 from shapely.geometry import Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from cosim.flight.wind import Gust
+from cosim.scenario.wind import Wind
 
 Vec2 = tuple[float, float]
 
@@ -294,19 +294,6 @@ class CombinedOptions:
 
 
 @dataclass(frozen=True)
-class WindSpec:
-    """Wind of a scenario: the air's velocity over the ground (the direction it blows to), m/s,
-    MIL-F-8785C turbulence (``"light"``, ``"moderate"``, ``"severe"`` or ``None``) and
-    discrete "1 - cos" gusts (:class:`cosim.flight.wind.Gust`), one after another."""
-
-    east_mps: float = 0.0
-    north_mps: float = 0.0
-    down_mps: float = 0.0
-    turbulence: str | None = None
-    gusts: tuple[Gust, ...] = ()
-
-
-@dataclass(frozen=True)
 class MissionOptions:
     """The dynamic mission of the thesis (Chapter 2.2), flown by ``cosim fly``.
 
@@ -376,7 +363,7 @@ class Scenario:
     origin: Origin = field(default_factory=Origin)
     planner: PlannerOptions = field(default_factory=PlannerOptions)
     mission: MissionOptions = field(default_factory=MissionOptions)
-    wind: WindSpec | None = None
+    wind: Wind | None = None
     base_m: Vec2 | None = None
     source: Path | None = field(default=None, compare=False)
     #: Absolute path of the aircraft folder (``aircraft/<name>``), resolved at load time.

@@ -30,12 +30,12 @@ from cosim.errors import NoPlanError
 from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
-from cosim.flight.wind import Gust, Wind, wind_from_spec
 from cosim.planners import make_plan
 from cosim.planners.decoupled import plan_home
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan
 from cosim.scenario.model import Scenario
+from cosim.scenario.wind import Gust, Wind
 from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.metrics import compute_metrics
 from cosim.sim.mission import make_mission
@@ -141,10 +141,7 @@ class CoSimulation:
     def _wind(self, index: int) -> Wind | None:
         """The run's wind (``--wind`` over the scenario's), with its own turbulence seed per
         aircraft so that they do not fly through the same gusts."""
-        wind = self.options.wind
-        spec = self.scenario.wind
-        if wind is None and spec is not None:
-            wind = wind_from_spec(spec)
+        wind = self.options.wind if self.options.wind is not None else self.scenario.wind
         if wind is not None and wind.turbulence_w20_mps > 0 and wind.seed is None:
             wind = replace(wind, seed=self.options.seed * 1009 + index + 1)
         return wind

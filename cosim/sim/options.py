@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from cosim.flight.autopilot import Gains
-from cosim.flight.wind import Wind
+from cosim.scenario.wind import Wind
 
 NFZ_POLICIES = ("crash", "fly-through")
 AFTER_CHOICES = ("stop", "loiter", "return")

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from cosim.errors import CosimError, NoPlanError
-from cosim.flight.wind import Wind
+from cosim.scenario.wind import Wind
 from cosim.scenario import Scenario, Uav, load_scenario
 
 # Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners

@@ -156,10 +156,9 @@ def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
     part; --turbulence only the turbulence."""
     from cosim.cli.fly import _wind
     from cosim.cli.main import build_parser
-    from cosim.flight.wind import Gust
-    from cosim.scenario.model import WindSpec
+    from cosim.scenario.wind import Gust, Wind
 
-    spec = WindSpec(east_mps=2.0, north_mps=-1.0, turbulence="light", gusts=(Gust(5.0, east_mps=1.0),))
+    spec = Wind(east_mps=2.0, north_mps=-1.0, turbulence="light", gusts=(Gust(5.0, east_mps=1.0),))
     parse = lambda *a: build_parser().parse_args(["fly", "x.yaml", "--planner", "decoupled", *a])  # noqa: E731
     assert _wind(parse(), spec) is None   # the scenario's wind, as it is
     w = _wind(parse("--gust", "1,0,3", "--gust", "0,3,0,0.5,0,0.5"), spec)

@@ -9,7 +9,7 @@ import pytest
 
 from cosim.errors import FlightError
 from cosim.flight.jsbsim_adapter import M_PER_FT, JSBSimAdapter
-from cosim.flight.wind import Wind
+from cosim.scenario.wind import Wind
 
 
 def _loaded(aircraft_dir: Path) -> JSBSimAdapter:

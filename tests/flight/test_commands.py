@@ -2,13 +2,20 @@
 
 from __future__ import annotations
 
+import argparse
 import shutil
 
 import pytest
 import yaml
 
-from cosim.flight import design as design_cmd
-from cosim.flight import envelope as envelope_cmd
+from cosim.cli import design as design_cmd
+from cosim.cli import envelope as envelope_cmd
+from cosim.errors import InputError
+from cosim.flight.envelope import load_envelope
+
+
+def run(cmd, aircraft):
+    return cmd.run(argparse.Namespace(aircraft=str(aircraft)))
 
 
 @pytest.fixture
@@ -21,7 +28,7 @@ def mav85_copy(tmp_path, mav85_dir):
 def test_design_command_prints_margins_and_rewrites_the_same_gains(mav85_copy, mav85_dir,
                                                                     capsys):
     (mav85_copy / "autopilot.yaml").unlink()
-    assert design_cmd.main([str(mav85_copy)]) == 0
+    assert run(design_cmd, mav85_copy) == 0
     out = capsys.readouterr().out
     for loop in ("roll", "yaw damper", "sideslip", "course", "pitch", "altitude", "airspeed"):
         assert loop in out
@@ -36,10 +43,10 @@ def test_design_command_prints_margins_and_rewrites_the_same_gains(mav85_copy, m
 @pytest.mark.slow
 def test_envelope_command_rewrites_the_same_envelope(mav85_copy, mav85_dir, capsys):
     (mav85_copy / "envelope.yaml").unlink()
-    assert envelope_cmd.main([str(mav85_copy)]) == 0
+    assert run(envelope_cmd, mav85_copy) == 0
     assert "bank limit" in capsys.readouterr().out
-    fresh = envelope_cmd.load_envelope(mav85_copy)
-    committed = envelope_cmd.load_envelope(mav85_dir)
+    fresh = load_envelope(mav85_copy)
+    committed = load_envelope(mav85_dir)
     assert fresh.bank_limit_rad == committed.bank_limit_rad
     assert fresh.min_speed_mps == committed.min_speed_mps
     assert fresh.turn_table.keys() == committed.turn_table.keys()
@@ -49,5 +56,5 @@ def test_envelope_command_rewrites_the_same_envelope(mav85_copy, mav85_dir, caps
 
 
 def test_design_command_rejects_an_unknown_aircraft():
-    with pytest.raises(SystemExit):
-        design_cmd.main(["no-such-aircraft"])
+    with pytest.raises(InputError, match="no-such-aircraft: aircraft: no aircraft folder"):
+        run(design_cmd, "no-such-aircraft")

@@ -10,7 +10,8 @@ import yaml
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import load_gains
-from cosim.flight.envelope import Envelope, fit_circle, fly_turn, load_envelope
+from cosim.flight.envelope import Envelope, load_envelope
+from cosim.flight.measure import fit_circle, fly_turn
 
 
 def test_load_every_envelope(aircraft_dir):
@@ -46,7 +47,7 @@ def test_zagi_envelope_is_the_kilometre_class(zagi_dir):
 
 def test_envelope_yaml_is_generated(aircraft_dir):
     doc = yaml.safe_load((aircraft_dir / "envelope.yaml").read_text())
-    assert doc["generated_by"] == f"python -m cosim.flight.envelope {aircraft_dir.name}"
+    assert doc["generated_by"] == f"cosim envelope {aircraft_dir.name}"
     assert all("held" in row for row in doc["turn_table"])
 
 

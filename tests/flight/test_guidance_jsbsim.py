@@ -29,12 +29,12 @@ from cosim.flight.guidance import (
 )
 from cosim.flight.path_manager import manage, managed_path
 from cosim.flight.vehicle import Vehicle
-from cosim.flight.wind import Wind
 from cosim.planners import make_plan
 from cosim.planners.path import Path
 from cosim.scenario.aircraft_path import REPO_ROOT
 from cosim.scenario.load import load_scenario
 from cosim.scenario.model import Origin
+from cosim.scenario.wind import Wind
 
 pytestmark = pytest.mark.slow
 

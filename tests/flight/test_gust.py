@@ -9,7 +9,7 @@ import math
 import pytest
 from flight_helpers import ALT_M, vehicle
 
-from cosim.flight.wind import Gust, Wind
+from cosim.scenario.wind import Gust, Wind
 
 
 def test_the_gust_profile_is_one_minus_cosine():

@@ -12,8 +12,8 @@ from cosim.errors import FlightError
 from cosim.flight.autopilot import load_gains
 from cosim.flight.envelope import load_envelope
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
-from cosim.flight.wind import Wind
 from cosim.geo import geodetic_to_local
+from cosim.scenario.wind import Wind
 
 #: Heading-step requirement per aircraft: (time to stay within 5 deg, s). mav85: 2 s (the
 #: brief). zagi: its fastest 90 deg turn at its 50 deg bank limit takes 2.4 s of turning
@@ -46,7 +46,7 @@ def test_level_flight_holds_altitude_60_s(aircraft_dir):
 def test_mav85_turn_at_bank_limit_is_within_6p5_m(mav85_dir):
     import numpy as np
 
-    from cosim.flight.envelope import fit_circle
+    from cosim.flight.measure import fit_circle
 
     env = load_envelope(mav85_dir)
     assert env.cruise_mps == pytest.approx(13.41)

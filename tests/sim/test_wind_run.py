@@ -6,9 +6,9 @@ from dataclasses import replace
 
 import pytest
 
-from cosim.flight.wind import Wind
 from cosim.record.writer import NullRecorder
-from cosim.scenario import WindSpec, load_scenario
+from cosim.scenario import load_scenario
+from cosim.scenario.wind import Wind
 from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
 
@@ -27,7 +27,7 @@ def s4(request):
 
 def test_scenario_wind_changes_the_flight_and_options_override_it(s4):
     calm = flight(s4)
-    windy_sc = replace(s4, wind=WindSpec(east_mps=0.0, north_mps=-3.0))
+    windy_sc = replace(s4, wind=Wind(east_mps=0.0, north_mps=-3.0))
     windy = flight(windy_sc)
     assert windy.uavs["uav1"].track.data.shape != calm.uavs["uav1"].track.data.shape or \
         (windy.uavs["uav1"].track.data != calm.uavs["uav1"].track.data).any()
@@ -38,7 +38,7 @@ def test_scenario_wind_changes_the_flight_and_options_override_it(s4):
 
 
 def test_turbulence_is_reproducible_by_seed(s4):
-    sc = replace(s4, wind=WindSpec(turbulence="light"))
+    sc = replace(s4, wind=Wind(turbulence="light"))
     a, b, c = flight(sc, seed=1), flight(sc, seed=1), flight(sc, seed=2)
     assert (a.uavs["uav1"].track.data == b.uavs["uav1"].track.data).all()
     assert (a.uavs["uav1"].track.data.shape != c.uavs["uav1"].track.data.shape
@@ -49,7 +49,7 @@ def test_turbulence_is_reproducible_by_seed(s4):
 
 
 def test_each_aircraft_gets_its_own_gusts(s4):
-    sim = CoSimulation(replace(s4, wind=WindSpec(turbulence="moderate")), "decoupled",
+    sim = CoSimulation(replace(s4, wind=Wind(turbulence="moderate")), "decoupled",
                        options=FlyOptions(seed=5), recorder=NullRecorder())
     seeds = {sim._wind(i).seed for i in range(3)}
     assert len(seeds) == 3 and None not in seeds

@@ -1,17 +1,22 @@
-"""Wind for the flight model: a steady vector, discrete gusts and Dryden turbulence."""
+"""The wind of a scenario or a run: a steady vector, discrete gusts and Dryden turbulence.
+
+One record for the scenario's ``wind:`` section, the ``cosim fly --wind/--turbulence/--gust``
+options and the flight model: :class:`cosim.flight.vehicle.Vehicle` builds JSBSim's wind,
+turbulence and cosine gusts from it. The checks (turbulence levels, gusts one after another)
+live here once; the loader reports their failures with the field that caused them.
+"""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:
-    from cosim.scenario.model import WindSpec
 
 #: MIL-F-8785C low-altitude turbulence: wind speed at 6 m (20 ft) for each intensity, m/s
 #: (15, 30 and 45 knots).
 TURBULENCE_W20_MPS = {"light": 7.72, "moderate": 15.43, "severe": 23.15}
+#: The named intensities, mildest first.
+TURBULENCE_LEVELS = tuple(TURBULENCE_W20_MPS)
 
 
 @dataclass(frozen=True)
@@ -102,13 +107,12 @@ class Wind:
     gusts: tuple[Gust, ...] = ()
 
     def __post_init__(self) -> None:
-        for a, b in zip(self.gusts, self.gusts[1:]):
-            if b.start_s < a.end_s:
-                raise ValueError(f"gusts must follow one another: one starts at {b.start_s:g} s, "
-                                 f"before the previous one ends at {a.end_s:g} s")
+        i = overlapping_gust(self.gusts)
+        if i is not None:
+            raise ValueError(f"gusts[{i}]: {gust_overlap_text(self.gusts, i)}")
         t = self.turbulence
         if isinstance(t, str) and t not in TURBULENCE_W20_MPS:
-            raise ValueError(f"turbulence must be one of {sorted(TURBULENCE_W20_MPS)} or m/s, "
+            raise ValueError(f"turbulence must be one of {', '.join(TURBULENCE_LEVELS)} or m/s, "
                              f"not {t!r}")
         if isinstance(t, (int, float)) and not isinstance(t, bool) and t < 0:
             raise ValueError("turbulence intensity must be >= 0 m/s")
@@ -132,7 +136,19 @@ class Wind:
         return (e, n, d)
 
 
-def wind_from_spec(spec: WindSpec) -> Wind:
-    """The flight model's :class:`Wind` of a scenario's ``wind:`` section."""
-    return Wind(east_mps=spec.east_mps, north_mps=spec.north_mps, down_mps=spec.down_mps,
-                turbulence=spec.turbulence, gusts=spec.gusts)
+
+def overlapping_gust(gusts: Sequence[Gust]) -> int | None:
+    """Index of the first gust that starts before the previous one ends, or ``None``.
+
+    JSBSim flies one cosine gust at a time: a second one would restart the first.
+    """
+    for i in range(1, len(gusts)):
+        if gusts[i].start_s < gusts[i - 1].end_s:
+            return i
+    return None
+
+
+def gust_overlap_text(gusts: Sequence[Gust], i: int) -> str:
+    """Why gust ``i`` (see :func:`overlapping_gust`) is refused."""
+    return (f"starts at {gusts[i].start_s:g} s, before gust {i - 1} ends at {gusts[i - 1].end_s:g} s "
+            "(gusts come one after another)")
