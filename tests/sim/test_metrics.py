@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -98,3 +99,49 @@ def test_polygon_signed_distance(scenario):
     box = scenario.nfz[1]
     d = signed_distances_m(box, np.array([[75.0, 41.0], [85.0, 41.0]]))
     assert d[0] == pytest.approx(-3.0) and d[1] == pytest.approx(5.0)
+
+
+TWO_THREATS = """
+battlefield: [0, 0, 100, 100]
+altitude_m: 50
+aircraft: mav85
+uavs: [{id: u, position: [1, 40], velocity: [10, 0]}]
+targets: [{id: t1, position: [95, 40]}]
+nfz:
+  - {id: later, polygon: [[70, 30], [80, 30], [80, 50], [70, 50]]}
+  - {id: popup, center: [1, 41], radius_m: 4, appears_s: 0.1}
+threats:
+  - {id: near, position: [30, 40], range_m: 6, pok: 0.5}
+  - {id: far, position: [55, 42], range_m: 6, pok: 0.6}
+  - {id: away, position: [50, 90], range_m: 5, pok: 0.9}
+"""
+
+
+def test_p_kill_of_two_threats_is_one_minus_the_product_of_survivals():
+    """A track through two threat ranges survives each independently: 1 - (1 - 0.5)(1 - 0.6)
+    = 0.8, not their sum 1.1 (nor the larger, 0.6)."""
+    sc = parse_scenario(TWO_THREATS, source="two.yaml")
+    m = compute_metrics(straight_track(), sc, paths=[(0.0, Path.polyline([(0, 40), (95, 40)]))],
+                        targets={}, altitude_cmd_m=50)
+    assert m.threats_entered == ("near", "far")
+    assert m.p_kill == pytest.approx(0.8)
+
+
+def test_a_track_that_starts_inside_a_zone_counts_an_incursion():
+    """Released inside a zone (a pop-up one over the release point that appears while the UAV
+    is still inside, and a static one, which the loader refuses but a replan's world or a
+    plan under test may hold): each is one incursion, like the box entered later."""
+    sc = parse_scenario(TWO_THREATS, source="two.yaml")
+    later, popup = sc.nfz
+    static = replace(popup, id="static", appears_s=0.0)
+    tr = straight_track()
+    path = [(0.0, Path.polyline([(0, 40), (95, 40)]))]
+    assert signed_distances_m(popup, tr.xy_m[:1])[0] < 0
+
+    def incursions(*zones):
+        m = compute_metrics(tr, replace(sc, nfz=zones), paths=path, targets={}, altitude_cmd_m=50)
+        return m.nfz_incursions, m.nfz_zones
+
+    assert incursions(popup) == (1, ("popup",))
+    assert incursions(static) == (1, ("static",))
+    assert incursions(later, popup) == (2, ("later", "popup"))
