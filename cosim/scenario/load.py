@@ -364,8 +364,10 @@ def _wind(c: _Checker, d: Any) -> Wind:
         turbulence = c.string(d["turbulence"], "wind.turbulence")
         if turbulence not in TURBULENCE_LEVELS:
             c.fail("wind.turbulence", f"must be one of {', '.join(TURBULENCE_LEVELS)}, got '{turbulence}'")
-    speeds = {k: c.number(d.get(k, 0.0), f"wind.{k}", lo=-60.0, hi=60.0) for k in ("east_mps", "north_mps", "down_mps")}
-    return Wind(**speeds, turbulence=turbulence, gusts=_gusts(c, d.get("gusts")))
+    east, north, down = (c.number(d.get(k, 0.0), f"wind.{k}", lo=-60.0, hi=60.0)
+                         for k in ("east_mps", "north_mps", "down_mps"))
+    return Wind(east_mps=east, north_mps=north, down_mps=down, turbulence=turbulence,
+                gusts=_gusts(c, d.get("gusts")))
 
 
 def _planner(c: _Checker, d: Any) -> PlannerOptions:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from cosim.errors import CosimError
 from cosim.flight.guidance import GuidanceCommand, PathFollower
 from cosim.flight.vehicle import AircraftState, Vehicle
 from cosim.planners.path import Path
@@ -48,6 +49,20 @@ class UavAgent:
     @property
     def flying(self) -> bool:
         return self.status == "flying"
+
+    @property
+    def state(self) -> AircraftState:
+        """The state at the last tick (read before anything asks for it)."""
+        if self.last_state is None:
+            raise CosimError(f"{self.uav_id}: no state before its first tick")
+        return self.last_state
+
+    @property
+    def command(self) -> GuidanceCommand:
+        """The guidance command of the last tick."""
+        if self.last_cmd is None:
+            raise CosimError(f"{self.uav_id}: no command before its first tick")
+        return self.last_cmd
 
     def follow(self, t_s: float, path: Path, targets: tuple[str, ...], phase: str = "mission",
                loiter: bool = False) -> None:

@@ -24,17 +24,18 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import replace
-from typing import Protocol
+from pathlib import Path as FsPath
+from typing import Any, Protocol
 
-from cosim.errors import NoPlanError
-from cosim.flight.envelope import load_envelope
+from cosim.errors import CosimError, FlightError, NoPlanError
+from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.guidance import PathFollower, autopilot_gains
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.planners import make_plan
 from cosim.planners.decoupled import plan_home
 from cosim.planners.path import Path
-from cosim.planners.plan import Plan
-from cosim.scenario.model import Scenario
+from cosim.planners.plan import Plan, UavPlan
+from cosim.scenario.model import Scenario, Uav
 from cosim.scenario.wind import Gust, Wind
 from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.metrics import compute_metrics
@@ -100,31 +101,14 @@ class CoSimulation:
 
     def _launch(self, plan: Plan) -> None:
         sc, opt = self.scenario, self.options
-        envelope = load_envelope(sc.aircraft_dir)
+        folder = sc.aircraft_dir
+        if folder is None:
+            raise FlightError(f"scenario {sc.name}: its aircraft folder was not resolved at load time")
+        envelope = load_envelope(folder)
         for i, u in enumerate(sc.uavs):
-            # The aircraft flies at its cruise speed whatever the scenario's initial speed
-            # (the thesis's UAVs fly at constant speed); the initial velocity gives the course.
-            vehicle = Vehicle(sc.aircraft_dir, origin=sc.origin, position_m=u.position_m,
-                              altitude_m=sc.altitude_m, course_rad=u.course_rad,
-                              airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(i),
-                              envelope=envelope, gains=opt.gains)
-            env = vehicle.envelope
-            up = plan.uavs.get(u.id)
-            path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)
-            g = vehicle.gains
-            follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m,
-                                    **autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad, env.cruise_mps,
-                                                      g.bank_rate_rps))
-            agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
-            agent.release = best_escape(u.position_m, u.course_rad, [z for z in sc.nfz if z.appears_s <= 0.0],
-                                        speed_mps=env.cruise_mps, bank_limit_rad=env.bank_limit_rad,
-                                        bank_rate_rps=g.bank_rate_rps)
-            if agent.release.unavoidable:
+            agent = self._agent(i, u, plan.uavs.get(u.id), folder, envelope)
+            if agent.release is not None and agent.release.unavoidable:
                 self.event(0.0, "release", u.id, agent.release.describe(), level="warning")
-            if self._after == "loiter":
-                agent.start_loiter()
-            agent.paths.append((0.0, path))
-            agent.targets = up.targets if up is not None else ()
             self.agents[u.id] = agent
         first = next(iter(self.agents.values()))
         self._rate_hz = 1.0 / first.vehicle.dt_s
@@ -137,6 +121,31 @@ class CoSimulation:
             longest = max((a.paths[0][1].length_m for a in self.agents.values()), default=0.0)
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
             self._time_limit_s = 2.0 * longest / cruise + 30.0
+
+    def _agent(self, index: int, u: Uav, up: UavPlan | None, folder: FsPath, envelope: Envelope) -> UavAgent:
+        """One UAV in JSBSim with its follower on its planned path (straight on without one)."""
+        sc, opt = self.scenario, self.options
+        # The aircraft flies at its cruise speed whatever the scenario's initial speed
+        # (the thesis's UAVs fly at constant speed); the initial velocity gives the course.
+        vehicle = Vehicle(folder, origin=sc.origin, position_m=u.position_m,
+                          altitude_m=sc.altitude_m, course_rad=u.course_rad,
+                          airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(index),
+                          envelope=envelope, gains=opt.gains)
+        env, g = vehicle.envelope, vehicle.gains
+        path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)
+        loop_gains: dict[str, Any] = autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad,
+                                                     env.cruise_mps, g.bank_rate_rps)
+        follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m,
+                                **loop_gains)
+        agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
+        agent.release = best_escape(u.position_m, u.course_rad, [z for z in sc.nfz if z.appears_s <= 0.0],
+                                    speed_mps=env.cruise_mps, bank_limit_rad=env.bank_limit_rad,
+                                    bank_rate_rps=g.bank_rate_rps)
+        if self._after == "loiter":
+            agent.start_loiter()
+        agent.paths.append((0.0, path))
+        agent.targets = up.targets if up is not None else ()
+        return agent
 
     def _wind(self, index: int) -> Wind | None:
         """The run's wind (``--wind`` over the scenario's), with its own turbulence seed per
@@ -240,7 +249,7 @@ class CoSimulation:
                 self._record_pose(a)
 
     def _record_pose(self, a: UavAgent) -> None:
-        st, cmd = a.last_state, a.last_cmd
+        st, cmd = a.state, a.command
         a.recorded_s = st.t_s
         self.recorder.uav(st.t_s, a.uav_id, UavSample(
             x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
@@ -265,7 +274,7 @@ class CoSimulation:
 
     def _check_zones(self, a: UavAgent, t: float) -> bool:
         """Online no-fly-zone check; True when the UAV was lost."""
-        st = a.last_state
+        st = a.state
         for z in self.scenario.nfz:
             if z.appears_s <= t and z.signed_distance_m((st.x_m, st.y_m)) < 0.0:
                 if self.options.nfz_policy == "crash":
@@ -304,7 +313,7 @@ class CoSimulation:
             a.end("done", "", t)
 
     def _home_path(self, a: UavAgent) -> Path:
-        st = a.last_state
+        st = a.state
         return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad)
 
     # -- replanning ------------------------------------------------------------------------
@@ -368,8 +377,10 @@ class CoSimulation:
                 self.event(t, "escape", uid, e.describe(f"when {zone_id} appeared,"), level="warning")
 
     def result(self, status: str = "complete") -> FlightResult:
-        """The result so far (callable after an interruption too)."""
+        """The result so far (callable after an interruption too, once planned)."""
         sc = self.scenario
+        if self.plan is None:
+            raise CosimError("no result before the first plan")
         uavs = {}
         for uid, a in self.agents.items():
             track = a.track.freeze()

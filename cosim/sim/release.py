@@ -16,7 +16,7 @@ of them is the escape. These bang-bang turns are the escape manoeuvres of a conv
 the check does not search for cleverer ones between several zones.
 
 The same question is asked in the dynamic mission when a zone pops up, from the aircraft's
-bank, course and ground speed at that moment (:meth:`cosim.sim.loop.CoSimulation.check_escapes`).
+bank, course and ground speed at that moment (the loop, applying the pop-up event).
 """
 
 from __future__ import annotations
@@ -173,7 +173,7 @@ def best_escape(position_m: tuple[float, float], course_rad: float, zones: Itera
     zones = list(zones)
     depths: dict[str, float] = {}
     worst: dict[str, str | None] = {}
-    for name, turn in zip(MANOEUVRES, (0, -1, 1)):
+    for name, turn in zip(MANOEUVRES, (0, -1, 1), strict=True):
         track = manoeuvre_track(position_m, course_rad, turn, speed_mps=speed_mps,
                                 bank_limit_rad=bank_limit_rad, bank_rate_rps=bank_rate_rps,
                                 bank0_rad=max(-bank_limit_rad, min(bank_limit_rad, bank0_rad)), dt_s=dt_s)

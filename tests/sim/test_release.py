@@ -69,7 +69,7 @@ def test_a_faster_roll_never_goes_deeper():
     zone = [CircleZone("z", (1.0, 5.5), 3.0)]
     depths = [best_escape((0.0, 0.0), 0.0, zone, speed_mps=V, bank_limit_rad=BANK,
                           bank_rate_rps=math.radians(r)).depth_m for r in (100, 200, 300, 400, 600)]
-    assert all(a >= b for a, b in zip(depths, depths[1:]))
+    assert all(a >= b for a, b in zip(depths[:-1], depths[1:], strict=True))
     assert depths[0] > depths[-1]
 
 
