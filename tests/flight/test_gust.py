@@ -35,7 +35,7 @@ def test_bad_gusts_are_rejected(kw, words):
 
 def test_gusts_come_one_after_another():
     Wind(gusts=(Gust(0.0), Gust(3.0)))  # the first ends at 3 s
-    with pytest.raises(ValueError, match="one starts at 2 s, before the previous one ends at 3 s"):
+    with pytest.raises(ValueError, match=r"gusts\[1\]: starts at 2 s, before gust 0 ends at 3 s"):
         Wind(gusts=(Gust(0.0), Gust(2.0)))
     with pytest.raises(TypeError):
         Gust(0.0, gust_mps=3.0)
