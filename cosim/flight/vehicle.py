@@ -18,9 +18,9 @@ from cosim.flight.autopilot import Gains, load_gains
 from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.trim import SETTLE_STEPS
-from cosim.scenario.wind import Wind
 from cosim.geo import LocalFrame
 from cosim.scenario.model import Origin
+from cosim.scenario.wind import Wind
 
 _TWO_PI = 2.0 * math.pi
 

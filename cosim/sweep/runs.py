@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 
 from cosim.errors import CosimError, NoPlanError
-from cosim.scenario.wind import Wind
 from cosim.scenario import Scenario, Uav, load_scenario
+from cosim.scenario.wind import Wind
 
 # Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners
 # already loaded instead of each importing them again.
