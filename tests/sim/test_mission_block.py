@@ -134,3 +134,43 @@ def test_events_of_one_tick_replan_once_from_one_snapshot():
     assert len({p.time_s for p in r.replans}) == len(r.replans)
     times = [e.time_s for e in r.events]
     assert times == sorted(times)
+
+
+class InterruptingRecorder:
+    """Keeps every event time; Ctrl-C (as SIGTERM is handled) lands while the first replan
+    is being recorded."""
+
+    pose_rate_hz = 20.0
+
+    def __init__(self):
+        self.event_times = []
+
+    def scene(self, t_s, scenario, **kw):
+        pass
+
+    def plan(self, t_s, plan):
+        if t_s > 0:
+            raise KeyboardInterrupt
+
+    def uav(self, t_s, uav_id, s):
+        pass
+
+    def event(self, t_s, text, **kw):
+        self.event_times.append(t_s)
+
+
+@pytest.mark.slow
+def test_a_run_cut_short_during_a_replan_has_its_time_at_the_last_event():
+    """The run's time (which stamps the log's end event) is the tick's, never before an event
+    already logged: the old loop replanned mid-tick while its time was still the last tick's."""
+    two = [{"id": "uav1", "position": [5, 30], "velocity": [13.41, 0]},
+           {"id": "uav2", "position": [5, 10], "velocity": [13.41, 0]}]
+    sc = scenario(uavs=two, targets=[{"id": "t1", "position": [60, 30]}, {"id": "t2", "position": [60, 10]}],
+                  nfz=[{"id": "wall", "center": [18.4, 30], "radius_m": 3, "appears_s": 1}],
+                  mission={"time_limit_s": 2})
+    rec = InterruptingRecorder()
+    sim = CoSimulation(sc, "decoupled", options=FlyOptions(), recorder=rec)
+    with pytest.raises(KeyboardInterrupt):
+        sim.run()
+    assert rec.event_times == sorted(rec.event_times) and rec.event_times[-1] > 0.9
+    assert sim.t_s >= rec.event_times[-1]
