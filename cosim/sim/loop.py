@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path as FsPath
 from typing import Any, Protocol
@@ -48,12 +49,15 @@ from cosim.sim.world import MissionEnd, MissionEvent, PopUp, Shot, UavView, Worl
 
 
 class RecorderLike(Protocol):
+    """What the loop records to (:class:`cosim.record.writer.Recorder` and its null twin)."""
+
     pose_rate_hz: float
 
-    def scene(self, t_s: float, scenario: Scenario, **kw: object) -> None: ...
+    def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = ...,
+              threat_states: Mapping[str, str] = ...) -> None: ...
     def plan(self, t_s: float, plan: Plan) -> None: ...
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None: ...
-    def event(self, t_s: float, text: str, **kw: object) -> None: ...
+    def event(self, t_s: float, text: str, *, level: str = ..., kind: str = ..., subject: str = ...) -> None: ...
 
 
 class CoSimulation:
