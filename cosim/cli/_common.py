@@ -51,9 +51,9 @@ def nonneg_float(text: str) -> float:
 def run_aircraft_tool(aircraft: str, main) -> int:  # noqa: ANN001 - a module's main(argv)
     """Resolve an aircraft argument (name or folder) and run a flight tool's ``main`` on it."""
     from cosim.errors import InputError
-    from cosim.scenario.aircraft_path import resolve_aircraft
+    from cosim.scenario.aircraft_path import missing_aircraft_message, resolve_aircraft
 
     folder = resolve_aircraft(aircraft)
     if folder is None:
-        raise InputError(aircraft, "aircraft", f"no aircraft folder '{aircraft}' under aircraft/")
+        raise InputError(aircraft, "aircraft", missing_aircraft_message(aircraft))
     return main([str(folder)])

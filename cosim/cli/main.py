@@ -12,7 +12,7 @@ from cosim import __version__
 from cosim.errors import CosimError
 
 #: Subcommand modules, in the order ``cosim --help`` lists them.
-SUBCOMMANDS = ("plan", "fly", "compare", "sweep", "inspect", "bench", "envelope", "design")
+SUBCOMMANDS = ("plan", "fly", "compare", "sweep", "inspect", "bench", "envelope", "design", "examples")
 
 EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_NO_PLAN = 0, 1, 2, 3
 

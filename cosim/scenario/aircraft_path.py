@@ -1,8 +1,17 @@
-"""Where aircraft model folders are found.
+"""Where aircraft model folders, the example scenarios and the layout are found.
 
 JSBSim loads ``ROOT/aircraft/<name>/<name>.xml``; cosim looks for ``aircraft/<name>/`` in,
-in order: each folder of ``COSIM_AIRCRAFT_PATH`` (``os.pathsep``-separated roots that hold an
-``aircraft/`` folder), the scenario's folder and its parent, and the cosim source tree.
+in order:
+
+1. beside the scenario: its folder and that folder's parent (a scenario in ``scenarios/``
+   next to an ``aircraft/`` folder);
+2. each folder of ``COSIM_AIRCRAFT_PATH`` (``os.pathsep``-separated roots that hold an
+   ``aircraft/`` folder);
+3. the aircraft installed with cosim (:data:`DATA_DIR`).
+
+The installed data lives in ``cosim/data/``. In a source checkout (and an editable install)
+its ``aircraft``, ``scenarios`` and ``foxglove`` entries are symlinks to the repository's
+folders, so there is one copy in git; a wheel carries the files themselves.
 """
 
 from __future__ import annotations
@@ -10,19 +19,37 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-#: The repository root of this checkout (holds ``aircraft/``, ``scenarios/``).
+#: The repository root of this checkout (holds ``aircraft/``, ``scenarios/``). Only
+#: meaningful in a source checkout; installed code uses :data:`DATA_DIR`.
 REPO_ROOT = Path(__file__).resolve().parents[2]
+
+#: The data installed with cosim: ``aircraft/``, ``scenarios/`` (the examples) and
+#: ``foxglove/cosim-layout.json``.
+DATA_DIR = Path(__file__).resolve().parents[1] / "data"
+
+#: The environment variable naming extra aircraft roots.
+AIRCRAFT_PATH_ENV = "COSIM_AIRCRAFT_PATH"
+
+
+def examples_dir() -> Path:
+    """The folder of the bundled example scenarios (the thesis's s1-s5 and m1)."""
+    return DATA_DIR / "scenarios"
+
+
+def static_layout_path() -> Path:
+    """The installed Foxglove layout for the thesis scenarios (``cosim-layout.json``)."""
+    return DATA_DIR / "foxglove" / "cosim-layout.json"
 
 
 def aircraft_roots(scenario_dir: Path | None = None) -> list[Path]:
-    """Folders that may hold an ``aircraft/`` folder, most specific first."""
+    """Folders that may hold an ``aircraft/`` folder, in the order they are searched."""
     roots: list[Path] = []
-    for entry in os.environ.get("COSIM_AIRCRAFT_PATH", "").split(os.pathsep):
-        if entry:
-            roots.append(Path(entry))
     if scenario_dir is not None:
         roots += [scenario_dir, scenario_dir.parent]
-    roots.append(REPO_ROOT)
+    for entry in os.environ.get(AIRCRAFT_PATH_ENV, "").split(os.pathsep):
+        if entry:
+            roots.append(Path(entry))
+    roots.append(DATA_DIR)
     return roots
 
 
@@ -35,6 +62,21 @@ def find_aircraft(name: str, scenario_dir: Path | None = None) -> Path | None:
         if (folder / f"{name}.xml").is_file():
             return folder.resolve()
     return None
+
+
+def missing_aircraft_message(name: str, scenario_dir: Path | None = None) -> str:
+    """Why ``name`` was not found: every folder looked in, and how to add one."""
+    looked = ", ".join(str(root / "aircraft" / name) for root in aircraft_roots(scenario_dir))
+    return (f"no aircraft folder '{name}' (looked in {looked}); put it beside the scenario "
+            f"or name its root in {AIRCRAFT_PATH_ENV}")
+
+
+def installed_aircraft() -> tuple[str, ...]:
+    """Names of the aircraft installed with cosim."""
+    root = DATA_DIR / "aircraft"
+    if not root.is_dir():
+        return ()
+    return tuple(sorted(p.name for p in root.iterdir() if (p / f"{p.name}.xml").is_file()))
 
 
 def resolve_aircraft(arg: str) -> Path | None:

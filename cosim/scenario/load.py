@@ -20,7 +20,7 @@ from shapely.validation import explain_validity
 
 from cosim.errors import ScenarioError
 from cosim.flight.wind import Gust
-from cosim.scenario.aircraft_path import find_aircraft
+from cosim.scenario.aircraft_path import find_aircraft, missing_aircraft_message
 from cosim.scenario.catalogue import THREAT_TYPES
 from cosim.scenario.model import (
     Battlefield,
@@ -219,7 +219,7 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
     aircraft = c.string(data["aircraft"], "aircraft")
     aircraft_dir = find_aircraft(aircraft, base_dir)
     if aircraft_dir is None:
-        c.fail("aircraft", f"no aircraft folder '{aircraft}' under aircraft/")
+        c.fail("aircraft", missing_aircraft_message(aircraft, base_dir))
 
     nfz = tuple(_zone(c, z, f"nfz[{i}]") for i, z in enumerate(c.items(data.get("nfz"), "nfz", allow_empty=True)))
     threats = tuple(_threat(c, t, f"threats[{i}]")

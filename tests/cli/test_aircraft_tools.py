@@ -9,7 +9,10 @@ import pytest
 def test_unknown_aircraft_exits_2(run_cli, command):
     code, out, err = run_cli(command, "no-such-plane")
     assert code == 2 and out == ""
-    assert err.strip() == "error: no-such-plane: aircraft: no aircraft folder 'no-such-plane' under aircraft/"
+    line = err.strip()
+    assert "\n" not in line
+    assert line.startswith("error: no-such-plane: aircraft: no aircraft folder 'no-such-plane' (looked in ")
+    assert "COSIM_AIRCRAFT_PATH" in line
 
 
 def test_resolve_aircraft_by_name_and_folder(repo_root):
