@@ -12,7 +12,7 @@ import math
 import types
 import typing
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 import yaml
 from shapely.geometry import Polygon
@@ -429,3 +429,15 @@ def _typed(c: _Checker, v: Any, field: str, hint: Any, key: str) -> Any:
 
 
 __all__ = ["load_scenario", "parse_scenario"]
+
+
+def override_options(options: Any, overrides: Mapping[str, Any], *, field: str, source: str) -> Any:
+    """A copy of an options record with ``overrides`` applied, each checked as in a scenario file.
+
+    Raises
+    ------
+    ScenarioError
+        An unknown key (the message lists the known ones) or a bad value.
+    """
+    merged = {**dataclasses.asdict(options), **overrides}
+    return _options(_Checker(source), merged, field, type(options))

@@ -1,0 +1,89 @@
+"""The top-level Python API, called as a notebook user calls it."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import cosim
+from cosim.errors import InputError
+from cosim.scenario.aircraft_path import examples_dir
+
+S4 = examples_dir() / "s4.yaml"
+
+
+def test_import_cosim_is_cheap() -> None:
+    code = ("import sys, cosim; heavy = [m for m in ('jsbsim', 'highspy', 'scipy', 'foxglove', 'mcap') "
+            "if m in sys.modules]; print(heavy)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+    assert {"load_scenario", "plan", "fly", "read_log"} <= set(dir(cosim))
+    with pytest.raises(AttributeError):
+        cosim.no_such_function  # noqa: B018 - the attribute access is the test
+
+
+def test_load_scenario_from_path_and_from_text_agree() -> None:
+    from_path = cosim.load_scenario(S4)
+    from_text = cosim.load_scenario(S4.read_text(encoding="utf-8"))
+    assert from_path == from_text and from_path.name == "s4"
+    assert cosim.load_scenario(str(S4)) == from_path
+
+
+def test_load_scenario_rejects_bad_input(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="no such file"):
+        cosim.load_scenario(tmp_path / "missing.yaml")
+    with pytest.raises(InputError, match="altitude_m"):
+        cosim.load_scenario(S4.read_text(encoding="utf-8").replace("altitude_m: 50", "altitude_m: -5"))
+    with pytest.raises(InputError, match="path_or_text"):
+        cosim.load_scenario(42)  # type: ignore[arg-type]
+
+
+def test_plan_with_overrides_changes_the_plan() -> None:
+    sc = cosim.load_scenario(S4)
+    base = cosim.plan(sc, "decoupled")
+    wide = cosim.plan(sc, "decoupled", inflate=2.0)  # a wider margin round nfz1: a longer way
+    assert base.to_json()["uavs"].keys() == wide.to_json()["uavs"].keys()
+    assert wide.cost_m > base.cost_m
+    assert sc.planner.decoupled.inflate == 1.15  # the scenario record is not changed
+    assert cosim.plan(S4, "decoupled").cost_m == base.cost_m  # a path works as well as a record
+
+
+def test_plan_rejects_unknown_planner_option_and_bad_values() -> None:
+    sc = cosim.load_scenario(S4)
+    known = r"planner\.decoupled\.no_such_option: unknown key; expected one of: .*inflate"
+    with pytest.raises(InputError, match=known):
+        cosim.plan(sc, "decoupled", no_such_option=1)
+    with pytest.raises(InputError, match="time_steps"):
+        cosim.plan(sc, "combined", time_steps="many")
+    with pytest.raises(InputError, match="unknown planner 'astar'"):
+        cosim.plan(sc, "astar")
+
+
+def test_fly_rejects_unknown_options_before_flying(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="cosim.fly: speed: unknown option; known: .*seed"):
+        cosim.fly(S4, "decoupled", speed=2)
+    with pytest.raises(InputError, match="nfz_policy"):
+        cosim.fly(S4, "decoupled", nfz_policy="ignore")
+    with pytest.raises(InputError, match="record"):
+        cosim.fly(S4, "decoupled", record=tmp_path / "log.txt")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_fly_returns_records_and_the_log_reads_back(tmp_path: Path) -> None:
+    result = cosim.fly(S4, "decoupled", record=f"{tmp_path}/logs/", seed=3)
+    assert set(result.uavs) == {"uav1", "uav2"}
+    for uid, u in result.uavs.items():
+        assert u.status == "done", (uid, u.reason)
+        assert isinstance(u.track.data, np.ndarray) and u.track.xy_m.shape[1] == 2
+        assert np.all(np.diff(u.track.t_s) > 0)
+        assert u.metrics.xtrack_max_m >= u.metrics.xtrack_mean_m >= 0.0
+    assert [e.kind for e in result.events][:1] == ["plan"]
+    log = cosim.read_log(result.mcap)
+    assert log.status == "complete"
+    assert log.scenario_text == S4.read_text(encoding="utf-8")
+    assert log.summary is not None and log.summary["flight"]["uavs"].keys() == result.uavs.keys()
+    assert Path(result.mcap).parent == tmp_path / "logs"
