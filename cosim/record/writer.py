@@ -240,7 +240,11 @@ class Recorder:
             raise RecordError(f"{self.path}: the log is closed; nothing more can be recorded")
 
     def _stamp(self, topic: str, t_s: float) -> int:
-        """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times."""
+        """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times.
+
+        A later time on any topic first writes the ``/tf`` message still pending for an
+        earlier step, so the file never steps back in time across topics.
+        """
         if not (math.isfinite(t_s) and t_s >= 0.0):
             raise RecordError(f"{self.path}: {topic}: time must be finite and >= 0, got {t_s!r}")
         ns = topics.time_ns(t_s)
@@ -249,6 +253,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {topic}: time goes backwards "
                               f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
         self._last_ns[topic] = ns
+        if self._tf_pending and ns > self._tf_pending_ns:
+            self._emit_tf()
         return ns
 
     def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any]:
@@ -322,9 +328,11 @@ class Recorder:
         """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
 
         The transforms of all UAVs recorded at the same time go into one ``/tf`` message
-        (as a ROS tf message would hold them): it is written when the time moves on, and by
-        :meth:`close`, so an interrupted run keeps its last step too. That is a sixth of the
-        messages and message-index entries of one message per UAV for a 6-UAV run.
+        (as a ROS tf message would hold them): it is written as soon as every UAV of the
+        scenario is in, else before the first message of a later time (a UAV that has ended
+        sends no more poses), and by :meth:`close`, so an interrupted run keeps its last step
+        too. That is a sixth of the messages and message-index entries of one message per UAV
+        for a 6-UAV run.
 
         A pose that is not finite (a diverged flight model) cannot be placed: its transform
         and fix are left out (counted in the status metadata); the state is still written,
@@ -338,8 +346,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {key}: time goes backwards")
         self._last_ns[key] = ns
         fix_ch, state_ch = self._channels_of(uav_id)
-        if self._tf_pending and (ns != self._tf_pending_ns or uav_id in self._tf_pending_ids):
-            self._emit_tf()
+        if self._tf_pending and uav_id in self._tf_pending_ids:
+            self._emit_tf()  # the same UAV twice at one time: two steps, two messages
         ts = timestamp(ns)
         pose = (s.x_m, s.y_m, s.altitude_m, s.roll_rad, s.pitch_rad, s.heading_rad)
         if all(math.isfinite(v) for v in pose):
@@ -350,6 +358,8 @@ class Recorder:
                 rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
             self._tf_pending_ids.add(uav_id)
             self._tf_pending_ns = ns
+            if self._tf_pending_ids.issuperset(self._uav_ids):
+                self._emit_tf()  # every UAV of this step is in: written on its own tick
             o = self._origin
             lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
             fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,

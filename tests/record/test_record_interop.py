@@ -1,8 +1,8 @@
 """An independent reader agrees: ``@mcap/core``, the TypeScript reader Foxglove itself uses.
 
 The JS side (``tests/record/js/``: package.json, package-lock.json, read_mcap.mjs) is
-installed with ``npm ci`` into pytest's cache folder, once per lock file; ``node_modules``
-never lives in the repository. Skipped, with the reason, where node or npm is missing.
+installed with ``npm ci`` into pytest's cache folder (a fixed temporary folder under
+``-p no:cacheprovider``), once per lock file; ``node_modules`` never lives in the repository. Skipped, with the reason, where node or npm is missing.
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import hashlib
 import json
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -30,7 +31,13 @@ def js_reader(request: pytest.FixtureRequest) -> Path:
         pytest.skip("node and npm are needed for the @mcap/core interop test "
                     f"(node: {node or 'missing'}, npm: {npm or 'missing'})")
     lock = (JS_DIR / "package-lock.json").read_bytes()
-    folder = Path(request.config.cache.mkdir(f"cosim-mcap-js-{hashlib.sha256(lock).hexdigest()[:12]}"))
+    name = f"cosim-mcap-js-{hashlib.sha256(lock).hexdigest()[:12]}"
+    cache = getattr(request.config, "cache", None)  # None under -p no:cacheprovider
+    if cache is not None:
+        folder = Path(cache.mkdir(name))
+    else:  # a fixed folder per lock file, so npm ci still runs once, not every session
+        folder = Path(tempfile.gettempdir()) / name
+        folder.mkdir(exist_ok=True)
     for name in JS_FILES:
         shutil.copyfile(JS_DIR / name, folder / name)
     if not (folder / "node_modules" / "@mcap" / "core").is_dir():

@@ -1,0 +1,62 @@
+"""When a pose is recorded: decided from integer tick counts, never by comparing float times.
+
+The sim loop ticks at ``tick_hz`` (the guidance rate: JSBSim's rate over its steps per tick).
+Pose ``k`` belongs to tick ``floor(k * tick_hz / pose_rate_hz)`` rounded up, so tick ``n``
+records a pose when ``floor(n * pose / tick)`` moves on from tick ``n - 1``. With a pose rate
+that divides the tick rate (20 Hz of 40 Hz) that is every ``tick_hz / pose_rate_hz``-th tick:
+pose intervals are exactly ``1 / pose_rate_hz``. Otherwise the intervals alternate between two
+whole numbers of ticks and average exactly ``1 / pose_rate_hz``; a pose rate above the tick
+rate records every tick.
+
+Comparing float times (``t >= next_pose_s``, with ``next_pose_s = t + 1 / rate``) records a
+tick late whenever the accumulated simulation time lands a hair below the mark: the 20 Hz
+declared in the metadata became 13.3 Hz in s2 and 16.7 Hz in m1.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+from cosim.errors import RecordError
+
+#: Rates are taken as decimals of at most this many digits (``1/3`` Hz is not a rate anyone types).
+_RATE_DIGITS = 9
+
+
+def _rate(value: float, name: str) -> Fraction:
+    v = float(value)
+    if not (math.isfinite(v) and v > 0.0):
+        raise RecordError(f"{name} must be a positive number, got {value!r}")
+    return Fraction(round(v * 10**_RATE_DIGITS), 10**_RATE_DIGITS)
+
+
+def tick_index(t_s: float, tick_hz: float) -> int:
+    """The tick count at simulated time ``t_s`` (the nearest whole tick)."""
+    return int(round(Fraction(t_s) * _rate(tick_hz, "tick_hz")))
+
+
+def pose_due(tick: int, tick_hz: float, pose_rate_hz: float) -> bool:
+    """Whether tick number ``tick`` (0 at release) records a pose.
+
+    Parameters
+    ----------
+    tick : int
+        Ticks since the aircraft were released; tick 0 always records.
+    tick_hz : float
+        The loop's tick rate, Hz.
+    pose_rate_hz : float
+        The declared pose rate, Hz.
+    """
+    if tick < 0:
+        raise RecordError(f"tick must be >= 0, got {tick}")
+    if tick == 0:
+        return True
+    ratio = _rate(pose_rate_hz, "pose_rate_hz") / _rate(tick_hz, "tick_hz")
+    return math.floor(tick * ratio) > math.floor((tick - 1) * ratio)
+
+
+def pose_times_s(ticks: int, tick_hz: float, pose_rate_hz: float) -> list[float]:
+    """Simulated times of the poses recorded over ``ticks`` ticks (for tests and tools)."""
+    dt = Fraction(1) / _rate(tick_hz, "tick_hz")
+    return [float(n * dt) for n in range(ticks) if pose_due(n, tick_hz, pose_rate_hz)]
