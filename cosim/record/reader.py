@@ -177,7 +177,7 @@ def _read_indexed(p: Path) -> RunLog:
         if summary is None or summary.statistics is None:
             raise ValueError("no summary statistics")
         stats = summary.statistics
-        infos = {}
+        infos: dict[str, TopicInfo] = {}
         for ch in summary.channels.values():
             schema = summary.schemas.get(ch.schema_id)
             n = stats.channel_message_counts.get(ch.id, 0)

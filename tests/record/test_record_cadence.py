@@ -6,6 +6,7 @@ its own tick, so file order (what a streaming reader sees) is time order across 
 
 from __future__ import annotations
 
+from itertools import pairwise
 from pathlib import Path
 
 import pytest
@@ -46,7 +47,7 @@ def test_a_dividing_rate_records_every_kth_tick(tick_hz: float, pose_hz: float, 
 def test_a_rate_that_does_not_divide_averages_exactly() -> None:
     due = [n for n in range(400) if pose_due(n, 40.0, 15.0)]  # 8 ticks : 3 poses
     assert len(due) == 150
-    assert {b - a for a, b in zip(due, due[1:])} == {2, 3}
+    assert {b - a for a, b in pairwise(due)} == {2, 3}
     assert all(pose_due(n, 40.0, 80.0) for n in range(50))  # faster than the ticks: every tick
 
 
@@ -92,7 +93,7 @@ def _fly_synthetic(path: Path, scenario, pose_hz: float, run_s: float, *, float_
 
 def _pose_intervals_ns(path: Path) -> set[int]:
     times = [ns for topic, ns in _file_order(path) if topic == topics.TF]
-    return {b - a for a, b in zip(times, times[1:])}
+    return {b - a for a, b in pairwise(times)}
 
 
 @pytest.mark.parametrize("pose_hz", [20.0, 10.0, 40.0])
@@ -101,7 +102,7 @@ def test_recorded_pose_spacing_is_one_over_the_rate(tmp_path: Path, scenario, po
     _fly_synthetic(path, scenario, pose_hz, run_s=20.0)
     assert _pose_intervals_ns(path) == {round(1e9 / pose_hz)}
     states = [ns for topic, ns in _file_order(path) if topic == topics.state_topic("uav1")]
-    assert {b - a for a, b in zip(states, states[1:])} == {round(1e9 / pose_hz)}
+    assert {b - a for a, b in pairwise(states)} == {round(1e9 / pose_hz)}
     assert read_log(path).message_counts[topics.TF] == int(20.0 * pose_hz)
     assert pose_times_s(8, GUIDANCE_HZ, pose_hz)[:2] == [0.0, 1.0 / pose_hz]
 
@@ -116,7 +117,7 @@ def test_file_order_never_steps_back_in_time(tmp_path: Path, scenario) -> None:
     path = tmp_path / "order.mcap"
     _fly_synthetic(path, scenario, 20.0, run_s=30.0)  # > FLUSH_INTERVAL_S: several chunks
     order = _file_order(path)
-    backs = [(a, b) for a, b in zip(order, order[1:]) if b[1] < a[1]]
+    backs = [(a, b) for a, b in pairwise(order) if b[1] < a[1]]
     assert backs == []
     assert {t for t, _ in order} >= {topics.TF, topics.EVENTS, topics.SCENE, topics.fix_topic("uav2")}
 
@@ -131,7 +132,7 @@ def test_a_uav_that_ended_does_not_hold_back_the_others(tmp_path: Path, scenario
                     rec.uav(t, u.id, sample(t, k))
             rec.event(t + 0.025, "between poses")
     order = _file_order(path)
-    assert all(b[1] >= a[1] for a, b in zip(order, order[1:]))
+    assert all(b[1] >= a[1] for a, b in pairwise(order))
     assert read_log(path).message_counts[topics.TF] == 40
 
 
@@ -146,4 +147,4 @@ def test_a_flight_records_poses_at_the_declared_rate(tmp_path: Path) -> None:
     result = cosim.fly(examples_dir() / "s2.yaml", "decoupled", record=tmp_path / "s2.mcap")
     poses = [ns for topic, ns in _file_order(Path(result.mcap)) if topic == topics.TF]
     # The last pose is where the flight ended, off the grid; every one before is on it.
-    assert {b - a for a, b in zip(poses[:-1], poses[1:-1])} == {50_000_000}
+    assert {b - a for a, b in pairwise(poses[:-1])} == {50_000_000}

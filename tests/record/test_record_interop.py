@@ -2,7 +2,8 @@
 
 The JS side (``tests/record/js/``: package.json, package-lock.json, read_mcap.mjs) is
 installed with ``npm ci`` into pytest's cache folder (a fixed temporary folder under
-``-p no:cacheprovider``), once per lock file; ``node_modules`` never lives in the repository. Skipped, with the reason, where node or npm is missing.
+``-p no:cacheprovider``), once per lock file; ``node_modules`` never lives in the
+repository. Skipped, with the reason, where node or npm is missing.
 """
 
 from __future__ import annotations
