@@ -22,6 +22,8 @@ SCENE = "/scene"
 PLAN = "/plan"
 UAVS = "/uavs"
 EVENTS = "/events"
+#: foxglove.GeoJSON of the battlefield for the Map panel (zones, threats, targets, base).
+MAP = "/map"
 
 #: The 3D panel's fixed frame; every UAV frame is a child of it.
 WORLD_FRAME = "world"
@@ -31,6 +33,8 @@ META_RUN = "cosim.run"        # written when the file is opened
 META_STATUS = "cosim.status"  # written by close(); absent if the process was killed
 ATTACH_SCENARIO = "scenario.yaml"
 ATTACH_SUMMARY = "summary.json"
+#: The Foxglove layout generated for the run's scenario (also written beside the log).
+ATTACH_LAYOUT = "layout.json"
 
 #: Statuses close() records: the run ended normally, by Ctrl-C/SIGTERM, or by an exception.
 CLOSE_STATUSES = ("complete", "interrupted", "failed")

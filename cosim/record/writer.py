@@ -20,6 +20,7 @@ from typing import Any, Mapping
 
 from foxglove.channels import (
     FrameTransformsChannel,
+    GeoJsonChannel,
     LocationFixChannel,
     LogChannel,
     SceneUpdateChannel,
@@ -28,6 +29,7 @@ from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 from foxglove.messages import (
     FrameTransform,
     FrameTransforms,
+    GeoJson,
     LocationFix,
     Log,
     LogLevel,
@@ -42,6 +44,7 @@ from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion
+from cosim.record.geojson import map_geojson
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 
@@ -190,6 +193,7 @@ class Recorder:
         self._plan = SceneUpdateChannel(topics.PLAN, context=self._ctx)
         self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
         self._events = LogChannel(topics.EVENTS, context=self._ctx)
+        self._map = GeoJsonChannel(topics.MAP, context=self._ctx)
         self._per_uav: dict[str, tuple[LocationFixChannel, Any]] = {}
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
@@ -282,7 +286,7 @@ class Recorder:
 
     def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = _EMPTY,
               threat_states: Mapping[str, str] = _EMPTY) -> None:
-        """Record the whole battlefield on ``/scene``.
+        """Record the whole battlefield on ``/scene`` (3D panel) and ``/map`` (Map panel).
 
         Parameters
         ----------
@@ -301,7 +305,10 @@ class Recorder:
         ns = self._stamp(topics.SCENE, t_s)
         self._scene.log(scene_update(scenario, ns, t_s, target_states=target_states,
                                      threat_states=threat_states), log_time=ns)
-        self._messages += 1
+        ns_map = self._stamp(topics.MAP, t_s)
+        self._map.log(GeoJson(geojson=map_geojson(scenario, self._frame, t_s, target_states=target_states,
+                                                  threat_states=threat_states)), log_time=ns_map)
+        self._messages += 2
         ids = tuple(u.id for u in scenario.uavs)
         if ids != self._uavs_drawn:  # /uavs depends only on the set of UAVs
             ns_u = self._stamp(topics.UAVS, t_s)
@@ -363,7 +370,7 @@ class Recorder:
             o = self._origin
             lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
             fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
-                                   altitude=o.ground_m + s.altitude_m,
+                                   altitude=o.ground_m + s.altitude_m, heading=s.heading_rad % math.tau,
                                    color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),
                        log_time=ns)
             self._messages += 1

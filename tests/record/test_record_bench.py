@@ -12,8 +12,8 @@ def test_bench_reports_rows_and_targets() -> None:
     assert result["name"] == "recorder"
     row, writers = result["rows"]
     steps = int(RUN_S * POSE_RATE_HZ)
-    # Per step: one /tf, and a fix and a state per UAV; plus scenes, plans, events, /uavs.
-    assert row["messages"] == steps * (1 + 2 * N_UAVS) + 12 + 2 + 24 + 1
+    # Per step: one /tf, and a fix and a state per UAV; plus scenes and their /map, plans, events, /uavs.
+    assert row["messages"] == steps * (1 + 2 * N_UAVS) + 2 * 12 + 2 + 24 + 1
     assert 0 < row["mb"] < row["mb_uncompressed"]
     assert row["record_s"] > row["null_s"] > 0 and row["messages_per_s"] > 0
     assert row["bytes_per_pose"] == pytest.approx(row["mb"] * 1e6 / (steps * N_UAVS), rel=2e-3)

@@ -17,12 +17,13 @@ from pathlib import Path
 
 import pytest
 
-from cosim.record import Recorder, read_log
+from cosim.record import Recorder, iter_messages, read_log, topics
 
 from .conftest import SCENARIO_YAML, record_run, summary
 
 JS_DIR = Path(__file__).parent / "js"
 JS_FILES = ("package.json", "package-lock.json", "read_mcap.mjs")
+
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +42,7 @@ def js_reader(request: pytest.FixtureRequest) -> Path:
         folder.mkdir(exist_ok=True)
     for name in JS_FILES:
         shutil.copyfile(JS_DIR / name, folder / name)
-    if not (folder / "node_modules" / "@mcap" / "core").is_dir():
+    if not all((folder / "node_modules" / pkg).is_dir() for pkg in ("@mcap/core", "protobufjs")):
         proc = subprocess.run([npm, "ci", "--ignore-scripts", "--no-audit", "--no-fund"], cwd=folder,
                               capture_output=True, text=True, timeout=240)
         if proc.returncode != 0:
@@ -101,3 +102,19 @@ def test_truncated_file_recovers_the_same_messages(js_reader: Path, log_path: Pa
     py = read_log(cut)
     assert py.recovered and py.messages > 0
     assert {t: v["messages"] for t, v in js["topics"].items()} == py.message_counts
+
+
+def test_the_map_topic_decodes_with_foxglove_s_schema(js_reader: Path, log_path: Path) -> None:
+    js = _node(js_reader, log_path, "--decode", topics.MAP)
+    assert js["error"] is None
+    py = [m.message.geojson for m in iter_messages(log_path, (topics.MAP,))]
+    assert [d["geojson"] for d in js["decoded"]] == py and len(py) == 2
+    kinds = [f["properties"]["kind"] for f in json.loads(js["decoded"][-1]["geojson"])["features"]]
+    assert kinds.count("nfz") == 2 and kinds.count("threat") == 2 and kinds.count("target") == 3
+
+
+def test_location_fix_heading_decodes(js_reader: Path, log_path: Path) -> None:
+    topic = topics.fix_topic("uav1")
+    js = _node(js_reader, log_path, "--decode", topic)
+    py = [m.message.heading for m in iter_messages(log_path, (topic,))]
+    assert [d["heading"] for d in js["decoded"]] == pytest.approx(py) and max(py) > 0.0

@@ -28,6 +28,7 @@ EXPECTED_SCHEMAS = {
     "/plan": "foxglove.SceneUpdate",
     "/uavs": "foxglove.SceneUpdate",
     "/events": "foxglove.Log",
+    "/map": "foxglove.GeoJSON",
     "/uav/uav1/fix": "foxglove.LocationFix",
     "/uav/uav2/fix": "foxglove.LocationFix",
     "/uav/uav1/state": "cosim.UavState",
@@ -95,6 +96,8 @@ def test_every_message_decodes_and_its_timestamp_is_its_log_time(log_path: Path)
             assert msg.entities, m.topic
             assert all(_ns(e.timestamp) == m.log_time_ns for e in msg.entities)
             assert all(_ns(d.timestamp) == m.log_time_ns for d in msg.deletions)
+        elif m.schema == "foxglove.GeoJSON":  # no timestamp field; strict JSON inside
+            assert _strict_json(msg.geojson.encode("utf-8"))["type"] == "FeatureCollection"
         else:  # LocationFix, Log
             assert _ns(msg.timestamp) == m.log_time_ns
     assert set(seen) == set(EXPECTED_SCHEMAS)

@@ -3,6 +3,8 @@
 //
 //   node read_mcap.mjs FILE.mcap            indexed read (needs the footer and summary)
 //   node read_mcap.mjs FILE.mcap --stream   stream read, record by record, as far as it goes
+//   node read_mcap.mjs FILE.mcap --decode TOPIC   indexed read; also decode TOPIC's protobuf messages
+//     with protobufjs from the schema's FileDescriptorSet (as Foxglove does) into "decoded"
 //
 // Output: {"mode", "topics": {topic: {schema, encoding, messages, monotonic, firstNs, lastNs}},
 //          "metadata": {name: {...}}, "attachments": [names], "done": bool, "error": string|null}
@@ -11,13 +13,27 @@
 import { open, readFile } from "node:fs/promises";
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { decompress } from "fzstd";
+import protobuf from "protobufjs";
+import descriptor from "protobufjs/ext/descriptor/index.js";
 
 // Chunks are zstd-compressed; @mcap/core leaves decompression to the caller.
 const decompressHandlers = {
   zstd: (buffer, decompressedSize) => decompress(buffer, new Uint8Array(Number(decompressedSize))),
 };
 
-const [path, flag] = process.argv.slice(2);
+const [path, flag, decodeTopic] = process.argv.slice(2);
+const decoded = [];
+const types = new Map();
+
+function decode(schema, data) {
+  let type = types.get(schema.id);
+  if (type === undefined) {
+    const set = descriptor.FileDescriptorSet.decode(schema.data);
+    type = protobuf.Root.fromDescriptor(set).lookupType(schema.name);
+    types.set(schema.id, type);
+  }
+  return type.toObject(type.decode(data), { longs: String, defaults: true });
+}
 const topics = {};
 const metadata = {};
 const attachments = [];
@@ -37,6 +53,7 @@ function onMessage(channel, schema, message) {
   if (t.firstNs === null) t.firstNs = ns.toString();
   t.lastNs = ns.toString();
   t.messages += 1;
+  if (flag === "--decode" && channel.topic === decodeTopic) decoded.push(decode(schema, message.data));
 }
 
 async function readIndexed() {
@@ -95,7 +112,10 @@ try {
 } catch (e) {
   error = String(e && e.message ? e.message : e);
 }
+// Exit only once stdout is flushed: a pipe takes 64 kB at a time.
+const code = error && flag !== "--stream" ? 1 : 0;
 process.stdout.write(
-  JSON.stringify({ mode: flag === "--stream" ? "stream" : "indexed", topics, metadata, attachments, done, error }) + "\n",
+  JSON.stringify({ mode: flag === "--stream" ? "stream" : "indexed", topics, metadata, attachments, done, error,
+                  decoded }) + "\n",
+  () => process.exit(code),
 );
-process.exit(error && flag !== "--stream" ? 1 : 0);
