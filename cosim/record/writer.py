@@ -45,6 +45,8 @@ from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
+from cosim.record.layout import dumps as layout_dumps
+from cosim.record.layout import layout_path, scenario_layout
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 
@@ -215,6 +217,7 @@ class Recorder:
         self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS,
                             name=topics.ATTACH_SCENARIO, media_type="application/yaml",
                             data=scenario_text.encode("utf-8"))
+        self._store_layout(scenario)
         for uid in self._uav_ids:
             self._channels_of(uid)
         self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
@@ -222,6 +225,18 @@ class Recorder:
         self._messages += 1
         self._last_ns[topics.UAVS] = topics.EPOCH_NS
         self._uavs_drawn = self._uav_ids
+
+    def _store_layout(self, scenario: Scenario) -> None:
+        """The layout fitted to the scenario: attachment ``layout.json`` and ``LOG.layout.json``."""
+        text = layout_dumps(scenario_layout(scenario))
+        self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS, name=topics.ATTACH_LAYOUT,
+                            media_type="application/json", data=text.encode("utf-8"))
+        beside = layout_path(self.path)
+        try:
+            with open(beside, "x", encoding="utf-8") as f:  # never overwrites, like the log itself
+                f.write(text)
+        except OSError as exc:
+            raise RecordError(f"{beside}: cannot write the layout: {exc.strerror or exc}") from exc
 
     # --- context manager ----------------------------------------------------------------
 

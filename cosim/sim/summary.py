@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from cosim.sim.result import FlightResult
 
 
@@ -41,5 +43,7 @@ def format_result(result: FlightResult) -> str:
         lines.extend(f"  t = {e.time_s:7.2f} s  {e.kind:<14} {e.subject:<8} {e.outcome}" for e in result.events)
     if result.mcap:
         lines.append("")
-        lines.append(f"log: {result.mcap}  (open it in Foxglove; layout: foxglove/cosim-layout.json)")
+        from cosim.record.layout import layout_path
+
+        lines.append(f"log: {result.mcap}  (open it in Foxglove; layout: {layout_path(Path(result.mcap))})")
     return "\n".join(lines)

@@ -7,6 +7,8 @@ import re
 import runpy
 from pathlib import Path
 
+import pytest
+
 from cosim.record import topics
 
 FOXGLOVE_DIR = Path(__file__).resolve().parents[2] / "foxglove"
@@ -68,3 +70,47 @@ def test_generator_takes_uav_ids(capsys) -> None:  # noqa: ANN001
     values = {p["value"] for cfg in layout["configById"].values() for p in cfg.get("paths", [])}
     assert "/uav/scout/state.xtrack_m" in values and "/uav/u7/state.altitude_m" in values
     assert not any("uav1" in v for v in values)
+
+
+def test_a_run_layout_fits_its_scenario() -> None:
+    from cosim.record.layout import scenario_layout
+    from cosim.scenario import load_scenario
+    from cosim.scenario.aircraft_path import examples_dir
+
+    m1 = load_scenario(examples_dir() / "m1.yaml")
+    s4 = load_scenario(examples_dir() / "s4.yaml")
+    big, small = scenario_layout(m1), scenario_layout(s4)
+    bf = m1.battlefield
+    side = max(bf.xmax_m - bf.xmin_m, bf.ymax_m - bf.ymin_m)
+    cam, grid = big["configById"]["3D!cosim"]["cameraState"], big["configById"]["3D!cosim"]["layers"]["grid"]
+    assert cam["target"][:2] == [(bf.xmin_m + bf.xmax_m) / 2, (bf.ymin_m + bf.ymax_m) / 2]
+    assert cam["distance"] == pytest.approx(2.2 * side) and cam["far"] > cam["distance"] + side
+    assert grid["size"] == pytest.approx(2 * side) and grid["position"][:2] == cam["target"][:2]
+    small_cam = small["configById"]["3D!cosim"]["cameraState"]
+    assert small_cam["distance"] == 110 and small_cam["target"] == [25, 25, 0]
+    assert big["configById"]["map!cosim"]["zoomLevel"] < small["configById"]["map!cosim"]["zoomLevel"]
+    for plot in (c for k, c in big["configById"].items() if k.startswith("Plot!")):
+        assert [p["label"] for p in plot["paths"]] == [u.id for u in m1.uavs]
+    assert set(big["configById"]["map!cosim"]["topicColors"]) == {topics.fix_topic(u.id) for u in m1.uavs}
+
+
+def test_the_log_stores_its_layout_and_writes_it_beside(tmp_path: Path) -> None:
+    from cosim.record import Recorder, read_log
+    from cosim.record.layout import dumps, layout_path, scenario_layout
+
+    from .conftest import SCENARIO_YAML, make_scenario, record_run
+
+    sc = make_scenario(tmp_path)
+    path = tmp_path / "run.mcap"
+    with Recorder(path, scenario=sc, scenario_text=SCENARIO_YAML) as rec:
+        record_run(rec, sc, run_s=1.0)
+    beside = layout_path(path)
+    assert beside == tmp_path / "run.layout.json"
+    assert beside.read_text(encoding="utf-8") == dumps(scenario_layout(sc))
+    assert "layout.json" in read_log(path).attachments
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as f:
+        (att,) = [a for a in make_reader(f).iter_attachments() if a.name == "layout.json"]
+    assert att.data.decode("utf-8") == beside.read_text(encoding="utf-8")
+    assert json.loads(att.data)["configById"]["Plot!xtrack_m"]["paths"][1]["value"] == "/uav/uav2/state.xtrack_m"

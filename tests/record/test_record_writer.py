@@ -114,7 +114,7 @@ def test_scenario_summary_and_metadata_are_stored(log_path: Path) -> None:
     assert run["uavs"] == "uav1,uav2" and run["pose_rate_hz"] == "20.0"
     assert run["time_origin"] == "2026-01-01T00:00:00Z"
     assert log.metadata[topics.META_STATUS]["status"] == "complete"
-    assert log.attachments == ("scenario.yaml", "plan-000.json", "plan-001.json", "summary.json")
+    assert log.attachments == ("scenario.yaml", "layout.json", "plan-000.json", "plan-001.json", "summary.json")
     with open(log_path, "rb") as f:
         plans = [a for a in make_reader(f).iter_attachments() if a.name.startswith("plan-")]
     assert json.loads(plans[0].data) == make_plan().to_json()
