@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator
 
 from cosim.errors import InputError
-from cosim.sweep.runs import Perturbation, RunSpec, run_one, scenario_path_for_workers
+from cosim.sweep.runs import Perturbation, RunSpec, run_one, specs_for
 from cosim.sweep.stats import aggregate
 
 
@@ -101,8 +101,26 @@ def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
         client.close()
 
 
+def _resumed(out_path: Path | None, resume: bool, seed: int, planner: str) -> dict[int, dict[str, Any]]:
+    """The rows already done in ``out_path`` (with ``resume``); refuses to mix sweeps."""
+    if out_path is None:
+        return {}
+    if out_path.exists() and not resume:
+        raise InputError(str(out_path), "", "exists; pass --resume to continue that sweep, or another --out")
+    done = _read_done(out_path) if resume else {}
+    for row in done.values():
+        if row.get("seed") != seed or row.get("planner") != planner:
+            raise InputError(str(out_path), "", "holds a sweep with another seed or planner; cannot resume it")
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    return done
+
+
+#: No perturbation: only the mission's own random events vary between runs.
+NO_PERTURBATION = Perturbation()
+
+
 def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int = 0,
-              perturbation: Perturbation = Perturbation(), workers: int | None = None,
+              perturbation: Perturbation = NO_PERTURBATION, workers: int | None = None,
               scheduler: str | None = None, out_path: Path | None = None, resume: bool = False,
               on_row: Callable[[int, int], None] | None = None) -> SweepResult:
     """Run ``runs`` seeded flights of a scenario.
@@ -110,6 +128,8 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
     Parameters
     ----------
     scenario_path : path
+        The scenario file, read here once: every run carries its text and aircraft name, so
+        workers on other hosts need no shared file system.
     planner : str
     runs : int
         Number of runs; run ``i`` is seeded from (``seed``, ``i``), whatever backend runs it.
@@ -124,17 +144,8 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
     on_row : callable(done, total), optional
         Progress callback.
     """
-    path = scenario_path_for_workers(scenario_path)
-    specs_all = [RunSpec(path, planner, seed, i, perturbation) for i in range(runs)]
-    done: dict[int, dict[str, Any]] = {}
-    if out_path is not None:
-        if out_path.exists() and not resume:
-            raise InputError(str(out_path), "", "exists; pass --resume to continue that sweep, or another --out")
-        done = _read_done(out_path) if resume else {}
-        for row in done.values():
-            if row.get("seed") != seed or row.get("planner") != planner:
-                raise InputError(str(out_path), "", "holds a sweep with another seed or planner; cannot resume it")
-        out_path.parent.mkdir(parents=True, exist_ok=True)
+    specs_all = specs_for(scenario_path, planner=planner, seed=seed, runs=runs, perturbation=perturbation)
+    done = _resumed(out_path, resume, seed, planner)
     resumed = len(done)
     todo = [s for s in specs_all if s.index not in done]
     n_workers = workers or os.cpu_count() or 1

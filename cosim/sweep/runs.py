@@ -1,7 +1,10 @@
 """One run of a sweep: a seed, the perturbations it draws, and the flight it measures.
 
 A run is a pure function of its :class:`RunSpec`, so the same spec gives the same result on
-any worker, local or on a cluster.
+any worker, local or on a cluster. The spec carries the scenario's text and its aircraft's
+name, not a path: a worker needs no shared file system. It finds the aircraft where the
+driver found it when that folder exists on the worker, else among its own installed
+aircraft (or ``COSIM_AIRCRAFT_PATH``).
 """
 
 from __future__ import annotations
@@ -13,9 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from cosim.errors import CosimError, NoPlanError
+from cosim.errors import CosimError, InputError, NoPlanError
 from cosim.flight.wind import Wind
-from cosim.scenario import Scenario, Uav, load_scenario
+from cosim.scenario import Scenario, Uav, load_scenario, parse_scenario
 
 # Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners
 # already loaded instead of each importing them again.
@@ -44,11 +47,33 @@ class Perturbation:
 
 @dataclass(frozen=True)
 class RunSpec:
-    scenario_path: str
+    """One run of a sweep, complete in itself (picklable, no file needed on the worker).
+
+    Attributes
+    ----------
+    scenario_text : str
+        The scenario's YAML.
+    scenario_name : str
+        The scenario's file stem (its default name, and the source named in errors).
+    aircraft : str
+        The scenario's aircraft, checked against the parsed text on the worker.
+    planner : str
+    seed, index : int
+        Run ``index`` of the sweep seeded by ``seed``.
+    perturbation : Perturbation
+    aircraft_root : str or None
+        The folder whose ``aircraft/`` held the aircraft on the driver; used only where it
+        exists (a local worker), else the worker's installed aircraft are used.
+    """
+
+    scenario_text: str
+    scenario_name: str
+    aircraft: str
     planner: str
     seed: int
     index: int
     perturbation: Perturbation = Perturbation()
+    aircraft_root: str | None = None
 
 
 def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> tuple[Scenario, Any]:
@@ -78,7 +103,7 @@ def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> t
 
 def run_one(spec: RunSpec) -> dict[str, Any]:
     """Fly one run and return its flat result row (JSON-safe)."""
-    scenario = load_scenario(spec.scenario_path)
+    scenario = scenario_of(spec)
     rng = np.random.default_rng([spec.seed, spec.index, 0x5EED])
     scenario, wind = _perturbed(scenario, spec, rng)
     run_seed = int(rng.integers(0, 2**31 - 1))
@@ -123,6 +148,23 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     return row
 
 
-def scenario_path_for_workers(path: str | Path) -> str:
-    """Absolute path, so workers in other folders (or on other hosts sharing it) find the file."""
-    return str(Path(path).resolve())
+def scenario_of(spec: RunSpec) -> Scenario:
+    """The spec's scenario, parsed on the worker; its aircraft from the worker's own search path."""
+    root = Path(spec.aircraft_root) if spec.aircraft_root else None
+    base = root if root is not None and (root / "aircraft" / spec.aircraft).is_dir() else None
+    scenario = parse_scenario(spec.scenario_text, source=f"{spec.scenario_name}.yaml",
+                              default_name=spec.scenario_name, base_dir=base)
+    if scenario.aircraft != spec.aircraft:
+        raise InputError(f"{spec.scenario_name}.yaml", "aircraft",
+                         f"the run names {spec.aircraft!r}, its scenario text {scenario.aircraft!r}")
+    return scenario
+
+
+def specs_for(scenario_path: str | Path, *, planner: str, seed: int, runs: int,
+              perturbation: Perturbation = Perturbation()) -> list[RunSpec]:
+    """The runs of a sweep of the scenario file ``scenario_path`` (read once, here)."""
+    scenario = load_scenario(scenario_path)
+    text = Path(scenario_path).read_text(encoding="utf-8")
+    root = scenario.aircraft_dir.parent.parent if scenario.aircraft_dir is not None else None
+    return [RunSpec(text, Path(scenario_path).stem, scenario.aircraft, planner, seed, i, perturbation,
+                    str(root) if root is not None else None) for i in range(runs)]
