@@ -5,83 +5,91 @@ summary chart of costs and deviations."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
+from cosim.errors import CosimError, InputError
+from cosim.viz.world import (
+    INCURSION_COLOUR,
+    UAV_COLOURS,
+    Labels,
+    draw_incursions,
+    draw_world,
+    pyplot,
+    set_field_limits,
+    symbol_handles,
+)
 
-def _mpl():
+
+def _mpl():  # noqa: ANN202 - matplotlib.pyplot
     try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        from cosim.errors import InputError
-
+        return pyplot()
+    except CosimError:
         raise InputError("--plot", "", "needs matplotlib: pip install 'cosim[plot]'") from None
-    return plt
 
 
-def _draw_world(ax, scenario) -> None:  # noqa: ANN001
-    from shapely.geometry import Polygon
+def _draw_run(ax, r, sc_name: str) -> tuple[bool, Labels]:  # noqa: ANN001
+    """One planner's plan and flight on one scenario: whether a flown track entered a zone, and
+    the labels to place once the figure's layout is final."""
+    sc = r.scenario_record
+    labels = draw_world(ax, sc)
+    entered = False
+    for k, (uid, up) in enumerate(r.plan.uavs.items()):
+        c = UAV_COLOURS[k % len(UAV_COLOURS)]
+        wp = np.asarray(up.waypoints_m)
+        ax.plot(wp[:, 0], wp[:, 1], color=c, lw=1.5, ls=":", marker="." if r.planner == "combined" else None,
+                label=f"{uid} planned")
+        if r.flight is not None and uid in r.flight.uavs:
+            xy = r.flight.uavs[uid].track.xy_m
+            ax.plot(xy[:, 0], xy[:, 1], color=c, lw=1.2, label=f"{uid} flown")
+            entered |= draw_incursions(ax, sc, xy) > 0
+    title = f"{sc_name}, {r.planner}: planned {r.cost_m:.1f} m"
+    if r.flown is not None:
+        title += f", flown {r.flown.flown_m:.1f} m, xtrack max {r.flown.xtrack_max_m:.1f} m"
+        if r.flown.nfz_incursions:
+            title += f"\n{r.flown.nfz_incursions} no-fly-zone incursion(s), deepest {r.flown.nfz_depth_max_m:.1f} m"
+    ax.set_title(title, fontsize=9, color=INCURSION_COLOUR if entered else "k")
+    ax.legend(fontsize=7, loc="upper left")
+    set_field_limits(ax, sc, 0.08)
+    return entered, labels
 
-    b = scenario.battlefield
-    ax.add_patch(_rect(b))
-    for z in scenario.nfz:
-        poly: Polygon = z.geometry()
-        x, y = poly.exterior.xy
-        ax.fill(x, y, color="0.2", alpha=0.8, zorder=2)
-    for t in scenario.threats:
-        x, y = t.geometry().exterior.xy
-        ax.plot(x, y, color="tab:red", lw=1, ls="--")
-    for t in scenario.targets:
-        ax.plot(*t.position_m, marker="x", color="darkgreen", ms=9, mew=2, zorder=5)
-        ax.annotate(t.id, t.position_m, textcoords="offset points", xytext=(5, 4), color="darkgreen")
-    pad = 0.08 * max(b.width_m, b.height_m)
-    ax.set_xlim(b.xmin_m - pad, b.xmax_m + pad)
-    ax.set_ylim(b.ymin_m - pad, b.ymax_m + pad)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x east (m)")
-    ax.set_ylabel("y north (m)")
 
-
-def _rect(b):  # noqa: ANN001, ANN202
-    from matplotlib.patches import Rectangle
-
-    return Rectangle((b.xmin_m, b.ymin_m), b.width_m, b.height_m, fill=False, ec="0.5", lw=1)
+def scenario_figure(sc_name: str, rs: Sequence) -> Any:  # noqa: ANN001, ANN401 - a matplotlib Figure
+    """The figure of one scenario's comparison rows, one panel per planner, labels placed."""
+    plt = _mpl()
+    fig, axes = plt.subplots(1, len(rs), figsize=(6 * len(rs), 6.2), squeeze=False, layout="constrained")
+    entered = False
+    labels: list[Labels] = []
+    for ax, r in zip(axes[0], rs, strict=True):
+        if r.plan is None or r.scenario_record is None:
+            ax.set_title(f"{sc_name} {r.planner}: no plan")
+            continue
+        hit, lab = _draw_run(ax, r, sc_name)
+        entered |= hit
+        labels.append(lab)
+    fig.legend(handles=symbol_handles(incursion=entered), loc="outside lower center", ncol=3, fontsize=7)
+    fig.canvas.draw()
+    for lab in labels:
+        lab.place()
+    return fig
 
 
 def plot_comparison(rows: Sequence, out_dir: Path) -> list[Path]:  # noqa: ANN001
-    """Write ``<scenario>.png`` per scenario and ``summary.png``; returns the files."""
+    """Write ``<scenario>.png`` per scenario and ``summary.png``; returns the files.
+
+    Each panel is one planner's plan (dotted) and flight (solid) over the labelled world;
+    where a flown track is inside a true no-fly zone it is highlighted in red (s1's
+    incursion) and the title says how many and how deep. A symbol legend is below.
+    """
     plt = _mpl()
     out_dir.mkdir(parents=True, exist_ok=True)
     files: list[Path] = []
     by: dict[str, list] = {}
     for r in rows:
         by.setdefault(r.scenario, []).append(r)
-    colours = ["tab:blue", "tab:orange", "tab:purple", "tab:cyan", "tab:olive", "tab:brown"]
     for sc_name, rs in by.items():
-        fig, axes = plt.subplots(1, len(rs), figsize=(6 * len(rs), 5.5), squeeze=False)
-        for ax, r in zip(axes[0], rs):
-            if r.plan is None:
-                ax.set_title(f"{sc_name} {r.planner}: no plan")
-                continue
-            _draw_world(ax, r.scenario_record)
-            for k, (uid, up) in enumerate(r.plan.uavs.items()):
-                c = colours[k % len(colours)]
-                wp = np.asarray(up.waypoints_m)
-                ax.plot(wp[:, 0], wp[:, 1], color=c, lw=1.5, ls=":", marker="." if r.planner == "combined" else None,
-                        label=f"{uid} planned")
-                if r.flight is not None and uid in r.flight.uavs:
-                    xy = r.flight.uavs[uid].track.xy_m
-                    ax.plot(xy[:, 0], xy[:, 1], color=c, lw=1.2, label=f"{uid} flown")
-            title = f"{sc_name}, {r.planner}: planned {r.cost_m:.1f} m"
-            if r.flown is not None:
-                title += f", flown {r.flown.flown_m:.1f} m, xtrack max {r.flown.xtrack_max_m:.1f} m"
-            ax.set_title(title, fontsize=9)
-            ax.legend(fontsize=7, loc="upper left")
-        fig.tight_layout()
+        fig = scenario_figure(sc_name, rs)
         f = out_dir / f"{sc_name}.png"
         fig.savefig(f, dpi=110)
         plt.close(fig)

@@ -12,60 +12,10 @@ from typing import Any
 
 import numpy as np
 
-from cosim.errors import CosimError
 from cosim.planners.plan import Plan
-from cosim.scenario.model import CircleZone, Scenario
-
-_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:pink",
-            "tab:olive", "tab:cyan")
-
-
-def _pyplot() -> Any:
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        raise CosimError("plotting needs matplotlib (pip install 'cosim[plot]')") from None
-    return plt
-
-
-def _draw_objects(ax: Any, scenario: Scenario, inflate: float) -> None:
-    bf = scenario.battlefield
-    ax.add_patch(_rect(bf))
-    for z in scenario.nfz:
-        true = np.asarray(z.geometry(1.0).exterior.coords)
-        infl = np.asarray(z.geometry(inflate).exterior.coords)
-        ax.fill(true[:, 0], true[:, 1], color="0.35", alpha=0.8, lw=0)
-        ax.plot(infl[:, 0], infl[:, 1], color="0.35", lw=0.8, ls="--")
-        c = z.center_m if isinstance(z, CircleZone) else z.site_m
-        ax.annotate(z.id, c, fontsize=7, ha="center", va="center", color="white")
-    for t in scenario.threats:
-        th = np.asarray(t.geometry(1.0).exterior.coords)
-        ti = np.asarray(t.geometry(inflate).exterior.coords)
-        ax.fill(th[:, 0], th[:, 1], color="red", alpha=0.12, lw=0)
-        ax.plot(ti[:, 0], ti[:, 1], color="red", lw=0.6, ls=":")
-        ax.plot(*t.position_m, "r*", ms=8)
-        ax.annotate(f"{t.id} ({t.pok:.0%})", t.position_m, fontsize=7, color="red",
-                    xytext=(4, 4), textcoords="offset points")
-    for u in scenario.uavs:
-        ax.plot(*u.position_m, "k^", ms=7)
-        v = np.asarray(u.velocity_mps) / max(u.speed_mps, 1e-9) * 0.06 * bf.diagonal_m
-        ax.arrow(u.position_m[0], u.position_m[1], v[0], v[1], width=0.002 * bf.diagonal_m,
-                 color="k", length_includes_head=True)
-        ax.annotate(u.id, u.position_m, fontsize=7, xytext=(4, -10), textcoords="offset points")
-    for t in scenario.targets:
-        ax.plot(*t.position_m, "gs", ms=7, mfc="none", mew=1.5)
-        ax.annotate(t.id, t.position_m, fontsize=7, color="green", xytext=(4, 4),
-                    textcoords="offset points")
-    ax.plot(*scenario.home_m, "kP", ms=7)
-
-
-def _rect(bf: Any) -> Any:
-    from matplotlib.patches import Rectangle
-
-    return Rectangle((bf.xmin_m, bf.ymin_m), bf.width_m, bf.height_m, fill=False, ec="k", lw=1.0)
+from cosim.scenario.model import Scenario
+from cosim.viz.world import UAV_COLOURS as _COLOURS
+from cosim.viz.world import draw_world, pyplot, set_field_limits, symbol_handles
 
 
 def _draw_roadmap(ax: Any, details: dict) -> None:
@@ -105,50 +55,86 @@ def _draw_chosen(ax: Any, plan: Plan, details: dict) -> None:
             ax.plot(r[:, 0], r[:, 1], color=col, lw=0.9, ls=":")
 
 
-def plot_plan(scenario: Scenario, plan: Plan, path_png: str | FsPath) -> FsPath:
-    """Draw ``plan`` over ``scenario`` and save it as a PNG.
+def _draw_milp(ax: Any, plan: Plan, details: dict) -> None:
+    """The combined planner's own view: the zone polygons its constraints used, the time steps."""
+    for z in details.get("zones_used", []):
+        v = np.asarray(z.get("vertices_m", []), dtype=float).reshape(-1, 2)
+        if len(v) >= 3:
+            ring = np.vstack([v, v[:1]])
+            ax.plot(ring[:, 0], ring[:, 1], color="tab:purple", lw=0.8)
+    steps = details.get("steps") or {}
+    for k, uid in enumerate(plan.uavs):
+        if uid in steps:
+            pts = np.asarray(steps[uid], dtype=float).reshape(-1, 2)
+            ax.plot(pts[:, 0], pts[:, 1], "o-", color=_COLOURS[k % len(_COLOURS)], ms=3, lw=0.8)
 
-    Two panels: the roadmap with every candidate path (the thesis's Figures 3-4), and the
-    chosen paths with their time-step points or waypoints (Figures 5 and 8). Candidates and
-    the roadmap come from ``plan.details`` where the planner left them.
+
+def _draw_decoupled(ax: Any, plan: Plan, details: dict) -> None:
+    _draw_roadmap(ax, details)
+    _draw_candidates(ax, plan, details)
+
+
+def _left_panel(plan: Plan, details: dict) -> tuple[str, Any] | None:
+    """Title and drawing function of the first panel, or None when the plan has nothing for it."""
+    if details.get("roadmap") or details.get("candidates"):
+        return "roadmap, roadmap paths (dashed) and flyable candidates", \
+            lambda ax: _draw_decoupled(ax, plan, details)
+    if details.get("zones_used") or details.get("steps"):
+        nt = details.get("time_steps")
+        what = f"{nt} time steps" if nt else "time steps"
+        return f"MILP: zone polygons of its constraints (purple) and {what}", lambda ax: _draw_milp(ax, plan, details)
+    return None
+
+
+def plot_plan(scenario: Scenario, plan: Plan, path_png: str | FsPath) -> FsPath:
+    """Draw ``plan`` over ``scenario`` (:func:`plan_figure`) and save it as a PNG; returns the file."""
+    plt = pyplot()
+    fig = plan_figure(scenario, plan)
+    out = FsPath(path_png)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plan_figure(scenario: Scenario, plan: Plan) -> Any:  # noqa: ANN401 - a matplotlib Figure
+    """The figure of ``plan`` over ``scenario``.
+
+    Two panels: the planner's working (the decoupled planner's roadmap with every candidate
+    path, the thesis's Figures 3-4; the combined MILP's zone polygons and time steps) and
+    the chosen paths with their time-step points or waypoints (Figures 5 and 8). A plan
+    whose ``details`` hold neither gets the chosen paths alone. A symbol legend is below.
 
     Parameters
     ----------
     scenario : Scenario
     plan : Plan
-    path_png : str or pathlib.Path
-        Output file.
 
     Returns
     -------
-    pathlib.Path
-        The file written.
+    matplotlib.figure.Figure
+        Its labels placed; the caller saves and closes it.
     """
-    plt = _pyplot()
-    inflate = scenario.planner.decoupled.inflate
+    plt = pyplot()
+    inflate = scenario.planner.decoupled.inflate if plan.planner == "decoupled" else None
     details = dict(plan.details)
-    fig, axes = plt.subplots(1, 2, figsize=(12, 6), constrained_layout=True)
-    titles = ("roadmap, roadmap paths (dashed) and flyable candidates", "chosen paths")
-    for ax, title in zip(axes, titles):
-        _draw_objects(ax, scenario, inflate)
+    left = _left_panel(plan, details)
+    n = 2 if left is not None else 1
+    fig, axes = plt.subplots(1, n, figsize=(6 * n, 6.6), squeeze=False, layout="constrained")
+    axes = list(axes[0])
+    panels = ([left] if left is not None else []) + [("chosen paths", lambda ax: _draw_chosen(ax, plan, details))]
+    labels = []
+    for ax, (title, draw) in zip(axes, panels, strict=True):
+        labels.append(draw_world(ax, scenario, inflate=inflate))
         ax.set_title(f"{scenario.name} ({plan.planner}): {title}", fontsize=9)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x east (m)")
-        ax.set_ylabel("y north (m)")
         ax.grid(True, lw=0.3)
-    _draw_roadmap(axes[0], details)
-    _draw_candidates(axes[0], plan, details)
-    _draw_chosen(axes[1], plan, details)
+        draw(ax)
+        set_field_limits(ax, scenario, 0.15)
     many = len(plan.uavs) > 8
-    axes[1].legend(fontsize=5 if many else 7, ncol=2 if many else 1, title=f"cost {plan.cost_m:.1f} m",
-                   title_fontsize=8, loc="upper left" if many else "best",
-                   bbox_to_anchor=(1.01, 1.0) if many else None)
-    bf = scenario.battlefield
-    pad = 0.15 * max(bf.width_m, bf.height_m)
-    for ax in axes:
-        ax.set_xlim(bf.xmin_m - pad, bf.xmax_m + pad)
-        ax.set_ylim(bf.ymin_m - pad, bf.ymax_m + pad)
-    out = FsPath(path_png)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    axes[-1].legend(fontsize=5 if many else 7, ncol=2 if many else 1, title=f"cost {plan.cost_m:.1f} m",
+                    title_fontsize=8, loc="upper left" if many else "best",
+                    bbox_to_anchor=(1.01, 1.0) if many else None)
+    fig.legend(handles=symbol_handles(inflated=inflate is not None), loc="outside lower center", ncol=4, fontsize=7)
+    fig.canvas.draw()  # the layout is final before labels are placed
+    for lab in labels:
+        lab.place()
+    return fig
