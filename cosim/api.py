@@ -19,7 +19,7 @@ from __future__ import annotations
 import dataclasses
 import weakref
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Union
+from typing import TYPE_CHECKING, Any, Callable, Union
 
 from cosim.errors import InputError
 
@@ -180,7 +180,7 @@ def _scenario_text(scenario: Scenario) -> str:
 
 def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = None,
         plan: Plan | None = None, planner_options: dict[str, Any] | None = None,
-        **options: Any) -> FlightResult:
+        on_progress: Callable[[str], None] | None = None, **options: Any) -> FlightResult:
     """Plan a scenario and fly every UAV in JSBSim, through guidance and autopilot.
 
     Parameters
@@ -197,6 +197,8 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
         Fly this plan instead of planning.
     planner_options : dict, optional
         Overrides of the planner's options, as :func:`plan` takes them.
+    on_progress : callable(str), optional
+        Called with a line of progress text as the run goes (the command prints it on stderr).
     **options
         The run's options (:class:`cosim.sim.options.FlyOptions`): ``seed`` (int),
         ``rate_hz`` (JSBSim steps per second), ``guidance_hz``, ``pose_rate_hz`` (recorded
@@ -230,7 +232,7 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
     sc = with_planner_options(sc, name, planner_options or {}, "cosim.fly")
     fly_options = _fly_options(options)
     return run_flight(sc, name, options=fly_options, mcap_path=_record_path(record, sc, name),
-                      scenario_text=text, plan=plan)
+                      scenario_text=text, plan=plan, on_progress=on_progress)
 
 
 def read_log(path: str | Path) -> RunLog:

@@ -17,6 +17,7 @@ from cosim.viz.world import (
     draw_incursions,
     draw_world,
     pyplot,
+    save_figure,
     set_field_limits,
     symbol_handles,
 )
@@ -89,11 +90,7 @@ def plot_comparison(rows: Sequence, out_dir: Path) -> list[Path]:  # noqa: ANN00
     for r in rows:
         by.setdefault(r.scenario, []).append(r)
     for sc_name, rs in by.items():
-        fig = scenario_figure(sc_name, rs)
-        f = out_dir / f"{sc_name}.png"
-        fig.savefig(f, dpi=110)
-        plt.close(fig)
-        files.append(f)
+        files.append(save_figure(scenario_figure(sc_name, rs), out_dir / f"{sc_name}.png"))
     files.append(_summary(plt, rows, out_dir))
     return files
 

@@ -19,6 +19,7 @@ from cosim.viz.world import (
     draw_incursions,
     draw_world,
     pyplot,
+    save_figure,
     set_field_limits,
     symbol_handles,
 )
@@ -59,12 +60,7 @@ def _xtrack(ax: Any, result: FlightResult) -> None:
 
 def plot_flight(scenario: Scenario, result: FlightResult, path_png: str | Path) -> Path:
     """Draw a flown run (:func:`flight_figure`) and save it as a PNG; returns the file."""
-    plt = pyplot()
-    fig = flight_figure(scenario, result)
-    out = Path(path_png)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(flight_figure(scenario, result), path_png)
 
 
 def flight_figure(scenario: Scenario, result: FlightResult) -> Any:  # noqa: ANN401 - a matplotlib Figure

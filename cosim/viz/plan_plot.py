@@ -15,7 +15,7 @@ import numpy as np
 from cosim.planners.plan import Plan
 from cosim.scenario.model import Scenario
 from cosim.viz.world import UAV_COLOURS as _COLOURS
-from cosim.viz.world import draw_world, pyplot, set_field_limits, symbol_handles
+from cosim.viz.world import draw_world, pyplot, save_figure, set_field_limits, symbol_handles
 
 
 def _draw_roadmap(ax: Any, details: dict) -> None:
@@ -88,12 +88,7 @@ def _left_panel(plan: Plan, details: dict) -> tuple[str, Any] | None:
 
 def plot_plan(scenario: Scenario, plan: Plan, path_png: str | FsPath) -> FsPath:
     """Draw ``plan`` over ``scenario`` (:func:`plan_figure`) and save it as a PNG; returns the file."""
-    plt = pyplot()
-    fig = plan_figure(scenario, plan)
-    out = FsPath(path_png)
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
-    return out
+    return save_figure(plan_figure(scenario, plan), path_png)
 
 
 def plan_figure(scenario: Scenario, plan: Plan) -> Any:  # noqa: ANN401 - a matplotlib Figure

@@ -11,6 +11,7 @@ nfz1) and m1 (four UAVs at the base) are the cases that needed it.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
@@ -44,6 +45,14 @@ def pyplot() -> Any:  # noqa: ANN401 - matplotlib.pyplot
     except ImportError:
         raise CosimError("plotting needs matplotlib (pip install 'cosim[plot]')") from None
     return plt
+
+
+def save_figure(fig: Any, path_png: str | Path, dpi: int = 110) -> Path:  # noqa: ANN401
+    """Save ``fig`` as a PNG and close it; returns the file."""
+    out = Path(path_png)
+    fig.savefig(out, dpi=dpi)
+    pyplot().close(fig)
+    return out
 
 
 @dataclass
