@@ -1,8 +1,10 @@
 """The MCAP log of a run, for Foxglove: the recorder the sim loop calls and its reader.
 
-Topics (see :mod:`cosim.record.topics`): ``/tf``, ``/scene``, ``/plan``, ``/uavs``,
-``/uav/<id>/fix``, ``/uav/<id>/state`` and ``/events``; the scenario YAML, every plan and the
-run's summary are attachments, the run's identity and end status metadata records.
+Topics (see :mod:`cosim.record.topics`): ``/tf``, ``/scene``, ``/plan``, ``/uavs``, ``/map``,
+``/uav/<id>/fix``, ``/uav/<id>/state`` and ``/events``; the scenario YAML, the run's Foxglove
+layout (:mod:`cosim.record.layout`, also written beside the log), every plan and the run's
+summary are attachments, the run's identity and end status metadata records. When a pose is
+recorded is decided by :mod:`cosim.record.cadence`.
 """
 
 from cosim.record.reader import DecodedMessage, RunLog, TopicInfo, iter_messages, read_log

@@ -11,6 +11,7 @@ Heights: the ground is z = 0 (the origin's ``ground_m``), the UAVs fly at the sc
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -148,7 +149,7 @@ def _prism(poly: Polygon, height_m: float, rgba: RGBA, alpha_scale: float) -> Tr
     """Walls and roof of ``poly`` extruded from the ground to ``height_m``."""
     pts: list[Point3] = []
     ring = list(poly.exterior.coords)
-    for (ax, ay), (bx, by) in zip(ring, ring[1:]):
+    for (ax, ay), (bx, by) in pairwise(ring):
         a0, b0 = Point3(x=ax, y=ay, z=0.0), Point3(x=bx, y=by, z=0.0)
         a1, b1 = Point3(x=ax, y=ay, z=height_m), Point3(x=bx, y=by, z=height_m)
         pts += [a0, b0, b1, a0, b1, a1]
@@ -387,7 +388,7 @@ def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
                              and len(flags) == len(e) else [False] * len(e))
             free: list[Segment] = []
             blocked: list[Segment] = []
-            for (a, b), is_blocked in zip(e, blocked_flags):
+            for (a, b), is_blocked in zip(e, blocked_flags, strict=True):  # equal by construction
                 if 0 <= a < len(v) and 0 <= b < len(v):
                     seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
                     flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
@@ -400,7 +401,7 @@ def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
         obj = edges
     segs: list[Segment] = []
     for line in _polylines(obj):
-        segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in zip(line, line[1:])]
+        segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in pairwise(line)]
     return segs, []
 
 
@@ -434,7 +435,7 @@ def _steps(obj: Any, uav_ids: list[str]) -> dict[str, np.ndarray]:
             seq = list(obj)
         except TypeError:
             return out
-        pairs = zip(uav_ids, seq)
+        pairs = zip(uav_ids, seq, strict=False)  # a list of steps may cover only the first UAVs
     for uid, val in pairs:
         pts = _points(val)
         if pts is not None:

@@ -2,8 +2,9 @@
 
 The contract fixes the topics ``/tf``, ``/scene``, ``/plan``, ``/uav/<id>/fix``,
 ``/uav/<id>/state`` and ``/events``; this module adds ``/uavs`` (one arrow per UAV, attached
-to its frame). Everything that names a topic, a metadata record or an attachment lives here
-so that the writer, the reader, the layout file and the tests agree.
+to its frame) and ``/map`` (GeoJSON of the world for the Map panel). Everything that names a
+topic, a metadata record or an attachment lives here so that the writer, the reader, the
+layout and the tests agree.
 """
 
 from __future__ import annotations
