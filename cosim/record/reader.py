@@ -284,27 +284,32 @@ def iter_messages(path: str | Path, topics_: tuple[str, ...] | None = None) -> I
                                      channel.message_encoding, message.log_time,
                                      message.publish_time, decoded)
             return
-        schemas: dict[int, Schema] = {}
-        channels: dict[int, Channel] = {}
-        decoders: dict[int, Callable[[bytes], Any]] = {}
-        for rec in _records(f):
-            if isinstance(rec, Schema):
-                schemas[rec.id] = rec
-            elif isinstance(rec, Channel):
-                channels[rec.id] = rec
-            elif isinstance(rec, Message):
-                ch = channels[rec.channel_id]
-                if wanted is not None and ch.topic not in wanted:
-                    continue
-                schema = schemas.get(ch.schema_id)
-                dec = decoders.get(ch.id)
+        yield from _scan_messages(p, f, factories, wanted)
+
+
+def _scan_messages(p: Path, f: Any, factories: list[Any], wanted: set[str] | None) -> Iterator[DecodedMessage]:
+    """The messages of a file without footer, scanned record by record up to where it is cut."""
+    schemas: dict[int, Schema] = {}
+    channels: dict[int, Channel] = {}
+    decoders: dict[int, Callable[[bytes], Any]] = {}
+    for rec in _records(f):
+        if isinstance(rec, Schema):
+            schemas[rec.id] = rec
+        elif isinstance(rec, Channel):
+            channels[rec.id] = rec
+        elif isinstance(rec, Message):
+            ch = channels[rec.channel_id]
+            if wanted is not None and ch.topic not in wanted:
+                continue
+            schema = schemas.get(ch.schema_id)
+            dec = decoders.get(ch.id)
+            if dec is None:
+                for fac in factories:
+                    dec = fac.decoder_for(ch.message_encoding, schema)
+                    if dec is not None:
+                        break
                 if dec is None:
-                    for fac in factories:
-                        dec = fac.decoder_for(ch.message_encoding, schema)
-                        if dec is not None:
-                            break
-                    if dec is None:
-                        raise InputError(str(p), ch.topic, f"no decoder for {ch.message_encoding}")
-                    decoders[ch.id] = dec
-                yield DecodedMessage(ch.topic, schema.name if schema else "", ch.message_encoding,
-                                     rec.log_time, rec.publish_time, dec(rec.data))
+                    raise InputError(str(p), ch.topic, f"no decoder for {ch.message_encoding}")
+                decoders[ch.id] = dec
+            yield DecodedMessage(ch.topic, schema.name if schema else "", ch.message_encoding,
+                                 rec.log_time, rec.publish_time, dec(rec.data))

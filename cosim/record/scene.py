@@ -363,6 +363,23 @@ def _polylines(obj: Any, depth: int = 0) -> list[np.ndarray]:
 Segment = tuple[tuple[float, float], tuple[float, float]]
 
 
+def _indexed_segments(e: np.ndarray, verts: Any, flags: Any) -> tuple[list[Segment], list[Segment]]:
+    """(free, blocked) edges given as vertex index pairs, with an optional flag per edge."""
+    v = _points(verts)
+    if v is None:
+        return [], []
+    blocked_flags = (list(flags) if isinstance(flags, (list, tuple, np.ndarray))
+                     and len(flags) == len(e) else [False] * len(e))
+    free: list[Segment] = []
+    blocked: list[Segment] = []
+    for (a, b), is_blocked in zip(e, blocked_flags, strict=True):  # equal by construction
+        if 0 <= a < len(v) and 0 <= b < len(v):
+            seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
+            flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
+            (blocked if flag else free).append(seg)
+    return free, blocked
+
+
 def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
     """(free, blocked) edges of a roadmap.
 
@@ -381,19 +398,7 @@ def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
         except (TypeError, ValueError):
             e = None
         if e is not None and e.ndim == 2 and e.shape[1] == 2 and e.size and np.issubdtype(e.dtype, np.integer):
-            v = _points(verts)
-            if v is None:
-                return [], []
-            blocked_flags = (list(flags) if isinstance(flags, (list, tuple, np.ndarray))
-                             and len(flags) == len(e) else [False] * len(e))
-            free: list[Segment] = []
-            blocked: list[Segment] = []
-            for (a, b), is_blocked in zip(e, blocked_flags, strict=True):  # equal by construction
-                if 0 <= a < len(v) and 0 <= b < len(v):
-                    seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
-                    flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
-                    (blocked if flag else free).append(seg)
-            return free, blocked
+            return _indexed_segments(e, verts, flags)
         if e is not None and e.ndim == 3 and e.shape[1] == 2 and e.shape[2] >= 2:
             e = e.astype(float)
             return [((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
