@@ -143,4 +143,8 @@ def test_wheel_in_a_fresh_venv_flies_a_copied_example(tmp_path: Path) -> None:
     out = json.loads(fly.stdout)
     assert {u["status"] for u in out["flight"]["uavs"].values()} == {"done"}
     assert (work / out["mcap"]).is_file()
+    layout = json.loads((work / out["mcap"]).with_suffix(".layout.json").read_text(encoding="utf-8"))
+    assert layout["configById"]["Plot!xtrack_m"]["paths"][1]["value"] == "/uav/uav2/state.xtrack_m"
+    static = run("-c", "from cosim.scenario.aircraft_path import static_layout_path as p; print(p().is_file())")
+    assert static.stdout.strip() == "True"  # the static layout is installed too
     assert sorted(p.name for p in work.iterdir()) == ["logs", "s4.yaml"]
