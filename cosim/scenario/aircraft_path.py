@@ -31,14 +31,20 @@ DATA_DIR = Path(__file__).resolve().parents[1] / "data"
 AIRCRAFT_PATH_ENV = "COSIM_AIRCRAFT_PATH"
 
 
+def data_root() -> Path:
+    """:data:`DATA_DIR`, or the checkout itself where its symlinks were not made (a Windows
+    clone without ``core.symlinks`` leaves them as small text files)."""
+    return DATA_DIR if (DATA_DIR / "aircraft").is_dir() else REPO_ROOT
+
+
 def examples_dir() -> Path:
     """The folder of the bundled example scenarios (the thesis's s1-s5 and m1)."""
-    return DATA_DIR / "scenarios"
+    return data_root() / "scenarios"
 
 
 def static_layout_path() -> Path:
     """The installed Foxglove layout for the thesis scenarios (``cosim-layout.json``)."""
-    return DATA_DIR / "foxglove" / "cosim-layout.json"
+    return data_root() / "foxglove" / "cosim-layout.json"
 
 
 def aircraft_roots(scenario_dir: Path | None = None) -> list[Path]:
@@ -49,7 +55,7 @@ def aircraft_roots(scenario_dir: Path | None = None) -> list[Path]:
     for entry in os.environ.get(AIRCRAFT_PATH_ENV, "").split(os.pathsep):
         if entry:
             roots.append(Path(entry))
-    roots.append(DATA_DIR)
+    roots.append(data_root())
     return roots
 
 
@@ -73,7 +79,7 @@ def missing_aircraft_message(name: str, scenario_dir: Path | None = None) -> str
 
 def installed_aircraft() -> tuple[str, ...]:
     """Names of the aircraft installed with cosim."""
-    root = DATA_DIR / "aircraft"
+    root = data_root() / "aircraft"
     if not root.is_dir():
         return ()
     return tuple(sorted(p.name for p in root.iterdir() if (p / f"{p.name}.xml").is_file()))

@@ -148,3 +148,15 @@ def test_wheel_in_a_fresh_venv_flies_a_copied_example(tmp_path: Path) -> None:
     static = run("-c", "from cosim.scenario.aircraft_path import static_layout_path as p; print(p().is_file())")
     assert static.stdout.strip() == "True"  # the static layout is installed too
     assert sorted(p.name for p in work.iterdir()) == ["logs", "s4.yaml"]
+
+
+def test_a_checkout_without_symlinks_falls_back_to_its_own_folders(tmp_path: Path,
+                                                                  monkeypatch: pytest.MonkeyPatch) -> None:
+    from cosim.scenario import aircraft_path
+
+    stub = tmp_path / "data"
+    stub.mkdir()
+    (stub / "aircraft").write_text("../../aircraft", encoding="utf-8")  # what git writes without symlinks
+    monkeypatch.setattr(aircraft_path, "DATA_DIR", stub)
+    assert aircraft_path.data_root() == REPO_ROOT
+    assert aircraft_path.find_aircraft("mav85") == (REPO_ROOT / "aircraft" / "mav85").resolve()
