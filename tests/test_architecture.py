@@ -20,7 +20,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "cosim"
 
 #: The layers, lowest first. A module may import its own layer and the layers below it.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("cosim", "cosim.errors", "cosim.geo"),
+    ("cosim._version", "cosim.errors", "cosim.geo"),
     ("cosim.scenario",),
     ("cosim.planners",),
     ("cosim.flight",),
@@ -30,6 +30,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("cosim.sim.run",),
     ("cosim.compare", "cosim.sweep", "cosim.viz"),
     ("cosim.testing", "cosim.bench"),
+    # The Python API (and the package's lazy re-export of it) sits where the CLI does.
+    ("cosim", "cosim.api"),
     ("cosim.cli",),
 )
 

@@ -11,6 +11,7 @@ Heights: the ground is z = 0 (the origin's ``ground_m``), the UAVs fly at the sc
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
@@ -148,7 +149,7 @@ def _prism(poly: Polygon, height_m: float, rgba: RGBA, alpha_scale: float) -> Tr
     """Walls and roof of ``poly`` extruded from the ground to ``height_m``."""
     pts: list[Point3] = []
     ring = list(poly.exterior.coords)
-    for (ax, ay), (bx, by) in zip(ring, ring[1:]):
+    for (ax, ay), (bx, by) in pairwise(ring):
         a0, b0 = Point3(x=ax, y=ay, z=0.0), Point3(x=bx, y=by, z=0.0)
         a1, b1 = Point3(x=ax, y=ay, z=height_m), Point3(x=bx, y=by, z=height_m)
         pts += [a0, b0, b1, a0, b1, a1]
@@ -362,6 +363,23 @@ def _polylines(obj: Any, depth: int = 0) -> list[np.ndarray]:
 Segment = tuple[tuple[float, float], tuple[float, float]]
 
 
+def _indexed_segments(e: np.ndarray, verts: Any, flags: Any) -> tuple[list[Segment], list[Segment]]:
+    """(free, blocked) edges given as vertex index pairs, with an optional flag per edge."""
+    v = _points(verts)
+    if v is None:
+        return [], []
+    blocked_flags = (list(flags) if isinstance(flags, (list, tuple, np.ndarray))
+                     and len(flags) == len(e) else [False] * len(e))
+    free: list[Segment] = []
+    blocked: list[Segment] = []
+    for (a, b), is_blocked in zip(e, blocked_flags, strict=True):  # equal by construction
+        if 0 <= a < len(v) and 0 <= b < len(v):
+            seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
+            flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
+            (blocked if flag else free).append(seg)
+    return free, blocked
+
+
 def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
     """(free, blocked) edges of a roadmap.
 
@@ -380,19 +398,7 @@ def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
         except (TypeError, ValueError):
             e = None
         if e is not None and e.ndim == 2 and e.shape[1] == 2 and e.size and np.issubdtype(e.dtype, np.integer):
-            v = _points(verts)
-            if v is None:
-                return [], []
-            blocked_flags = (list(flags) if isinstance(flags, (list, tuple, np.ndarray))
-                             and len(flags) == len(e) else [False] * len(e))
-            free: list[Segment] = []
-            blocked: list[Segment] = []
-            for (a, b), is_blocked in zip(e, blocked_flags):
-                if 0 <= a < len(v) and 0 <= b < len(v):
-                    seg = ((float(v[a][0]), float(v[a][1])), (float(v[b][0]), float(v[b][1])))
-                    flag = bool(is_blocked) if isinstance(is_blocked, (bool, np.bool_)) else False
-                    (blocked if flag else free).append(seg)
-            return free, blocked
+            return _indexed_segments(e, verts, flags)
         if e is not None and e.ndim == 3 and e.shape[1] == 2 and e.shape[2] >= 2:
             e = e.astype(float)
             return [((float(a[0]), float(a[1])), (float(b[0]), float(b[1])))
@@ -400,7 +406,7 @@ def _roadmap_segments(obj: Any) -> tuple[list[Segment], list[Segment]]:
         obj = edges
     segs: list[Segment] = []
     for line in _polylines(obj):
-        segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in zip(line, line[1:])]
+        segs += [((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))) for a, b in pairwise(line)]
     return segs, []
 
 
@@ -434,7 +440,7 @@ def _steps(obj: Any, uav_ids: list[str]) -> dict[str, np.ndarray]:
             seq = list(obj)
         except TypeError:
             return out
-        pairs = zip(uav_ids, seq)
+        pairs = zip(uav_ids, seq, strict=False)  # a list of steps may cover only the first UAVs
     for uid, val in pairs:
         pts = _points(val)
         if pts is not None:

@@ -19,6 +19,7 @@ from typing import Any, Mapping
 
 from foxglove.channels import (
     FrameTransformsChannel,
+    GeoJsonChannel,
     LocationFixChannel,
     LogChannel,
     SceneUpdateChannel,
@@ -27,6 +28,7 @@ from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 from foxglove.messages import (
     FrameTransform,
     FrameTransforms,
+    GeoJson,
     LocationFix,
     Log,
     LogLevel,
@@ -35,12 +37,15 @@ from foxglove.messages import (
 )
 
 import foxglove
-from cosim import __version__
+from cosim._version import __version__
 from cosim.errors import RecordError
 from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.frames import body_to_enu_quaternion
+from cosim.record.geojson import map_geojson
+from cosim.record.layout import dumps as layout_dumps
+from cosim.record.layout import layout_path, scenario_layout
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 from cosim.sim.sample import UavSample
@@ -151,6 +156,7 @@ class Recorder:
         self._plan = SceneUpdateChannel(topics.PLAN, context=self._ctx)
         self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
         self._events = LogChannel(topics.EVENTS, context=self._ctx)
+        self._map = GeoJsonChannel(topics.MAP, context=self._ctx)
         self._per_uav: dict[str, tuple[LocationFixChannel, Any]] = {}
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
@@ -172,6 +178,7 @@ class Recorder:
         self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS,
                             name=topics.ATTACH_SCENARIO, media_type="application/yaml",
                             data=scenario_text.encode("utf-8"))
+        self._store_layout(scenario)
         for uid in self._uav_ids:
             self._channels_of(uid)
         self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
@@ -179,6 +186,18 @@ class Recorder:
         self._messages += 1
         self._last_ns[topics.UAVS] = topics.EPOCH_NS
         self._uavs_drawn = self._uav_ids
+
+    def _store_layout(self, scenario: Scenario) -> None:
+        """The layout fitted to the scenario: attachment ``layout.json`` and ``LOG.layout.json``."""
+        text = layout_dumps(scenario_layout(scenario))
+        self._writer.attach(log_time=topics.EPOCH_NS, create_time=topics.EPOCH_NS, name=topics.ATTACH_LAYOUT,
+                            media_type="application/json", data=text.encode("utf-8"))
+        beside = layout_path(self.path)
+        try:
+            with open(beside, "x", encoding="utf-8") as f:  # never overwrites, like the log itself
+                f.write(text)
+        except OSError as exc:
+            raise RecordError(f"{beside}: cannot write the layout: {exc.strerror or exc}") from exc
 
     # --- context manager ----------------------------------------------------------------
 
@@ -201,7 +220,11 @@ class Recorder:
             raise RecordError(f"{self.path}: the log is closed; nothing more can be recorded")
 
     def _stamp(self, topic: str, t_s: float) -> int:
-        """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times."""
+        """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times.
+
+        A later time on any topic first writes the ``/tf`` message still pending for an
+        earlier step, so the file never steps back in time across topics.
+        """
         if not (math.isfinite(t_s) and t_s >= 0.0):
             raise RecordError(f"{self.path}: {topic}: time must be finite and >= 0, got {t_s!r}")
         ns = topics.time_ns(t_s)
@@ -210,6 +233,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {topic}: time goes backwards "
                               f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
         self._last_ns[topic] = ns
+        if self._tf_pending and ns > self._tf_pending_ns:
+            self._emit_tf()
         return ns
 
     def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any]:
@@ -237,7 +262,7 @@ class Recorder:
 
     def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = _EMPTY,
               threat_states: Mapping[str, str] = _EMPTY) -> None:
-        """Record the whole battlefield on ``/scene``.
+        """Record the whole battlefield on ``/scene`` (3D panel) and ``/map`` (Map panel).
 
         Parameters
         ----------
@@ -256,7 +281,10 @@ class Recorder:
         ns = self._stamp(topics.SCENE, t_s)
         self._scene.log(scene_update(scenario, ns, t_s, target_states=target_states,
                                      threat_states=threat_states), log_time=ns)
-        self._messages += 1
+        ns_map = self._stamp(topics.MAP, t_s)
+        self._map.log(GeoJson(geojson=map_geojson(scenario, self._frame, t_s, target_states=target_states,
+                                                  threat_states=threat_states)), log_time=ns_map)
+        self._messages += 2
         ids = tuple(u.id for u in scenario.uavs)
         if ids != self._uavs_drawn:  # /uavs depends only on the set of UAVs
             ns_u = self._stamp(topics.UAVS, t_s)
@@ -283,9 +311,11 @@ class Recorder:
         """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
 
         The transforms of all UAVs recorded at the same time go into one ``/tf`` message
-        (as a ROS tf message would hold them): it is written when the time moves on, and by
-        :meth:`close`, so an interrupted run keeps its last step too. That is a sixth of the
-        messages and message-index entries of one message per UAV for a 6-UAV run.
+        (as a ROS tf message would hold them): it is written as soon as every UAV of the
+        scenario is in, else before the first message of a later time (a UAV that has ended
+        sends no more poses), and by :meth:`close`, so an interrupted run keeps its last step
+        too. That is a sixth of the messages and message-index entries of one message per UAV
+        for a 6-UAV run.
 
         A pose that is not finite (a diverged flight model) cannot be placed: its transform
         and fix are left out (counted in the status metadata); the state is still written,
@@ -299,8 +329,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {key}: time goes backwards")
         self._last_ns[key] = ns
         fix_ch, state_ch = self._channels_of(uav_id)
-        if self._tf_pending and (ns != self._tf_pending_ns or uav_id in self._tf_pending_ids):
-            self._emit_tf()
+        if self._tf_pending and uav_id in self._tf_pending_ids:
+            self._emit_tf()  # the same UAV twice at one time: two steps, two messages
         ts = timestamp(ns)
         pose = (s.x_m, s.y_m, s.altitude_m, s.roll_rad, s.pitch_rad, s.heading_rad)
         if all(math.isfinite(v) for v in pose):
@@ -311,10 +341,12 @@ class Recorder:
                 rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
             self._tf_pending_ids.add(uav_id)
             self._tf_pending_ns = ns
+            if self._tf_pending_ids.issuperset(self._uav_ids):
+                self._emit_tf()  # every UAV of this step is in: written on its own tick
             o = self._origin
             lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
             fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
-                                   altitude=o.ground_m + s.altitude_m,
+                                   altitude=o.ground_m + s.altitude_m, heading=s.heading_rad % math.tau,
                                    color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),
                        log_time=ns)
             self._messages += 1

@@ -12,14 +12,14 @@ import math
 import types
 import typing
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
 
 import yaml
 from shapely.geometry import Polygon
 from shapely.validation import explain_validity
 
 from cosim.errors import ScenarioError
-from cosim.scenario.aircraft_path import find_aircraft
+from cosim.scenario.aircraft_path import find_aircraft, missing_aircraft_message
 from cosim.scenario.catalogue import THREAT_TYPES
 from cosim.scenario.model import (
     Battlefield,
@@ -216,7 +216,7 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
     aircraft = c.string(data["aircraft"], "aircraft")
     aircraft_dir = find_aircraft(aircraft, base_dir)
     if aircraft_dir is None:
-        c.fail("aircraft", f"no aircraft folder '{aircraft}' under aircraft/")
+        c.fail("aircraft", missing_aircraft_message(aircraft, base_dir))
 
     nfz = tuple(_zone(c, z, f"nfz[{i}]") for i, z in enumerate(c.items(data.get("nfz"), "nfz", allow_empty=True)))
     threats = tuple(_threat(c, t, f"threats[{i}]")
@@ -423,3 +423,15 @@ def _typed(c: _Checker, v: Any, field: str, hint: Any, key: str) -> Any:
 
 
 __all__ = ["load_scenario", "parse_scenario"]
+
+
+def override_options(options: Any, overrides: Mapping[str, Any], *, field: str, source: str) -> Any:
+    """A copy of an options record with ``overrides`` applied, each checked as in a scenario file.
+
+    Raises
+    ------
+    ScenarioError
+        An unknown key (the message lists the known ones) or a bad value.
+    """
+    merged = {**dataclasses.asdict(options), **overrides}
+    return _options(_Checker(source), merged, field, type(options))

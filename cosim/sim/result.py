@@ -76,6 +76,8 @@ class FlightResult:
     rate_hz: float
     status: str = "complete"
     mcap: str | None = None
+    #: The Foxglove layout written beside the log (``LOG.layout.json``), if any.
+    layout: str | None = None
     events: tuple[Event, ...] = ()
     replans: tuple[Replan, ...] = ()
     mission: Mapping[str, Any] = field(default_factory=dict)

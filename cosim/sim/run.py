@@ -9,6 +9,7 @@ from typing import Callable
 
 from cosim.errors import CosimError, RunFailed, RunInterrupted
 from cosim.planners.plan import Plan
+from cosim.record.layout import layout_path
 from cosim.record.writer import NullRecorder, Recorder
 from cosim.scenario.model import Scenario
 from cosim.sim.loop import CoSimulation
@@ -47,7 +48,8 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
             raise
         where = f" (the log up to then is in {mcap})" if mcap else ""
         raise RunFailed(f"the run failed at t = {sim.t_s:.2f} s: {exc.__class__.__name__}: {exc}{where}") from exc
-    result = replace(result, mcap=mcap)
+    layout = str(layout_path(mcap_path)) if mcap_path is not None else None
+    result = replace(result, mcap=mcap, layout=layout)
     _finish(recorder, sim.t_s, result.to_json(), "complete",
             "end of run: " + ", ".join(f"{k} {v.status}" for k, v in result.uavs.items()))
     return result

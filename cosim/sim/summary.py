@@ -41,5 +41,6 @@ def format_result(result: FlightResult) -> str:
         lines.extend(f"  t = {e.time_s:7.2f} s  {e.kind:<14} {e.subject:<8} {e.outcome}" for e in result.events)
     if result.mcap:
         lines.append("")
-        lines.append(f"log: {result.mcap}  (open it in Foxglove; layout: foxglove/cosim-layout.json)")
+        layout = f"; layout: {result.layout}" if result.layout else ""
+        lines.append(f"log: {result.mcap}  (open it in Foxglove{layout})")
     return "\n".join(lines)

@@ -1,8 +1,9 @@
 """An independent reader agrees: ``@mcap/core``, the TypeScript reader Foxglove itself uses.
 
 The JS side (``tests/record/js/``: package.json, package-lock.json, read_mcap.mjs) is
-installed with ``npm ci`` into pytest's cache folder, once per lock file; ``node_modules``
-never lives in the repository. Skipped, with the reason, where node or npm is missing.
+installed with ``npm ci`` into pytest's cache folder (a fixed temporary folder under
+``-p no:cacheprovider``), once per lock file; ``node_modules`` never lives in the
+repository. Skipped, with the reason, where node or npm is missing.
 """
 
 from __future__ import annotations
@@ -11,16 +12,18 @@ import hashlib
 import json
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
 
-from cosim.record import Recorder, read_log
+from cosim.record import Recorder, iter_messages, read_log, topics
 
 from .conftest import SCENARIO_YAML, record_run, summary
 
 JS_DIR = Path(__file__).parent / "js"
 JS_FILES = ("package.json", "package-lock.json", "read_mcap.mjs")
+
 
 
 @pytest.fixture(scope="module")
@@ -30,10 +33,16 @@ def js_reader(request: pytest.FixtureRequest) -> Path:
         pytest.skip("node and npm are needed for the @mcap/core interop test "
                     f"(node: {node or 'missing'}, npm: {npm or 'missing'})")
     lock = (JS_DIR / "package-lock.json").read_bytes()
-    folder = Path(request.config.cache.mkdir(f"cosim-mcap-js-{hashlib.sha256(lock).hexdigest()[:12]}"))
+    name = f"cosim-mcap-js-{hashlib.sha256(lock).hexdigest()[:12]}"
+    cache = getattr(request.config, "cache", None)  # None under -p no:cacheprovider
+    if cache is not None:
+        folder = Path(cache.mkdir(name))
+    else:  # a fixed folder per lock file, so npm ci still runs once, not every session
+        folder = Path(tempfile.gettempdir()) / name
+        folder.mkdir(exist_ok=True)
     for name in JS_FILES:
         shutil.copyfile(JS_DIR / name, folder / name)
-    if not (folder / "node_modules" / "@mcap" / "core").is_dir():
+    if not all((folder / "node_modules" / pkg).is_dir() for pkg in ("@mcap/core", "protobufjs")):
         proc = subprocess.run([npm, "ci", "--ignore-scripts", "--no-audit", "--no-fund"], cwd=folder,
                               capture_output=True, text=True, timeout=240)
         if proc.returncode != 0:
@@ -93,3 +102,19 @@ def test_truncated_file_recovers_the_same_messages(js_reader: Path, log_path: Pa
     py = read_log(cut)
     assert py.recovered and py.messages > 0
     assert {t: v["messages"] for t, v in js["topics"].items()} == py.message_counts
+
+
+def test_the_map_topic_decodes_with_foxglove_s_schema(js_reader: Path, log_path: Path) -> None:
+    js = _node(js_reader, log_path, "--decode", topics.MAP)
+    assert js["error"] is None
+    py = [m.message.geojson for m in iter_messages(log_path, (topics.MAP,))]
+    assert [d["geojson"] for d in js["decoded"]] == py and len(py) == 2
+    kinds = [f["properties"]["kind"] for f in json.loads(js["decoded"][-1]["geojson"])["features"]]
+    assert kinds.count("nfz") == 2 and kinds.count("threat") == 2 and kinds.count("target") == 3
+
+
+def test_location_fix_heading_decodes(js_reader: Path, log_path: Path) -> None:
+    topic = topics.fix_topic("uav1")
+    js = _node(js_reader, log_path, "--decode", topic)
+    py = [m.message.heading for m in iter_messages(log_path, (topic,))]
+    assert [d["heading"] for d in js["decoded"]] == pytest.approx(py) and max(py) > 0.0

@@ -28,6 +28,7 @@ EXPECTED_SCHEMAS = {
     "/plan": "foxglove.SceneUpdate",
     "/uavs": "foxglove.SceneUpdate",
     "/events": "foxglove.Log",
+    "/map": "foxglove.GeoJSON",
     "/uav/uav1/fix": "foxglove.LocationFix",
     "/uav/uav2/fix": "foxglove.LocationFix",
     "/uav/uav1/state": "cosim.UavState",
@@ -95,6 +96,8 @@ def test_every_message_decodes_and_its_timestamp_is_its_log_time(log_path: Path)
             assert msg.entities, m.topic
             assert all(_ns(e.timestamp) == m.log_time_ns for e in msg.entities)
             assert all(_ns(d.timestamp) == m.log_time_ns for d in msg.deletions)
+        elif m.schema == "foxglove.GeoJSON":  # no timestamp field; strict JSON inside
+            assert _strict_json(msg.geojson.encode("utf-8"))["type"] == "FeatureCollection"
         else:  # LocationFix, Log
             assert _ns(msg.timestamp) == m.log_time_ns
     assert set(seen) == set(EXPECTED_SCHEMAS)
@@ -111,7 +114,7 @@ def test_scenario_summary_and_metadata_are_stored(log_path: Path) -> None:
     assert run["uavs"] == "uav1,uav2" and run["pose_rate_hz"] == "20.0"
     assert run["time_origin"] == "2026-01-01T00:00:00Z"
     assert log.metadata[topics.META_STATUS]["status"] == "complete"
-    assert log.attachments == ("scenario.yaml", "plan-000.json", "plan-001.json", "summary.json")
+    assert log.attachments == ("scenario.yaml", "layout.json", "plan-000.json", "plan-001.json", "summary.json")
     with open(log_path, "rb") as f:
         plans = [a for a in make_reader(f).iter_attachments() if a.name.startswith("plan-")]
     assert json.loads(plans[0].data) == make_plan().to_json()
