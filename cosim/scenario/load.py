@@ -19,8 +19,10 @@ from shapely.geometry import Polygon
 from shapely.validation import explain_validity
 
 from cosim.errors import ScenarioError
+from cosim.scenario import strict_yaml
 from cosim.scenario.aircraft_path import find_aircraft, missing_aircraft_message
 from cosim.scenario.catalogue import THREAT_TYPES
+from cosim.scenario.limits import MAX_ALTITUDE_M, MAX_COUNTS, MAX_WIND_MPS, id_problem, safe_component
 from cosim.scenario.model import (
     Battlefield,
     CircleZone,
@@ -123,14 +125,33 @@ class _Checker:
             self.fail(field, f"must have {n} numbers, got {len(v)}")
         return tuple(self.number(x, f"{field}[{i}]") for i, x in enumerate(v))
 
-    def items(self, v: Any, field: str, *, allow_empty: bool) -> list:
+    def xy(self, v: Any, field: str) -> tuple[float, float]:
+        """A point or a vector: two numbers, x east and y north."""
+        x, y = self.vec(v, field, 2)
+        return x, y
+
+    def items(self, v: Any, field: str, *, allow_empty: bool, limit: str = "") -> list:
+        """A list, at most ``MAX_COUNTS[limit]`` long (``limit`` defaults to ``field``)."""
         if v is None and allow_empty:
             return []
         if not isinstance(v, list):
             self.fail(field, f"must be a list, got {_kind(v)}")
         if not v and not allow_empty:
             self.fail(field, "must not be empty")
+        most = MAX_COUNTS.get(limit or field)
+        if most is not None and len(v) > most:
+            self.fail(field, f"has {len(v)} entries; at most {most} are allowed")
         return v
+
+    def ident(self, v: Any, field: str) -> str:
+        """An id or a name: see :data:`cosim.scenario.limits.ID_RULE`."""
+        if isinstance(v, bool) or not isinstance(v, (str, int)):
+            self.fail(field, f"must be a string, got {_kind(v)}")
+        text = str(v)
+        problem = id_problem(text)
+        if problem is not None:
+            self.fail(field, problem)
+        return text
 
 
 def _kind(v: Any) -> str:
@@ -162,6 +183,9 @@ def load_scenario(path: str | Path) -> Scenario:
     p = Path(path)
     source = str(path)
     try:
+        # Refused before reading: a huge file would take minutes and gigabytes to parse.
+        if p.is_file() and (big := strict_yaml.too_large(p.stat().st_size)):
+            raise ScenarioError(source, "", big)
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ScenarioError(source, "", "no such file") from None
@@ -169,7 +193,8 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(source, "", "is a directory, not a scenario file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError(source, "", f"cannot be read ({exc.__class__.__name__})") from None
-    return parse_scenario(text, source=source, default_name=p.stem, base_dir=p.resolve().parent,
+    return parse_scenario(text, source=source, default_name=safe_component(p.stem),
+                          base_dir=p.resolve().parent,
                           file_path=p.resolve())
 
 
@@ -177,21 +202,10 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
                    base_dir: Path | None = None, file_path: Path | None = None) -> Scenario:
     """Validate scenario YAML text; see :func:`load_scenario`."""
     c = _Checker(source)
-    if not text.strip():
-        c.fail("", "the file is empty")
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        c.fail("", f"not valid YAML{where}")
-    if data is None:
-        c.fail("", "the file is empty")
-    if not isinstance(data, dict):
-        c.fail("", f"must be a mapping of scenario keys, got {_kind(data)}")
+    data = _document(c, text)
     c.keys(data, "", _TOP_KEYS, _REQUIRED_TOP)
 
-    name = c.string(data["name"], "name") if "name" in data else default_name
+    name = c.ident(data["name"], "name") if "name" in data else safe_component(default_name)
     description = ""
     if "description" in data:
         if not isinstance(data["description"], str):
@@ -202,17 +216,9 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
     if bx[2] <= bx[0] or bx[3] <= bx[1]:
         c.fail("battlefield", "must be [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin")
     field_ = Battlefield(*bx)
+    origin = _origin(c, data["origin"]) if "origin" in data else Origin()
 
-    origin = Origin()
-    if "origin" in data:
-        o = c.keys(data["origin"], "origin", {"lat_deg", "lon_deg", "ground_m"}, ("lat_deg", "lon_deg"))
-        origin = Origin(
-            lat_deg=c.number(o["lat_deg"], "origin.lat_deg", lo=-89.0, hi=89.0),
-            lon_deg=c.number(o["lon_deg"], "origin.lon_deg", lo=-180.0, hi=180.0),
-            ground_m=c.number(o.get("ground_m", 0.0), "origin.ground_m", lo=-500.0, hi=9000.0),
-        )
-
-    altitude_m = c.number(data["altitude_m"], "altitude_m", positive=True)
+    altitude_m = c.number(data["altitude_m"], "altitude_m", positive=True, hi=MAX_ALTITUDE_M)
     aircraft = c.string(data["aircraft"], "aircraft")
     aircraft_dir = find_aircraft(aircraft, base_dir)
     if aircraft_dir is None:
@@ -224,30 +230,9 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
     uavs = tuple(_uav(c, u, f"uavs[{i}]") for i, u in enumerate(c.items(data["uavs"], "uavs", allow_empty=False)))
     targets = tuple(_target(c, t, f"targets[{i}]")
                     for i, t in enumerate(c.items(data["targets"], "targets", allow_empty=False)))
-
-    seen: dict[str, str] = {}
-    for group, objs in (("nfz", nfz), ("threats", threats), ("uavs", uavs), ("targets", targets)):
-        for i, o in enumerate(objs):
-            if o.id in seen:
-                c.fail(f"{group}[{i}].id", f"duplicate id '{o.id}' (already used in {seen[o.id]})")
-            seen[o.id] = f"{group}[{i}]"
-
-    for group, objs in (("uavs", uavs), ("targets", targets)):
-        for i, o in enumerate(objs):
-            if not field_.contains(o.position_m):
-                c.fail(f"{group}[{i}].position", "outside the battlefield")
-            for z in nfz:
-                if z.appears_s == 0.0 and z.signed_distance_m(o.position_m) <= 0.0:
-                    c.fail(f"{group}[{i}].position", f"inside no-fly zone {z.id}")
-
-    base = None
-    if "base" in data:
-        base = c.vec(data["base"], "base")
-        if not field_.contains(base):
-            c.fail("base", "outside the battlefield")
-        for z in nfz:
-            if z.signed_distance_m(base) <= 0.0:
-                c.fail("base", f"inside no-fly zone {z.id}")
+    _check_unique(c, {"nfz": nfz, "threats": threats, "uavs": uavs, "targets": targets})
+    _check_places(c, field_, nfz, {"uavs": uavs, "targets": targets})
+    base = _base(c, data["base"], field_, nfz) if "base" in data else None
 
     planner = _planner(c, data.get("planner"))
     mission = _options(c, data.get("mission"), "mission", MissionOptions)
@@ -255,15 +240,76 @@ def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str =
     return Scenario(
         name=name, description=description, battlefield=field_, origin=origin,
         altitude_m=altitude_m, aircraft=aircraft, uavs=uavs, targets=targets, nfz=nfz,
-        threats=threats, planner=planner, mission=mission, wind=wind, base_m=base, source=file_path, aircraft_dir=aircraft_dir,
+        threats=threats, planner=planner, mission=mission, wind=wind, base_m=base, source=file_path,
+        aircraft_dir=aircraft_dir,
     )
 
 
+def _document(c: _Checker, text: str) -> dict:
+    """The file's top-level mapping, parsed strictly (no duplicate key, bounded size)."""
+    if big := strict_yaml.too_large(len(text.encode("utf-8", "surrogatepass"))):
+        c.fail("", big)
+    if not text.strip():
+        c.fail("", "the file is empty")
+    try:
+        data = strict_yaml.load(text)
+    except strict_yaml.DuplicateKeyError as exc:
+        key = exc.key if id_problem(exc.key) is None else ascii(exc.key)[:80]
+        c.fail(key, f"duplicate key (lines {exc.first_line} and {exc.second_line}); "
+                    "a key may appear once in a mapping")
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        c.fail("", f"not valid YAML{where}")
+    if data is None:
+        c.fail("", "the file is empty")
+    if not isinstance(data, dict):
+        c.fail("", f"must be a mapping of scenario keys, got {_kind(data)}")
+    return data
+
+
+def _origin(c: _Checker, d: Any) -> Origin:
+    o = c.keys(d, "origin", {"lat_deg", "lon_deg", "ground_m"}, ("lat_deg", "lon_deg"))
+    return Origin(
+        lat_deg=c.number(o["lat_deg"], "origin.lat_deg", lo=-89.0, hi=89.0),
+        lon_deg=c.number(o["lon_deg"], "origin.lon_deg", lo=-180.0, hi=180.0),
+        ground_m=c.number(o.get("ground_m", 0.0), "origin.ground_m", lo=-500.0, hi=9000.0),
+    )
+
+
+def _check_unique(c: _Checker, groups: dict[str, tuple]) -> None:
+    """Ids are unique across every group (they name topics, frames and events)."""
+    seen: dict[str, str] = {}
+    for group, objs in groups.items():
+        for i, o in enumerate(objs):
+            if o.id in seen:
+                c.fail(f"{group}[{i}].id", f"duplicate id '{o.id}' (already used in {seen[o.id]})")
+            seen[o.id] = f"{group}[{i}]"
+
+
+def _check_places(c: _Checker, field_: Battlefield, nfz: tuple[Zone, ...], groups: dict[str, tuple]) -> None:
+    """UAVs and targets start on the battlefield, outside every zone there from the start."""
+    for group, objs in groups.items():
+        for i, o in enumerate(objs):
+            if not field_.contains(o.position_m):
+                c.fail(f"{group}[{i}].position", "outside the battlefield")
+            for z in nfz:
+                if z.appears_s == 0.0 and z.signed_distance_m(o.position_m) <= 0.0:
+                    c.fail(f"{group}[{i}].position", f"inside no-fly zone {z.id}")
+
+
+def _base(c: _Checker, v: Any, field_: Battlefield, nfz: tuple[Zone, ...]) -> tuple[float, float]:
+    base = c.xy(v, "base")
+    if not field_.contains(base):
+        c.fail("base", "outside the battlefield")
+    for z in nfz:
+        if z.signed_distance_m(base) <= 0.0:
+            c.fail("base", f"inside no-fly zone {z.id}")
+    return base
+
+
 def _id(c: _Checker, d: dict, field: str) -> str:
-    v = d["id"]
-    if isinstance(v, bool) or not isinstance(v, (str, int)):
-        c.fail(f"{field}.id", f"must be a string, got {_kind(v)}")
-    return c.string(str(v), f"{field}.id")
+    return c.ident(d["id"], f"{field}.id")
 
 
 def _appears(c: _Checker, d: dict, field: str) -> float:
@@ -272,10 +318,10 @@ def _appears(c: _Checker, d: dict, field: str) -> float:
 
 def _uav(c: _Checker, d: Any, field: str) -> Uav:
     c.keys(d, field, {"id", "position", "velocity"}, ("id", "position", "velocity"))
-    vel = c.vec(d["velocity"], f"{field}.velocity")
+    vel = c.xy(d["velocity"], f"{field}.velocity")
     if math.hypot(*vel) <= 0.0:
         c.fail(f"{field}.velocity", "initial speed must not be zero (a fixed-wing UAV cannot hover)")
-    return Uav(_id(c, d, field), c.vec(d["position"], f"{field}.position"), vel)
+    return Uav(_id(c, d, field), c.xy(d["position"], f"{field}.position"), vel)
 
 
 def _target(c: _Checker, d: Any, field: str) -> Target:
@@ -286,7 +332,7 @@ def _target(c: _Checker, d: Any, field: str) -> Target:
         if state not in _CHOICES["state"]:
             c.fail(f"{field}.state", f"must be one of {', '.join(_CHOICES['state'])}, got '{state}'")
     return Target(
-        _id(c, d, field), c.vec(d["position"], f"{field}.position"),
+        _id(c, d, field), c.xy(d["position"], f"{field}.position"),
         value=c.number(d.get("value", 100.0), f"{field}.value", nonneg=True),
         appears_s=_appears(c, d, field), state=state,
     )
@@ -298,20 +344,21 @@ def _zone(c: _Checker, d: Any, field: str) -> Zone:
     if "polygon" in d:
         if "center" in d or "radius_m" in d:
             c.fail(field, "give either center and radius_m (a circle) or polygon, not both")
-        raw = c.items(d["polygon"], f"{field}.polygon", allow_empty=False)
-        verts = tuple(c.vec(v, f"{field}.polygon[{i}]") for i, v in enumerate(raw))
+        raw = c.items(d["polygon"], f"{field}.polygon", allow_empty=False, limit="polygon")
+        verts = tuple(c.xy(v, f"{field}.polygon[{i}]") for i, v in enumerate(raw))
         if len(verts) < 3:
             c.fail(f"{field}.polygon", f"needs at least 3 vertices, got {len(verts)}")
         poly = Polygon(verts)
         if poly.convex_hull.area <= 1e-9 or len(set(verts)) < 3:
             c.fail(f"{field}.polygon", "is degenerate (zero area)")
         if not poly.is_valid or poly.area <= 1e-9:
-            c.fail(f"{field}.polygon", f"is not a simple polygon ({explain_validity(poly).split('[')[0].strip().lower()})")
+            why = explain_validity(poly).split("[")[0].strip().lower()
+            c.fail(f"{field}.polygon", f"is not a simple polygon ({why})")
         return PolygonZone(zid, verts, appears_s=_appears(c, d, field))
     if "center" not in d or "radius_m" not in d:
         missing = "center" if "center" not in d else "radius_m"
         c.fail(f"{field}.{missing}", "missing required key (a zone is center + radius_m, or polygon)")
-    return CircleZone(zid, c.vec(d["center"], f"{field}.center"),
+    return CircleZone(zid, c.xy(d["center"], f"{field}.center"),
                       c.number(d["radius_m"], f"{field}.radius_m", positive=True),
                       appears_s=_appears(c, d, field))
 
@@ -335,7 +382,7 @@ def _threat(c: _Checker, d: Any, field: str) -> Threat:
         c.fail(f"{field}.range_m", "missing (give range_m, or a catalogue type)")
     if pok is None:
         c.fail(f"{field}.pok", "missing (give pok, or a catalogue type)")
-    return Threat(_id(c, d, field), c.vec(d["position"], f"{field}.position"), range_m, pok,
+    return Threat(_id(c, d, field), c.xy(d["position"], f"{field}.position"), range_m, pok,
                   type=ttype, appears_s=_appears(c, d, field))
 
 
@@ -345,7 +392,7 @@ def _gusts(c: _Checker, v: Any) -> tuple[Gust, ...]:
         f = f"wind.gusts[{i}]"
         c.keys(d, f, {"start_s", "east_mps", "north_mps", "down_mps", "rise_s", "hold_s", "fall_s"},
                ("start_s",))
-        speeds = {k: c.number(d.get(k, 0.0), f"{f}.{k}", lo=-60.0, hi=60.0)
+        speeds = {k: c.number(d.get(k, 0.0), f"{f}.{k}", lo=-MAX_WIND_MPS, hi=MAX_WIND_MPS)
                   for k in ("east_mps", "north_mps", "down_mps")}
         g = Gust(start_s=c.number(d["start_s"], f"{f}.start_s", nonneg=True), **speeds,
                      rise_s=c.number(d.get("rise_s", 1.0), f"{f}.rise_s", positive=True),
@@ -364,7 +411,7 @@ def _wind(c: _Checker, d: Any) -> Wind:
         turbulence = c.string(d["turbulence"], "wind.turbulence")
         if turbulence not in TURBULENCE_LEVELS:
             c.fail("wind.turbulence", f"must be one of {', '.join(TURBULENCE_LEVELS)}, got '{turbulence}'")
-    east, north, down = (c.number(d.get(k, 0.0), f"wind.{k}", lo=-60.0, hi=60.0)
+    east, north, down = (c.number(d.get(k, 0.0), f"wind.{k}", lo=-MAX_WIND_MPS, hi=MAX_WIND_MPS)
                          for k in ("east_mps", "north_mps", "down_mps"))
     return Wind(east_mps=east, north_mps=north, down_mps=down, turbulence=turbulence,
                 gusts=_gusts(c, d.get("gusts")))

@@ -1,0 +1,70 @@
+"""Strict YAML reading for scenario files: no duplicate keys, no file too large to parse.
+
+PyYAML keeps the last of two equal keys and drops the first without a word (two ``uavs:``
+blocks lose a fleet). The loader here refuses them, naming the key and both lines. It is
+built on PyYAML's C loader (``CSafeLoader``, libyaml) where PyYAML has it, which parses
+about ten times faster than the pure-Python ``SafeLoader``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import yaml
+
+from cosim.scenario.limits import MAX_FILE_BYTES
+
+#: The C loader, or the Python one where PyYAML was built without libyaml.
+_Base: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class DuplicateKeyError(yaml.YAMLError):
+    """A mapping with the same key twice.
+
+    Attributes
+    ----------
+    key : str
+        The repeated key.
+    first_line, second_line : int
+        The 1-based lines of the two occurrences.
+    """
+
+    def __init__(self, key: str, first_line: int, second_line: int) -> None:
+        self.key, self.first_line, self.second_line = key, first_line, second_line
+        super().__init__(f"duplicate key {key!r} at lines {first_line} and {second_line}")
+
+
+class StrictSafeLoader(_Base):
+    """PyYAML's safe loader that refuses duplicate keys in any mapping."""
+
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> dict[Any, Any]:
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                continue  # '<<' merges another mapping; its keys may be overridden on purpose
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            try:
+                first = seen.get(key)
+            except TypeError:
+                continue  # an unhashable key: the base constructor reports it
+            if first is not None:
+                raise DuplicateKeyError(str(key), first, line)
+            seen[key] = line
+        return super().construct_mapping(node, deep=deep)
+
+
+def too_large(size_bytes: int) -> str | None:
+    """The error message for a scenario of ``size_bytes``, or ``None`` when it may be read."""
+    if size_bytes > MAX_FILE_BYTES:
+        return (f"is {size_bytes / 2**20:.1f} MiB; scenario files are limited to "
+                f"{MAX_FILE_BYTES // 2**20} MiB")
+    return None
+
+
+def load(text: str) -> Any:  # noqa: ANN401 - whatever the YAML document holds
+    """Parse one YAML document strictly (see :class:`StrictSafeLoader`)."""
+    return yaml.load(text, Loader=StrictSafeLoader)  # noqa: S506 - a SafeLoader subclass
+
+
+__all__ = ["DuplicateKeyError", "StrictSafeLoader", "load", "too_large"]
