@@ -13,6 +13,7 @@ on a topic (a :class:`RecordError` says so), so every topic of a log is in time 
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Mapping
@@ -38,7 +39,7 @@ from foxglove.messages import (
 
 import foxglove
 from cosim._version import __version__
-from cosim.errors import RecordError
+from cosim.errors import LogExistsError, RecordError
 from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
@@ -79,6 +80,17 @@ def _check_status(status: str) -> None:
                           f"got {status!r}")
 
 
+def _create_exclusively(path: Path) -> None:
+    """Create ``path`` empty, failing if it exists (``O_EXCL``): no two logs share a file."""
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+    except FileExistsError:
+        raise LogExistsError(f"{path}: exists; a log is never overwritten") from None
+    except OSError as exc:
+        raise RecordError(f"{path}: cannot create the log: {exc.strerror or exc}") from exc
+    os.close(fd)
+
+
 def _exit_status(exc_type: type[BaseException] | None) -> str:
     if exc_type is None:
         return "complete"
@@ -103,8 +115,11 @@ class Recorder:
 
     Raises
     ------
+    LogExistsError
+        ``path`` exists (the file is created exclusively, so of two runs racing for one
+        name exactly one gets it).
     RecordError
-        ``path`` exists, or the file cannot be created.
+        The file cannot be created.
 
     Notes
     -----
@@ -122,18 +137,20 @@ class Recorder:
         self.pose_rate_hz = _check_rate(pose_rate_hz)
         self.path = Path(path)
         self._closed = True  # until the file is open, close() has nothing to finish
-        if self.path.exists():
-            raise RecordError(f"{self.path}: exists; a log is never overwritten")
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise RecordError(f"{self.path}: cannot create its folder: {exc}") from exc
+        _create_exclusively(self.path)
         self._ctx = foxglove.Context()
         try:
+            # The SDK checks for an existing file and then creates it, which two processes can
+            # both pass; the empty file made above with O_EXCL is this run's alone.
             self._writer = foxglove.open_mcap(
-                self.path, allow_overwrite=False, context=self._ctx,
+                self.path, allow_overwrite=True, context=self._ctx,
                 writer_options=MCAPWriteOptions(compression=self._compression))
         except Exception as exc:  # the SDK raises plain exceptions for I/O failures
+            self.path.unlink(missing_ok=True)
             raise RecordError(f"{self.path}: cannot create the log: {exc}") from exc
         self._closed = False
         try:
@@ -394,9 +411,44 @@ class Recorder:
             raise RecordError(f"event level must be one of {', '.join(LOG_LEVELS)}, got {level!r}")
         ns = self._stamp(topics.EVENTS, t_s)
         message = f"{subject}: {text}" if subject and subject not in text else text
-        self._events.log(Log(timestamp=timestamp(ns), level=lvl, message=message,
+        self._log_event(ns, lvl, message, kind)
+
+    def _log_event(self, ns: int, level: LogLevel, message: str, kind: str) -> None:
+        self._events.log(Log(timestamp=timestamp(ns), level=level, message=message,
                              name=kind or "cosim"), log_time=ns)
+        self._last_ns[topics.EVENTS] = ns
         self._messages += 1
+
+    def end(self, t_s: float, text: str, summary: Mapping[str, object] | None = None, *,
+            status: str = "complete", reason: str = "") -> None:
+        """Log the end of the run on ``/events`` (kind ``end``) and :meth:`close` the file.
+
+        The end event is the log's last message: it is stamped at ``t_s`` or at the latest
+        time logged on any topic, whichever is later. A run interrupted in the middle of a
+        tick has logged some UAVs' step (and its events) beyond the loop's clock, and the
+        end must not be refused as going back in time. The file is closed even if the event
+        cannot be logged.
+
+        Parameters
+        ----------
+        t_s : float
+            Simulated time of the end, seconds (the loop's clock).
+        text : str
+            The end event's message.
+        summary, status, reason
+            As for :meth:`close`; ``status`` other than ``complete`` logs a warning.
+        """
+        if self._closed:
+            return
+        try:
+            if self._tf_pending:
+                self._emit_tf()
+            at_ns = topics.time_ns(t_s) if math.isfinite(t_s) and t_s >= 0.0 else topics.EPOCH_NS
+            ns = max(at_ns, max(self._last_ns.values(), default=topics.EPOCH_NS))
+            level = LogLevel.Info if status == "complete" else LogLevel.Warning
+            self._log_event(ns, level, text, "end")
+        finally:
+            self.close(summary, status=status, reason=reason)
 
     def close(self, summary: Mapping[str, object] | None = None, *, status: str = "complete",
               reason: str = "") -> None:
@@ -490,6 +542,11 @@ class NullRecorder:
     def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
               subject: str = "") -> None:
         """Record nothing."""
+
+    def end(self, t_s: float, text: str, summary: Mapping[str, object] | None = None, *,
+            status: str = "complete", reason: str = "") -> None:
+        """Record nothing; close."""
+        self.close(summary, status=status, reason=reason)
 
     def close(self, summary: Mapping[str, object] | None = None, *, status: str = "complete",
               reason: str = "") -> None:

@@ -1,0 +1,115 @@
+"""Checks of a run's inputs against the documented limits and the aircraft's envelope.
+
+The scenario loader checks what a scenario file says on its own; what only makes sense with
+the flight options and the aircraft (step rates, ``--wind``/``--gust``, the initial speeds
+against ``aircraft/<name>/envelope.yaml``) is checked here, before any log is created.
+Errors name the flag (``--rate-hz``) or the scenario field (``uavs[1].velocity``), as the
+command line's one-line ``error: SOURCE: FIELD: what is wrong`` wants.
+"""
+
+from __future__ import annotations
+
+import math
+
+from cosim.errors import InputError
+from cosim.flight.envelope import Envelope, load_envelope
+from cosim.flight.wind import Wind
+from cosim.scenario.limits import MAX_RATE_HZ, MAX_TIME_LIMIT_S, MAX_WIND_MPS, MIN_RATE_HZ
+from cosim.scenario.model import Scenario
+from cosim.sim.options import FlyOptions
+
+#: Speeds within this of cruise are cruise (the scenarios write 13.41 for 13.41 m/s).
+_CRUISE_TOL_MPS = 0.05
+
+
+def check_fly_inputs(scenario: Scenario, options: FlyOptions) -> list[str]:
+    """Refuse a run whose options or initial speeds are outside their limits.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario to fly (its aircraft's envelope is read).
+    options : FlyOptions
+        The run's options.
+
+    Returns
+    -------
+    list of str
+        Warnings: each UAV whose initial speed is not flown as given (below the aircraft's
+        slowest steady flight, or simply not its cruise: the aircraft is released at cruise on
+        the velocity's course, the planners start from the velocity as given).
+
+    Raises
+    ------
+    InputError
+        A rate, time limit or wind component outside its bounds (naming the flag), or an
+        initial speed above the aircraft's fastest steady flight (naming the field).
+    """
+    if scenario.aircraft_dir is None:
+        raise InputError(str(scenario.source or scenario.name), "aircraft",
+                         f"no aircraft folder for '{scenario.aircraft}'")
+    envelope = load_envelope(scenario.aircraft_dir)
+    _check_rates(options, envelope)
+    if options.wind is not None:
+        check_wind(options.wind, "--wind")
+    return _release_speeds(scenario, envelope)
+
+
+def _check_rates(options: FlyOptions, envelope: Envelope) -> None:
+    rate = options.rate_hz
+    if rate is not None:
+        _finite_within(rate, "--rate-hz", MIN_RATE_HZ, MAX_RATE_HZ, "Hz")
+    step_rate = envelope.rate_hz if rate is None else rate
+    pose = options.pose_rate_hz
+    if not (math.isfinite(pose) and 0.0 < pose <= step_rate):
+        raise InputError("--pose-rate-hz", "", f"must be above 0 and at most the step rate "
+                                               f"{step_rate:g} Hz, got {pose:g}")
+    if options.time_limit_s is not None:
+        _finite_within(options.time_limit_s, "--time-limit", 0.0, MAX_TIME_LIMIT_S, "s", open_low=True)
+
+
+def _finite_within(v: float, flag: str, lo: float, hi: float, unit: str, *, open_low: bool = False) -> None:
+    low_ok = v > lo if open_low else v >= lo
+    if not (math.isfinite(v) and low_ok and v <= hi):
+        low = f"above {lo:g}" if open_low else f"at least {lo:g}"
+        raise InputError(flag, "", f"must be a finite number {low} and at most {hi:g} {unit}, got {v:g}")
+
+
+def check_wind(wind: Wind, source: str) -> None:
+    """Every wind and gust component finite and within ±:data:`MAX_WIND_MPS`.
+
+    Raises
+    ------
+    InputError
+        Naming ``source`` (``--wind``, ``--gust``) and the component.
+    """
+    parts = [("east_mps", wind.east_mps), ("north_mps", wind.north_mps), ("down_mps", wind.down_mps)]
+    for i, g in enumerate(wind.gusts):
+        parts += [(f"gusts[{i}].{k}", getattr(g, k)) for k in ("east_mps", "north_mps", "down_mps")]
+    for name, v in parts:
+        if not (math.isfinite(v) and abs(v) <= MAX_WIND_MPS):
+            where = "--gust" if name.startswith("gusts") else source
+            raise InputError(where, name, f"must be a finite speed within ±{MAX_WIND_MPS:g} m/s, got {v:g}")
+
+
+def _release_speeds(scenario: Scenario, envelope: Envelope) -> list[str]:
+    src = str(scenario.source) if scenario.source else scenario.name
+    notes = []
+    for i, u in enumerate(scenario.uavs):
+        speed = u.speed_mps
+        field = f"uavs[{i}].velocity"
+        if speed > envelope.max_speed_mps:
+            raise InputError(src, field, f"initial speed {speed:.2f} m/s is above {scenario.aircraft}'s "
+                                         f"fastest steady flight, {envelope.max_speed_mps:.2f} m/s "
+                                         f"(aircraft/{scenario.aircraft}/envelope.yaml)")
+        if abs(speed - envelope.cruise_mps) <= _CRUISE_TOL_MPS:
+            continue
+        slow = (f", below its slowest steady flight {envelope.min_speed_mps:.2f} m/s"
+                if speed < envelope.min_speed_mps else "")
+        notes.append(f"{src}: {field}: {u.id} is released at {scenario.aircraft}'s cruise "
+                     f"{envelope.cruise_mps:.2f} m/s, not at the given {speed:.2f} m/s{slow} "
+                     "(the planners start from the given velocity)")
+    return notes
+
+
+__all__ = ["check_fly_inputs", "check_wind"]
