@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from pathlib import Path
 from typing import Any
 
 PLANNER_CHOICES = ("decoupled", "combined")
@@ -47,3 +48,70 @@ def nonneg_float(text: str) -> float:
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text}")
     return v
 
+
+#: File types ``--plot`` writes (matplotlib's Agg backend draws each of them).
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def new_output_file(text: str, flag: str, *, force: bool, suffixes: tuple[str, ...]) -> Path:
+    """The file a flag names, checked and created empty before any work is done.
+
+    The folder must exist and the suffix be one of ``suffixes``. Without ``force`` an
+    existing file is refused, and the file is created empty and exclusively (``O_EXCL``), so
+    of two runs writing the same name only one gets it; the caller writes into it (and
+    removes it if that fails). With ``force`` nothing is created.
+
+    Raises
+    ------
+    InputError
+        Naming ``flag``: a bad name or suffix, a missing folder, an existing file without
+        ``force``, or a file that cannot be created.
+    """
+    import os
+
+    from cosim.errors import InputError
+
+    if "\0" in text or not text.strip():
+        raise InputError(flag, "", f"not a file name: {ascii(text)[:80]}")
+    path = Path(text)
+    if path.suffix.lower() not in suffixes:
+        raise InputError(flag, "", f"{ascii(str(path))[1:-1]}: the file type must be one of "
+                                   f"{', '.join(suffixes)}, got {path.suffix or 'no suffix'!r}")
+    folder = path.parent
+    if not folder.is_dir():
+        raise InputError(flag, "", f"{folder}: no such folder")
+    if force:
+        if path.is_dir():
+            raise InputError(flag, "", f"{path}: is a folder")
+        return path  # written over only once the new content is ready
+    try:
+        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666))
+    except FileExistsError:
+        raise InputError(flag, "", f"{path}: exists; give --force to overwrite it") from None
+    except OSError as exc:
+        raise InputError(flag, "", f"{path}: cannot be written ({exc.strerror or exc})") from None
+    return path
+
+
+def writable_folder(text: str, flag: str) -> Path:
+    """The folder a flag names, created if missing and checked for writing.
+
+    Raises
+    ------
+    InputError
+        Naming ``flag``: the folder cannot be created or written in.
+    """
+    import tempfile
+
+    from cosim.errors import InputError
+
+    if "\0" in text or not text.strip():
+        raise InputError(flag, "", f"not a folder name: {ascii(text)[:80]}")
+    out = Path(text)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=out):
+            pass
+    except OSError as exc:
+        raise InputError(flag, "", f"cannot write in {out}: {exc.strerror or exc}") from None
+    return out

@@ -6,12 +6,13 @@ import argparse
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from cosim.cli._common import PLANNER_CHOICES, print_json, progress
-from cosim.errors import InputError
+from cosim.cli._common import PLANNER_CHOICES, print_json, progress, warn, writable_folder
+from cosim.errors import EXIT_OK, InputError, RunFailed
 from cosim.scenario.wind import TURBULENCE_LEVELS
 
 if TYPE_CHECKING:
     from cosim.scenario.wind import Wind
+    from cosim.sim.options import FlyOptions
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -34,9 +35,10 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--after", choices=("stop", "loiter", "return"),
                    help="after the last target: stop, loiter, or return to base "
                         "(default: the scenario's mission.after, else stop)")
-    p.add_argument("--rate-hz", type=float, help="JSBSim step rate (default: the aircraft's)")
-    p.add_argument("--pose-rate-hz", type=float, default=20.0, help="recorded pose rate (default 20)")
-    p.add_argument("--time-limit", type=float, metavar="S", help="simulated-time limit, s")
+    p.add_argument("--rate-hz", type=float, help="JSBSim step rate, 10-1000 Hz (default: the aircraft's)")
+    p.add_argument("--pose-rate-hz", type=float, default=20.0,
+                   help="recorded pose rate, at most the step rate (default 20)")
+    p.add_argument("--time-limit", type=float, metavar="S", help="simulated-time limit, s (at most a day)")
     return p
 
 
@@ -81,32 +83,38 @@ def _wind(args: argparse.Namespace, spec: Wind | None) -> Wind | None:
 
 def run(args: argparse.Namespace) -> int:
     from cosim.scenario import load_scenario
-    from cosim.sim.options import FlyOptions
-    from cosim.sim.run import fly, log_path
+    from cosim.sim.inputs import check_fly_inputs
+    from cosim.sim.run import every_uav_diverged, fly
 
     scenario = load_scenario(args.scenario)
-    for name in ("rate_hz", "pose_rate_hz", "time_limit"):
-        v = getattr(args, name)
-        if v is not None and not v > 0:
-            raise InputError(f"--{name.replace('_', '-')}", "", f"must be positive, got {v}")
-    options = FlyOptions(rate_hz=args.rate_hz, pose_rate_hz=args.pose_rate_hz, time_limit_s=args.time_limit,
-                         nfz_policy=args.nfz_policy, after=args.after, wind=_wind(args, scenario.wind),
-                         seed=args.seed)
-    mcap = None
-    if not args.no_record:
-        out = Path(args.out)
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise InputError("--out", "", f"cannot create {out}: {exc.strerror}") from None
-        mcap = log_path(out, scenario.name, args.planner)
-    result = fly(scenario, args.planner, options=options, mcap_path=mcap,
+    options = _options(args, _wind(args, scenario.wind))
+    # Every limit is checked before a folder or a log is created (fly checks again for
+    # callers of the library, and reports the warnings).
+    check_fly_inputs(scenario, options)
+    out = None if args.no_record else writable_folder(args.out, "--out")
+    result = fly(scenario, args.planner, options=options, log_dir=out,
                  scenario_text=Path(args.scenario).read_text(encoding="utf-8"),
-                 on_progress=None if args.json else progress)
+                 on_progress=None if args.json else progress, on_warning=warn)
     if args.json:
         print_json(result.to_json())
     else:
         from cosim.sim.summary import format_result
 
         print(format_result(result))
-    return 0 if result.status == "complete" else 1
+    diverged = every_uav_diverged(result)
+    if diverged is not None:
+        where = f"; the log is in {result.mcap}" if result.mcap else ""
+        raise RunFailed(diverged + where)
+    return EXIT_OK
+
+
+def _options(args: argparse.Namespace, wind: Wind | None) -> FlyOptions:
+    """The run's options from the flags; each flag's own range is checked by the run layer."""
+    from cosim.sim.options import FlyOptions
+
+    for name in ("rate_hz", "pose_rate_hz", "time_limit"):
+        v = getattr(args, name)
+        if v is not None and not v > 0:  # also NaN
+            raise InputError(f"--{name.replace('_', '-')}", "", f"must be a positive number, got {v}")
+    return FlyOptions(rate_hz=args.rate_hz, pose_rate_hz=args.pose_rate_hz, time_limit_s=args.time_limit,
+                      nfz_policy=args.nfz_policy, after=args.after, wind=wind, seed=args.seed)

@@ -5,17 +5,15 @@ from __future__ import annotations
 import argparse
 import signal
 import sys
+import threading
 import traceback
-from typing import NoReturn, Sequence
+from typing import Any, NoReturn, Sequence
 
 from cosim._version import __version__
-from cosim.errors import CosimError
+from cosim.errors import EXIT_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, CosimError
 
 #: Subcommand modules, in the order ``cosim --help`` lists them.
 SUBCOMMANDS = ("plan", "fly", "compare", "sweep", "inspect", "bench", "envelope", "design", "examples")
-
-EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_NO_PLAN = 0, 1, 2, 3
-
 
 class UsageError(Exception):
     """A bad command line (exit 2)."""
@@ -45,19 +43,48 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _raise_keyboard_interrupt(signum: int, frame: object) -> None:
-    # SIGTERM unwinds like Ctrl-C so that open logs are finished, not truncated.
+_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    """The first SIGINT or SIGTERM unwinds like Ctrl-C so that an open log is finished, not
+    truncated; any later one is ignored, so that a second Ctrl-C (even within milliseconds)
+    cannot cut the finishing short. The command exits 130 right after."""
+    for s in _STOP_SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
     raise KeyboardInterrupt(f"signal {signum}")
+
+
+def _install_interrupt() -> dict[signal.Signals, Any]:
+    """Install :func:`_interrupt`; returns the handlers to restore (none off the main thread)."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}  # e.g. called from a test runner thread: signals cannot be caught here
+    saved = {s: signal.getsignal(s) for s in _STOP_SIGNALS}
+    for s, old in saved.items():
+        # A SIGINT ignored on purpose (a background job without job control) stays ignored.
+        if not (s == signal.SIGINT and old == signal.SIG_IGN):
+            signal.signal(s, _interrupt)
+    return saved
+
+
+def _restore(saved: dict[signal.Signals, Any]) -> None:
+    for s, handler in saved.items():
+        signal.signal(s, handler if handler is not None else signal.SIG_DFL)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``cosim`` command; returns the exit code."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    debug = "--debug" in argv
+    saved = _install_interrupt()
     try:
-        signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)
-    except ValueError:  # not the main thread (e.g. called from a test runner thread)
-        pass
+        return _main(argv)
+    finally:
+        _restore(saved)
+
+
+def _main(argv: list[str]) -> int:
+    """Parse and dispatch; every failure becomes one ``error:`` line and its exit code."""
+    debug = "--debug" in argv
     try:
         args = build_parser().parse_args(argv)
         return int(args._run(args) or EXIT_OK)
@@ -73,7 +100,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if debug:
             traceback.print_exc()
         print("error: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     except BrokenPipeError:
         return EXIT_INTERNAL
     except Exception as exc:  # noqa: BLE001 - the last line of defence: no traceback for users

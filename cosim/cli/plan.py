@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, print_json
+from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, new_output_file, print_json
+from cosim.errors import InputError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -13,7 +15,9 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML file")
     p.add_argument("--planner", required=True, choices=PLANNER_CHOICES)
     p.add_argument("--json", action="store_true", help="print the contract's JSON object only")
-    p.add_argument("--plot", metavar="FILE.png", help="draw field, zones, roadmap and paths to a PNG")
+    p.add_argument("--plot", metavar="FILE.png", help="draw field, zones, roadmap and paths to a PNG "
+                                                     "(or .pdf, .svg); the folder must exist")
+    p.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
     return p
 
 
@@ -22,16 +26,30 @@ def run(args: argparse.Namespace) -> int:
     from cosim.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    plan = make_plan(scenario, args.planner)
-    if args.plot:
-        from cosim.viz.plan_plot import plot_plan
-
-        plot_plan(scenario, plan, args.plot)
+    # Checked (and the file claimed) before planning: a bad --plot fails in no time.
+    png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
+    try:
+        plan = make_plan(scenario, args.planner)
+        if png is not None:
+            _plot(scenario, plan, png)
+    except BaseException:
+        if png is not None and not args.force:
+            png.unlink(missing_ok=True)  # the empty file claimed above
+        raise
     if args.json:
         print_json(plan.to_json())
     else:
         print(format_plan(plan))
     return 0
+
+
+def _plot(scenario, plan, png: Path) -> None:  # noqa: ANN001 - a Scenario and a Plan
+    from cosim.viz.plan_plot import plot_plan
+
+    try:
+        plot_plan(scenario, plan, png)
+    except OSError as exc:
+        raise InputError("--plot", "", f"{png}: cannot be written ({exc.strerror or exc})") from None
 
 
 def format_plan(plan) -> str:  # noqa: ANN001 - a Plan

@@ -93,14 +93,10 @@ def _timed_plan(scenario: Scenario, planner: str, repeats: int) -> Plan:
 def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
          out_dir: Path | None) -> tuple[FlownSummary, Any]:
     from cosim.sim.options import FlyOptions
-    from cosim.sim.run import fly, log_path
+    from cosim.sim.run import fly
 
-    mcap = None
-    if out_dir is not None:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        mcap = log_path(out_dir, scenario.name, planner)
     text = scenario.source.read_text(encoding="utf-8") if scenario.source else ""
-    result = fly(scenario, planner, options=FlyOptions(nfz_policy=nfz_policy), mcap_path=mcap,
+    result = fly(scenario, planner, options=FlyOptions(nfz_policy=nfz_policy), log_dir=out_dir,
                  scenario_text=text, plan=plan)
     u = list(result.uavs.values())
     times = [tp.time_s for r in u for tp in r.metrics.targets.values()]

@@ -27,14 +27,17 @@ MAX_LOG_NAME_TRIES = 1000
 
 def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
         mcap_path: Path | None = None, log_dir: Path | None = None, scenario_text: str = "",
-        plan: Plan | None = None, on_progress: Callable[[str], None] | None = None) -> FlightResult:
+        plan: Plan | None = None, on_progress: Callable[[str], None] | None = None,
+        on_warning: Callable[[str], None] | None = None) -> FlightResult:
     """Plan and fly ``scenario``; record to ``mcap_path``, or to a new file in ``log_dir``.
 
     With ``log_dir``, the log is ``log_dir/<scenario>-<planner>-<UTC time>.mcap`` (the names
     made safe file-name components), created exclusively: a name another run took is skipped
     for the next (``-1``, ``-2``...). ``mcap_path`` is that exact file, which must not exist.
     Without either, nothing is recorded. With ``plan``, that plan is flown instead of
-    planning (e.g. a plan being compared).
+    planning (e.g. a plan being compared). ``on_progress`` is told of progress and
+    ``on_warning`` of the warnings of :func:`cosim.sim.inputs.check_fly_inputs` (which are
+    in the log's ``/events`` too).
 
     The log is finished whatever happens: on Ctrl-C or SIGTERM (status ``interrupted``,
     :class:`RunInterrupted` raised), on an error (status ``failed``, the error re-raised),
@@ -56,8 +59,8 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     sim: CoSimulation | None = None
     try:
         for text in warnings:
-            if on_progress is not None:
-                on_progress(f"warning: {text}")
+            if on_warning is not None:
+                on_warning(text)
             recorder.event(0.0, text, level="warning", kind="release")
         sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan)
         result = sim.run()
