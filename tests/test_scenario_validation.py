@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import math
 from pathlib import Path
 
 import pytest
@@ -120,6 +121,30 @@ CASES = [
     ("mission-turn-in", mutate("mission", {"replan_turn_in": "yes"}), "mission.replan_turn_in", "must be true or false"),
     ("target-state", mutate("targets.0.state", "destroyed"), "targets[0].state", "must be one of"),
     ("appears-negative", mutate("targets.0.appears_s", -2), "targets[0].appears_s", "must not be negative"),
+    # Ids and names that could escape a folder, forge an output line or break a topic name.
+    ("id-slash", mutate("uavs.0.id", "a/b"), "uavs[0].id", "has the character '/'"),
+    ("id-dotdot", mutate("nfz.0.id", ".."), "nfz[0].id", "starts with '.'"),
+    ("id-newline", mutate("targets.0.id", "t1\nerror: forged"), "targets[0].id", "has the character '\\n'"),
+    ("id-nul", mutate("threats.0.id", "th\0r"), "threats[0].id", "has the character '\\x00'"),
+    ("id-space", mutate("uavs.1.id", "uav 2"), "uavs[1].id", "has the character ' '"),
+    ("id-dash-first", mutate("uavs.1.id", "-uav2"), "uavs[1].id", "starts with '-'"),
+    ("id-too-long", mutate("uavs.0.id", "u" * 65), "uavs[0].id", "65 characters long"),
+    ("name-traversal", mutate("name", "../../outside"), "name", "has the character '/'"),
+    ("name-absolute", mutate("name", "/tmp/evil"), "name", "has the character '/'"),
+    ("name-300-chars", mutate("name", "n" * 300), "name", "300 characters long"),
+    ("name-nul", mutate("name", "s\0"), "name", "has the character '\\x00'"),
+    ("name-hidden", mutate("name", ".hidden"), "name", "starts with '.'"),
+    # Strict YAML: a repeated key is an error naming it and both lines, at any depth.
+    ("duplicate-top-key", "name: t\nuavs: []\nbattlefield: [0, 0, 1, 1]\nuavs: []\n", "uavs",
+     "duplicate key (lines 2 and 4)"),
+    ("duplicate-nested-key", yaml.safe_dump(BASE, sort_keys=False).replace("radius_m: 3", "radius_m: 3\n  radius_m: 4"),
+     "radius_m", "duplicate key (lines"),
+    # Counts and physical bounds.
+    ("too-many-targets", mutate("targets", [{"id": f"t{i}", "position": [1, 1]} for i in range(1001)]),
+     "targets", "has 1001 entries; at most 1000"),
+    ("too-many-vertices", mutate("nfz.1.polygon", [[40 + i / 1000, 5 + (i % 2)] for i in range(1001)]),
+     "nfz[1].polygon", "has 1001 entries; at most 1000"),
+    ("altitude-100-km", mutate("altitude_m", 100_000), "altitude_m", "at most 5000"),
 ]
 
 
@@ -230,3 +255,51 @@ def test_bad_wind_exits_2(tmp_path, run_cli, wind, field, words):
     f = _write(tmp_path, mutate("wind", wind))
     code, _, err = run_cli("plan", f, "--planner", "decoupled")
     assert code == 2 and err.startswith(f"error: {f}: {field}: ") and words in err
+
+
+def test_a_file_over_the_size_limit_is_refused_before_parsing(tmp_path, run_cli):
+    from cosim.scenario.limits import MAX_FILE_BYTES
+
+    f = tmp_path / "huge.yaml"
+    text = yaml.safe_dump(BASE, sort_keys=False)
+    # A comment pads the file past the limit: valid YAML, so only the size can refuse it.
+    f.write_text(text + "#" + "x" * (MAX_FILE_BYTES - len(text)) + "\n")
+    code, out, err = run_cli("plan", f, "--planner", "decoupled")
+    assert code == 2 and out == ""
+    assert err.strip().splitlines() == [f"error: {f}: is 10.0 MiB; scenario files are limited to 10 MiB"]
+    with pytest.raises(ScenarioError, match="limited to 10 MiB"):
+        parse_scenario("#" * (MAX_FILE_BYTES + 1))
+
+
+def test_a_file_at_the_limits_loads(tmp_path):
+    """1000 UAVs, 1000 targets and a 1000-vertex polygon are within the limits."""
+    data = copy.deepcopy(BASE)
+    data["battlefield"] = [0, 0, 5000, 5000]
+    data["uavs"] = [{"id": f"u{i}", "position": [10 + i, 100], "velocity": [13.41, 0]} for i in range(1000)]
+    data["targets"] = [{"id": f"t{i}", "position": [10 + i, 200]} for i in range(1000)]
+    ring = [[3000 + 100 * math.cos(2 * math.pi * k / 1000), 3000 + 100 * math.sin(2 * math.pi * k / 1000)]
+            for k in range(1000)]
+    data["nfz"] = [{"id": "round", "polygon": ring}]
+    s = load_scenario(_write(tmp_path, data))
+    assert len(s.uavs) == 1000 and len(s.targets) == 1000 and len(s.nfz[0].vertices_m) == 1000
+
+
+def test_the_strict_loader_is_the_c_loader_where_pyyaml_has_it():
+    from cosim.scenario.strict_yaml import StrictSafeLoader
+
+    expected = yaml.CSafeLoader if getattr(yaml, "__with_libyaml__", False) else yaml.SafeLoader
+    assert issubclass(StrictSafeLoader, expected)
+
+
+def test_yaml_merge_keys_may_override():
+    """``<<`` merges are not duplicates: the merged mapping's keys may be overridden."""
+    from cosim.scenario.strict_yaml import load
+
+    assert load("a: &a {p: 1, q: 2}\nb: {<<: *a, p: 3}\n")["b"] == {"p": 3, "q": 2}
+
+
+def test_a_default_name_from_an_unsafe_file_stem_is_made_safe(tmp_path):
+    data = mutate("name", ...)
+    f = tmp_path / "my mission (v2).yaml"
+    f.write_text(yaml.safe_dump(data))
+    assert load_scenario(f).name == "my_mission__v2_"

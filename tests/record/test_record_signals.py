@@ -26,13 +26,13 @@ CHILD = textwrap.dedent("""
     import signal, sys, time
     from pathlib import Path
     import numpy as np
-    from cosim.cli.main import _raise_keyboard_interrupt
+    from cosim.cli.main import _interrupt
     from cosim.planners.path import Path as PlanPath
     from cosim.planners.plan import Plan, UavPlan
     from cosim.record import Recorder, UavSample
     from cosim.scenario import parse_scenario
 
-    signal.signal(signal.SIGTERM, _raise_keyboard_interrupt)  # exactly what the CLI installs
+    signal.signal(signal.SIGTERM, _interrupt)  # exactly what the CLI installs
     folder, out = Path(sys.argv[1]), Path(sys.argv[2])
     text = (folder / "scenario.yaml").read_text()
     sc = parse_scenario(text, base_dir=folder)
