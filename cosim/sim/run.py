@@ -104,11 +104,15 @@ def log_names(out_dir: Path, scenario: str, planner: str) -> Iterator[Path]:
     The scenario and planner names are made single safe file-name components
     (:func:`cosim.scenario.limits.safe_component`), so no name can point outside ``out_dir``.
     """
-    stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    stem = f"{safe_component(scenario)}-{safe_component(planner, default='planner')}-{stamp}"
+    stem = f"{safe_component(scenario)}-{safe_component(planner, default='planner')}-{_utc_stamp()}"
     yield out_dir / f"{stem}.mcap"
     for k in range(1, MAX_LOG_NAME_TRIES):
         yield out_dir / f"{stem}-{k}.mcap"
+
+
+def _utc_stamp() -> str:
+    """The wall-clock UTC second of a log's name (the only wall-clock time in a log)."""
+    return _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
 
 
 def log_path(out_dir: Path, scenario: str, planner: str) -> Path:
