@@ -39,3 +39,29 @@ def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
     assert run.summary is not None and run.summary["flight"]["status"] == "interrupted"
     assert run.topics["/uav/uav1/state"].messages > 10
     assert all(u["status"] in ("interrupted", "lost", "done") for u in run.summary["flight"]["uavs"].values())
+
+
+@pytest.mark.parametrize("second", [signal.SIGINT, signal.SIGTERM])
+def test_a_second_signal_within_50_ms_does_not_cut_the_finishing_short(repo_root, tmp_path, second):
+    """Two Ctrl-C (or a Ctrl-C and a SIGTERM) in quick succession: still exit 130, the log
+    finished with its end event and summary, and the message names the log."""
+    proc = subprocess.Popen([sys.executable, "-m", "cosim.cli.main", "fly", str(repo_root / "scenarios" / "m1.yaml"),
+                             "--planner", "decoupled", "--out", str(tmp_path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 120
+    while not list(tmp_path.glob("*.mcap")) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGINT)
+    time.sleep(0.01)
+    proc.send_signal(second)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, (err, out[-1500:])
+    (log,) = tmp_path.glob("m1-decoupled-*.mcap")
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("error: interrupted at t = ") and last.endswith(f"the log up to then is in {log}")
+    assert "Traceback" not in err
+    run = read_log(log)
+    assert run.finished and run.status == "interrupted"
+    assert run.summary is not None and run.summary["flight"]["status"] == "interrupted"

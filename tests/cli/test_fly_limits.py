@@ -11,9 +11,6 @@ import stat
 import pytest
 import yaml
 
-from cosim.scenario.limits import safe_component
-from cosim.sim.run import log_names
-
 
 def _one_error_line(code: int, out: str, err: str, prefix: str) -> str:
     assert code == 2, err
@@ -103,6 +100,9 @@ def test_a_read_only_out_exits_2(run_cli, repo_root, tmp_path):
 @pytest.mark.parametrize("name", ["../../escape", "/abs/olute", "a/../../b", "..", ".hidden", "x" * 300,
                                   "new\nline", "nul\0", ""])
 def test_log_names_are_one_safe_component_inside_the_folder(tmp_path, name):
+    from cosim.scenario.limits import safe_component
+    from cosim.sim.run import log_names
+
     for path in [next(log_names(tmp_path, name, "decoupled")), next(log_names(tmp_path, "s4", name))]:
         assert path.parent == tmp_path
         assert len(path.name) <= 64 + 1 + 64 + 1 + 16 + 5

@@ -9,7 +9,8 @@ import threading
 
 import pytest
 
-from cosim.errors import EXIT_INTERRUPTED, LogExistsError, RunInterrupted
+from cosim import errors
+from cosim.errors import RunInterrupted
 from cosim.record import topics
 from cosim.record.reader import iter_messages, read_log
 from cosim.record.writer import Recorder
@@ -59,7 +60,7 @@ def test_an_interrupt_mid_tick_finishes_the_log_and_raises_run_interrupted(tmp_p
         run_mod.fly(sc, "decoupled", log_dir=tmp_path)
     (path,) = tmp_path.glob("s4-decoupled-*.mcap")
     assert str(path) in str(info.value) and "interrupted at t = 2.50 s" in str(info.value)
-    assert info.value.exit_code == EXIT_INTERRUPTED
+    assert info.value.exit_code == errors.EXIT_INTERRUPTED == 130
     log = read_log(path)
     assert log.finished and log.status == "interrupted"
     assert log.summary is not None and log.summary["flight"]["status"] == "interrupted"
@@ -122,7 +123,7 @@ def test_a_recorder_never_takes_an_existing_file(tmp_path, repo_root):
     sc = load_scenario(repo_root / "scenarios" / "s4.yaml")
     path = tmp_path / "taken.mcap"
     path.write_bytes(b"someone else's")
-    with pytest.raises(LogExistsError, match="exists; a log is never overwritten"):
+    with pytest.raises(errors.LogExistsError, match="exists; a log is never overwritten"):
         Recorder(path, scenario=sc, scenario_text="")
     assert path.read_bytes() == b"someone else's"
 
