@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from cosim.errors import EXIT_OK
+
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p = sub.add_parser("bench", help="run the benchmarks and check their targets",
@@ -25,4 +27,4 @@ def run(args: argparse.Namespace) -> int:
         print_json({"benchmarks": results})
     else:
         print(format_results(results))
-    return 0
+    return EXIT_OK

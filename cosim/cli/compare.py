@@ -6,6 +6,7 @@ import argparse
 from pathlib import Path
 
 from cosim.cli._common import positive_int, print_json, progress
+from cosim.errors import EXIT_OK
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -42,4 +43,4 @@ def run(args: argparse.Namespace) -> int:
         print_json(to_json(rows))
     else:
         print(format_text(rows))
-    return 0
+    return EXIT_OK

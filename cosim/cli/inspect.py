@@ -13,6 +13,7 @@ import argparse
 from typing import Any
 
 from cosim.cli._common import print_json
+from cosim.errors import EXIT_OK
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -32,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
         print_json(inspect_json(log))
     else:
         print(format_log(log))
-    return 0
+    return EXIT_OK
 
 
 def inspect_json(log: Any) -> dict[str, Any]:  # noqa: ANN401 - a RunLog
@@ -60,11 +61,38 @@ def _num(v: Any, fmt: str, unit: str = "") -> str:
     return f"{v:{fmt}}{unit}" if isinstance(v, (int, float)) and not isinstance(v, bool) else "-"
 
 
+def _printable(line: str) -> str:
+    """``line`` with control characters escaped: nothing a log holds (an id with a newline
+    written by an older cosim, a crafted file) can forge a line of the output."""
+    return "".join(ch if ch.isprintable() else ascii(ch)[1:-1] for ch in line)
+
+
+def _dict(v: Any) -> dict[str, Any]:  # noqa: ANN401 - a JSON value
+    return v if isinstance(v, dict) else {}
+
+
 def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
     """The human summary of a log."""
-    s = log.summary or {}
-    plan = s.get("plan") if isinstance(s.get("plan"), dict) else {}
-    flight = s.get("flight") if isinstance(s.get("flight"), dict) else {}
+    s = _dict(log.summary)
+    plan, flight = _dict(s.get("plan")), _dict(s.get("flight"))
+    lines = _head_lines(log, s, plan, flight)
+    for uid, u in _dict(flight.get("uavs")).items():
+        if isinstance(u, dict):
+            lines.extend(_uav_lines(uid, u))
+    if log.summary is None:
+        lines.append("  (no summary stored: the run did not reach its end)")
+    lines.append(f"  topics    {len(log.topics)}, {log.messages} messages")
+    width = max((len(t) for t in log.topics), default=0)
+    for t, info in log.topics.items():
+        lines.append(f"    {t:<{width}}  {info.schema:<26} {info.messages:>8}")
+    if log.recovered:
+        lines.append("  note: the file has no footer (the writer was killed, or the file was cut); "
+                     "what is shown was recovered by scanning its data section")
+    return "\n".join(_printable(line) for line in lines)
+
+
+def _head_lines(log: Any, s: dict[str, Any], plan: dict[str, Any],  # noqa: ANN401 - a RunLog
+                flight: dict[str, Any]) -> list[str]:
     scenario = plan.get("scenario") or log.scenario_name or "?"
     status = log.status + (f" ({log.reason})" if log.reason else "")
     lines = [f"{log.path}: {status}"]
@@ -84,37 +112,27 @@ def format_log(log: Any) -> str:  # noqa: ANN401 - a RunLog
         lines.append(f"  flight    sim {_num(flight.get('sim_s'), '.2f', ' s')}, "
                      f"wall {_num(flight.get('wall_s'), '.2f', ' s')}, "
                      f"rate {_num(flight.get('rate_hz'), 'g', ' Hz')}")
-    uavs = flight.get("uavs") if isinstance(flight.get("uavs"), dict) else {}
-    for uid, u in uavs.items():
-        if not isinstance(u, dict):
-            continue
-        row = (f"  {uid:<9} {str(u.get('status', '?')):<9}"
-               f" flown {_num(u.get('flown_m'), '.1f', ' m')}"
-               f"  xtrack max {_num(u.get('xtrack_max_m'), '.2f', ' m')}"
-               f" mean {_num(u.get('xtrack_mean_m'), '.2f', ' m')}"
-               f"  nfz {_num(u.get('nfz_incursions'), 'd')} ({_num(u.get('nfz_time_s'), '.1f', ' s')},"
-               f" depth {_num(u.get('nfz_depth_max_m'), '.2f', ' m')})"
-               f"  threat {_num(u.get('threat_time_s'), '.1f', ' s')}"
-               f"  p_kill {_num(u.get('p_kill'), '.3f')}")
-        if u.get("reason"):
-            row += f"  reason: {u['reason']}"
-        lines.append(row)
-        rel = u.get("release")
-        if isinstance(rel, dict) and rel.get("unavoidable_nfz"):
-            lines.append(f"    release      no turn keeps it out of {rel['unavoidable_nfz']}: even the best "
-                         f"({rel.get('best', '?')}) goes {_num(rel.get('depth_m'), '.2f', ' m')} inside")
-        targets = u.get("targets") if isinstance(u.get("targets"), dict) else {}
-        for tid, t in targets.items():
-            if isinstance(t, dict):
-                lines.append(f"    {tid:<12} miss {_num(t.get('miss_m'), '.2f', ' m')}"
-                             f" at {_num(t.get('time_s'), '.2f', ' s')}")
-    if log.summary is None:
-        lines.append("  (no summary stored: the run did not reach its end)")
-    lines.append(f"  topics    {len(log.topics)}, {log.messages} messages")
-    width = max((len(t) for t in log.topics), default=0)
-    for t, info in log.topics.items():
-        lines.append(f"    {t:<{width}}  {info.schema:<26} {info.messages:>8}")
-    if log.recovered:
-        lines.append("  note: the file has no footer (the writer was killed, or the file was cut); "
-                     "what is shown was recovered by scanning its data section")
-    return "\n".join(lines)
+    return lines
+
+
+def _uav_lines(uid: str, u: dict[str, Any]) -> list[str]:
+    row = (f"  {uid:<9} {str(u.get('status', '?')):<9}"
+           f" flown {_num(u.get('flown_m'), '.1f', ' m')}"
+           f"  xtrack max {_num(u.get('xtrack_max_m'), '.2f', ' m')}"
+           f" mean {_num(u.get('xtrack_mean_m'), '.2f', ' m')}"
+           f"  nfz {_num(u.get('nfz_incursions'), 'd')} ({_num(u.get('nfz_time_s'), '.1f', ' s')},"
+           f" depth {_num(u.get('nfz_depth_max_m'), '.2f', ' m')})"
+           f"  threat {_num(u.get('threat_time_s'), '.1f', ' s')}"
+           f"  p_kill {_num(u.get('p_kill'), '.3f')}")
+    if u.get("reason"):
+        row += f"  reason: {u['reason']}"
+    lines = [row]
+    rel = u.get("release")
+    if isinstance(rel, dict) and rel.get("unavoidable_nfz"):
+        lines.append(f"    release      no turn keeps it out of {rel['unavoidable_nfz']}: even the best "
+                     f"({rel.get('best', '?')}) goes {_num(rel.get('depth_m'), '.2f', ' m')} inside")
+    for tid, t in _dict(u.get("targets")).items():
+        if isinstance(t, dict):
+            lines.append(f"    {tid:<12} miss {_num(t.get('miss_m'), '.2f', ' m')}"
+                         f" at {_num(t.get('time_s'), '.2f', ' s')}")
+    return lines

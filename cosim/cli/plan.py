@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, new_output_file, print_json
-from cosim.errors import InputError
+from cosim.errors import EXIT_OK, InputError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -40,7 +40,7 @@ def run(args: argparse.Namespace) -> int:
         print_json(plan.to_json())
     else:
         print(format_plan(plan))
-    return 0
+    return EXIT_OK
 
 
 def _plot(scenario, plan, png: Path) -> None:  # noqa: ANN001 - a Scenario and a Plan

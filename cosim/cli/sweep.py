@@ -44,7 +44,7 @@ def _bar(done: int, total: int) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cosim.errors import InputError
+    from cosim.errors import EXIT_OK, InputError
     from cosim.scenario import load_scenario
     from cosim.sweep import Perturbation, run_sweep
     from cosim.sweep.report import format_sweep, write_csv
@@ -73,4 +73,4 @@ def run(args: argparse.Namespace) -> int:
     else:
         for planner, res in results.items():
             print(format_sweep(scenario.name, planner, res))
-    return 0
+    return EXIT_OK
