@@ -14,8 +14,8 @@ from cosim.record.reader import read_log
 pytestmark = pytest.mark.slow
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
-def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
+def _m1_under_way(repo_root, tmp_path) -> subprocess.Popen:  # noqa: ANN001
+    """A ``cosim fly`` of m1 whose log exists and whose flight is under way."""
     # A run started in the background of a shell without job control (as CI runners may
     # start the tests) inherits SIGINT ignored; the child gets the terminal's default back,
     # as `cosim fly` typed at a prompt has it.
@@ -23,11 +23,16 @@ def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
                              "--planner", "decoupled", "--out", str(tmp_path)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    # Wait until the log exists and the flight is under way.
     deadline = time.monotonic() + 120
     while not list(tmp_path.glob("*.mcap")) and time.monotonic() < deadline:
         time.sleep(0.1)
     time.sleep(2.0)
+    return proc
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
+    proc = _m1_under_way(repo_root, tmp_path)
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=120)
     # The end of stdout says how far the run got if the signal was missed.
@@ -45,14 +50,7 @@ def test_signal_mid_flight_finishes_the_log(repo_root, tmp_path, sig):
 def test_a_second_signal_within_50_ms_does_not_cut_the_finishing_short(repo_root, tmp_path, second):
     """Two Ctrl-C (or a Ctrl-C and a SIGTERM) in quick succession: still exit 130, the log
     finished with its end event and summary, and the message names the log."""
-    proc = subprocess.Popen([sys.executable, "-m", "cosim.cli.main", "fly", str(repo_root / "scenarios" / "m1.yaml"),
-                             "--planner", "decoupled", "--out", str(tmp_path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-    deadline = time.monotonic() + 120
-    while not list(tmp_path.glob("*.mcap")) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    time.sleep(2.0)
+    proc = _m1_under_way(repo_root, tmp_path)
     proc.send_signal(signal.SIGINT)
     time.sleep(0.01)
     proc.send_signal(second)
