@@ -13,9 +13,9 @@ import math
 
 from cosim.errors import InputError
 from cosim.flight.envelope import Envelope, load_envelope
-from cosim.flight.wind import Wind
 from cosim.scenario.limits import MAX_RATE_HZ, MAX_TIME_LIMIT_S, MAX_WIND_MPS, MIN_RATE_HZ
 from cosim.scenario.model import Scenario
+from cosim.scenario.wind import Wind
 from cosim.sim.options import FlyOptions
 
 #: Speeds within this of cruise are cruise (the scenarios write 13.41 for 13.41 m/s).

@@ -44,7 +44,7 @@ def test_json_is_the_contract(s4_flight):
     for uid, u in fl["uavs"].items():
         assert FLIGHT_KEYS <= set(u), uid
         assert u["status"] == "done"
-        for tid, tp in u["targets"].items():
+        for tp in u["targets"].values():
             assert set(tp) == {"miss_m", "time_s"} and tp["miss_m"] <= 3.0
     # stdout holds the JSON only; the log is where the contract says.
     assert doc["mcap"].startswith(str(out)) and doc["mcap"].endswith(".mcap")
@@ -163,7 +163,8 @@ def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
     assert _wind(parse(), spec) is None   # the scenario's wind, as it is
     w = _wind(parse("--gust", "1,0,3", "--gust", "0,3,0,0.5,0,0.5"), spec)
     assert (w.east_mps, w.north_mps, w.turbulence) == (2.0, -1.0, "light")
-    assert [(g.start_s, g.east_mps, g.north_mps, g.rise_s) for g in w.gusts] == [(0.0, 3.0, 0.0, 0.5), (1.0, 0.0, 3.0, 1.0)]
+    assert [(g.start_s, g.east_mps, g.north_mps, g.rise_s) for g in w.gusts] == [(0.0, 3.0, 0.0, 0.5),
+                                                                                 (1.0, 0.0, 3.0, 1.0)]
     w = _wind(parse("--wind", "0,4"), spec)
     assert (w.east_mps, w.north_mps, w.turbulence, len(w.gusts)) == (0.0, 4.0, "light", 1)
     w = _wind(parse("--turbulence", "severe"), None)

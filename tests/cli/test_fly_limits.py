@@ -126,7 +126,7 @@ def test_bad_plot_targets_exit_2(run_cli, repo_root, tmp_path, target, prefix, w
     line = _one_error_line(*run_cli("plan", repo_root / "scenarios" / "s4.yaml", "--planner", "decoupled",
                                     "--plot", tmp_path / target), prefix)
     assert words in line
-    assert list(tmp_path.iterdir()) == []
+    assert list(tmp_path.iterdir()) == []  # nothing claimed
 
 
 def test_plot_refuses_to_overwrite_without_force(run_cli, repo_root, tmp_path):

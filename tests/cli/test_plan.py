@@ -25,7 +25,7 @@ def test_plan_json_is_the_contract(run_cli, repo_root, planner):
         wp = u["waypoints"]
         assert wp[0] == [20.5, 15.0] if uid == "uav1" else wp[0] == [15.0, 20.5]
         if planner == "decoupled":
-            gaps = [math.dist(a, b) for a, b in zip(wp, wp[1:])]
+            gaps = [math.dist(a, b) for a, b in zip(wp, wp[1:], strict=False)]  # consecutive pairs
             # Lines may be long; arcs are sampled at most 1 m apart, so any long gap is a line.
             assert all(g > 0 for g in gaps)
         total += u["length_m"]

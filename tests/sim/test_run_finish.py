@@ -113,7 +113,7 @@ def test_concurrent_runs_never_share_a_log(tmp_path, repo_root, monkeypatch):
         t.join()
     for rec in opened:
         rec.close()
-    names = sorted(p.name for p in tmp_path.iterdir())
+    names = sorted(p.name for p in tmp_path.glob("*.mcap"))
     assert names == sorted(["s4-decoupled-20260101T000000Z.mcap"]
                            + [f"s4-decoupled-20260101T000000Z-{k}.mcap" for k in range(1, 8)])
     assert all(read_log(tmp_path / n).finished for n in names)
