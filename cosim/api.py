@@ -154,21 +154,21 @@ def _fly_options(options: dict[str, Any]) -> Any:  # noqa: ANN401 - a FlyOptions
         raise InputError("cosim.fly", "", str(exc)) from None
 
 
-def _record_path(record: str | Path | None, scenario: Scenario, planner: str) -> Path | None:
-    from cosim.sim.run import log_path
-
+def _record_target(record: str | Path | None) -> tuple[Path | None, Path | None]:
+    """``(mcap_path, log_dir)`` for :func:`cosim.sim.run.fly`: a ``.mcap`` file, or a folder
+    in which the run's log is created exclusively under the next free name."""
     if record is None:
-        return None
+        return None, None
     path = Path(record)
     if path.is_dir() or str(record).endswith(("/", "\\")):
         try:
             path.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise InputError("cosim.fly", "record", f"cannot create {path}: {exc.strerror}") from None
-        return log_path(path, scenario.name, planner)
+        return None, path
     if path.suffix != ".mcap":
         raise InputError("cosim.fly", "record", f"must be a folder or a .mcap file, got {str(record)!r}")
-    return path
+    return path, None
 
 
 def _scenario_text(scenario: Scenario) -> str:
@@ -231,7 +231,8 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
     text = _scenario_text(sc)
     sc = with_planner_options(sc, name, planner_options or {}, "cosim.fly")
     fly_options = _fly_options(options)
-    return run_flight(sc, name, options=fly_options, mcap_path=_record_path(record, sc, name),
+    mcap_path, log_dir = _record_target(record)
+    return run_flight(sc, name, options=fly_options, mcap_path=mcap_path, log_dir=log_dir,
                       scenario_text=text, plan=plan, on_progress=on_progress)
 
 
