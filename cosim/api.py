@@ -25,6 +25,7 @@ from cosim.errors import InputError
 
 if TYPE_CHECKING:
     from cosim.planners.plan import Plan
+    from cosim.record.live import LiveView
     from cosim.record.reader import RunLog
     from cosim.scenario.model import Scenario
     from cosim.sim.result import FlightResult
@@ -180,7 +181,9 @@ def _scenario_text(scenario: Scenario) -> str:
 
 def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = None,
         plan: Plan | None = None, planner_options: dict[str, Any] | None = None,
-        on_progress: Callable[[str], None] | None = None, **options: Any) -> FlightResult:
+        on_progress: Callable[[str], None] | None = None,
+        on_warning: Callable[[str], None] | None = None, live: LiveView | None = None,
+        **options: Any) -> FlightResult:
     """Plan a scenario and fly every UAV in JSBSim, through guidance and autopilot.
 
     Parameters
@@ -199,6 +202,11 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
         Overrides of the planner's options, as :func:`plan` takes them.
     on_progress : callable(str), optional
         Called with a line of progress text as the run goes (the command prints it on stderr).
+    on_warning : callable(str), optional
+        Called with each warning about the run's inputs (e.g. an initial speed that is not
+        the aircraft's cruise); they are in the log's ``/events`` too.
+    live : cosim.record.live.LiveView, optional
+        A Foxglove WebSocket server to serve the run to while it flies (needs ``record``).
     **options
         The run's options (:class:`cosim.sim.options.FlyOptions`): ``seed`` (int),
         ``rate_hz`` (JSBSim steps per second), ``guidance_hz``, ``pose_rate_hz`` (recorded
@@ -233,7 +241,8 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
     fly_options = _fly_options(options)
     mcap_path, log_dir = _record_target(record)
     return run_flight(sc, name, options=fly_options, mcap_path=mcap_path, log_dir=log_dir,
-                      scenario_text=text, plan=plan, on_progress=on_progress)
+                      scenario_text=text, plan=plan, on_progress=on_progress, on_warning=on_warning,
+                      live=live)
 
 
 def read_log(path: str | Path) -> RunLog:

@@ -3,16 +3,29 @@
 from __future__ import annotations
 
 import argparse
+from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Iterator
 
-from cosim.cli._common import PLANNER_CHOICES, print_json, progress, warn, writable_folder
+from cosim.cli._common import (
+    PLANNER_CHOICES,
+    PLOT_SUFFIXES,
+    new_output_file,
+    print_json,
+    progress,
+    warn,
+    writable_folder,
+)
 from cosim.errors import EXIT_OK, InputError, RunFailed
+from cosim.record.live import DEFAULT_PORT, parse_speed
 from cosim.scenario.wind import TURBULENCE_LEVELS
 
 if TYPE_CHECKING:
+    from cosim.record.live import LiveView
+    from cosim.scenario.model import Scenario
     from cosim.scenario.wind import Wind
     from cosim.sim.options import FlyOptions
+    from cosim.sim.result import FlightResult
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -39,6 +52,15 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--pose-rate-hz", type=float, default=20.0,
                    help="recorded pose rate, at most the step rate (default 20)")
     p.add_argument("--time-limit", type=float, metavar="S", help="simulated-time limit, s (at most a day)")
+    p.add_argument("--plot", metavar="FILE.png", help="draw planned against flown paths and cross-track "
+                                                     "against time per UAV (.png, .pdf or .svg)")
+    p.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
+    live = p.add_argument_group("live view", "serve the run to Foxglove while it flies (the log is still written)")
+    live.add_argument("--live", action="store_true",
+                      help="serve the run over Foxglove's WebSocket protocol; open the printed address in Foxglove")
+    live.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"live view port (default {DEFAULT_PORT}; 0: any)")
+    live.add_argument("--speed", default="1", metavar="K|max",
+                      help="live view pace: K x real time (default 1), or max for unpaced")
     return p
 
 
@@ -82,19 +104,31 @@ def _wind(args: argparse.Namespace, spec: Wind | None) -> Wind | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cosim.scenario import load_scenario
+    from cosim import api
     from cosim.sim.inputs import check_fly_inputs
-    from cosim.sim.run import every_uav_diverged, fly
+    from cosim.sim.run import every_uav_diverged
 
-    scenario = load_scenario(args.scenario)
+    scenario = api.load_scenario(Path(args.scenario))
     options = _options(args, _wind(args, scenario.wind))
-    # Every limit is checked before a folder or a log is created (fly checks again for
-    # callers of the library, and reports the warnings).
+    # Every limit is checked before a folder, a plot or a log is created (fly checks again
+    # for callers of the library, and reports the warnings).
     check_fly_inputs(scenario, options)
+    if args.live and args.no_record:
+        raise InputError("--live", "", "serves the log as it is written; drop --no-record")
+    speed = parse_speed(args.speed) if args.live else None
     out = None if args.no_record else writable_folder(args.out, "--out")
-    result = fly(scenario, args.planner, options=options, log_dir=out,
-                 scenario_text=Path(args.scenario).read_text(encoding="utf-8"),
-                 on_progress=None if args.json else progress, on_warning=warn)
+    png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
+    try:
+        with _live_view(args, speed) as live:
+            result = api.fly(scenario, args.planner, record=out, live=live,
+                             on_progress=None if args.json else progress, on_warning=warn,
+                             **_option_fields(options))
+        if png is not None:
+            _plot(scenario, result, png)
+    except BaseException:
+        if png is not None and not args.force:
+            png.unlink(missing_ok=True)  # the empty file claimed above
+        raise
     if args.json:
         print_json(result.to_json())
     else:
@@ -106,6 +140,39 @@ def run(args: argparse.Namespace) -> int:
         where = f"; the log is in {result.mcap}" if result.mcap else ""
         raise RunFailed(diverged + where)
     return EXIT_OK
+
+
+@contextmanager
+def _live_view(args: argparse.Namespace, speed: float | None) -> Iterator[LiveView | None]:
+    """The live view ``--live`` asks for, stopped however the run ends (Ctrl-C included)."""
+    if not args.live:
+        yield None
+        return
+    from cosim.record.live import LiveView
+
+    live = LiveView(port=args.port, speed=speed)
+    pace = "unpaced" if speed is None else f"at {speed:g} x real time"
+    warn(f"live: serving {live.url} ({pace}); in Foxglove: Open connection -> Foxglove WebSocket")
+    try:
+        yield live
+    finally:
+        live.stop()
+
+
+def _plot(scenario: Scenario, result: FlightResult, png: Path) -> None:
+    from cosim.viz.flight_plot import plot_flight
+
+    try:
+        plot_flight(scenario, result, png)
+    except OSError as exc:
+        raise InputError("--plot", "", f"{png}: cannot be written ({exc.strerror or exc})") from None
+
+
+def _option_fields(options: FlyOptions) -> dict[str, Any]:
+    """A FlyOptions as the keyword arguments of :func:`cosim.fly`."""
+    import dataclasses
+
+    return {f.name: getattr(options, f.name) for f in dataclasses.fields(options)}
 
 
 def _options(args: argparse.Namespace, wind: Wind | None) -> FlyOptions:

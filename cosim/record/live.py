@@ -23,8 +23,8 @@ from foxglove.websocket import Capability, ChannelView, Client, ServerListener
 import foxglove
 from cosim.errors import InputError, RecordError
 
-#: The WebSocket subprotocol the Foxglove SDK's server speaks (Foxglove app 2.x, and
-#: Foxglove Studio 1.x's "Foxglove WebSocket" connection).
+#: The WebSocket subprotocol the Foxglove SDK's server speaks. A client offering only the
+#: older ``foxglove.websocket.v1`` (early Foxglove Studio releases) is refused at the handshake.
 SUBPROTOCOL = "foxglove.sdk.v1"
 
 #: Topics whose latest message is sent again to a client that subscribes after it was logged:

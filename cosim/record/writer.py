@@ -16,7 +16,7 @@ import math
 import os
 from pathlib import Path
 from types import TracebackType
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 from foxglove.channels import (
     FrameTransformsChannel,
@@ -47,6 +47,7 @@ from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
 from cosim.record.layout import layout_path, scenario_layout
+from cosim.record.live import LiveView
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 from cosim.sim.sample import UavSample
@@ -133,8 +134,9 @@ class Recorder:
     _compression: MCAPCompression | None = MCAPCompression.Zstd
 
     def __init__(self, path: Path, *, scenario: Scenario, scenario_text: str,
-                 pose_rate_hz: float = 20.0) -> None:
+                 pose_rate_hz: float = 20.0, live: LiveView | None = None) -> None:
         self.pose_rate_hz = _check_rate(pose_rate_hz)
+        self._live = live
         self.path = Path(path)
         self._closed = True  # until the file is open, close() has nothing to finish
         try:
@@ -168,12 +170,12 @@ class Recorder:
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
         self._uav_ids = tuple(u.id for u in scenario.uavs)
-        self._tf = FrameTransformsChannel(topics.TF, context=self._ctx)
-        self._scene = SceneUpdateChannel(topics.SCENE, context=self._ctx)
-        self._plan = SceneUpdateChannel(topics.PLAN, context=self._ctx)
-        self._uavs = SceneUpdateChannel(topics.UAVS, context=self._ctx)
-        self._events = LogChannel(topics.EVENTS, context=self._ctx)
-        self._map = GeoJsonChannel(topics.MAP, context=self._ctx)
+        self._tf = self._open(FrameTransformsChannel, topics.TF)
+        self._scene = self._open(SceneUpdateChannel, topics.SCENE)
+        self._plan = self._open(SceneUpdateChannel, topics.PLAN)
+        self._uavs = self._open(SceneUpdateChannel, topics.UAVS)
+        self._events = self._open(LogChannel, topics.EVENTS)
+        self._map = self._open(GeoJsonChannel, topics.MAP)
         self._per_uav: dict[str, tuple[LocationFixChannel, Any]] = {}
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
@@ -257,22 +259,31 @@ class Recorder:
     def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any]:
         ch = self._per_uav.get(uav_id)
         if ch is None:
-            ch = (LocationFixChannel(topics.fix_topic(uav_id), context=self._ctx),
-                  self._json_channel(topics.state_topic(uav_id)))
+            ch = (self._open(LocationFixChannel, topics.fix_topic(uav_id)),
+                  self._open(self._json_channel, topics.state_topic(uav_id)))
             self._per_uav[uav_id] = ch
         return ch
 
-    def _json_channel(self, topic: str) -> Any:  # noqa: ANN401 - the SDK's channel classes
-        """A JSON channel of this recorder's context; its ``log`` takes bytes and ``log_time``.
+    def _open(self, make: Callable[..., Any], topic: str) -> Any:  # noqa: ANN401 - the SDK's channel classes
+        """A channel of ``topic`` made by ``make(topic, context=...)``: the file's, or with a
+        live view one that logs to the file and to the view (:class:`cosim.record.live.TeeChannel`)."""
+        channel = make(topic, context=self._ctx)
+        if self._live is None:
+            return channel
+        return self._live.tee(topic, channel, make(topic, context=self._live.context))
+
+    @staticmethod
+    def _json_channel(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
+        """A JSON channel of ``context``; its ``log`` takes bytes and ``log_time``.
 
         ``foxglove.Channel`` keeps every channel it makes in a module-level registry for
         ``foxglove.log``, which never looks at other contexts: a sweep making thousands of
         recorders in one process would keep every one of them (about 10 kB per run). The
         context's own factory makes the same channel without the registry.
         """
-        create = getattr(self._ctx, "_create_channel", None)
+        create = getattr(context, "_create_channel", None)
         if create is None:  # an SDK without it: the public class, registry and all
-            return foxglove.Channel(topic, schema=topics.STATE_SCHEMA, context=self._ctx).base
+            return foxglove.Channel(topic, schema=topics.STATE_SCHEMA, context=context).base
         return create(topic, message_encoding="json", schema=_STATE_SCHEMA)
 
     # --- what the sim loop records ------------------------------------------------------
@@ -384,6 +395,8 @@ class Recorder:
         self._tf_pending, self._tf_pending_ids = [], set()
         self._tf.log(FrameTransforms(transforms=pending), log_time=ns)
         self._messages += 1
+        if self._live is not None:  # once per recorded step: the view's clock and pace
+            self._live.pace(topics.sim_seconds(ns), ns)
 
     def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
               subject: str = "") -> None:

@@ -13,6 +13,7 @@ from typing import Callable, Iterator
 from cosim.errors import CosimError, LogExistsError, RecordError, RunFailed, RunInterrupted
 from cosim.planners.plan import Plan
 from cosim.record.layout import layout_path
+from cosim.record.live import LiveView
 from cosim.record.writer import NullRecorder, Recorder
 from cosim.scenario.limits import safe_component
 from cosim.scenario.model import Scenario
@@ -28,7 +29,7 @@ MAX_LOG_NAME_TRIES = 1000
 def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
         mcap_path: Path | None = None, log_dir: Path | None = None, scenario_text: str = "",
         plan: Plan | None = None, on_progress: Callable[[str], None] | None = None,
-        on_warning: Callable[[str], None] | None = None) -> FlightResult:
+        on_warning: Callable[[str], None] | None = None, live: LiveView | None = None) -> FlightResult:
     """Plan and fly ``scenario``; record to ``mcap_path``, or to a new file in ``log_dir``.
 
     With ``log_dir``, the log is ``log_dir/<scenario>-<planner>-<UTC time>.mcap`` (the names
@@ -37,7 +38,8 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     Without either, nothing is recorded. With ``plan``, that plan is flown instead of
     planning (e.g. a plan being compared). ``on_progress`` is told of progress and
     ``on_warning`` of the warnings of :func:`cosim.sim.inputs.check_fly_inputs` (which are
-    in the log's ``/events`` too).
+    in the log's ``/events`` too). With ``live`` (and a log), every message also goes to that
+    Foxglove WebSocket server, paced by it.
 
     The log is finished whatever happens: on Ctrl-C or SIGTERM (status ``interrupted``,
     :class:`RunInterrupted` raised), on an error (status ``failed``, the error re-raised),
@@ -54,7 +56,7 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
     if mcap_path is not None and log_dir is not None:
         raise CosimError("fly: give mcap_path or log_dir, not both")
     warnings = check_fly_inputs(scenario, options)
-    recorder = _open_recorder(scenario, planner, options, mcap_path, log_dir, scenario_text)
+    recorder = _open_recorder(scenario, planner, options, mcap_path, log_dir, scenario_text, live)
     mcap = str(recorder.path) if recorder.path is not None else None
     sim: CoSimulation | None = None
     try:
@@ -125,10 +127,11 @@ def log_path(out_dir: Path, scenario: str, planner: str) -> Path:
 
 
 def _open_recorder(scenario: Scenario, planner: str, options: FlyOptions, mcap_path: Path | None,
-                   log_dir: Path | None, scenario_text: str) -> Recorder | NullRecorder:
+                   log_dir: Path | None, scenario_text: str,
+                   live: LiveView | None = None) -> Recorder | NullRecorder:
     def make(path: Path) -> Recorder:
         return Recorder(path, scenario=scenario, scenario_text=scenario_text,
-                        pose_rate_hz=options.pose_rate_hz)
+                        pose_rate_hz=options.pose_rate_hz, live=live)
 
     if mcap_path is not None:
         return make(Path(mcap_path))
