@@ -77,23 +77,48 @@
   <system file="cosim_autopilot"/>
 
   <flight_control name="mav85 servos">
-    <!-- Ideal servos (assumed): command in [-1, 1] times the maximum deflection. -->
+    <!-- ASSUMED servos (see README.md, "Actuators"): a 9 g micro servo class, first-order
+         lag 25 ms (lag 40 rad/s, Tustin in JSBSim) and 0.10 s/60 deg (10.47 rad/s) slew;
+         ESC and motor command lag 20 ms (a 50 Hz PWM frame). The propeller's own spin-up
+         lag comes from the motor model. -->
     <channel name="surfaces">
-      <pure_gain name="fcs/elevator-pos-rad">
+      <pure_gain name="fcs/elevator-servo-cmd-rad">
         <input>fcs/elevator-cmd-norm</input>
         <gain> 0.4363 </gain>
-        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </pure_gain>
-      <pure_gain name="fcs/aileron-pos-rad">
+      <actuator name="fcs/elevator-pos-rad">
+        <input>fcs/elevator-servo-cmd-rad</input>
+        <lag> 40.0 </lag>
+        <rate_limit> 10.47 </rate_limit>
+        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
+      </actuator>
+      <pure_gain name="fcs/aileron-servo-cmd-rad">
         <input>fcs/aileron-cmd-norm</input>
         <gain> 0.4363 </gain>
-        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </pure_gain>
-      <pure_gain name="fcs/rudder-pos-rad">
+      <actuator name="fcs/aileron-pos-rad">
+        <input>fcs/aileron-servo-cmd-rad</input>
+        <lag> 40.0 </lag>
+        <rate_limit> 10.47 </rate_limit>
+        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
+      </actuator>
+      <pure_gain name="fcs/rudder-servo-cmd-rad">
         <input>fcs/rudder-cmd-norm</input>
         <gain> 0.4363 </gain>
-        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </pure_gain>
+      <actuator name="fcs/rudder-pos-rad">
+        <input>fcs/rudder-servo-cmd-rad</input>
+        <lag> 40.0 </lag>
+        <rate_limit> 10.47 </rate_limit>
+        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
+      </actuator>
+    </channel>
+    <channel name="throttle">
+      <actuator name="fcs/throttle-pos-norm">
+        <input>fcs/throttle-cmd-norm</input>
+        <lag> 50.0 </lag>
+        <clipto> <min> 0.0 </min> <max> 1.0 </max> </clipto>
+      </actuator>
     </channel>
   </flight_control>
 

@@ -79,23 +79,56 @@
   <system file="cosim_autopilot"/>
 
   <flight_control name="zagi servos">
-    <!-- Ideal servos (assumed), +-25 deg. There is no rudder: its command moves nothing. -->
+    <!-- ASSUMED servos (see README.md, "Actuators"): one standard hobby servo per elevon,
+         first-order lag 40 ms (lag 25 rad/s, Tustin in JSBSim) and 0.15 s/60 deg
+         (6.98 rad/s) slew. The autopilot's elevator and aileron commands are mixed into
+         left = e + a and right = e - a, each servo lags and slews, and the aerodynamics see
+         the de-mixed elevator (L + R)/2 and aileron (L - R)/2. Each elevon travels +-25 deg, so
+         elevator and aileron share it: together they saturate before either alone.
+         ESC and motor command lag 20 ms. There is no rudder: its command moves nothing. -->
     <channel name="surfaces">
-      <pure_gain name="fcs/elevator-pos-rad">
-        <input>fcs/elevator-cmd-norm</input>
-        <gain> 0.4363 </gain>
+      <fcs_function name="fcs/elevon-left-cmd-rad">
+        <function><product><value> 0.4363 </value><sum><property>fcs/elevator-cmd-norm</property>
+          <product><value> 1.0 </value><property>fcs/aileron-cmd-norm</property></product></sum></product></function>
+      </fcs_function>
+      <actuator name="fcs/elevon-left-pos-rad">
+        <input>fcs/elevon-left-cmd-rad</input>
+        <lag> 25.0 </lag>
+        <rate_limit> 6.98 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
-      </pure_gain>
-      <pure_gain name="fcs/aileron-pos-rad">
-        <input>fcs/aileron-cmd-norm</input>
-        <gain> 0.4363 </gain>
+      </actuator>
+      <fcs_function name="fcs/elevon-right-cmd-rad">
+        <function><product><value> 0.4363 </value><sum><property>fcs/elevator-cmd-norm</property>
+          <product><value> -1.0 </value><property>fcs/aileron-cmd-norm</property></product></sum></product></function>
+      </fcs_function>
+      <actuator name="fcs/elevon-right-pos-rad">
+        <input>fcs/elevon-right-cmd-rad</input>
+        <lag> 25.0 </lag>
+        <rate_limit> 6.98 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
-      </pure_gain>
+      </actuator>
+      <fcs_function name="fcs/elevator-pos-rad">
+        <function><product><value> 0.5 </value><sum><property>fcs/elevon-left-pos-rad</property>
+          <property>fcs/elevon-right-pos-rad</property></sum></product></function>
+        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
+      </fcs_function>
+      <fcs_function name="fcs/aileron-pos-rad">
+        <function><product><value> 0.5 </value><difference><property>fcs/elevon-left-pos-rad</property>
+          <property>fcs/elevon-right-pos-rad</property></difference></product></function>
+        <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
+      </fcs_function>
       <pure_gain name="fcs/rudder-pos-rad">
         <input>fcs/rudder-cmd-norm</input>
         <gain> 0.4363 </gain>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </pure_gain>
+    </channel>
+    <channel name="throttle">
+      <actuator name="fcs/throttle-pos-norm">
+        <input>fcs/throttle-cmd-norm</input>
+        <lag> 50.0 </lag>
+        <clipto> <min> 0.0 </min> <max> 1.0 </max> </clipto>
+      </actuator>
     </channel>
   </flight_control>
 

@@ -190,6 +190,9 @@ class JSBSimAdapter:
         root = aircraft_dir.parent.parent
         self.fdm = jsbsim.FGFDMExec(str(root))
         self.fdm.set_debug_level(0)
+        # Before loading: JSBSim's components (servo lags, PID integrators) take their time
+        # step from the executive when they are built, and keep it.
+        self.fdm.set_dt(float(dt_s))
         try:
             ok = self.fdm.load_model_with_paths(
                 name, str(aircraft_dir.parent), str(aircraft_dir / "Engines"),

@@ -102,14 +102,17 @@ class Evaluator:
 
     def _max_deflections(self) -> dict[str, float]:
         out = {}
+        # The servos lag and slew: let each one settle before reading its travel.
         for s in ("elevator", "aileron", "rudder"):
             self.fdm.set(f"{s}_cmd", 1.0)
-            self.fdm.run()
+            for _ in range(SETTLE_STEPS):
+                self.fdm.run()
             out[s] = self.fdm.get(f"{s}_rad")
             self.fdm.set(f"{s}_cmd", 0.0)
             if not out[s] > 0.0:
                 raise FlightError(f"{self.fdm.aircraft_dir}: {s} command 1 gives no deflection")
-        self.fdm.run()
+        for _ in range(SETTLE_STEPS):
+            self.fdm.run()
         return out
 
     def _rudder_effective(self) -> bool:
