@@ -1,19 +1,19 @@
 generated_by: cosim design mav85
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 3.332890003
-  roll_kd: 0.1194307539
-  course_kp: 2.263204669
-  course_ki: 0.603521245
-  beta_kp: 0.7033235434
-  beta_ki: 3.965028797
-  yaw_kd: -0.1888496697
-  pitch_kp: -2.307543314
-  pitch_kd: -0.08381759924
-  alt_kp: 0.1139059814
-  alt_ki: 0.03417179442
-  speed_kp: 0.07155343396
-  speed_ki: 0.02146603019
+  roll_kp: 1.171281322
+  roll_kd: 0.06177427515
+  course_kp: 1.347671092
+  course_ki: 0.2246118487
+  beta_kp: 0.5838067616
+  beta_ki: 3.277721595
+  yaw_kd: -0.05412559228
+  pitch_kp: -1.446299681
+  pitch_kd: -0.08257352765
+  alt_kp: 0.07757830613
+  alt_ki: 0.01551566123
+  speed_kp: 0.07269905234
+  speed_ki: 0.0218097157
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -44,61 +44,82 @@ design:
     throttle: 0.4771
   loops:
     roll:
-      gm_db: inf
-      pm_deg: 71.458
-      crossover_rps: 66.673
-      bandwidth_rps: 25.388
+      gm_db: 18.282
+      pm_deg: 58.033
+      crossover_rps: 25.902
+      delay_margin_ms: 39.103
+      delay_margin_frames: 4.692
       stable: true
-      step_rise_s: 0.092
-      step_overshoot_pct: 0.699
+      step_rise_s: 0.125
+      step_overshoot_pct: 1.482
+      step_settle_5pct_s: 0.25
+      step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: inf
-      pm_deg: 96.556
-      crossover_rps: 23.916
-      bandwidth_rps: inf
+      gm_db: 33.279
+      pm_deg: 97.387
+      crossover_rps: 14.994
+      delay_margin_ms: 113.359
+      delay_margin_frames: 13.603
       stable: true
-      step_rise_s: inf
-      step_overshoot_pct: inf
+      step_rise_s: none
+      step_overshoot_pct: none
+      step_settle_5pct_s: none
+      step_settle_2pct_s: none
     sideslip:
-      gm_db: 50.358
-      pm_deg: 90.162
-      crossover_rps: 3.017
-      bandwidth_rps: 3.009
+      gm_db: 12.446
+      pm_deg: 96.895
+      crossover_rps: 3.19
+      delay_margin_ms: 530.129
+      delay_margin_frames: 63.615
       stable: true
-      step_rise_s: 0.758
-      step_overshoot_pct: 0.0
+      step_rise_s: none
+      step_overshoot_pct: none
+      step_settle_5pct_s: none
+      step_settle_2pct_s: none
     course:
-      gm_db: 43.957
-      pm_deg: 74.329
-      crossover_rps: 1.601
-      bandwidth_rps: 2.014
+      gm_db: 21.942
+      pm_deg: 73.439
+      crossover_rps: 1.005
+      delay_margin_ms: 1275.551
+      delay_margin_frames: 153.066
       stable: true
-      step_rise_s: 0.942
-      step_overshoot_pct: 10.98
+      step_rise_s: 1.392
+      step_overshoot_pct: 11.002
+      step_settle_5pct_s: 9.233
+      step_settle_2pct_s: 13.633
     pitch:
-      gm_db: inf
-      pm_deg: 81.826
-      crossover_rps: 47.596
-      bandwidth_rps: 15.22
+      gm_db: 16.732
+      pm_deg: 69.868
+      crossover_rps: 32.447
+      delay_margin_ms: 37.583
+      delay_margin_frames: 4.51
       stable: true
-      step_rise_s: 0.158
-      step_overshoot_pct: 1.314
-    altitude:
-      gm_db: 24.364
-      pm_deg: 68.573
-      crossover_rps: 1.501
-      bandwidth_rps: 2.22
-      stable: true
-      step_rise_s: 0.85
-      step_overshoot_pct: 12.031
-    airspeed:
-      gm_db: inf
-      pm_deg: 109.071
-      crossover_rps: 1.502
-      bandwidth_rps: 0.843
-      stable: true
-      step_rise_s: 4.742
+      step_rise_s: 0.233
       step_overshoot_pct: 0.0
+      step_settle_5pct_s: 0.35
+      step_settle_2pct_s: 0.45
+    altitude:
+      gm_db: 24.494
+      pm_deg: 67.975
+      crossover_rps: 1.011
+      delay_margin_ms: 1173.081
+      delay_margin_frames: 140.77
+      stable: true
+      step_rise_s: 1.25
+      step_overshoot_pct: 13.684
+      step_settle_5pct_s: 8.508
+      step_settle_2pct_s: 11.708
+    airspeed:
+      gm_db: 25.392
+      pm_deg: 102.106
+      crossover_rps: 1.5
+      delay_margin_ms: 1188.06
+      delay_margin_frames: 142.567
+      stable: true
+      step_rise_s: 4.4
+      step_overshoot_pct: 0.0
+      step_settle_5pct_s: 7.725
+      step_settle_2pct_s: 12.092
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

@@ -4,16 +4,16 @@
 rate_hz: 120            # >= 120 Hz: at 60 Hz turn radii of an 85 g aircraft were 6-15 % off
 cruise_mps: 13.41       # the thesis's cruise speed
 altitude_m: 350.0       # design altitude above sea level (300 m ground + 50 m)
-roll_rate_wc_rps: 60.0  # roll-rate loop; the open-loop roll mode is about 24 rad/s
-roll_wc_rps: 20.0       # bank loop
+roll_rate_wc_rps: 20.0  # roll-rate loop: near the 25 ms servo's corner (40 rad/s) less the frame delays
+roll_wc_rps: 10.0       # bank loop
 beta_wc_rps: 3.0
-course_wc_rps: 1.6      # 12.5x below the bank loop (a course loop only 5-7x slower than
+course_wc_rps: 1.0      # 10x below the bank loop
                         # the roll loop limit-cycled in the shared notes' experiments)
 course_zero_ratio: 6.0
-pitch_rate_wc_rps: 40.0
-pitch_wc_rps: 14.0
-alt_wc_rps: 1.5
-speed_wc_rps: 1.5
+pitch_rate_wc_rps: 20.0 # as the roll-rate loop: the same servo
+pitch_wc_rps: 8.0
+alt_wc_rps: 1.0
+speed_wc_rps: 1.5       # throttle: ESC 20 ms and propeller 63 ms lags are in the design model
 pi_zero_ratio: 5.0
 max_bank_deg: 74.0      # never bank beyond this (the thesis flew 72-74 deg at load factor ~3)
 alpha_margin: 0.75      # trimmed turn angle of attack at most 75 % of the stall angle

@@ -26,11 +26,17 @@ def run(args: argparse.Namespace) -> int:
     print(f"{folder.name}: trim at {d.trim.airspeed_mps:.2f} m/s: alpha "
           f"{math.degrees(d.trim.alpha_rad):.2f} deg, elevator "
           f"{math.degrees(d.trim.elevator_rad):.2f} deg, throttle {d.trim.throttle:.3f}")
-    print(f"{'loop':10s} {'GM dB':>8s} {'PM deg':>8s} {'wc rad/s':>9s} {'BW rad/s':>9s} "
-          f"{'rise s':>7s} {'over %':>7s}")
+    print(f"{'loop':10s} {'GM dB':>6s} {'PM deg':>6s} {'wc rad/s':>8s} {'DM ms':>6s} "
+          f"{'frames':>6s} {'rise s':>6s} {'over %':>6s} {'ts5 s':>6s} {'ts2 s':>6s}")
     for r in d.loops.values():
-        print(f"{r.name:10s} {r.gm_db:8.1f} {r.pm_deg:8.1f} {r.wc_rps:9.2f} "
-              f"{r.bandwidth_rps:9.2f} {r.rise_s:7.3f} {r.overshoot_pct:7.1f} "
+        s = r.step
+        print(f"{r.name:10s} {r.gm_db:6.1f} {r.pm_deg:6.1f} {r.wc_rps:8.2f} "
+              f"{1e3 * r.delay_margin_s:6.1f} {r.delay_margin_frames:6.1f} {s.rise_s:6.3f} "
+              f"{s.overshoot_pct:6.1f} {s.settle_5pct_s:6.2f} {s.settle_2pct_s:6.2f} "
               f"{'stable' if r.stable else 'UNSTABLE'}")
+    a = d.actuators
+    lags = ", ".join(f"{k} {-1.0 / (d.gains.rate_hz * math.log(abs(complex(v.poles()[0])))):.3f}"
+                     for k, v in a.surfaces.items() if len(v.poles()))
+    print(f"servo lag (s): {lags}; thrust lag {a.thrust_tau_s:.3f} s")
     print(f"bank limit {math.degrees(d.gains.bank_limit_rad):.1f} deg; wrote {path}")
     return 0

@@ -28,6 +28,8 @@ from cosim.errors import FlightError
 from cosim.flight.autopilot import Gains, write_system
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
+from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
+from cosim.flight.margins import LoopReport, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
 
 SPEC_FILE = "design_spec.yaml"
@@ -105,31 +107,6 @@ def load_spec(aircraft_dir: Path) -> DesignSpec:
     return DesignSpec(**{k: float(v) for k, v in doc.items()})
 
 
-@dataclass(frozen=True)
-class LoopReport:
-    """Margins of one loop (broken at its controller output), discrete time."""
-
-    name: str
-    gm_db: float
-    pm_deg: float
-    wc_rps: float
-    bandwidth_rps: float
-    stable: bool
-    rise_s: float = math.nan
-    overshoot_pct: float = math.nan
-
-    def as_dict(self) -> dict:
-        return {"gm_db": _finite(self.gm_db), "pm_deg": _finite(self.pm_deg),
-                "crossover_rps": _finite(self.wc_rps),
-                "bandwidth_rps": _finite(self.bandwidth_rps), "stable": self.stable,
-                "step_rise_s": _finite(self.rise_s),
-                "step_overshoot_pct": _finite(self.overshoot_pct)}
-
-
-def _finite(x: float) -> float | str:
-    return round(float(x), 3) if math.isfinite(x) else "inf"
-
-
 @dataclass
 class Design:
     """Everything one design produced: gains, the linear loops and their margins."""
@@ -139,6 +116,7 @@ class Design:
     model: LinearModel
     loops: dict[str, LoopReport]
     turn_trims: list[TrimPoint]
+    actuators: Actuators
 
     def report(self) -> dict:
         return {"trim": {"airspeed_mps": self.trim.airspeed_mps,
@@ -153,63 +131,23 @@ class Design:
 
 
 # ---------------------------------------------------------------------------------------
-def loop_margins(name: str, L: ct.LTI, reference: ct.LTI | None = None,
-                 regulator: bool = False) -> LoopReport:
-    """Margins of the negative-feedback loop ``L`` (discrete or continuous).
-
-    The gain margin is the upper one (the factor by which the gain may grow); for loops that
-    are stable only above some gain (an unstable open loop) the lower one is not reported.
-    ``bandwidth_rps`` (where the command response falls 3 dB below its DC gain) and the step
-    rise time and overshoot are those of ``reference``, the command-to-output closed loop
-    (default ``L/(1+L)``, right for unity-feedback loops); a ``regulator`` (the yaw damper)
-    has no command and reports neither.
-    """
-    dt = L.dt if L.isdtime() else None
-    wmax = math.pi / dt * 0.999 if dt else 1e4
-    w = np.logspace(-3, math.log10(wmax), 20000)
-    resp = np.asarray(ct.frequency_response(L, w).complex).reshape(-1)
-    mag = np.abs(resp)
-    ph = np.unwrap(np.angle(resp))
-    pm = math.inf
-    wc = math.nan
-    for i in np.nonzero(np.diff(np.sign(mag - 1.0)))[0]:
-        margin = (math.degrees(ph[i]) + 360.0) % 360.0 - 180.0  # phase above -180 deg
-        if abs(margin) < abs(pm) or math.isinf(pm):
-            pm, wc = margin, float(w[i])
-    gm = math.inf
-    k = np.floor((ph + math.pi) / (2 * math.pi))
-    for i in np.nonzero(np.diff(k))[0]:
-        if mag[i] < 1.0:
-            gm = min(gm, -20 * math.log10(mag[i]))
-    T = ct.feedback(L, 1)
-    poles = T.poles()
-    stable = bool(np.all(np.abs(poles) < 1.0)) if dt else bool(np.all(poles.real < 0))
-    bw = rise = over = math.nan
-    if stable and not regulator:
-        R = T if reference is None else reference
-        Tm = np.abs(np.asarray(ct.frequency_response(R, w).complex).reshape(-1))
-        below = np.nonzero(Tm < Tm[0] / math.sqrt(2.0))[0]
-        bw = float(w[below[0]]) if len(below) else math.nan
-        # Step metrics over 30 time constants of the bandwidth, against the value reached
-        # then: loops that leave the altitude free settle their DC gain only over hours.
-        horizon_s = 30.0 / bw if math.isfinite(bw) else 30.0 / wc
-        t = np.arange(0.0, horizon_s, dt) if dt else np.linspace(0.0, horizon_s, 3000)
-        y = np.asarray(ct.step_response(R, t).outputs).reshape(-1)
-        info = ct.step_info(y, T=t, yfinal=float(y[-1]))
-        rise, over = float(info["RiseTime"]), float(info["Overshoot"])
-    return LoopReport(name, gm, pm, wc, bw, stable, rise, over)
+def _at(sys: ct.LTI, w_rps: float) -> np.ndarray:
+    """Frequency response matrix (outputs x inputs) of a discrete system at ``w_rps``."""
+    return np.asarray(sys(np.exp(1j * w_rps * float(sys.dt)))).reshape(sys.noutputs, -1)
 
 
-def _gain_for_crossover(P: ct.LTI, wc: float, zero_ratio: float | None = None
-                        ) -> tuple[float, float]:
-    """Gain ``k`` (and ``ki = k*wi`` for a PI, ``wi = wc/zero_ratio``) putting the crossover
-    of ``C P`` at ``wc``; the sign makes the phase there lie in (-180, 0) degrees."""
-    wi = 0.0 if zero_ratio is None else wc / zero_ratio
-    pj = complex(np.asarray(ct.frequency_response(P, [wc]).complex).reshape(-1)[0])
-    pj *= 1 + wi / (1j * wc)
+def _signed(pj: complex) -> float:
+    """Gain ``k`` with ``|k pj| = 1`` and the phase of ``k pj`` in (-180, 0) degrees."""
     k = 1.0 / abs(pj)
-    if not (-math.pi < cmath.phase(pj) < 0.0):
-        k = -k
+    return k if -math.pi < cmath.phase(pj) < 0.0 else -k
+
+
+def _pi_for_crossover(P: ct.LTI, wc: float, zero_ratio: float) -> tuple[float, float]:
+    """PI ``(kp, ki)``, zero at ``wc / zero_ratio``, putting the crossover of ``C P`` at ``wc``
+    (``P`` from the controller output to the fed-back signal, so ``L = C P``)."""
+    wi = wc / zero_ratio
+    c = complex(_at(pi_tf(1.0, wi, float(P.dt)), wc)[0, 0])
+    k = _signed(complex(_at(P, wc)[0, 0]) * c)
     return k, k * wi
 
 
@@ -219,51 +157,98 @@ def _resonant_pi(P: ct.LTI, wc: float) -> tuple[float, float]:
     The proportional gain keeps the loop at most 0.5 (6 dB below 1) across the resonance,
     so that it never crosses there; the integral gain then puts the crossover at ``wc``.
     """
-    w = np.logspace(-2, 3, 4000)
+    dt = float(P.dt)
+    w = np.logspace(-2, math.log10(math.pi / dt), 3000)
     resp = np.asarray(ct.frequency_response(P, w).complex).reshape(-1)
-    pj = complex(np.asarray(ct.frequency_response(P, [wc]).complex).reshape(-1)[0])
     sign = 1.0 if abs(cmath.phase(complex(resp[0]))) < math.pi / 2 else -1.0
     kp = 0.5 / float(np.max(np.abs(resp)))
-    # |kp + ki/(j wc)| |P(j wc)| = 1, solved for ki > 0.
-    need = 1.0 / abs(pj)
-    ki = wc * math.sqrt(max(need ** 2 - kp ** 2, 0.0))
+    # |kp + ki c| |P| = 1 with c the discrete integrator at wc, solved for ki > 0.
+    c = complex(_at(pi_tf(0.0, 1.0, dt), wc)[0, 0])
+    need = 1.0 / abs(complex(_at(P, wc)[0, 0]))
+    qa, qb, qc = abs(c) ** 2, 2 * kp * c.real, kp ** 2 - need ** 2
+    ki = (-qb + math.sqrt(max(qb * qb - 4 * qa * qc, 0.0))) / (2 * qa)
     return sign * kp, sign * ki
 
 
-def _yaw_damper(A: np.ndarray, b: np.ndarray, c: np.ndarray, k_max: float) -> float:
-    """Rate-feedback gain ``k`` (``u = -k c x``) maximising the smallest damping ratio of the
-    oscillatory closed-loop poles, searched over ``|k| <= k_max``."""
+def _attitude_pd(model: LoopModel, g: LoopGains, broken: str, rate: str, att: str,
+                 rate_wc: float, att_wc: float) -> tuple[float, float]:
+    """PD ``u = kp (att_c - att) - kd rate`` designed as a rate loop then an attitude loop,
+    on the plant from the servo command ``broken`` to the rate and the attitude."""
+    sys = model.closed_loop(g, [broken], [rate, att], broken=broken)
+    kd = _signed(complex(_at(sys, rate_wc)[0, 0]))
+    pr, pa = _at(sys, att_wc)[:, 0]
+    kp = _signed(complex(pa / (1.0 + kd * pr)))
+    return kp, kd
+
+
+def _damping(poles: np.ndarray, dt: float) -> float:
+    """Smallest damping ratio of the oscillatory discrete poles (1 if none)."""
+    z = poles[np.abs(poles) > 1e-9].astype(complex)   # delay poles at z = 0 are no modes
+    s = np.log(z) / dt
+    osc = s[np.abs(s.imag) > 1e-6]
+    return float(np.min(-osc.real / np.abs(osc))) if len(osc) else 1.0
+
+
+def _yaw_damper(model: LoopModel, g: LoopGains, k_max: float) -> float:
+    """Yaw-damper gain maximising the smallest damping ratio of the closed loop's
+    oscillatory poles, searched over ``|k| <= k_max`` (the slow spiral may stay unstable)."""
+    H = model.closed_loop(dataclasses.replace(g, yaw_kd=1.0), ["u_yd"], ["u_yd_ret"],
+                          broken="u_yd")
     best_k, best_z = 0.0, -math.inf
     for k in np.concatenate([-np.logspace(-4, 0, 200), np.logspace(-4, 0, 200)]) * k_max:
-        poles = np.linalg.eigvals(A - k * np.outer(b, c))
-        if np.any(poles.real >= 0.1):      # the slow spiral mode may stay mildly unstable
+        poles = ct.feedback(H, float(k), sign=1).poles()
+        if np.any(np.abs(poles) >= math.exp(0.1 * model.dt)):
             continue
-        osc = poles[np.abs(poles.imag) > 1e-6]
-        z = float(np.min(-osc.real / np.abs(osc))) if len(osc) else 1.0
+        z = _damping(poles, model.dt)
         if z > best_z:
             best_k, best_z = float(k), z
     return best_k
 
 
-def _ss(A: np.ndarray, b: np.ndarray, c) -> ct.StateSpace:
-    c = np.atleast_2d(np.asarray(c, dtype=float))
-    return ct.ss(A, np.asarray(b, dtype=float).reshape(-1, 1), c, np.zeros((c.shape[0], 1)))
+def design_loops(model: LoopModel, spec: DesignSpec, has_rudder: bool) -> LoopGains:
+    """Successive loop closure on the discrete model, inner loops first."""
+    g = LoopGains()
+    kp, kd = _attitude_pd(model, g, "u_roll", "p", "phi", spec.roll_rate_wc_rps,
+                          spec.roll_wc_rps)
+    g = dataclasses.replace(g, roll_kp=kp, roll_kd=kd)
+    if has_rudder:
+        g = dataclasses.replace(g, yaw_kd=_yaw_damper(model, g, spec.max_yaw_kd))
+        P = model.closed_loop(g, ["u_beta"], ["beta_m"], broken="u_beta")
+        bkp, bki = _resonant_pi(P, spec.beta_wc_rps)    # L = C P, u_beta = C (-beta)
+        g = dataclasses.replace(g, beta_kp=bkp, beta_ki=bki)
+    P = model.closed_loop(g, ["phi_c"], ["chi_m"], broken="phi_c")
+    ckp, cki = _pi_for_crossover(P, spec.course_wc_rps, spec.course_zero_ratio)
+    g = dataclasses.replace(g, course_kp=ckp, course_ki=cki)
+    kp, kd = _attitude_pd(model, g, "u_pitch", "q", "theta", spec.pitch_rate_wc_rps,
+                          spec.pitch_wc_rps)
+    g = dataclasses.replace(g, pitch_kp=kp, pitch_kd=kd)
+    P = model.closed_loop(g, ["theta_c"], ["h"], broken="theta_c")
+    akp, aki = _pi_for_crossover(P, spec.alt_wc_rps, spec.pi_zero_ratio)
+    g = dataclasses.replace(g, alt_kp=akp, alt_ki=aki)
+    P = model.closed_loop(g, ["u_thr"], ["V_m"], broken="u_thr")
+    skp, ski = _pi_for_crossover(P, spec.speed_wc_rps, spec.pi_zero_ratio)
+    return dataclasses.replace(g, speed_kp=skp, speed_ki=ski)
 
 
-def _pi_d(kp: float, ki: float, dt: float) -> ct.TransferFunction:
-    return ct.c2d(ct.tf([kp, ki], [1, 0]), dt, method="backward_diff")
+#: Step responses reported: loop -> (input, output, loop broken so the input is a command).
+_STEPS = {"roll": ("phi_c", "phi", "phi_c"), "pitch": ("theta_c", "theta", "theta_c"),
+          "course": ("chi_c", "chi", None), "altitude": ("h_c", "h", None),
+          "airspeed": ("V_c", "V", None)}
 
 
-def _attitude_pd(A: np.ndarray, b: np.ndarray, i_att: int, i_rate: int, rate_wc: float,
-                 att_wc: float) -> tuple[float, float]:
-    """PD ``u = kp (att_c - att) - kd rate`` designed as a rate loop then an attitude loop."""
-    n = A.shape[0]
-    e_rate = np.eye(n)[i_rate]
-    e_att = np.eye(n)[i_att]
-    kd, _ = _gain_for_crossover(_ss(A, b, e_rate), rate_wc)
-    Ar = A - kd * np.outer(b, e_rate)
-    k_att, _ = _gain_for_crossover(_ss(Ar, kd * b, e_att), att_wc)
-    return k_att * kd, kd
+def loop_reports(model: LoopModel, g: LoopGains, has_rudder: bool) -> dict[str, LoopReport]:
+    """Margins of every loop (broken at its controller output, all others closed) and the
+    step figures of the command loops."""
+    names = [n for n in BREAKS if has_rudder or n not in ("yaw damper", "sideslip")]
+    out = {}
+    for name in names:
+        r = loop_report(name, model.loop(g, name))
+        if name in _STEPS and r.stable:
+            inp, outp, broken = _STEPS[name]
+            T = model.closed_loop(g, [inp], [outp], broken=broken)
+            r = dataclasses.replace(r, step=step_figures(T, 60.0 / r.wc_rps))
+        out[name] = r
+    return out
 
 
 def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
@@ -281,8 +266,10 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         with Evaluator(fdm, spec.altitude_m) as ev:
             tp = trim(ev, spec.cruise_mps)
             lm = linearise(ev, tp)
+            act = identify_actuators(ev, tp)
             max_rad = dict(ev.max_rad)
             has_rudder = ev.has_rudder
+            g_mps2 = ev.g_mps2
             turns = _turn_trims(ev, spec, tp)
             dv = 1.5
             slow = trim(ev, spec.cruise_mps - dv, guess=tp)
@@ -290,95 +277,16 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     finally:
         fdm.close()
     V = tp.airspeed_mps
-    zoh = lambda sys: ct.c2d(sys, dt, "zoh")  # noqa: E731
-    loops: dict[str, LoopReport] = {}
-
-    # --- lateral: x = [v, p, r, phi], inputs aileron, rudder ---------------------------
-    Al, Bl = lm.lateral()
-    ba, br = Bl[:, 0], Bl[:, 1]
-    roll_kp, roll_kd = _attitude_pd(Al, ba, 3, 1, spec.roll_rate_wc_rps, spec.roll_wc_rps)
-    Kr = np.array([0.0, roll_kd, 0.0, roll_kp])               # d_a = roll_kp phi_c - Kr x
-    Acl_r = Al - np.outer(ba, Kr)
-    loops["roll"] = loop_margins("roll", zoh(_ss(Al, ba, Kr)),
-                                 reference=zoh(_ss(Acl_r, ba * roll_kp, np.eye(4)[3])))
-
-    Cb = np.array([1.0 / V, 0.0, 0.0, 0.0])
-    n = 4
-    if has_rudder:
-        # Yaw damper: d_r = -yaw_kd r, the gain that best damps the Dutch roll (roll loop
-        # closed); then the sideslip PI on top of it.
-        er = np.array([0.0, 0.0, 1.0, 0.0])
-        yaw_kd = _yaw_damper(Acl_r, br, er, spec.max_yaw_kd)
-        loops["yaw damper"] = loop_margins("yaw damper", zoh(_ss(Acl_r, br, yaw_kd * er)),
-                                           regulator=True)
-        Acl_r = Acl_r - yaw_kd * np.outer(br, er)
-        # Sideslip beta = v/V to the rudder, PI on -beta.
-        P_beta = _ss(Acl_r, br, Cb)
-        beta_kp, beta_ki = _resonant_pi(P_beta, spec.beta_wc_rps)
-        loops["sideslip"] = loop_margins("sideslip", ct.series(zoh(P_beta),
-                                                                _pi_d(beta_kp, beta_ki, dt)))
-        # Lateral state with the sideslip integrator z' = -beta: [v, p, r, phi, z].
-        Alat = np.zeros((n + 1, n + 1))
-        Alat[:n, :n] = Acl_r - np.outer(br, beta_kp * Cb)
-        Alat[:n, n] = br * beta_ki
-        Alat[n, :n] = -Cb
-    else:
-        # A flying wing: no rudder, so no yaw damper or sideslip loop.
-        yaw_kd = beta_kp = beta_ki = 0.0
-        Alat = Acl_r
-    # Course chi = psi + beta with psi' = r, the inner loops closed.
-    k = Alat.shape[0]
-    Acl = np.zeros((k + 1, k + 1))
-    Acl[:k, :k] = Alat
-    Acl[k, 2] = 1.0
-    Bphi = np.zeros(k + 1)
-    Bphi[:n] = ba * roll_kp
-    Cchi = np.zeros(k + 1)
-    Cchi[:n] = Cb
-    Cchi[k] = 1.0
-    P_course = _ss(Acl, Bphi, Cchi)
-    course_kp, course_ki = _gain_for_crossover(P_course, spec.course_wc_rps,
-                                               spec.course_zero_ratio)
-    loops["course"] = loop_margins("course", ct.series(zoh(P_course),
-                                                        _pi_d(course_kp, course_ki, dt)))
-
-    # --- longitudinal: x = [u, w, q, theta, h], inputs elevator, throttle ---------------
+    model = LoopModel(lm, act, dt, g_mps2)
+    lg = design_loops(model, spec, has_rudder)
+    loops = loop_reports(model, lg, has_rudder)
     Ao, Bo = lm.longitudinal()
-    be, bt = Bo[:, 0], Bo[:, 1]
-    pitch_kp, pitch_kd = _attitude_pd(Ao, be, 3, 2, spec.pitch_rate_wc_rps, spec.pitch_wc_rps)
-    Kp = np.array([0.0, 0.0, pitch_kd, pitch_kp, 0.0])
-    iq_ = 2
-    Acl_p = Ao - np.outer(be, Kp)
-    loops["pitch"] = loop_margins("pitch", zoh(_ss(Ao, be, Kp)),
-                                  reference=zoh(_ss(Acl_p, be * pitch_kp, np.eye(5)[3])))
-
-    # Altitude: theta_c -> h with the pitch loop closed.
-    Ch = np.array([0.0, 0.0, 0.0, 0.0, 1.0])
-    P_alt = _ss(Acl_p, be * pitch_kp, Ch)
-    alt_kp, alt_ki = _gain_for_crossover(P_alt, spec.alt_wc_rps, spec.pi_zero_ratio)
-    loops["altitude"] = loop_margins("altitude", ct.series(zoh(P_alt),
-                                                            _pi_d(alt_kp, alt_ki, dt)))
-
-    # Airspeed: throttle -> V with pitch and altitude loops closed; state [..., z_h].
-    m = 5
-    Acl_h = np.zeros((m + 1, m + 1))
-    Acl_h[:m, :m] = Acl_p - np.outer(be * pitch_kp, alt_kp * Ch)
-    Acl_h[:m, m] = be * pitch_kp * alt_ki
-    Acl_h[m, :m] = -Ch
-    Cv = np.zeros(m + 1)
-    Cv[0], Cv[1] = math.cos(tp.alpha_rad), math.sin(tp.alpha_rad)
-    P_speed = _ss(Acl_h, np.append(bt, 0.0), Cv)
-    speed_kp, speed_ki = _gain_for_crossover(P_speed, spec.speed_wc_rps, spec.pi_zero_ratio)
-    loops["airspeed"] = loop_margins("airspeed", ct.series(zoh(P_speed),
-                                                            _pi_d(speed_kp, speed_ki, dt)))
-
+    be = Bo[:, 0]
     bank_limit = _bank_limit(spec, turns)
     ff_e, ff_t, ff_th = _turn_feedforward(
         [t for t in turns if t.bank_rad <= bank_limit + 1e-9], tp)
     gains = Gains(
-        roll_kp=roll_kp, roll_kd=roll_kd, course_kp=course_kp, course_ki=course_ki,
-        beta_kp=beta_kp, beta_ki=beta_ki, yaw_kd=yaw_kd, pitch_kp=pitch_kp, pitch_kd=pitch_kd,
-        alt_kp=alt_kp, alt_ki=alt_ki, speed_kp=speed_kp, speed_ki=speed_ki,
+        **dataclasses.asdict(lg),
         bank_limit_rad=bank_limit, pitch_limit_rad=math.radians(spec.pitch_limit_deg),
         alt_err_limit_m=spec.alt_err_limit_m, aileron_max_rad=max_rad["aileron"],
         elevator_max_rad=max_rad["elevator"], rudder_max_rad=max_rad["rudder"],
@@ -388,7 +296,7 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         bank_rate_rps=math.radians(spec.bank_rate_dps),
         alpha_limit_rad=spec.alpha_margin * spec.stall_alpha_rad,
         # Stall protection: a nose-down elevator twice the moment of the excess incidence.
-        alpha_kp=2.0 * abs(Ao[iq_, 1] * V / be[iq_]),
+        alpha_kp=2.0 * abs(Ao[2, 1] * V / be[2]),
         throttle_per_mps=(fast.throttle - slow.throttle) / (2 * dv),
         elevator_per_mps=(fast.elevator_rad - slow.elevator_rad) / (2 * dv),
         theta_per_mps=(fast.theta_rad - slow.theta_rad) / (2 * dv),
@@ -396,8 +304,8 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         alpha_zero_lift_rad=_zero_lift_alpha(slow, fast), trim_airspeed_mps=V,
         rate_hz=spec.rate_hz)
     gains = Gains(**{k: float(v) for k, v in dataclasses.asdict(gains).items()})
-    return Design(gains=gains, trim=tp, model=lm, loops=loops, turn_trims=turns)
-
+    return Design(gains=gains, trim=tp, model=lm, loops=loops, turn_trims=turns,
+                  actuators=act)
 
 def _zero_lift_alpha(a: TrimPoint, b: TrimPoint) -> float:
     """alpha_0 with a.V^2 (a.alpha - alpha_0) = b.V^2 (b.alpha - alpha_0)."""
