@@ -47,6 +47,7 @@ design:
       gm_db: 18.282
       pm_deg: 58.033
       crossover_rps: 25.902
+      phase_crossover_rps: 99.036
       delay_margin_ms: 39.103
       delay_margin_frames: 4.692
       stable: true
@@ -58,6 +59,7 @@ design:
       gm_db: 33.279
       pm_deg: 97.387
       crossover_rps: 14.994
+      phase_crossover_rps: 97.124
       delay_margin_ms: 113.359
       delay_margin_frames: 13.603
       stable: true
@@ -69,6 +71,7 @@ design:
       gm_db: 12.446
       pm_deg: 96.895
       crossover_rps: 3.19
+      phase_crossover_rps: 18.049
       delay_margin_ms: 530.129
       delay_margin_frames: 63.615
       stable: true
@@ -80,6 +83,7 @@ design:
       gm_db: 21.942
       pm_deg: 73.439
       crossover_rps: 1.005
+      phase_crossover_rps: 9.935
       delay_margin_ms: 1275.551
       delay_margin_frames: 153.066
       stable: true
@@ -91,6 +95,7 @@ design:
       gm_db: 16.732
       pm_deg: 69.868
       crossover_rps: 32.447
+      phase_crossover_rps: 100.88
       delay_margin_ms: 37.583
       delay_margin_frames: 4.51
       stable: true
@@ -102,6 +107,7 @@ design:
       gm_db: 24.494
       pm_deg: 67.975
       crossover_rps: 1.011
+      phase_crossover_rps: 10.104
       delay_margin_ms: 1173.081
       delay_margin_frames: 140.77
       stable: true
@@ -113,6 +119,7 @@ design:
       gm_db: 25.392
       pm_deg: 102.106
       crossover_rps: 1.5
+      phase_crossover_rps: 19.751
       delay_margin_ms: 1188.06
       delay_margin_frames: 142.567
       stable: true

@@ -47,6 +47,7 @@ design:
       gm_db: 22.35
       pm_deg: 59.34
       crossover_rps: 13.517
+      phase_crossover_rps: 68.768
       delay_margin_ms: 76.62
       delay_margin_frames: 7.662
       stable: true
@@ -58,6 +59,7 @@ design:
       gm_db: 20.563
       pm_deg: 74.099
       crossover_rps: 0.4
+      phase_crossover_rps: 3.193
       delay_margin_ms: 3233.625
       delay_margin_frames: 323.362
       stable: true
@@ -69,6 +71,7 @@ design:
       gm_db: 19.969
       pm_deg: 45.277
       crossover_rps: 17.854
+      phase_crossover_rps: 53.496
       delay_margin_ms: 44.261
       delay_margin_frames: 4.426
       stable: true
@@ -80,6 +83,7 @@ design:
       gm_db: 27.024
       pm_deg: 70.568
       crossover_rps: 0.488
+      phase_crossover_rps: 5.83
       delay_margin_ms: 2521.561
       delay_margin_frames: 252.156
       stable: true
@@ -91,6 +95,7 @@ design:
       gm_db: 33.535
       pm_deg: 102.235
       crossover_rps: 0.5
+      phase_crossover_rps: 24.592
       delay_margin_ms: 3568.675
       delay_margin_frames: 356.868
       stable: true

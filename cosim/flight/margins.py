@@ -40,6 +40,7 @@ class LoopReport:
     delay_margin_s: float
     dt_s: float
     stable: bool
+    w180_rps: float = math.nan
     step: StepFigures = StepFigures()
 
     @property
@@ -50,6 +51,7 @@ class LoopReport:
         s = self.step
         return {"gm_db": _finite(self.gm_db), "pm_deg": _finite(self.pm_deg),
                 "crossover_rps": _finite(self.wc_rps),
+                "phase_crossover_rps": _finite(self.w180_rps),
                 "delay_margin_ms": _finite(1e3 * self.delay_margin_s),
                 "delay_margin_frames": _finite(self.delay_margin_frames),
                 "stable": self.stable, "step_rise_s": _finite(s.rise_s),
@@ -86,8 +88,9 @@ def _response(L: ct.LTI, w: np.ndarray) -> np.ndarray:
     return np.asarray(L(np.exp(1j * w * float(L.dt)))).reshape(-1)
 
 
-def upper_gain_margin(L: ct.LTI) -> float:
-    """Smallest factor ``K > 1`` with ``1 + K L`` unstable (``inf`` if none), as a ratio.
+def upper_gain_margin(L: ct.LTI) -> tuple[float, float]:
+    """Smallest factor ``K > 1`` with ``1 + K L`` unstable (``inf`` if none), as a ratio,
+    and the frequency (rad/s) at which the loop then oscillates.
 
     Candidates are ``-1/L`` where ``L`` crosses the negative real axis on the unit circle,
     Nyquist included (a discrete loop is real there); each is checked on the poles.
@@ -101,13 +104,16 @@ def upper_gain_margin(L: ct.LTI) -> float:
         f = im[i] / (im[i] - im[i + 1])            # linear interpolation of the crossing
         re = resp[i].real + f * (resp[i + 1].real - resp[i].real)
         if re < 0.0:
-            cands.append(-1.0 / re)
-    if resp[-1].real < 0.0:
-        cands.append(-1.0 / resp[-1].real)
-    for k in sorted(c for c in cands if c > 1.0):
+            cands.append((-1.0 / re, float(w[i])))
+    # The ends: Nyquist, where a discrete loop is real, and DC (a real pole crossing z = 1).
+    for z, wz in ((-1.0, float(w[-1])), (1.0, 0.0)):
+        lz = complex(np.asarray(L(z + 0j)).reshape(-1)[0])
+        if np.isfinite(lz) and lz.real < 0.0:
+            cands.append((-1.0 / lz.real, wz))
+    for k, wk in sorted(c for c in cands if c[0] > 1.0):
         if not is_stable(ct.feedback(L * (k * 1.002), 1)):
-            return k
-    return math.inf
+            return k, wk
+    return math.inf, math.nan
 
 
 def loop_report(name: str, L: ct.LTI) -> LoopReport:
@@ -127,9 +133,9 @@ def loop_report(name: str, L: ct.LTI) -> LoopReport:
             pm, wc = p, wi
         # A delay only adds lag: the lag that takes this crossing to -180 deg.
         dm = min(dm, math.radians((phase + 180.0) % 360.0) / wi)
-    gm = upper_gain_margin(L)
+    gm, wpc = upper_gain_margin(L)
     return LoopReport(name, 20.0 * math.log10(gm) if math.isfinite(gm) else math.inf,
-                      pm, wc, dm, dt, is_stable(ct.feedback(L, 1)))
+                      pm, wc, dm, dt, is_stable(ct.feedback(L, 1)), wpc)
 
 
 def step_figures(T: ct.LTI, horizon_s: float) -> StepFigures:
