@@ -1,19 +1,19 @@
 generated_by: cosim design mav85
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 1.171281322
-  roll_kd: 0.06177427515
-  course_kp: 1.347671092
-  course_ki: 0.2246118487
-  beta_kp: 0.5838067616
-  beta_ki: 3.277721595
-  yaw_kd: -0.05412559228
-  pitch_kp: -1.446299681
-  pitch_kd: -0.08257352765
-  alt_kp: 0.07757830613
-  alt_ki: 0.01551566123
-  speed_kp: 0.07269905234
-  speed_ki: 0.0218097157
+  roll_kp: 1.148813956
+  roll_kd: 0.05881629099
+  course_kp: 1.347192697
+  course_ki: 0.2245321161
+  beta_kp: 0.6029436101
+  beta_ki: 3.29330806
+  yaw_kd: -0.06218765339
+  pitch_kp: -1.415778574
+  pitch_kd: -0.07894371734
+  alt_kp: 0.07756086496
+  alt_ki: 0.01551217299
+  speed_kp: 0.07272776144
+  speed_ki: 0.02181832843
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -44,84 +44,84 @@ design:
     throttle: 0.4771
   loops:
     roll:
-      gm_db: 18.282
-      pm_deg: 58.033
-      crossover_rps: 25.902
-      phase_crossover_rps: 99.036
-      delay_margin_ms: 39.103
-      delay_margin_frames: 4.692
+      gm_db: 18.498
+      pm_deg: 58.099
+      crossover_rps: 25.471
+      phase_crossover_rps: 98.776
+      delay_margin_ms: 39.811
+      delay_margin_frames: 4.777
       stable: true
-      step_rise_s: 0.125
-      step_overshoot_pct: 1.482
-      step_settle_5pct_s: 0.25
+      step_rise_s: 0.108
+      step_overshoot_pct: 1.63
+      step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: 33.279
-      pm_deg: 97.387
-      crossover_rps: 14.994
-      phase_crossover_rps: 97.124
-      delay_margin_ms: 113.359
-      delay_margin_frames: 13.603
+      gm_db: 31.667
+      pm_deg: 89.732
+      crossover_rps: 15.828
+      phase_crossover_rps: 95.601
+      delay_margin_ms: 98.946
+      delay_margin_frames: 11.874
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     sideslip:
-      gm_db: 12.446
-      pm_deg: 96.895
-      crossover_rps: 3.19
-      phase_crossover_rps: 18.049
-      delay_margin_ms: 530.129
-      delay_margin_frames: 63.615
+      gm_db: 12.854
+      pm_deg: 97.234
+      crossover_rps: 3.194
+      phase_crossover_rps: 18.896
+      delay_margin_ms: 531.3
+      delay_margin_frames: 63.756
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     course:
-      gm_db: 21.942
-      pm_deg: 73.439
+      gm_db: 20.631
+      pm_deg: 73.241
       crossover_rps: 1.005
-      phase_crossover_rps: 9.935
-      delay_margin_ms: 1275.551
-      delay_margin_frames: 153.066
+      phase_crossover_rps: 9.376
+      delay_margin_ms: 1271.948
+      delay_margin_frames: 152.634
       stable: true
-      step_rise_s: 1.392
-      step_overshoot_pct: 11.002
+      step_rise_s: 1.367
+      step_overshoot_pct: 11.024
       step_settle_5pct_s: 9.233
-      step_settle_2pct_s: 13.633
+      step_settle_2pct_s: 13.625
     pitch:
-      gm_db: 16.732
-      pm_deg: 69.868
-      crossover_rps: 32.447
-      phase_crossover_rps: 100.88
-      delay_margin_ms: 37.583
-      delay_margin_frames: 4.51
+      gm_db: 16.42
+      pm_deg: 70.779
+      crossover_rps: 32.879
+      phase_crossover_rps: 98.932
+      delay_margin_ms: 37.572
+      delay_margin_frames: 4.509
       stable: true
-      step_rise_s: 0.233
+      step_rise_s: 0.225
       step_overshoot_pct: 0.0
       step_settle_5pct_s: 0.35
-      step_settle_2pct_s: 0.45
+      step_settle_2pct_s: 0.442
     altitude:
-      gm_db: 24.494
-      pm_deg: 67.975
+      gm_db: 24.032
+      pm_deg: 67.972
       crossover_rps: 1.011
-      phase_crossover_rps: 10.104
-      delay_margin_ms: 1173.081
-      delay_margin_frames: 140.77
+      phase_crossover_rps: 10.02
+      delay_margin_ms: 1172.952
+      delay_margin_frames: 140.754
       stable: true
       step_rise_s: 1.25
       step_overshoot_pct: 13.684
       step_settle_5pct_s: 8.508
       step_settle_2pct_s: 11.708
     airspeed:
-      gm_db: 25.392
-      pm_deg: 102.106
+      gm_db: 26.396
+      pm_deg: 102.489
       crossover_rps: 1.5
-      phase_crossover_rps: 19.751
-      delay_margin_ms: 1188.06
-      delay_margin_frames: 142.567
+      phase_crossover_rps: 21.229
+      delay_margin_ms: 1192.516
+      delay_margin_frames: 143.102
       stable: true
       step_rise_s: 4.4
       step_overshoot_pct: 0.0

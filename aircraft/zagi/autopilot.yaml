@@ -1,19 +1,19 @@
 generated_by: cosim design zagi
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 1.095514635
-  roll_kd: 0.151505946
-  course_kp: 0.7278659675
-  course_ki: 0.04852439783
+  roll_kp: 1.070130328
+  roll_kd: 0.1472841357
+  course_kp: 0.7276998742
+  course_ki: 0.04851332495
   beta_kp: 0.0
   beta_ki: 0.0
   yaw_kd: 0.0
-  pitch_kp: -1.809124278
-  pitch_kd: -0.1279246092
-  alt_kp: 0.03198641589
-  alt_ki: 0.003198641589
-  speed_kp: 0.1028178424
-  speed_ki: 0.01028178424
+  pitch_kp: -1.688325318
+  pitch_kd: -0.1052259385
+  alt_kp: 0.03214157763
+  alt_ki: 0.003214157763
+  speed_kp: 0.1036741625
+  speed_ki: 0.01036741625
   bank_limit_rad: 0.872664626
   pitch_limit_rad: 0.3490658504
   alt_err_limit_m: 10.0
@@ -44,65 +44,65 @@ design:
     throttle: 0.6311
   loops:
     roll:
-      gm_db: 22.35
-      pm_deg: 59.34
-      crossover_rps: 13.517
-      phase_crossover_rps: 68.768
-      delay_margin_ms: 76.62
-      delay_margin_frames: 7.662
+      gm_db: 22.506
+      pm_deg: 59.855
+      crossover_rps: 13.251
+      phase_crossover_rps: 68.519
+      delay_margin_ms: 78.838
+      delay_margin_frames: 7.884
       stable: true
-      step_rise_s: 0.34
-      step_overshoot_pct: 2.78
+      step_rise_s: 0.33
+      step_overshoot_pct: 2.803
       step_settle_5pct_s: 0.6
       step_settle_2pct_s: 1.71
     course:
-      gm_db: 20.563
-      pm_deg: 74.099
+      gm_db: 19.133
+      pm_deg: 73.953
       crossover_rps: 0.4
-      phase_crossover_rps: 3.193
-      delay_margin_ms: 3233.625
-      delay_margin_frames: 323.362
+      phase_crossover_rps: 3.124
+      delay_margin_ms: 3227.25
+      delay_margin_frames: 322.725
       stable: true
-      step_rise_s: 3.56
-      step_overshoot_pct: 11.001
-      step_settle_5pct_s: 23.14
-      step_settle_2pct_s: 34.12
+      step_rise_s: 3.53
+      step_overshoot_pct: 11.027
+      step_settle_5pct_s: 23.13
+      step_settle_2pct_s: 34.11
     pitch:
-      gm_db: 19.969
-      pm_deg: 45.277
-      crossover_rps: 17.854
-      phase_crossover_rps: 53.496
-      delay_margin_ms: 44.261
-      delay_margin_frames: 4.426
+      gm_db: 19.402
+      pm_deg: 43.01
+      crossover_rps: 17.005
+      phase_crossover_rps: 46.205
+      delay_margin_ms: 44.144
+      delay_margin_frames: 4.414
       stable: true
-      step_rise_s: 0.42
-      step_overshoot_pct: 1.963
-      step_settle_5pct_s: 0.69
-      step_settle_2pct_s: 0.78
+      step_rise_s: 0.15
+      step_overshoot_pct: 2.432
+      step_settle_5pct_s: 0.75
+      step_settle_2pct_s: 1.62
     altitude:
-      gm_db: 27.024
-      pm_deg: 70.568
-      crossover_rps: 0.488
-      phase_crossover_rps: 5.83
-      delay_margin_ms: 2521.561
-      delay_margin_frames: 252.156
+      gm_db: 26.743
+      pm_deg: 70.562
+      crossover_rps: 0.489
+      phase_crossover_rps: 5.851
+      delay_margin_ms: 2520.204
+      delay_margin_frames: 252.02
       stable: true
       step_rise_s: 2.59
-      step_overshoot_pct: 14.438
-      step_settle_5pct_s: 17.82
-      step_settle_2pct_s: 22.75
+      step_overshoot_pct: 14.47
+      step_settle_5pct_s: 17.81
+      step_settle_2pct_s: 22.71
     airspeed:
-      gm_db: 33.535
-      pm_deg: 102.235
+      gm_db: 34.481
+      pm_deg: 102.449
       crossover_rps: 0.5
-      phase_crossover_rps: 24.592
-      delay_margin_ms: 3568.675
-      delay_margin_frames: 356.868
+      phase_crossover_rps: 26.966
+      delay_margin_ms: 3576.13
+      delay_margin_frames: 357.613
       stable: true
-      step_rise_s: 6.01
+      step_rise_s: 5.97
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 9.18
-      step_settle_2pct_s: 25.21
+      step_settle_5pct_s: 9.03
+      step_settle_2pct_s: 25.0
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 190.37

@@ -26,7 +26,7 @@ import yaml
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import Gains, write_system
-from cosim.flight.jsbsim_adapter import JSBSimAdapter
+from cosim.flight.jsbsim_adapter import INTEGRATORS, JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
 from cosim.flight.margins import LoopReport, loop_report, step_figures
@@ -262,6 +262,7 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     write_system(aircraft_dir)
     dt = 1.0 / spec.rate_hz
     fdm = JSBSimAdapter(aircraft_dir, dt)
+    integrators = {p: int(fdm.get_property(p)) for p in INTEGRATORS}   # before freezing
     try:
         with Evaluator(fdm, spec.altitude_m) as ev:
             tp = trim(ev, spec.cruise_mps)
@@ -277,7 +278,7 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
     finally:
         fdm.close()
     V = tp.airspeed_mps
-    model = LoopModel(lm, act, dt, g_mps2)
+    model = LoopModel(lm, act, dt, g_mps2, integrators)
     lg = design_loops(model, spec, has_rudder)
     loops = loop_reports(model, lg, has_rudder)
     Ao, Bo = lm.longitudinal()

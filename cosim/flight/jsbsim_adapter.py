@@ -26,7 +26,7 @@ N_PER_LBF = 4.4482216152605
 KG_PER_SLUG = 14.593902937
 
 #: JSBSim's integrator properties; 0 selects "no integration" (state frozen).
-_INTEGRATORS = ("simulation/integrator/rate/rotational",
+INTEGRATORS = ("simulation/integrator/rate/rotational",
                 "simulation/integrator/rate/translational",
                 "simulation/integrator/position/rotational",
                 "simulation/integrator/position/translational")
@@ -307,9 +307,9 @@ class JSBSimAdapter:
         aircraft back above the point where it was frozen.
         """
         if frozen and not self._frozen:
-            self._frozen = {p: self.fdm[p] for p in _INTEGRATORS}
+            self._frozen = {p: self.fdm[p] for p in INTEGRATORS}
             self._frozen_lon = self.fdm["position/long-gc-rad"]
-            for p in _INTEGRATORS:
+            for p in INTEGRATORS:
                 self.fdm[p] = 0
         elif not frozen and self._frozen:
             for p, v in self._frozen.items():

@@ -4,7 +4,8 @@ The design (:mod:`cosim.flight.design`) places crossovers and reads margins on t
 that its numbers are those of the flight. At the step rate ``dt`` it holds:
 
 * the airframe linearised at trim (:mod:`cosim.flight.linearise`) plus the heading
-  ``psi' = r / cos(theta)``, discretised with a zero-order hold;
+  ``psi' = r / cos(theta)``, discretised with JSBSim's own integrators (Euler, Adams-
+  Bashforth 2 and 3);
 * each surface's servo and the throttle path (ESC lag times the propeller's spin-up lag), as
   identified from JSBSim step responses at the frozen trim state (:func:`identify_actuators`);
 * the frame delays: JSBSim computes sideslip, airspeed and the ground-track course (its
@@ -28,6 +29,7 @@ from dataclasses import dataclass
 import control as ct
 import numpy as np
 
+from cosim.errors import FlightError
 from cosim.flight.linearise import LinearModel
 from cosim.flight.trim import Evaluator, TrimPoint, turn_state
 
@@ -126,9 +128,20 @@ def identify_actuators(ev: Evaluator, tp: TrimPoint) -> Actuators:
                      thrust_tau_s=-dt / math.log(a))
 
 
-def _plant(lm: LinearModel, dt: float) -> ct.StateSpace:
+#: JSBSim integrator codes -> weights of the derivatives at k, k-1, k-2.
+_METHODS = {1: (1.0, 0.0, 0.0),                     # rectangular (forward) Euler
+            3: (1.5, -0.5, 0.0),                    # Adams-Bashforth 2
+            4: (23 / 12, -16 / 12, 5 / 12)}         # Adams-Bashforth 3
+
+
+def _plant(lm: LinearModel, dt: float, integrators: dict[str, int]) -> ct.StateSpace:
     """Discrete airframe: inputs surface positions and thrust fraction, outputs
-    :data:`_OUTPUTS` (current values)."""
+    :data:`_OUTPUTS` (current values).
+
+    Discretised the way JSBSim integrates it (``integrators``: its ``simulation/
+    integrator/...`` codes for the rate/position, translational/rotational states), not
+    with a zero-order hold: the multistep methods' lag shows at the inner loops' phase
+    crossovers (``w dt`` up to 0.8)."""
     tp = lm.trim
     n = lm.A.shape[0]
     A = np.zeros((n + 1, n + 1))
@@ -146,8 +159,27 @@ def _plant(lm: LinearModel, dt: float) -> ct.StateSpace:
     C[6, 1] = 1.0 / V                                 # beta = v / V
     C[7, 0], C[7, 2] = u0 / V, w0 / V                 # V = |(u, v, w)|
     C[8, 1], C[8, 6], C[8, n] = 1.0 / vh, -w0 / vh, 1.0   # chi = psi + (v - w0 phi)/Vh
-    cont = ct.ss(A, B, C, np.zeros((len(_OUTPUTS), 4)))
-    return ct.c2d(cont, dt, "zoh")
+    kind = {"rate/translational": (0, 1, 2), "rate/rotational": (3, 4, 5),
+            "position/rotational": (6, 7, n), "position/translational": (8,)}
+    W = np.zeros((3, n + 1))
+    for key, idx in kind.items():
+        code = int(integrators[f"simulation/integrator/{key}"])
+        if code not in _METHODS:
+            raise FlightError(f"JSBSim integrator {key} = {code}: not modelled")
+        W[:, list(idx)] = np.array(_METHODS[code])[:, None]
+    # X = [x_k, f_(k-1), f_(k-2)] with f = A x + B u:
+    # x_(k+1) = x_k + dt (w0 f_k + w1 f_(k-1) + w2 f_(k-2)).
+    m = n + 1
+    I = np.eye(m)
+    Ad = np.zeros((3 * m, 3 * m))
+    Ad[:m, :m] = I + dt * np.diag(W[0]) @ A
+    Ad[:m, m:2 * m] = dt * np.diag(W[1])
+    Ad[:m, 2 * m:] = dt * np.diag(W[2])
+    Ad[m:2 * m, :m] = A
+    Ad[2 * m:, m:2 * m] = I
+    Bd = np.vstack([dt * np.diag(W[0]) @ B, B, np.zeros((m, 4))])
+    Cd = np.hstack([C, np.zeros((len(_OUTPUTS), 2 * m))])
+    return ct.ss(Ad, Bd, Cd, np.zeros((len(_OUTPUTS), 4)), dt)
 
 
 def _static(D: list[float], inputs: list[str], output: str, dt: float, name: str
@@ -183,11 +215,12 @@ class LoopGains:
 class LoopModel:
     """The airframe and actuators at one trim point, ready to close loops around."""
 
-    def __init__(self, lm: LinearModel, act: Actuators, dt: float, g_mps2: float) -> None:
+    def __init__(self, lm: LinearModel, act: Actuators, dt: float, g_mps2: float,
+                 integrators: dict[str, int]) -> None:
         self.dt = dt
         self.trim = lm.trim
         self.actuators = act
-        self._plant = _plant(lm, dt)
+        self._plant = _plant(lm, dt, integrators)
         self._plant.set_inputs(["de", "da", "dr", "dt"])
         self._plant.set_outputs(list(_OUTPUTS))
         self._r_per_phi = g_mps2 * math.cos(lm.trim.theta_rad) / lm.trim.airspeed_mps

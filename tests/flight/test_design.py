@@ -11,10 +11,11 @@ import pytest
 from flight_helpers import AIRCRAFT, AIRCRAFT_DIR
 
 from cosim.flight.autopilot import SYSTEM_FILE, load_gains, system_xml
-from cosim.flight.design import design, loop_margins
+from cosim.flight.design import design
 from cosim.flight.envelope import load_envelope
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.linearise import linearise
+from cosim.flight.margins import is_stable, loop_report, step_figures
 from cosim.flight.trim import Evaluator, trim
 
 
@@ -68,16 +69,49 @@ def test_envelope_bank_limit_within_design_limit(aircraft_dir):
     assert env.rate_hz == g.rate_hz
 
 
-def test_margin_function_on_known_loops():
-    # Integrator plus lag: L = 100 / (s (s + 10)), PM = 51.8 deg at 7.86 rad/s, GM infinite.
-    r = loop_margins("x", ct.tf([100.0], [1.0, 10.0, 0.0]))
-    assert r.pm_deg == pytest.approx(51.83, abs=0.1)
-    assert r.wc_rps == pytest.approx(7.86, abs=0.02)
-    assert r.gm_db == math.inf and r.stable
-    # Third-order lag: L = 4 / (s + 1)^3 crosses -180 deg at sqrt(3) rad/s with |L| = 1/2.
-    r = loop_margins("y", ct.tf([4.0], [1.0, 3.0, 3.0, 1.0]))
-    assert r.gm_db == pytest.approx(20 * math.log10(2.0), abs=0.05)
-    assert r.stable
+def test_gain_margin_at_nyquist():
+    # L = 0.5 / z is real and -0.5 at Nyquist: GM 6.02 dB there (a grid short of pi/dt
+    # would read infinity).
+    dt = 0.01
+    r = loop_report("x", ct.tf([0.5], [1.0, 0.0], dt))
+    assert r.gm_db == pytest.approx(20 * math.log10(2.0), abs=0.01)
+    assert r.w180_rps == pytest.approx(math.pi / dt, rel=1e-6)
+    assert r.stable and math.isinf(r.pm_deg)
+
+
+def test_gain_margin_of_a_delay():
+    # L = 0.5 z^-2 crosses -180 deg at pi/(2 dt); the gain 2 puts poles on the unit circle.
+    dt = 0.01
+    L = ct.tf([0.5], [1.0, 0.0, 0.0], dt)
+    r = loop_report("x", L)
+    assert r.gm_db == pytest.approx(20 * math.log10(2.0), abs=0.01)
+    assert r.w180_rps == pytest.approx(math.pi / (2 * dt), rel=1e-3)
+    assert is_stable(ct.feedback(1.9 * L, 1)) and not is_stable(ct.feedback(2.1 * L, 1))
+
+
+def test_delay_margin_is_the_delay_that_destabilises():
+    # A discrete integrator loop: stable with fewer extra frames than the delay margin,
+    # unstable with one more.
+    dt = 0.01
+    L = ct.tf([0.2], [1.0, -1.0], dt)
+    r = loop_report("x", L)
+    n = int(math.floor(r.delay_margin_frames))
+    assert 2 <= n < 20
+    late = ct.tf([1.0], [1.0, 0.0], dt)
+    assert is_stable(ct.feedback(L * late ** n, 1))
+    assert not is_stable(ct.feedback(L * late ** (n + 1), 1))
+
+
+def test_step_figures_of_a_first_order_loop():
+    # y[k+1] = a y[k] + (1 - a) u: rise 10-90 % in ln(9)/ln(1/a) steps, no overshoot, 5 %
+    # and 2 % settling in ln(20) and ln(50) steps over ln(1/a).
+    dt, a = 0.01, 0.9
+    s = step_figures(ct.tf([1 - a], [1.0, -a], dt), 5.0)
+    tau = -dt / math.log(a)
+    assert s.overshoot_pct == pytest.approx(0.0, abs=1e-6)
+    assert s.rise_s == pytest.approx(tau * math.log(9.0), abs=2 * dt)
+    assert s.settle_5pct_s == pytest.approx(tau * math.log(20.0), abs=2 * dt)
+    assert s.settle_2pct_s == pytest.approx(tau * math.log(50.0), abs=2 * dt)
 
 
 def test_trim_is_steady_in_jsbsim(mav85_dir):
