@@ -170,13 +170,13 @@ def _plant(lm: LinearModel, dt: float, integrators: dict[str, int]) -> ct.StateS
     # X = [x_k, f_(k-1), f_(k-2)] with f = A x + B u:
     # x_(k+1) = x_k + dt (w0 f_k + w1 f_(k-1) + w2 f_(k-2)).
     m = n + 1
-    I = np.eye(m)
+    eye = np.eye(m)
     Ad = np.zeros((3 * m, 3 * m))
-    Ad[:m, :m] = I + dt * np.diag(W[0]) @ A
+    Ad[:m, :m] = eye + dt * np.diag(W[0]) @ A
     Ad[:m, m:2 * m] = dt * np.diag(W[1])
     Ad[:m, 2 * m:] = dt * np.diag(W[2])
     Ad[m:2 * m, :m] = A
-    Ad[2 * m:, m:2 * m] = I
+    Ad[2 * m:, m:2 * m] = eye
     Bd = np.vstack([dt * np.diag(W[0]) @ B, B, np.zeros((m, 4))])
     Cd = np.hstack([C, np.zeros((len(_OUTPUTS), 2 * m))])
     return ct.ss(Ad, Bd, Cd, np.zeros((len(_OUTPUTS), 4)), dt)

@@ -17,10 +17,10 @@ import math
 import numpy as np
 import pytest
 import yaml
+from flight_helpers import AIRCRAFT, AIRCRAFT_DIR, ALT_M, vehicle, wrap_pi
 
 from cosim.flight.autopilot import load_gains
 from cosim.flight.vehicle import FlightDiverged
-from flight_helpers import AIRCRAFT, AIRCRAFT_DIR, ALT_M, vehicle, wrap_pi
 
 #: Loop -> (gains scaled together, the JSBSim property of its controller output).
 LOOPS = {"roll": (("roll_kp", "roll_kd"), "fcs/aileron-cmd-norm"),
