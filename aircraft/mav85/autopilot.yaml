@@ -1,19 +1,19 @@
 generated_by: cosim design mav85
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 1.148813956
-  roll_kd: 0.05881629099
-  course_kp: 1.347192697
-  course_ki: 0.2245321161
-  beta_kp: 0.6029436101
-  beta_ki: 3.29330806
-  yaw_kd: -0.06218765339
-  pitch_kp: -1.415778574
-  pitch_kd: -0.07894371734
-  alt_kp: 0.07756086496
-  alt_ki: 0.01551217299
-  speed_kp: 0.07272776144
-  speed_ki: 0.02181832843
+  roll_kp: 1.159523122
+  roll_kd: 0.05876928305
+  course_kp: 1.346866888
+  course_ki: 0.2244778147
+  beta_kp: 0.599909423
+  beta_ki: 3.304527637
+  yaw_kd: -0.06513353837
+  pitch_kp: -1.380111762
+  pitch_kd: -0.07535700275
+  alt_kp: 0.07763825306
+  alt_ki: 0.01552765061
+  speed_kp: 0.07277254768
+  speed_ki: 0.02183176431
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -44,88 +44,88 @@ design:
     throttle: 0.4771
   loops:
     roll:
-      gm_db: 18.498
-      pm_deg: 58.099
-      crossover_rps: 25.471
-      phase_crossover_rps: 98.776
-      delay_margin_ms: 39.811
-      delay_margin_frames: 4.777
+      gm_db: 18.565
+      pm_deg: 58.057
+      crossover_rps: 25.308
+      phase_crossover_rps: 99.141
+      delay_margin_ms: 40.038
+      delay_margin_frames: 4.805
       stable: true
       step_rise_s: 0.108
-      step_overshoot_pct: 1.63
+      step_overshoot_pct: 1.76
       step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: 31.667
-      pm_deg: 89.732
-      crossover_rps: 15.828
-      phase_crossover_rps: 95.601
-      delay_margin_ms: 98.946
-      delay_margin_frames: 11.874
+      gm_db: 31.292
+      pm_deg: 80.626
+      crossover_rps: 16.012
+      phase_crossover_rps: 95.5
+      delay_margin_ms: 87.882
+      delay_margin_frames: 10.546
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     sideslip:
-      gm_db: 12.854
-      pm_deg: 97.234
-      crossover_rps: 3.194
-      phase_crossover_rps: 18.896
-      delay_margin_ms: 531.3
-      delay_margin_frames: 63.756
+      gm_db: 11.716
+      pm_deg: 96.655
+      crossover_rps: 3.191
+      phase_crossover_rps: 17.86
+      delay_margin_ms: 528.658
+      delay_margin_frames: 63.439
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     course:
-      gm_db: 20.631
-      pm_deg: 73.241
+      gm_db: 21.623
+      pm_deg: 73.535
       crossover_rps: 1.005
-      phase_crossover_rps: 9.376
-      delay_margin_ms: 1271.948
-      delay_margin_frames: 152.634
+      phase_crossover_rps: 9.983
+      delay_margin_ms: 1277.154
+      delay_margin_frames: 153.259
       stable: true
-      step_rise_s: 1.367
-      step_overshoot_pct: 11.024
-      step_settle_5pct_s: 9.233
-      step_settle_2pct_s: 13.625
+      step_rise_s: 1.392
+      step_overshoot_pct: 10.989
+      step_settle_5pct_s: 9.242
+      step_settle_2pct_s: 13.633
     pitch:
-      gm_db: 16.42
-      pm_deg: 70.779
-      crossover_rps: 32.879
-      phase_crossover_rps: 98.932
-      delay_margin_ms: 37.572
-      delay_margin_frames: 4.509
+      gm_db: 16.547
+      pm_deg: 67.536
+      crossover_rps: 33.195
+      phase_crossover_rps: 96.461
+      delay_margin_ms: 35.509
+      delay_margin_frames: 4.261
       stable: true
       step_rise_s: 0.225
-      step_overshoot_pct: 0.0
+      step_overshoot_pct: 0.002
       step_settle_5pct_s: 0.35
-      step_settle_2pct_s: 0.442
+      step_settle_2pct_s: 0.458
     altitude:
-      gm_db: 24.032
-      pm_deg: 67.972
+      gm_db: 24.362
+      pm_deg: 67.935
       crossover_rps: 1.011
-      phase_crossover_rps: 10.02
-      delay_margin_ms: 1172.952
-      delay_margin_frames: 140.754
+      phase_crossover_rps: 10.083
+      delay_margin_ms: 1172.226
+      delay_margin_frames: 140.667
       stable: true
       step_rise_s: 1.25
-      step_overshoot_pct: 13.684
-      step_settle_5pct_s: 8.508
-      step_settle_2pct_s: 11.708
+      step_overshoot_pct: 13.696
+      step_settle_5pct_s: 8.5
+      step_settle_2pct_s: 11.7
     airspeed:
-      gm_db: 26.396
-      pm_deg: 102.489
+      gm_db: 26.391
+      pm_deg: 102.51
       crossover_rps: 1.5
       phase_crossover_rps: 21.229
-      delay_margin_ms: 1192.516
-      delay_margin_frames: 143.102
+      delay_margin_ms: 1192.76
+      delay_margin_frames: 143.131
       stable: true
-      step_rise_s: 4.4
+      step_rise_s: 4.392
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 7.725
+      step_settle_5pct_s: 7.717
       step_settle_2pct_s: 12.092
   trimmed_turns:
   - bank_deg: 10.0

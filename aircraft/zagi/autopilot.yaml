@@ -1,19 +1,19 @@
 generated_by: cosim design zagi
 note: generated from the model; do not edit by hand
 gains:
-  roll_kp: 1.070130328
-  roll_kd: 0.1472841357
-  course_kp: 0.7276998742
-  course_ki: 0.04851332495
+  roll_kp: 1.067584967
+  roll_kd: 0.1472618318
+  course_kp: 0.7276495319
+  course_ki: 0.0485099688
   beta_kp: 0.0
   beta_ki: 0.0
   yaw_kd: 0.0
-  pitch_kp: -1.688325318
-  pitch_kd: -0.1052259385
-  alt_kp: 0.03214157763
-  alt_ki: 0.003214157763
-  speed_kp: 0.1036741625
-  speed_ki: 0.01036741625
+  pitch_kp: -1.632418913
+  pitch_kd: -0.09644227653
+  alt_kp: 0.03224681602
+  alt_ki: 0.003224681602
+  speed_kp: 0.1041173145
+  speed_ki: 0.01041173145
   bank_limit_rad: 0.872664626
   pitch_limit_rad: 0.3490658504
   alt_err_limit_m: 10.0
@@ -44,65 +44,65 @@ design:
     throttle: 0.6311
   loops:
     roll:
-      gm_db: 22.506
-      pm_deg: 59.855
-      crossover_rps: 13.251
-      phase_crossover_rps: 68.519
-      delay_margin_ms: 78.838
-      delay_margin_frames: 7.884
+      gm_db: 22.58
+      pm_deg: 59.942
+      crossover_rps: 13.217
+      phase_crossover_rps: 68.803
+      delay_margin_ms: 79.157
+      delay_margin_frames: 7.916
       stable: true
-      step_rise_s: 0.33
-      step_overshoot_pct: 2.803
-      step_settle_5pct_s: 0.6
-      step_settle_2pct_s: 1.71
+      step_rise_s: 0.34
+      step_overshoot_pct: 2.921
+      step_settle_5pct_s: 0.61
+      step_settle_2pct_s: 1.73
     course:
-      gm_db: 19.133
-      pm_deg: 73.953
+      gm_db: 19.355
+      pm_deg: 74.059
       crossover_rps: 0.4
-      phase_crossover_rps: 3.124
-      delay_margin_ms: 3227.25
-      delay_margin_frames: 322.725
+      phase_crossover_rps: 3.16
+      delay_margin_ms: 3231.851
+      delay_margin_frames: 323.185
       stable: true
-      step_rise_s: 3.53
-      step_overshoot_pct: 11.027
-      step_settle_5pct_s: 23.13
-      step_settle_2pct_s: 34.11
+      step_rise_s: 3.55
+      step_overshoot_pct: 11.028
+      step_settle_5pct_s: 23.14
+      step_settle_2pct_s: 34.12
     pitch:
-      gm_db: 19.402
-      pm_deg: 43.01
-      crossover_rps: 17.005
-      phase_crossover_rps: 46.205
-      delay_margin_ms: 44.144
-      delay_margin_frames: 4.414
+      gm_db: 18.586
+      pm_deg: 38.443
+      crossover_rps: 16.92
+      phase_crossover_rps: 42.246
+      delay_margin_ms: 39.655
+      delay_margin_frames: 3.966
       stable: true
-      step_rise_s: 0.15
-      step_overshoot_pct: 2.432
-      step_settle_5pct_s: 0.75
-      step_settle_2pct_s: 1.62
+      step_rise_s: 0.14
+      step_overshoot_pct: 2.851
+      step_settle_5pct_s: 0.79
+      step_settle_2pct_s: 1.67
     altitude:
-      gm_db: 26.743
-      pm_deg: 70.562
+      gm_db: 27.344
+      pm_deg: 70.523
       crossover_rps: 0.489
-      phase_crossover_rps: 5.851
-      delay_margin_ms: 2520.204
-      delay_margin_frames: 252.02
+      phase_crossover_rps: 5.977
+      delay_margin_ms: 2518.168
+      delay_margin_frames: 251.817
       stable: true
       step_rise_s: 2.59
-      step_overshoot_pct: 14.47
-      step_settle_5pct_s: 17.81
-      step_settle_2pct_s: 22.71
+      step_overshoot_pct: 14.492
+      step_settle_5pct_s: 17.79
+      step_settle_2pct_s: 22.68
     airspeed:
-      gm_db: 34.481
-      pm_deg: 102.449
+      gm_db: 34.444
+      pm_deg: 102.471
       crossover_rps: 0.5
       phase_crossover_rps: 26.966
-      delay_margin_ms: 3576.13
-      delay_margin_frames: 357.613
+      delay_margin_ms: 3576.915
+      delay_margin_frames: 357.691
       stable: true
-      step_rise_s: 5.97
+      step_rise_s: 5.95
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 9.03
-      step_settle_2pct_s: 25.0
+      step_settle_5pct_s: 8.95
+      step_settle_2pct_s: 24.9
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 190.37

@@ -159,6 +159,17 @@ def _plant(lm: LinearModel, dt: float, integrators: dict[str, int]) -> ct.StateS
     C[6, 1] = 1.0 / V                                 # beta = v / V
     C[7, 0], C[7, 2] = u0 / V, w0 / V                 # V = |(u, v, w)|
     C[8, 1], C[8, 6], C[8, n] = 1.0 / vh, -w0 / vh, 1.0   # chi = psi + (v - w0 phi)/Vh
+    # JSBSim integrates the inertial velocity (from the forces alone) and the attitude
+    # (from the body rates) separately; the body velocity is the one seen from the other.
+    # So the states integrated are z = T x with the velocity rows replaced by the inertial
+    # velocity in trim-body axes, Vt = v_b + dtheta x v_b0, dtheta the small body rotation
+    # (dphi - sin(theta0) dpsi, dtheta, cos(theta0) dpsi).
+    S = np.array([[0.0, -w0, 0.0], [w0, 0.0, -u0], [0.0, u0, 0.0]])    # S a = v_b0 x a
+    M = np.array([[1.0, 0.0, -math.sin(th0)], [0.0, 1.0, 0.0], [0.0, 0.0, math.cos(th0)]])
+    T = np.eye(n + 1)
+    T[np.ix_([0, 1, 2], [6, 7, n])] = -S @ M
+    Ti = np.linalg.inv(T)
+    A, B, C = T @ A @ Ti, T @ B, C @ Ti
     kind = {"rate/translational": (0, 1, 2), "rate/rotational": (3, 4, 5),
             "position/rotational": (6, 7, n), "position/translational": (8,)}
     W = np.zeros((3, n + 1))
