@@ -8,12 +8,12 @@ gains:
   beta_kp: 0.0
   beta_ki: 0.0
   yaw_kd: 0.0
-  pitch_kp: -1.632418913
-  pitch_kd: -0.09644227653
-  alt_kp: 0.03224681602
-  alt_ki: 0.003224681602
-  speed_kp: 0.1041173145
-  speed_ki: 0.01041173145
+  pitch_kp: -1.193066101
+  pitch_kd: -0.1155032209
+  alt_kp: 0.03321886856
+  alt_ki: 0.003321886856
+  speed_kp: 0.10995409
+  speed_ki: 0.010995409
   bank_limit_rad: 0.872664626
   pitch_limit_rad: 0.3490658504
   alt_err_limit_m: 10.0
@@ -56,53 +56,53 @@ design:
       step_settle_5pct_s: 0.61
       step_settle_2pct_s: 1.73
     course:
-      gm_db: 19.355
+      gm_db: 19.358
       pm_deg: 74.059
       crossover_rps: 0.4
       phase_crossover_rps: 3.16
-      delay_margin_ms: 3231.851
-      delay_margin_frames: 323.185
+      delay_margin_ms: 3231.832
+      delay_margin_frames: 323.183
       stable: true
       step_rise_s: 3.55
-      step_overshoot_pct: 11.028
+      step_overshoot_pct: 11.027
       step_settle_5pct_s: 23.14
       step_settle_2pct_s: 34.12
     pitch:
-      gm_db: 18.586
-      pm_deg: 38.443
+      gm_db: 22.204
+      pm_deg: 53.246
       crossover_rps: 16.92
-      phase_crossover_rps: 42.246
-      delay_margin_ms: 39.655
-      delay_margin_frames: 3.966
+      phase_crossover_rps: 56.485
+      delay_margin_ms: 54.925
+      delay_margin_frames: 5.492
       stable: true
-      step_rise_s: 0.14
-      step_overshoot_pct: 2.851
-      step_settle_5pct_s: 0.79
-      step_settle_2pct_s: 1.67
+      step_rise_s: 0.62
+      step_overshoot_pct: 1.849
+      step_settle_5pct_s: 0.85
+      step_settle_2pct_s: 0.99
     altitude:
-      gm_db: 27.344
-      pm_deg: 70.523
-      crossover_rps: 0.489
-      phase_crossover_rps: 5.977
-      delay_margin_ms: 2518.168
-      delay_margin_frames: 251.817
+      gm_db: 25.877
+      pm_deg: 68.139
+      crossover_rps: 0.488
+      phase_crossover_rps: 4.846
+      delay_margin_ms: 2434.676
+      delay_margin_frames: 243.468
       stable: true
-      step_rise_s: 2.59
-      step_overshoot_pct: 14.492
-      step_settle_5pct_s: 17.79
-      step_settle_2pct_s: 22.68
+      step_rise_s: 2.45
+      step_overshoot_pct: 15.085
+      step_settle_5pct_s: 17.54
+      step_settle_2pct_s: 22.23
     airspeed:
-      gm_db: 34.444
-      pm_deg: 102.471
+      gm_db: 33.97
+      pm_deg: 102.778
       crossover_rps: 0.5
       phase_crossover_rps: 26.966
-      delay_margin_ms: 3576.915
-      delay_margin_frames: 357.691
+      delay_margin_ms: 3587.637
+      delay_margin_frames: 358.764
       stable: true
-      step_rise_s: 5.95
+      step_rise_s: 5.64
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 8.95
-      step_settle_2pct_s: 24.9
+      step_settle_5pct_s: 8.04
+      step_settle_2pct_s: 23.4
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 190.37

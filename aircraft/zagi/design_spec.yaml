@@ -11,8 +11,8 @@ beta_wc_rps: 1.0        # unused: no rudder
 max_yaw_kd: 0.0         # unused: no rudder
 course_wc_rps: 0.4      # 12.5x below the bank loop
 course_zero_ratio: 6.0
-pitch_rate_wc_rps: 14.0
-pitch_wc_rps: 5.0
+pitch_rate_wc_rps: 10.0
+pitch_wc_rps: 3.0
 alt_wc_rps: 0.5
 speed_wc_rps: 0.5
 pi_zero_ratio: 5.0
