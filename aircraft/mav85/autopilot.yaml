@@ -8,12 +8,12 @@ gains:
   beta_kp: 0.599909423
   beta_ki: 3.304527637
   yaw_kd: -0.06513353837
-  pitch_kp: -1.380111762
+  pitch_kp: -0.4312156619
   pitch_kd: -0.07535700275
-  alt_kp: 0.07763825306
-  alt_ki: 0.01552765061
-  speed_kp: 0.07277254768
-  speed_ki: 0.02183176431
+  alt_kp: 0.08473091468
+  alt_ki: 0.01694618294
+  speed_kp: 0.0767025104
+  speed_ki: 0.02301075312
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -27,7 +27,7 @@ gains:
   elevator_turn_rad: -0.09973791526
   throttle_turn: 0.02526464108
   theta_turn_rad: 0.006293735557
-  bank_rate_rps: 3.490658504
+  bank_rate_rps: 2.617993878
   alpha_limit_rad: 0.178125
   alpha_kp: 1.999127682
   throttle_per_mps: 0.03553393655
@@ -45,88 +45,88 @@ design:
   loops:
     roll:
       gm_db: 18.565
-      pm_deg: 58.057
-      crossover_rps: 25.308
+      pm_deg: 58.063
+      crossover_rps: 25.317
       phase_crossover_rps: 99.141
-      delay_margin_ms: 40.038
-      delay_margin_frames: 4.805
+      delay_margin_ms: 40.029
+      delay_margin_frames: 4.803
       stable: true
       step_rise_s: 0.108
-      step_overshoot_pct: 1.76
+      step_overshoot_pct: 1.686
       step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: 31.292
-      pm_deg: 80.626
-      crossover_rps: 16.012
-      phase_crossover_rps: 95.5
-      delay_margin_ms: 87.882
-      delay_margin_frames: 10.546
+      gm_db: 31.293
+      pm_deg: 81.381
+      crossover_rps: 16.099
+      phase_crossover_rps: 95.551
+      delay_margin_ms: 88.229
+      delay_margin_frames: 10.587
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     sideslip:
-      gm_db: 11.716
-      pm_deg: 96.655
-      crossover_rps: 3.191
-      phase_crossover_rps: 17.86
-      delay_margin_ms: 528.658
-      delay_margin_frames: 63.439
+      gm_db: 11.807
+      pm_deg: 96.17
+      crossover_rps: 3.182
+      phase_crossover_rps: 17.992
+      delay_margin_ms: 527.576
+      delay_margin_frames: 63.309
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     course:
-      gm_db: 21.623
-      pm_deg: 73.535
-      crossover_rps: 1.005
-      phase_crossover_rps: 9.983
-      delay_margin_ms: 1277.154
-      delay_margin_frames: 153.259
+      gm_db: 21.785
+      pm_deg: 73.54
+      crossover_rps: 1.006
+      phase_crossover_rps: 10.041
+      delay_margin_ms: 1275.519
+      delay_margin_frames: 153.062
       stable: true
       step_rise_s: 1.392
-      step_overshoot_pct: 10.989
-      step_settle_5pct_s: 9.242
-      step_settle_2pct_s: 13.633
+      step_overshoot_pct: 10.959
+      step_settle_5pct_s: 9.25
+      step_settle_2pct_s: 13.642
     pitch:
-      gm_db: 16.547
-      pm_deg: 67.536
-      crossover_rps: 33.195
-      phase_crossover_rps: 96.461
-      delay_margin_ms: 35.509
-      delay_margin_frames: 4.261
+      gm_db: 18.567
+      pm_deg: 98.448
+      crossover_rps: 30.039
+      phase_crossover_rps: 110.507
+      delay_margin_ms: 57.201
+      delay_margin_frames: 6.864
       stable: true
-      step_rise_s: 0.225
-      step_overshoot_pct: 0.002
-      step_settle_5pct_s: 0.35
-      step_settle_2pct_s: 0.458
+      step_rise_s: 0.808
+      step_overshoot_pct: 0.0
+      step_settle_5pct_s: 1.125
+      step_settle_2pct_s: 1.433
     altitude:
-      gm_db: 24.362
-      pm_deg: 67.935
-      crossover_rps: 1.011
-      phase_crossover_rps: 10.083
-      delay_margin_ms: 1172.226
-      delay_margin_frames: 140.667
+      gm_db: 21.877
+      pm_deg: 53.424
+      crossover_rps: 1.003
+      phase_crossover_rps: 5.536
+      delay_margin_ms: 929.487
+      delay_margin_frames: 111.538
       stable: true
-      step_rise_s: 1.25
-      step_overshoot_pct: 13.696
-      step_settle_5pct_s: 8.5
-      step_settle_2pct_s: 11.7
+      step_rise_s: 1.092
+      step_overshoot_pct: 21.832
+      step_settle_5pct_s: 7.533
+      step_settle_2pct_s: 10.7
     airspeed:
-      gm_db: 26.391
-      pm_deg: 102.51
+      gm_db: 25.932
+      pm_deg: 106.439
       crossover_rps: 1.5
       phase_crossover_rps: 21.229
-      delay_margin_ms: 1192.76
-      delay_margin_frames: 143.131
+      delay_margin_ms: 1238.478
+      delay_margin_frames: 148.617
       stable: true
-      step_rise_s: 4.392
+      step_rise_s: 3.767
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 7.717
-      step_settle_2pct_s: 12.092
+      step_settle_5pct_s: 7.25
+      step_settle_2pct_s: 11.733
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

@@ -11,7 +11,9 @@ course_wc_rps: 1.0      # 10x below the bank loop
                         # the roll loop limit-cycled in the shared notes' experiments)
 course_zero_ratio: 6.0
 pitch_rate_wc_rps: 20.0 # as the roll-rate loop: the same servo
-pitch_wc_rps: 8.0
+pitch_wc_rps: 2.5       # a soft pitch-attitude loop: in a 90 deg heading step the nose drops
+                        # as the bank builds, and a stiffer loop pulled alpha past the stall
+                        # protection threshold (8 rad/s: 11.9 deg against 10.2)
 alt_wc_rps: 1.0
 speed_wc_rps: 1.5       # throttle: ESC 20 ms and propeller 63 ms lags are in the design model
 pi_zero_ratio: 5.0
@@ -20,5 +22,6 @@ alpha_margin: 0.75      # trimmed turn angle of attack at most 75 % of the stall
 pitch_limit_deg: 25.0
 alt_err_limit_m: 5.0
 stall_alpha_rad: 0.2375 # (CLmax - CL0) / CLalpha of mav85.xml
-bank_rate_dps: 200.0    # roll-in no faster than this: the pitch loop must keep up
+bank_rate_dps: 150.0    # roll-in no faster than this: the pitch loop must keep up (200: alpha
+                        # 10.8 deg in a 90 deg step with pitch_wc 5)
 max_yaw_kd: 0.3         # rad rudder per rad/s yaw rate: the search bound of the yaw damper

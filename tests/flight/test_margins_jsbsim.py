@@ -91,3 +91,23 @@ def test_margin_targets(name):
         assert float(r["gm_db"]) >= 6.0, (name, loop, r["gm_db"])
         assert float(r["pm_deg"]) >= 45.0, (name, loop, r["pm_deg"])
         assert float(r["delay_margin_frames"]) >= 2.0, (name, loop, r["delay_margin_frames"])
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_heading_step_alpha_stays_below_stall_protection(name):
+    # A 90 deg heading step at cruise: the dynamic angle of attack of the roll-in and
+    # roll-out must stay below the threshold where the stall protection starts to act.
+    veh = vehicle(AIRCRAFT_DIR / name, course_rad=0.0)
+    alpha = veh.adapter.node("alpha_rad")
+    g = veh.gains
+    peak = 0.0
+    try:
+        for _ in range(int(6.0 / veh.dt_s)):
+            veh.step(math.pi / 2, g.trim_airspeed_mps, ALT_M)
+            peak = max(peak, alpha.get())
+        course = veh.state().course_rad
+    finally:
+        veh.close()
+    assert abs(wrap_pi(course - math.pi / 2)) < math.radians(5.0)
+    assert peak > g.alpha_trim_rad + math.radians(2.0)      # it did pull into the turn
+    assert peak < g.alpha_limit_rad, (math.degrees(peak), math.degrees(g.alpha_limit_rad))
