@@ -8,12 +8,12 @@ gains:
   beta_kp: 0.599909423
   beta_ki: 3.304527637
   yaw_kd: -0.06513353837
-  pitch_kp: -0.4312156619
+  pitch_kp: -0.7053571055
   pitch_kd: -0.07535700275
-  alt_kp: 0.08473091468
-  alt_ki: 0.01694618294
-  speed_kp: 0.0767025104
-  speed_ki: 0.02301075312
+  alt_kp: 0.1204489808
+  alt_ki: 0.03613469424
+  speed_kp: 0.07515583704
+  speed_ki: 0.02254675111
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -27,7 +27,7 @@ gains:
   elevator_turn_rad: -0.09973791526
   throttle_turn: 0.02526464108
   theta_turn_rad: 0.006293735557
-  bank_rate_rps: 2.617993878
+  bank_rate_rps: 2.094395102
   alpha_limit_rad: 0.178125
   alpha_kp: 1.999127682
   throttle_per_mps: 0.03553393655
@@ -45,88 +45,88 @@ design:
   loops:
     roll:
       gm_db: 18.565
-      pm_deg: 58.063
-      crossover_rps: 25.317
+      pm_deg: 58.064
+      crossover_rps: 25.314
       phase_crossover_rps: 99.141
-      delay_margin_ms: 40.029
-      delay_margin_frames: 4.803
+      delay_margin_ms: 40.034
+      delay_margin_frames: 4.804
       stable: true
       step_rise_s: 0.108
-      step_overshoot_pct: 1.686
+      step_overshoot_pct: 1.73
       step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: 31.293
-      pm_deg: 81.381
-      crossover_rps: 16.099
+      gm_db: 31.292
+      pm_deg: 81.339
+      crossover_rps: 16.068
       phase_crossover_rps: 95.551
-      delay_margin_ms: 88.229
-      delay_margin_frames: 10.587
+      delay_margin_ms: 88.353
+      delay_margin_frames: 10.602
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     sideslip:
-      gm_db: 11.807
-      pm_deg: 96.17
-      crossover_rps: 3.182
-      phase_crossover_rps: 17.992
-      delay_margin_ms: 527.576
-      delay_margin_frames: 63.309
+      gm_db: 11.798
+      pm_deg: 96.355
+      crossover_rps: 3.201
+      phase_crossover_rps: 17.964
+      delay_margin_ms: 525.384
+      delay_margin_frames: 63.046
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     course:
-      gm_db: 21.785
-      pm_deg: 73.54
-      crossover_rps: 1.006
-      phase_crossover_rps: 10.041
-      delay_margin_ms: 1275.519
-      delay_margin_frames: 153.062
+      gm_db: 21.746
+      pm_deg: 73.557
+      crossover_rps: 1.005
+      phase_crossover_rps: 10.02
+      delay_margin_ms: 1277.295
+      delay_margin_frames: 153.275
       stable: true
       step_rise_s: 1.392
-      step_overshoot_pct: 10.959
-      step_settle_5pct_s: 9.25
-      step_settle_2pct_s: 13.642
+      step_overshoot_pct: 10.989
+      step_settle_5pct_s: 9.242
+      step_settle_2pct_s: 13.633
     pitch:
-      gm_db: 18.567
-      pm_deg: 98.448
-      crossover_rps: 30.039
-      phase_crossover_rps: 110.507
-      delay_margin_ms: 57.201
-      delay_margin_frames: 6.864
+      gm_db: 18.093
+      pm_deg: 90.075
+      crossover_rps: 30.564
+      phase_crossover_rps: 106.787
+      delay_margin_ms: 51.436
+      delay_margin_frames: 6.172
       stable: true
-      step_rise_s: 0.808
+      step_rise_s: 0.5
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 1.125
-      step_settle_2pct_s: 1.433
+      step_settle_5pct_s: 0.717
+      step_settle_2pct_s: 0.925
     altitude:
-      gm_db: 21.877
-      pm_deg: 53.424
-      crossover_rps: 1.003
-      phase_crossover_rps: 5.536
-      delay_margin_ms: 929.487
-      delay_margin_frames: 111.538
+      gm_db: 19.161
+      pm_deg: 53.607
+      crossover_rps: 1.478
+      phase_crossover_rps: 7.036
+      delay_margin_ms: 632.987
+      delay_margin_frames: 75.958
       stable: true
-      step_rise_s: 1.092
-      step_overshoot_pct: 21.832
-      step_settle_5pct_s: 7.533
-      step_settle_2pct_s: 10.7
+      step_rise_s: 0.725
+      step_overshoot_pct: 21.321
+      step_settle_5pct_s: 5.275
+      step_settle_2pct_s: 7.458
     airspeed:
-      gm_db: 25.932
-      pm_deg: 106.439
+      gm_db: 26.109
+      pm_deg: 101.648
       crossover_rps: 1.5
       phase_crossover_rps: 21.229
-      delay_margin_ms: 1238.478
-      delay_margin_frames: 148.617
+      delay_margin_ms: 1182.73
+      delay_margin_frames: 141.928
       stable: true
-      step_rise_s: 3.767
+      step_rise_s: 4.25
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 7.25
-      step_settle_2pct_s: 11.733
+      step_settle_5pct_s: 7.675
+      step_settle_2pct_s: 11.933
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

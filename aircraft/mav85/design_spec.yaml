@@ -11,10 +11,10 @@ course_wc_rps: 1.0      # 10x below the bank loop
                         # the roll loop limit-cycled in the shared notes' experiments)
 course_zero_ratio: 6.0
 pitch_rate_wc_rps: 20.0 # as the roll-rate loop: the same servo
-pitch_wc_rps: 2.5       # a soft pitch-attitude loop: in a 90 deg heading step the nose drops
-                        # as the bank builds, and a stiffer loop pulled alpha past the stall
-                        # protection threshold (8 rad/s: 11.9 deg against 10.2)
-alt_wc_rps: 1.0
+pitch_wc_rps: 4.0       # a soft pitch-attitude loop: in a 90 deg heading step the nose drops
+                        # as the bank builds, and a stiffer loop pulls alpha past the stall
+                        # protection threshold (8 rad/s, 200 deg/s: 11.9 deg against 10.2)
+alt_wc_rps: 1.5         # holds altitude through a roll-in to 74 deg within 1 m
 speed_wc_rps: 1.5       # throttle: ESC 20 ms and propeller 63 ms lags are in the design model
 pi_zero_ratio: 5.0
 max_bank_deg: 74.0      # never bank beyond this (the thesis flew 72-74 deg at load factor ~3)
@@ -22,6 +22,5 @@ alpha_margin: 0.75      # trimmed turn angle of attack at most 75 % of the stall
 pitch_limit_deg: 25.0
 alt_err_limit_m: 5.0
 stall_alpha_rad: 0.2375 # (CLmax - CL0) / CLalpha of mav85.xml
-bank_rate_dps: 150.0    # roll-in no faster than this: the pitch loop must keep up (200: alpha
-                        # 10.8 deg in a 90 deg step with pitch_wc 5)
+bank_rate_dps: 120.0    # roll-in no faster than this: the pitch loop must keep up
 max_yaw_kd: 0.3         # rad rudder per rad/s yaw rate: the search bound of the yaw damper

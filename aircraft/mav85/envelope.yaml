@@ -1,162 +1,156 @@
 generated_by: cosim envelope mav85
 note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 13.41
-min_speed_mps: 6.91
+min_speed_mps: 7.41
 max_speed_mps: 25.91
 bank_limit_deg: 74.0
-min_turn_radius_m: 5.047
+min_turn_radius_m: 5.014
 climb_mps: 5.063
 rate_hz: 120.0
 turn_table:
 - bank_deg: 20.0
-  radius_m: 50.897
+  radius_m: 51.558
   formula_radius_m: 50.364
-  altitude_dev_m: 0.026
-  airspeed_dev_mps: 0.002
-  mean_bank_deg: 19.89
+  altitude_dev_m: 0.064
+  airspeed_dev_mps: 0.001
+  mean_bank_deg: 19.66
   held: true
 - bank_deg: 30.0
-  radius_m: 31.895
+  radius_m: 32.138
   formula_radius_m: 31.75
-  altitude_dev_m: 0.05
+  altitude_dev_m: 0.106
   airspeed_dev_mps: 0.004
-  mean_bank_deg: 29.92
+  mean_bank_deg: 29.74
   held: true
 - bank_deg: 40.0
-  radius_m: 21.848
+  radius_m: 21.957
   formula_radius_m: 21.846
-  altitude_dev_m: 0.078
-  airspeed_dev_mps: 0.01
-  mean_bank_deg: 39.96
+  altitude_dev_m: 0.152
+  airspeed_dev_mps: 0.009
+  mean_bank_deg: 39.82
   held: true
 - bank_deg: 50.0
-  radius_m: 15.305
+  radius_m: 15.359
   formula_radius_m: 15.382
-  altitude_dev_m: 0.108
+  altitude_dev_m: 0.207
   airspeed_dev_mps: 0.016
-  mean_bank_deg: 50.0
+  mean_bank_deg: 49.91
   held: true
 - bank_deg: 60.0
-  radius_m: 10.451
+  radius_m: 10.479
   formula_radius_m: 10.583
-  altitude_dev_m: 0.141
-  airspeed_dev_mps: 0.022
-  mean_bank_deg: 60.05
+  altitude_dev_m: 0.287
+  airspeed_dev_mps: 0.023
+  mean_bank_deg: 59.99
   held: true
 - bank_deg: 62.0
-  radius_m: 9.603
+  radius_m: 9.629
   formula_radius_m: 9.747
-  altitude_dev_m: 0.148
-  airspeed_dev_mps: 0.022
-  mean_bank_deg: 62.06
+  altitude_dev_m: 0.31
+  airspeed_dev_mps: 0.023
+  mean_bank_deg: 62.0
   held: true
 - bank_deg: 64.0
-  radius_m: 8.787
+  radius_m: 8.81
   formula_radius_m: 8.941
-  altitude_dev_m: 0.156
-  airspeed_dev_mps: 0.022
-  mean_bank_deg: 64.07
+  altitude_dev_m: 0.338
+  airspeed_dev_mps: 0.024
+  mean_bank_deg: 64.02
   held: true
 - bank_deg: 66.0
-  radius_m: 8.0
+  radius_m: 8.021
   formula_radius_m: 8.162
-  altitude_dev_m: 0.165
-  airspeed_dev_mps: 0.022
-  mean_bank_deg: 66.08
+  altitude_dev_m: 0.372
+  airspeed_dev_mps: 0.027
+  mean_bank_deg: 66.04
   held: true
 - bank_deg: 68.0
-  radius_m: 7.232
+  radius_m: 7.25
   formula_radius_m: 7.406
-  altitude_dev_m: 0.175
-  airspeed_dev_mps: 0.018
-  mean_bank_deg: 68.1
+  altitude_dev_m: 0.417
+  airspeed_dev_mps: 0.027
+  mean_bank_deg: 68.05
   held: true
 - bank_deg: 70.0
-  radius_m: 6.488
+  radius_m: 6.492
   formula_radius_m: 6.672
-  altitude_dev_m: 0.188
-  airspeed_dev_mps: 0.014
-  mean_bank_deg: 70.11
+  altitude_dev_m: 0.477
+  airspeed_dev_mps: 0.04
+  mean_bank_deg: 70.07
   held: true
 - bank_deg: 72.0
-  radius_m: 5.759
+  radius_m: 5.738
   formula_radius_m: 5.956
-  altitude_dev_m: 0.215
-  airspeed_dev_mps: 0.005
-  mean_bank_deg: 72.13
+  altitude_dev_m: 0.567
+  airspeed_dev_mps: 0.069
+  mean_bank_deg: 72.07
   held: true
 - bank_deg: 74.0
-  radius_m: 5.047
+  radius_m: 5.014
   formula_radius_m: 5.256
-  altitude_dev_m: 0.283
-  airspeed_dev_mps: 0.01
-  mean_bank_deg: 74.14
+  altitude_dev_m: 1.0
+  airspeed_dev_mps: 0.23
+  mean_bank_deg: 74.02
   held: true
 level_flight:
-- airspeed_mps: 6.41
-  altitude_dev_m: 0.0557
-  airspeed_err_mps: 0.291
-  alpha_max_rad: 0.1878
-  throttle: 0.2712
-  diverged: false
 - airspeed_mps: 6.91
-  altitude_dev_m: 0.0374
-  airspeed_err_mps: 0.0022
-  alpha_max_rad: 0.1752
-  throttle: 0.2752
+  altitude_dev_m: 0.0712
+  airspeed_err_mps: 0.0044
+  alpha_max_rad: 0.1803
+  throttle: 0.2758
   diverged: false
 - airspeed_mps: 7.41
-  altitude_dev_m: 0.016
-  airspeed_err_mps: 0.0006
-  alpha_max_rad: 0.1459
-  throttle: 0.2865
+  altitude_dev_m: 0.0213
+  airspeed_err_mps: 0.0002
+  alpha_max_rad: 0.1495
+  throttle: 0.2866
   diverged: false
 - airspeed_mps: 7.91
-  altitude_dev_m: 0.0077
-  airspeed_err_mps: 0.0003
-  alpha_max_rad: 0.1233
+  altitude_dev_m: 0.0069
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.1255
   throttle: 0.2992
   diverged: false
 - airspeed_mps: 8.41
-  altitude_dev_m: 0.0038
+  altitude_dev_m: 0.0022
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.1055
+  alpha_max_rad: 0.1069
   throttle: 0.3127
   diverged: false
 - airspeed_mps: 8.91
-  altitude_dev_m: 0.0021
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0912
+  altitude_dev_m: 0.0011
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0921
   throttle: 0.3274
   diverged: false
 - airspeed_mps: 9.41
-  altitude_dev_m: 0.001
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0795
+  altitude_dev_m: 0.0005
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.08
   throttle: 0.3424
   diverged: false
 - airspeed_mps: 9.91
-  altitude_dev_m: 0.0005
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0697
+  altitude_dev_m: 0.0002
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0701
   throttle: 0.3582
   diverged: false
 - airspeed_mps: 10.41
-  altitude_dev_m: 0.0002
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0614
+  altitude_dev_m: 0.0001
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.0617
   throttle: 0.3743
   diverged: false
 - airspeed_mps: 10.91
   altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0542
+  alpha_max_rad: 0.0543
   throttle: 0.3906
   diverged: false
 - airspeed_mps: 11.41
-  altitude_dev_m: 0.0
+  altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0479
+  alpha_max_rad: 0.048
   throttle: 0.4073
   diverged: false
 - airspeed_mps: 11.91
@@ -196,140 +190,140 @@ level_flight:
   throttle: 0.5312
   diverged: false
 - airspeed_mps: 15.41
-  altitude_dev_m: 0.0002
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0189
+  altitude_dev_m: 0.0003
+  airspeed_err_mps: 0.0
+  alpha_max_rad: 0.019
   throttle: 0.5497
   diverged: false
 - airspeed_mps: 15.91
-  altitude_dev_m: 0.0002
+  altitude_dev_m: 0.0004
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0169
+  alpha_max_rad: 0.017
   throttle: 0.5683
   diverged: false
 - airspeed_mps: 16.41
-  altitude_dev_m: 0.0003
+  altitude_dev_m: 0.0006
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0151
+  alpha_max_rad: 0.0153
   throttle: 0.587
   diverged: false
 - airspeed_mps: 16.91
-  altitude_dev_m: 0.0005
-  airspeed_err_mps: 0.0002
-  alpha_max_rad: 0.0134
+  altitude_dev_m: 0.0008
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0137
   throttle: 0.6057
   diverged: false
 - airspeed_mps: 17.41
-  altitude_dev_m: 0.0006
+  altitude_dev_m: 0.0011
   airspeed_err_mps: 0.0002
-  alpha_max_rad: 0.012
+  alpha_max_rad: 0.0123
   throttle: 0.6246
   diverged: false
 - airspeed_mps: 17.91
-  altitude_dev_m: 0.0008
-  airspeed_err_mps: 0.0003
-  alpha_max_rad: 0.0106
+  altitude_dev_m: 0.0013
+  airspeed_err_mps: 0.0002
+  alpha_max_rad: 0.0111
   throttle: 0.6436
   diverged: false
 - airspeed_mps: 18.41
-  altitude_dev_m: 0.001
-  airspeed_err_mps: 0.0004
-  alpha_max_rad: 0.0095
+  altitude_dev_m: 0.0016
+  airspeed_err_mps: 0.0003
+  alpha_max_rad: 0.0099
   throttle: 0.6626
   diverged: false
 - airspeed_mps: 18.91
-  altitude_dev_m: 0.0012
+  altitude_dev_m: 0.002
   airspeed_err_mps: 0.0004
-  alpha_max_rad: 0.0084
+  alpha_max_rad: 0.009
   throttle: 0.6818
   diverged: false
 - airspeed_mps: 19.41
-  altitude_dev_m: 0.0014
-  airspeed_err_mps: 0.0005
-  alpha_max_rad: 0.0074
+  altitude_dev_m: 0.0023
+  airspeed_err_mps: 0.0004
+  alpha_max_rad: 0.0081
   throttle: 0.701
   diverged: false
 - airspeed_mps: 19.91
-  altitude_dev_m: 0.0016
-  airspeed_err_mps: 0.0006
-  alpha_max_rad: 0.0066
+  altitude_dev_m: 0.0027
+  airspeed_err_mps: 0.0005
+  alpha_max_rad: 0.0073
   throttle: 0.7204
   diverged: false
 - airspeed_mps: 20.41
-  altitude_dev_m: 0.0019
-  airspeed_err_mps: 0.0007
-  alpha_max_rad: 0.0058
+  altitude_dev_m: 0.0031
+  airspeed_err_mps: 0.0006
+  alpha_max_rad: 0.0066
   throttle: 0.7398
   diverged: false
 - airspeed_mps: 20.91
-  altitude_dev_m: 0.0021
-  airspeed_err_mps: 0.0008
-  alpha_max_rad: 0.0051
+  altitude_dev_m: 0.0035
+  airspeed_err_mps: 0.0007
+  alpha_max_rad: 0.006
   throttle: 0.7594
   diverged: false
 - airspeed_mps: 21.41
-  altitude_dev_m: 0.0024
-  airspeed_err_mps: 0.0009
-  alpha_max_rad: 0.0045
+  altitude_dev_m: 0.004
+  airspeed_err_mps: 0.0008
+  alpha_max_rad: 0.0054
   throttle: 0.779
   diverged: false
 - airspeed_mps: 21.91
-  altitude_dev_m: 0.0027
-  airspeed_err_mps: 0.001
-  alpha_max_rad: 0.0039
+  altitude_dev_m: 0.0044
+  airspeed_err_mps: 0.0009
+  alpha_max_rad: 0.005
   throttle: 0.7987
   diverged: false
 - airspeed_mps: 22.41
-  altitude_dev_m: 0.003
-  airspeed_err_mps: 0.0012
-  alpha_max_rad: 0.0034
+  altitude_dev_m: 0.0049
+  airspeed_err_mps: 0.001
+  alpha_max_rad: 0.0045
   throttle: 0.8185
   diverged: false
 - airspeed_mps: 22.91
-  altitude_dev_m: 0.0032
-  airspeed_err_mps: 0.0014
-  alpha_max_rad: 0.003
+  altitude_dev_m: 0.0054
+  airspeed_err_mps: 0.0011
+  alpha_max_rad: 0.0042
   throttle: 0.8388
   diverged: false
 - airspeed_mps: 23.41
-  altitude_dev_m: 0.0035
-  airspeed_err_mps: 0.0015
-  alpha_max_rad: 0.0026
+  altitude_dev_m: 0.0059
+  airspeed_err_mps: 0.0013
+  alpha_max_rad: 0.0038
   throttle: 0.8591
   diverged: false
 - airspeed_mps: 23.91
-  altitude_dev_m: 0.0039
-  airspeed_err_mps: 0.0017
-  alpha_max_rad: 0.0022
+  altitude_dev_m: 0.0064
+  airspeed_err_mps: 0.0014
+  alpha_max_rad: 0.0036
   throttle: 0.8796
   diverged: false
 - airspeed_mps: 24.41
-  altitude_dev_m: 0.0042
-  airspeed_err_mps: 0.0019
-  alpha_max_rad: 0.0019
+  altitude_dev_m: 0.0069
+  airspeed_err_mps: 0.0016
+  alpha_max_rad: 0.0033
   throttle: 0.9001
   diverged: false
 - airspeed_mps: 24.91
-  altitude_dev_m: 0.0045
-  airspeed_err_mps: 0.0021
-  alpha_max_rad: 0.0016
+  altitude_dev_m: 0.0074
+  airspeed_err_mps: 0.0018
+  alpha_max_rad: 0.0031
   throttle: 0.9208
   diverged: false
 - airspeed_mps: 25.41
-  altitude_dev_m: 0.0049
-  airspeed_err_mps: 0.0023
-  alpha_max_rad: 0.0014
+  altitude_dev_m: 0.008
+  airspeed_err_mps: 0.002
+  alpha_max_rad: 0.0029
   throttle: 0.9415
   diverged: false
 - airspeed_mps: 25.91
-  altitude_dev_m: 0.0052
-  airspeed_err_mps: 0.0025
-  alpha_max_rad: 0.0012
+  altitude_dev_m: 0.0085
+  airspeed_err_mps: 0.0022
+  alpha_max_rad: 0.0028
   throttle: 0.9623
   diverged: false
 - airspeed_mps: 26.41
-  altitude_dev_m: 0.0055
-  airspeed_err_mps: 0.0028
-  alpha_max_rad: 0.001
+  altitude_dev_m: 0.0091
+  airspeed_err_mps: 0.0023
+  alpha_max_rad: 0.0027
   throttle: 0.9832
   diverged: false
