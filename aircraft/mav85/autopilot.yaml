@@ -8,12 +8,12 @@ gains:
   beta_kp: 0.599909423
   beta_ki: 3.304527637
   yaw_kd: -0.06513353837
-  pitch_kp: -0.7053571055
+  pitch_kp: -0.5240686327
   pitch_kd: -0.07535700275
-  alt_kp: 0.1204489808
-  alt_ki: 0.03613469424
-  speed_kp: 0.07515583704
-  speed_ki: 0.02254675111
+  alt_kp: 0.1259576552
+  alt_ki: 0.03778729657
+  speed_kp: 0.07715088834
+  speed_ki: 0.0231452665
   bank_limit_rad: 1.291543646
   pitch_limit_rad: 0.436332313
   alt_err_limit_m: 5.0
@@ -46,87 +46,87 @@ design:
     roll:
       gm_db: 18.565
       pm_deg: 58.064
-      crossover_rps: 25.314
+      crossover_rps: 25.316
       phase_crossover_rps: 99.141
-      delay_margin_ms: 40.034
+      delay_margin_ms: 40.031
       delay_margin_frames: 4.804
       stable: true
       step_rise_s: 0.108
-      step_overshoot_pct: 1.73
+      step_overshoot_pct: 1.722
       step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
     yaw damper:
-      gm_db: 31.292
-      pm_deg: 81.339
-      crossover_rps: 16.068
+      gm_db: 31.293
+      pm_deg: 81.395
+      crossover_rps: 16.088
       phase_crossover_rps: 95.551
-      delay_margin_ms: 88.353
-      delay_margin_frames: 10.602
+      delay_margin_ms: 88.302
+      delay_margin_frames: 10.596
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     sideslip:
-      gm_db: 11.798
-      pm_deg: 96.355
-      crossover_rps: 3.201
-      phase_crossover_rps: 17.964
-      delay_margin_ms: 525.384
-      delay_margin_frames: 63.046
+      gm_db: 11.807
+      pm_deg: 96.171
+      crossover_rps: 3.195
+      phase_crossover_rps: 17.982
+      delay_margin_ms: 525.42
+      delay_margin_frames: 63.05
       stable: true
       step_rise_s: none
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
     course:
-      gm_db: 21.746
-      pm_deg: 73.557
+      gm_db: 21.777
+      pm_deg: 73.568
       crossover_rps: 1.005
-      phase_crossover_rps: 10.02
-      delay_margin_ms: 1277.295
-      delay_margin_frames: 153.275
+      phase_crossover_rps: 10.035
+      delay_margin_ms: 1277.166
+      delay_margin_frames: 153.26
       stable: true
       step_rise_s: 1.392
-      step_overshoot_pct: 10.989
+      step_overshoot_pct: 10.986
       step_settle_5pct_s: 9.242
       step_settle_2pct_s: 13.633
     pitch:
-      gm_db: 18.093
-      pm_deg: 90.075
-      crossover_rps: 30.564
-      phase_crossover_rps: 106.787
-      delay_margin_ms: 51.436
-      delay_margin_frames: 6.172
+      gm_db: 18.417
+      pm_deg: 95.967
+      crossover_rps: 30.118
+      phase_crossover_rps: 109.291
+      delay_margin_ms: 55.613
+      delay_margin_frames: 6.674
       stable: true
-      step_rise_s: 0.5
+      step_rise_s: 0.675
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 0.717
-      step_settle_2pct_s: 0.925
+      step_settle_5pct_s: 0.95
+      step_settle_2pct_s: 1.233
     altitude:
-      gm_db: 19.161
-      pm_deg: 53.607
-      crossover_rps: 1.478
-      phase_crossover_rps: 7.036
-      delay_margin_ms: 632.987
-      delay_margin_frames: 75.958
+      gm_db: 18.313
+      pm_deg: 47.717
+      crossover_rps: 1.47
+      phase_crossover_rps: 6.004
+      delay_margin_ms: 566.45
+      delay_margin_frames: 67.974
       stable: true
       step_rise_s: 0.725
-      step_overshoot_pct: 21.321
-      step_settle_5pct_s: 5.275
-      step_settle_2pct_s: 7.458
+      step_overshoot_pct: 27.898
+      step_settle_5pct_s: 4.825
+      step_settle_2pct_s: 7.192
     airspeed:
-      gm_db: 26.109
-      pm_deg: 101.648
+      gm_db: 25.882
+      pm_deg: 102.083
       crossover_rps: 1.5
       phase_crossover_rps: 21.229
-      delay_margin_ms: 1182.73
-      delay_margin_frames: 141.928
+      delay_margin_ms: 1187.79
+      delay_margin_frames: 142.535
       stable: true
-      step_rise_s: 4.25
+      step_rise_s: 4.067
       step_overshoot_pct: 0.0
-      step_settle_5pct_s: 7.675
-      step_settle_2pct_s: 11.933
+      step_settle_5pct_s: 7.508
+      step_settle_2pct_s: 11.758
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

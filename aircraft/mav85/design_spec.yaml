@@ -11,7 +11,7 @@ course_wc_rps: 1.0      # 10x below the bank loop
                         # the roll loop limit-cycled in the shared notes' experiments)
 course_zero_ratio: 6.0
 pitch_rate_wc_rps: 20.0 # as the roll-rate loop: the same servo
-pitch_wc_rps: 4.0       # a soft pitch-attitude loop: in a 90 deg heading step the nose drops
+pitch_wc_rps: 3.0       # a soft pitch-attitude loop: in a 90 deg heading step the nose drops
                         # as the bank builds, and a stiffer loop pulls alpha past the stall
                         # protection threshold (8 rad/s, 200 deg/s: 11.9 deg against 10.2)
 alt_wc_rps: 1.5         # holds altitude through a roll-in to 74 deg within 1 m

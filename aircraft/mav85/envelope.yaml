@@ -3,166 +3,166 @@ note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 13.41
 min_speed_mps: 7.41
 max_speed_mps: 25.91
-bank_limit_deg: 74.0
-min_turn_radius_m: 5.014
+bank_limit_deg: 72.0
+min_turn_radius_m: 5.727
 climb_mps: 5.063
 rate_hz: 120.0
 turn_table:
 - bank_deg: 20.0
-  radius_m: 51.558
+  radius_m: 51.559
   formula_radius_m: 50.364
-  altitude_dev_m: 0.064
+  altitude_dev_m: 0.085
   airspeed_dev_mps: 0.001
   mean_bank_deg: 19.66
   held: true
 - bank_deg: 30.0
   radius_m: 32.138
   formula_radius_m: 31.75
-  altitude_dev_m: 0.106
+  altitude_dev_m: 0.14
   airspeed_dev_mps: 0.004
   mean_bank_deg: 29.74
   held: true
 - bank_deg: 40.0
   radius_m: 21.957
   formula_radius_m: 21.846
-  altitude_dev_m: 0.152
+  altitude_dev_m: 0.199
   airspeed_dev_mps: 0.009
   mean_bank_deg: 39.82
   held: true
 - bank_deg: 50.0
-  radius_m: 15.359
+  radius_m: 15.36
   formula_radius_m: 15.382
-  altitude_dev_m: 0.207
+  altitude_dev_m: 0.267
   airspeed_dev_mps: 0.016
   mean_bank_deg: 49.91
   held: true
 - bank_deg: 60.0
-  radius_m: 10.479
+  radius_m: 10.48
   formula_radius_m: 10.583
-  altitude_dev_m: 0.287
-  airspeed_dev_mps: 0.023
+  altitude_dev_m: 0.366
+  airspeed_dev_mps: 0.028
   mean_bank_deg: 59.99
   held: true
 - bank_deg: 62.0
-  radius_m: 9.629
+  radius_m: 9.628
   formula_radius_m: 9.747
-  altitude_dev_m: 0.31
-  airspeed_dev_mps: 0.023
-  mean_bank_deg: 62.0
+  altitude_dev_m: 0.396
+  airspeed_dev_mps: 0.032
+  mean_bank_deg: 62.01
   held: true
 - bank_deg: 64.0
-  radius_m: 8.81
+  radius_m: 8.803
   formula_radius_m: 8.941
-  altitude_dev_m: 0.338
-  airspeed_dev_mps: 0.024
+  altitude_dev_m: 0.43
+  airspeed_dev_mps: 0.04
   mean_bank_deg: 64.02
   held: true
 - bank_deg: 66.0
-  radius_m: 8.021
+  radius_m: 8.0
   formula_radius_m: 8.162
-  altitude_dev_m: 0.372
-  airspeed_dev_mps: 0.027
+  altitude_dev_m: 0.474
+  airspeed_dev_mps: 0.056
   mean_bank_deg: 66.04
   held: true
 - bank_deg: 68.0
-  radius_m: 7.25
+  radius_m: 7.213
   formula_radius_m: 7.406
-  altitude_dev_m: 0.417
-  airspeed_dev_mps: 0.027
+  altitude_dev_m: 0.531
+  airspeed_dev_mps: 0.075
   mean_bank_deg: 68.05
   held: true
 - bank_deg: 70.0
-  radius_m: 6.492
+  radius_m: 6.45
   formula_radius_m: 6.672
-  altitude_dev_m: 0.477
-  airspeed_dev_mps: 0.04
-  mean_bank_deg: 70.07
+  altitude_dev_m: 0.61
+  airspeed_dev_mps: 0.121
+  mean_bank_deg: 70.06
   held: true
 - bank_deg: 72.0
-  radius_m: 5.738
+  radius_m: 5.727
   formula_radius_m: 5.956
-  altitude_dev_m: 0.567
-  airspeed_dev_mps: 0.069
-  mean_bank_deg: 72.07
+  altitude_dev_m: 0.872
+  airspeed_dev_mps: 0.206
+  mean_bank_deg: 72.03
   held: true
 - bank_deg: 74.0
-  radius_m: 5.014
+  radius_m: 5.265
   formula_radius_m: 5.256
-  altitude_dev_m: 1.0
-  airspeed_dev_mps: 0.23
-  mean_bank_deg: 74.02
-  held: true
+  altitude_dev_m: 1.5
+  airspeed_dev_mps: 0.385
+  mean_bank_deg: 73.9
+  held: false
 level_flight:
 - airspeed_mps: 6.91
-  altitude_dev_m: 0.0712
-  airspeed_err_mps: 0.0044
-  alpha_max_rad: 0.1803
-  throttle: 0.2758
+  altitude_dev_m: 0.0946
+  airspeed_err_mps: 0.0057
+  alpha_max_rad: 0.1819
+  throttle: 0.2761
   diverged: false
 - airspeed_mps: 7.41
-  altitude_dev_m: 0.0213
-  airspeed_err_mps: 0.0002
-  alpha_max_rad: 0.1495
+  altitude_dev_m: 0.0335
+  airspeed_err_mps: 0.0007
+  alpha_max_rad: 0.1511
   throttle: 0.2866
   diverged: false
 - airspeed_mps: 7.91
-  altitude_dev_m: 0.0069
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.1255
+  altitude_dev_m: 0.0113
+  airspeed_err_mps: 0.0004
+  alpha_max_rad: 0.1267
   throttle: 0.2992
   diverged: false
 - airspeed_mps: 8.41
-  altitude_dev_m: 0.0022
-  airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.1069
+  altitude_dev_m: 0.0037
+  airspeed_err_mps: 0.0002
+  alpha_max_rad: 0.1077
   throttle: 0.3127
   diverged: false
 - airspeed_mps: 8.91
-  altitude_dev_m: 0.0011
-  airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0921
+  altitude_dev_m: 0.0009
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0926
   throttle: 0.3274
   diverged: false
 - airspeed_mps: 9.41
-  altitude_dev_m: 0.0005
-  airspeed_err_mps: 0.0
-  alpha_max_rad: 0.08
+  altitude_dev_m: 0.0003
+  airspeed_err_mps: 0.0001
+  alpha_max_rad: 0.0805
   throttle: 0.3424
   diverged: false
 - airspeed_mps: 9.91
-  altitude_dev_m: 0.0002
+  altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0701
+  alpha_max_rad: 0.0704
   throttle: 0.3582
   diverged: false
 - airspeed_mps: 10.41
   altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0617
+  alpha_max_rad: 0.0618
   throttle: 0.3743
   diverged: false
 - airspeed_mps: 10.91
-  altitude_dev_m: 0.0001
+  altitude_dev_m: 0.0002
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0543
+  alpha_max_rad: 0.0544
   throttle: 0.3906
   diverged: false
 - airspeed_mps: 11.41
-  altitude_dev_m: 0.0001
+  altitude_dev_m: 0.0002
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.048
+  alpha_max_rad: 0.0481
   throttle: 0.4073
   diverged: false
 - airspeed_mps: 11.91
-  altitude_dev_m: 0.0
+  altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0425
+  alpha_max_rad: 0.0426
   throttle: 0.4246
   diverged: false
 - airspeed_mps: 12.41
   altitude_dev_m: 0.0
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0377
+  alpha_max_rad: 0.0378
   throttle: 0.442
   diverged: false
 - airspeed_mps: 12.91
@@ -180,13 +180,13 @@ level_flight:
 - airspeed_mps: 14.41
   altitude_dev_m: 0.0001
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0237
+  alpha_max_rad: 0.0238
   throttle: 0.5128
   diverged: false
 - airspeed_mps: 14.91
-  altitude_dev_m: 0.0001
+  altitude_dev_m: 0.0002
   airspeed_err_mps: 0.0
-  alpha_max_rad: 0.0212
+  alpha_max_rad: 0.0213
   throttle: 0.5312
   diverged: false
 - airspeed_mps: 15.41
@@ -196,134 +196,134 @@ level_flight:
   throttle: 0.5497
   diverged: false
 - airspeed_mps: 15.91
-  altitude_dev_m: 0.0004
+  altitude_dev_m: 0.0005
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.017
+  alpha_max_rad: 0.0171
   throttle: 0.5683
   diverged: false
 - airspeed_mps: 16.41
-  altitude_dev_m: 0.0006
+  altitude_dev_m: 0.0007
   airspeed_err_mps: 0.0001
   alpha_max_rad: 0.0153
   throttle: 0.587
   diverged: false
 - airspeed_mps: 16.91
-  altitude_dev_m: 0.0008
+  altitude_dev_m: 0.001
   airspeed_err_mps: 0.0001
-  alpha_max_rad: 0.0137
+  alpha_max_rad: 0.0138
   throttle: 0.6057
   diverged: false
 - airspeed_mps: 17.41
-  altitude_dev_m: 0.0011
+  altitude_dev_m: 0.0013
   airspeed_err_mps: 0.0002
-  alpha_max_rad: 0.0123
+  alpha_max_rad: 0.0124
   throttle: 0.6246
   diverged: false
 - airspeed_mps: 17.91
-  altitude_dev_m: 0.0013
+  altitude_dev_m: 0.0016
   airspeed_err_mps: 0.0002
-  alpha_max_rad: 0.0111
+  alpha_max_rad: 0.0112
   throttle: 0.6436
   diverged: false
 - airspeed_mps: 18.41
-  altitude_dev_m: 0.0016
+  altitude_dev_m: 0.002
   airspeed_err_mps: 0.0003
-  alpha_max_rad: 0.0099
+  alpha_max_rad: 0.0101
   throttle: 0.6626
   diverged: false
 - airspeed_mps: 18.91
-  altitude_dev_m: 0.002
-  airspeed_err_mps: 0.0004
-  alpha_max_rad: 0.009
+  altitude_dev_m: 0.0024
+  airspeed_err_mps: 0.0003
+  alpha_max_rad: 0.0092
   throttle: 0.6818
   diverged: false
 - airspeed_mps: 19.41
-  altitude_dev_m: 0.0023
+  altitude_dev_m: 0.0028
   airspeed_err_mps: 0.0004
-  alpha_max_rad: 0.0081
-  throttle: 0.701
+  alpha_max_rad: 0.0083
+  throttle: 0.7011
   diverged: false
 - airspeed_mps: 19.91
-  altitude_dev_m: 0.0027
-  airspeed_err_mps: 0.0005
-  alpha_max_rad: 0.0073
+  altitude_dev_m: 0.0032
+  airspeed_err_mps: 0.0004
+  alpha_max_rad: 0.0075
   throttle: 0.7204
   diverged: false
 - airspeed_mps: 20.41
-  altitude_dev_m: 0.0031
-  airspeed_err_mps: 0.0006
-  alpha_max_rad: 0.0066
+  altitude_dev_m: 0.0037
+  airspeed_err_mps: 0.0005
+  alpha_max_rad: 0.0069
   throttle: 0.7398
   diverged: false
 - airspeed_mps: 20.91
-  altitude_dev_m: 0.0035
-  airspeed_err_mps: 0.0007
-  alpha_max_rad: 0.006
+  altitude_dev_m: 0.0042
+  airspeed_err_mps: 0.0006
+  alpha_max_rad: 0.0063
   throttle: 0.7594
   diverged: false
 - airspeed_mps: 21.41
-  altitude_dev_m: 0.004
-  airspeed_err_mps: 0.0008
-  alpha_max_rad: 0.0054
+  altitude_dev_m: 0.0047
+  airspeed_err_mps: 0.0007
+  alpha_max_rad: 0.0058
   throttle: 0.779
   diverged: false
 - airspeed_mps: 21.91
-  altitude_dev_m: 0.0044
-  airspeed_err_mps: 0.0009
-  alpha_max_rad: 0.005
+  altitude_dev_m: 0.0052
+  airspeed_err_mps: 0.0008
+  alpha_max_rad: 0.0053
   throttle: 0.7987
   diverged: false
 - airspeed_mps: 22.41
-  altitude_dev_m: 0.0049
-  airspeed_err_mps: 0.001
-  alpha_max_rad: 0.0045
+  altitude_dev_m: 0.0058
+  airspeed_err_mps: 0.0009
+  alpha_max_rad: 0.0049
   throttle: 0.8185
   diverged: false
 - airspeed_mps: 22.91
-  altitude_dev_m: 0.0054
-  airspeed_err_mps: 0.0011
-  alpha_max_rad: 0.0042
+  altitude_dev_m: 0.0064
+  airspeed_err_mps: 0.001
+  alpha_max_rad: 0.0045
   throttle: 0.8388
   diverged: false
 - airspeed_mps: 23.41
-  altitude_dev_m: 0.0059
-  airspeed_err_mps: 0.0013
-  alpha_max_rad: 0.0038
+  altitude_dev_m: 0.0069
+  airspeed_err_mps: 0.0012
+  alpha_max_rad: 0.0042
   throttle: 0.8591
   diverged: false
 - airspeed_mps: 23.91
-  altitude_dev_m: 0.0064
-  airspeed_err_mps: 0.0014
-  alpha_max_rad: 0.0036
+  altitude_dev_m: 0.0075
+  airspeed_err_mps: 0.0013
+  alpha_max_rad: 0.004
   throttle: 0.8796
   diverged: false
 - airspeed_mps: 24.41
-  altitude_dev_m: 0.0069
-  airspeed_err_mps: 0.0016
-  alpha_max_rad: 0.0033
+  altitude_dev_m: 0.0081
+  airspeed_err_mps: 0.0015
+  alpha_max_rad: 0.0038
   throttle: 0.9001
   diverged: false
 - airspeed_mps: 24.91
-  altitude_dev_m: 0.0074
-  airspeed_err_mps: 0.0018
-  alpha_max_rad: 0.0031
+  altitude_dev_m: 0.0087
+  airspeed_err_mps: 0.0016
+  alpha_max_rad: 0.0036
   throttle: 0.9208
   diverged: false
 - airspeed_mps: 25.41
-  altitude_dev_m: 0.008
-  airspeed_err_mps: 0.002
-  alpha_max_rad: 0.0029
+  altitude_dev_m: 0.0094
+  airspeed_err_mps: 0.0018
+  alpha_max_rad: 0.0034
   throttle: 0.9415
   diverged: false
 - airspeed_mps: 25.91
-  altitude_dev_m: 0.0085
-  airspeed_err_mps: 0.0022
-  alpha_max_rad: 0.0028
+  altitude_dev_m: 0.01
+  airspeed_err_mps: 0.002
+  alpha_max_rad: 0.0033
   throttle: 0.9623
   diverged: false
 - airspeed_mps: 26.41
-  altitude_dev_m: 0.0091
-  airspeed_err_mps: 0.0023
-  alpha_max_rad: 0.0027
+  altitude_dev_m: 0.0107
+  airspeed_err_mps: 0.0022
+  alpha_max_rad: 0.0032
   throttle: 0.9832
   diverged: false
