@@ -2,11 +2,13 @@
 
 ``cosim design <aircraft>`` (:mod:`cosim.cli.design`) trims the JSBSim model at cruise
 (:mod:`cosim.flight.trim`), linearises it by finite differences (:mod:`cosim.flight.
-linearise`), designs every loop with python-control (Beard & McLain ch. 6: roll, course,
-sideslip, pitch, altitude, airspeed), checks each loop's gain and phase margins on the
-discrete-time loop at the step rate (plant ``c2d(..., 'zoh')``, PI controllers
-``c2d(..., 'backward_diff')``, which is what JSBSim's ``<pid>`` with rectangular integration
-computes), writes ``autopilot.yaml`` and the autopilot system, and prints the margins.
+linearise`), identifies its servo, ESC and propeller lags from JSBSim step responses, and
+designs every loop with python-control (Beard & McLain ch. 6: roll, yaw damper, sideslip,
+course, pitch, altitude, airspeed, inner loops first) on the discrete model of what JSBSim
+runs (:mod:`cosim.flight.loopmodel`: servos, frame delays, JSBSim's integrators, PI
+controllers as its rectangular ``<pid>``). Each loop's margins, delay margin and step
+figures (:mod:`cosim.flight.margins`) are read with every other loop closed, broken where
+``tests/flight/test_margins_jsbsim.py`` scales its gains in JSBSim.
 
 Design inputs (bandwidths, ratios, limits) are per aircraft in ``design_spec.yaml`` of its
 folder; they are choices, not results, and say so there.
