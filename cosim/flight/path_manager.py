@@ -6,10 +6,11 @@ sharper than a 6.5 m turn radius allows. This module is Beard & McLain's *fillet
 manager* done once, ahead of time, instead of at every guidance step: every corner between
 two lines gets a fillet arc at the aircraft's minimum turn radius where the legs are long
 enough, else the largest fillet the legs leave room for, and that corner is recorded as an
-issue (the aircraft will swing wide of it).
+issue (the aircraft will swing wide of it). The fillet radius is the *plan's* own turn
+radius (the planners' ``min_turn_radius_m``), never the aircraft's tighter measured limit.
 
 The result is a list of :class:`ManagedSegment` with everything precomputed as plain floats,
-so that :mod:`cosim.flight.guidance` does pure-Python arithmetic per call (no numpy, no
+so that the followers do pure-Python arithmetic per call (no numpy, no
 shapely). Each managed segment also carries a linear map back to the arc length of the
 *input* path, so progress is reported in the planner's own ``s`` (the one ``target_s_m``
 uses).
@@ -23,6 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from cosim.flight.path_geometry import ManagedSegment
 from cosim.planners.path import Arc, Line, Path
 
 Vec2 = tuple[float, float]
@@ -75,78 +77,6 @@ class GuidanceIssue:
     position_m: Vec2
 
 
-class ManagedSegment:
-    """One line or arc to follow, with its constants precomputed (internal, mutable-free).
-
-    Attributes
-    ----------
-    is_arc : bool
-    length_m : float
-    x0_m, y0_m : float
-        Line: start point. Arc: centre.
-    ux, uy : float
-        Line: unit direction (east, north components).
-    course_rad : float
-        Line: course, clockwise from north.
-    radius_m, start_angle_rad, direction, sweep_abs_rad : float, float, int, float
-        Arc: radius, math angle of the start point, +1 left (CCW) / -1 right, |sweep|.
-    src_a, src_b : int
-        Input-path segment index for the first and second half of the segment (they differ
-        only for a fillet arc, which replaces the end of one line and the start of the next).
-    src_s0_m, src_scale : float
-        Input-path arc length at local ``s`` is ``src_s0_m + src_scale * s``.
-    course_rate_per_m : float
-        Change of the path's course (clockwise) per metre along it, rad/m: the signed
-        curvature, 0 on lines.
-    """
-
-    __slots__ = ("is_arc", "length_m", "x0_m", "y0_m", "ux", "uy", "course_rad", "radius_m",
-                 "start_angle_rad", "direction", "sweep_abs_rad", "src_a", "src_b",
-                 "src_s0_m", "src_scale", "geometry", "course_rate_per_m")
-
-    def __init__(self, geometry: Line | Arc, src_a: int, src_b: int, src_s0_m: float,
-                 src_scale: float) -> None:
-        self.geometry = geometry
-        self.src_a = src_a
-        self.src_b = src_b
-        self.src_s0_m = src_s0_m
-        self.src_scale = src_scale
-        self.length_m = geometry.length_m
-        if isinstance(geometry, Arc):
-            self.is_arc = True
-            self.x0_m, self.y0_m = geometry.center_m
-            self.radius_m = geometry.radius_m
-            self.start_angle_rad = geometry.start_angle_rad
-            self.direction = geometry.direction
-            self.sweep_abs_rad = abs(geometry.sweep_rad)
-            self.ux = self.uy = self.course_rad = 0.0
-            # Clockwise course: a left (counter-clockwise) turn decreases it.
-            self.course_rate_per_m = -self.direction / self.radius_m
-        else:
-            self.is_arc = False
-            self.x0_m, self.y0_m = geometry.start_m
-            L = self.length_m
-            dx = geometry.end_m[0] - geometry.start_m[0]
-            dy = geometry.end_m[1] - geometry.start_m[1]
-            # A zero-length line (a single-point path) gets a north direction: any will do.
-            self.ux, self.uy = (dx / L, dy / L) if L > 0 else (0.0, 1.0)
-            self.course_rad = math.atan2(self.ux, self.uy)
-            self.radius_m = self.start_angle_rad = self.sweep_abs_rad = 0.0
-            self.direction = 0
-            self.course_rate_per_m = 0.0
-
-    def course_at(self, s_m: float) -> float:
-        """Course of the path (rad, clockwise from north) at local arc length ``s_m``."""
-        if not self.is_arc:
-            return self.course_rad
-        a = self.start_angle_rad + self.direction * s_m / self.radius_m
-        # The tangent's math angle is a + dir*pi/2; course = pi/2 - math angle.
-        return math.pi / 2 - a - self.direction * (math.pi / 2)
-
-    def src_index(self, s_m: float) -> int:
-        return self.src_a if s_m < 0.5 * self.length_m else self.src_b
-
-
 def _unit(seg: Line | Arc, at_end: bool) -> Vec2:
     """Unit tangent (east, north) of a segment at its start or end."""
     if isinstance(seg, Line):
@@ -168,7 +98,8 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
     path : Path
         The planned path (lines and arcs, in the local frame, metres).
     min_turn_radius_m : float
-        The aircraft's smallest turn radius, metres: the fillet radius wherever it fits.
+        The plan's turn radius, metres: the fillet radius wherever it fits, and the radius
+        below which planned arcs and corners are reported.
     t_s : float
         Time stamped on the geometry issues, seconds.
 

@@ -1,0 +1,101 @@
+"""What the followers know of the autopilot's course loop, and how they command it.
+
+The autopilot (:mod:`cosim.flight.autopilot`) banks ``phi_c = kp * e + ki * int(e)`` on the
+course error ``e = chi_c - chi`` (clipped at the bank limit, then rate limited). Its only
+lateral input is the course command ``chi_c``. A follower that wants a bank ``phi`` at once
+commands ``chi_c = chi + phi / kp`` (the bank fed forward through the loop's proportional
+path); between guidance ticks the loop, closed at the JSBSim rate on the measured course,
+corrects against that command. The integral would wind up on every such offset and bank the
+aircraft off the next line, so :class:`IntegralCompensator` keeps a copy of it and takes it
+off the commanded error.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from cosim.flight.path_geometry import wrap_pi
+
+#: Standard gravity, m/s^2 (the bank of a coordinated turn; JSBSim's local value differs by
+#: 0.3 %, far below what the followers need).
+G_MPS2 = 9.80665
+
+
+@dataclass(frozen=True)
+class CourseLoop:
+    """The autopilot's course loop, as the followers see it.
+
+    Attributes
+    ----------
+    course_kp : float
+        Bank command per course error, rad/rad.
+    course_ki : float
+        Bank command per integrated course error, rad/(rad s).
+    bank_limit_rad : float
+        Bank limit, radians.
+    bank_rate_rps : float
+        Bank-command rate limit, rad/s.
+    """
+
+    course_kp: float
+    course_ki: float
+    bank_limit_rad: float
+    bank_rate_rps: float
+
+    def __post_init__(self) -> None:
+        if not self.course_kp > 0 or self.course_ki < 0:
+            raise ValueError(f"course_kp must be positive and course_ki >= 0, got "
+                             f"{self.course_kp!r}, {self.course_ki!r}")
+        if not 0 < self.bank_limit_rad < 0.5 * math.pi or self.bank_rate_rps < 0:
+            raise ValueError("bank_limit_rad must be in (0, pi/2) and bank_rate_rps >= 0")
+
+
+class IntegralCompensator:
+    """A copy of the autopilot's course-error integral, taken off the commanded error.
+
+    The autopilot banks ``kp * e + ki * int(e)``; commanding ``e = e_wanted - (ki/kp) * I``
+    with ``I`` this copy of ``int(e)`` leaves it banking ``kp * e_wanted``. Its anti-windup is
+    copied too (no integration while the bank command sits on the limit and the error pushes
+    it further).
+    """
+
+    __slots__ = ("loop", "integral_rad_s", "last")
+
+    def __init__(self, loop: CourseLoop) -> None:
+        self.loop = loop
+        self.integral_rad_s = 0.0
+        #: The last command: time, course command, course error commanded.
+        self.last: tuple[float, float, float] | None = None
+
+    def command(self, t_s: float, course_rad: float, chi_c: float) -> float:
+        """``chi_c`` less the autopilot's integral term, as a course command (rad), within pi
+        of ``course_rad``."""
+        loop = self.loop
+        z = loop.course_ki / loop.course_kp
+        if z > 0.0 and self.last is not None:
+            t0, cmd0, e0 = self.last
+            # The autopilot held cmd0 since t0 and integrated its error at every step: the
+            # mean of the error then and now is close to what it added.
+            e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
+            bank = loop.course_kp * (e_mid + z * self.integral_rad_s)
+            if not (abs(bank) >= 0.999 * loop.bank_limit_rad and bank * e_mid > 0.0):
+                self.integral_rad_s += e_mid * max(t_s - t0, 0.0)
+        e_cmd = wrap_pi(chi_c - course_rad) - z * self.integral_rad_s
+        cmd = course_rad + wrap_pi(e_cmd)
+        self.last = (t_s, cmd, e_cmd)
+        return cmd
+
+
+def bank_to_course_cmd(loop: CourseLoop, course_rad: float, bank_rad: float,
+                       groundspeed_mps: float, hold_s: float) -> float:
+    """The course command whose proportional path banks ``bank_rad`` on average over the
+    ``hold_s`` it is held, radians.
+
+    The loop closes on the measured course at the JSBSim rate, so while the command is held
+    the aircraft turns and the loop's error shrinks: at 70 deg of bank the mav85 turns
+    0.06 rad in a 25 ms guidance period, 8 deg of bank by its end. The command therefore
+    leads by the course the commanded bank turns in half the period.
+    """
+    rate = G_MPS2 * math.tan(bank_rad) / max(groundspeed_mps, 1.0)
+    return course_rad + bank_rad / loop.course_kp + 0.5 * rate * hold_s

@@ -1,0 +1,164 @@
+"""Design the L1 follower's gains of an aircraft with python-control: ``guidance.yaml``.
+
+``python -m cosim.flight.guidance_design <aircraft>`` reads the aircraft's autopilot design
+(``autopilot.yaml``: the roll loop's bandwidth, the bank-rate limit) and envelope (cruise
+speed, minimum turn radius), and writes ``guidance.yaml``.
+
+The cross-track loop, linearised about a straight line at cruise ``V``: the cross-track
+``y`` has ``y'' = g * phi``; the bank follows its command through the roll loop, a first-order
+lag at the roll loop's closed-loop bandwidth; the guidance samples at ``GUIDANCE_HZ`` (a
+delay of one period: half for the hold, half for the one-tick-old course the command is
+built on, Pade-approximated). The L1 law linearises to
+``phi_c = (K V / (g L1)) * (y' + (V / L1) * y)`` with ``K = 4 zeta**2``. With ``zeta`` fixed
+at Park's 0.707, the period is the shortest that leaves ``PHASE_MARGIN_DEG`` of phase margin
+with the lag and delay (a shorter period is a shorter L1: stiffer, until the roll loop's lag
+makes it ring).
+
+The curvature preview is centred ahead by the delay of the aircraft's turn-rate response,
+measured in JSBSim (:func:`turn_rate_delay_s`): a bank commanded as the follower commands it,
+ramping to the bank limit at the rate limit, against an aircraft that would turn at the
+coordinated-turn rate of the commanded bank at once; the delay between the two reaching half
+the final turn rate. It holds the roll loop's lag and the load factor's build-up (the mav85
+reaches half its turn rate 0.1 s later than the ideal), which the linear model above leaves
+out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import control
+import numpy as np
+import yaml
+from scipy.optimize import brentq
+
+from cosim.flight.autopilot import GAINS_FILE, load_gains
+from cosim.flight.course_loop import G_MPS2
+from cosim.flight.envelope import load_envelope
+from cosim.flight.guidance_gains import L1Gains, dump_l1_gains
+
+#: Park, Deyst & How's damping (K = 2).
+DAMPING = 1.0 / math.sqrt(2.0)
+#: Phase margin of the linearised cross-track loop, deg: the usual 45 deg plus margin for the
+#: bank-rate limit, which the linear model leaves out.
+PHASE_MARGIN_DEG = 50.0
+#: The co-simulation's guidance rate, Hz (``FlyOptions.guidance_hz``'s default).
+GUIDANCE_HZ = 40.0
+
+
+def roll_lag_s(aircraft_dir: Path) -> float:
+    """Time constant of the roll loop as a first-order lag, s: 1 / its closed-loop bandwidth
+    from the autopilot design report."""
+    doc = yaml.safe_load((Path(aircraft_dir) / GAINS_FILE).read_text())
+    return 1.0 / float(doc["design"]["loops"]["roll"]["bandwidth_rps"])
+
+
+def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float) -> float:
+    """Delay of the aircraft's turn-rate response behind an ideal coordinated turn, s (see
+    the module), from a step of bank command ``bank_rad`` held ``hold_s`` per command."""
+    from cosim.flight.course_loop import CourseLoop, IntegralCompensator, bank_to_course_cmd
+    from cosim.flight.vehicle import Vehicle
+    from cosim.scenario.model import Origin
+
+    env = load_envelope(aircraft_dir)
+    v = Vehicle(aircraft_dir, origin=Origin(0.0, 0.0, 300.0), position_m=(0.0, 0.0),
+                altitude_m=50.0, course_rad=0.0, airspeed_mps=env.cruise_mps)
+    try:
+        g = v.gains
+        loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
+        comp = IntegralCompensator(loop)
+        n = max(1, round(hold_s / v.dt_s))
+        final_rate = G_MPS2 * math.tan(bank_rad) / env.cruise_mps
+        t_prev, c_prev, t0 = None, 0.0, None
+        for _ in range(int(3.0 / (n * v.dt_s))):
+            st = v.state()
+            if t0 is None:
+                t0 = st.t_s
+            if t_prev is not None and st.t_s > t_prev:
+                rate = (st.course_rad - c_prev + math.pi) % (2 * math.pi) - math.pi
+                if rate / (st.t_s - t_prev) >= 0.5 * final_rate:
+                    measured = 0.5 * (st.t_s + t_prev) - t0
+                    break
+            t_prev, c_prev = st.t_s, st.course_rad
+            cmd = bank_to_course_cmd(loop, st.course_rad, bank_rad, st.groundspeed_mps, hold_s)
+            v.step(comp.command(st.t_s, st.course_rad, cmd), env.cruise_mps, 50.0, n=n)
+        else:
+            raise ValueError("the aircraft never reached half its commanded turn rate")
+    finally:
+        v.close()
+    # The ideal reaches half the final rate when tan(bank(t)) = tan(bank_rad) / 2.
+    ideal = math.atan(0.5 * math.tan(bank_rad)) / g.bank_rate_rps
+    return max(measured - ideal, 0.0)
+
+
+def cross_track_loop(period_s: float, damping: float, speed_mps: float, lag_s: float,
+                     delay_s: float) -> control.TransferFunction:
+    """Open loop of the linearised L1 cross-track loop (broken at the bank command)."""
+    k = 4.0 * damping ** 2
+    l1 = period_s * damping * speed_mps / math.pi
+    ctrl = control.tf([k * speed_mps / (G_MPS2 * l1), k * speed_mps ** 2 / (G_MPS2 * l1 ** 2)],
+                      [1.0])
+    plant = control.tf([G_MPS2], [1.0, 0.0, 0.0])
+    lag = control.tf([1.0], [lag_s, 1.0])
+    num, den = control.pade(delay_s, 2)
+    return ctrl * lag * control.tf(num, den) * plant
+
+
+def phase_margin_deg(period_s: float, damping: float, speed_mps: float, lag_s: float,
+                     delay_s: float) -> float:
+    _, pm, _, _ = control.margin(cross_track_loop(period_s, damping, speed_mps, lag_s, delay_s))
+    return float(pm)
+
+
+def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
+    """The L1 gains of an aircraft and the design report."""
+    ap = load_gains(aircraft_dir)
+    env = load_envelope(aircraft_dir)
+    v = env.cruise_mps
+    lag = roll_lag_s(aircraft_dir)
+    delay = 1.0 / GUIDANCE_HZ
+
+    def excess(p: float) -> float:
+        return phase_margin_deg(p, DAMPING, v, lag, delay) - PHASE_MARGIN_DEG
+
+    period = float(brentq(excess, 0.2, 30.0, xtol=1e-4))
+    loop = cross_track_loop(period, DAMPING, v, lag, delay)
+    gm, pm, _, wc = control.margin(loop)
+    closed = control.feedback(loop, 1)
+    poles = control.poles(closed)
+    # The tightest turn the aircraft flies is at its bank limit, rolled in at the rate limit.
+    bank = env.bank_limit_rad
+    turn_delay = turn_rate_delay_s(aircraft_dir, bank, delay)
+    gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=turn_delay,
+                    preview_window_s=bank / ap.bank_rate_rps)
+    report = {
+        "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
+        "roll_lag_s": round(lag, 4), "turn_rate_delay_s": round(turn_delay, 4), "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
+        "phase_margin_deg": round(float(pm), 2),
+        "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,
+        "crossover_rps": round(float(wc), 3),
+        "stable": bool(np.all(np.real(poles) < 0)),
+        "roll_in_bank_deg": round(math.degrees(bank), 2),
+    }
+    return gains, report
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("aircraft", help="aircraft folder name under aircraft/, or a path")
+    args = ap.parse_args(argv)
+    from cosim.scenario.aircraft_path import find_aircraft
+
+    folder = find_aircraft(args.aircraft) or Path(args.aircraft)
+    gains, report = design(folder)
+    path = dump_l1_gains(folder, gains, report)
+    print(f"L1 period {gains.period_s:.3f} s (L1 {report['l1_at_cruise_m']:.2f} m at "
+          f"{report['cruise_mps']:.2f} m/s), phase margin {report['phase_margin_deg']:.1f} deg; "
+          f"wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

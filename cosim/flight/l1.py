@@ -1,0 +1,84 @@
+"""The L1 follower: nonlinear path-following guidance after Park, Deyst & How (2004).
+
+A reference point at distance ``L1`` ahead on the path (on the tangent line of the segment
+flown, at the aircraft's point of it) gives the angle ``eta`` from the ground velocity to the
+line of sight to it, and the lateral acceleration::
+
+    a = K * V_g**2 / L1 * sin(eta) + V_g**2 * kappa,      K = 4 * zeta**2,
+    L1 = period * zeta * V_g / pi
+
+(Park's ``K = 2`` is ``zeta = 0.707``; the distance scales with the groundspeed so that the
+linearised loop's period and damping are the same at every speed). ``kappa`` is the path's
+curvature fed forward, averaged over a window of ground travel just ahead so that the bank of
+each turn ramps in at about the roll rate and is there when the turn starts. The bank is
+``phi = atan(a / g)``, clipped at the bank limit, and is commanded through the autopilot's
+course loop (:func:`cosim.flight.course_loop.bank_to_course_cmd`): the course command is the
+course to the L1 point for the heading loop plus the rest of the bank fed forward, which sum
+to ``chi + phi / kp``.
+
+Gains come from the aircraft's ``guidance.yaml`` (:mod:`cosim.flight.guidance_design`).
+"""
+
+from __future__ import annotations
+
+import math
+
+from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd
+from cosim.flight.guidance_gains import L1Gains
+from cosim.flight.path_geometry import wrap_pi
+from cosim.flight.sequencer import Location, SegmentSequencer
+
+_HALF_PI = 0.5 * math.pi
+
+
+class L1Law:
+    """The L1 lateral law (one per follower; it keeps no state of its own).
+
+    Parameters
+    ----------
+    gains : L1Gains
+        Period, damping and curvature preview.
+    loop : CourseLoop
+        The autopilot's course loop (bank limit, proportional gain).
+    """
+
+    def __init__(self, gains: L1Gains, loop: CourseLoop) -> None:
+        self.gains = gains
+        self.loop = loop
+        self._k = 4.0 * gains.damping ** 2
+        #: The last update's time and period, s (the command is held for about a period).
+        self._t_prev: float | None = None
+        self._period_s = 0.0
+
+    def l1_m(self, groundspeed_mps: float) -> float:
+        """The L1 distance at ``groundspeed_mps``, metres."""
+        g = self.gains
+        return g.period_s * g.damping * max(groundspeed_mps, 1.0) / math.pi
+
+    def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
+                   groundspeed_mps: float, airspeed_mps: float) -> float:
+        """Course command (rad) before the integral compensation."""
+        if self._t_prev is not None and t_s > self._t_prev:
+            self._period_s = t_s - self._t_prev
+        self._t_prev = t_s
+        seg = loc.segment
+        vg = max(groundspeed_mps, 0.0)
+        l1 = self.l1_m(vg)
+        e = loc.xtrack_m
+        chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
+        # The L1 point on the tangent line: |e| >= L1 has none, so head square to the path.
+        if abs(e) >= l1:
+            chi_l1 = chi_t - math.copysign(_HALF_PI, e)
+        else:
+            chi_l1 = chi_t - math.atan2(e, math.sqrt(l1 * l1 - e * e))
+        eta = max(-_HALF_PI, min(_HALF_PI, wrap_pi(chi_l1 - course_rad)))
+        accel = self._k * vg * vg / l1 * math.sin(eta)
+        if vg > 0.0:
+            g = self.gains
+            half = 0.5 * g.preview_window_s
+            turn = seq.turn_ahead(loc, vg * (g.preview_ahead_s - half),
+                                  vg * (g.preview_ahead_s + half))
+            accel += vg * turn / g.preview_window_s  # V * (course rate the path asks)
+        lim = self.loop.bank_limit_rad
+        bank = max(-lim, min(lim, math.atan(accel / G_MPS2)))
+        return bank_to_course_cmd(self.loop, course_rad, bank, vg, self._period_s)

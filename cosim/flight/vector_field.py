@@ -1,0 +1,165 @@
+"""The vector-field follower (Beard & McLain, *Small Unmanned Aircraft*, chapter 10).
+
+- straight line: ``chi_c = chi_q - chi_inf * 2/pi * atan(k_path * e)``,
+- orbit: ``chi_c = tangent + chi_inf * 2/pi * atan(k_orbit * (d - rho) / rho)``
+  toward the circle,
+
+(the orbit's pull capped at ``chi_inf`` like the line's) plus a curvature lead::
+
+    chi_c = chi_field + atan(V_g * rate / g) * g * T / V_a,
+    rate  = clip(course rate the path asks for just ahead, +-V_g / R)
+
+A proportional course loop (``phi_c = kp * e_chi``, ``T = V_a / (g kp)`` its time constant)
+needs a course error of ``phi / kp`` to hold the bank of a turn; the lead supplies it from the
+path's curvature (averaged over a short preview window just ahead) instead of from a growing
+cross-track error.
+
+The same loop lags the field itself: closing on the path, the pull term turns the field's
+course at ``(d pull / d e) * e_dot``, faster than the course loop follows. A fraction
+``FIELD_LEAD`` of that rate is added to the lead's ``rate`` (before the cap). Only a fraction,
+because ``e_dot`` is measured: all of it would cancel the field's damping.
+
+The autopilot changes its bank command at no more than its rate limit ``p``, so the follower
+estimates the bank from the course rate and takes off its command the course still to be
+turned while rolling back to the path's bank at the rate limit::
+
+    chi_c -= g / (V_g * p) * sign(phi - phi_p) * (L(phi) - L(phi_p) - tan(phi_p) * (phi - phi_p)),
+    L(phi) = -ln(cos(phi))
+
+Everything is on the ground track (wind-aware: commands are ground courses). The gains below
+were tuned in JSBSim on the mav85 (squares filleted at 6.5, 8 and 9.5 m and the figure eight,
+guidance at 20-60 Hz); the L1 follower (:mod:`cosim.flight.l1`), whose gains are designed
+per aircraft, is the default.
+"""
+
+from __future__ import annotations
+
+import math
+
+from cosim.flight.course_loop import G_MPS2, CourseLoop
+from cosim.flight.path_geometry import ManagedSegment, wrap_pi
+from cosim.flight.sequencer import Location, SegmentSequencer
+
+#: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
+CHI_INF_RAD = math.radians(60.0)
+#: Line field gain, 1/m (the approach bends over about 3 m). Tuned on the mav85.
+K_PATH_PER_M = 0.32
+#: Orbit field gain (dimensionless): the approach bends over rho/k_orbit. Soft, because at
+#: 6.5 m the mav85 banks 70 of its 74 deg and has little turn rate left to correct with.
+K_ORBIT = 1.0
+#: Preview: the lead uses the path's mean course rate over a window of ground travel centred
+#: this far ahead, s (tuned on the mav85: about half its 0.35 s roll-in).
+PREVIEW_S = 0.15
+PREVIEW_WINDOW_S = 0.3
+#: Fraction of the field's own turn rate that the lead covers (0 is B&M's plain field).
+#: Measured in JSBSim (mav85): captures 20-60 deg off a line cross back over by 0.08-0.24 of
+#: the first excursion at 0.3 (0.22-0.35 at 0); above about 0.4 small captures ring.
+FIELD_LEAD = 0.3
+
+
+def _log_sec(phi_rad: float) -> float:
+    """``L(phi) = -ln(cos(phi))``, the integral of ``tan`` from 0 to ``phi`` (bank capped at
+    85 deg)."""
+    return -math.log(math.cos(min(abs(phi_rad), 1.48)))
+
+
+def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
+                       bank_rate_rps: float) -> float:
+    """Course the aircraft still turns, beyond the path's, while it rolls to the path's bank
+    ``bank_ref_rad`` from ``bank_rad`` at the rate limit ``bank_rate_rps``, radians (signed
+    like ``bank - bank_ref``; zero when the bank is the path's)."""
+    if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
+        return 0.0
+    b = max(-1.48, min(1.48, bank_rad))
+    r = max(-1.48, min(1.48, bank_ref_rad))
+    # L is convex with slope tan: the gap below its tangent at the path's bank is the
+    # integral of the excess course rate over the roll, times the rate limit.
+    gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
+    return G_MPS2 / (vg_mps * bank_rate_rps) * math.copysign(gap, b - r)
+
+
+def lead_rad(rate_rps: float, vg_mps: float, course_kp: float) -> float:
+    """The course error a proportional course loop of gain ``course_kp`` (rad bank per rad)
+    needs to turn at ``rate_rps``: the turn's bank over the gain (in gentle turns
+    ``rate * T`` with ``T = V / (g kp)`` the loop's time constant)."""
+    return math.atan(vg_mps * rate_rps / G_MPS2) / course_kp
+
+
+class VectorFieldLaw:
+    """B&M's vector fields with curvature lead, field lead and roll-out anticipation.
+
+    Parameters
+    ----------
+    loop : CourseLoop
+        The autopilot's course loop.
+    turn_radius_m : float
+        The plan's turn radius: the lead's course rate is capped at ``V_g / turn_radius_m``.
+    """
+
+    def __init__(self, loop: CourseLoop, turn_radius_m: float, *,
+                 chi_inf_rad: float = CHI_INF_RAD, k_path_per_m: float = K_PATH_PER_M,
+                 k_orbit: float = K_ORBIT, preview_s: float = PREVIEW_S,
+                 preview_window_s: float = PREVIEW_WINDOW_S,
+                 field_lead: float = FIELD_LEAD) -> None:
+        if not 0 < chi_inf_rad <= 0.5 * math.pi:
+            raise ValueError(f"chi_inf_rad must be in (0, pi/2], got {chi_inf_rad!r}")
+        if k_path_per_m <= 0 or k_orbit <= 0 or preview_window_s <= 0 or field_lead < 0:
+            raise ValueError("k_path_per_m, k_orbit and preview_window_s must be positive, "
+                             "field_lead >= 0")
+        self.loop = loop
+        self.turn_radius_m = float(turn_radius_m)
+        self.chi_inf_rad = float(chi_inf_rad)
+        self.k_path_per_m = float(k_path_per_m)
+        self.k_orbit = float(k_orbit)
+        self.preview_s = float(preview_s)
+        self.preview_window_s = float(preview_window_s)
+        self.field_lead = float(field_lead)
+        self._course_prev: tuple[float, float] | None = None
+        self._bank_est_rad = 0.0
+
+    def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
+                   groundspeed_mps: float, airspeed_mps: float) -> float:
+        """Course command (rad) before the integral compensation."""
+        vg = max(groundspeed_mps, 0.0)
+        self._estimate_bank(t_s, course_rad, vg)
+        seg, e = loc.segment, loc.xtrack_m
+        if seg.is_arc:
+            chi_c = seg.course_at(loc.along_m) + self._pull(e, self.k_orbit / seg.radius_m)
+        else:
+            chi_c = seg.course_rad + self._pull(e, self.k_path_per_m)
+        if vg <= 0.0:
+            return chi_c
+        half = 0.5 * self.preview_window_s
+        turn = seq.turn_ahead(loc, vg * (self.preview_s - half), vg * (self.preview_s + half))
+        rate = turn / self.preview_window_s
+        rate += self.field_lead * self._field_rate_rps(seg, e, course_rad, vg, loc)
+        cap = vg / self.turn_radius_m
+        rate = max(-cap, min(cap, rate))
+        chi_c += lead_rad(rate, vg, self.loop.course_kp)
+        bank_ref = math.atan(vg * rate / G_MPS2)
+        return chi_c - rollout_course_rad(self._bank_est_rad, bank_ref, vg,
+                                          self.loop.bank_rate_rps)
+
+    def _estimate_bank(self, t_s: float, course_rad: float, vg: float) -> None:
+        # The bank, from the course rate of a coordinated turn (the follower is given no
+        # attitude): one guidance step late, which the roll-out term tolerates.
+        if self._course_prev is not None and t_s > self._course_prev[0]:
+            t0, c0 = self._course_prev
+            self._bank_est_rad = math.atan(vg * wrap_pi(course_rad - c0) / (t_s - t0) / G_MPS2)
+        self._course_prev = (t_s, course_rad)
+
+    def _pull(self, e_m: float, k_per_m: float) -> float:
+        return -self.chi_inf_rad * (2.0 / math.pi) * math.atan(k_per_m * e_m)
+
+    def _field_rate_rps(self, seg: ManagedSegment, e_m: float, course_rad: float,
+                        vg_mps: float, loc: Location) -> float:
+        """Rate at which the pull term turns as the aircraft closes on the path, rad/s."""
+        if seg.is_arc:
+            chi_t = seg.course_at(loc.along_m)
+            # The cross-track (outward for left turns) rate: the velocity off the tangent.
+            e_dot = vg_mps * math.sin(course_rad - chi_t)
+            k = self.k_orbit / seg.radius_m
+        else:
+            e_dot = vg_mps * math.sin(course_rad - seg.course_rad)
+            k = self.k_path_per_m
+        return -self.chi_inf_rad * (2.0 / math.pi) * k / (1.0 + (k * e_m) ** 2) * e_dot
