@@ -99,3 +99,24 @@ def bank_to_course_cmd(loop: CourseLoop, course_rad: float, bank_rad: float,
     """
     rate = G_MPS2 * math.tan(bank_rad) / max(groundspeed_mps, 1.0)
     return course_rad + bank_rad / loop.course_kp + 0.5 * rate * hold_s
+
+
+def _log_sec(phi_rad: float) -> float:
+    """``L(phi) = -ln(cos(phi))``, the integral of ``tan`` from 0 to ``phi`` (bank capped at
+    85 deg)."""
+    return -math.log(math.cos(min(abs(phi_rad), 1.48)))
+
+
+def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
+                       bank_rate_rps: float) -> float:
+    """Course the aircraft still turns, beyond the path's, while it rolls to the path's bank
+    ``bank_ref_rad`` from ``bank_rad`` at the rate limit ``bank_rate_rps``, radians (signed
+    like ``bank - bank_ref``; zero when the bank is the path's)."""
+    if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
+        return 0.0
+    b = max(-1.48, min(1.48, bank_rad))
+    r = max(-1.48, min(1.48, bank_ref_rad))
+    # L is convex with slope tan: the gap below its tangent at the path's bank is the
+    # integral of the excess course rate over the roll, times the rate limit.
+    gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
+    return G_MPS2 / (vg_mps * bank_rate_rps) * math.copysign(gap, b - r)

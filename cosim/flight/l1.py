@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 
-from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd
+from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd, rollout_course_rad
 from cosim.flight.guidance_gains import L1Gains
 from cosim.flight.path_geometry import wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
@@ -49,6 +49,8 @@ class L1Law:
         #: The last update's time and period, s (the command is held for about a period).
         self._t_prev: float | None = None
         self._period_s = 0.0
+        self._course_prev = 0.0
+        self._bank_est_rad = 0.0
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""
@@ -58,11 +60,15 @@ class L1Law:
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
         """Course command (rad) before the integral compensation."""
+        vg = max(groundspeed_mps, 0.0)
         if self._t_prev is not None and t_s > self._t_prev:
             self._period_s = t_s - self._t_prev
-        self._t_prev = t_s
+            # The bank, from the course rate of a coordinated turn (the follower is given no
+            # attitude).
+            rate = wrap_pi(course_rad - self._course_prev) / self._period_s
+            self._bank_est_rad = math.atan(vg * rate / G_MPS2)
+        self._t_prev, self._course_prev = t_s, course_rad
         seg = loc.segment
-        vg = max(groundspeed_mps, 0.0)
         l1 = self.l1_m(vg)
         e = loc.xtrack_m
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
@@ -71,14 +77,20 @@ class L1Law:
             chi_l1 = chi_t - math.copysign(_HALF_PI, e)
         else:
             chi_l1 = chi_t - math.atan2(e, math.sqrt(l1 * l1 - e * e))
-        eta = max(-_HALF_PI, min(_HALF_PI, wrap_pi(chi_l1 - course_rad)))
-        accel = self._k * vg * vg / l1 * math.sin(eta)
+        accel_path = 0.0
         if vg > 0.0:
             g = self.gains
             half = 0.5 * g.preview_window_s
             turn = seq.turn_ahead(loc, vg * (g.preview_ahead_s - half),
                                   vg * (g.preview_ahead_s + half))
-            accel += vg * turn / g.preview_window_s  # V * (course rate the path asks)
+            accel_path = vg * turn / g.preview_window_s  # V * (course rate the path asks)
+        # The course the aircraft will still turn while it rolls back to the path's bank at
+        # the rate limit: the L1 angle is taken from there, so that a capture rolls out in
+        # time instead of crossing the path still turning in.
+        ahead = rollout_course_rad(self._bank_est_rad, math.atan(accel_path / G_MPS2), vg,
+                                   self.loop.bank_rate_rps)
+        eta = max(-_HALF_PI, min(_HALF_PI, wrap_pi(chi_l1 - course_rad - ahead)))
+        accel = self._k * vg * vg / l1 * math.sin(eta) + accel_path
         lim = self.loop.bank_limit_rad
         bank = max(-lim, min(lim, math.atan(accel / G_MPS2)))
         return bank_to_course_cmd(self.loop, course_rad, bank, vg, self._period_s)

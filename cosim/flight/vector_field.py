@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 
-from cosim.flight.course_loop import G_MPS2, CourseLoop
+from cosim.flight.course_loop import G_MPS2, CourseLoop, rollout_course_rad
 from cosim.flight.path_geometry import ManagedSegment, wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
 
@@ -55,27 +55,6 @@ PREVIEW_WINDOW_S = 0.3
 #: Measured in JSBSim (mav85): captures 20-60 deg off a line cross back over by 0.08-0.24 of
 #: the first excursion at 0.3 (0.22-0.35 at 0); above about 0.4 small captures ring.
 FIELD_LEAD = 0.3
-
-
-def _log_sec(phi_rad: float) -> float:
-    """``L(phi) = -ln(cos(phi))``, the integral of ``tan`` from 0 to ``phi`` (bank capped at
-    85 deg)."""
-    return -math.log(math.cos(min(abs(phi_rad), 1.48)))
-
-
-def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
-                       bank_rate_rps: float) -> float:
-    """Course the aircraft still turns, beyond the path's, while it rolls to the path's bank
-    ``bank_ref_rad`` from ``bank_rad`` at the rate limit ``bank_rate_rps``, radians (signed
-    like ``bank - bank_ref``; zero when the bank is the path's)."""
-    if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
-        return 0.0
-    b = max(-1.48, min(1.48, bank_rad))
-    r = max(-1.48, min(1.48, bank_ref_rad))
-    # L is convex with slope tan: the gap below its tangent at the path's bank is the
-    # integral of the excess course rate over the roll, times the rate limit.
-    gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
-    return G_MPS2 / (vg_mps * bank_rate_rps) * math.copysign(gap, b - r)
 
 
 def lead_rad(rate_rps: float, vg_mps: float, course_kp: float) -> float:

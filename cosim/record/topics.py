@@ -50,6 +50,8 @@ STATE_FIELDS = ("airspeed_mps", "altitude_m", "bank_deg", "course_deg", "course_
                 "xtrack_m", "throttle")
 #: Fields cosim adds to the contract's list (allowed: "you may add keys").
 STATE_EXTRA_FIELDS = ("t_s", "x_m", "y_m", "heading_deg")
+#: Added, for plans with time steps only: where the plan puts the UAV at that time (m).
+STATE_PLANNED_FIELDS = ("planned_x_m", "planned_y_m")
 
 _NUMBER_OR_NULL = {"type": ["number", "null"]}
 
@@ -68,7 +70,8 @@ STATE_SCHEMA: dict[str, Any] = {
                            "nsec": {"type": "integer", "minimum": 0}},
             "required": ["sec", "nsec"],
         },
-        **{name: dict(_NUMBER_OR_NULL) for name in STATE_EXTRA_FIELDS + STATE_FIELDS},
+        **{name: dict(_NUMBER_OR_NULL)
+           for name in STATE_EXTRA_FIELDS + STATE_FIELDS + STATE_PLANNED_FIELDS},
     },
     "required": ["timestamp", *STATE_FIELDS],
 }
@@ -93,7 +96,8 @@ def _state_value(x: float, decimals: int) -> str:
     return repr(round(x, decimals)) if math.isfinite(x) else "null"
 
 
-def state_json(log_time_ns: int, values: tuple[float, ...]) -> bytes:
+def state_json(log_time_ns: int, values: tuple[float, ...],
+               planned_m: tuple[float, float] | None = None) -> bytes:
     """The JSON of one ``/uav/<id>/state`` message.
 
     Parameters
@@ -103,6 +107,9 @@ def state_json(log_time_ns: int, values: tuple[float, ...]) -> bytes:
     values : tuple of float
         In the order ``STATE_EXTRA_FIELDS + STATE_FIELDS``; a value that is not finite is
         written as ``null``, the others rounded to :data:`STATE_DECIMALS` (``t_s`` to ns).
+    planned_m : (float, float), optional
+        The planned position at this time (:data:`STATE_PLANNED_FIELDS`), for plans with
+        time steps.
 
     Notes
     -----
@@ -114,9 +121,15 @@ def state_json(log_time_ns: int, values: tuple[float, ...]) -> bytes:
     sec, nsec = divmod(log_time_ns, 1_000_000_000)
     # A finite sum means no value is NaN or infinite (either makes the sum so).
     if math.isfinite(sum(values)):
-        return (_STATE_FINITE % (sec, nsec, *values)).encode("ascii")
-    parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS) for v in values[1:]]
-    return (_STATE_TEMPLATE % (sec, nsec, *parts)).encode("ascii")
+        text = _STATE_FINITE % (sec, nsec, *values)
+    else:
+        parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS)
+                                                for v in values[1:]]
+        text = _STATE_TEMPLATE % (sec, nsec, *parts)
+    if planned_m is not None:
+        text = (text[:-1] + "".join(f',"{k}":{_state_value(v, STATE_DECIMALS)}' for k, v in
+                                    zip(STATE_PLANNED_FIELDS, planned_m, strict=True)) + "}")
+    return text.encode("ascii")
 
 
 def fix_topic(uav_id: str) -> str:

@@ -383,7 +383,7 @@ class Recorder:
         state_ch.log(topics.state_json(ns, (
             t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
             s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
-            s.throttle)), log_time=ns)
+            s.throttle), s.planned_m), log_time=ns)
         self._messages += 1
         if ns - self._last_flush_ns >= FLUSH_INTERVAL_S * 1e9:
             self._writer.flush()

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Sequence
 
 from cosim.errors import CosimError
 from cosim.flight.guidance import GuidanceCommand, PathFollower
+from cosim.flight.schedule import Schedule
 from cosim.flight.vehicle import AircraftState, Vehicle
 from cosim.planners.path import Path
 from cosim.sim.release import Escape
@@ -45,6 +47,8 @@ class UavAgent:
     loiter_until_s: float = math.inf
     #: Its best escape from the release state (:mod:`cosim.sim.release`).
     release: Escape | None = None
+    #: The time steps of the plan flown first, for plans that have them (the MILP).
+    schedule: Schedule | None = None
 
     @property
     def flying(self) -> bool:
@@ -65,9 +69,9 @@ class UavAgent:
         return self.last_cmd
 
     def follow(self, t_s: float, path: Path, targets: tuple[str, ...], phase: str = "mission",
-               loiter: bool = False) -> None:
+               loiter: bool = False, speeds_mps: Sequence[float] | None = None) -> None:
         """Switch to a new path (a plan or a replan); with ``loiter``, orbit at its end."""
-        self.follower.replace_path(path)
+        self.follower.replace_path(path, speeds_mps)
         if loiter:
             self.start_loiter()
         self.paths.append((t_s, path))
@@ -76,7 +80,7 @@ class UavAgent:
 
     def start_loiter(self) -> None:
         """Carry on round a circle after the end of the current path (entered like a fillet)."""
-        self.follower.loiter(-1, LOITER_RADIUS_FACTOR * self.follower.min_turn_radius_m)
+        self.follower.loiter(-1, LOITER_RADIUS_FACTOR * self.follower.turn_radius_m)
 
     def end(self, status: str, reason: str, t_s: float) -> None:
         if self.flying:

@@ -26,11 +26,16 @@ import time
 from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path as FsPath
-from typing import Any, Protocol
+from typing import Protocol
+
+import numpy as np
 
 from cosim.errors import CosimError, FlightError, NoPlanError
+from cosim.flight.course_loop import CourseLoop
 from cosim.flight.envelope import Envelope, load_envelope
-from cosim.flight.guidance import PathFollower, autopilot_gains
+from cosim.flight.guidance import PathFollower, make_law
+from cosim.flight.guidance_gains import load_l1_gains
+from cosim.flight.schedule import Schedule, clamped_speeds, leg_speeds_mps
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.planners import make_plan
 from cosim.planners.decoupled import plan_home
@@ -39,7 +44,7 @@ from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import Scenario, Uav
 from cosim.scenario.wind import Gust, Wind
 from cosim.sim.agent import UavAgent, course_deg
-from cosim.sim.metrics import compute_metrics
+from cosim.sim.metrics import compute_metrics, separation
 from cosim.sim.mission import make_mission
 from cosim.sim.options import FlyOptions
 from cosim.sim.release import best_escape
@@ -136,12 +141,20 @@ class CoSimulation:
                           airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(index),
                           envelope=envelope, gains=opt.gains)
         env, g = vehicle.envelope, vehicle.gains
-        path = up.path if up is not None and up.targets else _straight_ahead(u.position_m, u.course_rad)
-        loop_gains: dict[str, Any] = autopilot_gains(g.course_kp, g.course_ki, env.bank_limit_rad,
-                                                     env.cruise_mps, g.bank_rate_rps)
-        follower = PathFollower(path, airspeed_mps=env.cruise_mps, min_turn_radius_m=env.min_turn_radius_m,
-                                **loop_gains)
+        has_targets = up is not None and bool(up.targets)
+        path = up.path if up is not None and has_targets else _straight_ahead(u.position_m, u.course_rad)
+        loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
+        # One turn radius: every plan's corners are flown at the planners' radius (the
+        # aircraft's design radius), never at the tighter limit measured in the envelope.
+        turn_radius_m = sc.planner.decoupled.min_turn_radius_m
+        l1_gains = load_l1_gains(folder) if opt.guidance == "l1" else None
+        follower = PathFollower(path, law=make_law(opt.guidance, loop, turn_radius_m, l1_gains),
+                                airspeed_mps=env.cruise_mps, turn_radius_m=turn_radius_m, loop=loop,
+                                speeds_mps=_speeds(up, env) if has_targets else None)
         agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
+        if up is not None and has_targets and up.times_s is not None:
+            agent.schedule = Schedule(0.0, up.path, np.asarray(up.waypoints_m, dtype=float),
+                                      np.asarray(up.times_s, dtype=float))
         agent.release = best_escape(u.position_m, u.course_rad, [z for z in sc.nfz if z.appears_s <= 0.0],
                                     speed_mps=env.cruise_mps, bank_limit_rad=env.bank_limit_rad,
                                     bank_rate_rps=g.bank_rate_rps)
@@ -259,7 +272,8 @@ class CoSimulation:
             x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
             pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
             course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
-            xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad)))
+            xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad),
+            planned_m=a.schedule.position_m(st.t_s) if a.schedule is not None else None))
 
     def _check(self, a: UavAgent, t: float, done: bool, finished: set[str]) -> None:
         """Status changes of one UAV at one tick: zones, end of path, time limit; the UAVs
@@ -347,7 +361,8 @@ class CoSimulation:
         for a in flying:
             up = plan.uavs.get(a.uav_id)
             if up is not None and up.targets:
-                a.follow(t, up.path, up.targets, phase="mission")
+                a.follow(t, up.path, up.targets, phase="mission",
+                         speeds_mps=_speeds(up, a.vehicle.envelope))
                 a.mission_done_s = None
             elif a.phase not in ("home", "home-loiter"):
                 a.follow(t, self._home_path(a), (), phase="home", loiter=True)
@@ -390,13 +405,17 @@ class CoSimulation:
             track = a.track.freeze()
             targets = {tid: sc.target(tid).position_m for tid in _all_targets(self.plans, uid)
                        if tid in {t.id for t in sc.targets}}
+            up = self.plan.uavs.get(uid)
+            target_s = dict(zip(up.targets, up.target_s_m, strict=False)) if up is not None else {}
             metrics = compute_metrics(track, sc, paths=a.paths, targets=targets,
                                       altitude_cmd_m=a.altitude_cmd_m,
-                                      following_until_s=a.mission_done_s)
+                                      following_until_s=a.mission_done_s,
+                                      schedule=a.schedule, target_s_m=target_s)
             status_ = a.status if a.status != "flying" else ("timeout" if status == "complete" else "interrupted")
             issues = tuple(f"{i.kind}: {i.detail}" for i in getattr(a.follower, "issues", ()))
             uavs[uid] = UavResult(uid, status_, a.reason, metrics, track, issues, release=a.release)
         return FlightResult(plan=self.plan, uavs=uavs, sim_s=self.t_s,
+                            separation=separation({k: u.track for k, u in uavs.items()}),
                             wall_s=time.perf_counter() - self._wall0, rate_hz=round(self._rate_hz, 3),
                             status=status, events=tuple(self.events), replans=tuple(self.replans),
                             mission=self.mission.summary())
@@ -421,6 +440,16 @@ def _all_targets(plans: list[tuple[float, Plan]], uid: str) -> tuple[str, ...]:
         if uid in plan.uavs:
             ids.update(dict.fromkeys(plan.uavs[uid].targets))
     return tuple(ids)
+
+
+def _speeds(up: UavPlan | None, envelope: Envelope) -> list[float] | None:
+    """The airspeed of each leg of a plan with time steps (its length over the step),
+    clamped to the envelope (each clamp is a pre-flight issue); ``None`` without steps."""
+    if up is None or up.times_s is None:
+        return None
+    flown, _ = clamped_speeds(leg_speeds_mps(up.path, up.times_s), envelope.min_speed_mps,
+                              envelope.max_speed_mps)
+    return [float(v) for v in flown]
 
 
 def _straight_ahead(p: tuple[float, float], course_rad: float, length_m: float = 50.0) -> Path:

@@ -7,7 +7,13 @@ appends samples. The definitions are the contract's:
 - ``nfz_*``: entries into the true (not inflated) zones, time inside, deepest point;
 - ``threat_time_s``: time inside any threat's range; ``p_kill`` = 1 - prod(1 - pok) over the
   threats whose range was entered;
-- ``targets.*.miss_m``: closest approach of the flown track to the target, and when.
+- ``targets.*.miss_m``: closest approach of the flown track to the target, and when;
+  ``arrival_error_s``: that time minus the planned time there (plans with time steps);
+- ``capture_s``, ``xtrack_capture_*``, ``xtrack_track_*``: the two phases of following
+  (:mod:`cosim.sim.capture`);
+- ``time_error_*``: distance from the flown to the planned position at each planned step
+  time (plans with time steps);
+- per flight, ``separation_min_m``: the closest horizontal approach of any two flown UAVs.
 """
 
 from __future__ import annotations
@@ -19,8 +25,10 @@ from typing import Mapping, Sequence
 import numpy as np
 import shapely
 
+from cosim.flight.schedule import Schedule, planned_time_s
 from cosim.planners.path import Path
 from cosim.scenario.model import CircleZone, Scenario, Threat, Zone
+from cosim.sim.capture import errors_along, phases
 from cosim.sim.track import Track
 
 
@@ -30,6 +38,14 @@ class TargetPass:
 
     miss_m: float
     time_s: float
+    #: Flown minus planned time of arrival, s (plans with time steps only).
+    arrival_error_s: float | None = None
+
+    def to_json(self) -> dict:
+        out = {"miss_m": _r(self.miss_m), "time_s": _r(self.time_s)}
+        if self.arrival_error_s is not None:
+            out["arrival_error_s"] = _r(self.arrival_error_s)
+        return out
 
 
 @dataclass(frozen=True)
@@ -53,6 +69,12 @@ class UavMetrics:
     load_factor_max: float
     altitude_dev_max_m: float
     targets: Mapping[str, TargetPass] = field(default_factory=dict)
+    capture_s: float | None = None
+    xtrack_capture_max_m: float = 0.0
+    xtrack_track_max_m: float | None = None
+    xtrack_track_rms_m: float | None = None
+    time_error_max_m: float | None = None
+    time_error_mean_m: float | None = None
 
     def to_json(self) -> dict:
         return {
@@ -65,11 +87,19 @@ class UavMetrics:
             "p_kill": _r(self.p_kill, 6),
             "bank_max_deg": _r(self.bank_max_deg), "load_factor_max": _r(self.load_factor_max),
             "altitude_dev_max_m": _r(self.altitude_dev_max_m),
-            "targets": {k: {"miss_m": _r(v.miss_m), "time_s": _r(v.time_s)} for k, v in self.targets.items()},
+            "capture_s": _r(self.capture_s), "xtrack_capture_max_m": _r(self.xtrack_capture_max_m),
+            "xtrack_track_max_m": _r(self.xtrack_track_max_m),
+            "xtrack_track_rms_m": _r(self.xtrack_track_rms_m),
+            **({"time_error_max_m": _r(self.time_error_max_m),
+                "time_error_mean_m": _r(self.time_error_mean_m)}
+               if self.time_error_max_m is not None else {}),
+            "targets": {k: v.to_json() for k, v in self.targets.items()},
         }
 
 
-def _r(x: float, nd: int = 3) -> float | None:
+def _r(x: float | None, nd: int = 3) -> float | None:
+    if x is None:
+        return None
     x = float(x)
     return round(x, nd) if math.isfinite(x) else None
 
@@ -126,7 +156,9 @@ def closest_approach(track: Track, p: Sequence[float]) -> TargetPass:
 
 def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[float, Path]],
                     targets: Mapping[str, Sequence[float]], altitude_cmd_m: float,
-                    following_until_s: float | None = None) -> UavMetrics:
+                    following_until_s: float | None = None,
+                    schedule: Schedule | None = None,
+                    target_s_m: Mapping[str, float] | None = None) -> UavMetrics:
     """Measure one UAV's flight.
 
     Parameters
@@ -144,19 +176,23 @@ def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[f
     following_until_s : float, optional
         Cross-track error counts only up to this time (e.g. until the last target is
         passed; loitering afterwards is not path following).
+    schedule : Schedule, optional
+        The time steps of the first path (plans with time steps): the time errors, and with
+        ``target_s_m`` (distance of each target along that path) the arrival errors.
     """
     t, xy = track.t_s, track.xy_m
     flown = float(np.sum(np.hypot(*np.diff(xy, axis=0).T))) if len(xy) > 1 else 0.0
 
-    xt = np.full(len(t), np.nan)
-    starts = [p[0] for p in paths] + [math.inf]
-    for (t0, path), t1 in zip(paths, starts[1:], strict=True):
-        sel = (t >= t0) & (t < t1)
-        if following_until_s is not None:
-            sel &= t <= following_until_s
-        if np.any(sel):
-            xt[sel] = xtrack_m(xy[sel], path)
-    xt = xt[np.isfinite(xt)]
+    xt_all, course_err = errors_along(t, xy, track.column("course_rad"), paths, following_until_s)
+    ph = phases(t, xt_all, course_err)
+    xt = xt_all[np.isfinite(xt_all)]
+    first_path_until = paths[1][0] if len(paths) > 1 else math.inf
+    time_err = time_errors_m(track, schedule, first_path_until) if schedule is not None else None
+    passes = {k: closest_approach(track, p) for k, p in targets.items()}
+    if schedule is not None and target_s_m:
+        passes = {k: TargetPass(v.miss_m, v.time_s, v.time_s - schedule.t0_s
+                                - planned_time_s(schedule.path, schedule.times_s, target_s_m[k]))
+                  if k in target_s_m else v for k, v in passes.items()}
 
     nfz_inc, nfz_time, depth, zones_hit = 0, 0.0, 0.0, []
     any_inside = np.zeros(len(t), dtype=bool)
@@ -195,9 +231,68 @@ def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[f
         bank_max_deg=math.degrees(float(bank.max())) if len(bank) else 0.0,
         load_factor_max=float(nz.max()) if len(nz) else 0.0,
         altitude_dev_max_m=float(np.abs(alt - altitude_cmd_m).max()) if len(alt) else 0.0,
-        targets={k: closest_approach(track, p) for k, p in targets.items()},
+        targets=passes,
+        capture_s=ph.capture_s, xtrack_capture_max_m=ph.xtrack_capture_max_m,
+        xtrack_track_max_m=ph.xtrack_track_max_m, xtrack_track_rms_m=ph.xtrack_track_rms_m,
+        time_error_max_m=None if time_err is None else time_err[0],
+        time_error_mean_m=None if time_err is None else time_err[1],
     )
 
 
-__all__ = ["TargetPass", "UavMetrics", "compute_metrics", "closest_approach", "signed_distances_m",
-           "xtrack_m"]
+def time_errors_m(track: Track, schedule: Schedule, until_s: float = math.inf
+                  ) -> tuple[float, float] | None:
+    """Largest and mean distance from the flown position (interpolated in the track) to the
+    planned one at each planned step time that the track covers before ``until_s``, metres;
+    ``None`` when it covers none."""
+    t = schedule.t0_s + schedule.times_s
+    t_track = track.t_s
+    if len(t_track) == 0:
+        return None
+    sel = (t >= t_track[0]) & (t <= t_track[-1]) & (t < until_s)
+    if not np.any(sel):
+        return None
+    xy = track.xy_m
+    fx = np.interp(t[sel], t_track, xy[:, 0])
+    fy = np.interp(t[sel], t_track, xy[:, 1])
+    d = np.hypot(fx - schedule.waypoints_m[sel, 0], fy - schedule.waypoints_m[sel, 1])
+    return float(d.max()), float(d.mean())
+
+
+@dataclass(frozen=True)
+class Separation:
+    """The closest horizontal approach of two flown UAVs: metres, which pair, when (s)."""
+
+    min_m: float
+    pair: tuple[str, str]
+    t_s: float
+
+    def to_json(self) -> dict:
+        return {"separation_min_m": _r(self.min_m), "separation_pair": list(self.pair),
+                "separation_t_s": _r(self.t_s)}
+
+
+def separation(tracks: Mapping[str, Track]) -> Separation | None:
+    """Closest approach between any two tracks over the time both were flying (the other
+    track interpolated at each sample time of the first); ``None`` with fewer than two."""
+    best: Separation | None = None
+    ids = sorted(tracks)
+    for i, a in enumerate(ids):
+        for b in ids[i + 1:]:
+            ta, tb = tracks[a], tracks[b]
+            if len(ta) == 0 or len(tb) == 0:
+                continue
+            t = ta.t_s
+            sel = (t >= tb.t_s[0]) & (t <= tb.t_s[-1])
+            if not np.any(sel):
+                continue
+            bx = np.interp(t[sel], tb.t_s, tb.xy_m[:, 0])
+            by = np.interp(t[sel], tb.t_s, tb.xy_m[:, 1])
+            d = np.hypot(ta.xy_m[sel, 0] - bx, ta.xy_m[sel, 1] - by)
+            k = int(np.argmin(d))
+            if best is None or d[k] < best.min_m:
+                best = Separation(float(d[k]), (a, b), float(t[sel][k]))
+    return best
+
+
+__all__ = ["Separation", "TargetPass", "UavMetrics", "compute_metrics", "closest_approach",
+           "separation", "signed_distances_m", "time_errors_m", "xtrack_m"]

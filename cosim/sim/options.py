@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from cosim.flight.autopilot import Gains
+from cosim.flight.guidance import GUIDANCE_LAWS
 from cosim.scenario.wind import Wind
 
 NFZ_POLICIES = ("crash", "fly-through")
@@ -42,6 +43,9 @@ class FlyOptions:
     gains : Gains or None
         Autopilot gains of every UAV; ``None`` reads ``autopilot.yaml`` of the aircraft
         folder. For what-if and regression runs (e.g. a deliberately detuned autopilot).
+    guidance : str
+        The path follower: ``"l1"`` (default; gains from the aircraft's ``guidance.yaml``)
+        or ``"vector-field"``.
     """
 
     rate_hz: float | None = None
@@ -54,12 +58,15 @@ class FlyOptions:
     wind: Wind | None = None
     seed: int = 0
     gains: Gains | None = None
+    guidance: str = "l1"
 
     def __post_init__(self) -> None:
         if self.nfz_policy not in NFZ_POLICIES:
             raise ValueError(f"nfz_policy must be one of {NFZ_POLICIES}, got {self.nfz_policy!r}")
         if self.after is not None and self.after not in AFTER_CHOICES:
             raise ValueError(f"after must be one of {AFTER_CHOICES}, got {self.after!r}")
+        if self.guidance not in GUIDANCE_LAWS:
+            raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {self.guidance!r}")
         for name in ("guidance_hz", "pose_rate_hz"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"{name} must be positive")

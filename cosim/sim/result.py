@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any, Mapping
 
 from cosim.planners.plan import Plan
-from cosim.sim.metrics import UavMetrics
+from cosim.sim.metrics import Separation, UavMetrics
 from cosim.sim.release import Escape
 from cosim.sim.track import Track
 
@@ -81,6 +81,8 @@ class FlightResult:
     events: tuple[Event, ...] = ()
     replans: tuple[Replan, ...] = ()
     mission: Mapping[str, Any] = field(default_factory=dict)
+    #: The closest approach of any two flown UAVs (``None`` with fewer than two).
+    separation: Separation | None = None
 
     def to_json(self) -> dict[str, Any]:
         flight: dict[str, Any] = {
@@ -88,6 +90,8 @@ class FlightResult:
             "status": self.status,
             "uavs": {k: v.to_json() for k, v in self.uavs.items()},
         }
+        if self.separation is not None:
+            flight.update(self.separation.to_json())
         out: dict[str, Any] = {"plan": self.plan.to_json(), "flight": flight, "mcap": self.mcap}
         if self.events or self.replans or self.mission:
             out["events"] = [e.to_json() for e in self.events]

@@ -29,6 +29,8 @@ class UavSample:
         Throttle command, 0..1.
     bank_deg : float
         Bank angle, degrees.
+    planned_m : (float, float) or None
+        Where a plan with time steps puts the UAV at this time, metres; ``None`` otherwise.
     """
 
     x_m: float
@@ -43,3 +45,4 @@ class UavSample:
     xtrack_m: float
     throttle: float
     bank_deg: float
+    planned_m: tuple[float, float] | None = None
