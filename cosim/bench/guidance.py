@@ -22,7 +22,7 @@ from scipy.optimize import brentq, minimize
 from cosim.flight.autopilot import load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance import PathFollower
+from cosim.flight.guidance import PathFollower, make_law
 from cosim.flight.guidance_design import roll_lag_s
 from cosim.flight.guidance_gains import load_l1_gains
 from cosim.flight.path_manager import manage, managed_path
@@ -83,8 +83,9 @@ def fly(path: Path, guidance: str, aircraft_dir: Any = None, t_max_s: float = 40
     try:
         env, g = v.envelope, v.gains
         loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
-        f = PathFollower(path, guidance=guidance, airspeed_mps=SPEED_MPS,
-                         turn_radius_m=RADIUS_M, loop=loop, l1_gains=load_l1_gains(folder))
+        law = make_law(guidance, loop, RADIUS_M, load_l1_gains(folder))
+        f = PathFollower(path, law=law, airspeed_mps=SPEED_MPS, turn_radius_m=RADIUS_M,
+                         loop=loop)
         n = max(1, round(1.0 / (v.dt_s * GUIDANCE_HZ)))
         rows = []
         while True:

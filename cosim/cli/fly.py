@@ -52,6 +52,8 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--pose-rate-hz", type=float, default=20.0,
                    help="recorded pose rate, at most the step rate (default 20)")
     p.add_argument("--time-limit", type=float, metavar="S", help="simulated-time limit, s (at most a day)")
+    p.add_argument("--guidance", choices=("l1", "vector-field"), default="l1",
+                   help="path follower: L1 (default) or vector field")
     p.add_argument("--plot", metavar="FILE.png", help="draw planned against flown paths and cross-track "
                                                      "against time per UAV (.png, .pdf or .svg)")
     p.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
@@ -184,4 +186,5 @@ def _options(args: argparse.Namespace, wind: Wind | None) -> FlyOptions:
         if v is not None and not v > 0:  # also NaN
             raise InputError(f"--{name.replace('_', '-')}", "", f"must be a positive number, got {v}")
     return FlyOptions(rate_hz=args.rate_hz, pose_rate_hz=args.pose_rate_hz, time_limit_s=args.time_limit,
-                      nfz_policy=args.nfz_policy, after=args.after, wind=wind, seed=args.seed)
+                      nfz_policy=args.nfz_policy, after=args.after, wind=wind, seed=args.seed,
+                      guidance=args.guidance)

@@ -80,16 +80,14 @@ class PathFollower:
     ----------
     path : Path
         The planned path (lines and arcs, local frame, metres).
-    guidance : str
-        ``"l1"`` or ``"vector-field"``.
+    law : LateralLaw
+        The lateral law (:func:`make_law`).
     airspeed_mps : float
         Airspeed command, m/s, wherever ``speeds_mps`` does not say otherwise.
     turn_radius_m : float
         The plan's turn radius, metres: corners are filleted at it.
     loop : CourseLoop
-        The autopilot's course loop.
-    l1_gains : L1Gains, optional
-        Needed for ``guidance="l1"``.
+        The autopilot's course loop (its integral is compensated).
     speeds_mps : sequence of float, optional
         Airspeed per segment of ``path`` (the combined planner's per-step speeds), m/s.
     stall_s : float, optional
@@ -101,23 +99,22 @@ class PathFollower:
     TypeError
         For any other keyword (a mistyped gain must not be ignored).
     ValueError
-        For an empty path, an unknown law, non-positive speeds or radius, or a
+        For an empty path, non-positive speeds or radius, or a
         ``speeds_mps`` of the wrong length.
     """
 
-    def __init__(self, path: Path, *, guidance: str = "l1", airspeed_mps: float,
-                 turn_radius_m: float, loop: CourseLoop, l1_gains: L1Gains | None = None,
+    def __init__(self, path: Path, *, law: LateralLaw, airspeed_mps: float,
+                 turn_radius_m: float, loop: CourseLoop,
                  speeds_mps: Sequence[float] | None = None,
                  stall_s: float | None = None) -> None:
         if not airspeed_mps > 0:
             raise ValueError(f"airspeed_mps must be positive, got {airspeed_mps!r}")
         if not turn_radius_m > 0:
             raise ValueError(f"turn_radius_m must be positive, got {turn_radius_m!r}")
-        self.guidance = guidance
         self.airspeed_mps = float(airspeed_mps)
         self.turn_radius_m = float(turn_radius_m)
         self.loop = loop
-        self.law = _law(guidance, loop, self.turn_radius_m, l1_gains)
+        self.law = law
         self.stall_s = (4.0 * math.pi * self.turn_radius_m / self.airspeed_mps
                         if stall_s is None else float(stall_s))
         self._comp = IntegralCompensator(loop)
@@ -224,8 +221,10 @@ class PathFollower:
                                      stall_s=self.stall_s)
 
 
-def _law(guidance: str, loop: CourseLoop, turn_radius_m: float,
-         l1_gains: L1Gains | None) -> LateralLaw:
+def make_law(guidance: str, loop: CourseLoop, turn_radius_m: float,
+             l1_gains: L1Gains | None = None) -> LateralLaw:
+    """The lateral law named ``guidance`` (:data:`GUIDANCE_LAWS`) with its default gains; the
+    L1 law needs the aircraft's ``l1_gains``."""
     if guidance == "l1":
         if l1_gains is None:
             raise ValueError("guidance 'l1' needs l1_gains (the aircraft's guidance.yaml)")
@@ -235,4 +234,5 @@ def _law(guidance: str, loop: CourseLoop, turn_radius_m: float,
     raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {guidance!r}")
 
 
-__all__ = ["GUIDANCE_LAWS", "GuidanceCommand", "GuidanceIssue", "PathFollower", "wrap_pi"]
+__all__ = ["GUIDANCE_LAWS", "GuidanceCommand", "GuidanceIssue", "LateralLaw", "PathFollower",
+           "make_law", "wrap_pi"]

@@ -5,6 +5,26 @@ from __future__ import annotations
 from cosim.sim.result import FlightResult
 
 
+def _m(x: float | None, width: int, unit: str = "m") -> str:
+    return f"{'-':>{width}}" if x is None else f"{x:>{width - len(unit)}.2f}{unit}"
+
+
+def _phases(result: FlightResult) -> list[str]:
+    """Capture and tracking (and, for plans with time steps, the time error) per UAV."""
+    timed = any(u.metrics.time_error_max_m is not None for u in result.uavs.values())
+    head = (f"{'uav':<8}{'capture':>9}{'capt max':>10}{'trk max':>9}{'trk rms':>9}"
+            + (f"{'time max':>10}{'time mean':>10}" if timed else ""))
+    lines = [head]
+    for uid, u in result.uavs.items():
+        m = u.metrics
+        row = (f"{uid:<8}{_m(m.capture_s, 9, 's')}{_m(m.xtrack_capture_max_m, 10)}"
+               f"{_m(m.xtrack_track_max_m, 9)}{_m(m.xtrack_track_rms_m, 9)}")
+        if timed:
+            row += f"{_m(m.time_error_max_m, 10)}{_m(m.time_error_mean_m, 10)}"
+        lines.append(row)
+    return lines
+
+
 def format_result(result: FlightResult) -> str:
     p = result.plan
     lines = [
@@ -22,10 +42,18 @@ def format_result(result: FlightResult) -> str:
             f"{m.xtrack_mean_m:>9.2f}m{m.nfz_incursions:>5d}{m.nfz_time_s:>7.2f}{m.nfz_depth_max_m:>6.2f}m"
             f"{m.threat_time_s:>9.2f}{m.p_kill:>8.3f}{m.bank_max_deg:>8.1f}°")
     lines.append("")
+    lines.extend(_phases(result))
+    if result.separation is not None:
+        sep = result.separation
+        lines.append(f"separation: {sep.min_m:.2f} m min, {sep.pair[0]}-{sep.pair[1]} at "
+                     f"t = {sep.t_s:.2f} s")
+    lines.append("")
     lines.append("targets (closest approach of the flown track):")
     for uid, u in result.uavs.items():
         for tid, tp in u.metrics.targets.items():
-            lines.append(f"  {uid} -> {tid}: {tp.miss_m:.2f} m at t = {tp.time_s:.2f} s")
+            late = ("" if tp.arrival_error_s is None
+                    else f", {tp.arrival_error_s:+.2f} s against the plan")
+            lines.append(f"  {uid} -> {tid}: {tp.miss_m:.2f} m at t = {tp.time_s:.2f} s{late}")
     notes = [(uid, r) for uid, u in result.uavs.items() if u.reason for r in [u.reason]]
     issues = [(uid, i) for uid, u in result.uavs.items() for i in u.guidance_issues]
     released = [(uid, u.release) for uid, u in result.uavs.items()

@@ -5,8 +5,9 @@ a zone or asks for a turn the aircraft cannot fly is found before anything flies
 
 - ``curvature``: every arc, and every corner of a path without arcs, within the aircraft's
   measured minimum turn radius (``envelope.yaml``, not the planner's option);
-- ``speed``: every planned per-step speed (combined planner) within the measured level-flight
-  speed range;
+- ``speed``: every planned leg speed (combined planner: the leg's length over its time step,
+  the airspeed the follower commands) within the measured level-flight speed range; each
+  leg outside it is flown clamped to the range, and reported with its step;
 - ``no-fly zone``: no part of the path inside a true (not inflated) zone;
 - ``target``: the path passes each assigned target, and no target lies inside a zone.
 """
@@ -21,6 +22,7 @@ import numpy as np
 import shapely
 
 from cosim.flight.envelope import Envelope
+from cosim.flight.schedule import clamped_speeds, leg_speeds_mps
 from cosim.planners.path import Arc
 from cosim.planners.plan import Plan
 from cosim.scenario.model import Scenario, Zone
@@ -132,13 +134,14 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
                     found.append(PlanIssue(uid, "curvature", _xy(wp[i]),
                                            f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
                                            f"needs {min_turn_radius_m:.2f} m"))
-        if up.velocities_mps is not None:
-            speeds = np.hypot(*np.asarray(up.velocities_mps, dtype=float).T)
-            for i, s in enumerate(speeds[: len(wp)]):
-                if s < min_speed_mps * 0.999 or s > max_speed_mps * 1.001:
-                    found.append(PlanIssue(uid, "speed", f"step {i} {_xy(wp[min(i, len(wp) - 1)])}",
-                                           f"{s:.2f} m/s outside the envelope {min_speed_mps:.2f}-"
-                                           f"{max_speed_mps:.2f} m/s"))
+        if up.times_s is not None:
+            _, clamps = clamped_speeds(leg_speeds_mps(up.path, up.times_s), min_speed_mps * 0.999,
+                                       max_speed_mps * 1.001)
+            for c in clamps:
+                found.append(PlanIssue(uid, "speed", f"step {c.step} {_xy(wp[min(c.step, len(wp) - 1)])}",
+                                       f"leg flown at {c.planned_mps:.2f} m/s is outside the envelope "
+                                       f"{min_speed_mps:.2f}-{max_speed_mps:.2f} m/s; flown at "
+                                       f"{min(max(c.planned_mps, min_speed_mps), max_speed_mps):.2f} m/s"))
         line = up.path.linestring()
         for zone in scenario.nfz:
             inside = line.intersection(zone.geometry())

@@ -32,9 +32,9 @@ def scenario():  # noqa: ANN201
     return parse_scenario(SCENARIO, default_name="checks")
 
 
-def _plan(path: Path, velocities: np.ndarray | None = None, targets: tuple[str, ...] = ("targ1",)) -> Plan:
+def _plan(path: Path, times: np.ndarray | None = None, targets: tuple[str, ...] = ("targ1",)) -> Plan:
     wp = path.waypoints()
-    up = UavPlan("uav1", targets, path, wp, velocities_mps=velocities)
+    up = UavPlan("uav1", targets, path, wp, times_s=times)
     return Plan("checks", "decoupled", "optimal", 0.0, {"uav1": up})
 
 
@@ -72,12 +72,15 @@ def test_a_sharp_corner_without_fillets(scenario) -> None:  # noqa: ANN001
     assert issues[0].where == "(10.00, 50.00)" and "at most 5.00 m radius" in issues[0].detail
 
 
-def test_planned_speeds_outside_the_envelope(scenario) -> None:  # noqa: ANN001
-    path = Path.polyline([(0, 50), (30, 40), (60, 50)])
-    v = np.array([[13.0, 0.0], [5.0, 0.0], [30.0, 0.0]])
-    issues = check_plan(_plan(path, v), scenario, **{**ENVELOPE, "min_turn_radius_m": 1.0})
-    assert [(i.check, i.where.split()[:2]) for i in issues] == [("speed", ["step", "1"]), ("speed", ["step", "2"])]
-    assert "5.00 m/s outside the envelope 7.00-26.00 m/s" in issues[0].detail
+def test_planned_leg_speeds_outside_the_envelope_are_clamps(scenario) -> None:  # noqa: ANN001
+    # Legs of 10, 20 and 30 m flown in 1, 4 and 1 s: 10, 5 and 30 m/s against 7-26 m/s.
+    path = Path.polyline([(0, 50), (10, 50), (10, 70), (40, 70)])
+    issues = check_plan(_plan(path, np.array([0.0, 1.0, 5.0, 6.0])), scenario,
+                        **{**ENVELOPE, "min_turn_radius_m": 1.0})
+    speed = [i for i in issues if i.check == "speed"]
+    assert [i.where.split()[:2] for i in speed] == [["step", "1"], ["step", "2"]]
+    assert "5.00 m/s is outside the envelope 7.00-26.00 m/s; flown at 7.00 m/s" in speed[0].detail
+    assert "flown at 26.00 m/s" in speed[1].detail
 
 
 def test_a_target_the_path_misses(scenario) -> None:  # noqa: ANN001
