@@ -11,9 +11,9 @@ bank limit takes 0.37 s, while the edge is reached in 0.32 s. The release check
 (:mod:`cosim.sim.release`) finds that even the ideal hardest left turn ends 0.15 m inside,
 and says so before the flight. (The mav85 flown in JSBSim at its hardest left ends 0.6 m
 inside at 200 deg/s, 0.1 m at 400 deg/s, and clears by 7 cm only at 560 deg/s, about what its
-assumed ailerons give at full deflection: no plan could keep it out robustly.) Its zone test
-is therefore an expected failure (strict: it is reported the day it passes); the test below
-checks that the release check accounts for every incursion.
+assumed ailerons give at full deflection: no plan could keep it out robustly.) That incursion
+is the physical finding (issue 15, decided): the test asserts that every incursion on s1-s5
+is one the release check flagged, and that no other UAV enters a true zone.
 """
 
 from __future__ import annotations
@@ -52,26 +52,6 @@ def test_thesis_plan_is_flown_to_the_end_past_every_target(scenarios_dir, name):
         assert u.metrics.targets, f"{uid} had no target"
         for tid, passed in u.metrics.targets.items():
             assert passed.miss_m <= MISS_TOL_M, f"{uid} passed {tid} {passed.miss_m:.2f} m off"
-
-
-_S1_REASON = ("s1 uav2 starts 4.3 m from the zone's edge heading 15 deg off its centre: at the "
-              "autopilot's 200 deg/s bank-rate limit it cannot turn away in time")
-
-
-@pytest.mark.parametrize("name", [pytest.param("s1", marks=pytest.mark.xfail(
-    strict=True, reason=_S1_REASON)), "s2", "s3", "s4", "s5"])
-def test_thesis_plan_is_flown_clear_of_the_true_zone(scenarios_dir, name):
-    r = _flight(scenarios_dir, name)
-    for uid, u in r.uavs.items():
-        m = u.metrics
-        assert m.nfz_incursions == 0, (f"{uid} entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m "
-                                       f"deep")
-
-
-def test_s1_uav1_is_flown_clear_of_the_true_zone(scenarios_dir):
-    """s1's other UAV has room to turn: only uav2's incursion is the expected one."""
-    m = _flight(scenarios_dir, "s1").uavs["uav1"].metrics
-    assert m.nfz_incursions == 0, f"entered {m.nfz_zones} {m.nfz_depth_max_m:.2f} m deep"
 
 
 #: UAVs the release check must flag (released where no turn at the autopilot's limits keeps
