@@ -50,3 +50,14 @@ def test_bench_cli_json_shape(run_cli):
         assert r["combined_s"] >= r["combined_highs_s"] > 0 and r["decoupled_s"] > 0
         for t in b["targets"]:
             assert {"what", "value", "limit", "ok"} <= set(t)
+
+
+@pytest.mark.slow
+def test_guidance_bench_rows_and_target(run_cli):
+    code, out, err = run_cli("bench", "--only", "guidance", "--quick", "--json")
+    assert code == 0, err
+    (b,) = json.loads(out)["benchmarks"]
+    assert [r["case"] for r in b["rows"]] == ["fillet 30 deg", "fillet 90 deg", "fillet 180 deg"]
+    for r in b["rows"]:
+        assert 0 < r["floor_m"] < r["l1_peak_m"]
+    assert b["targets"][0]["limit"] == 1.5

@@ -19,6 +19,7 @@ BENCHMARKS = {
     "combined": "cosim.bench.combined",
     "planners": "cosim.bench.planners",
     "flight": "cosim.bench.flight",
+    "guidance": "cosim.bench.guidance",
     "record": "cosim.bench.record",
     "cosim": "cosim.bench.cosim_loop",
     "sweep": "cosim.bench.sweep",
