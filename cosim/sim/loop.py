@@ -232,7 +232,7 @@ class CoSimulation:
                 self._record_pose(a)  # the log ends where the flight ended
             return
         try:
-            a.vehicle.step(cmd.course_cmd_rad, a.airspeed_cmd_mps, a.altitude_cmd_m, n=self._steps_per_tick)
+            a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n=self._steps_per_tick)
         except FlightDiverged as exc:
             a.end("diverged", str(exc), t)
             self.event(t, "diverged", a.uav_id, str(exc), level="error")
