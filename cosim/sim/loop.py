@@ -31,6 +31,7 @@ from typing import Protocol
 import numpy as np
 
 from cosim.errors import CosimError, FlightError, NoPlanError
+from cosim.flight.autopilot import load_gains
 from cosim.flight.course_loop import CourseLoop
 from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.guidance import PathFollower, make_law
@@ -143,7 +144,10 @@ class CoSimulation:
         env, g = vehicle.envelope, vehicle.gains
         has_targets = up is not None and bool(up.targets)
         path = up.path if up is not None and has_targets else _straight_ahead(u.position_m, u.course_rad)
-        loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
+        # The follower is built for the autopilot as designed (autopilot.yaml); a what-if
+        # autopilot (FlyOptions.gains) flies differently from what the guidance expects.
+        d = g if opt.gains is None else load_gains(folder)
+        loop = CourseLoop(d.course_kp, d.course_ki, env.bank_limit_rad, d.bank_rate_rps)
         # One turn radius: every plan's corners are flown at the planners' radius (the
         # aircraft's design radius), never at the tighter limit measured in the envelope.
         turn_radius_m = sc.planner.decoupled.min_turn_radius_m
