@@ -13,6 +13,7 @@ target: L1 peak at most 0.3 m, or at most 1.5 times the floor, on every fillet.
 from __future__ import annotations
 
 import math
+from pathlib import Path as FsPath
 from typing import Any
 
 import numpy as np
@@ -43,6 +44,13 @@ MAX_FLOOR_RATIO = 1.5
 _LEG_M = 25.0
 
 
+def _folder() -> FsPath:
+    folder = find_aircraft(AIRCRAFT)
+    if folder is None:
+        raise FileNotFoundError(f"aircraft {AIRCRAFT} not found")
+    return folder
+
+
 def fillet_path(turn_deg: float, radius_m: float = RADIUS_M, exit_m: float = _LEG_M) -> Path:
     """A leg east, a right turn of ``turn_deg`` filleted at ``radius_m``, a leg of ``exit_m``
     on."""
@@ -70,11 +78,11 @@ def closed_paths(radius_m: float = RADIUS_M) -> dict[str, tuple[Path, tuple[floa
             "figure eight": (_filleted(eight, radius_m), (135.0,))}
 
 
-def fly(path: Path, guidance: str, aircraft_dir: Any = None, t_max_s: float = 40.0
+def fly(path: Path, guidance: str, aircraft_dir: FsPath | None = None, t_max_s: float = 40.0
         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Fly ``path`` from its start on its course; samples (t, xy, course) at the guidance
     rate until the follower is done."""
-    folder = aircraft_dir or find_aircraft(AIRCRAFT)
+    folder = aircraft_dir or _folder()
     start = path.start_m
     p1 = path.point_at(0.1)
     course0 = math.atan2(p1[0] - start[0], p1[1] - start[1])
@@ -174,7 +182,7 @@ def _kinematic(t_in_s: float, t_out_s: float, bank_rad: float, *, v: float, p: f
 
 def run(quick: bool = False) -> dict[str, Any]:
     """Peak error after capture of each follower beside the roll floor, per case."""
-    folder = find_aircraft(AIRCRAFT)
+    folder = _folder()
     g, env = load_gains(folder), load_envelope(folder)
     floor_kw = {"speed_mps": SPEED_MPS, "radius_m": RADIUS_M,
                 "bank_limit_rad": env.bank_limit_rad, "bank_rate_rps": g.bank_rate_rps,

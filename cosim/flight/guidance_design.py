@@ -35,9 +35,12 @@ import yaml
 from scipy.optimize import brentq
 
 from cosim.flight.autopilot import GAINS_FILE, load_gains
-from cosim.flight.course_loop import G_MPS2
+from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
 from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance_gains import L1Gains, dump_l1_gains
+from cosim.flight.vehicle import Vehicle
+from cosim.scenario.aircraft_path import find_aircraft
+from cosim.scenario.model import Origin
 
 #: Park, Deyst & How's damping (K = 2).
 DAMPING = 1.0 / math.sqrt(2.0)
@@ -58,10 +61,6 @@ def roll_lag_s(aircraft_dir: Path) -> float:
 def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float) -> float:
     """Delay of the aircraft's turn-rate response behind an ideal coordinated turn, s (see
     the module), from a step of bank command ``bank_rad`` held ``hold_s`` per command."""
-    from cosim.flight.course_loop import CourseLoop, IntegralCompensator, bank_to_course_cmd
-    from cosim.flight.vehicle import Vehicle
-    from cosim.scenario.model import Origin
-
     env = load_envelope(aircraft_dir)
     v = Vehicle(aircraft_dir, origin=Origin(0.0, 0.0, 300.0), position_m=(0.0, 0.0),
                 altitude_m=50.0, course_rad=0.0, airspeed_mps=env.cruise_mps)
@@ -135,7 +134,8 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
                     preview_window_s=bank / ap.bank_rate_rps)
     report = {
         "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
-        "roll_lag_s": round(lag, 4), "turn_rate_delay_s": round(turn_delay, 4), "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
+        "roll_lag_s": round(lag, 4), "turn_rate_delay_s": round(turn_delay, 4),
+        "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
         "phase_margin_deg": round(float(pm), 2),
         "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,
         "crossover_rps": round(float(wc), 3),
@@ -149,8 +149,6 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("aircraft", help="aircraft folder name under aircraft/, or a path")
     args = ap.parse_args(argv)
-    from cosim.scenario.aircraft_path import find_aircraft
-
     folder = find_aircraft(args.aircraft) or Path(args.aircraft)
     gains, report = design(folder)
     path = dump_l1_gains(folder, gains, report)

@@ -113,12 +113,21 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
     R = float(min_turn_radius_m)
     segs = list(path.segments)
     issues: list[GuidanceIssue] = []
-    n = len(segs)
-    starts_s = [0.0] * n
-    for k in range(1, n):
-        starts_s[k] = starts_s[k - 1] + segs[k - 1].length_m
+    corner_turn = _corners(segs, t_s, issues)
+    for k, s in enumerate(segs):
+        if isinstance(s, Arc) and s.radius_m < R * (1 - RADIUS_RTOL):
+            issues.append(GuidanceIssue(t_s, k, "arc_radius",
+                                        f"arc about ({s.center_m[0]:.1f}, {s.center_m[1]:.1f}) "
+                                        f"has a {s.radius_m:.2f} m radius; aircraft min "
+                                        f"{R:.2f} m", s.center_m))
+    tangent, radius = _fillet_sizes(segs, corner_turn, R, t_s, issues)
+    return _assemble(segs, corner_turn, tangent, radius), issues
 
-    # Corner k sits between input segments k and k+1.
+
+def _corners(segs: list[Line | Arc], t_s: float, issues: list[GuidanceIssue]) -> list[float]:
+    """The turn (rad, left +) at each corner between two lines (corner k between segments k
+    and k+1; 0 where straight or not between lines); gaps and kinks go to ``issues``."""
+    n = len(segs)
     corner_turn = [0.0] * max(n - 1, 0)
     for k in range(n - 1):
         a, b = segs[k], segs[k + 1]
@@ -136,16 +145,15 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
             issues.append(GuidanceIssue(t_s, k + 1, "kink",
                                         f"heading jumps {math.degrees(abs(turn)):.0f} deg at "
                                         f"({a.end_m[0]:.1f}, {a.end_m[1]:.1f})", a.end_m))
+    return corner_turn
 
-    for k, s in enumerate(segs):
-        if isinstance(s, Arc) and s.radius_m < R * (1 - RADIUS_RTOL):
-            issues.append(GuidanceIssue(t_s, k, "arc_radius",
-                                        f"arc about ({s.center_m[0]:.1f}, {s.center_m[1]:.1f}) "
-                                        f"has a {s.radius_m:.2f} m radius; aircraft min "
-                                        f"{R:.2f} m", s.center_m))
 
-    # Tangent distance of each corner's fillet: as large as the min radius asks, but a leg
-    # shared by two corners gives each at most half of itself.
+def _fillet_sizes(segs: list[Line | Arc], corner_turn: list[float], R: float, t_s: float,
+                  issues: list[GuidanceIssue]) -> tuple[list[float], list[float]]:
+    """Tangent distance and radius of each corner's fillet (0 where none): as large as the
+    radius asks, but a leg shared by two corners gives each at most half of itself. Corners
+    left sharp get their turn zeroed in ``corner_turn``."""
+    n = len(segs)
     tangent = [0.0] * max(n - 1, 0)
     radius = [0.0] * max(n - 1, 0)
     for k in range(n - 1):
@@ -174,7 +182,16 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
             corner_turn[k] = 0.0  # flown as a sharp corner
             continue
         tangent[k], radius[k] = t, r
+    return tangent, radius
 
+
+def _assemble(segs: list[Line | Arc], corner_turn: list[float], tangent: list[float],
+              radius: list[float]) -> list[ManagedSegment]:
+    """The managed segments: the lines shortened by their fillets, the fillets between."""
+    n = len(segs)
+    starts_s = [0.0] * n
+    for k in range(1, n):
+        starts_s[k] = starts_s[k - 1] + segs[k - 1].length_m
     out: list[ManagedSegment] = []
     for k, s in enumerate(segs):
         if isinstance(s, Arc):
@@ -186,13 +203,14 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
         if L - t_in - t_out > 1e-9 or (n == 1):
             out.append(ManagedSegment(Line(s.point_at(t_in), s.point_at(L - t_out)),
                                       k, k, starts_s[k] + t_in, 1.0))
-        if k < n - 1 and tangent[k] > 0.0:
-            out.append(_fillet(s, segs[k + 1], corner_turn[k], tangent[k], radius[k], k,
+        nxt = segs[k + 1] if k < n - 1 else None
+        if isinstance(nxt, Line) and tangent[k] > 0.0:  # fillets only join two lines
+            out.append(_fillet(s, nxt, corner_turn[k], tangent[k], radius[k], k,
                                starts_s[k] + L))
     if not out:
         # Only possible for a path of one zero-length line: keep it so the follower has one.
         out.append(ManagedSegment(segs[0], 0, 0, 0.0, 1.0))
-    return out, issues
+    return out
 
 
 def _fillet(a: Line, b: Line, turn_rad: float, t_m: float, r_m: float, k: int,

@@ -24,7 +24,7 @@ import shapely
 from cosim.flight.envelope import Envelope
 from cosim.flight.schedule import clamped_speeds, leg_speeds_mps
 from cosim.planners.path import Arc
-from cosim.planners.plan import Plan
+from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import Scenario, Zone
 
 #: The checks, in report order (their names as printed).
@@ -134,14 +134,7 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
                     found.append(PlanIssue(uid, "curvature", _xy(wp[i]),
                                            f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
                                            f"needs {min_turn_radius_m:.2f} m"))
-        if up.times_s is not None:
-            _, clamps = clamped_speeds(leg_speeds_mps(up.path, up.times_s), min_speed_mps * 0.999,
-                                       max_speed_mps * 1.001)
-            for c in clamps:
-                found.append(PlanIssue(uid, "speed", f"step {c.step} {_xy(wp[min(c.step, len(wp) - 1)])}",
-                                       f"leg flown at {c.planned_mps:.2f} m/s is outside the envelope "
-                                       f"{min_speed_mps:.2f}-{max_speed_mps:.2f} m/s; flown at "
-                                       f"{min(max(c.planned_mps, min_speed_mps), max_speed_mps):.2f} m/s"))
+        found += _speed_issues(uid, up, wp, min_speed_mps, max_speed_mps)
         line = up.path.linestring()
         for zone in scenario.nfz:
             inside = line.intersection(zone.geometry())
@@ -163,6 +156,21 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
                 found.append(PlanIssue(uid, "target", tid, f"inside no-fly zone {', '.join(zones)}: unreachable"))
         issues += [replace(i, plan_s=plan_s) for i in found]
     return issues
+
+
+def _speed_issues(uid: str, up: UavPlan, wp: np.ndarray, min_speed_mps: float,
+                  max_speed_mps: float) -> list[PlanIssue]:
+    """One issue per leg of a plan with time steps whose speed (length over step) the
+    follower clamps to the envelope."""
+    if up.times_s is None:
+        return []
+    _, clamps = clamped_speeds(leg_speeds_mps(up.path, up.times_s), min_speed_mps * 0.999,
+                               max_speed_mps * 1.001)
+    return [PlanIssue(uid, "speed", f"step {c.step} {_xy(wp[min(c.step, len(wp) - 1)])}",
+                      f"leg flown at {c.planned_mps:.2f} m/s is outside the envelope "
+                      f"{min_speed_mps:.2f}-{max_speed_mps:.2f} m/s; flown at "
+                      f"{min(max(c.planned_mps, min_speed_mps), max_speed_mps):.2f} m/s")
+            for c in clamps]
 
 
 def check_plan_envelope(plan: Plan, scenario: Scenario, envelope: Envelope, *,
