@@ -173,10 +173,13 @@ def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
 
 def test_a_gust_moves_the_flight(run_cli, repo_root):
     s2 = repo_root / "scenarios" / "s2.yaml"
-    calm = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record")[1])
+    # Flown by the vector field, whose uav2 the gust pushes into the zone (the L1 follower's
+    # uav2 stays 0.73 m clear of it: the gust still moves both of its flights).
+    vf = ("--guidance", "vector-field")
+    calm = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record", *vf)[1])
     # 3 m/s towards the south, 0.5 s after release: both flights change, and uav2 is pushed
     # into nfz1's edge.
-    gusty = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record",
+    gusty = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record", *vf,
                                "--nfz-policy", "fly-through", "--gust", "0.5,0,-3,0.5,1,0.5")[1])
     for uid, u in calm["flight"]["uavs"].items():
         g = gusty["flight"]["uavs"][uid]
