@@ -212,7 +212,8 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
         ``rate_hz`` (JSBSim steps per second), ``guidance_hz``, ``pose_rate_hz`` (recorded
         poses per second), ``time_limit_s``, ``nfz_policy`` (``"crash"`` or
         ``"fly-through"``), ``after`` (``"stop"``, ``"loiter"``, ``"return"``),
-        ``loiter_s``, ``wind`` (:class:`cosim.scenario.wind.Wind`), ``gains``.
+        ``loiter_s``, ``wind`` (:class:`cosim.scenario.wind.Wind`), ``gains``, ``guidance``
+        (``"l1"``, the default, or ``"vector-field"``).
 
     Returns
     -------
