@@ -189,3 +189,15 @@ def test_a_gust_moves_the_flight(run_cli, repo_root):
     gust = [e for e in gusty["events"] if e["kind"] == "gust"]
     assert gust == [{"time_s": 0.5, "kind": "gust", "subject": "wind",
                      "outcome": "1 - cos gust of 3.0 m/s blowing to 180 deg (rise 0.5 s, hold 1 s, fall 0.5 s)"}]
+
+
+def test_summary_shows_capture_and_tracking_and_timing(run_cli, repo_root):
+    s2 = repo_root / "scenarios" / "s2.yaml"
+    code, out, _ = run_cli("fly", s2, "--planner", "combined", "--no-record")
+    assert code == 0
+    head = next(line for line in out.splitlines() if "capture" in line)
+    assert head.split() == ["uav", "capture", "capt", "max", "trk", "max", "trk", "rms", "time",
+                            "max", "time", "mean"]
+    assert "separation: " in out and "s against the plan" in out
+    code, _, err = run_cli("fly", s2, "--planner", "combined", "--no-record", "--guidance", "pursuit")
+    assert code == 2 and "--guidance" in err
