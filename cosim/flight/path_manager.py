@@ -6,10 +6,11 @@ sharper than a 6.5 m turn radius allows. This module is Beard & McLain's *fillet
 manager* done once, ahead of time, instead of at every guidance step: every corner between
 two lines gets a fillet arc at the aircraft's minimum turn radius where the legs are long
 enough, else the largest fillet the legs leave room for, and that corner is recorded as an
-issue (the aircraft will swing wide of it).
+issue (the aircraft will swing wide of it). The fillet radius is the *plan's* own turn
+radius (the planners' ``min_turn_radius_m``), never the aircraft's tighter measured limit.
 
 The result is a list of :class:`ManagedSegment` with everything precomputed as plain floats,
-so that :mod:`cosim.flight.guidance` does pure-Python arithmetic per call (no numpy, no
+so that the followers do pure-Python arithmetic per call (no numpy, no
 shapely). Each managed segment also carries a linear map back to the arc length of the
 *input* path, so progress is reported in the planner's own ``s`` (the one ``target_s_m``
 uses).
@@ -23,6 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from cosim.flight.path_geometry import ManagedSegment
 from cosim.planners.path import Arc, Line, Path
 
 Vec2 = tuple[float, float]
@@ -75,78 +77,6 @@ class GuidanceIssue:
     position_m: Vec2
 
 
-class ManagedSegment:
-    """One line or arc to follow, with its constants precomputed (internal, mutable-free).
-
-    Attributes
-    ----------
-    is_arc : bool
-    length_m : float
-    x0_m, y0_m : float
-        Line: start point. Arc: centre.
-    ux, uy : float
-        Line: unit direction (east, north components).
-    course_rad : float
-        Line: course, clockwise from north.
-    radius_m, start_angle_rad, direction, sweep_abs_rad : float, float, int, float
-        Arc: radius, math angle of the start point, +1 left (CCW) / -1 right, |sweep|.
-    src_a, src_b : int
-        Input-path segment index for the first and second half of the segment (they differ
-        only for a fillet arc, which replaces the end of one line and the start of the next).
-    src_s0_m, src_scale : float
-        Input-path arc length at local ``s`` is ``src_s0_m + src_scale * s``.
-    course_rate_per_m : float
-        Change of the path's course (clockwise) per metre along it, rad/m: the signed
-        curvature, 0 on lines.
-    """
-
-    __slots__ = ("is_arc", "length_m", "x0_m", "y0_m", "ux", "uy", "course_rad", "radius_m",
-                 "start_angle_rad", "direction", "sweep_abs_rad", "src_a", "src_b",
-                 "src_s0_m", "src_scale", "geometry", "course_rate_per_m")
-
-    def __init__(self, geometry: Line | Arc, src_a: int, src_b: int, src_s0_m: float,
-                 src_scale: float) -> None:
-        self.geometry = geometry
-        self.src_a = src_a
-        self.src_b = src_b
-        self.src_s0_m = src_s0_m
-        self.src_scale = src_scale
-        self.length_m = geometry.length_m
-        if isinstance(geometry, Arc):
-            self.is_arc = True
-            self.x0_m, self.y0_m = geometry.center_m
-            self.radius_m = geometry.radius_m
-            self.start_angle_rad = geometry.start_angle_rad
-            self.direction = geometry.direction
-            self.sweep_abs_rad = abs(geometry.sweep_rad)
-            self.ux = self.uy = self.course_rad = 0.0
-            # Clockwise course: a left (counter-clockwise) turn decreases it.
-            self.course_rate_per_m = -self.direction / self.radius_m
-        else:
-            self.is_arc = False
-            self.x0_m, self.y0_m = geometry.start_m
-            L = self.length_m
-            dx = geometry.end_m[0] - geometry.start_m[0]
-            dy = geometry.end_m[1] - geometry.start_m[1]
-            # A zero-length line (a single-point path) gets a north direction: any will do.
-            self.ux, self.uy = (dx / L, dy / L) if L > 0 else (0.0, 1.0)
-            self.course_rad = math.atan2(self.ux, self.uy)
-            self.radius_m = self.start_angle_rad = self.sweep_abs_rad = 0.0
-            self.direction = 0
-            self.course_rate_per_m = 0.0
-
-    def course_at(self, s_m: float) -> float:
-        """Course of the path (rad, clockwise from north) at local arc length ``s_m``."""
-        if not self.is_arc:
-            return self.course_rad
-        a = self.start_angle_rad + self.direction * s_m / self.radius_m
-        # The tangent's math angle is a + dir*pi/2; course = pi/2 - math angle.
-        return math.pi / 2 - a - self.direction * (math.pi / 2)
-
-    def src_index(self, s_m: float) -> int:
-        return self.src_a if s_m < 0.5 * self.length_m else self.src_b
-
-
 def _unit(seg: Line | Arc, at_end: bool) -> Vec2:
     """Unit tangent (east, north) of a segment at its start or end."""
     if isinstance(seg, Line):
@@ -168,7 +98,8 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
     path : Path
         The planned path (lines and arcs, in the local frame, metres).
     min_turn_radius_m : float
-        The aircraft's smallest turn radius, metres: the fillet radius wherever it fits.
+        The plan's turn radius, metres: the fillet radius wherever it fits, and the radius
+        below which planned arcs and corners are reported.
     t_s : float
         Time stamped on the geometry issues, seconds.
 
@@ -182,12 +113,21 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
     R = float(min_turn_radius_m)
     segs = list(path.segments)
     issues: list[GuidanceIssue] = []
-    n = len(segs)
-    starts_s = [0.0] * n
-    for k in range(1, n):
-        starts_s[k] = starts_s[k - 1] + segs[k - 1].length_m
+    corner_turn = _corners(segs, t_s, issues)
+    for k, s in enumerate(segs):
+        if isinstance(s, Arc) and s.radius_m < R * (1 - RADIUS_RTOL):
+            issues.append(GuidanceIssue(t_s, k, "arc_radius",
+                                        f"arc about ({s.center_m[0]:.1f}, {s.center_m[1]:.1f}) "
+                                        f"has a {s.radius_m:.2f} m radius; aircraft min "
+                                        f"{R:.2f} m", s.center_m))
+    tangent, radius = _fillet_sizes(segs, corner_turn, R, t_s, issues)
+    return _assemble(segs, corner_turn, tangent, radius), issues
 
-    # Corner k sits between input segments k and k+1.
+
+def _corners(segs: list[Line | Arc], t_s: float, issues: list[GuidanceIssue]) -> list[float]:
+    """The turn (rad, left +) at each corner between two lines (corner k between segments k
+    and k+1; 0 where straight or not between lines); gaps and kinks go to ``issues``."""
+    n = len(segs)
     corner_turn = [0.0] * max(n - 1, 0)
     for k in range(n - 1):
         a, b = segs[k], segs[k + 1]
@@ -205,16 +145,15 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
             issues.append(GuidanceIssue(t_s, k + 1, "kink",
                                         f"heading jumps {math.degrees(abs(turn)):.0f} deg at "
                                         f"({a.end_m[0]:.1f}, {a.end_m[1]:.1f})", a.end_m))
+    return corner_turn
 
-    for k, s in enumerate(segs):
-        if isinstance(s, Arc) and s.radius_m < R * (1 - RADIUS_RTOL):
-            issues.append(GuidanceIssue(t_s, k, "arc_radius",
-                                        f"arc about ({s.center_m[0]:.1f}, {s.center_m[1]:.1f}) "
-                                        f"has a {s.radius_m:.2f} m radius; aircraft min "
-                                        f"{R:.2f} m", s.center_m))
 
-    # Tangent distance of each corner's fillet: as large as the min radius asks, but a leg
-    # shared by two corners gives each at most half of itself.
+def _fillet_sizes(segs: list[Line | Arc], corner_turn: list[float], R: float, t_s: float,
+                  issues: list[GuidanceIssue]) -> tuple[list[float], list[float]]:
+    """Tangent distance and radius of each corner's fillet (0 where none): as large as the
+    radius asks, but a leg shared by two corners gives each at most half of itself. Corners
+    left sharp get their turn zeroed in ``corner_turn``."""
+    n = len(segs)
     tangent = [0.0] * max(n - 1, 0)
     radius = [0.0] * max(n - 1, 0)
     for k in range(n - 1):
@@ -243,7 +182,16 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
             corner_turn[k] = 0.0  # flown as a sharp corner
             continue
         tangent[k], radius[k] = t, r
+    return tangent, radius
 
+
+def _assemble(segs: list[Line | Arc], corner_turn: list[float], tangent: list[float],
+              radius: list[float]) -> list[ManagedSegment]:
+    """The managed segments: the lines shortened by their fillets, the fillets between."""
+    n = len(segs)
+    starts_s = [0.0] * n
+    for k in range(1, n):
+        starts_s[k] = starts_s[k - 1] + segs[k - 1].length_m
     out: list[ManagedSegment] = []
     for k, s in enumerate(segs):
         if isinstance(s, Arc):
@@ -255,13 +203,14 @@ def manage(path: Path, min_turn_radius_m: float, t_s: float = 0.0
         if L - t_in - t_out > 1e-9 or (n == 1):
             out.append(ManagedSegment(Line(s.point_at(t_in), s.point_at(L - t_out)),
                                       k, k, starts_s[k] + t_in, 1.0))
-        if k < n - 1 and tangent[k] > 0.0:
-            out.append(_fillet(s, segs[k + 1], corner_turn[k], tangent[k], radius[k], k,
+        nxt = segs[k + 1] if k < n - 1 else None
+        if isinstance(nxt, Line) and tangent[k] > 0.0:  # fillets only join two lines
+            out.append(_fillet(s, nxt, corner_turn[k], tangent[k], radius[k], k,
                                starts_s[k] + L))
     if not out:
         # Only possible for a path of one zero-length line: keep it so the follower has one.
         out.append(ManagedSegment(segs[0], 0, 0, 0.0, 1.0))
-    return out, issues
+    return out
 
 
 def _fillet(a: Line, b: Line, turn_rad: float, t_m: float, r_m: float, k: int,
