@@ -101,6 +101,9 @@ class CoSimulation:
         self._wall0 = time.perf_counter()
         self._rate_hz = 0.0
         self._time_limit_s = 0.0
+        #: Wall and CPU seconds of the ticks (the flight, without planning and set-up).
+        self.loop_wall_s = 0.0
+        self.loop_cpu_s = 0.0
 
     # -- set-up ----------------------------------------------------------------------------
     def _make_plan(self) -> Plan:
@@ -188,8 +191,11 @@ class CoSimulation:
         pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
         wind = self._wind(0)
         gusts = list(wind.gusts) if wind is not None else []
+        t0, c0 = time.perf_counter(), time.process_time()
         while not self._ended and any(a.flying for a in self.agents.values()):
             self._tick(pose_dt, gusts)
+        self.loop_wall_s = time.perf_counter() - t0
+        self.loop_cpu_s = time.process_time() - c0
         return self.result()
 
     def _tick(self, pose_dt: float, gusts: list[Gust]) -> None:
