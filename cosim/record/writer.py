@@ -43,6 +43,7 @@ from cosim.errors import LogExistsError, RecordError
 from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
+from cosim.record.cadence import pose_due
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
@@ -335,6 +336,11 @@ class Recorder:
                             data=topics.dumps(topics.json_safe(plan.to_json())).encode("utf-8"))
         self._plans += 1
 
+    def pose_due(self, tick: int, tick_hz: float) -> bool:
+        """Whether the loop's tick number ``tick`` (0 at release, ``tick_hz`` ticks a second)
+        records a pose at :attr:`pose_rate_hz` (:func:`cosim.record.cadence.pose_due`)."""
+        return pose_due(tick, tick_hz, self.pose_rate_hz)
+
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
         """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
 
@@ -548,6 +554,10 @@ class NullRecorder:
 
     def plan(self, t_s: float, plan: Plan) -> None:
         """Record nothing."""
+
+    def pose_due(self, tick: int, tick_hz: float) -> bool:
+        """Never: nothing is recorded, so the loop builds no pose samples."""
+        return False
 
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
         """Record nothing."""

@@ -37,7 +37,6 @@ class UavAgent:
     done_s: float | None = None
     last_cmd: GuidanceCommand | None = None
     last_state: AircraftState | None = None
-    next_pose_s: float = 0.0
     #: Time of the last pose written to the log.
     recorded_s: float | None = None
     #: Zones the UAV is inside now (fly-through policy: one event per entry).

@@ -62,6 +62,7 @@ class RecorderLike(Protocol):
     def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = ...,
               threat_states: Mapping[str, str] = ...) -> None: ...
     def plan(self, t_s: float, plan: Plan) -> None: ...
+    def pose_due(self, tick: int, tick_hz: float) -> bool: ...
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None: ...
     def event(self, t_s: float, text: str, *, level: str = ..., kind: str = ..., subject: str = ...) -> None: ...
 
@@ -104,6 +105,8 @@ class CoSimulation:
         #: Wall and CPU seconds of the ticks (the flight, without planning and set-up).
         self.loop_wall_s = 0.0
         self.loop_cpu_s = 0.0
+        #: Ticks since release (the pose cadence counts them).
+        self._ticks = 0
 
     # -- set-up ----------------------------------------------------------------------------
     def _make_plan(self) -> Plan:
@@ -188,17 +191,16 @@ class CoSimulation:
         rec.plan(0.0, plan)
         self.event(0.0, "plan", plan.planner, _plan_outcome(plan))
         self._launch(plan)
-        pose_dt = 1.0 / rec.pose_rate_hz if rec.pose_rate_hz > 0 else math.inf
         wind = self._wind(0)
         gusts = list(wind.gusts) if wind is not None else []
         t0, c0 = time.perf_counter(), time.process_time()
         while not self._ended and any(a.flying for a in self.agents.values()):
-            self._tick(pose_dt, gusts)
+            self._tick(gusts)
         self.loop_wall_s = time.perf_counter() - t0
         self.loop_cpu_s = time.process_time() - c0
         return self.result()
 
-    def _tick(self, pose_dt: float, gusts: list[Gust]) -> None:
+    def _tick(self, gusts: list[Gust]) -> None:
         """One guidance tick: every flying UAV commanded and stepped from its state at the
         tick's time, then the mission's events, then at most one replan."""
         flying = [a for a in self.agents.values() if a.flying]
@@ -210,8 +212,16 @@ class CoSimulation:
             g = gusts.pop(0)
             self.event(g.start_s, "gust", "wind", _gust_text(g))
         finished: set[str] = set()
+        # Poses by integer tick count (every UAV ticks together), never by float time.
+        pose = self.recorder.pose_due(self._ticks, self._rate_hz / self._steps_per_tick)
+        self._ticks += 1
         for a, st in zip(flying, states, strict=True):
-            self._fly(a, st, pose_dt, finished)
+            self._command(a, st, pose, finished)
+        # Every aircraft steps after all are commanded: JSBSim's runs back to back keep its
+        # code and data in the CPU's caches (the UAVs do not interact within a tick).
+        for a in flying:
+            if a.flying:
+                self._step(a)
         events = self.mission.observe(self._snapshot(finished))
         triggers = [e.trigger for e in events if e.trigger]
         end: MissionEnd | None = None
@@ -226,24 +236,26 @@ class CoSimulation:
             self._apply(end)
         self._record_ended()  # a UAV shot down or ended by the mission ends in the log too
 
-    def _fly(self, a: UavAgent, st: AircraftState, pose_dt: float, finished: set[str]) -> None:
-        """Guidance, checks and one step of one UAV from its state ``st`` at the tick's time."""
+    def _command(self, a: UavAgent, st: AircraftState, pose: bool, finished: set[str]) -> None:
+        """Guidance and checks of one UAV from its state ``st`` at the tick's time; with
+        ``pose`` its pose is recorded."""
         t = st.t_s
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.sample(st, cmd)
-        recorded = t >= a.next_pose_s
-        if recorded:
-            a.next_pose_s = t + pose_dt
+        if pose:
             self._record_pose(a)
         self._check(a, t, cmd.done, finished)
-        if not a.flying:
-            if not recorded:
-                self._record_pose(a)  # the log ends where the flight ended
-            return
+        if not a.flying and not pose:
+            self._record_pose(a)  # the log ends where the flight ended
+
+    def _step(self, a: UavAgent) -> None:
+        """The JSBSim steps of one tick of one UAV under its command."""
         try:
+            cmd = a.command
             a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n=self._steps_per_tick)
         except FlightDiverged as exc:
+            t = a.state.t_s
             a.end("diverged", str(exc), t)
             self.event(t, "diverged", a.uav_id, str(exc), level="error")
 

@@ -137,9 +137,6 @@ def test_a_uav_that_ended_does_not_hold_back_the_others(tmp_path: Path, scenario
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="the sim loop still decides poses by float time (t >= next_pose_s); "
-                                        "it must call cosim.record.cadence.pose_due (the eco report gives the "
-                                        "2-line change to cosim/sim/loop.py)")
 def test_a_flight_records_poses_at_the_declared_rate(tmp_path: Path) -> None:
     import cosim
     from cosim.scenario.aircraft_path import examples_dir

@@ -152,6 +152,9 @@ class InterruptingRecorder:
         if t_s > 0:
             raise KeyboardInterrupt
 
+    def pose_due(self, tick, tick_hz):
+        return tick % 2 == 0
+
     def uav(self, t_s, uav_id, s):
         pass
 
