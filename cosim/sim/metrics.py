@@ -4,7 +4,8 @@ All of these are vectorised over the track (numpy and shapely), so the flight lo
 appends samples. The definitions are the contract's:
 
 - ``xtrack_*``: distance from the flown position to the path being followed at that time;
-- ``nfz_*``: entries into the true (not inflated) zones, time inside, deepest point;
+- ``nfz_*``: entries into the true (not inflated) zones, time inside, deepest point (a pop-up
+  zone, and a pop-up threat below, from its appearance on);
 - ``threat_time_s``: time inside any threat's range; ``p_kill`` = 1 - prod(1 - pok) over the
   threats whose range was entered;
 - ``targets.*.miss_m``: closest approach of the flown track to the target, and when;
@@ -198,11 +199,12 @@ def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[f
     any_inside = np.zeros(len(t), dtype=bool)
     for z in scenario.nfz:
         sd = signed_distances_m(z, xy) if len(xy) else np.zeros(0)
-        inside = sd < 0.0
+        # A pop-up zone exists from its appearance on: the track before then flew clear air.
+        inside = (sd < 0.0) & (t >= z.appears_s)
         if np.any(inside):
             zones_hit.append(z.id)
             nfz_inc += _entries(inside)
-            depth = max(depth, float(-sd.min()))
+            depth = max(depth, float(-sd[inside].min()))
         any_inside |= inside
     nfz_time = _interval_time_inside(t, any_inside)
 
@@ -210,6 +212,7 @@ def compute_metrics(track: Track, scenario: Scenario, *, paths: Sequence[tuple[f
     entered, survive = [], 1.0
     for thr in scenario.threats:
         inside = signed_distances_m(thr, xy) < 0.0 if len(xy) else np.zeros(0, dtype=bool)
+        inside &= t >= thr.appears_s  # likewise a pop-up threat
         if np.any(inside):
             entered.append(thr.id)
             survive *= 1.0 - thr.pok

@@ -145,3 +145,36 @@ def test_a_track_that_starts_inside_a_zone_counts_an_incursion():
     assert incursions(popup) == (1, ("popup",))
     assert incursions(static) == (1, ("static",))
     assert incursions(later, popup) == (2, ("later", "popup"))
+
+
+def test_a_pop_up_zone_counts_only_from_its_appearance():
+    """The track crosses the disc (chord x in [30 - sqrt(24), 30 + sqrt(24)], t 2.51-3.49 s at
+    10 m/s): appearing at 3.2 s it counts from there (0.29 s inside, deepest at x = 32: 5 -
+    sqrt(5) m), appearing at 5 s (the track long out of it) not at all."""
+    sc = parse_scenario(YAML, source="t.yaml")
+    disc = sc.nfz[0]
+    tr = straight_track()
+    path = [(0.0, Path.polyline([(0, 40), (95, 40)]))]
+
+    def flown(zone):
+        return compute_metrics(tr, replace(sc, nfz=(zone,), threats=()), paths=path, targets={},
+                               altitude_cmd_m=50)
+
+    m = flown(replace(disc, appears_s=3.2))
+    assert (m.nfz_incursions, m.nfz_zones) == (1, ("disc",))
+    assert m.nfz_time_s == pytest.approx((30 + math.sqrt(24) - 32) / 10.0, abs=0.011)
+    assert m.nfz_depth_max_m == pytest.approx(5 - math.sqrt(5), abs=1e-6)
+    m = flown(replace(disc, appears_s=5.0))
+    assert (m.nfz_incursions, m.nfz_zones, m.nfz_time_s, m.nfz_depth_max_m) == (0, (), 0.0, 0.0)
+    m = flown(disc)
+    assert m.nfz_time_s == pytest.approx(2 * math.sqrt(24) / 10.0, abs=0.011)
+
+
+def test_a_pop_up_threat_counts_only_from_its_appearance():
+    """``near`` is passed by t = 3.6 s; appearing at 10 s it is neither entered nor in p_kill."""
+    sc = parse_scenario(TWO_THREATS, source="two.yaml")
+    near, far, away = sc.threats
+    m = compute_metrics(straight_track(), replace(sc, threats=(replace(near, appears_s=10.0), far, away)),
+                        paths=[(0.0, Path.polyline([(0, 40), (95, 40)]))], targets={}, altitude_cmd_m=50)
+    assert m.threats_entered == ("far",)
+    assert m.p_kill == pytest.approx(0.6)
