@@ -29,6 +29,7 @@ import yaml
 
 from cosim.errors import FlightError
 from cosim.flight.jsbsim_adapter import M_PER_FT
+from cosim.yaml_load import load_yaml
 
 #: File name of the generated system, under ``<aircraft>/Systems/``.
 SYSTEM_FILE = "cosim_autopilot.xml"
@@ -118,7 +119,7 @@ def load_gains(aircraft_dir: Path) -> Gains:
     if not path.is_file():
         raise FlightError(f"{path}: missing; run cosim design "
                           f"{Path(aircraft_dir).name}")
-    doc = yaml.safe_load(path.read_text())
+    doc = load_yaml(path.read_text())
     gains = doc.get("gains") if isinstance(doc, dict) else None
     names = {f.name for f in dataclasses.fields(Gains)}
     if not isinstance(gains, dict) or set(gains) != names:

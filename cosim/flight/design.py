@@ -24,7 +24,6 @@ from pathlib import Path
 
 import control as ct
 import numpy as np
-import yaml
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import Gains, write_system
@@ -33,6 +32,7 @@ from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
 from cosim.flight.margins import LoopReport, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
+from cosim.yaml_load import load_yaml
 
 SPEC_FILE = "design_spec.yaml"
 
@@ -101,7 +101,7 @@ def load_spec(aircraft_dir: Path) -> DesignSpec:
     path = Path(aircraft_dir) / SPEC_FILE
     if not path.is_file():
         raise FlightError(f"{path}: missing")
-    doc = yaml.safe_load(path.read_text()) or {}
+    doc = load_yaml(path.read_text()) or {}
     names = {f.name for f in dataclasses.fields(DesignSpec)}
     if set(doc) != names:
         raise FlightError(f"{path}: expected exactly the keys {sorted(names)}, "

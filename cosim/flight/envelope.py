@@ -15,9 +15,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from cosim.errors import FlightError
+from cosim.yaml_load import load_yaml
 
 ENVELOPE_FILE = "envelope.yaml"
 
@@ -72,7 +72,7 @@ def load_envelope(aircraft_dir: Path) -> Envelope:
     path = Path(aircraft_dir) / ENVELOPE_FILE
     if not path.is_file():
         raise FlightError(f"{path}: missing; run cosim envelope {Path(aircraft_dir).name}")
-    doc = yaml.safe_load(path.read_text())
+    doc = load_yaml(path.read_text())
     try:
         table = {float(r["bank_deg"]): float(r["radius_m"]) for r in doc["turn_table"]
                  if r["held"]}

@@ -24,18 +24,18 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path as FsPath
 from typing import Protocol
 
 import numpy as np
 
 from cosim.errors import CosimError, FlightError, NoPlanError
-from cosim.flight.autopilot import load_gains
+from cosim.flight.autopilot import Gains, load_gains
 from cosim.flight.course_loop import CourseLoop
 from cosim.flight.envelope import Envelope, load_envelope
 from cosim.flight.guidance import PathFollower, make_law
-from cosim.flight.guidance_gains import load_l1_gains
+from cosim.flight.guidance_gains import L1Gains, load_l1_gains
 from cosim.flight.schedule import Schedule, clamped_speeds, leg_speeds_mps
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.planners import make_plan
@@ -65,6 +65,28 @@ class RecorderLike(Protocol):
     def pose_due(self, tick: int, tick_hz: float) -> bool: ...
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None: ...
     def event(self, t_s: float, text: str, *, level: str = ..., kind: str = ..., subject: str = ...) -> None: ...
+
+
+@dataclass(frozen=True)
+class _AircraftFiles:
+    """The aircraft folder's files, parsed once per run (not once per vehicle).
+
+    ``design`` is ``autopilot.yaml`` (the autopilot as designed, which the follower models);
+    ``gains`` what the vehicles fly (``FlyOptions.gains``, else the design); ``l1`` is
+    ``guidance.yaml`` when the L1 follower flies.
+    """
+
+    folder: FsPath
+    envelope: Envelope
+    design: Gains
+    gains: Gains
+    l1: L1Gains | None
+
+    @classmethod
+    def load(cls, folder: FsPath, opt: FlyOptions) -> _AircraftFiles:
+        design = load_gains(folder)
+        return cls(folder, load_envelope(folder), design, opt.gains if opt.gains is not None else design,
+                   load_l1_gains(folder) if opt.guidance == "l1" else None)
 
 
 class CoSimulation:
@@ -120,9 +142,9 @@ class CoSimulation:
         folder = sc.aircraft_dir
         if folder is None:
             raise FlightError(f"scenario {sc.name}: its aircraft folder was not resolved at load time")
-        envelope = load_envelope(folder)
+        files = _AircraftFiles.load(folder, opt)
         for i, u in enumerate(sc.uavs):
-            agent = self._agent(i, u, plan.uavs.get(u.id), folder, envelope)
+            agent = self._agent(i, u, plan.uavs.get(u.id), files)
             if agent.release is not None and agent.release.unavoidable:
                 self.event(0.0, "release", u.id, agent.release.describe(), level="warning")
             self.agents[u.id] = agent
@@ -138,27 +160,26 @@ class CoSimulation:
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
             self._time_limit_s = 2.0 * longest / cruise + 30.0
 
-    def _agent(self, index: int, u: Uav, up: UavPlan | None, folder: FsPath, envelope: Envelope) -> UavAgent:
+    def _agent(self, index: int, u: Uav, up: UavPlan | None, files: _AircraftFiles) -> UavAgent:
         """One UAV in JSBSim with its follower on its planned path (straight on without one)."""
         sc, opt = self.scenario, self.options
         # The aircraft flies at its cruise speed whatever the scenario's initial speed
         # (the thesis's UAVs fly at constant speed); the initial velocity gives the course.
-        vehicle = Vehicle(folder, origin=sc.origin, position_m=u.position_m,
+        vehicle = Vehicle(files.folder, origin=sc.origin, position_m=u.position_m,
                           altitude_m=sc.altitude_m, course_rad=u.course_rad,
-                          airspeed_mps=envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(index),
-                          envelope=envelope, gains=opt.gains)
+                          airspeed_mps=files.envelope.cruise_mps, rate_hz=opt.rate_hz, wind=self._wind(index),
+                          envelope=files.envelope, gains=files.gains)
         env, g = vehicle.envelope, vehicle.gains
         has_targets = up is not None and bool(up.targets)
         path = up.path if up is not None and has_targets else _straight_ahead(u.position_m, u.course_rad)
         # The follower is built for the autopilot as designed (autopilot.yaml); a what-if
         # autopilot (FlyOptions.gains) flies differently from what the guidance expects.
-        d = g if opt.gains is None else load_gains(folder)
+        d = files.design
         loop = CourseLoop(d.course_kp, d.course_ki, env.bank_limit_rad, d.bank_rate_rps)
         # One turn radius: every plan's corners are flown at the planners' radius (the
         # aircraft's design radius), never at the tighter limit measured in the envelope.
         turn_radius_m = sc.planner.decoupled.min_turn_radius_m
-        l1_gains = load_l1_gains(folder) if opt.guidance == "l1" else None
-        follower = PathFollower(path, law=make_law(opt.guidance, loop, turn_radius_m, l1_gains),
+        follower = PathFollower(path, law=make_law(opt.guidance, loop, turn_radius_m, files.l1),
                                 airspeed_mps=env.cruise_mps, turn_radius_m=turn_radius_m, loop=loop,
                                 speeds_mps=_speeds(up, env) if has_targets else None)
         agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)

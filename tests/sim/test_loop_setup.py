@@ -1,0 +1,56 @@
+"""The loop's set-up: the aircraft's files parsed once per run, with PyYAML's C loader."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import pytest
+import yaml
+
+import cosim.flight.autopilot
+import cosim.flight.envelope
+from cosim.record.writer import NullRecorder
+from cosim.scenario import parse_scenario
+from cosim.scenario.aircraft_path import find_aircraft
+from cosim.sim.loop import CoSimulation
+from cosim.sim.options import FlyOptions
+from cosim.yaml_load import SAFE_LOADER, load_yaml
+
+
+def _three_uavs():
+    doc = {"name": "three", "battlefield": [0, 0, 80, 80], "altitude_m": 50, "aircraft": "mav85",
+           "uavs": [{"id": f"uav{i}", "position": [5, 20 * i], "velocity": [13.41, 0]} for i in (1, 2, 3)],
+           "targets": [{"id": f"t{i}", "position": [60, 20 * i]} for i in (1, 2, 3)], "nfz": [], "threats": []}
+    return parse_scenario(yaml.safe_dump(doc), source="three.yaml")
+
+
+def test_the_c_loader_is_used_where_pyyaml_has_it_and_parses_alike():
+    if hasattr(yaml, "CSafeLoader"):
+        assert SAFE_LOADER is yaml.CSafeLoader
+    folder = find_aircraft("mav85")
+    for name in ("autopilot.yaml", "envelope.yaml", "design_spec.yaml"):
+        text = (folder / name).read_text()
+        assert load_yaml(text) == yaml.safe_load(text)
+    with pytest.raises(yaml.YAMLError):
+        load_yaml("a: [1, 2")
+    with pytest.raises(yaml.YAMLError):  # a safe loader: no Python objects
+        load_yaml("!!python/object/apply:os.getcwd []")
+
+
+def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
+    parsed: Counter[str] = Counter()
+
+    def counting(module, key):
+        real = module.load_yaml
+
+        def load(text):
+            parsed[key] += 1
+            return real(text)
+        monkeypatch.setattr(module, "load_yaml", load)
+
+    counting(cosim.flight.autopilot, "autopilot.yaml")
+    counting(cosim.flight.envelope, "envelope.yaml")
+    sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=0.2), recorder=NullRecorder())
+    result = sim.run()
+    assert len(sim.agents) == 3 and {u.status for u in result.uavs.values()} == {"timeout"}
+    assert parsed == {"autopilot.yaml": 1, "envelope.yaml": 1}
