@@ -10,13 +10,13 @@ released with the autopilot engaged.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import Gains, load_gains
 from cosim.flight.envelope import Envelope, load_envelope
-from cosim.flight.jsbsim_adapter import JSBSimAdapter
+from cosim.flight.jsbsim_adapter import M_PER_FT, JSBSimAdapter
 from cosim.flight.trim import SETTLE_STEPS
 from cosim.geo import LocalFrame
 from cosim.scenario.model import Origin
@@ -47,12 +47,15 @@ class FlightDiverged(FlightError):
         super().__init__(reason)
 
 
-@dataclass(frozen=True)
-class AircraftState:
+class AircraftState(NamedTuple):
     """The aircraft at one instant (SI units, local frame x east, y north).
 
     ``altitude_m`` is above ``origin.ground_m``; ``vx_mps``/``vy_mps`` are the ground velocity
     east/north; ``course_rad`` and ``heading_rad`` are clockwise from north in [0, 2*pi).
+
+    An immutable named tuple rather than a frozen dataclass: one is built per UAV per tick,
+    and a frozen dataclass of 16 fields costs about four times as much to build (each field
+    set through ``object.__setattr__``), a tenth of the loop's Python time.
     """
 
     t_s: float
@@ -166,9 +169,10 @@ class Vehicle:
         self._lat = n("lat_rad").get_raw
         self._lon = n("lon_rad").get_raw
         self._h = n("h_sl_m").get_raw
-        self._vt = n("airspeed_mps")
-        self._vn = n("v_north_mps")
-        self._ve = n("v_east_mps")
+        # Raw getters (feet per second): one multiplication here instead of a call per read.
+        self._vt = n("airspeed_mps").get_raw
+        self._vn = n("v_north_mps").get_raw
+        self._ve = n("v_east_mps").get_raw
         self._psi = n("heading_rad").get_raw
         self._phi = n("phi_rad").get_raw
         self._theta = n("theta_rad").get_raw
@@ -182,6 +186,7 @@ class Vehicle:
         self._closed = False
         #: Gusts still to start, in time order.
         self._gusts = list(wind.gusts) if wind is not None else []
+        self._state = self._read()
 
     # ---------------------------------------------------------------------------------
     def step(self, course_cmd_rad: float, airspeed_cmd_mps: float, altitude_cmd_m: float,
@@ -230,13 +235,14 @@ class Vehicle:
         else:
             for _ in range(n):
                 run()
-        self._check(h_cmd)
+        # The state is read once per step() (the divergence checks and the next tick's
+        # guidance both use it), not once for the checks and again for state().
+        self._state = st = self._read()
+        self._check(st, h_cmd)
 
-    def _check(self, h_cmd: float) -> None:
-        vt = self._vt.get()
-        phi = self._phi()
-        theta = self._theta()
-        h = self._h()
+    def _check(self, st: AircraftState, h_cmd: float) -> None:
+        vt, phi, theta = st.airspeed_mps, st.bank_rad, st.pitch_rad
+        h = st.altitude_m + self.origin.ground_m
         if not (math.isfinite(vt) and math.isfinite(phi) and math.isfinite(theta)
                 and math.isfinite(h)):
             raise FlightDiverged("NaN in the flight model state")
@@ -254,20 +260,22 @@ class Vehicle:
             raise FlightDiverged(f"altitude {h - h_cmd:+.1f} m from the command")
 
     def state(self) -> AircraftState:
-        """The current state (never NaN: :meth:`step` raises first)."""
+        """The state after the last :meth:`step` (or at release); never NaN once
+        :meth:`step` returned, as it raises first."""
+        return self._state
+
+    def _read(self) -> AircraftState:
+        """Read the state from JSBSim: each property once."""
         lat = self._lat()
         lon = self._lon()
         h = self._h()
         x, y, _ = self._frame.to_local(lat, lon, h)
-        vn = self._vn.get()
-        ve = self._ve.get()
+        vn = self._vn() * M_PER_FT
+        ve = self._ve() * M_PER_FT
         return AircraftState(
-            t_s=self._t() - self._t0, x_m=x, y_m=y, altitude_m=h - self.origin.ground_m,
-            lat_deg=math.degrees(lat), lon_deg=math.degrees(lon), airspeed_mps=self._vt.get(),
-            groundspeed_mps=math.hypot(vn, ve), vx_mps=ve, vy_mps=vn,
-            course_rad=math.atan2(ve, vn) % _TWO_PI, heading_rad=self._psi() % _TWO_PI,
-            bank_rad=self._phi(), pitch_rad=self._theta(), load_factor=self._nz(),
-            throttle=self._thr())
+            self._t() - self._t0, x, y, h - self.origin.ground_m, math.degrees(lat), math.degrees(lon),
+            self._vt() * M_PER_FT, math.hypot(vn, ve), ve, vn, math.atan2(ve, vn) % _TWO_PI,
+            self._psi() % _TWO_PI, self._phi(), self._theta(), self._nz(), self._thr())
 
     @property
     def adapter(self) -> JSBSimAdapter:

@@ -23,7 +23,7 @@ HEADING_STEP_S = {"mav85": 2.0, "zagi": 6.0}
 
 
 def _finite(s: AircraftState) -> bool:
-    return all(math.isfinite(v) for v in dataclasses.astuple(s))
+    return all(math.isfinite(v) for v in s)
 
 
 @pytest.mark.slow
