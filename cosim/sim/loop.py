@@ -243,7 +243,7 @@ class CoSimulation:
         for a in flying:
             if a.flying:
                 self._step(a)
-        events = self.mission.observe(self._snapshot(finished))
+        events = self.mission.observe(self._snapshot(finished)) if self.mission.watches else ()
         triggers = [e.trigger for e in events if e.trigger]
         end: MissionEnd | None = None
         for e in events:

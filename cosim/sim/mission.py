@@ -69,6 +69,9 @@ class StaticMission:
 
     #: Simulated-time limit of the run, s; ``None``: the loop derives it from the plan.
     time_limit_s: float | None = None
+    #: Whether :meth:`observe` looks at the world: the loop builds no snapshot for a mission
+    #: that does not (the static one, whose observe has no events).
+    watches: bool = False
 
     def __init__(self, scenario: Scenario, seed: int = 0) -> None:
         self.scenario = scenario
@@ -115,6 +118,8 @@ class StaticMission:
 
 class DynamicMission(StaticMission):
     """The thesis's dynamic mission; see the module docstring."""
+
+    watches = True
 
     def __init__(self, scenario: Scenario, seed: int = 0) -> None:
         super().__init__(scenario, seed)

@@ -44,6 +44,8 @@ def test_the_static_mission_has_no_events():
         assert m.observe(snap(t, view(40, 30), view(5, 5, "uav2", status="lost"))) == ()
     assert m.after("loiter") == "loiter" and m.time_limit_s is None
     assert [t.id for t in m.known_world().targets] == ["t1"]
+    # So the loop may skip building its snapshot; the dynamic mission reads every one.
+    assert not m.watches and make_mission(scenario()).watches
     # It can give the planners a world from a snapshot too: the flying UAVs where they are.
     world = m.planning_world(snap(3.0, view(12, 31), view(5, 5, "uav2", status="lost")))
     assert [(u.id, u.position_m) for u in world.uavs] == [("uav1", (12, 31))]
