@@ -1,9 +1,11 @@
 """Co-simulation benchmark: recording overhead and real-time factor for 1, 6 and 20 UAVs.
 
-The overhead is the wall time of the same flight with the MCAP recorder against the
-:class:`~cosim.record.writer.NullRecorder`, the two runs interleaved so that machine load
-affects both alike. The real-time factor (simulated / wall seconds) is reported per fleet
-size; it depends on the machine, so it is a row, not a target.
+The overhead is the time of the same flight (planning, set-up, flight, summary) with the MCAP
+recorder against the :class:`~cosim.record.writer.NullRecorder`, the two runs interleaved, in
+CPU seconds of the process (every thread, so the writer's own work counts; on a machine
+shared with other work the wall clock measures the scheduler as much as the run, and its
+ratio is a column beside it). The real-time factor (simulated / wall seconds) is reported per
+fleet size; it depends on the machine, so it is a row, not a target.
 """
 
 from __future__ import annotations
@@ -19,16 +21,22 @@ from cosim.scenario import load_scenario
 from cosim.sim.options import FlyOptions
 from cosim.sim.run import fly
 
-#: Largest allowed wall-time ratio, recorded / not recorded (issue 6).
-MAX_RECORD_OVERHEAD = 1.25
+#: Largest allowed time ratio, recorded / not recorded (issue 6; issue 15 point 7: 1.15).
+MAX_RECORD_OVERHEAD = 1.15
 
 
 def _flight(path: Path, mcap: Path | None) -> tuple[float, float]:
     """(wall s, simulated s) of planning and flying ``path``."""
+    wall, _, sim_s = _timed_flight(path, mcap)
+    return wall, sim_s
+
+
+def _timed_flight(path: Path, mcap: Path | None) -> tuple[float, float, float]:
+    """(wall s, CPU s, simulated s) of planning and flying ``path``."""
     sc = load_scenario(path)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     result = fly(sc, "decoupled", options=FlyOptions(), mcap_path=mcap, scenario_text=path.read_text())
-    return time.perf_counter() - t0, result.sim_s
+    return time.perf_counter() - t0, time.process_time() - c0, result.sim_s
 
 
 def run(quick: bool = False) -> dict[str, Any]:
@@ -48,14 +56,20 @@ def run(quick: bool = False) -> dict[str, Any]:
             rows.append({"case": f"{n} UAV", "sim_s": round(sims[0], 2), "wall_s": round(wall, 3),
                          "real_time_factor": round(sims[0] / wall, 1),
                          "uav_steps_per_s": round(n * sims[0] * 120.0 / wall)})
-        ratios = []
-        for k in range(repeats):
-            w_plain, _ = _flight(files[6], None)
-            w_rec, _ = _flight(files[6], folder / f"run{k}.mcap")
-            ratios.append(w_rec / w_plain)
+        ratios, wall_ratios, plain_cpu, rec_cpu = [], [], [], []
+        for k in range(2 * repeats - 1):
+            w_plain, c_plain, _ = _timed_flight(files[6], None)
+            w_rec, c_rec, _ = _timed_flight(files[6], folder / f"run{k}.mcap")
+            ratios.append(c_rec / c_plain)
+            wall_ratios.append(w_rec / w_plain)
+            plain_cpu.append(c_plain)
+            rec_cpu.append(c_rec)
         ratio = statistics.median(ratios)
         rows.append({"case": "6 UAV recorded / not recorded", "ratio": round(ratio, 3),
+                     "wall_ratio": round(statistics.median(wall_ratios), 3),
+                     "cpu_s_not_recorded": round(statistics.median(plain_cpu), 3),
+                     "cpu_s_recorded": round(statistics.median(rec_cpu), 3),
                      "mcap_bytes": (folder / "run0.mcap").stat().st_size})
     return {"name": "co-simulation loop", "rows": rows,
-            "targets": [{"what": "wall time with MCAP / without (6 UAVs)", "value": ratio,
+            "targets": [{"what": "CPU time with MCAP / without (6 UAVs)", "value": ratio,
                          "limit": MAX_RECORD_OVERHEAD, "cmp": "<=", "ok": ratio <= MAX_RECORD_OVERHEAD}]}
