@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.errors import FlightError
-from cosim.yaml_load import load_yaml
+from cosim.flight.yaml_load import load_yaml
 
 ENVELOPE_FILE = "envelope.yaml"
 

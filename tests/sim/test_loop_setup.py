@@ -9,12 +9,12 @@ import yaml
 
 import cosim.flight.autopilot
 import cosim.flight.envelope
+from cosim.flight.yaml_load import SAFE_LOADER, load_yaml
 from cosim.record.writer import NullRecorder
 from cosim.scenario import parse_scenario
 from cosim.scenario.aircraft_path import find_aircraft
 from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
-from cosim.yaml_load import SAFE_LOADER, load_yaml
 
 
 def _three_uavs():
