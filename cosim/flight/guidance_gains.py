@@ -13,6 +13,7 @@ from pathlib import Path
 import yaml
 
 from cosim.errors import FlightError
+from cosim.flight.yaml_load import load_yaml
 
 #: File name of the gains, in the aircraft folder.
 GUIDANCE_FILE = "guidance.yaml"
@@ -62,7 +63,7 @@ def load_l1_gains(aircraft_dir: Path) -> L1Gains:
     if not path.is_file():
         raise FlightError(f"{path}: missing; run python -m cosim.flight.guidance_design "
                           f"{Path(aircraft_dir).name}")
-    doc = yaml.safe_load(path.read_text())
+    doc = load_yaml(path.read_text())
     block = doc.get("l1") if isinstance(doc, dict) else None
     names = {f.name for f in dataclasses.fields(L1Gains)}
     if not isinstance(block, dict) or set(block) != names:

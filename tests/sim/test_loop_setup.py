@@ -9,6 +9,7 @@ import yaml
 
 import cosim.flight.autopilot
 import cosim.flight.envelope
+import cosim.flight.guidance_gains
 from cosim.flight.yaml_load import SAFE_LOADER, load_yaml
 from cosim.record.writer import NullRecorder
 from cosim.scenario import parse_scenario
@@ -28,7 +29,7 @@ def test_the_c_loader_is_used_where_pyyaml_has_it_and_parses_alike():
     if hasattr(yaml, "CSafeLoader"):
         assert SAFE_LOADER is yaml.CSafeLoader
     folder = find_aircraft("mav85")
-    for name in ("autopilot.yaml", "envelope.yaml", "design_spec.yaml"):
+    for name in ("autopilot.yaml", "envelope.yaml", "design_spec.yaml", "guidance.yaml"):
         text = (folder / name).read_text()
         assert load_yaml(text) == yaml.safe_load(text)
     with pytest.raises(yaml.YAMLError):
@@ -50,7 +51,8 @@ def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
 
     counting(cosim.flight.autopilot, "autopilot.yaml")
     counting(cosim.flight.envelope, "envelope.yaml")
+    counting(cosim.flight.guidance_gains, "guidance.yaml")
     sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=0.2), recorder=NullRecorder())
     result = sim.run()
     assert len(sim.agents) == 3 and {u.status for u in result.uavs.values()} == {"timeout"}
-    assert parsed == {"autopilot.yaml": 1, "envelope.yaml": 1}
+    assert parsed == {"autopilot.yaml": 1, "envelope.yaml": 1, "guidance.yaml": 1}
