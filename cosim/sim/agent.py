@@ -86,8 +86,7 @@ class UavAgent:
             self.status, self.reason, self.done_s = status, reason, t_s
 
     def sample(self, st: AircraftState, cmd: GuidanceCommand) -> None:
-        self.track.append(st.t_s, st.x_m, st.y_m, st.altitude_m, st.airspeed_mps, st.course_rad,
-                          cmd.course_cmd_rad, st.bank_rad, st.load_factor, st.throttle, cmd.xtrack_m)
+        self.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
 
 
 def course_deg(course_rad: float) -> float:

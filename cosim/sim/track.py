@@ -1,7 +1,7 @@
 """The flown track of one UAV, sampled at the guidance rate.
 
-Appending is plain list work so the per-step loop stays cheap; every metric is computed
-afterwards from the arrays (:mod:`cosim.sim.metrics`).
+Appending keeps the tick's state record (no row is built) so the per-step loop stays cheap;
+every metric is computed afterwards from the arrays (:mod:`cosim.sim.metrics`).
 """
 
 from __future__ import annotations
@@ -10,30 +10,46 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.flight.vehicle import AircraftState
+
 #: Columns of a track, in order; every one is SI (angles in radians, course clockwise from north).
 COLUMNS = ("t_s", "x_m", "y_m", "altitude_m", "airspeed_mps", "course_rad", "course_cmd_rad",
            "bank_rad", "load_factor", "throttle", "xtrack_m")
+#: The columns that come from the guidance command; the others are AircraftState fields.
+_FROM_COMMAND = ("course_cmd_rad", "xtrack_m")
 
 
 class TrackRecorder:
-    """Accumulates samples; :meth:`freeze` returns the immutable :class:`Track`."""
+    """Accumulates samples; :meth:`freeze` returns the immutable :class:`Track`.
 
-    __slots__ = ("_rows",)
+    A sample keeps the tick's :class:`AircraftState` itself (already built for guidance) and
+    the command's two values: no per-tick row is assembled, the columns are cut out of the
+    states once, at :meth:`freeze`.
+    """
+
+    __slots__ = ("_cmds", "_states")
 
     def __init__(self) -> None:
-        self._rows: list[tuple[float, ...]] = []
+        self._states: list[AircraftState] = []
+        self._cmds: list[tuple[float, float]] = []
 
-    def append(self, t_s: float, x_m: float, y_m: float, altitude_m: float, airspeed_mps: float,
-               course_rad: float, course_cmd_rad: float, bank_rad: float, load_factor: float,
-               throttle: float, xtrack_m: float) -> None:
-        self._rows.append((t_s, x_m, y_m, altitude_m, airspeed_mps, course_rad, course_cmd_rad,
-                           bank_rad, load_factor, throttle, xtrack_m))
+    def append(self, state: AircraftState, course_cmd_rad: float, xtrack_m: float) -> None:
+        """One sample: the aircraft's state and the guidance's course command and cross-track."""
+        self._states.append(state)
+        self._cmds.append((course_cmd_rad, xtrack_m))
 
     def __len__(self) -> int:
-        return len(self._rows)
+        return len(self._states)
 
     def freeze(self) -> "Track":
-        a = np.asarray(self._rows, dtype=float).reshape(-1, len(COLUMNS))
+        states = np.asarray(self._states, dtype=float).reshape(-1, len(AircraftState._fields))
+        cmds = np.asarray(self._cmds, dtype=float).reshape(-1, 2)
+        a = np.empty((len(states), len(COLUMNS)))
+        for j, name in enumerate(COLUMNS):
+            if name in _FROM_COMMAND:
+                a[:, j] = cmds[:, _FROM_COMMAND.index(name)]
+            else:
+                a[:, j] = states[:, AircraftState._fields.index(name)]
         a.setflags(write=False)
         return Track(a)
 
