@@ -29,7 +29,7 @@ import yaml
 
 from cosim.errors import FlightError
 from cosim.flight.jsbsim_adapter import M_PER_FT
-from cosim.flight.yaml_load import load_yaml
+from cosim.scenario.strict_yaml import load as load_yaml
 
 #: File name of the generated system, under ``<aircraft>/Systems/``.
 SYSTEM_FILE = "cosim_autopilot.xml"

@@ -32,7 +32,7 @@ from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
 from cosim.flight.margins import LoopReport, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
-from cosim.flight.yaml_load import load_yaml
+from cosim.scenario.strict_yaml import load as load_yaml
 
 SPEC_FILE = "design_spec.yaml"
 

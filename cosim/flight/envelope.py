@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.errors import FlightError
-from cosim.flight.yaml_load import load_yaml
+from cosim.scenario.strict_yaml import load as load_yaml
 
 ENVELOPE_FILE = "envelope.yaml"
 

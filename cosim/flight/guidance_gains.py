@@ -13,7 +13,7 @@ from pathlib import Path
 import yaml
 
 from cosim.errors import FlightError
-from cosim.flight.yaml_load import load_yaml
+from cosim.scenario.strict_yaml import load as load_yaml
 
 #: File name of the gains, in the aircraft folder.
 GUIDANCE_FILE = "guidance.yaml"

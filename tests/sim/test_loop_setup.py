@@ -10,10 +10,11 @@ import yaml
 import cosim.flight.autopilot
 import cosim.flight.envelope
 import cosim.flight.guidance_gains
-from cosim.flight.yaml_load import SAFE_LOADER, load_yaml
 from cosim.record.writer import NullRecorder
 from cosim.scenario import parse_scenario
 from cosim.scenario.aircraft_path import find_aircraft
+from cosim.scenario.strict_yaml import DuplicateKeyError, StrictSafeLoader
+from cosim.scenario.strict_yaml import load as load_yaml
 from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
 
@@ -25,9 +26,10 @@ def _three_uavs():
     return parse_scenario(yaml.safe_dump(doc), source="three.yaml")
 
 
-def test_the_c_loader_is_used_where_pyyaml_has_it_and_parses_alike():
+def test_aircraft_files_use_the_strict_c_loader_and_parse_alike():
+    # One loader for every input file: the scenario's strict one (duplicate keys refused).
     if hasattr(yaml, "CSafeLoader"):
-        assert SAFE_LOADER is yaml.CSafeLoader
+        assert issubclass(StrictSafeLoader, yaml.CSafeLoader)
     folder = find_aircraft("mav85")
     for name in ("autopilot.yaml", "envelope.yaml", "design_spec.yaml", "guidance.yaml"):
         text = (folder / name).read_text()
@@ -36,6 +38,8 @@ def test_the_c_loader_is_used_where_pyyaml_has_it_and_parses_alike():
         load_yaml("a: [1, 2")
     with pytest.raises(yaml.YAMLError):  # a safe loader: no Python objects
         load_yaml("!!python/object/apply:os.getcwd []")
+    with pytest.raises(DuplicateKeyError):
+        load_yaml("kp: 1\nkp: 2\n")
 
 
 def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
