@@ -57,11 +57,11 @@ def scenarios_dir(config: pytest.Config) -> Path | None:
 
 def flyability_cases(config: pytest.Config, default_golden_dir: Path | None) -> list[Case]:
     """Every (scenario file, planner) of the suite, with its golden file and override."""
-    from cosim.scenario.aircraft_path import REPO_ROOT
+    from cosim.scenario.aircraft_path import examples_dir
     from cosim.testing.flyability import OVERRIDES_FILE, PLANNERS, Case, load_overrides
 
     user_dir = scenarios_dir(config)
-    sdir = user_dir if user_dir is not None else REPO_ROOT / "scenarios"
+    sdir = user_dir if user_dir is not None else examples_dir()
     if config.getoption("--golden"):
         gdir = Path(config.getoption("--golden"))
     elif user_dir is not None:
