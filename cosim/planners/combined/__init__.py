@@ -20,6 +20,7 @@ from cosim.planners.combined.completion import complete_start
 from cosim.planners.combined.decode import uav_plans, visits
 from cosim.planners.combined.diagnose import explain_infeasible, precheck
 from cosim.planners.combined.improved import build_improved
+from cosim.planners.combined.lexico import solve_lexicographic
 from cosim.planners.combined.model import Milp
 from cosim.planners.combined.problem import Problem, prepare
 from cosim.planners.combined.thesis import build_thesis
@@ -33,7 +34,7 @@ COMPLETION_SHARE = 0.3
 DIAGNOSE_TIME_LIMIT_S = 5.0
 
 
-def build(pb: Problem) -> Milp:
+def build(pb: Problem, *, deadline: float | None = None) -> Milp:
     """The MILP of ``pb``'s formulation."""
     if pb.options.formulation == "thesis":
         return build_thesis(pb)
@@ -73,6 +74,44 @@ def _zones_used(pb: Problem) -> list[dict[str, Any]]:
     return [{"zone": pc.zone_id, "vertices_m": pc.vertices_m.tolist()} for pc in pb.pieces]
 
 
+def _warm_start(scenario: Scenario, milp: Milp, pb: Problem, given: Plan | None, deadline: float,
+                details: dict[str, Any]) -> tuple[tuple[np.ndarray, np.ndarray] | None, float]:
+    """The MIP start of the improved model (integer columns) and the time spent completing it.
+
+    Fills ``details["warm_start"]``. The completion is HiGHS solving small models: it counts
+    as solve time and against the deadline, whether or not it succeeded.
+    """
+    o = pb.options
+    start_plan, why = given, ""
+    ws_s = 0.0
+    if start_plan is None and o.warm_start:
+        t1 = time.perf_counter()
+        start_plan, why = _decoupled_plan(scenario)
+        ws_s = time.perf_counter() - t1
+    if start_plan is None or not (o.warm_start or given is not None):
+        if why:
+            details["warm_start"] = {"source": None, "status": why}
+        return None, 0.0
+    start = visit_start(milp, pb, start_plan)
+    completion_s = 0.0
+    full = None
+    if start is None:
+        why = "the decoupled plan does not map onto the steps (too long or repeated visits)"
+    else:
+        b = np.zeros(milp.blocks["b"].shape)
+        b.flat[np.searchsorted(milp.blocks["b"].ravel(), start[0])] = start[1]
+        t1 = time.perf_counter()
+        share = min(COMPLETION_SHARE * o.time_limit_s, max(deadline - t1, 0.0))
+        full = complete_start(milp, pb, b, share)
+        completion_s = time.perf_counter() - t1
+        # Not the visits alone: HiGHS's own completion of a partial start runs outside its
+        # time limit (9.4 s measured at 4 UAVs, 30 steps).
+        why = "given" if full is not None else "not completed within its time share"
+    details["warm_start"] = {"source": start_plan.planner, "status": why,
+                             "decoupled_s": round(ws_s, 6), "completion_s": round(completion_s, 6)}
+    return (None if full is None else (full[0], full[1])), completion_s
+
+
 def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan:
     """Plan ``scenario`` with the combined MILP.
 
@@ -100,62 +139,37 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     """
     o = scenario.planner.combined
     t0 = time.perf_counter()
+    deadline = t0 + o.time_limit_s
     pb = prepare(scenario)
     if pb.nw == 0:
         raise NoPlanError("no known targets to plan for")
     precheck(pb, pb.visit_ub)
-    milp = build(pb)
-    h = _solve.load(milp, time_limit_s=o.time_limit_s, max_nodes=o.max_nodes)
+    milp = build(pb, deadline=deadline)
     build_s = time.perf_counter() - t0
 
     notes: list[str] = list(milp.info.get("notes", ()))
     completion_s = 0.0
     details: dict[str, Any] = {}
+    start: tuple[np.ndarray, np.ndarray] | None = None
     if o.formulation == "thesis":
         ignored = [k for k, default in (("one_target_per_uav", False), ("vmin_mps", None), ("threat_cost", 0.0))
                    if getattr(o, k) != default]
         if ignored:
             notes.append(f"ignored by the thesis formulation: {', '.join(ignored)}")
     else:
-        if o.tie_break >= o.epsilon > 0.0:
-            notes.append(f"tie_break ({o.tie_break:g}) is not below epsilon ({o.epsilon:g}): the path-length "
-                         "term may trade a completion step for distance")
-        start_plan, why = warm_start, ""
-        ws_s = 0.0
-        if start_plan is None and o.warm_start:
-            t1 = time.perf_counter()
-            start_plan, why = _decoupled_plan(scenario)
-            ws_s = time.perf_counter() - t1
-        if start_plan is not None and (o.warm_start or warm_start is not None):
-            start = visit_start(milp, pb, start_plan)
-            if start is None:
-                why = "the decoupled plan does not map onto the steps (too long or repeated visits)"
-            else:
-                b = np.zeros(milp.blocks["b"].shape)
-                b.flat[np.searchsorted(milp.blocks["b"].ravel(), start[0])] = start[1]
-                t1 = time.perf_counter()
-                full = complete_start(milp, pb, b, COMPLETION_SHARE * o.time_limit_s)
-                # The completion is HiGHS solving small models: it counts as solve time and
-                # against the user's time limit, whether or not it succeeded.
-                completion_s = time.perf_counter() - t1
-                h.setOptionValue("time_limit", max(o.time_limit_s - completion_s, 0.01 * o.time_limit_s))
-                if full is not None:
-                    why = "given" if _solve.set_start(h, full[0], full[1]) else "rejected"
-                else:
-                    # Not the visits alone: HiGHS's own completion of a partial start runs
-                    # outside its time limit (9.4 s measured at 4 UAVs, 30 steps).
-                    why = "not completed within its time share"
-            details["warm_start"] = {"source": start_plan.planner, "status": why or "rejected",
-                                     "decoupled_s": round(ws_s, 6), "completion_s": round(completion_s, 6)}
-        elif why:
-            details["warm_start"] = {"source": None, "status": why}
+        start, completion_s = _warm_start(scenario, milp, pb, warm_start, deadline, details)
 
-    sol = _solve.run(h)
+    result = solve_lexicographic(milp, epsilon=o.epsilon, time_limit_s=o.time_limit_s, max_nodes=o.max_nodes,
+                                 length_stage=o.tie_break > 0.0, start=start, deadline=deadline)
+    sol = result.solution
     if sol.status == "infeasible":
         raise NoPlanError(explain_infeasible(pb, _feasible))
     if sol.x is None:
         raise NoPlanError(f"HiGHS found no plan within time_limit_s = {o.time_limit_s:g} s "
                           f"({sol.model_status}); raise time_limit_s or lower time_steps")
+    details["stages"] = result.stages
+    if result.length_m is not None:
+        details["length_m"] = round(result.length_m, 6)
 
     plans, steps = uav_plans(milp, pb, sol.x)
     details.update({

@@ -16,10 +16,9 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
 * Objective (in steps, like the thesis): ``tbar + epsilon * sum_p tp``, plus, when target
   values differ, ``epsilon * sum_i w_i * mean visit step of i`` with ``w_i = value_i /
   mean value`` (a high-value target is served earlier among equally short missions), plus
-  ``threat_cost * sum pok * (steps inside a threat's range)``, plus ``tie_break * (1-norm
-  path length) / (its largest possible value)``: the distance term never exceeds
-  ``tie_break``, so while ``tie_break < epsilon`` it cannot buy a time step and picks the
-  shortest among the time-optimal plans (within HiGHS's gap, 1e-5 relative).
+  ``threat_cost * sum pok * (steps inside a threat's range)``. Among the plans optimal
+  for it, the shortest is chosen by a second solve (:mod:`.lexico`), not by a weighted
+  length term (one weak enough not to trade a time step was weaker than HiGHS's gap).
 * Zones, the speed floor and the distance term hold for all Nt steps, also after a UAV's
   last visit (the plan to Nt is clean, and no binaries are spent on "finished").
 * Minimum speed (Richards & How): at every step the velocity lies beyond at least one face
@@ -33,7 +32,6 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
@@ -182,16 +180,6 @@ def build_improved(pb: Problem) -> Milp:
         ecols = np.concatenate((e[:, near].T, inside[near][:, None]), axis=1)
         rows.add("threat", ecols, np.r_[np.ones(k), -1.0], -INF, k - 1)
 
-    # --- tie-break: 1-norm of each step's displacement ------------------------------------
-    offset = 0.0
-    if o.tie_break > 0.0:
-        d_ref = nv * nt * o.dt_s * pb.vmax_poly_mps * math.sqrt(2.0)
-        ab = cols.add("abs_step", (nv, nt, 2), 0.0, INF, cost=o.tie_break / d_ref)
-        nxt, cur = s[:, 1:, 0:2], s[:, :-1, 0:2]
-        trip = np.stack((ab, nxt, cur), axis=-1).reshape(-1, 3)
-        rows.add("tie_break", trip, np.array([1.0, -1.0, 1.0]), 0.0, INF)
-        rows.add("tie_break", trip, np.array([1.0, 1.0, -1.0]), 0.0, INF)
-
     info = {"formulation": "improved", "symmetric_groups": [[pb.uav_ids[p] for p in grp] for grp in groups],
             "notes": notes}
-    return assemble(cols, rows, offset=offset, info=info)
+    return assemble(cols, rows, info=info)

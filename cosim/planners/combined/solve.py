@@ -103,18 +103,23 @@ def _ensure_pool(h: _HighsCore, threads: int) -> None:
 
 
 def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS,
-         max_nodes: int | None = None) -> _HighsCore:
+         max_nodes: int | None = None, rel_gap: float = MIP_REL_GAP,
+         abs_gap: float | None = None) -> _HighsCore:
     """A HiGHS instance holding ``milp`` (one ``passModel`` call) with cosim's options.
 
     ``max_nodes`` bounds the branch-and-bound work (HiGHS ``mip_max_nodes``): unlike the
     wall-clock ``time_limit_s`` it stops every run at the same point, on any machine.
+    ``rel_gap`` and ``abs_gap`` are HiGHS's ``mip_rel_gap`` and ``mip_abs_gap`` (the latter
+    HiGHS's default when None); the lexicographic stages set both (:mod:`.lexico`).
     """
     h = _HighsCore()
     h.setOptionValue("output_flag", False)
     if max_nodes is not None:
         h.setOptionValue("mip_max_nodes", int(max_nodes))
     h.setOptionValue("random_seed", RANDOM_SEED)
-    h.setOptionValue("mip_rel_gap", MIP_REL_GAP)
+    h.setOptionValue("mip_rel_gap", float(rel_gap))
+    if abs_gap is not None:
+        h.setOptionValue("mip_abs_gap", float(abs_gap))
     h.setOptionValue("time_limit", float(time_limit_s))
     for key, value in HEURISTICS.items():
         h.setOptionValue(key, value)

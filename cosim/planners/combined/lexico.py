@@ -1,0 +1,252 @@
+"""The combined MILP solved lexicographically, so that the plan is one well-defined optimum.
+
+A single objective with a small path-length term does not decide among equal optima: the
+term is weaker than HiGHS's gap, and which of many equally good plans HiGHS returns then
+depends on its version, seed and presolve. Instead three problems are solved in turn:
+
+1. **Primary**: the formulation's own objective (completion steps, value order, threat
+   cost), with ``mip_rel_gap = 0`` and an absolute gap of :data:`PRIMARY_ABS_GAP` in units
+   of ``epsilon`` (the objective is scaled by ``1 / epsilon`` for HiGHS, so its smallest
+   meaningful difference, ``epsilon`` times a value weight, is far above the solver's
+   tolerances). Primary values closer than :data:`PRIMARY_TOL` epsilon count as equal.
+2. **Length**: with the primary held at its optimum (a row ``primary <= z1 + PRIMARY_TOL``),
+   minimise the planned path length, each step's displacement measured by the
+   :data:`LENGTH_SIDES`-gon norm (within 2 % of the Euclidean length, and with far fewer exact
+   ties than the 1-norm, whose "staircases" are all equally long). Absolute gap
+   :data:`LENGTH_ABS_GAP_M`, relative gap 0.
+3. **Effort**: every integer column fixed to the length stage's values, the path length
+   held (``length <= L2 + LENGTH_TOL_M``), minimise the force 1-norm with distinct fixed
+   weights (:func:`effort_lp`): an LP whose optimal vertex, and with it every state, is
+   unique.
+
+The result is the optimum of the lexicographic problem (primary, length, effort) up to the
+stated tolerances, whichever equal optimum HiGHS meets first. The length stage is skipped
+when ``tie_break`` is 0 (the plan is then HiGHS's pick among the primary's optima).
+
+Limits: ``time_limit_s`` is one deadline for all stages, ``max_nodes`` bounds each MILP
+stage. A stage that stops at a limit leaves the plan at the best one found so far (status
+``time_limit``/``feasible``; the later stages still run on it), so a plan bounded by the
+node limit is deterministic for one HiGHS version but, unlike a proven one, may differ
+between versions.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from cosim.planners.combined import solve as _solve
+from cosim.planners.combined.model import INF, Milp
+from cosim.planners.combined.rowlib import polygon_coefficients
+
+#: Absolute MIP gap of the primary stage, in units of ``epsilon``.
+PRIMARY_ABS_GAP = 1e-4
+#: Primary values within this many ``epsilon`` of the optimum count as optimal (stage 2).
+PRIMARY_TOL = 1e-3
+#: Sides of the polygon whose norm measures each step's displacement (length stage).
+LENGTH_SIDES = 16
+#: Absolute MIP gap of the length stage, metres.
+LENGTH_ABS_GAP_M = 1e-3
+#: Lengths within this of the shortest count as shortest (effort stage), metres.
+LENGTH_TOL_M = 1e-2
+#: Absolute MIP gap of the effort stage, newtons (of weighted force 1-norm).
+EFFORT_ABS_GAP_N = 1e-6
+#: Integer blocks that the effort stage takes from the length stage (the visits and times);
+#: the binaries that only witness a constraint (which face a segment clears) stay free.
+DECISIONS = ("b", "tp", "tbar", "assign")
+#: Smallest time (s) a later stage is given when the deadline has already passed: the
+#: stage then returns the start it was given.
+MIN_STAGE_S = 0.05
+
+
+@dataclass(frozen=True)
+class Stages:
+    """The lexicographic solve's answer.
+
+    Attributes
+    ----------
+    solution : Solution
+        The primary stage's solution record, with ``x`` replaced by the final plan's
+        columns (of the original model) and ``status`` the weakest of the stages'.
+    primary : float or None
+        The primary objective of the plan, in the model's units (steps).
+    length_m : float or None
+        The polygon-norm path length of the plan (all steps), metres.
+    stages : dict
+        Per stage: status, HiGHS run time (s), nodes.
+    """
+
+    solution: _solve.Solution
+    primary: float | None
+    length_m: float | None
+    stages: dict[str, dict[str, object]]
+
+
+def _extend(milp: Milp, ncols: int, lo: np.ndarray, hi: np.ndarray, a_new: sp.csr_matrix,
+            rlo: np.ndarray, rhi: np.ndarray, cost: np.ndarray) -> Milp:
+    """``milp`` with ``ncols`` continuous columns and the rows ``a_new`` appended; ``cost``
+    replaces the objective (over all columns)."""
+    n = milp.columns
+    a_old = sp.hstack((milp.a, sp.csr_matrix((milp.rows, ncols))), format="csr")
+    a = sp.vstack((a_old, a_new), format="csr")
+    return dataclasses.replace(
+        milp, cost=cost, col_lo=np.r_[milp.col_lo, lo], col_hi=np.r_[milp.col_hi, hi],
+        integrality=np.r_[milp.integrality, np.zeros(ncols, np.int32)],
+        is_binary=np.r_[milp.is_binary, np.zeros(ncols, bool)], a=a,
+        row_lo=np.r_[milp.row_lo, rlo], row_hi=np.r_[milp.row_hi, rhi],
+        blocks={**milp.blocks, "step_len": np.arange(n, n + ncols)}, offset=0.0)
+
+
+def length_model(milp: Milp, primary_cost: np.ndarray, primary_max: float) -> Milp:
+    """The length stage: ``milp`` plus one length column per UAV and step, minimised,
+    and the row ``primary_cost . x <= primary_max``.
+
+    Each length column ``l >= u_k . (p[t+1] - p[t])`` for the polygon's unit normals
+    ``u_k``, so at the optimum ``l`` is the step's polygon-norm length.
+    """
+    pos = milp.blocks["s"][:, :, 0:2]
+    nv, nt1, _ = pos.shape
+    nt = nt1 - 1
+    n, nl = milp.columns, nv * nt
+    u = polygon_coefficients(LENGTH_SIDES)                                  # (K, 2)
+    k = u.shape[0]
+    nxt = pos[:, 1:].reshape(nl, 2)
+    cur = pos[:, :-1].reshape(nl, 2)
+    # Row (step j, face k): u_k . nxt - u_k . cur - l_j <= 0.
+    cols = np.concatenate((np.repeat(nxt[:, None, :], k, axis=1), np.repeat(cur[:, None, :], k, axis=1),
+                           np.broadcast_to((n + np.arange(nl))[:, None, None], (nl, k, 1))), axis=-1)
+    vals = np.concatenate((np.broadcast_to(u, (nl, k, 2)), -np.broadcast_to(u, (nl, k, 2)),
+                           -np.ones((nl, k, 1))), axis=-1)
+    nr = nl * k
+    a_len = sp.csr_matrix((vals.ravel(), cols.ravel(), np.arange(0, 5 * nr + 1, 5)), shape=(nr, n + nl))
+    prim = sp.csr_matrix(np.r_[primary_cost, np.zeros(nl)][None, :])
+    a_new = sp.vstack((a_len, prim), format="csr")
+    rlo = np.r_[np.full(nr, -INF), -INF]
+    rhi = np.r_[np.zeros(nr), primary_max]
+    cost = np.r_[np.zeros(n), np.ones(nl)]
+    return _extend(milp, nl, np.zeros(nl), np.full(nl, INF), a_new, rlo, rhi, cost)
+
+
+def step_lengths(milp: Milp, x: np.ndarray) -> np.ndarray:
+    """Polygon-norm length of every step of ``x`` (original model's columns), shape (Nv*Nt,)."""
+    pos = x[milp.blocks["s"][:, :, 0:2]]
+    d = np.diff(pos, axis=1).reshape(-1, 2)
+    return np.max(d @ polygon_coefficients(LENGTH_SIDES).T, axis=1)
+
+
+def effort_weights(n: int) -> np.ndarray:
+    """Weights 1..1.5 of the effort stage's force terms: distinct and fixed (the fractional
+    parts of multiples of the golden ratio), so that the LP has one optimal vertex."""
+    return 1.0 + 0.5 * np.modf(np.arange(1, n + 1) * 0.6180339887498949)[0]
+
+
+def effort_lp(milp2: Milp, x2: np.ndarray, length_max_m: float, time_limit_s: float, max_nodes: int | None) -> np.ndarray | None:
+    """The effort stage: integers of ``x2`` fixed, length held, minimise the weighted force 1-norm.
+
+    An LP (HiGHS's QP solver failed on m1's model with every integer fixed, reporting dual
+    infeasibilities it could not remove), so the squared forces, whose optimum would be
+    unique by strict convexity, are replaced by ``sum_j w_j |f_j|`` with the distinct weights
+    of :func:`effort_weights`: a generic linear objective has a single optimal vertex, which
+    every exact LP method finds. Returns the LP's optimal columns (of ``milp2``), or None
+    when HiGHS does not prove an optimum (the caller keeps ``x2``).
+    """
+    n = milp2.columns
+    lo, hi = milp2.col_lo.copy(), milp2.col_hi.copy()
+    for name in DECISIONS:
+        if name in milp2.blocks:
+            cols = milp2.blocks[name].ravel()
+            lo[cols] = hi[cols] = np.round(x2[cols])
+    f = milp2.blocks["f"].ravel()
+    nf = f.size
+    nl = milp2.blocks["step_len"].size
+    # Rows: a_j - f_j >= 0, a_j + f_j >= 0 (a_j = |f_j| at the optimum); sum of lengths held.
+    rr = np.arange(2 * nf)
+    cols = np.column_stack((np.r_[n + np.arange(nf), n + np.arange(nf)], np.r_[f, f]))
+    vals = np.column_stack((np.ones(2 * nf), np.r_[-np.ones(nf), np.ones(nf)]))
+    a_abs = sp.csr_matrix((vals.ravel(), (np.repeat(rr, 2), cols.ravel())), shape=(2 * nf, n + nf))
+    len_row = sp.csr_matrix(np.r_[np.zeros(n - nl), np.ones(nl), np.zeros(nf)][None, :])
+    a = sp.vstack((sp.hstack((milp2.a, sp.csr_matrix((milp2.rows, nf)))), a_abs, len_row), format="csr")
+    lp = dataclasses.replace(
+        milp2, col_lo=np.r_[lo, np.zeros(nf)], col_hi=np.r_[hi, np.full(nf, INF)],
+        integrality=np.r_[milp2.integrality, np.zeros(nf, np.int32)], is_binary=np.r_[milp2.is_binary, np.zeros(nf, bool)], a=a,
+        row_lo=np.r_[milp2.row_lo, np.zeros(2 * nf), -INF], row_hi=np.r_[milp2.row_hi, np.full(2 * nf, INF),
+                                                                        length_max_m],
+        cost=np.r_[np.zeros(n), effort_weights(nf)])
+    h = _solve.load(lp, time_limit_s=time_limit_s, max_nodes=max_nodes, rel_gap=0.0, abs_gap=EFFORT_ABS_GAP_N)
+    _solve.set_start(h, np.arange(lp.columns), np.r_[x2, np.abs(x2[f])])
+    sol = _solve.run(h)
+    return sol.x[:n] if sol.status == "optimal" and sol.x is not None else None
+
+
+def _rank(status: str) -> int:
+    return {"optimal": 0, "feasible": 1, "time_limit": 2}.get(status, 3)
+
+
+def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_nodes: int | None,
+                        length_stage: bool, start: tuple[np.ndarray, np.ndarray] | None = None,
+                        deadline: float | None = None) -> Stages:
+    """Solve ``milp`` lexicographically (see the module docstring).
+
+    Parameters
+    ----------
+    milp : Milp
+        The formulation's model; its cost is the primary objective.
+    epsilon : float
+        The formulation's epsilon: the unit of the primary's gap and tolerance.
+    time_limit_s : float
+        Wall-clock budget of all stages together, seconds (counted from ``deadline`` when
+        given, a ``time.perf_counter()`` value, else from now).
+    max_nodes : int or None
+        Node limit of each MILP stage.
+    length_stage : bool
+        Run the length and effort stages.
+    start : (index, value), optional
+        A MIP start (integer columns) for the primary stage.
+    """
+    end = deadline if deadline is not None else time.perf_counter() + time_limit_s
+    unit = epsilon if epsilon > 0.0 else 1.0
+    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
+    primary = dataclasses.replace(milp, cost=milp.cost / unit, offset=milp.offset / unit)
+    h = _solve.load(primary, time_limit_s=left(), max_nodes=max_nodes,
+                    rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
+    if start is not None:
+        _solve.set_start(h, start[0], start[1])
+    sol1 = _solve.run(h)
+    stages: dict[str, dict[str, object]] = {"primary": _stage_info(sol1)}
+    if sol1.x is None or sol1.objective is None:
+        return Stages(sol1, None, None, stages)
+    x = sol1.x
+    status = sol1.status
+    run_s, cpu_s, nodes = sol1.run_s, sol1.cpu_s, sol1.nodes
+    length = None
+    if length_stage:
+        z1 = float(milp.cost @ x) / unit
+        milp2 = length_model(milp, milp.cost / unit, z1 + PRIMARY_TOL)
+        h2 = _solve.load(milp2, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=LENGTH_ABS_GAP_M)
+        x2_start = np.r_[x, step_lengths(milp, x)]
+        _solve.set_start(h2, np.arange(milp2.columns), x2_start)
+        sol2 = _solve.run(h2)
+        stages["length"] = _stage_info(sol2)
+        run_s, cpu_s, nodes = run_s + sol2.run_s, cpu_s + sol2.cpu_s, nodes + sol2.nodes
+        x2 = sol2.x if sol2.x is not None else x2_start
+        if _rank(sol2.status) > _rank(status):
+            status = sol2.status
+        t3, c3 = time.perf_counter(), time.process_time()
+        x3 = effort_lp(milp2, x2, float(step_lengths(milp, x2[:milp.columns]).sum()) + LENGTH_TOL_M, left(), max_nodes)
+        stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved",
+                            "run_s": round(time.perf_counter() - t3, 6)}
+        run_s, cpu_s = run_s + time.perf_counter() - t3, cpu_s + time.process_time() - c3
+        x = (x3 if x3 is not None else x2)[:milp.columns]
+        length = float(step_lengths(milp, x).sum())
+    objective = float(milp.cost @ x + milp.offset)
+    sol = dataclasses.replace(sol1, x=x, objective=objective, status=status, run_s=run_s, cpu_s=cpu_s,
+                              nodes=nodes, bound=None if sol1.bound is None else sol1.bound * unit)
+    return Stages(sol, objective, length, stages)
+
+
+def _stage_info(sol: _solve.Solution) -> dict[str, object]:
+    return {"status": sol.status, "run_s": round(sol.run_s, 6), "nodes": sol.nodes}
