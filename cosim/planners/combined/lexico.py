@@ -40,6 +40,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from cosim.planners.combined import solve as _solve
+from cosim.planners.combined.effort import effort_stage
 from cosim.planners.combined.model import INF, Milp
 from cosim.planners.combined.rowlib import polygon_coefficients
 
@@ -53,11 +54,6 @@ LENGTH_SIDES = 16
 LENGTH_ABS_GAP_M = 1e-3
 #: Lengths within this of the shortest count as shortest (effort stage), metres.
 LENGTH_TOL_M = 1e-2
-#: Absolute MIP gap of the effort stage, newtons (of weighted force 1-norm).
-EFFORT_ABS_GAP_N = 1e-6
-#: Integer blocks that the effort stage takes from the length stage (the visits and times);
-#: the binaries that only witness a constraint (which face a segment clears) stay free.
-DECISIONS = ("b", "tp", "tbar", "assign")
 #: Smallest time (s) a later stage is given when the deadline has already passed: the
 #: stage then returns the start it was given.
 MIN_STAGE_S = 0.05
@@ -138,50 +134,6 @@ def step_lengths(milp: Milp, x: np.ndarray) -> np.ndarray:
     return np.max(d @ polygon_coefficients(LENGTH_SIDES).T, axis=1)
 
 
-def effort_weights(n: int) -> np.ndarray:
-    """Weights 1..1.5 of the effort stage's force terms: distinct and fixed (the fractional
-    parts of multiples of the golden ratio), so that the LP has one optimal vertex."""
-    return 1.0 + 0.5 * np.modf(np.arange(1, n + 1) * 0.6180339887498949)[0]
-
-
-def effort_lp(milp2: Milp, x2: np.ndarray, length_max_m: float, time_limit_s: float, max_nodes: int | None) -> np.ndarray | None:
-    """The effort stage: integers of ``x2`` fixed, length held, minimise the weighted force 1-norm.
-
-    An LP (HiGHS's QP solver failed on m1's model with every integer fixed, reporting dual
-    infeasibilities it could not remove), so the squared forces, whose optimum would be
-    unique by strict convexity, are replaced by ``sum_j w_j |f_j|`` with the distinct weights
-    of :func:`effort_weights`: a generic linear objective has a single optimal vertex, which
-    every exact LP method finds. Returns the LP's optimal columns (of ``milp2``), or None
-    when HiGHS does not prove an optimum (the caller keeps ``x2``).
-    """
-    n = milp2.columns
-    lo, hi = milp2.col_lo.copy(), milp2.col_hi.copy()
-    for name in DECISIONS:
-        if name in milp2.blocks:
-            cols = milp2.blocks[name].ravel()
-            lo[cols] = hi[cols] = np.round(x2[cols])
-    f = milp2.blocks["f"].ravel()
-    nf = f.size
-    nl = milp2.blocks["step_len"].size
-    # Rows: a_j - f_j >= 0, a_j + f_j >= 0 (a_j = |f_j| at the optimum); sum of lengths held.
-    rr = np.arange(2 * nf)
-    cols = np.column_stack((np.r_[n + np.arange(nf), n + np.arange(nf)], np.r_[f, f]))
-    vals = np.column_stack((np.ones(2 * nf), np.r_[-np.ones(nf), np.ones(nf)]))
-    a_abs = sp.csr_matrix((vals.ravel(), (np.repeat(rr, 2), cols.ravel())), shape=(2 * nf, n + nf))
-    len_row = sp.csr_matrix(np.r_[np.zeros(n - nl), np.ones(nl), np.zeros(nf)][None, :])
-    a = sp.vstack((sp.hstack((milp2.a, sp.csr_matrix((milp2.rows, nf)))), a_abs, len_row), format="csr")
-    lp = dataclasses.replace(
-        milp2, col_lo=np.r_[lo, np.zeros(nf)], col_hi=np.r_[hi, np.full(nf, INF)],
-        integrality=np.r_[milp2.integrality, np.zeros(nf, np.int32)], is_binary=np.r_[milp2.is_binary, np.zeros(nf, bool)], a=a,
-        row_lo=np.r_[milp2.row_lo, np.zeros(2 * nf), -INF], row_hi=np.r_[milp2.row_hi, np.full(2 * nf, INF),
-                                                                        length_max_m],
-        cost=np.r_[np.zeros(n), effort_weights(nf)])
-    h = _solve.load(lp, time_limit_s=time_limit_s, max_nodes=max_nodes, rel_gap=0.0, abs_gap=EFFORT_ABS_GAP_N)
-    _solve.set_start(h, np.arange(lp.columns), np.r_[x2, np.abs(x2[f])])
-    sol = _solve.run(h)
-    return sol.x[:n] if sol.status == "optimal" and sol.x is not None else None
-
-
 def _rank(status: str) -> int:
     return {"optimal": 0, "feasible": 1, "time_limit": 2}.get(status, 3)
 
@@ -236,7 +188,8 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
         if _rank(sol2.status) > _rank(status):
             status = sol2.status
         t3, c3 = time.perf_counter(), time.process_time()
-        x3 = effort_lp(milp2, x2, float(step_lengths(milp, x2[:milp.columns]).sum()) + LENGTH_TOL_M, left(), max_nodes)
+        per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
+        x3 = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
         stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved",
                             "run_s": round(time.perf_counter() - t3, 6)}
         run_s, cpu_s = run_s + time.perf_counter() - t3, cpu_s + time.process_time() - c3
