@@ -22,7 +22,7 @@ from cosim.planners.combined.diagnose import explain_infeasible, precheck
 from cosim.planners.combined.improved import build_improved
 from cosim.planners.combined.lexico import solve_lexicographic
 from cosim.planners.combined.model import Milp
-from cosim.planners.combined.problem import Problem, prepare
+from cosim.planners.combined.problem import Problem, check_size, prepare
 from cosim.planners.combined.thesis import build_thesis
 from cosim.planners.combined.warmstart import visit_start
 from cosim.planners.plan import Plan
@@ -35,19 +35,26 @@ DIAGNOSE_TIME_LIMIT_S = 5.0
 
 
 def build(pb: Problem, *, deadline: float | None = None) -> Milp:
-    """The MILP of ``pb``'s formulation."""
+    """The MILP of ``pb``'s formulation.
+
+    ``deadline`` (``time.perf_counter()``) bounds the improved build's reachability LPs.
+    """
     if pb.options.formulation == "thesis":
         return build_thesis(pb)
-    return build_improved(pb)
+    return build_improved(pb, deadline=deadline)
 
 
-def _feasible(pb: Problem) -> bool | None:
+def _feasible(pb: Problem, deadline: float) -> bool | None:
     try:
         precheck(pb, pb.visit_ub)
     except NoPlanError:
         return False
-    milp = build(pb)
-    h = _solve.load(milp, time_limit_s=min(DIAGNOSE_TIME_LIMIT_S, pb.options.time_limit_s))
+    try:
+        milp = build(pb, deadline=deadline)
+    except NoPlanError:
+        return None  # the deadline passed: undecided
+    left = max(deadline - time.perf_counter(), 0.01)
+    h = _solve.load(milp, time_limit_s=min(DIAGNOSE_TIME_LIMIT_S, pb.options.time_limit_s, left))
     h.setOptionValue("mip_max_improving_sols", 1)  # any plan answers the question
     sol = _solve.run(h)
     if sol.status == "infeasible":
@@ -134,8 +141,10 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     Raises
     ------
     NoPlanError
-        The model is infeasible (with the cause, e.g. the target that cannot be reached)
-        or HiGHS found no plan within ``time_limit_s``.
+        The model is infeasible (with the cause, e.g. the target that cannot be reached),
+        over the size limit (:func:`~.problem.check_size`, before building), or no plan was
+        found within ``time_limit_s``, which covers building the model, the warm start, every
+        solve stage and the diagnosis of an infeasible model.
     """
     o = scenario.planner.combined
     t0 = time.perf_counter()
@@ -144,6 +153,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     if pb.nw == 0:
         raise NoPlanError("no known targets to plan for")
     precheck(pb, pb.visit_ub)
+    check_size(pb)
     milp = build(pb, deadline=deadline)
     build_s = time.perf_counter() - t0
 
@@ -163,7 +173,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
                                  length_stage=o.tie_break > 0.0, start=start, deadline=deadline)
     sol = result.solution
     if sol.status == "infeasible":
-        raise NoPlanError(explain_infeasible(pb, _feasible))
+        raise NoPlanError(explain_infeasible(pb, lambda sub: _feasible(sub, deadline), deadline))
     if sol.x is None:
         raise NoPlanError(f"HiGHS found no plan within time_limit_s = {o.time_limit_s:g} s "
                           f"({sol.model_status}); raise time_limit_s or lower time_steps")

@@ -10,6 +10,7 @@ the target that cannot be served at all, or says that they cannot all be served 
 from __future__ import annotations
 
 import dataclasses
+import time
 from functools import lru_cache
 from typing import Callable
 
@@ -89,7 +90,8 @@ def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
                           "add UAVs or allow several targets per UAV")
 
 
-def explain_infeasible(pb: Problem, feasible: Callable[[Problem], bool | None]) -> str:
+def explain_infeasible(pb: Problem, feasible: Callable[[Problem], bool | None],
+                       deadline: float | None = None) -> str:
     """The reason the whole model is infeasible.
 
     Parameters
@@ -97,8 +99,15 @@ def explain_infeasible(pb: Problem, feasible: Callable[[Problem], bool | None]) 
     feasible : callable
         Builds and solves a reduced problem: True (feasible), False (proved infeasible) or
         None (undecided within its time limit).
+    deadline : float, optional
+        ``time.perf_counter()`` after which no more targets are tried (the plan's time
+        limit covers the diagnosis: one re-solve per target adds up with many targets).
     """
     for i, tid in enumerate(pb.target_ids):
+        if deadline is not None and time.perf_counter() > deadline:
+            return (f"the targets cannot all be visited in {_steps_text(pb)} within the limits "
+                    f"({pb.nw} targets, {pb.nv} UAVs); time_limit_s ran out before the target at fault "
+                    f"was found ({i} of {pb.nw} tried)")
         sub = dataclasses.replace(pb, target_ids=(tid,), targets_m=pb.targets_m[i:i + 1],
                                   values=pb.values[i:i + 1])
         if feasible(sub) is False:

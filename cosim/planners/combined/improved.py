@@ -32,7 +32,6 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from cosim.planners.combined.model import INF, Columns, Milp, Rows, assemble, bcast
@@ -50,8 +49,12 @@ def symmetric_groups(pb: Problem) -> list[list[int]]:
     return [g for g in groups.values() if len(g) > 1]
 
 
-def build_improved(pb: Problem) -> Milp:
-    """The improved MILP for ``pb`` (see the module docstring)."""
+def build_improved(pb: Problem, *, deadline: float | None = None) -> Milp:
+    """The improved MILP for ``pb`` (see the module docstring).
+
+    ``deadline`` (``time.perf_counter()``) bounds the reachability LPs; past it the build
+    raises :class:`~cosim.errors.NoPlanError`.
+    """
     o = pb.options
     nv, nw, nt, g = pb.nv, pb.nw, pb.steps, int(o.visits)
     big_r = float(o.big_m) if o.big_m is not None else INF
@@ -61,7 +64,7 @@ def build_improved(pb: Problem) -> Milp:
 
     b_hi = pb.visit_ub
     if nt >= LP_REACH_MIN_STEPS:
-        first_ok = earliest_steps(pb, b_hi)                                # (nw, nv)
+        first_ok = earliest_steps(pb, b_hi, deadline)                                # (nw, nv)
         b_hi = b_hi * (np.arange(1, nt + 1)[None, None, :] >= first_ok[:, :, None])
     tbar_min = earliest_mission_end(b_hi)
     tp = cols.add("tp", (nv,), 0.0, nt, integer=True, cost=o.epsilon)

@@ -15,6 +15,7 @@ from functools import cached_property
 
 import numpy as np
 
+from cosim.errors import NoPlanError
 from cosim.planners.combined.bounds import StepBoxes, polygon_vertex_speed, step_boxes
 from cosim.planners.combined.discretise import PointMass, point_mass
 from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
@@ -24,6 +25,12 @@ from cosim.scenario.model import CombinedOptions, Scenario
 POSMAX_MARGIN_M = 20.0
 #: Faces of the polygon that replaces a circle (zones and threat ranges) in ``improved``.
 CIRCLE_SIDES = 8
+#: Largest model the combined planner builds, columns and rows. Checked on a lower bound of
+#: the size before anything is built (:func:`check_size`). At 200 targets, 4 UAVs and 20 steps
+#: (19k columns, 71k rows) HiGHS found no plan in 20 s and overran its own time limit by
+#: 14 s on a loaded 2-core machine; m1 at 30 steps (4.9k columns, 11.8k rows) is well inside.
+MAX_MODEL_COLUMNS = 10_000
+MAX_MODEL_ROWS = 50_000
 #: Safety margin the improved formulation keeps from every zone face, metres: it absorbs
 #: HiGHS's feasibility tolerance (1e-6 relative on rows scaled by the big-M).
 ZONE_MARGIN_M = 0.01
@@ -123,6 +130,38 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
         pieces=tuple(pieces), threat_pieces=tuple(threats),
         field_lo_m=lo, field_hi_m=hi, steps=int(o.time_steps), pm=pm, boxes=boxes, options=o,
     )
+
+
+def size_lower_bound(pb: Problem) -> tuple[int, int]:
+    """(columns, rows) the model has at least, counted from its main families.
+
+    Per UAV and step, both formulations have a state and a force (6 columns), the dynamics
+    (4 rows) and the speed and force polygons (2 M rows), a visit binary per target with
+    four big-M rows (Eq. 17) and a binary and a row per zone face (Eq. 16). The improved
+    formulation checks both ends of each segment (2 rows per face) and, with a minimum
+    speed, adds M binaries and M + 1 rows. The rest of the model only adds to this.
+    """
+    o = pb.options
+    m = o.polygon_sides
+    faces = sum(pc.faces for pc in pb.pieces)
+    cols, rows = 6 + pb.nw + faces, 4 + 2 * m + 4 * pb.nw + faces
+    if o.formulation == "improved":
+        rows += faces
+        if o.vmin_mps is not None and o.vmin_mps > 0.0:
+            cols, rows = cols + m, rows + m + 1
+    per_step = pb.nv * pb.steps
+    return per_step * cols, per_step * rows
+
+
+def check_size(pb: Problem) -> None:
+    """Refuse (:class:`~cosim.errors.NoPlanError`) a model over :data:`MAX_MODEL_COLUMNS` or
+    :data:`MAX_MODEL_ROWS`, before building it."""
+    cols, rows = size_lower_bound(pb)
+    if cols > MAX_MODEL_COLUMNS or rows > MAX_MODEL_ROWS:
+        raise NoPlanError(
+            f"the combined MILP would have at least {cols} columns and {rows} rows ({pb.nw} targets, "
+            f"{pb.nv} UAVs, {pb.steps} steps), over its limit of {MAX_MODEL_COLUMNS} columns and "
+            f"{MAX_MODEL_ROWS} rows; lower time_steps, plan fewer targets, or use the decoupled planner")
 
 
 def reach_table(pb: Problem) -> np.ndarray:

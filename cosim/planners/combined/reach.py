@@ -11,8 +11,11 @@ the root gap on long horizons. The LPs are worth their cost only on longer horiz
 
 from __future__ import annotations
 
+import time
+
 import numpy as np
 
+from cosim.errors import NoPlanError
 from cosim.planners.combined import solve as _solve
 from cosim.planners.combined.model import Columns, Rows, assemble
 from cosim.planners.combined.problem import Problem
@@ -44,14 +47,24 @@ def _reachable(pb: Problem, p: int, w: np.ndarray, t: int) -> bool:
     return sol.status != "infeasible"
 
 
-def earliest_steps(pb: Problem, visit_ub: np.ndarray) -> np.ndarray:
+def earliest_steps(pb: Problem, visit_ub: np.ndarray, deadline: float | None = None) -> np.ndarray:
     """The first step each target can be reached by each UAV, shape (Nw, Nv); Nt + 1 if never.
 
     Starts from the first step ``visit_ub`` allows and tries the next steps until an LP is
     feasible (each try a few milliseconds).
+
+    Raises
+    ------
+    NoPlanError
+        ``deadline`` (a ``time.perf_counter()`` value) passed before the LPs were done:
+        they are part of building the model, and the plan's time limit covers the build.
     """
     out = np.full((pb.nw, pb.nv), pb.steps + 1, dtype=int)
     for i in range(pb.nw):
+        if deadline is not None and time.perf_counter() > deadline:
+            raise NoPlanError(f"no plan within time_limit_s = {pb.options.time_limit_s:g} s: it ran out while "
+                              f"building the model (reachability of target {i + 1} of {pb.nw}); raise "
+                              "time_limit_s or plan fewer targets or steps")
         for p in range(pb.nv):
             for t in np.flatnonzero(visit_ub[i, p] > 0.5) + 1:
                 if _reachable(pb, p, pb.targets_m[i], int(t)):
