@@ -150,8 +150,8 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
     epsilon : float
         The formulation's epsilon: the unit of the primary's gap and tolerance.
     time_limit_s : float
-        Wall-clock budget of all stages together, seconds (counted from ``deadline`` when
-        given, a ``time.perf_counter()`` value, else from now).
+        Wall-clock budget of all stages together, seconds (ending at ``deadline`` when
+        given, a ``time.perf_counter()`` value, else ``time_limit_s`` from now).
     max_nodes : int or None
         Node limit of each MILP stage.
     length_stage : bool
@@ -161,9 +161,8 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
     """
     end = deadline if deadline is not None else time.perf_counter() + time_limit_s
     unit = epsilon if epsilon > 0.0 else 1.0
-    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
     primary = dataclasses.replace(milp, cost=milp.cost / unit, offset=milp.offset / unit)
-    h = _solve.load(primary, time_limit_s=left(), max_nodes=max_nodes,
+    h = _solve.load(primary, time_limit_s=max(end - time.perf_counter(), MIN_STAGE_S), max_nodes=max_nodes,
                     rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
     if start is not None:
         _solve.set_start(h, start[0], start[1])
@@ -171,34 +170,43 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
     stages: dict[str, dict[str, object]] = {"primary": _stage_info(sol1)}
     if sol1.x is None or sol1.objective is None:
         return Stages(sol1, None, None, stages)
-    x = sol1.x
-    status = sol1.status
-    run_s, cpu_s, nodes = sol1.run_s, sol1.cpu_s, sol1.nodes
-    length = None
-    if length_stage:
-        z1 = float(milp.cost @ x) / unit
-        milp2 = length_model(milp, milp.cost / unit, z1 + PRIMARY_TOL)
-        h2 = _solve.load(milp2, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=LENGTH_ABS_GAP_M)
-        x2_start = np.r_[x, step_lengths(milp, x)]
-        _solve.set_start(h2, np.arange(milp2.columns), x2_start)
-        sol2 = _solve.run(h2)
-        stages["length"] = _stage_info(sol2)
-        run_s, cpu_s, nodes = run_s + sol2.run_s, cpu_s + sol2.cpu_s, nodes + sol2.nodes
-        x2 = sol2.x if sol2.x is not None else x2_start
-        if _rank(sol2.status) > _rank(status):
-            status = sol2.status
-        t3, c3 = time.perf_counter(), time.process_time()
-        per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
-        x3 = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
-        stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved",
-                            "run_s": round(time.perf_counter() - t3, 6)}
-        run_s, cpu_s = run_s + time.perf_counter() - t3, cpu_s + time.process_time() - c3
-        x = (x3 if x3 is not None else x2)[:milp.columns]
-        length = float(step_lengths(milp, x).sum())
-    objective = float(milp.cost @ x + milp.offset)
-    sol = dataclasses.replace(sol1, x=x, objective=objective, status=status, run_s=run_s, cpu_s=cpu_s,
-                              nodes=nodes, bound=None if sol1.bound is None else sol1.bound * unit)
+    sol, length = sol1, None
+    if length_stage and end - time.perf_counter() <= MIN_STAGE_S:
+        # The primary used the whole budget: its best plan stands (a stage with no time
+        # would only return its start).
+        stages["length"] = {"status": "skipped: time_limit_s reached"}
+    elif length_stage:
+        sol = _shortest(milp, sol1, unit, end, max_nodes, stages)
+        length = float(step_lengths(milp, sol.x).sum())
+    objective = float(milp.cost @ sol.x + milp.offset)
+    sol = dataclasses.replace(sol, objective=objective, bound=None if sol1.bound is None else sol1.bound * unit)
     return Stages(sol, objective, length, stages)
+
+
+def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_nodes: int | None,
+              stages: dict[str, dict[str, object]]) -> _solve.Solution:
+    """The length and effort stages after the primary ``sol1``; fills ``stages``."""
+    assert sol1.x is not None
+    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
+    x = sol1.x
+    milp2 = length_model(milp, milp.cost / unit, float(milp.cost @ x) / unit + PRIMARY_TOL)
+    h2 = _solve.load(milp2, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=LENGTH_ABS_GAP_M)
+    x2_start = np.r_[x, step_lengths(milp, x)]
+    _solve.set_start(h2, np.arange(milp2.columns), x2_start)
+    sol2 = _solve.run(h2)
+    stages["length"] = _stage_info(sol2)
+    x2 = sol2.x if sol2.x is not None else x2_start
+    status = sol2.status if _rank(sol2.status) > _rank(sol1.status) else sol1.status
+    t3, c3 = time.perf_counter(), time.process_time()
+    per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
+    x3 = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
+    run3, cpu3 = time.perf_counter() - t3, time.process_time() - c3
+    stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved", "run_s": round(run3, 6)}
+    if x3 is None and status == "optimal":
+        status = "feasible"  # shortest, but not the one decided by the effort stage
+    return dataclasses.replace(
+        sol1, x=(x3 if x3 is not None else x2)[:milp.columns], status=status,
+        run_s=sol1.run_s + sol2.run_s + run3, cpu_s=sol1.cpu_s + sol2.cpu_s + cpu3, nodes=sol1.nodes + sol2.nodes)
 
 
 def _stage_info(sol: _solve.Solution) -> dict[str, object]:

@@ -19,7 +19,7 @@ from cosim.errors import NoPlanError
 from cosim.planners.combined.bounds import StepBoxes, polygon_vertex_speed, step_boxes
 from cosim.planners.combined.discretise import PointMass, point_mass
 from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
-from cosim.scenario.model import CombinedOptions, Scenario
+from cosim.scenario.model import CombinedOptions, PolygonZone, Scenario
 
 #: Margin beyond the battlefield's far edges (the reconstruction of ``posmax``), metres.
 POSMAX_MARGIN_M = 20.0
@@ -109,8 +109,13 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
     for z in scenario.nfz:
         if z.appears_s > 0.0:
             continue  # a pop-up zone is unknown when this plan is made
-        for piece in zone_pieces(z, o.formulation, CIRCLE_SIDES):
-            pieces.append(expand(piece, ZONE_MARGIN_M) if o.formulation == "improved" else piece)
+        zp = zone_pieces(z, o.formulation, CIRCLE_SIDES)
+        # A polygon split into convex pieces leaves a slit: a point on the line between two
+        # pieces is beyond a face of each. Shortest paths find it (seen at 5 mm deep in a
+        # wedge), so the pieces overlap by the margin in both formulations; the thesis's
+        # own zones (Appendix D's rectangles) are kept exact.
+        margin = ZONE_MARGIN_M if o.formulation == "improved" or (isinstance(z, PolygonZone) and len(zp) > 1) else 0.0
+        pieces.extend(expand(piece, margin) for piece in zp)
     threats: list[tuple[ConvexPiece, float]] = []
     if o.formulation == "improved" and o.threat_cost > 0.0:
         for th in scenario.threats:

@@ -115,12 +115,19 @@ def test_tie_break_picks_a_shortest_time_optimal_path():
     sc = _options(load_scenario("scenarios/s4.yaml"), formulation="improved", warm_start=False)
     short = plan_combined(sc)
     loose = plan_combined(_options(sc, tie_break=0.0))
-    # Same times (the distance term adds at most tie_break = 1e-4 to the objective) ...
-    assert short.objective == pytest.approx(loose.objective, abs=1.5e-4)
-    one_norm = lambda p: sum(np.abs(np.diff(np.asarray(s), axis=0)).sum()  # noqa: E731
-                             for s in p.details["steps"].values())
-    # ... and the tie-broken plan is never longer in the 1-norm it minimises.
-    assert one_norm(short) <= one_norm(loose) + 1e-6
+    # The same times: the length stage keeps the primary objective at its optimum ...
+    assert short.objective == pytest.approx(loose.objective, abs=1e-9)
+    assert "length" in short.details["stages"] and "length" not in loose.details["stages"]
+
+    def length(p):  # the 16-gon length the stage minimises, over all steps
+        from cosim.planners.combined.lexico import LENGTH_SIDES
+        from cosim.planners.combined.rowlib import polygon_coefficients
+        u = polygon_coefficients(LENGTH_SIDES)
+        return sum(np.max(np.diff(np.asarray(s), axis=0) @ u.T, axis=1).sum() for s in p.details["steps"].values())
+
+    # ... and the decided plan is never longer in the length it minimises.
+    assert length(short) <= length(loose) + 1e-6
+    assert short.details["length_m"] == pytest.approx(length(short), abs=1e-5)
 
 
 def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
@@ -141,8 +148,9 @@ def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
 
 def test_time_limit_reports_the_best_plan_and_its_gap():
     # Four UAVs, three zones, ten steps: the proof takes minutes. A straight-line start
-    # (completed per UAV: about 0.45 s of its 1.5 s share on an idle machine) gives a plan.
-    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=10, dt_s=0.6, time_limit_s=5.0)
+    # (completed per UAV: about 0.45 s of its 4.5 s share on an idle machine, 2.4 s with the
+    # machine loaded 4x) gives a plan.
+    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=10, dt_s=0.6, time_limit_s=15.0)
     uavs = {}
     for k, t in enumerate(sc.targets):
         u = sc.uavs[k]
@@ -153,7 +161,9 @@ def test_time_limit_reports_the_best_plan_and_its_gap():
     assert plan.status == "time_limit"
     assert plan.gap is not None and plan.gap > 0.0
     assert plan.details["bound"] < plan.objective
-    assert plan.solve_s < 8.0
+    # The limit covers the completion and every stage (HiGHS may overrun it a little).
+    assert plan.solve_s < 1.5 * 15.0
+    assert plan.details["stages"]["length"]["status"] == "skipped: time_limit_s reached"
     assert plan.to_json()["gap"] == pytest.approx(plan.gap, abs=1e-4)
 
 

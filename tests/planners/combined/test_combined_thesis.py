@@ -172,7 +172,7 @@ def test_discretisation_is_c2d_zoh():
 
 
 def test_model_goes_to_highs_in_one_passmodel(repo_root, monkeypatch):
-    """The builder returns CSR arrays; HiGHS receives them in one passModel call."""
+    """The builder returns CSR arrays; HiGHS receives each model in one passModel call."""
     calls: list[str] = []
 
     class Spy(solve_mod._HighsCore):
@@ -194,7 +194,9 @@ def test_model_goes_to_highs_in_one_passmodel(repo_root, monkeypatch):
     assert isinstance(milp.a, sp.csr_matrix)
     assert milp.a.shape == (milp.rows, milp.columns)
     plan = plan_combined(sc)
-    assert calls == ["passModel"]
+    # One passModel per HiGHS instance: the primary, length and effort stages (one per
+    # independent piece); never a row or a column added afterwards.
+    assert set(calls) == {"passModel"} and len(calls) >= 3
     assert plan.objective == pytest.approx(2.004, abs=1e-9)
 
 
