@@ -98,8 +98,16 @@ def _ensure_pool(h: _HighsCore, threads: int) -> None:
     global _pool_threads
     with _pool_lock:
         if _pool_threads != threads:
-            h.resetGlobalScheduler(True)
+            _reset_pool(h)
             _pool_threads = threads
+
+
+def _reset_pool(h: _HighsCore) -> None:
+    """Rebuild HiGHS's thread pool; highspy before 1.8 (the floor, 1.7.2) cannot, and there
+    the pool keeps the size of the process's first run."""
+    reset = getattr(h, "resetGlobalScheduler", None)
+    if reset is not None:
+        reset(True)
 
 
 def load(milp: Milp, *, time_limit_s: float, threads: int | None = THREADS,
@@ -148,7 +156,18 @@ def set_start(h: _HighsCore, index: np.ndarray, value: np.ndarray) -> bool:
     """
     idx = np.asarray(index, dtype=np.int32)
     val = np.asarray(value, dtype=float)
-    return h.setSolution(int(idx.size), idx, val) != highspy.HighsStatus.kError
+    try:
+        return h.setSolution(int(idx.size), idx, val) != highspy.HighsStatus.kError
+    except TypeError:
+        # highspy before 1.8 (the floor, 1.7.2) takes only a whole solution.
+        n = int(h.getNumCol())
+        if idx.size != n or not np.array_equal(np.sort(idx), np.arange(n)):
+            return False
+        full = highspy.HighsSolution()
+        col = np.empty(n)
+        col[idx] = val
+        full.col_value = col.tolist()
+        return h.setSolution(full) != highspy.HighsStatus.kError
 
 
 def run(h: _HighsCore) -> Solution:
@@ -159,7 +178,7 @@ def run(h: _HighsCore) -> Solution:
     if call == highspy.HighsStatus.kError and h.getModelStatus() == _STATUS.kNotset:
         # Someone else in this process rebuilt HiGHS's pool for another thread count.
         with _pool_lock:
-            h.resetGlobalScheduler(True)
+            _reset_pool(h)
             _pool_threads = None
         c0, t0 = time.process_time(), time.perf_counter()
         call = h.run()
