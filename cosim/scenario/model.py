@@ -266,12 +266,22 @@ class CombinedOptions:
     threat_cost : float
         (improved) Objective cost per time step inside a threat's range, per unit POK.
     tie_break : float
-        (improved) Weight of the 1-norm path length that picks the shortest time-optimal path.
+        Above 0, among the plans optimal for the objective the shortest is returned, then the
+        one of least force effort (two more solves, so that the plan does not depend on which
+        equal optimum HiGHS finds first; its value is not used as a weight). 0 returns
+        HiGHS's pick.
     warm_start : bool
         (improved) Start HiGHS from the decoupled plan.
     max_nodes : int or None
         Branch-and-bound node limit of each HiGHS solve. A plan stopped by it is the same on
         every machine, while one stopped by ``time_limit_s`` depends on the machine's speed.
+    state_aware : bool
+        (improved) Limit each step's change of velocity to the aircraft's measured tightest
+        turn and, unless ``vmin_mps`` is given, take the speed floor from its envelope
+        (``aircraft/<name>/envelope.yaml``).
+    separation_m : float or None
+        (improved) Keep every pair of UAVs at least this far apart at every step (Richards &
+        How's pairwise constraints), metres.
     """
 
     formulation: str = "thesis"
@@ -291,6 +301,8 @@ class CombinedOptions:
     tie_break: float = 1e-4
     warm_start: bool = True
     max_nodes: int | None = None
+    state_aware: bool = False
+    separation_m: float | None = None
 
 
 @dataclass(frozen=True)

@@ -136,7 +136,7 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
         c = np.zeros_like(proj)
         best = proj.argmax(axis=-1)
         np.put_along_axis(c, best[..., None], 1.0, axis=-1)
-        if np.any(np.take_along_axis(proj, best[..., None], axis=-1) < o.vmin_mps - _TOL):
+        if np.any(np.take_along_axis(proj, best[..., None], axis=-1) < pb.vmin_mps - _TOL):
             return None
         x["vmin"] = c
     for j, (pc, _pok) in enumerate(pb.threat_pieces):

@@ -15,10 +15,12 @@ from functools import cached_property
 
 import numpy as np
 
-from cosim.errors import NoPlanError
+from cosim.errors import InputError, NoPlanError
+from cosim.flight.envelope import load_envelope
 from cosim.planners.combined.bounds import StepBoxes, polygon_vertex_speed, step_boxes
 from cosim.planners.combined.discretise import PointMass, point_mass
 from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
+from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.model import CombinedOptions, PolygonZone, Scenario
 
 #: Margin beyond the battlefield's far edges (the reconstruction of ``posmax``), metres.
@@ -59,6 +61,12 @@ class Problem:
     boxes : StepBoxes
         Implied per-step bounds.
     options : CombinedOptions
+    vmin_mps : float
+        Speed floor of the improved formulation (0 for none): ``vmin_mps`` of the options,
+        else with ``state_aware`` the envelope's ``min_speed_mps``.
+    turn_accel_mps2 : float or None
+        With ``state_aware``: the lateral acceleration of the envelope's tightest turn,
+        ``cruise^2 / min_turn_radius`` (:mod:`.state_rows`).
     """
 
     uav_ids: tuple[str, ...]
@@ -75,6 +83,8 @@ class Problem:
     pm: PointMass
     boxes: StepBoxes
     options: CombinedOptions
+    vmin_mps: float = 0.0
+    turn_accel_mps2: float | None = None
 
     @property
     def nv(self) -> int:
@@ -126,6 +136,7 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
     v0 = np.array([u.velocity_mps for u in scenario.uavs], float)
     known = [t for t in scenario.targets if t.appears_s == 0.0]
     boxes = step_boxes(p0, v0, o.time_steps, pm, o.vmax_mps, o.fmax_n, lo, hi)
+    vmin, turn = _state_limits(scenario, o)
     return Problem(
         uav_ids=tuple(u.id for u in scenario.uavs),
         target_ids=tuple(t.id for t in known),
@@ -134,7 +145,25 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
         values=np.array([t.value for t in known], float),
         pieces=tuple(pieces), threat_pieces=tuple(threats),
         field_lo_m=lo, field_hi_m=hi, steps=int(o.time_steps), pm=pm, boxes=boxes, options=o,
+        vmin_mps=vmin, turn_accel_mps2=turn,
     )
+
+
+def _state_limits(scenario: Scenario, o: CombinedOptions) -> tuple[float, float | None]:
+    """(speed floor, turn acceleration) of the improved formulation; see :class:`Problem`."""
+    if o.formulation != "improved":
+        return 0.0, None
+    vmin = float(o.vmin_mps) if o.vmin_mps is not None else 0.0
+    if not o.state_aware:
+        return vmin, None
+    folder = scenario.aircraft_dir or find_aircraft(scenario.aircraft)
+    if folder is None:
+        raise InputError("scenario", "aircraft", f"'{scenario.aircraft}' not found; state_aware needs its "
+                         "envelope.yaml")
+    env = load_envelope(folder)
+    if o.vmin_mps is None:
+        vmin = env.min_speed_mps
+    return vmin, env.cruise_mps ** 2 / env.min_turn_radius_m
 
 
 def size_lower_bound(pb: Problem) -> tuple[int, int]:
@@ -152,7 +181,7 @@ def size_lower_bound(pb: Problem) -> tuple[int, int]:
     cols, rows = 6 + pb.nw + faces, 4 + 2 * m + 4 * pb.nw + faces
     if o.formulation == "improved":
         rows += faces
-        if o.vmin_mps is not None and o.vmin_mps > 0.0:
+        if pb.vmin_mps > 0.0:
             cols, rows = cols + m, rows + m + 1
     per_step = pb.nv * pb.steps
     return per_step * cols, per_step * rows

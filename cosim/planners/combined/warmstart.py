@@ -40,8 +40,8 @@ def visit_start(milp: Milp, pb: Problem, plan: Plan) -> tuple[np.ndarray, np.nda
         if up is None or not up.targets:
             continue
         speed = float(np.hypot(*pb.v0_mps[p]))
-        if o.vmin_mps:
-            speed = max(speed, o.vmin_mps)
+        if pb.vmin_mps:
+            speed = max(speed, pb.vmin_mps)
         speed = min(speed, pb.vmax_poly_mps)
         if speed <= 0.0:
             return None
