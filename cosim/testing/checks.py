@@ -9,7 +9,9 @@ a zone or asks for a turn the aircraft cannot fly is found before anything flies
   the airspeed the follower commands) within the measured level-flight speed range; each
   leg outside it is flown clamped to the range, and reported with its step;
 - ``no-fly zone``: no part of the path inside a true (not inflated) zone;
-- ``target``: the path passes each assigned target, and no target lies inside a zone.
+- ``target``: the path passes each assigned target, and no target lies inside a zone;
+- ``separation`` (only with ``planner.combined.separation_m``): no two UAVs planned closer
+  than that at the same time.
 """
 
 from __future__ import annotations
@@ -175,10 +177,65 @@ def _speed_issues(uid: str, up: UavPlan, wp: np.ndarray, min_speed_mps: float,
 
 def check_plan_envelope(plan: Plan, scenario: Scenario, envelope: Envelope, *,
                         plan_s: float = 0.0) -> list[PlanIssue]:
-    """:func:`check_plan` against an aircraft's measured :class:`Envelope`."""
-    return check_plan(plan, scenario, min_turn_radius_m=envelope.min_turn_radius_m,
-                      min_speed_mps=envelope.min_speed_mps, max_speed_mps=envelope.max_speed_mps,
-                      plan_s=plan_s)
+    """:func:`check_plan` against an aircraft's measured :class:`Envelope`, and
+    :func:`check_separation` when the scenario asks for ``planner.combined.separation_m``."""
+    issues = check_plan(plan, scenario, min_turn_radius_m=envelope.min_turn_radius_m,
+                        min_speed_mps=envelope.min_speed_mps, max_speed_mps=envelope.max_speed_mps,
+                        plan_s=plan_s)
+    separation_m = scenario.planner.combined.separation_m
+    if separation_m:
+        issues += check_separation(plan, separation_m, speed_mps=envelope.cruise_mps, plan_s=plan_s)
+    return issues
+
+
+#: Time between the instants at which :func:`check_separation` compares positions, s.
+SEPARATION_STEP_S = 0.5
+
+
+def _positions_at(up, times_s: np.ndarray, speed_mps: float) -> np.ndarray:  # noqa: ANN001 - a UavPlan
+    """Planned positions (len(times_s), 2) at ``times_s``; NaN after the plan ends. A plan
+    with per-waypoint times (combined) is timed by them, any other by ``speed_mps``."""
+    if up.times_s is not None and len(up.times_s) == len(up.waypoints_m) and len(up.times_s) > 1:
+        t = np.asarray(up.times_s, float)
+        out = np.column_stack([np.interp(times_s, t, up.waypoints_m[:, k]) for k in (0, 1)])
+        out[times_s > t[-1] + 1e-9] = np.nan
+        return out
+    s = times_s * speed_mps
+    out = np.array([up.path.point_at(float(min(x, up.path.length_m))) for x in s], float).reshape(-1, 2)
+    out[s > up.path.length_m + 1e-9] = np.nan
+    return out
+
+
+def check_separation(plan: Plan, separation_m: float, *, speed_mps: float,
+                     plan_s: float = 0.0) -> list[PlanIssue]:
+    """Pairs of UAVs planned closer than ``separation_m`` at the same time.
+
+    Positions are compared every :data:`SEPARATION_STEP_S` (and at a combined plan's steps)
+    after the release while both plans last, so also between the steps at which the MILP
+    keeps them apart; one issue per pair, at the closest approach. ``speed_mps`` times
+    the plans that carry no times (the decoupled planner's, flown at cruise).
+    """
+    ids = sorted(plan.uavs)
+    ends = [float(plan.uavs[u].times_s[-1]) if plan.uavs[u].times_s is not None and len(plan.uavs[u].times_s)
+            else plan.uavs[u].path.length_m / speed_mps for u in ids]
+    horizon = max(ends, default=0.0)
+    steps = [np.asarray(plan.uavs[u].times_s, float) for u in ids if plan.uavs[u].times_s is not None]
+    times = np.unique(np.concatenate([np.arange(0.0, horizon + 1e-9, SEPARATION_STEP_S), *steps]))
+    times = times[times > 0.0]  # the release positions are given, not planned
+    pos = {u: _positions_at(plan.uavs[u], times, speed_mps) for u in ids}
+    issues: list[PlanIssue] = []
+    for i, a in enumerate(ids):
+        for b in ids[i + 1:]:
+            d = np.hypot(*(pos[a] - pos[b]).T)
+            ok = np.isfinite(d)
+            if not ok.any():
+                continue
+            k = int(np.flatnonzero(ok)[np.argmin(d[ok])])
+            if d[k] < separation_m - 1e-6:
+                issues.append(PlanIssue(a, "separation", f"t = {times[k]:.2f} s",
+                                        f"{b} planned {d[k]:.2f} m away (separation_m {separation_m:g})",
+                                        plan_s))
+    return issues
 
 
 def check_key(uav_id: str, check: str) -> str:

@@ -75,7 +75,10 @@ class _Ctx:
         else:
             diag = float(math.hypot(*(pb.field_hi_m - pb.field_lo_m)))
             self.big_r = float(o.big_m) if o.big_m is not None else UNTIGHTENED_BIG_M_FACTOR * diag
-            self.m_lo, self.m_hi = np.full_like(bx.pos_lo_m, -INF), np.full_like(bx.pos_hi_m, INF)
+            # Boxes far beyond the field (not infinite: a zero normal times an infinite
+            # bound is not a number), so that every M is clipped to big_r.
+            self.m_lo = np.full_like(bx.pos_lo_m, 0.0) + (pb.field_lo_m - self.big_r)
+            self.m_hi = np.full_like(bx.pos_hi_m, 0.0) + (pb.field_hi_m + self.big_r)
         self.s = self.f = np.zeros(0, int)
 
     def add_state(self) -> None:

@@ -1,0 +1,122 @@
+"""What the combined MILP promises about its plans (issue 18 point 6, issue 16 point 2).
+
+Every planned velocity satisfies every row of the speed polygon and every force every row
+of the force polygon (polygons computed here, not taken from the builder); every big-M of
+the tightened model is valid for the optimum of the model with one large M; the state-aware
+improved model keeps each step's change of velocity within the aircraft's tightest turn and
+its speeds above the envelope's floor; separation keeps pairs apart.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from combined_cases import random_scenario
+
+from cosim.planners.combined import plan_combined, prepare
+from cosim.planners.combined import solve as solve_mod
+from cosim.planners.combined.improved import build_improved
+from cosim.planners.combined.thesis import build_thesis
+from cosim.scenario.load import load_scenario
+from cosim.scenario.model import Uav
+from cosim.testing.checks import check_separation
+
+
+def _options(sc, **kw):
+    return dataclasses.replace(sc, planner=dataclasses.replace(
+        sc.planner, combined=dataclasses.replace(sc.planner.combined, **kw)))
+
+
+def _polygon_excess(xy: np.ndarray, sides: int, limit: float) -> float:
+    """Largest amount by which any row u_m . xy <= limit is exceeded (u_m = (sin, cos) of 2 pi m / M)."""
+    ang = 2.0 * math.pi * np.arange(1, sides + 1) / sides
+    u = np.column_stack((np.sin(ang), np.cos(ang)))
+    return float(np.max(np.asarray(xy).reshape(-1, 2) @ u.T) - limit)
+
+
+def _plans(repo_root):
+    for name in ("s1", "s2", "s3", "s4", "s5"):
+        yield load_scenario(repo_root / "scenarios" / f"{name}.yaml")
+    for seed in (1, 5):
+        yield random_scenario(seed)
+    yield _options(random_scenario(3), state_aware=True)
+
+
+def test_every_planned_velocity_and_force_is_inside_its_polygon(repo_root):
+    for sc in _plans(repo_root):
+        o = sc.planner.combined
+        plan = plan_combined(sc)
+        for up in plan.uavs.values():
+            # Step 0 is the release state (data, not planned).
+            assert _polygon_excess(up.velocities_mps[1:], o.polygon_sides, o.vmax_mps) <= 1e-6, sc.name
+            assert _polygon_excess(up.forces_n, o.polygon_sides, o.fmax_n) <= 1e-6, sc.name
+
+
+def _untightened_optimum_fits_the_tightened_model(tight, loose) -> None:
+    assert (tight.columns, tight.rows) == (loose.columns, loose.rows)
+    a = solve_mod.run(solve_mod.load(tight, time_limit_s=60.0))
+    b = solve_mod.run(solve_mod.load(loose, time_limit_s=60.0))
+    assert a.status == b.status == "optimal"
+    assert a.objective == pytest.approx(b.objective, abs=1e-6)
+    x = b.x.copy()
+    integer = loose.integrality == 1
+    x[integer] = np.round(x[integer])
+    # Valid big-M values and implied bounds keep every feasible point, so the optimum of the
+    # model with one large M satisfies every tightened row and bound.
+    act = tight.a @ x
+    tol = 1e-3
+    assert np.all(act >= tight.row_lo - tol) and np.all(act <= tight.row_hi + tol)
+    assert np.all(x >= tight.col_lo - tol) and np.all(x <= tight.col_hi + tol)
+
+
+@pytest.mark.parametrize("name", ["s3", "s4"])
+def test_every_big_m_is_valid_for_the_untightened_thesis_optimum(repo_root, name):
+    pb = prepare(load_scenario(repo_root / "scenarios" / f"{name}.yaml"))
+    _untightened_optimum_fits_the_tightened_model(build_thesis(pb), build_thesis(pb, tighten=False))
+
+
+@pytest.mark.parametrize("seed", [1, 5])
+def test_every_big_m_is_valid_for_the_untightened_improved_optimum(seed):
+    sc = _options(random_scenario(seed), vmin_mps=6.0, separation_m=2.0)
+    pb = prepare(sc)
+    _untightened_optimum_fits_the_tightened_model(build_improved(pb), build_improved(pb, tighten=False))
+
+
+def test_state_aware_limits_the_change_of_velocity_to_the_tightest_turn(repo_root):
+    # Thesis scale with a force limit loose enough that the turn limit (mav85: 13.41^2 / 5.05 m
+    # = 35.6 m/s^2) is the one that binds.
+    sc = _options(load_scenario(repo_root / "scenarios" / "s4.yaml"), formulation="improved",
+                  time_steps=8, dt_s=0.5, fmax_n=6.0, warm_start=False)
+    pb = prepare(_options(sc, state_aware=True))
+    a_dt = pb.turn_accel_mps2 * 0.5
+    assert pb.turn_accel_mps2 == pytest.approx(13.41 ** 2 / 5.047, rel=1e-3)
+    assert pb.vmin_mps == pytest.approx(6.91)            # mav85's envelope floor
+
+    def largest_dv(plan):
+        return max(float(np.max(np.hypot(*np.diff(up.velocities_mps, axis=0).T))) for up in plan.uavs.values())
+
+    free = plan_combined(sc)
+    aware = plan_combined(_options(sc, state_aware=True))
+    assert largest_dv(free) > a_dt                         # the limit binds ...
+    assert largest_dv(aware) <= a_dt + 1e-6                # ... and holds, from the release velocity on
+    for up in aware.uavs.values():
+        assert np.all(np.hypot(*up.velocities_mps[1:].T) >= 6.91 - 1e-6)
+
+
+def test_separation_keeps_pairs_apart_and_the_check_names_the_pairs(repo_root):
+    sc = load_scenario(repo_root / "scenarios" / "s4.yaml")
+    # Two UAVs released side by side 1 m apart, to the same pair of targets.
+    uavs = (Uav("uav1", (20.5, 15.0), (13.41, 0.0)), Uav("uav2", (20.5, 16.0), (13.41, 0.0)))
+    sc = _options(dataclasses.replace(sc, uavs=uavs), formulation="improved", time_steps=6, dt_s=0.5,
+                  warm_start=False)
+    free = plan_combined(sc)
+    issues = check_separation(free, 3.0, speed_mps=13.41)
+    assert [(i.uav_id, i.check) for i in issues] == [("uav1", "separation")]
+    assert "uav2 planned" in issues[0].detail
+    kept = plan_combined(_options(sc, separation_m=3.0))
+    steps = np.array([kept.details["steps"][u] for u in ("uav1", "uav2")])
+    assert np.min(np.hypot(*(steps[0, 1:] - steps[1, 1:]).T)) >= 3.0 - 1e-6
+    assert check_separation(kept, 3.0, speed_mps=13.41) == []
