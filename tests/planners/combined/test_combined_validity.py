@@ -120,3 +120,54 @@ def test_separation_keeps_pairs_apart_and_the_check_names_the_pairs(repo_root):
     steps = np.array([kept.details["steps"][u] for u in ("uav1", "uav2")])
     assert np.min(np.hypot(*(steps[0, 1:] - steps[1, 1:]).T)) >= 3.0 - 1e-6
     assert check_separation(kept, 3.0, speed_mps=13.41) == []
+
+
+def _rows_not_relaxable(milp) -> list[tuple[str, int]]:
+    """Big-M rows (one binary, the rest continuous) that no value of their binary switches
+    off over the whole box of their continuous columns' bounds."""
+    a = milp.a.tocsr()
+    integer = milp.integrality == 1
+    bad = []
+    for r in range(a.shape[0]):
+        cols, vals = a.indices[a.indptr[r]:a.indptr[r + 1]], a.data[a.indptr[r]:a.indptr[r + 1]]
+        is_int = integer[cols]
+        if is_int.sum() != 1 or is_int.all():
+            continue
+        lo, hi = milp.col_lo[cols[~is_int]], milp.col_hi[cols[~is_int]]
+        if not (np.isfinite(lo).all() and np.isfinite(hi).all()):
+            continue
+        c = vals[~is_int]
+        act_lo, act_hi = np.minimum(c * lo, c * hi).sum(), np.maximum(c * lo, c * hi).sum()
+        m = float(vals[is_int][0])
+        j = int(cols[is_int][0])
+        tol = 1e-7 * max(1.0, abs(m))
+        off = [b for b in (0.0, 1.0) if milp.col_lo[j] - 1e-9 <= b <= milp.col_hi[j] + 1e-9
+               and act_lo + m * b >= milp.row_lo[r] - tol and act_hi + m * b <= milp.row_hi[r] + tol]
+        if not off:
+            bad.append((next(n for n, (s, e) in milp.families.items() if s <= r < e), r))
+    return bad
+
+
+def test_every_big_m_switches_its_row_off_over_the_implied_bounds(repo_root):
+    """Each big-M row must hold for every point of its variables' box when its binary says
+    "off"; an M that is too small cuts off plans (independent of which optimum is found)."""
+    threat = dataclasses.replace(random_scenario(2), threats=())
+    for sc in (*(_plans(repo_root)), _options(random_scenario(5), vmin_mps=6.0, separation_m=2.0),
+               _options(threat, threat_cost=0.5)):
+        pb = prepare(sc)
+        milp = build_thesis(pb) if sc.planner.combined.formulation == "thesis" else build_improved(pb)
+        # The speed floor's M is valid inside the speed polygon (its own rows), not over the
+        # velocity box: checked below against the polygon's vertices instead.
+        assert [b for b in _rows_not_relaxable(milp) if b[0] != "min_speed"] == [], sc.name
+        if "min_speed" in milp.families:
+            o = sc.planner.combined
+            ang = 2.0 * math.pi * np.arange(1, o.polygon_sides + 1) / o.polygon_sides
+            u = np.column_stack((np.sin(ang), np.cos(ang)))
+            r = o.vmax_mps / math.cos(math.pi / o.polygon_sides)
+            vertices = r * np.column_stack((np.sin(ang + math.pi / o.polygon_sides),
+                                            np.cos(ang + math.pi / o.polygon_sides)))
+            start = milp.families["min_speed"][0]
+            row = milp.a.getrow(start)
+            big_v = -float(row.data[milp.integrality[row.indices] == 1][0])
+            # u . v >= vmin - M must hold for every v in the polygon, for every face u.
+            assert pb.vmin_mps - big_v <= float(np.min(vertices @ u.T)) + 1e-9, sc.name
