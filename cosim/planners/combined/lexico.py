@@ -161,13 +161,8 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
     """
     end = deadline if deadline is not None else time.perf_counter() + time_limit_s
     unit = epsilon if epsilon > 0.0 else 1.0
-    primary = dataclasses.replace(milp, cost=milp.cost / unit, offset=milp.offset / unit)
-    h = _solve.load(primary, time_limit_s=max(end - time.perf_counter(), MIN_STAGE_S), max_nodes=max_nodes,
-                    rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
-    if start is not None:
-        _solve.set_start(h, start[0], start[1])
-    sol1 = _solve.run(h)
-    stages: dict[str, dict[str, object]] = {"primary": _stage_info(sol1)}
+    stages: dict[str, dict[str, object]] = {}
+    sol1, base = _primary(milp, unit, end, max_nodes, start, stages)
     if sol1.x is None or sol1.objective is None:
         return Stages(sol1, None, None, stages)
     sol, length = sol1, None
@@ -176,11 +171,81 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
         # would only return its start).
         stages["length"] = {"status": "skipped: time_limit_s reached"}
     elif length_stage:
-        sol = _shortest(milp, sol1, unit, end, max_nodes, stages)
+        sol = _shortest(base, sol1, unit, end, max_nodes, stages)
         length = float(step_lengths(milp, sol.x).sum())
     objective = float(milp.cost @ sol.x + milp.offset)
-    sol = dataclasses.replace(sol, objective=objective, bound=None if sol1.bound is None else sol1.bound * unit)
-    return Stages(sol, objective, length, stages)
+    gap = sol1.gap
+    if sol1.bound is not None and objective != 0.0:
+        gap = max(objective - sol1.bound, 0.0) / abs(objective)
+    return Stages(dataclasses.replace(sol, objective=objective, gap=gap), objective, length, stages)
+
+
+def _time_split(milp: Milp) -> int | None:
+    """The ``tbar`` column when the primary objective is ``tbar`` plus terms that together
+    vary by less than ``tbar``'s cost (one step), else None. Then minimising ``tbar`` first
+    and the rest with ``tbar`` fixed is the same problem, and each part's objective has a
+    coarse, exactly provable granularity (whole steps; the epsilon terms)."""
+    if "tbar" not in milp.blocks:
+        return None
+    tb = int(milp.blocks["tbar"])
+    rest = milp.cost.copy()
+    rest[tb] = 0.0
+    on = rest != 0.0
+    lo, hi = milp.col_lo[on], milp.col_hi[on]
+    if not (np.isfinite(lo).all() and np.isfinite(hi).all()):
+        return None
+    c = rest[on]
+    spread = float(np.maximum(c * lo, c * hi).sum() - np.minimum(c * lo, c * hi).sum())
+    return tb if milp.cost[tb] > 0.0 and spread < milp.cost[tb] else None
+
+
+def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
+             start: tuple[np.ndarray, np.ndarray] | None, stages: dict[str, dict[str, object]]
+             ) -> tuple[_solve.Solution, Milp]:
+    """The primary stage: ``tbar`` first where :func:`_time_split` allows, then the rest.
+
+    Returns the solution (``bound`` in the model's units) and the model the later stages
+    start from (``tbar`` fixed at its optimum when it was proved)."""
+    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
+    tb = _time_split(milp)
+    base, x0, bound0 = milp, None, 0.0
+    if tb is not None:
+        cost = np.zeros(milp.columns)
+        cost[tb] = 1.0
+        # Whole steps: an absolute gap below one step proves the optimum exactly.
+        h = _solve.load(dataclasses.replace(milp, cost=cost, offset=0.0), time_limit_s=left(),
+                        max_nodes=max_nodes, rel_gap=0.0, abs_gap=0.5)
+        if start is not None:
+            _solve.set_start(h, start[0], start[1])
+        sol_t = _solve.run(h)
+        stages["time"] = _stage_info(sol_t)
+        if sol_t.status != "optimal" or sol_t.x is None:
+            return _as_primary(milp, sol_t), milp
+        t_star = float(np.round(sol_t.x[tb]))
+        lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+        lo[tb] = hi[tb] = t_star
+        base, x0, bound0 = dataclasses.replace(milp, col_lo=lo, col_hi=hi), sol_t.x, milp.cost[tb] * t_star
+    scaled = dataclasses.replace(base, cost=base.cost / unit, offset=base.offset / unit)
+    if tb is not None:
+        scaled.cost[tb] = 0.0  # fixed: its constant is bound0
+    h = _solve.load(scaled, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
+    if x0 is not None:
+        _solve.set_start(h, np.arange(base.columns), x0)
+    elif start is not None:
+        _solve.set_start(h, start[0], start[1])
+    sol1 = _solve.run(h)
+    stages["primary"] = _stage_info(sol1)
+    bound = None if sol1.bound is None else bound0 + sol1.bound * unit
+    x = sol1.x
+    obj = None if x is None else float(milp.cost @ x + milp.offset)
+    return dataclasses.replace(sol1, objective=obj, bound=bound), base
+
+
+def _as_primary(milp: Milp, sol: _solve.Solution) -> _solve.Solution:
+    """A time stage's solution as the primary's (objective of the whole primary; no bound
+    on the rest is known, so the bound is the time stage's)."""
+    obj = None if sol.x is None else float(milp.cost @ sol.x + milp.offset)
+    return dataclasses.replace(sol, objective=obj)
 
 
 def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_nodes: int | None,
