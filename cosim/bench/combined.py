@@ -8,11 +8,16 @@
   generated with a fixed seed on s4's field (s4's zone plus one more, nv / 2 + 1 targets).
   Every case has a solver time limit, so slow cases report ``time_limit`` and their gap.
 
+* The swarm row (issue 16): the improved formulation at 6 UAVs x 4 targets x 12 steps
+  (``uav_case(6)``, dt = 0.25 s), every lexicographic stage (time, epsilon terms, length,
+  effort) solved to proven optimality.
+
 Targets: thesis-case median solve under 20 ms (the median over s1-s5 of each scenario's
 median; the slowest scenario is shown as a row), model build under 10 % of the solve
-time, and the improved formulation at 30 steps under 2 s for 2 UAVs (with its default warm
-start from the decoupled plan, whose own time is reported as ``decoupled_s``). A row per
-scenario shows how much HiGHS's time depends on its random seed.
+time, the improved formulation at 30 steps under 2 s for 2 UAVs (with its default warm
+start from the decoupled plan, whose own time is reported as ``decoupled_s``), and the
+swarm row proved optimal within :data:`SWARM_LIMIT_S`. A row per scenario shows how much
+HiGHS's time depends on its random seed.
 """
 
 from __future__ import annotations
@@ -39,6 +44,12 @@ BUILD_FRACTION_LIMIT = 0.10
 #: Target: improved formulation, 30 steps, 2 UAVs, seconds.
 IMPROVED_30_LIMIT_S = 2.0
 SEED = 20261213
+#: Target: the swarm row (6 UAVs x 4 targets x 12 steps, improved) proved optimal in every
+#: stage within this wall-clock time, seconds. Measured 182 s on a 2-core machine loaded
+#: about 4x by other jobs (so about 45 s alone); the limit is the planner's time_limit_s.
+SWARM_LIMIT_S = 300.0
+#: The swarm row's size.
+SWARM_UAVS, SWARM_STEPS = 6, 12
 
 
 def _with(sc: Scenario, **options: Any) -> Scenario:
@@ -149,6 +160,28 @@ def _scaling_rows(steps: tuple[int, ...], uav_counts: tuple[int, ...], time_limi
     return rows
 
 
+def _swarm_row() -> dict[str, Any]:
+    """The improved formulation at 6 UAVs x 4 targets x 12 steps, solved to optimality."""
+    sc = _with(uav_case(SWARM_UAVS), formulation="improved", time_steps=SWARM_STEPS, dt_s=3.0 / SWARM_STEPS,
+               time_limit_s=SWARM_LIMIT_S)
+    row: dict[str, Any] = {"case": f"swarm: {sc.name}, improved", "formulation": "improved", "uavs": len(sc.uavs),
+                           "targets": len(sc.targets), "time_steps": SWARM_STEPS, "dt_s": 3.0 / SWARM_STEPS,
+                           "target": f"every stage optimal within {SWARM_LIMIT_S:g} s"}
+    t0 = time.perf_counter()
+    try:
+        p = plan_combined(sc)
+    except NoPlanError as exc:
+        row.update(status="no_plan", reason=str(exc), planner_s=time.perf_counter() - t0)
+        return row
+    stages = p.details["stages"]
+    row.update(status=p.status, objective=p.objective, gap=p.gap, planner_s=time.perf_counter() - t0,
+               solve_s=p.solve_s, columns=p.details["model"]["columns"], rows=p.details["model"]["rows"],
+               binaries=p.details["model"]["binaries"],
+               stages={k: (v.get("status"), v.get("run_s"), v.get("nodes")) for k, v in stages.items()},
+               proved=p.status == "optimal" and all(v.get("status") == "optimal" for v in stages.values()))
+    return row
+
+
 def run(quick: bool = False) -> dict[str, Any]:
     """Measure the combined planner; ``quick`` uses fewer repeats, shorter limits and horizons."""
     repeats = 5 if quick else 21
@@ -158,6 +191,7 @@ def run(quick: bool = False) -> dict[str, Any]:
     uav_counts = (2, 4) if quick else (2, 4, 6)
     scaling = _scaling_rows(steps, uav_counts, time_limit_s=5.0 if quick else 10.0,
                             repeats_2uav_30=1 if quick else 3)
+    swarm = _swarm_row()
     median = statistics.median(r["solve_s"] for r in thesis)
     worst = max(thesis, key=lambda r: r["solve_s"])
     build_ratio = statistics.median(r["build_s"] for r in thesis) / statistics.median(r["solve_s"] for r in thesis)
@@ -175,6 +209,9 @@ def run(quick: bool = False) -> dict[str, Any]:
          "limit": BUILD_FRACTION_LIMIT, "ok": scale_ratio < BUILD_FRACTION_LIMIT},
         {"what": "improved, 30 steps, 2 UAVs (s4): HiGHS solve to optimality, s", "value": imp30_s,
          "limit": IMPROVED_30_LIMIT_S, "ok": imp30_s < IMPROVED_30_LIMIT_S},
+        {"what": "swarm, improved, 6 UAVs x 4 targets x 12 steps: every stage proved optimal, s",
+         "value": swarm["planner_s"] if swarm.get("proved") else math.inf,
+         "limit": SWARM_LIMIT_S, "ok": bool(swarm.get("proved")) and swarm["planner_s"] < SWARM_LIMIT_S},
     ]
     slowest = {"case": "thesis, slowest scenario", "scenario": worst["case"], "solve_s": worst["solve_s"]}
-    return {"name": "combined planner", "rows": thesis + [slowest] + seeds + scaling, "targets": targets}
+    return {"name": "combined planner", "rows": thesis + [slowest] + seeds + scaling + [swarm], "targets": targets}
