@@ -120,7 +120,8 @@ def _seed_rows(seeds: range) -> list[dict[str, Any]]:
             h.setOptionValue("random_seed", seed)
             sol = highs.run(h)
             times.append(sol.run_s)
-            objs.add(round(sol.objective, 9))
+            if sol.objective is not None:
+                objs.add(round(sol.objective, 9))
         rows.append({"case": f"thesis {name}, seeds {seeds.start}-{seeds.stop - 1}", "formulation": "thesis",
                      "solve_s_min": min(times), "solve_s_median": statistics.median(times),
                      "solve_s_max": max(times), "objectives": sorted(objs)})

@@ -216,10 +216,11 @@ def check_separation(plan: Plan, separation_m: float, *, speed_mps: float,
     the plans that carry no times (the decoupled planner's, flown at cruise).
     """
     ids = sorted(plan.uavs)
-    ends = [float(plan.uavs[u].times_s[-1]) if plan.uavs[u].times_s is not None and len(plan.uavs[u].times_s)
-            else plan.uavs[u].path.length_m / speed_mps for u in ids]
+    timed = {u: np.asarray(plan.uavs[u].times_s, float) for u in ids if plan.uavs[u].times_s is not None}
+    ends = [float(timed[u][-1]) if u in timed and timed[u].size else plan.uavs[u].path.length_m / speed_mps
+            for u in ids]
     horizon = max(ends, default=0.0)
-    steps = [np.asarray(plan.uavs[u].times_s, float) for u in ids if plan.uavs[u].times_s is not None]
+    steps = list(timed.values())
     times = np.unique(np.concatenate([np.arange(0.0, horizon + 1e-9, SEPARATION_STEP_S), *steps]))
     times = times[times > 0.0]  # the release positions are given, not planned
     pos = {u: _positions_at(plan.uavs[u], times, speed_mps) for u in ids}

@@ -55,7 +55,7 @@ def symmetric_groups(pb: Problem) -> list[list[int]]:
     """Groups (of size > 1) of UAVs with identical initial position and velocity."""
     groups: dict[tuple[float, ...], list[int]] = {}
     for p in range(pb.nv):
-        key = tuple(np.round(np.r_[pb.p0_m[p], pb.v0_mps[p]], 9))
+        key = tuple(np.round(np.concatenate((pb.p0_m[p], pb.v0_mps[p])), 9).tolist())
         groups.setdefault(key, []).append(p)
     return [g for g in groups.values() if len(g) > 1]
 

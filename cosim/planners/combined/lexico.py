@@ -172,8 +172,11 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
         stages["length"] = {"status": "skipped: time_limit_s reached"}
     elif length_stage:
         sol = _shortest(base, sol1, unit, end, max_nodes, stages)
-        length = float(step_lengths(milp, sol.x).sum())
-    objective = float(milp.cost @ sol.x + milp.offset)
+    x = sol.x
+    assert x is not None
+    if "length" in stages and "effort" in stages:
+        length = float(step_lengths(milp, x).sum())
+    objective = float(milp.cost @ x + milp.offset)
     gap = sol1.gap
     if sol1.bound is not None and objective != 0.0:
         gap = max(objective - sol1.bound, 0.0) / abs(objective)

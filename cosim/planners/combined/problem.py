@@ -233,8 +233,8 @@ def earliest_mission_end(visit_ub: np.ndarray) -> float:
     nw, _, nt = visit_ub.shape
     if nw == 0:
         return 0.0
-    ok = visit_ub.any(axis=1)                                                # (nw, nt)
-    first = np.where(ok.any(axis=1), ok.argmax(axis=1) + 1, nt)
+    ok = np.any(visit_ub, axis=1)                                            # (nw, nt)
+    first = np.where(np.any(ok, axis=1), np.argmax(ok, axis=1) + 1, nt)
     return float(first.max())
 
 
