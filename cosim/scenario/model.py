@@ -275,10 +275,10 @@ class CombinedOptions:
     max_nodes : int or None
         Branch-and-bound node limit of each HiGHS solve. A plan stopped by it is the same on
         every machine, while one stopped by ``time_limit_s`` depends on the machine's speed.
-    state_aware : bool
-        (improved) Limit each step's change of velocity to the aircraft's measured tightest
-        turn and, unless ``vmin_mps`` is given, take the speed floor from its envelope
-        (``aircraft/<name>/envelope.yaml``).
+    turn_radius_m : float or None
+        (improved) The aircraft's tightest turn radius at ``vmax_mps``: each step's change of
+        velocity is limited to what that turn allows at any speed (the envelope's
+        ``min_turn_radius_m``, measured at cruise; with ``vmin_mps`` its ``min_speed_mps``).
     separation_m : float or None
         (improved) Keep every pair of UAVs at least this far apart at every step (Richards &
         How's pairwise constraints), metres.
@@ -301,7 +301,7 @@ class CombinedOptions:
     tie_break: float = 1e-4
     warm_start: bool = True
     max_nodes: int | None = None
-    state_aware: bool = False
+    turn_radius_m: float | None = None
     separation_m: float | None = None
 
 

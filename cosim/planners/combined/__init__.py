@@ -163,7 +163,7 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     start: tuple[np.ndarray, np.ndarray] | None = None
     if o.formulation == "thesis":
         ignored = [k for k, default in (("one_target_per_uav", False), ("vmin_mps", None), ("threat_cost", 0.0),
-                                        ("state_aware", False), ("separation_m", None))
+                                        ("turn_radius_m", None), ("separation_m", None))
                    if getattr(o, k) != default]
         if ignored:
             notes.append(f"ignored by the thesis formulation: {', '.join(ignored)}")

@@ -25,9 +25,9 @@ Differences from Appendix C (:mod:`.thesis`), each for a reason the thesis or th
   of the inner M-gon whose faces are at ``vmin``, so ``|v| >= vmin`` exactly at the steps.
 * Big-M from the field: every big-M row uses the smallest M valid over the implied bounds
   (``tighten=False`` builds the same model with one large M, to check that they are valid).
-* State-aware (``state_aware``, :mod:`.state_rows`): each step's change of velocity is
-  limited to what the aircraft's measured turn allows, the speed floor defaults to the
-  envelope's, and optionally UAVs keep ``separation_m`` apart at every step.
+* State-aware (:mod:`.state_rows`): with ``turn_radius_m`` each step's change of velocity,
+  from the release velocity on, is limited to what the aircraft's tightest turn allows;
+  with ``separation_m`` UAVs keep that distance apart at every step.
 * Symmetry: UAVs with identical initial position *and* velocity are interchangeable, so
   their completion times are ordered. UAVs that differ in either are not identical and get
   no symmetry rows.

@@ -15,12 +15,10 @@ from functools import cached_property
 
 import numpy as np
 
-from cosim.errors import InputError, NoPlanError
-from cosim.flight.envelope import load_envelope
+from cosim.errors import NoPlanError
 from cosim.planners.combined.bounds import StepBoxes, polygon_vertex_speed, step_boxes
 from cosim.planners.combined.discretise import PointMass, point_mass
 from cosim.planners.combined.zones import ConvexPiece, circumscribed, expand, zone_pieces
-from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.model import CombinedOptions, PolygonZone, Scenario
 
 #: Margin beyond the battlefield's far edges (the reconstruction of ``posmax``), metres.
@@ -62,11 +60,10 @@ class Problem:
         Implied per-step bounds.
     options : CombinedOptions
     vmin_mps : float
-        Speed floor of the improved formulation (0 for none): ``vmin_mps`` of the options,
-        else with ``state_aware`` the envelope's ``min_speed_mps``.
+        Speed floor of the improved formulation (0 for none).
     turn_accel_mps2 : float or None
-        With ``state_aware``: the lateral acceleration of the envelope's tightest turn,
-        ``cruise^2 / min_turn_radius`` (:mod:`.state_rows`).
+        With ``turn_radius_m``: the lateral acceleration of the tightest turn,
+        ``vmax^2 / turn_radius`` (:mod:`.state_rows`).
     """
 
     uav_ids: tuple[str, ...]
@@ -136,7 +133,7 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
     v0 = np.array([u.velocity_mps for u in scenario.uavs], float)
     known = [t for t in scenario.targets if t.appears_s == 0.0]
     boxes = step_boxes(p0, v0, o.time_steps, pm, o.vmax_mps, o.fmax_n, lo, hi)
-    vmin, turn = _state_limits(scenario, o)
+    vmin, turn = _state_limits(o)
     return Problem(
         uav_ids=tuple(u.id for u in scenario.uavs),
         target_ids=tuple(t.id for t in known),
@@ -149,21 +146,14 @@ def prepare(scenario: Scenario, options: CombinedOptions | None = None) -> Probl
     )
 
 
-def _state_limits(scenario: Scenario, o: CombinedOptions) -> tuple[float, float | None]:
+def _state_limits(o: CombinedOptions) -> tuple[float, float | None]:
     """(speed floor, turn acceleration) of the improved formulation; see :class:`Problem`."""
     if o.formulation != "improved":
         return 0.0, None
     vmin = float(o.vmin_mps) if o.vmin_mps is not None else 0.0
-    if not o.state_aware:
+    if o.turn_radius_m is None:
         return vmin, None
-    folder = scenario.aircraft_dir or find_aircraft(scenario.aircraft)
-    if folder is None:
-        raise InputError("scenario", "aircraft", f"'{scenario.aircraft}' not found; state_aware needs its "
-                         "envelope.yaml")
-    env = load_envelope(folder)
-    if o.vmin_mps is None:
-        vmin = env.min_speed_mps
-    return vmin, env.cruise_mps ** 2 / env.min_turn_radius_m
+    return vmin, o.vmax_mps ** 2 / o.turn_radius_m
 
 
 def size_lower_bound(pb: Problem) -> tuple[int, int]:

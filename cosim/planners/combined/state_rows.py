@@ -2,7 +2,8 @@
 
 Turn limit: an aircraft that turns by banking (bank limit ``phi``) has the same lateral
 acceleration ``a = g tan(phi)`` at every speed, so its turn radius at speed ``v`` is
-``v^2 / a``. The envelope measures the radius ``R`` at cruise, hence ``a = v_cruise^2 / R``
+``v^2 / a``. With the tightest radius ``R`` at ``vmax_mps`` (``turn_radius_m``; the
+envelope's ``min_turn_radius_m`` is measured at cruise), ``a = vmax^2 / R``
 (:attr:`Problem.turn_accel_mps2`). Over one step the velocity may then change by at most
 ``a dt``: ``|v[t+1] - v[t]| <= a dt``, written like the speed polygon as ``M`` rows
 ``u_m . (v[t+1] - v[t]) <= a dt cos(pi / M)`` (the polygon inside the circle, so the limit

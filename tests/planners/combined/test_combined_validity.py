@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 from combined_cases import random_scenario
 
+from cosim.flight.envelope import load_envelope
 from cosim.planners.combined import plan_combined, prepare
 from cosim.planners.combined import solve as solve_mod
 from cosim.planners.combined.improved import build_improved
@@ -23,6 +25,8 @@ from cosim.planners.combined.thesis import build_thesis
 from cosim.scenario.load import load_scenario
 from cosim.scenario.model import Uav
 from cosim.testing.checks import check_separation
+
+MAV85 = load_envelope(Path(__file__).resolve().parents[3] / "aircraft" / "mav85")
 
 
 def _options(sc, **kw):
@@ -42,7 +46,7 @@ def _plans(repo_root):
         yield load_scenario(repo_root / "scenarios" / f"{name}.yaml")
     for seed in (1, 5):
         yield random_scenario(seed)
-    yield _options(random_scenario(3), state_aware=True)
+    yield _options(random_scenario(3), turn_radius_m=MAV85.min_turn_radius_m, vmin_mps=MAV85.min_speed_mps)
 
 
 def test_every_planned_velocity_and_force_is_inside_its_polygon(repo_root):
@@ -86,24 +90,36 @@ def test_every_big_m_is_valid_for_the_untightened_improved_optimum(seed):
 
 
 def test_state_aware_limits_the_change_of_velocity_to_the_tightest_turn(repo_root):
-    # Thesis scale with a force limit loose enough that the turn limit (mav85: 13.41^2 / 5.05 m
-    # = 35.6 m/s^2) is the one that binds.
+    # Thesis scale with a force limit loose enough that the turn limit (mav85's envelope:
+    # 13.41^2 / 5.05 m = 35.6 m/s^2) is the one that binds.
     sc = _options(load_scenario(repo_root / "scenarios" / "s4.yaml"), formulation="improved",
                   time_steps=8, dt_s=0.5, fmax_n=6.0, warm_start=False)
-    pb = prepare(_options(sc, state_aware=True))
+    aware_sc = _options(sc, turn_radius_m=MAV85.min_turn_radius_m, vmin_mps=MAV85.min_speed_mps)
+    pb = prepare(aware_sc)
     a_dt = pb.turn_accel_mps2 * 0.5
     assert pb.turn_accel_mps2 == pytest.approx(13.41 ** 2 / 5.047, rel=1e-3)
-    assert pb.vmin_mps == pytest.approx(6.91)            # mav85's envelope floor
 
     def largest_dv(plan):
         return max(float(np.max(np.hypot(*np.diff(up.velocities_mps, axis=0).T))) for up in plan.uavs.values())
 
     free = plan_combined(sc)
-    aware = plan_combined(_options(sc, state_aware=True))
+    aware = plan_combined(aware_sc)
     assert largest_dv(free) > a_dt                         # the limit binds ...
     assert largest_dv(aware) <= a_dt + 1e-6                # ... and holds, from the release velocity on
     for up in aware.uavs.values():
-        assert np.all(np.hypot(*up.velocities_mps[1:].T) >= 6.91 - 1e-6)
+        assert np.all(np.hypot(*up.velocities_mps[1:].T) >= MAV85.min_speed_mps - 1e-6)
+
+
+def test_m1_options_are_the_zagi_envelope(repo_root):
+    """m1's speed floor and force limit are the Zagi's measured envelope (the planner takes
+    limits from options; the envelope lives in the flight layer above it)."""
+    zagi = load_envelope(repo_root / "aircraft" / "zagi")
+    o = load_scenario(repo_root / "scenarios" / "m1.yaml").planner.combined
+    assert o.vmin_mps == pytest.approx(zagi.min_speed_mps)
+    assert o.vmax_mps == pytest.approx(zagi.cruise_mps)
+    # fmax / mass is the lateral acceleration of a turn of 30 m at cruise, within 8 % of the
+    # envelope's tightest (27.9 m at the 50 degree bank limit): the MILP turns no tighter.
+    assert o.vmax_mps ** 2 / (o.fmax_n / o.mass_kg) >= zagi.min_turn_radius_m
 
 
 def test_separation_keeps_pairs_apart_and_the_check_names_the_pairs(repo_root):
