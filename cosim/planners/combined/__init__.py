@@ -5,6 +5,12 @@ options (``formulation: thesis`` is Appendix C, ``improved`` what the thesis's c
 ask for; see :mod:`.thesis` and :mod:`.improved`), solves it with HiGHS and returns the
 contract's :class:`~cosim.planners.plan.Plan`. Times in the objective are in steps, as in
 the thesis; ``solve_s`` is HiGHS's run alone, the build time is in ``details``.
+
+The solve is lexicographic (:mod:`.lexico`): the formulation's objective, then the shortest
+path among its optima, then the least force effort, so that the plan is one well-defined
+optimum whichever equal optimum HiGHS meets first. ``time_limit_s`` covers everything from
+the scenario to the plan; a model too large to build is refused before it is built
+(:func:`~.problem.check_size`).
 """
 
 from __future__ import annotations
