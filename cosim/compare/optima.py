@@ -3,8 +3,9 @@
 The MILP minimises the completion time in steps (tbar + epsilon * sum tp), not the path
 length, so many solutions share the optimal objective and their lengths differ: the
 thesis's combined costs in Table 3 are one arbitrary pick among them. HiGHS returns a
-different optimal vertex for a different random seed; re-solving under several seeds and
-keeping the solutions whose objective equals the optimum gives the span of lengths that
+different optimal vertex for a different random seed; re-solving the objective alone under
+several seeds, keeping the solutions whose objective equals the optimum, and adding the
+planner's own (lexicographic: the shortest of them) plan gives the span of lengths that
 were actually found (a lower bound on the true span).
 """
 
@@ -12,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from cosim.planners.combined import build
+from cosim.planners.combined import build, plan_combined
 from cosim.planners.combined import solve as _solve
 from cosim.planners.combined.decode import uav_plans
 from cosim.planners.combined.problem import prepare
@@ -49,6 +50,9 @@ def equal_optima_costs(scenario: Scenario, seeds: tuple[int, ...] = SEEDS,
         found.append((float(sol.objective), sum(p.length_m for p in plans.values())))
     if not found:
         return None
+    decided = plan_combined(scenario)
+    if decided.status == "optimal" and decided.objective is not None:
+        found.append((float(decided.objective), sum(p.length_m for p in decided.uavs.values())))
     best = min(o for o, _ in found)
     lengths = [c for o, c in found if abs(o - best) <= 1e-6 * max(1.0, abs(best))]
     return CostSpread(min(lengths), max(lengths), best, len(lengths), len(seeds))
