@@ -80,3 +80,21 @@ def test_diagnosis_stops_at_the_deadline(repo_root):
     # Without a deadline every target is tried.
     explain_infeasible(pb, feasible)
     assert len(tried) == 5
+
+
+@pytest.mark.parametrize("key", ["separation_m", "turn_radius_m"])
+def test_state_aware_options_are_validated_by_the_loader(repo_root, key):
+    from cosim.errors import InputError
+    from cosim.scenario.load import parse_scenario
+
+    text = (repo_root / "scenarios" / "m1.yaml").read_text()
+
+    def parse(value):
+        return parse_scenario(text.replace("max_nodes: 500", f"max_nodes: 500, {key}: {value}"),
+                              base_dir=repo_root / "scenarios")
+
+    assert getattr(parse(25).planner.combined, key) == 25.0
+    with pytest.raises(InputError, match=f"planner.combined.{key}: must not be negative"):
+        parse(-3)
+    with pytest.raises(InputError, match=f"planner.combined.{key}: must be positive"):
+        parse(0)
