@@ -45,8 +45,8 @@ BUILD_FRACTION_LIMIT = 0.10
 IMPROVED_30_LIMIT_S = 2.0
 SEED = 20261213
 #: Target: the swarm row (6 UAVs x 4 targets x 12 steps, improved) proved optimal in every
-#: stage within this wall-clock time, seconds. Measured 182 s on a 2-core machine loaded
-#: about 4x by other jobs (so about 45 s alone); the limit is the planner's time_limit_s.
+#: stage within this wall-clock time, seconds. Measured 34 s on the shared 2-core machine
+#: (182 s while it was loaded about 4x by other jobs); the limit is the planner's time_limit_s.
 SWARM_LIMIT_S = 300.0
 #: The swarm row's size.
 SWARM_UAVS, SWARM_STEPS = 6, 12
