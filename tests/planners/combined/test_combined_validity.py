@@ -90,14 +90,15 @@ def test_every_big_m_is_valid_for_the_untightened_improved_optimum(seed):
 
 
 def test_state_aware_limits_the_change_of_velocity_to_the_tightest_turn(repo_root):
-    # Thesis scale with a force limit loose enough that the turn limit (mav85's envelope:
-    # 13.41^2 / 5.05 m = 35.6 m/s^2) is the one that binds.
+    # Thesis scale with a force limit loose enough (70 m/s^2) that the turn limit (mav85's
+    # envelope: 13.41^2 / its min_turn_radius_m, about 31 m/s^2) is the one that binds.
     sc = _options(load_scenario(repo_root / "scenarios" / "s4.yaml"), formulation="improved",
                   time_steps=8, dt_s=0.5, fmax_n=6.0, warm_start=False)
     aware_sc = _options(sc, turn_radius_m=MAV85.min_turn_radius_m, vmin_mps=MAV85.min_speed_mps)
     pb = prepare(aware_sc)
     a_dt = pb.turn_accel_mps2 * 0.5
-    assert pb.turn_accel_mps2 == pytest.approx(13.41 ** 2 / 5.047, rel=1e-3)
+    assert pb.turn_accel_mps2 == pytest.approx(13.41 ** 2 / MAV85.min_turn_radius_m, rel=1e-9)
+    assert pb.turn_accel_mps2 < 6.0 / 0.085
 
     def largest_dv(plan):
         return max(float(np.max(np.hypot(*np.diff(up.velocities_mps, axis=0).T))) for up in plan.uavs.values())
@@ -117,8 +118,8 @@ def test_m1_options_are_the_zagi_envelope(repo_root):
     o = load_scenario(repo_root / "scenarios" / "m1.yaml").planner.combined
     assert o.vmin_mps == pytest.approx(zagi.min_speed_mps)
     assert o.vmax_mps == pytest.approx(zagi.cruise_mps)
-    # fmax / mass is the lateral acceleration of a turn of 30 m at cruise, within 8 % of the
-    # envelope's tightest (27.9 m at the 50 degree bank limit): the MILP turns no tighter.
+    # fmax / mass is the lateral acceleration of a turn of 30 m at cruise, a little wider than
+    # the envelope's tightest (about 28 m at the 50 degree bank limit): the MILP turns no tighter.
     assert o.vmax_mps ** 2 / (o.fmax_n / o.mass_kg) >= zagi.min_turn_radius_m
 
 
