@@ -44,7 +44,7 @@ def equal_optima_costs(scenario: Scenario, seeds: tuple[int, ...] = SEEDS,
         h = _solve.load(milp, time_limit_s=time_limit_s)
         h.setOptionValue("random_seed", int(seed))
         sol = _solve.run(h)
-        if sol.status != "optimal" or sol.x is None:
+        if sol.status != "optimal" or sol.x is None or sol.objective is None:
             continue
         plans, _ = uav_plans(milp, pb, sol.x)
         found.append((float(sol.objective), sum(p.length_m for p in plans.values())))
