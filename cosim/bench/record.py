@@ -71,8 +71,18 @@ def _plan(sc: Scenario) -> Plan:
     return Plan(sc.name, "decoupled", "optimal", 0.0, uavs)
 
 
+def _sample(start_m: tuple[float, float], t_s: float, k: int) -> UavSample:
+    """The synthetic pose of UAV number ``k`` at ``t_s``, with a geodetic position as the
+    flight model gives it (the loop hands JSBSim's latitude and longitude through)."""
+    h = 0.2 * t_s + k
+    return UavSample(start_m[0] + math.sin(h), start_m[1] + 0.3 * t_s, 50.0, 0.1 * math.sin(t_s), 0.02, h,
+                     13.4, math.degrees(h) % 360.0, math.degrees(h) % 360.0, 0.3 * math.sin(t_s), 0.6, 5.7,
+                     lat_deg=39.65 + 1e-6 * t_s, lon_deg=-79.95 + 1e-6 * k)
+
+
 def _drive(rec: Recorder | NullRecorder, sc: Scenario, plan: Plan) -> int:
-    """The sim loop's recording calls; returns the number of pose samples."""
+    """The sim loop's recording calls (one :meth:`~cosim.record.Recorder.poses` call per step);
+    returns the number of pose samples."""
     steps = int(RUN_S * POSE_RATE_HZ)
     scene_every = int(10.0 * POSE_RATE_HZ)
     event_every = int(5.0 * POSE_RATE_HZ)
@@ -84,11 +94,7 @@ def _drive(rec: Recorder | NullRecorder, sc: Scenario, plan: Plan) -> int:
             rec.plan(t, plan)
         if i % event_every == 0:
             rec.event(t, f"tick {i}", kind="bench")
-        for k, u in enumerate(sc.uavs):
-            h = 0.2 * t + k
-            rec.uav(t, u.id, UavSample(u.position_m[0] + math.sin(h), u.position_m[1] + 0.3 * t, 50.0,
-                                       0.1 * math.sin(t), 0.02, h, 13.4, math.degrees(h) % 360.0,
-                                       math.degrees(h) % 360.0, 0.3 * math.sin(t), 0.6, 5.7))
+        rec.poses(t, [(u.id, _sample(u.position_m, t, k)) for k, u in enumerate(sc.uavs)])
     rec.close({"bench": True})
     return steps * len(sc.uavs)
 

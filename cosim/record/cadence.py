@@ -36,6 +36,27 @@ def tick_index(t_s: float, tick_hz: float) -> int:
     return int(round(Fraction(t_s) * _rate(tick_hz, "tick_hz")))
 
 
+def pose_ratio(tick_hz: float, pose_rate_hz: float) -> tuple[int, int]:
+    """The pose rate over the tick rate as a reduced fraction ``(numerator, denominator)``.
+
+    Computed once per run and handed to :func:`pose_due_at`: the decision is then integer
+    arithmetic only (a :class:`~fractions.Fraction` per tick cost the recorder ~20 us a tick).
+    """
+    ratio = _rate(pose_rate_hz, "pose_rate_hz") / _rate(tick_hz, "tick_hz")
+    return ratio.numerator, ratio.denominator
+
+
+def pose_due_at(tick: int, ratio: tuple[int, int]) -> bool:
+    """Whether tick number ``tick`` (0 at release) records a pose at ``ratio``
+    (:func:`pose_ratio`); tick 0 always records."""
+    if tick < 0:
+        raise RecordError(f"tick must be >= 0, got {tick}")
+    if tick == 0:
+        return True
+    p, q = ratio
+    return (tick * p) // q > ((tick - 1) * p) // q
+
+
 def pose_due(tick: int, tick_hz: float, pose_rate_hz: float) -> bool:
     """Whether tick number ``tick`` (0 at release) records a pose.
 
@@ -48,12 +69,7 @@ def pose_due(tick: int, tick_hz: float, pose_rate_hz: float) -> bool:
     pose_rate_hz : float
         The declared pose rate, Hz.
     """
-    if tick < 0:
-        raise RecordError(f"tick must be >= 0, got {tick}")
-    if tick == 0:
-        return True
-    ratio = _rate(pose_rate_hz, "pose_rate_hz") / _rate(tick_hz, "tick_hz")
-    return math.floor(tick * ratio) > math.floor((tick - 1) * ratio)
+    return pose_due_at(tick, pose_ratio(tick_hz, pose_rate_hz))
 
 
 def pose_times_s(ticks: int, tick_hz: float, pose_rate_hz: float) -> list[float]:

@@ -16,7 +16,7 @@ import math
 import os
 from pathlib import Path
 from types import TracebackType
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 from foxglove.channels import (
     FrameTransformsChannel,
@@ -27,6 +27,7 @@ from foxglove.channels import (
 )
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 from foxglove.messages import (
+    Color,
     FrameTransform,
     FrameTransforms,
     GeoJson,
@@ -34,6 +35,7 @@ from foxglove.messages import (
     Log,
     LogLevel,
     Quaternion,
+    Timestamp,
     Vector3,
 )
 
@@ -43,7 +45,7 @@ from cosim.errors import LogExistsError, RecordError
 from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
-from cosim.record.cadence import pose_due
+from cosim.record.cadence import pose_due_at, pose_ratio
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
@@ -61,6 +63,7 @@ LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLeve
 #: a chance to close the file (SIGKILL) loses at most this much; longer chunks compress
 #: only slightly better.
 FLUSH_INTERVAL_S = 10.0
+FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
 
 _EMPTY: Mapping[str, str] = {}
 
@@ -177,7 +180,9 @@ class Recorder:
         self._uavs = self._open(SceneUpdateChannel, topics.UAVS)
         self._events = self._open(LogChannel, topics.EVENTS)
         self._map = self._open(GeoJsonChannel, topics.MAP)
-        self._per_uav: dict[str, tuple[LocationFixChannel, Any]] = {}
+        #: Per UAV: its fix channel, its state channel and its colour (built once, not per pose).
+        self._per_uav: dict[str, tuple[LocationFixChannel, Any, Color]] = {}
+        self._cadence: tuple[float, tuple[int, int]] | None = None  # (tick_hz, pose_ratio)
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
         self._tf_pending_ns = topics.EPOCH_NS
@@ -257,11 +262,12 @@ class Recorder:
             self._emit_tf()
         return ns
 
-    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any]:
+    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any, Color]:
         ch = self._per_uav.get(uav_id)
         if ch is None:
             ch = (self._open(LocationFixChannel, topics.fix_topic(uav_id)),
-                  self._open(self._json_channel, topics.state_topic(uav_id)))
+                  self._open(self._json_channel, topics.state_topic(uav_id)),
+                  color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0))))
             self._per_uav[uav_id] = ch
         return ch
 
@@ -339,10 +345,20 @@ class Recorder:
     def pose_due(self, tick: int, tick_hz: float) -> bool:
         """Whether the loop's tick number ``tick`` (0 at release, ``tick_hz`` ticks a second)
         records a pose at :attr:`pose_rate_hz` (:func:`cosim.record.cadence.pose_due`)."""
-        return pose_due(tick, tick_hz, self.pose_rate_hz)
+        cadence = self._cadence
+        if cadence is None or cadence[0] != tick_hz:  # the ratio once per run, not per tick
+            cadence = self._cadence = (tick_hz, pose_ratio(tick_hz, self.pose_rate_hz))
+        return pose_due_at(tick, cadence[1])
 
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
-        """Record one step of one UAV: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
+        """Record one step of one UAV: :meth:`poses` with one sample."""
+        self.poses(t_s, ((uav_id, s),))
+
+    def poses(self, t_s: float, samples: Iterable[tuple[str, UavSample]]) -> None:
+        """Record one step of some UAVs at ``t_s``: ``/tf``, ``/uav/<id>/fix`` and ``/uav/<id>/state``.
+
+        The sim loop hands every UAV of a tick at once, so the time is stamped and checked,
+        its timestamp built and the flush considered once per tick rather than per UAV.
 
         The transforms of all UAVs recorded at the same time go into one ``/tf`` message
         (as a ROS tf message would hold them): it is written as soon as every UAV of the
@@ -351,49 +367,61 @@ class Recorder:
         too. That is a sixth of the messages and message-index entries of one message per UAV
         for a 6-UAV run.
 
+        The fix's latitude and longitude are the sample's own (``lat_deg``/``lon_deg``, the
+        flight model's) when it has them, else converted from its local position.
+
         A pose that is not finite (a diverged flight model) cannot be placed: its transform
         and fix are left out (counted in the status metadata); the state is still written,
         with ``null`` for the values that are not finite.
         """
         self._check_open()
         ns = self._stamp(topics.TF, t_s)
-        key = f"/uav/{uav_id}"
-        last = self._last_ns.get(key)
-        if last is not None and ns < last:
-            raise RecordError(f"{self.path}: {key}: time goes backwards")
-        self._last_ns[key] = ns
-        fix_ch, state_ch = self._channels_of(uav_id)
-        if self._tf_pending and uav_id in self._tf_pending_ids:
-            self._emit_tf()  # the same UAV twice at one time: two steps, two messages
         ts = timestamp(ns)
-        pose = (s.x_m, s.y_m, s.altitude_m, s.roll_rad, s.pitch_rad, s.heading_rad)
-        if all(math.isfinite(v) for v in pose):
-            qx, qy, qz, qw = body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)
-            self._tf_pending.append(FrameTransform(
-                timestamp=ts, parent_frame_id=topics.WORLD_FRAME, child_frame_id=uav_id,
-                translation=Vector3(x=s.x_m, y=s.y_m, z=s.altitude_m),
-                rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
-            self._tf_pending_ids.add(uav_id)
-            self._tf_pending_ns = ns
-            if self._tf_pending_ids.issuperset(self._uav_ids):
-                self._emit_tf()  # every UAV of this step is in: written on its own tick
-            o = self._origin
-            lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
-            fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
-                                   altitude=o.ground_m + s.altitude_m, heading=s.heading_rad % math.tau,
-                                   color=color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))),
-                       log_time=ns)
+        ground_m = self._origin.ground_m
+        last_ns = self._last_ns
+        for uav_id, s in samples:
+            key = f"/uav/{uav_id}"
+            last = last_ns.get(key)
+            if last is not None and ns < last:
+                raise RecordError(f"{self.path}: {key}: time goes backwards")
+            last_ns[key] = ns
+            fix_ch, state_ch, rgba = self._channels_of(uav_id)
+            if self._tf_pending and uav_id in self._tf_pending_ids:
+                self._emit_tf()  # the same UAV twice at one time: two steps, two messages
+            # A finite sum means every term is finite (NaN or an infinity makes the sum so).
+            if math.isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
+                self._log_pose(ns, ts, uav_id, s, fix_ch, rgba, ground_m)
+            else:
+                self._nonfinite_poses += 1
+            state_ch.log(topics.state_json(ns, (
+                t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
+                s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
+                s.throttle), s.planned_m), log_time=ns)
             self._messages += 1
-        else:
-            self._nonfinite_poses += 1
-        state_ch.log(topics.state_json(ns, (
-            t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
-            s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
-            s.throttle), s.planned_m), log_time=ns)
-        self._messages += 1
-        if ns - self._last_flush_ns >= FLUSH_INTERVAL_S * 1e9:
+        if ns - self._last_flush_ns >= FLUSH_INTERVAL_NS:
             self._writer.flush()
             self._last_flush_ns = ns
+
+    def _log_pose(self, ns: int, ts: Timestamp, uav_id: str, s: UavSample, fix_ch: LocationFixChannel,
+                  rgba: Color, ground_m: float) -> None:
+        """The transform (pending for this step's ``/tf``) and the fix of one finite pose."""
+        qx, qy, qz, qw = body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)
+        self._tf_pending.append(FrameTransform(
+            timestamp=ts, parent_frame_id=topics.WORLD_FRAME, child_frame_id=uav_id,
+            translation=Vector3(x=s.x_m, y=s.y_m, z=s.altitude_m),
+            rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
+        self._tf_pending_ids.add(uav_id)
+        self._tf_pending_ns = ns
+        if len(self._tf_pending_ids) == len(self._uav_ids) and self._tf_pending_ids.issuperset(self._uav_ids):
+            self._emit_tf()  # every UAV of this step is in: written on its own tick
+        if s.lat_deg is None or s.lon_deg is None:
+            lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
+        else:
+            lat, lon = s.lat_deg, s.lon_deg
+        fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
+                               altitude=ground_m + s.altitude_m, heading=s.heading_rad % math.tau,
+                               color=rgba), log_time=ns)
+        self._messages += 1
 
     def _emit_tf(self) -> None:
         """Write the pending transforms (one time step) as one ``/tf`` message."""
@@ -560,6 +588,9 @@ class NullRecorder:
         return False
 
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
+        """Record nothing."""
+
+    def poses(self, t_s: float, samples: Iterable[tuple[str, UavSample]]) -> None:
         """Record nothing."""
 
     def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",

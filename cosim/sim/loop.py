@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path as FsPath
 from typing import Protocol
@@ -64,6 +64,7 @@ class RecorderLike(Protocol):
     def plan(self, t_s: float, plan: Plan) -> None: ...
     def pose_due(self, tick: int, tick_hz: float) -> bool: ...
     def uav(self, t_s: float, uav_id: str, s: UavSample) -> None: ...
+    def poses(self, t_s: float, samples: Iterable[tuple[str, UavSample]]) -> None: ...
     def event(self, t_s: float, text: str, *, level: str = ..., kind: str = ..., subject: str = ...) -> None: ...
 
 
@@ -236,8 +237,9 @@ class CoSimulation:
         # Poses by integer tick count (every UAV ticks together), never by float time.
         pose = self.recorder.pose_due(self._ticks, self._rate_hz / self._steps_per_tick)
         self._ticks += 1
-        for a, st in zip(flying, states, strict=True):
-            self._command(a, st, pose, finished)
+        # The tick's poses go to the recorder in one call, before any aircraft steps.
+        self._record_poses([a for a, st in zip(flying, states, strict=True)
+                            if self._command(a, st, pose, finished)])
         # Every aircraft steps after all are commanded: JSBSim's runs back to back keep its
         # code and data in the CPU's caches (the UAVs do not interact within a tick).
         for a in flying:
@@ -257,18 +259,16 @@ class CoSimulation:
             self._apply(end)
         self._record_ended()  # a UAV shot down or ended by the mission ends in the log too
 
-    def _command(self, a: UavAgent, st: AircraftState, pose: bool, finished: set[str]) -> None:
-        """Guidance and checks of one UAV from its state ``st`` at the tick's time; with
-        ``pose`` its pose is recorded."""
+    def _command(self, a: UavAgent, st: AircraftState, pose: bool, finished: set[str]) -> bool:
+        """Guidance and checks of one UAV from its state ``st`` at the tick's time; whether
+        its pose is to be recorded (with ``pose``, or when its flight ended: the log ends
+        where the flight ended)."""
         t = st.t_s
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.sample(st, cmd)
-        if pose:
-            self._record_pose(a)
         self._check(a, t, cmd.done, finished)
-        if not a.flying and not pose:
-            self._record_pose(a)  # the log ends where the flight ended
+        return pose or not a.flying
 
     def _step(self, a: UavAgent) -> None:
         """The JSBSim steps of one tick of one UAV under its command."""
@@ -306,17 +306,19 @@ class CoSimulation:
     def _record_ended(self) -> None:
         for a in self.agents.values():
             if not a.flying and a.last_state is not None and a.recorded_s != a.last_state.t_s:
-                self._record_pose(a)
+                self._record_poses([a])
 
-    def _record_pose(self, a: UavAgent) -> None:
-        st, cmd = a.state, a.command
-        a.recorded_s = st.t_s
-        self.recorder.uav(st.t_s, a.uav_id, UavSample(
-            x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
-            pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
-            course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
-            xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad),
-            planned_m=a.schedule.position_m(st.t_s) if a.schedule is not None else None))
+    def _record_poses(self, agents: list[UavAgent]) -> None:
+        """Record the pose of each of ``agents`` at its state's time, one recorder call per time."""
+        i = 0
+        while i < len(agents):
+            t = agents[i].state.t_s
+            j = i + 1
+            while j < len(agents) and agents[j].state.t_s == t:
+                j += 1  # the UAVs of one tick share its time: one call in the loop
+            self.recorder.poses(t, [(a.uav_id, _pose_sample(a)) for a in agents[i:j]])
+            i = j
+
 
     def _check(self, a: UavAgent, t: float, done: bool, finished: set[str]) -> None:
         """Status changes of one UAV at one tick: zones, end of path, time limit; the UAVs
@@ -497,3 +499,16 @@ def _speeds(up: UavPlan | None, envelope: Envelope) -> list[float] | None:
 
 def _straight_ahead(p: tuple[float, float], course_rad: float, length_m: float = 50.0) -> Path:
     return Path.polyline([p, (p[0] + length_m * math.sin(course_rad), p[1] + length_m * math.cos(course_rad))])
+
+
+def _pose_sample(a: UavAgent) -> UavSample:
+    """The recorded sample of ``a`` at its last commanded state (marks it recorded)."""
+    st, cmd = a.state, a.command
+    a.recorded_s = st.t_s
+    return UavSample(
+        x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
+        pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
+        course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
+        xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad),
+        planned_m=a.schedule.position_m(st.t_s) if a.schedule is not None else None,
+        lat_deg=st.lat_deg, lon_deg=st.lon_deg)

@@ -31,6 +31,9 @@ class UavSample:
         Bank angle, degrees.
     planned_m : (float, float) or None
         Where a plan with time steps puts the UAV at this time, metres; ``None`` otherwise.
+    lat_deg, lon_deg : float or None
+        Geodetic position, degrees, when the source has it (the flight model does); ``None``
+        makes the recorder convert ``x_m``, ``y_m`` through the scenario's local frame.
     """
 
     x_m: float
@@ -46,3 +49,5 @@ class UavSample:
     throttle: float
     bank_deg: float
     planned_m: tuple[float, float] | None = None
+    lat_deg: float | None = None
+    lon_deg: float | None = None

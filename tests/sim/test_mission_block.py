@@ -160,6 +160,9 @@ class InterruptingRecorder:
     def uav(self, t_s, uav_id, s):
         pass
 
+    def poses(self, t_s, samples):
+        pass
+
     def event(self, t_s, text, **kw):
         self.event_times.append(t_s)
 
