@@ -180,8 +180,8 @@ class Recorder:
         self._uavs = self._open(SceneUpdateChannel, topics.UAVS)
         self._events = self._open(LogChannel, topics.EVENTS)
         self._map = self._open(GeoJsonChannel, topics.MAP)
-        #: Per UAV: its fix channel, its state channel and its colour (built once, not per pose).
-        self._per_uav: dict[str, tuple[LocationFixChannel, Any, Color]] = {}
+        #: Per UAV: its time key, fix channel, state channel and colour (built once, not per pose).
+        self._per_uav: dict[str, tuple[str, LocationFixChannel, Any, Color]] = {}
         self._cadence: tuple[float, tuple[int, int]] | None = None  # (tick_hz, pose_ratio)
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
@@ -262,10 +262,10 @@ class Recorder:
             self._emit_tf()
         return ns
 
-    def _channels_of(self, uav_id: str) -> tuple[LocationFixChannel, Any, Color]:
+    def _channels_of(self, uav_id: str) -> tuple[str, LocationFixChannel, Any, Color]:
         ch = self._per_uav.get(uav_id)
         if ch is None:
-            ch = (self._open(LocationFixChannel, topics.fix_topic(uav_id)),
+            ch = (f"/uav/{uav_id}", self._open(LocationFixChannel, topics.fix_topic(uav_id)),
                   self._open(self._json_channel, topics.state_topic(uav_id)),
                   color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0))))
             self._per_uav[uav_id] = ch
@@ -380,12 +380,11 @@ class Recorder:
         ground_m = self._origin.ground_m
         last_ns = self._last_ns
         for uav_id, s in samples:
-            key = f"/uav/{uav_id}"
+            key, fix_ch, state_ch, rgba = self._per_uav.get(uav_id) or self._channels_of(uav_id)
             last = last_ns.get(key)
             if last is not None and ns < last:
                 raise RecordError(f"{self.path}: {key}: time goes backwards")
             last_ns[key] = ns
-            fix_ch, state_ch, rgba = self._channels_of(uav_id)
             if self._tf_pending and uav_id in self._tf_pending_ids:
                 self._emit_tf()  # the same UAV twice at one time: two steps, two messages
             # A finite sum means every term is finite (NaN or an infinity makes the sum so).

@@ -251,12 +251,11 @@ def test_plan_details_are_optional_and_read_defensively(tmp_path: Path, scenario
 
 
 def test_nonfinite_values_never_reach_json(tmp_path: Path, scenario) -> None:  # noqa: ANN001
-    import dataclasses
     path = tmp_path / "nan.mcap"
     with Recorder(path, scenario=scenario, scenario_text="") as rec:
-        rec.uav(0.0, "uav1", dataclasses.replace(sample(0.0, 0), xtrack_m=float("nan"),
+        rec.uav(0.0, "uav1", sample(0.0, 0)._replace(xtrack_m=float("nan"),
                                                   course_cmd_deg=float("inf")))
-        rec.uav(0.05, "uav1", dataclasses.replace(sample(0.05, 0), x_m=float("nan")))
+        rec.uav(0.05, "uav1", sample(0.05, 0)._replace(x_m=float("nan")))
     log = read_log(path)
     assert log.message_counts["/tf"] == 1 and log.message_counts["/uav/uav1/fix"] == 1
     assert log.message_counts["/uav/uav1/state"] == 2
