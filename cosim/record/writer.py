@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections import deque
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Callable, Iterable, Mapping
@@ -64,6 +65,10 @@ LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLeve
 #: only slightly better.
 FLUSH_INTERVAL_S = 10.0
 FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
+
+#: Poses kept by :meth:`Recorder.poses` before they are written (1 s of 6 UAVs at 20 Hz):
+#: see :meth:`Recorder._write_steps`.
+WRITE_BATCH_POSES = 120
 
 _EMPTY: Mapping[str, str] = {}
 
@@ -186,6 +191,9 @@ class Recorder:
         self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
         self._tf_pending_ids: set[str] = set()
         self._tf_pending_ns = topics.EPOCH_NS
+        #: Steps given to poses() and not written yet: (log time, t_s, [(uav id, sample)]).
+        self._steps: deque[tuple[int, float, list[tuple[str, UavSample]]]] = deque()
+        self._steps_poses = 0
         self._last_ns: dict[str, int] = {}
         self._last_flush_ns = topics.EPOCH_NS
         self._messages = 0
@@ -258,6 +266,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {topic}: time goes backwards "
                               f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
         self._last_ns[topic] = ns
+        if self._steps and topic != topics.TF:
+            self._write_steps()  # the poses kept come first: the file stays in time order
         if self._tf_pending and ns > self._tf_pending_ns:
             self._emit_tf()
         return ns
@@ -376,30 +386,53 @@ class Recorder:
         """
         self._check_open()
         ns = self._stamp(topics.TF, t_s)
-        ts = timestamp(ns)
-        ground_m = self._origin.ground_m
         last_ns = self._last_ns
-        for uav_id, s in samples:
-            key, fix_ch, state_ch, rgba = self._per_uav.get(uav_id) or self._channels_of(uav_id)
+        rows = list(samples)
+        for uav_id, _ in rows:
+            key = (self._per_uav.get(uav_id) or self._channels_of(uav_id))[0]
             last = last_ns.get(key)
             if last is not None and ns < last:
                 raise RecordError(f"{self.path}: {key}: time goes backwards")
             last_ns[key] = ns
-            if self._tf_pending and uav_id in self._tf_pending_ids:
-                self._emit_tf()  # the same UAV twice at one time: two steps, two messages
-            # A finite sum means every term is finite (NaN or an infinity makes the sum so).
-            if math.isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
-                self._log_pose(ns, ts, uav_id, s, fix_ch, rgba, ground_m)
-            else:
-                self._nonfinite_poses += 1
-            state_ch.log(topics.state_json(ns, (
-                t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
-                s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
-                s.throttle), s.planned_m), log_time=ns)
-            self._messages += 1
-        if ns - self._last_flush_ns >= FLUSH_INTERVAL_NS:
-            self._writer.flush()
-            self._last_flush_ns = ns
+        self._steps.append((ns, t_s, rows))
+        self._steps_poses += len(rows)
+        if self._live is not None or self._steps_poses >= WRITE_BATCH_POSES:
+            self._write_steps()
+
+    def _write_steps(self) -> None:
+        """Write the steps :meth:`poses` keeps, oldest first.
+
+        Kept rather than written at once: writing a second of steps in one go keeps the
+        writer's code and data in the CPU's caches, and out of the flight model's between
+        its steps (measured in a 6-UAV flight: 17-20 us a pose written at each tick, 11-12 us batched).
+        Every other message and :meth:`close` writes them first, so the file stays in time
+        order across topics; a live view gets each step at once (it paces by them).
+        """
+        steps = self._steps
+        ground_m = self._origin.ground_m
+        while steps:
+            ns, t_s, rows = steps.popleft()  # taken before writing: an interrupt never writes it twice
+            self._steps_poses -= len(rows)
+            if self._tf_pending and ns > self._tf_pending_ns:
+                self._emit_tf()  # a UAV of the earlier step had ended
+            ts = timestamp(ns)
+            for uav_id, s in rows:
+                _, fix_ch, state_ch, rgba = self._per_uav[uav_id]
+                if self._tf_pending and uav_id in self._tf_pending_ids:
+                    self._emit_tf()  # the same UAV twice at one time: two steps, two messages
+                # A finite sum means every term is finite (NaN or an infinity makes the sum so).
+                if math.isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
+                    self._log_pose(ns, ts, uav_id, s, fix_ch, rgba, ground_m)
+                else:
+                    self._nonfinite_poses += 1
+                state_ch.log(topics.state_json(ns, (
+                    t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
+                    s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
+                    s.throttle), s.planned_m), log_time=ns)
+                self._messages += 1
+            if ns - self._last_flush_ns >= FLUSH_INTERVAL_NS:
+                self._writer.flush()
+                self._last_flush_ns = ns
 
     def _log_pose(self, ns: int, ts: Timestamp, uav_id: str, s: UavSample, fix_ch: LocationFixChannel,
                   rgba: Color, ground_m: float) -> None:
@@ -487,6 +520,7 @@ class Recorder:
         if self._closed:
             return
         try:
+            self._write_steps()
             if self._tf_pending:
                 self._emit_tf()
             at_ns = topics.time_ns(t_s) if math.isfinite(t_s) and t_s >= 0.0 else topics.EPOCH_NS
@@ -538,6 +572,7 @@ class Recorder:
             _check_status(status)
 
     def _store_end(self, summary: Mapping[str, object] | None, status: str, reason: str) -> None:
+        self._write_steps()
         if self._tf_pending:
             self._emit_tf()
         end_ns = max(self._last_ns.values(), default=topics.EPOCH_NS)
