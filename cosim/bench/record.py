@@ -65,7 +65,7 @@ def _scenario() -> tuple[Scenario, str]:
 
 def _plan(sc: Scenario) -> Plan:
     uavs = {}
-    for u, t in zip(sc.uavs, sc.targets):
+    for u, t in zip(sc.uavs, sc.targets, strict=True):
         p = PlanPath.polyline([u.position_m, (u.position_m[0] + 3.0, 25.0), t.position_m])
         uavs[u.id] = UavPlan(u.id, (t.id,), p, p.waypoints())
     return Plan(sc.name, "decoupled", "optimal", 0.0, uavs)

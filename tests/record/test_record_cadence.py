@@ -6,6 +6,7 @@ its own tick, so file order (what a streaming reader sees) is time order across 
 
 from __future__ import annotations
 
+import math
 from itertools import pairwise
 from pathlib import Path
 
@@ -145,3 +146,18 @@ def test_a_flight_records_poses_at_the_declared_rate(tmp_path: Path) -> None:
     poses = [ns for topic, ns in _file_order(Path(result.mcap)) if topic == topics.TF]
     # The last pose is where the flight ended, off the grid; every one before is on it.
     assert {b - a for a, b in pairwise(poses[:-1])} == {50_000_000}
+
+
+@pytest.mark.parametrize(("tick_hz", "pose_hz"), [(40.0, 20.0), (40.0, 15.0), (40.0, 80.0), (120.0, 7.3),
+                                                  (30.0, 20.0)])
+def test_the_integer_ratio_decides_as_the_fraction_does(tick_hz, pose_hz):
+    """pose_due_at with the ratio computed once per run equals floor arithmetic on Fractions."""
+    from fractions import Fraction
+
+    from cosim.record.cadence import pose_due_at, pose_ratio
+
+    ratio = pose_ratio(tick_hz, pose_hz)
+    exact = Fraction(str(pose_hz)) / Fraction(str(tick_hz))
+    assert Fraction(*ratio) == exact
+    for n in range(1, 500):
+        assert pose_due_at(n, ratio) == (math.floor(n * exact) > math.floor((n - 1) * exact)), n
