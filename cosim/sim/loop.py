@@ -319,7 +319,6 @@ class CoSimulation:
             self.recorder.poses(t, [(a.uav_id, _pose_sample(a)) for a in agents[i:j]])
             i = j
 
-
     def _check(self, a: UavAgent, t: float, done: bool, finished: set[str]) -> None:
         """Status changes of one UAV at one tick: zones, end of path, time limit; the UAVs
         that passed the end of their mission path are added to ``finished``."""
