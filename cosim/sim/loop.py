@@ -7,8 +7,9 @@ tick reads like the block diagram::
     for every flying UAV:
         command = guidance.update(state)                 # path following -> course, speed
         track.append(state, command)                     # for the metrics
-        recorder.uav(state, command)                     # MCAP, at the pose rate
         checks: no-fly zone, end of path, time limit     # status changes
+    recorder.poses(t, every UAV's state and command)     # MCAP, at the pose rate: one call
+    for every flying UAV:
         aircraft.step(command, n)                        # autopilot + flight model
     events = mission.observe(snapshot at t)              # cosim.sim.mission: records out
     apply the events; replan once if any asked for it    # from the same snapshot
