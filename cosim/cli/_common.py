@@ -23,6 +23,31 @@ def progress(msg: str) -> None:
     print(msg, file=sys.stderr)
 
 
+class ProgressLine:
+    """A progress line on stderr, rewritten in place; only where stderr is a terminal.
+
+    Call it with the line's text; :meth:`close` ends the line (if one was shown) so what
+    follows starts on a line of its own.
+    """
+
+    def __init__(self) -> None:
+        self._shown = False
+
+    @staticmethod
+    def wanted() -> bool:
+        return sys.stderr.isatty()
+
+    def __call__(self, msg: str) -> None:
+        sys.stderr.write("\r" + msg + "\x1b[K")  # back to the line's start, then clear its end
+        sys.stderr.flush()
+        self._shown = True
+
+    def close(self) -> None:
+        if self._shown:
+            sys.stderr.write("\n")
+            self._shown = False
+
+
 def positive_int(text: str) -> int:
     """argparse type: a whole number of at least 1."""
     import argparse

@@ -10,9 +10,9 @@ from typing import TYPE_CHECKING, Any, Iterator
 from cosim.cli._common import (
     PLANNER_CHOICES,
     PLOT_SUFFIXES,
+    ProgressLine,
     new_output_file,
     print_json,
-    progress,
     warn,
     writable_folder,
 )
@@ -120,11 +120,16 @@ def run(args: argparse.Namespace) -> int:
     speed = parse_speed(args.speed) if args.live else None
     out = None if args.no_record else writable_folder(args.out, "--out")
     png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
+    # A progress line for people at a terminal; never with --json or into a pipe or file.
+    line = ProgressLine() if not args.json and ProgressLine.wanted() else None
     try:
         with _live_view(args, speed) as live:
-            result = api.fly(scenario, args.planner, record=out, live=live,
-                             on_progress=None if args.json else progress, on_warning=warn,
-                             **_option_fields(options))
+            try:
+                result = api.fly(scenario, args.planner, record=out, live=live, on_progress=line,
+                                 on_warning=warn, **_option_fields(options))
+            finally:
+                if line is not None:
+                    line.close()
         if png is not None:
             _plot(scenario, result, png)
     except BaseException:

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path as FsPath
 from typing import Protocol
@@ -53,6 +53,12 @@ from cosim.sim.release import best_escape
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
 from cosim.sim.sample import UavSample
 from cosim.sim.world import MissionEnd, MissionEvent, PopUp, Shot, UavView, WorldSnapshot
+
+#: A progress line (``on_progress``) is first given after this much wall time, then at this
+#: interval; the wall clock is looked at every PROGRESS_TICKS ticks.
+PROGRESS_AFTER_S = 3.0
+PROGRESS_EVERY_S = 1.0
+PROGRESS_TICKS = 64
 
 
 class RecorderLike(Protocol):
@@ -106,8 +112,10 @@ class CoSimulation:
     """
 
     def __init__(self, scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
-                 recorder: RecorderLike, plan: Plan | None = None) -> None:
+                 recorder: RecorderLike, plan: Plan | None = None,
+                 on_progress: Callable[[str], None] | None = None) -> None:
         self.scenario = scenario
+        self._on_progress = on_progress
         self.planner = planner
         self.options = options or FlyOptions()
         self.recorder = recorder
@@ -217,11 +225,23 @@ class CoSimulation:
         wind = self._wind(0)
         gusts = list(wind.gusts) if wind is not None else []
         t0, c0 = time.perf_counter(), time.process_time()
+        report_at = t0 + PROGRESS_AFTER_S
         while not self._ended and any(a.flying for a in self.agents.values()):
             self._tick(gusts)
+            # The wall clock is read every few ticks only: a progress line is for people.
+            if self._on_progress is not None and self._ticks % PROGRESS_TICKS == 0:
+                now = time.perf_counter()
+                if now >= report_at:
+                    self._on_progress(self._progress_text(now - t0))
+                    report_at = now + PROGRESS_EVERY_S
         self.loop_wall_s = time.perf_counter() - t0
         self.loop_cpu_s = time.process_time() - c0
         return self.result()
+
+    def _progress_text(self, wall_s: float) -> str:
+        flying = sum(a.flying for a in self.agents.values())
+        return (f"t = {self.t_s:7.1f} s simulated, {flying} of {len(self.agents)} UAVs flying, "
+                f"{len(self.replans)} replans, {wall_s:.0f} s")
 
     def _tick(self, gusts: list[Gust]) -> None:
         """One guidance tick: every flying UAV commanded and stepped from its state at the

@@ -64,7 +64,8 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
             if on_warning is not None:
                 on_warning(text)
             recorder.event(0.0, text, level="warning", kind="release")
-        sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan)
+        sim = CoSimulation(scenario, planner, options=options, recorder=recorder, plan=plan,
+                           on_progress=on_progress)
         result = sim.run()
     except KeyboardInterrupt:
         t_s = sim.t_s if sim is not None else 0.0
