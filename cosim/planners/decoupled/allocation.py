@@ -238,7 +238,7 @@ def assign_multi(first: np.ndarray, legs: np.ndarray, speed_mps: np.ndarray, max
     u_idx, s_idx = np.nonzero(np.isfinite(cost))
     c = cost[u_idx, s_idx]
     n = len(c)
-    sets = [orders[u][s] for u, s in zip(u_idx, s_idx)]
+    sets = [orders[u][s] for u, s in zip(u_idx, s_idx, strict=True)]
     # rows: one per UAV (at most one sequence), one per target (exactly once)
     r_u = u_idx
     r_t = np.concatenate([np.asarray(sq, dtype=int) for sq in sets]) + n_uav if n else np.zeros(0, int)

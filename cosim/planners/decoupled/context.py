@@ -15,29 +15,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cosim.planners.decoupled.checks import check_and_cost, fillet_and_check
+from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
 from cosim.planners.decoupled.heading import turn_in
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
-from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap
+from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many
-from cosim.planners.decoupled.terminals import join_terminals
 from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Arc, Path
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
-#: The final check under the name it had here.
-_check_and_cost = check_and_cost
-
 
 @dataclass(frozen=True)
 class Context:
-    """What all paths of one snapshot share.
-
-    The roadmap edges' costs are computed with the first terminals joined to the roadmap
-    (their zone tests share one call, see :mod:`.terminals`) and kept for later ones.
-    """
+    """What all paths of one snapshot share (the roadmap edges' costs computed on first use)."""
 
     opts: DecoupledOptions
     obst: Obstacles
@@ -123,8 +115,8 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
     t = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
     k = len(t)
     v = ctx.roadmap.vertices_m
-    pairs, ccost, ctx._edges["costs"] = join_terminals(v, ctx.roadmap.edges, t, ctx.obst, ctx.opts.connect_vertices,
-                                                       ctx.opts.threat_penalty, ctx._edges.get("costs"))
+    pairs = connect(v, t, ctx.obst, ctx.opts.connect_vertices)
+    ccost, _, _ = edge_costs(t[pairs[:, 0]], v[pairs[:, 1]], ctx.obst, ctx.opts.threat_penalty)
     edges = np.concatenate([ctx.roadmap.edges + k, pairs + [0, k]])
     return Graph(nodes_m=np.concatenate([t, v]), edges=edges.astype(int),
                  cost=np.concatenate([ctx.vertex_cost, ccost]))
@@ -161,7 +153,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
             out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
     todo = [k for k in range(n) if out[k] is None]
     for k, (pts, clear, rng) in zip(todo, shorten_many([raws[k] for k in todo], ctx.obst,
-                                                        ctx.opts.split_segments)):
+                                                        ctx.opts.split_segments), strict=True):
         if not clear:
             out[k] = Candidate(raws[k], roadmap_costs[k], pts, None, inf, inf,
                                ("every roadmap path crosses an inflated no-fly zone",))
@@ -172,28 +164,12 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     keys = [k for k in short if len(short[k]) > 2]
     if ctx.opts.tighten and keys:
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
-        short.update(zip(keys, taut))
-    leads: dict[int, tuple[Arc | None, np.ndarray, list[str]]] = {}
-    for k, pts in short.items():
-        notes: list[str] = []
-        lead = None
-        vel = vels[k]
-        if ctx.opts.turn_in and vel is not None and len(pts) >= 2:
-            ti = _turn_in(ctx, pts, los[k], ranges[k], vel)
-            if ti is None:
-                notes.append("no turn-in from the initial course fits here; the path starts along "
-                             "its first leg")
-            else:
-                lead, pts = ti
-                notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
-                             f"from the initial course ({lead.length_m:.1f} m)")
-        leads[k] = (lead, pts, notes)
-    # All paths filleted and checked together: their first arc tests and final checks are
-    # one batch.
+        short.update(zip(keys, taut, strict=True))
+    leads = {k: _lead(ctx, pts, los[k], ranges[k], vels[k]) for k, pts in short.items()}
     fks = list(leads)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
             [leads[k][1] for k in fks], [leads[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
-            ctx.opts.threat_penalty)):
+            ctx.opts.threat_penalty), strict=True):
         notes = leads[k][2] + fnotes
         if bad:
             out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
@@ -201,6 +177,20 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         else:
             out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, cost, tuple(notes), los[k])
     return out  # type: ignore[return-value]
+
+
+def _lead(ctx: Context, pts: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
+          velocity_mps: tuple[float, float] | None) -> tuple[Arc | None, np.ndarray, list[str]]:
+    """The turn-in arc a path starts with (``None``: none), the polyline after it, and a
+    note on it; with the ``turn_in`` option off, or no velocity, the polyline as it is."""
+    if not (ctx.opts.turn_in and velocity_mps is not None and len(pts) >= 2):
+        return None, pts, []
+    ti = _turn_in(ctx, pts, los, threat_ranges_m, velocity_mps)
+    if ti is None:
+        return None, pts, ["no turn-in from the initial course fits here; the path starts along its first leg"]
+    lead, rest = ti
+    return lead, rest, [f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
+                        f"from the initial course ({lead.length_m:.1f} m)"]
 
 
 def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
@@ -246,10 +236,9 @@ def roadmap_details(ctx: Context, graph: Graph) -> dict:
         "inflated_zones": [
             {"id": zid, "center": list(map(float, ctx.obst.inflated.centres_m[k])),
              "radius_m": float(ctx.obst.inflated.radii_m[k])}
-            for k, zid in zip(range(len(ctx.obst.inflated.radii_m)),
-                              [ctx.obst.zone_ids[o] for o in ctx.obst.inflated.circle_owner])
+            for k, zid in enumerate(ctx.obst.zone_ids[o] for o in ctx.obst.inflated.circle_owner)
         ] + [
             {"id": ctx.obst.zone_ids[o], "polygon": np.asarray(p.exterior.coords).tolist()}
-            for o, p in zip(ctx.obst.inflated.poly_owner, ctx.obst.inflated.polygons)
+            for o, p in zip(ctx.obst.inflated.poly_owner, ctx.obst.inflated.polygons, strict=True)
         ],
     }

@@ -32,7 +32,6 @@ import numpy as np
 from cosim.planners.decoupled.allocation import Slots
 from cosim.planners.decoupled.context import Candidate, Context, roadmap_details
 from cosim.planners.decoupled.paths import Graph
-from cosim.planners.path import Path
 from cosim.scenario.model import Target, Uav
 
 
@@ -40,23 +39,15 @@ def _f(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
 
 
-def _waypoints(path: Path, known: dict[Path, np.ndarray] | None) -> np.ndarray:
-    """``path.waypoints(1.0)``, looked up in ``known`` if it is there."""
-    if known is not None and path in known:
-        return known[path]
-    return path.waypoints(1.0)
-
-
-def candidate_details(c: Candidate, src: str, dst: str,
-                      waypoints: dict[Path, np.ndarray] | None = None) -> dict[str, Any]:
-    """One candidate as plain lists (``waypoints``: its path's, if already sampled)."""
+def candidate_details(c: Candidate, src: str, dst: str) -> dict[str, Any]:
+    """One candidate as plain lists."""
     return {
         "from": src, "to": dst,
         "raw": np.asarray(c.raw_m).tolist(),
         "roadmap_cost": _f(c.roadmap_cost),
         "line_of_sight": np.asarray(c.los_m).tolist() if c.los_m is not None else None,
         "shortened": np.asarray(c.shortened_m).tolist(),
-        "filleted": _waypoints(c.path, waypoints).tolist() if c.path is not None else None,
+        "filleted": c.path.waypoints().tolist() if c.path is not None else None,
         "length_m": _f(c.length_m),
         "cost": _f(c.cost),
         "notes": list(c.notes),
@@ -66,16 +57,12 @@ def candidate_details(c: Candidate, src: str, dst: str,
 def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: list[Target],
                   cands: dict[tuple[int, int], Candidate], cost: np.ndarray,
                   sequences: list[tuple[int, ...]], slots: Slots | None,
-                  targets: tuple[Target, ...], home: list[Candidate | None],
-                  waypoints: dict[Path, np.ndarray] | None = None) -> dict[str, Any]:
-    """The plan's ``details`` mapping (see the module docstring for the keys).
-
-    ``waypoints`` may give paths' waypoints (1 m arc steps) already sampled.
-    """
+                  targets: tuple[Target, ...], home: list[Candidate | None]) -> dict[str, Any]:
+    """The plan's ``details`` mapping (see the module docstring for the keys)."""
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     return {
         "roadmap": roadmap_details(ctx, graph),
-        "candidates": [candidate_details(c, names[i], ptargets[j].id, waypoints) for (i, j), c in cands.items()],
+        "candidates": [candidate_details(c, names[i], ptargets[j].id) for (i, j), c in cands.items()],
         "cost_matrix": {
             "uavs": [u.id for u in uavs],
             "targets": [t.id for t in ptargets],
@@ -84,6 +71,6 @@ def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: l
         "assignment": {u.id: [ptargets[k].id for k in sequences[i]] for i, u in enumerate(uavs)},
         "hidden_targets": [targets[k].id for k in slots.hidden] if slots else [],
         "duplicates": [targets[k].id for k in slots.slots[len(targets):]] if slots else [],
-        "return_paths": {u.id: _waypoints(home[i].path, waypoints).tolist()  # type: ignore[union-attr,arg-type]
+        "return_paths": {u.id: home[i].path.waypoints().tolist()  # type: ignore[union-attr,arg-type]
                          for i, u in enumerate(uavs) if home[i] is not None and home[i].path is not None},
     }

@@ -17,24 +17,14 @@ import shapely
 from shapely import STRtree
 from shapely.geometry import Point
 
-from cosim.planners.decoupled.distances import (
-    point_segment_distance,
-    points_within,
-    polylines_within,
-    segments_within,
-    within,
-)
 from cosim.scenario.model import CIRCLE_QUAD_SEGS, CircleZone, Scenario, Threat, Zone
 
-__all__ = ["DIRECT_PAIRS", "Obstacles", "ZoneSet", "build_obstacles", "known_objects", "point_segment_distance",
-           "points_within", "polylines_within", "segments_within", "threat_penalty", "within", "zone_geometry"]
+__all__ = ["Obstacles", "ZoneSet", "build_obstacles", "known_objects", "lines_of", "threat_penalty", "zone_geometry"]
 
 #: Growth of the true zones for the fillet check (relative, plus absolute metres), covering
 #: the chords of sampled arcs and rounding.
 TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
-#: Up to this many geometry-circle pairs are tested directly rather than through the tree.
-DIRECT_PAIRS = 4096
 
 
 @dataclass(frozen=True)
@@ -69,16 +59,8 @@ class ZoneSet:
         return self._cache[key]
 
     @property
-    def polygon_bounds(self) -> np.ndarray:
-        """Bounding boxes of the polygons, shape (P, 4): xmin, ymin, xmax, ymax."""
-        if "bounds" not in self._cache:
-            self._cache["bounds"] = shapely.bounds(self.polygons).reshape(-1, 4)
-        return self._cache["bounds"]
-
-    @property
     def points(self) -> np.ndarray:
-        """The circle centres as shapely points, made on first use (the direct tests of small
-        snapshots make their own, see :mod:`.distances`)."""
+        """The circle centres as shapely points, made on first use."""
         if "points" not in self._cache:
             self._cache["points"] = (shapely.points(self.centres_m) if len(self.centres_m)
                                      else np.array([], dtype=object))
@@ -88,13 +70,15 @@ class ZoneSet:
     def empty(self) -> bool:
         return len(self.radii_m) == 0 and len(self.polygons) == 0
 
-    def _circle_pairs(self, geoms: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(geometry, circle) index pairs within the radii (shape (C,) or (G, C))."""
+    def circle_pairs(self, geoms: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(geometry, circle) index pairs where a geometry comes within a circle's radius
+        (``radii`` of shape (C,), or (G, C) for a radius per geometry and circle).
+
+        The centres' STRtree proposes the pairs within the largest radius; the exact
+        ``shapely.dwithin`` test keeps those within each pair's own radius.
+        """
         if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        if len(geoms) * len(self.radii_m) <= DIRECT_PAIRS:
-            # Few pairs: one vectorised dwithin over all of them beats a tree query.
-            return np.nonzero(shapely.dwithin(geoms[:, None], self.points[None, :], radii))
         gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
         keep = shapely.dwithin(geoms[gi], self.points[ci], _pick(radii, gi, ci))
         return gi[keep], ci[keep]
@@ -103,12 +87,11 @@ class ZoneSet:
         """(geometry, polygon) index pairs that intersect."""
         if not len(self.polygons) or not len(geoms):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        gi, pi = self._tree("p").query(geoms)
-        keep = shapely.intersects(self.polygons[pi], geoms[gi])
-        return gi[keep], pi[keep]
+        gi, pi = self._tree("p").query(geoms, predicate="intersects")
+        return gi, pi
 
-    def _radii(self, n: int, radii_m: np.ndarray | None) -> np.ndarray:
-        """Radii as given: shape (C,) for all geometries, or (n, C)."""
+    def _radii(self, radii_m: np.ndarray | None) -> np.ndarray:
+        """Radii as given: shape (C,) for all geometries, or (G, C)."""
         return self.radii_m if radii_m is None else np.asarray(radii_m, dtype=float)
 
     def hits(self, geoms: np.ndarray, radii_m: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -118,7 +101,7 @@ class ZoneSet:
         threat ranges): shape (C,), or (G, C) for a radius per geometry and circle.
         """
         geoms = np.asarray(geoms, dtype=object).reshape(-1)
-        gc, ci = self._circle_pairs(geoms, self._radii(len(geoms), radii_m))
+        gc, ci = self.circle_pairs(geoms, self._radii(radii_m))
         gp, pi = self._polygon_pairs(geoms)
         return (np.concatenate([gc, gp]).astype(int),
                 np.concatenate([self.circle_owner[ci], self.poly_owner[pi]]).astype(int))
@@ -137,96 +120,7 @@ class ZoneSet:
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
         if len(a) == 0 or self.empty:
             return np.zeros(len(a), dtype=bool)
-        if len(a) * len(self.radii_m) > DIRECT_PAIRS:
-            return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
-        # Few pairs: every segment against every circle in one dwithin call (no tree),
-        # then the polygons, if any.
-        radii = self._radii(len(a), radii_m)
-        out = np.zeros(len(a), dtype=bool)
-        if len(self.radii_m) and radii.max() > 0:
-            out = segments_within(a, b, self.centres_m, radii).any(axis=1)
-        # Without polygons there is nothing to add (and no arrays to make for it).
-        return (out | self.polygons_blocked(a, b)) if len(self.polygons) else out
-
-    def polygons_blocked(self, a_m: np.ndarray, b_m: np.ndarray) -> np.ndarray:
-        """Boolean per segment: does it intersect a polygon member (shapely)?"""
-        out = np.zeros(len(a_m), dtype=bool)
-        if len(self.polygons) and len(a_m):
-            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a_m, b_m], axis=1)))
-            out[gp] = True
-        return out
-
-
-    def region_members(self, regions: np.ndarray, radii_m: np.ndarray | None = None) -> list:
-        """Which members touch which region: ``[(is_circle, region idx, member idx), ...]``
-        (reusable by :meth:`blocked_grouped` while the regions do not change)."""
-        regions = np.asarray(regions, dtype=object).reshape(-1)
-        gi, ci = self._circle_pairs(regions, self._radii(len(regions), radii_m))
-        gp, pi = self._polygon_pairs(regions)
-        return [(True, gi, ci), (False, gp, pi)]
-
-    def blocked_grouped(self, a_m: np.ndarray, b_m: np.ndarray, group: np.ndarray,
-                        regions: np.ndarray, radii_m: np.ndarray | None = None,
-                        members: list | None = None) -> np.ndarray:
-        """Like :meth:`blocked`, for segments in groups whose region contains them.
-
-        Only the members touching a group's region (e.g. the convex hull of the points its
-        segments join) are tested against that group's segments, which keeps long, numerous
-        segments in a large field cheap.
-
-        Parameters
-        ----------
-        a_m, b_m : ndarray, shape (S, 2)
-        group : ndarray of int, shape (S,)
-            Region index of each segment.
-        regions : ndarray of shapely geometry, shape (G,)
-            Each must contain all segments of its group.
-        radii_m : ndarray, shape (C,) or (G, C), optional
-            Circle radii, per region if 2-D.
-        members : list, optional
-            :meth:`region_members` of these regions, if already known.
-        """
-        a = np.asarray(a_m, dtype=float).reshape(-1, 2)
-        b = np.asarray(b_m, dtype=float).reshape(-1, 2)
-        out = np.zeros(len(a), dtype=bool)
-        if len(a) == 0 or self.empty:
-            return out
-        group = np.asarray(group, dtype=int)
-        radii = self._radii(0, radii_m)
-        if len(a) * len(self.radii_m) <= DIRECT_PAIRS and members is None:
-            # Small problems: testing every segment directly is cheaper than the regions.
-            return self.blocked(a, b, radii if radii.ndim == 1 else radii[group])
-        regions = np.asarray(regions, dtype=object).reshape(-1)
-        order = np.argsort(group, kind="stable")
-        counts = np.bincount(group, minlength=len(regions))
-        first = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        found = self.region_members(regions, radii) if members is None else members
-        work = []
-        for circle, gi, mi in found:
-            if len(gi) == 0:
-                continue
-            n = counts[gi]
-            rep = np.repeat(np.arange(len(gi)), n)
-            offs = np.arange(len(rep)) - np.repeat(np.cumsum(n) - n, n)
-            work.append((circle, gi[rep], mi[rep], order[first[gi][rep] + offs]))
-        if not work:
-            return out
-        # Lines only for the segments that meet an obstacle's region.
-        mask = np.zeros(len(a), dtype=bool)
-        for w in work:
-            mask[w[3]] = True
-        need = np.flatnonzero(mask)
-        slot = np.full(len(a), -1)
-        slot[need] = np.arange(len(need))
-        lines = shapely.linestrings(np.stack([a[need], b[need]], axis=1))
-        for circle, g, mi, seg in work:
-            ln = lines[slot[seg]]
-            if circle:
-                hit = shapely.dwithin(ln, self.points[mi], _pick(radii, g, mi))
-            else:
-                hit = shapely.intersects(self.polygons[mi], ln)
-            out[seg[hit]] = True
-        return out
+        return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -300,20 +194,6 @@ def zone_geometry(zone: Zone, margin_m: float) -> shapely.Polygon:
     return poly if margin_m <= 0 else poly.buffer(margin_m, join_style="mitre")
 
 
-#: Relative slack of :func:`_all_clear`'s box test (far above any rounding of the distances).
-_CLEAR_SLACK = 1e-6
-
-
-def _all_clear(zone: Zone, margin_m: float, points_m: list[list[float]]) -> bool:
-    """Whether every point is certainly outside ``zone`` grown by ``margin_m`` (a circle's
-    bounding box with some slack: a point outside it is farther than the margin, so the
-    shapely distances need not be taken). Polygons are always measured."""
-    if not isinstance(zone, CircleZone):
-        return False
-    (cx, cy), reach = zone.center_m, (zone.radius_m + margin_m) * (1.0 + _CLEAR_SLACK) + _CLEAR_SLACK
-    return all(abs(x - cx) > reach or abs(y - cy) > reach for x, y in points_m)
-
-
 def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflate: float,
                     terminals_m: np.ndarray, terminal_names: list[str]) -> Obstacles:
     """Obstacles for one snapshot.
@@ -332,18 +212,15 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
         Names of the terminals, for the notes.
     """
     notes, margins = [], []
-    xy = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
-    rows = xy.tolist()
-    pts = None
+    pts = shapely.points(np.asarray(terminals_m, dtype=float).reshape(-1, 2))
     for z in zones:
         margin = (inflate - 1.0) * z.equivalent_radius_m
-        if rows and margin > 0 and not _all_clear(z, margin, rows):
-            if pts is None:
-                pts = shapely.points(xy)
-            d = shapely.distance(zone_geometry(z, 0.0) if not isinstance(z, CircleZone)
-                                 else Point(z.center_m), pts)
+        if len(pts) and margin > 0:
+            # Distance of each terminal from the zone's boundary (negative inside a circle).
             if isinstance(z, CircleZone):
-                d = d - z.radius_m
+                d = shapely.distance(Point(z.center_m), pts) - z.radius_m
+            else:
+                d = shapely.distance(zone_geometry(z, 0.0), pts)
             k = int(np.argmin(d))
             if d[k] < margin:
                 margin = max(0.995 * float(d[k]), 0.0)
@@ -355,7 +232,7 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
     txy = np.array([t.position_m for t in threats], dtype=float).reshape(-1, 2)
     trange = np.array([t.range_m * inflate for t in threats], dtype=float)
     tset = ZoneSet(np.arange(len(threats)), txy, trange, np.zeros(0, dtype=int), np.array([], dtype=object))
-    inflated, true = _zone_sets(zones, margins, [min(g, m) for g, m in zip(guards, margins)])
+    inflated, true = _zone_sets(zones, margins, [min(g, m) for g, m in zip(guards, margins, strict=True)])
     los = ZoneSet(np.concatenate([inflated.circle_owner, np.arange(-1, -1 - len(threats), -1)]),
                   np.concatenate([inflated.centres_m, txy]), np.concatenate([inflated.radii_m, trange]),
                   inflated.poly_owner, inflated.polygons)
@@ -372,6 +249,16 @@ def build_obstacles(zones: tuple[Zone, ...], threats: tuple[Threat, ...], inflat
         los=los,
         notes=tuple(notes),
     )
+
+
+def lines_of(polylines_m: list[np.ndarray]) -> np.ndarray:
+    """Each polyline (shape (n, 2), n >= 1) as a shapely line, in one call; a one-point
+    polyline is a zero-length line at that point."""
+    pts = [q if len(q) > 1 else np.vstack([q, q]) for q in (np.asarray(p, dtype=float).reshape(-1, 2)
+                                                             for p in polylines_m)]
+    if not pts:
+        return np.array([], dtype=object)
+    return shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(q) for q in pts]))
 
 
 def known_objects(scenario: Scenario, known_at_s: float) -> tuple[tuple[Zone, ...], tuple[Threat, ...]]:

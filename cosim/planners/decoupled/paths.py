@@ -10,9 +10,6 @@ from scipy.sparse import csgraph, csr_matrix
 #: Added to every edge so that zero-length edges (a UAV on a vertex) stay edges in csgraph.
 _EPS = 1e-9
 
-#: Up to this many edges, :meth:`Graph.matrix` sorts them on Python lists.
-SMALL_EDGES = 256
-
 
 @dataclass(frozen=True)
 class Graph:
@@ -31,71 +28,21 @@ class Graph:
     cost: np.ndarray
 
     def matrix(self) -> csr_matrix:
-        """Sparse adjacency, both ways: Dijkstra on it as a directed graph is csgraph's
-        undirected Dijkstra on the upper triangle. Repeated edges keep the cheapest,
-        self-loops are dropped.
-
-        csgraph's undirected search scans a node's row of the upper triangle, then its row
-        of the transpose (sorted by column); each row here holds those entries in that
-        order, so the directed search relaxes the same edges in the same order (and skips
-        building the transpose).
-        """
+        """Sparse upper-triangular adjacency (csgraph's undirected form): of repeated edges
+        the cheapest is kept, self-loops are dropped."""
         n = len(self.nodes_m)
-        if len(self.edges) <= SMALL_EDGES:
-            data, cols, indptr = _small_rows(n, self.edges.tolist(), self.cost.tolist())
-            return csr_matrix((np.array(data, dtype=float), np.array(cols, dtype=np.int32),
-                               np.array(indptr, dtype=np.int32)), shape=(n, n))
         i = np.minimum(self.edges[:, 0], self.edges[:, 1])
         j = np.maximum(self.edges[:, 0], self.edges[:, 1])
         keep = i != j
         key = i[keep] * n + j[keep]
         w = self.cost[keep] + _EPS
+        # Sorted by edge, then cost: the first of each run of equal edges is its cheapest.
         order = np.lexsort((w, key))
         key, w = key[order], w[order]
         first = np.ones(len(key), dtype=bool)
         first[1:] = key[1:] != key[:-1]
         key, w = key[first], w[first]
-        up_r, up_c = key // n, key % n
-        # Each row: its upper entries (ascending columns), then its lower ones (ascending).
-        rows = np.concatenate([up_r, up_c])
-        cols = np.concatenate([up_c, up_r])
-        order = np.lexsort((cols, cols < rows, rows))
-        rows, cols = rows[order], cols[order]
-        indptr = np.searchsorted(rows, np.arange(n + 1))
-        # int32 indices, which csr_matrix would otherwise make by copying.
-        return csr_matrix((np.concatenate([w, w])[order], cols.astype(np.int32), indptr.astype(np.int32)),
-                          shape=(n, n))
-
-
-def _small_rows(n: int, edges: list[list[int]], cost: list[float]) -> tuple[list[float], list[int], list[int]]:
-    """:meth:`Graph.matrix`'s rows on Python lists, for a few edges: the same entries in
-    the same order (the same ``cost + _EPS`` floats, the cheapest of repeated edges).
-
-    Returns
-    -------
-    data, cols, indptr : list
-        The csr arrays' contents.
-    """
-    best: dict[tuple[int, int], float] = {}
-    for (a, b), c in zip(edges, cost):
-        if a != b:
-            key = (a, b) if a < b else (b, a)
-            w = c + _EPS
-            if key not in best or w < best[key]:
-                best[key] = w
-    upper: list[list[tuple[int, float]]] = [[] for _ in range(n)]
-    lower: list[list[tuple[int, float]]] = [[] for _ in range(n)]
-    # In key order, each row's upper and lower entries come in ascending columns.
-    for (i, j), w in sorted(best.items()):
-        upper[i].append((j, w))
-        lower[j].append((i, w))
-    data, cols, indptr = [], [], [0]
-    for up, low in zip(upper, lower):
-        for c, w in up + low:
-            cols.append(c)
-            data.append(w)
-        indptr.append(len(cols))
-    return data, cols, indptr
+        return csr_matrix((w, (key // n, key % n)), shape=(n, n))
 
 
 def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
@@ -120,7 +67,7 @@ def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
     goals = np.asarray(goals, dtype=int)
     if len(sources) == 0:
         return np.zeros((0, len(goals))), []
-    dist, pred = csgraph.dijkstra(graph.matrix(), directed=True, indices=sources,
+    dist, pred = csgraph.dijkstra(graph.matrix(), directed=False, indices=sources,
                                   return_predecessors=True)
     cost = dist[:, goals]
     # The walks back along the predecessors in Python lists (numpy scalars cost more).
@@ -130,7 +77,7 @@ def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
     for i, s in enumerate(sources.tolist()):
         row = []
         back = preds[i]
-        for ok, g in zip(finite[i], goals.tolist()):
+        for ok, g in zip(finite[i], goals.tolist(), strict=True):
             if not ok:
                 row.append([])
                 continue

@@ -8,6 +8,7 @@ in ``Plan.details`` as plain lists (see :mod:`cosim.planners.decoupled.details`)
 from __future__ import annotations
 
 import time
+from itertools import pairwise
 
 import numpy as np
 
@@ -18,7 +19,6 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.path_samples import waypoints_of
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -142,7 +142,8 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     home = np.array(scenario.home_m, dtype=float)
     terminals = np.concatenate([uav_xy, tgt_xy])
     names = [u.id for u in uavs] + [t.id for t in ptargets]
-    ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]), names + ["the base"])
+    ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
+                       names + ["the base"])
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)
@@ -150,35 +151,30 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
     refined = refine_many(ctx, [raws[i][j] for i, j in pairs], [float(rcost[i, j]) for i, j in pairs],
                           [uavs[i].velocity_mps if i < nu else None for i, _ in pairs])
-    cands: dict[tuple[int, int], Candidate] = dict(zip(pairs, refined))
+    cands: dict[tuple[int, int], Candidate] = dict(zip(pairs, refined, strict=True))
 
     cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
     sequences = _allocate(opts, uavs, ptargets, planned, slots, cands, cost)
 
-    chains = [([cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in zip(seq, seq[1:])]) if seq else []
+    chains = [([cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in pairwise(seq)]) if seq else []
               for i, seq in enumerate(sequences)]
     ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
     # the mission layer knows where they finished (a replan may change it before then).
     idle = [i for i in range(nu) if not sequences[i]]
     home_c: list[Candidate | None] = [None] * nu
-    for i, c in zip(idle, home_candidates(ctx, ends[idle], home)):
+    for i, c in zip(idle, home_candidates(ctx, ends[idle], home), strict=True):
         home_c[i] = c
     routes = [_uav_route(u, [ptargets[k].id for k in sequences[i]], chains[i], home_c[i], home, ends[i],
                          opts.turn_in) for i, u in enumerate(uavs)]
-    # Every path's waypoints (the plan's and the details') sampled in one batch.
-    waypoints = waypoints_of([r[0] for r in routes]
-                             + [c.path for c in cands.values() if c.path is not None]
-                             + [c.path for c in home_c if c is not None and c.path is not None])
     uav_plans = {u.id: UavPlan(uav_id=u.id, targets=tuple(ptargets[k].id for k in sequences[i]), path=path,
-                               waypoints_m=waypoints[path].copy(), target_s_m=s_m,
+                               waypoints_m=path.waypoints(), target_s_m=s_m,
                                return_path=home_c[i].path if home_c[i] is not None else None,  # type: ignore[union-attr]
                                notes=tuple(notes))
-                 for i, (u, (path, s_m, notes)) in enumerate(zip(uavs, routes))}
+                 for i, (u, (path, s_m, notes)) in enumerate(zip(uavs, routes, strict=True))}
 
     plan_notes = list(ctx.obst.notes)
-    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c,
-                            waypoints)
+    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c)
     if slots is not None and slots.hidden:
         plan_notes.append("hidden until a visible target is done: "
                           + ", ".join(targets[k].id for k in slots.hidden))

@@ -42,26 +42,13 @@ class Roadmap:
     edges: np.ndarray
 
 
-#: Up to this many rows (or ridges), the roadmap's bookkeeping runs on Python tuples.
-SMALL_ROWS = 256
-
-
 def unique_rows(x: np.ndarray, return_inverse: bool = False
                 ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
-    """``np.unique(x, axis=0)`` for an (n, 2) array, by a lexicographic sort.
-
-    The same rows in the same (lexicographic) order and the same inverse, without the
-    structured-array machinery that makes ``np.unique(axis=0)`` slow on small arrays. A few
-    rows are sorted as Python tuples (the same order; equal rows, -0.0 and 0.0 included,
-    keep their first occurrence, as the stable sort does).
-    """
+    """The distinct rows of an (n, 2) array in lexicographic order (``np.unique(axis=0)``
+    by one lexsort), and optionally each row's index among them."""
     x = np.asarray(x)
     if len(x) == 0:
         return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
-    if len(x) <= SMALL_ROWS:
-        rows, keys = _unique_tuples(x.tolist())
-        u = np.array(keys, dtype=x.dtype).reshape(-1, 2)
-        return (u, np.array(_positions(rows, keys), dtype=np.intp)) if return_inverse else u
     order = np.lexsort((x[:, 1], x[:, 0]))
     s = x[order]
     new = np.empty(len(s), dtype=bool)
@@ -74,20 +61,6 @@ def unique_rows(x: np.ndarray, return_inverse: bool = False
     return s[new], inverse
 
 
-def _unique_tuples(rows: list[list[float]]) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
-    """The rows as tuples, and :func:`unique_rows` of them on Python tuples: the distinct
-    rows in lexicographic order (equal rows, -0.0 and 0.0 included, keep their first
-    occurrence)."""
-    rows_t = [tuple(r) for r in rows]
-    return rows_t, sorted(set(rows_t))
-
-
-def _positions(rows: list[tuple[float, float]], keys: list[tuple[float, float]]) -> list[int]:
-    """The index of each row among ``keys`` (:func:`unique_rows`'s inverse)."""
-    index = {k: i for i, k in enumerate(keys)}
-    return [index[r] for r in rows]
-
-
 def zone_sites(zone: Zone) -> np.ndarray:
     """Voronoi sites of one zone: a circle's centre; a polygon's boundary points."""
     if isinstance(zone, CircleZone):
@@ -98,51 +71,37 @@ def zone_sites(zone: Zone) -> np.ndarray:
     return np.asarray(ring.coords, dtype=float)[:-1]
 
 
-def _object_rows(zones: tuple[Zone, ...], threats: tuple[Threat, ...]) -> list[list[float]]:
-    """The Voronoi sites of the zones (:func:`zone_sites`) and of the threats, as rows
-    ``[x, y]`` (metres): the floats the arrays would hold."""
-    rows = []
-    for z in zones:
-        if isinstance(z, CircleZone):
-            rows.append([float(z.center_m[0]), float(z.center_m[1])])
-        else:
-            rows.extend(zone_sites(z).tolist())
-    rows.extend([float(t.position_m[0]), float(t.position_m[1])] for t in threats)
-    return rows
+def _object_sites(zones: tuple[Zone, ...], threats: tuple[Threat, ...]) -> np.ndarray:
+    """The Voronoi sites of the zones (:func:`zone_sites`) and of the threats, shape (S, 2), metres."""
+    rows = [zone_sites(z) for z in zones] + [np.array([t.position_m], dtype=float) for t in threats]
+    return np.concatenate(rows) if rows else np.zeros((0, 2))
 
 
-def _box(rows: list[list[float]], margin_m: float) -> tuple[list[float], list[float]]:
-    """Corners ``min - margin`` and ``max + margin`` of the rows' bounding box, metres."""
-    xs, ys = [r[0] for r in rows], [r[1] for r in rows]
-    return [min(xs) - margin_m, min(ys) - margin_m], [max(xs) + margin_m, max(ys) + margin_m]
-
-
-def border_nodes(points_m: list[list[float]], margin_m: float) -> list[tuple[float, float]]:
+def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
     """The 16 border nodes of ``vrn_diag_gen.m``: four on each edge of the enlarged box.
 
     As in the thesis, the nodes sit at a quarter, half, three quarters and all of each edge
-    (the corner at the minimum is not used, the one at the maximum is shared).
+    (the corner at the minimum is not used, the one at the maximum is shared, so it appears
+    twice: the roadmap's sites go through :func:`unique_rows`).
 
     Parameters
     ----------
-    points_m : list of [x, y]
+    points_m : ndarray, shape (K, 2)
         The objects and terminals the box encloses, metres.
     margin_m : float
         Enlargement of the box, metres.
 
     Returns
     -------
-    list of (x, y)
-        The nodes, metres, in the thesis's order, the shared corner twice (and more repeats
-        in a degenerate box): the roadmap's sites go through :func:`unique_rows`, which keeps
-        the first of equal rows.
+    ndarray, shape (16, 2)
+        The nodes, metres, in the thesis's order.
     """
-    (x0, y0), (x1, y1) = _box(points_m, margin_m)
-    # lo + (hi - lo) * f for f = 1/4 .. 1, as numpy evaluates it.
-    xs = [x0 + (x1 - x0) * f for f in (0.25, 0.5, 0.75, 1.0)]
-    ys = [y0 + (y1 - y0) * f for f in (0.25, 0.5, 0.75, 1.0)]
-    return ([(x0, y) for y in ys] + [(x1, y) for y in ys] + [(x, y0) for x in xs]
-            + [(x, y1) for x in xs])
+    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    (x0, y0), (x1, y1) = p.min(axis=0) - margin_m, p.max(axis=0) + margin_m
+    f = np.array([0.25, 0.5, 0.75, 1.0])
+    xs, ys = x0 + (x1 - x0) * f, y0 + (y1 - y0) * f
+    return np.concatenate([np.column_stack([np.full(4, x0), ys]), np.column_stack([np.full(4, x1), ys]),
+                           np.column_stack([xs, np.full(4, y0)]), np.column_stack([xs, np.full(4, y1)])])
 
 
 def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminals_m: np.ndarray,
@@ -158,19 +117,17 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     margin_m : float
         Enlargement of the box around all objects for the border nodes, metres.
     """
-    rows = _object_rows(zones, threats)
-    box = rows + np.asarray(terminals_m, dtype=float).reshape(-1, 2).tolist()
-    sites = unique_rows(np.round(np.array(rows + border_nodes(box, margin_m), dtype=float), 9))
+    objects = _object_sites(zones, threats)
+    box = np.concatenate([objects, np.asarray(terminals_m, dtype=float).reshape(-1, 2)])
+    # + 0.0 turns -0.0 into 0.0, so that equal sites compare equal.
+    sites = unique_rows(np.round(np.concatenate([objects, border_nodes(box, margin_m)]), 9) + 0.0)
     try:
         vor = Voronoi(sites)
     except QhullError as exc:
         raise NoPlanError(f"the Voronoi roadmap could not be built ({str(exc).splitlines()[0]})") from None
     # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
-    rounded = np.round(vor.vertices, 6)
-    if len(vor.ridge_vertices) <= SMALL_ROWS:
-        rows, verts = _unique_tuples(rounded.tolist())
-        return _small_roadmap(sites, verts, _positions(rows, verts), vor.ridge_vertices)
+    rounded = np.round(vor.vertices, 6) + 0.0
     verts, inverse = unique_rows(rounded, return_inverse=True)
     ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
     ridges = ridges[(ridges >= 0).all(axis=1)]
@@ -182,25 +139,6 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     remap = np.full(len(verts), -1)
     remap[used] = np.arange(len(used))
     return Roadmap(sites_m=sites, vertices_m=verts[used], edges=remap[e].reshape(-1, 2))
-
-
-def _small_roadmap(sites: np.ndarray, verts: list[tuple[float, float]], inverse: list[int],
-                   ridges: list) -> Roadmap:
-    """The end of :func:`build_roadmap` on Python tuples, for a few ridges: the finite
-    ridges between distinct merged vertices (``verts``, each Voronoi vertex's index among
-    them in ``inverse``), each once with its smaller end first, in lexicographic order; the
-    vertices they use, renumbered in order."""
-    pairs = set()
-    for i, j in ridges:
-        if i >= 0 and j >= 0:
-            a, b = inverse[i], inverse[j]
-            if a != b:
-                pairs.add((a, b) if a < b else (b, a))
-    e = sorted(pairs)
-    used = sorted({x for pair in e for x in pair})
-    remap = {u: k for k, u in enumerate(used)}
-    return Roadmap(sites_m=sites, vertices_m=np.array([verts[u] for u in used], dtype=float).reshape(-1, 2),
-                   edges=np.array([(remap[a], remap[b]) for a, b in e], dtype=int).reshape(-1, 2))
 
 
 def connect(vertices_m: np.ndarray, points_m: np.ndarray, obst: Obstacles, k: int = 3) -> np.ndarray:

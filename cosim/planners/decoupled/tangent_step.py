@@ -9,9 +9,9 @@ corners is the wedge behind that apex, and the length ``|ap| + |pb|`` does not d
 along either of its edges, so the apex is the minimum.) This finds in one construction what
 the grid search of :func:`.tighten.tighten_many` approaches by trying 42 moves.
 
-Geometry tests stay with shapely: which circles reach into each triangle is one vectorised
-``shapely.dwithin`` call, and the tightened paths are checked against every circle once at
-the end (:func:`.tighten.tighten_many`). The construction itself is trigonometry on the
+Geometry tests stay with shapely: which circles reach into each triangle is one query of
+the circles' tree, and the tightened paths are checked against every circle once at the end
+(:func:`.tighten.tighten_many`). The construction itself is trigonometry on the
 chord's frame. A corner it cannot place (an end inside a blocking circle, a tangent past the
 old leg, which means the circle is not between the old path and the chord) is reported, and
 the caller falls back to the grid search for it.
@@ -23,6 +23,8 @@ import math
 
 import numpy as np
 import shapely
+
+from cosim.planners.decoupled.obstacles import Obstacles, ZoneSet
 
 #: Tangents are built to circles grown by this much (relative, plus absolute metres), so
 #: that the new legs pass the true radius by a margin rounding cannot undo and shapely's
@@ -36,51 +38,16 @@ MAX_FREE = 3
 ANGLE_SLACK = 1e-9
 
 
-def near_rows(centres: list[list[float]], radii: list[list[float]], a: list, v: list, b: list
-              ) -> list[list[int]]:
-    """:func:`.tighten.near_circles` as lists: the circles that may reach into each corner's
-    triangle (the prefilter of :func:`tangent_step`, conservative).
-
-    Parameters
-    ----------
-    centres : list of [x, y]
-        Line-of-sight circle centres, metres.
-    radii : list of list of float
-        Per corner, its path's radius of every circle, metres.
-    a, v, b : list of (x, y)
-        Previous point, corner and next point of each corner.
-    """
-    out = []
-    for r, (pa, pv, pb) in enumerate(zip(a, v, b)):
-        lox, loy = min(min(pa[0], pv[0]), pb[0]), min(min(pa[1], pv[1]), pb[1])
-        hix, hiy = max(max(pa[0], pv[0]), pb[0]), max(max(pa[1], pv[1]), pb[1])
-        row = []
-        for c, (cx, cy) in enumerate(centres):
-            gx = max(max(lox - cx, cx - hix), 0.0)
-            gy = max(max(loy - cy, cy - hiy), 0.0)
-            rr = radii[r][c] * (1.0 + 1e-9) + 1e-9
-            if gx * gx + gy * gy <= rr * rr:
-                row.append(c)
-        out.append(row)
-    return out
-
-
-def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[list[float]],
-                 near: list[list[int]], a: list, v: list, b: list
+def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
                  ) -> tuple[list[float], list[tuple[float, float]], list[bool]]:
     """The shortest single corner of each ``a``-``v``-``b`` around the circles in its triangle.
 
     Parameters
     ----------
-    centres : list of [x, y]
-        Line-of-sight circle centres, metres.
-    points : ndarray of shapely Point
-        The same centres as shapely points.
-    radii : list of list of float
-        Per corner, its path's radius of every circle, metres.
-    near : list of list of int
-        Per corner, the circles that may reach into its triangle (a conservative prefilter
-        such as :func:`near_rows`).
+    obst : Obstacles
+        Its line-of-sight set (circles only) is what the corners go around.
+    radii : ndarray, shape (m, C)
+        Per corner, its path's radius of every line-of-sight circle, metres.
     a, v, b : list of (x, y)
         Previous point, corner and next point of each corner, metres.
 
@@ -96,25 +63,17 @@ def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[lis
         another way (its ``length`` is ``inf``).
     """
     m = len(a)
-    ci = [r for r in range(m) for _ in near[r]]
-    cj = [c for r in range(m) for c in near[r]]
+    los = obst.los
+    centres = los.centres_m.tolist()
+    rows = radii.tolist()
+    tri = np.array([[a[r], v[r], b[r], a[r]] for r in range(m)], dtype=float).reshape(m, 4, 2)
+    # Which circles reach into each triangle, and which of them block its chord.
     inside: list[list[int]] = [[] for _ in range(m)]
-    across: list[list[int]] = [[] for _ in range(m)]
-    if ci:
-        # One call for both questions: which circles reach into each triangle, and which of
-        # them block its chord. The geometries are made once per corner and per circle.
-        k = len(ci)
-        tri = np.array([[a[r], v[r], b[r], a[r]] for r in range(m)], dtype=float)
-        corner_geoms = np.concatenate([shapely.polygons(tri), shapely.linestrings(tri[:, ::2])])
-        rows = np.array(ci + [m + r for r in ci])
-        cols = np.array(cj + cj)
-        rad = [radii[r][c] for r, c in zip(ci, cj)]
-        hit = shapely.dwithin(corner_geoms[rows], points[cols], rad + rad).tolist()
-        for q, (r, c) in enumerate(zip(ci, cj)):
-            if hit[q]:
-                inside[r].append(c)
-            if hit[k + q]:
-                across[r].append(c)
+    across: list[set[int]] = [set() for _ in range(m)]
+    for r, c in zip(*los.circle_pairs(shapely.polygons(tri), radii), strict=True):
+        inside[int(r)].append(int(c))
+    for r, c in zip(*los.circle_pairs(shapely.linestrings(tri[:, ::2]), radii), strict=True):
+        across[int(r)].add(int(c))
     length: list[float] = []
     point: list[tuple[float, float]] = []
     placed: list[bool] = []
@@ -122,7 +81,8 @@ def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[lis
     # the outside: those apexes are candidates too, kept only if shapely finds their legs clear.
     trial: list[tuple[int, float, tuple[float, float]]] = []
     for r in range(m):
-        got = _apex(centres, radii[r], inside[r], a[r], v[r], b[r])
+        inside[r].sort()
+        got = _apex(centres, rows[r], inside[r], a[r], v[r], b[r])
         if got is None:
             length.append(math.inf)
             point.append((v[r][0], v[r][1]))
@@ -134,26 +94,27 @@ def tangent_step(centres: list[list[float]], points: np.ndarray, radii: list[lis
         free = [c for c in inside[r] if c not in across[r]]
         if not across[r] or not free or len(free) > MAX_FREE:
             continue
-        for mask in range(1 << len(free)):
-            if mask == (1 << len(free)) - 1:
-                continue  # all of them kept inside: the apex already found
-            kept = across[r] + [c for q, c in enumerate(free) if mask >> q & 1]
-            alt = _apex(centres, radii[r], kept, a[r], v[r], b[r])
+        for mask in range((1 << len(free)) - 1):  # all of them kept inside: the apex found
+            kept = sorted(across[r]) + [c for q, c in enumerate(free) if mask >> q & 1]
+            alt = _apex(centres, rows[r], kept, a[r], v[r], b[r])
             if alt is not None and alt[0] < got[0]:
                 trial.append((r, alt[0], alt[1]))
     if trial:
-        legs = np.array([[[a[r], pt], [pt, b[r]]] for r, _, pt in trial], dtype=float).reshape(-1, 2, 2)
-        lines = shapely.linestrings(legs)
-        pairs = [(q, c) for q, (r, _, _) in enumerate(trial) for c in inside[r]]
-        rows = np.array([2 * q + e for q, _ in pairs for e in (0, 1)])
-        cols = np.array([c for _, c in pairs for _ in (0, 1)])
-        rad = [radii[trial[q][0]][c] for q, c in pairs for _ in (0, 1)]
-        hit = shapely.dwithin(lines[rows], points[cols], rad).tolist()
-        bad = {pairs[h // 2][0] for h, x in enumerate(hit) if x}
-        for q, (r, new_len, new_pt) in enumerate(trial):
-            if q not in bad and new_len < length[r]:
-                length[r], point[r] = new_len, new_pt
+        _keep_clear(los, radii, a, b, trial, length, point)
     return length, point, placed
+
+
+def _keep_clear(los: ZoneSet, radii: np.ndarray, a: list, b: list, trial: list[tuple[int, float, tuple[float, float]]],
+                length: list[float], point: list[tuple[float, float]]) -> None:
+    """Take each trial corner (row, length, point) whose two legs shapely finds clear and
+    which is shorter than the row's corner so far (``length`` and ``point`` updated)."""
+    starts = np.array([x for r, _, pt in trial for x in (a[r], pt)], dtype=float)
+    ends = np.array([x for r, _, pt in trial for x in (pt, b[r])], dtype=float)
+    owner = np.repeat([r for r, _, _ in trial], 2)
+    bad = los.blocked(starts, ends, radii[owner]).reshape(-1, 2).any(axis=1)
+    for (r, new_len, new_pt), blocked in zip(trial, bad.tolist(), strict=True):
+        if not blocked and new_len < length[r]:
+            length[r], point[r] = new_len, new_pt
 
 
 def _apex(centres: list[list[float]], radii: list[float], blocking: list[int], a, v, b

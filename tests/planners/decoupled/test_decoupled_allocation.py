@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -120,8 +122,8 @@ def test_multi_matches_brute_force():
         np.fill_diagonal(legs, np.inf)
         got = assign_multi(first, legs, np.ones(nu), 3, "min-sum")
 
-        def cost(u, seq):
-            return first[u, seq[0]] + sum(legs[a, b] for a, b in zip(seq, seq[1:])) if seq else 0.0
+        def cost(u, seq, first=first, legs=legs):
+            return first[u, seq[0]] + sum(legs[a, b] for a, b in pairwise(seq)) if seq else 0.0
 
         best = np.inf
         for owner in itertools.product(range(nu), repeat=nt):
@@ -156,7 +158,7 @@ planner: {decoupled: {allocation: multi, max_tasks_per_uav: 3}}
     for up in plan.uavs.values():
         assert len(up.targets) <= 3
         assert list(up.target_s_m) == sorted(up.target_s_m)
-        for tid, s in zip(up.targets, up.target_s_m):
+        for tid, s in zip(up.targets, up.target_s_m, strict=True):
             assert np.allclose(up.path.point_at(s), sc.target(tid).position_m, atol=1e-6)
         pts = up.path.sample(0.05, 0.05)
         assert (np.linalg.norm(pts - [18, 55], axis=1) >= 5 - 1e-6).all()
@@ -186,3 +188,58 @@ targets:
     assert longest(p_max) < longest(p_sum)
     assert p_sum.cost_m <= p_max.cost_m + 1e-9
     assert all(up.targets for up in p_max.uavs.values())
+
+
+def _completion_s(starts, speeds, targets, owner):
+    """Max over UAVs of (shortest straight tour of its targets / speed), seconds."""
+    worst = 0.0
+    for u, (start, speed) in enumerate(zip(starts, speeds, strict=True)):
+        mine = [targets[k] for k in range(len(targets)) if owner[k] == u]
+        length = min(sum(math.dist(p, q) for p, q in zip((start, *order), order, strict=False))
+                     for order in itertools.permutations(mine))
+        worst = max(worst, length / speed)
+    return worst
+
+
+def _brute_min_max(starts, speeds, targets):
+    """The split of the targets between the UAVs (owner per target) with the least
+    :func:`_completion_s`, by brute force over every split and visiting order."""
+    return min(itertools.product(range(len(starts)), repeat=len(targets)),
+               key=lambda owner: _completion_s(starts, speeds, targets, owner))
+
+
+SLOW_FAST = FIELD + """
+uavs:
+  - {id: slow, position: [10, 10], velocity: [0, 3]}
+  - {id: fast, position: [90, 10], velocity: [0, 15]}
+targets:
+  - {id: t1, position: [20, 40]}
+  - {id: t2, position: [30, 60]}
+  - {id: t3, position: [60, 40]}
+  - {id: t4, position: [75, 70]}
+planner: {decoupled: {allocation: multi, objective: min-max, max_tasks_per_uav: 4}}
+"""
+
+
+def test_multi_min_max_weighs_uav_speed(parse):
+    """A slow and a fast UAV, four targets, no zones (every path is straight): the plan's
+    slowest completion time is the brute-force optimum of max(length / speed), which here is
+    not the optimum of max(length) (so a planner ignoring speed fails)."""
+    sc = parse(SLOW_FAST)
+    starts = [u.position_m for u in sc.uavs]
+    speeds = [u.speed_mps for u in sc.uavs]
+    targets = [t.position_m for t in sc.targets]
+    want = _completion_s(starts, speeds, targets, _brute_min_max(starts, speeds, targets))
+    # The instance tells the objectives apart: the split best for max(length) is slower.
+    by_length = _brute_min_max(starts, [1.0, 1.0], targets)
+    assert _completion_s(starts, speeds, targets, by_length) > 1.2 * want
+    plan = plan_decoupled(sc)
+    got = max(plan.uavs[u.id].length_m / u.speed_mps for u in sc.uavs)
+    assert got == pytest.approx(want, rel=1e-6)
+    # The same through the allocation alone.
+    first = np.array([[math.dist(s, t) for t in targets] for s in starts])
+    legs = np.array([[math.dist(p, q) for q in targets] for p in targets])
+    seqs = assign_multi(first, legs, np.array(speeds), 4, "min-max")
+    times = [(first[u, sq[0]] + sum(legs[a, b] for a, b in zip(sq, sq[1:], strict=False))) / speeds[u] if sq else 0.0
+             for u, sq in enumerate(seqs)]
+    assert max(times) == pytest.approx(want, rel=1e-9)

@@ -15,17 +15,19 @@ from cosim.scenario.model import CircleZone, PolygonZone, Threat
 
 
 def _step(centres, radii, a, v, b):
-    """tangent_step of one corner, every circle offered to it."""
-    cs = [list(map(float, c)) for c in centres]
-    length, point, placed = ts.tangent_step(cs, shapely.points(np.array(cs)), [list(map(float, radii))],
-                                            [list(range(len(cs)))], [a], [v], [b])
+    """tangent_step of one corner around circular zones (no margin: the line-of-sight
+    circles are the zones)."""
+    zones = tuple(CircleZone(f"z{k}", tuple(map(float, c)), float(r))
+                  for k, (c, r) in enumerate(zip(centres, radii, strict=True)))
+    obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
+    length, point, placed = ts.tangent_step(obst, obst.los.radii_m[None, :], [a], [v], [b])
     return length[0], point[0], placed[0]
 
 
 def _clear(p, q, centres, radii):
     """Whether segment p-q stays out of every circle (shapely)."""
     line = shapely.LineString([p, q])
-    return all(not shapely.dwithin(line, shapely.Point(c), r) for c, r in zip(centres, radii))
+    return all(not shapely.dwithin(line, shapely.Point(c), r) for c, r in zip(centres, radii, strict=True))
 
 
 def _brute(centres, radii, a, v, b, n=400):
@@ -39,7 +41,7 @@ def _brute(centres, radii, a, v, b, n=400):
     ok = np.ones(len(p), dtype=bool)
     for leg in (np.stack([np.broadcast_to(a, p.shape), p], axis=1), np.stack([p, np.broadcast_to(b, p.shape)], axis=1)):
         lines = shapely.linestrings(leg)
-        for c, r in zip(centres, radii):
+        for c, r in zip(centres, radii, strict=True):
             ok &= ~shapely.dwithin(lines, shapely.Point(c), r)
     return float(length[ok].min())
 
@@ -138,8 +140,8 @@ def test_tightened_paths_are_clear_and_rarely_longer_than_the_grid_search():
     got = tighten.tighten_many(polys, obst, radii)
     grid = tighten.tighten_many(polys, obst, radii, tangents=False)
     assert not obst.los.blocked(np.vstack([g[:-1] for g in got]), np.vstack([g[1:] for g in got])).any()
-    gain = np.array([_length(r) - _length(g) for g, r in zip(got, grid)])
-    assert all(_length(g) <= _length(p) + 1e-9 for g, p in zip(got, polys))
+    gain = np.array([_length(r) - _length(g) for g, r in zip(got, grid, strict=True)])
+    assert all(_length(g) <= _length(p) + 1e-9 for g, p in zip(got, polys, strict=True))
     # The grid search may pass a circle on the other side now and then; the tangents win
     # the rest, by at least the grid's spacing on some.
     assert (gain > -1e-6).mean() >= 0.9 and gain.max() > 0.01
@@ -152,10 +154,10 @@ def test_a_path_failing_the_final_check_is_searched_on_the_grid(monkeypatch):
     polys = _detours(obst, 20, 9)
     radii = [obst.los.radii_m] * len(polys)
     grid = tighten.tighten_many(polys, obst, radii, tangents=False)
-    assert not all(np.array_equal(g, r) for g, r in zip(tighten.tighten_many(polys, obst, radii), grid))
+    assert not all(np.array_equal(g, r) for g, r in zip(tighten.tighten_many(polys, obst, radii), grid, strict=True))
     monkeypatch.setattr(ts, "GROW", -1e-3)
     got = tighten.tighten_many(polys, obst, radii)
-    assert all(np.array_equal(g, r) for g, r in zip(got, grid))
+    assert all(np.array_equal(g, r) for g, r in zip(got, grid, strict=True))
 
 
 def test_polygons_use_the_grid_search():
@@ -164,7 +166,7 @@ def test_polygons_use_the_grid_search():
     radii = [obst.los.radii_m] * len(polys)
     got = tighten.tighten_many(polys, obst, radii)
     assert all(np.array_equal(g, r) for g, r in
-               zip(got, tighten.tighten_many(polys, obst, radii, tangents=False)))
+               zip(got, tighten.tighten_many(polys, obst, radii, tangents=False), strict=True))
 
 
 def test_unknown_keyword_is_rejected():
