@@ -20,12 +20,10 @@ def test_planner_ratio_is_the_ratio_of_the_medians_over_s1_s5():
     r = summarise(rows)
     # Medians: decoupled 3 ms, combined 30 ms (not the median of per-scenario ratios, 1.0).
     assert r["rows"][-1]["ratio"] == pytest.approx(0.1)
-    assert r["targets"][0]["ok"] is True
+    # The quarter-of-the-combined target is retired (#18): the ratio is information only.
+    assert r["targets"] == []
     text = format_results([r])
-    assert "[ok  ] decoupled / combined median planning time on s1-s5: 0.1 (< 0.25)" in text
-    slow = summarise([dict(row, decoupled_s=0.01) for row in rows])
-    assert slow["targets"][0]["ok"] is False
-    assert "[MISS] decoupled / combined median planning time on s1-s5: 0.3333 (< 0.25)" in format_results([slow])
+    assert "case=median s1-s5" in text and "ratio=0.1" in text and "[ok" not in text and "[MISS" not in text
 
 
 def test_unknown_benchmark_is_input_error(run_cli):
@@ -42,7 +40,7 @@ def test_bench_cli_json_shape(run_cli):
     keys = [b["key"] for b in doc["benchmarks"]]
     assert keys == ["decoupled", "combined", "planners"]
     for b in doc["benchmarks"]:
-        assert b["rows"] and b["targets"]
+        assert b["rows"] and (b["targets"] or b["key"] == "planners")
     side = doc["benchmarks"][2]["rows"]
     assert [r["case"] for r in side] == ["s1", "s2", "s3", "s4", "s5", "median s1-s5"]
     for r in side:

@@ -1,11 +1,13 @@
 """The two planners side by side on the thesis scenarios s1-s5.
 
-The thesis found its decoupled planner 7.8 times slower than the combined MILP; the target
-reverses that: the decoupled planner's median time under a quarter of the combined planner's.
-Both times are the whole planner as a user calls it (``cosim plan``'s ``solve_s`` for the
-decoupled planner; model building, HiGHS and path extraction for the combined one), measured
-in alternating calls on the same scenario so that the machine's load falls on both alike. The
-combined planner's HiGHS time alone is reported beside it.
+The thesis found its decoupled planner 7.8 times slower than the combined MILP. The ratio of
+the two medians is reported as information only: the former target (under a quarter of the
+combined planner's time, issue #3) was retired with issue #18, since speed on these 2-3 ms
+plans had been bought with hand-unrolled twins of every stage. Both times are the whole
+planner as a user calls it (``cosim plan``'s ``solve_s`` for the decoupled planner; model
+building, HiGHS and path extraction for the combined one), measured in alternating calls on
+the same scenario so that the machine's load falls on both alike. The combined planner's
+HiGHS time alone is reported beside it.
 """
 
 from __future__ import annotations
@@ -22,9 +24,6 @@ from cosim.scenario.model import Scenario
 
 #: Scenarios of the comparison.
 THESIS_SCENARIOS = ("s1", "s2", "s3", "s4", "s5")
-#: decoupled / combined median planning time must stay below this.
-RATIO_LIMIT = 0.25
-
 
 def _timed(fn: Callable[[Scenario], Any], sc: Scenario) -> tuple[float, Any]:
     t0 = time.perf_counter()
@@ -59,15 +58,15 @@ def side_by_side(sc: Scenario, repeats: int) -> dict[str, Any]:
 
 
 def summarise(rows: list[dict[str, Any]]) -> dict[str, Any]:
-    """The target from per-scenario rows: median over s1-s5 of each planner, and their ratio."""
+    """The summary row from per-scenario rows: median over s1-s5 of each planner, and their
+    ratio (information, no target)."""
     d = statistics.median(r["decoupled_s"] for r in rows)
     c = statistics.median(r["combined_s"] for r in rows)
     ratio = d / c
     total = {"case": "median s1-s5", "decoupled_s": d, "combined_s": c,
              "combined_highs_s": statistics.median(r["combined_highs_s"] for r in rows), "ratio": ratio}
-    return {"name": "decoupled vs combined planner on s1-s5 (side by side)", "rows": rows + [total],
-            "targets": [{"what": "decoupled / combined median planning time on s1-s5", "value": ratio,
-                         "limit": RATIO_LIMIT, "cmp": "<", "ok": ratio < RATIO_LIMIT}]}
+    return {"name": "decoupled vs combined planner on s1-s5 (side by side, information)",
+            "rows": rows + [total], "targets": []}
 
 
 def run(quick: bool = False) -> dict[str, Any]:

@@ -117,7 +117,7 @@ def assign_one_per_uav(cost: np.ndarray, time_s: np.ndarray, objective: str) -> 
 
 
 def best_sequences(first: np.ndarray, legs: np.ndarray, max_tasks: int
-                   ) -> tuple[list[tuple[int, ...]], np.ndarray]:
+                   ) -> tuple[list[list[tuple[int, ...]]], np.ndarray]:
     """The cheapest visiting order of every target set of up to ``max_tasks`` targets.
 
     Parameters
@@ -238,7 +238,7 @@ def assign_multi(first: np.ndarray, legs: np.ndarray, speed_mps: np.ndarray, max
     u_idx, s_idx = np.nonzero(np.isfinite(cost))
     c = cost[u_idx, s_idx]
     n = len(c)
-    sets = [orders[u][s] for u, s in zip(u_idx, s_idx, strict=True)]
+    sets = [orders[int(u)][int(s)] for u, s in zip(u_idx, s_idx, strict=True)]
     # rows: one per UAV (at most one sequence), one per target (exactly once)
     r_u = u_idx
     r_t = np.concatenate([np.asarray(sq, dtype=int) for sq in sets]) + n_uav if n else np.zeros(0, int)

@@ -71,6 +71,6 @@ def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: l
         "assignment": {u.id: [ptargets[k].id for k in sequences[i]] for i, u in enumerate(uavs)},
         "hidden_targets": [targets[k].id for k in slots.hidden] if slots else [],
         "duplicates": [targets[k].id for k in slots.slots[len(targets):]] if slots else [],
-        "return_paths": {u.id: home[i].path.waypoints().tolist()  # type: ignore[union-attr,arg-type]
-                         for i, u in enumerate(uavs) if home[i] is not None and home[i].path is not None},
+        "return_paths": {u.id: c.path.waypoints().tolist()
+                         for u, c in zip(uavs, home, strict=True) if c is not None and c.path is not None},
     }

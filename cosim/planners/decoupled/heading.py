@@ -98,7 +98,7 @@ def turn_in(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: f
     q = p[1]
     rel = q - p[0]
     cross = h[0] * rel[1] - h[1] * rel[0]
-    if abs(cross) < 1e-9 * max(np.linalg.norm(rel), 1e-9) and np.dot(h, rel) > 0:
+    if abs(cross) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9) and np.dot(h, rel) > 0:
         return None
     # Turn towards the corner; if it lies inside that turn circle (a target just passed, say)
     # no tangent exists, and the aircraft must go round the other way.

@@ -132,13 +132,14 @@ def _zone_sets(zones: tuple[Zone, ...], margins_m: list[float], true_margins_m: 
                ) -> tuple[ZoneSet, ZoneSet]:
     """The zones grown by ``margins_m`` and by ``true_margins_m`` (metres, per zone); the two
     sets share their owner and centre arrays, which only the radii and polygons tell apart."""
-    circles = [k for k, z in enumerate(zones) if isinstance(z, CircleZone)]
+    circles = [(k, z) for k, z in enumerate(zones) if isinstance(z, CircleZone)]
     polys = [k for k, z in enumerate(zones) if not isinstance(z, CircleZone)]
-    owner, poly_owner = np.array(circles, dtype=int), np.array(polys, dtype=int)
-    centres = np.array([zones[k].center_m for k in circles], dtype=float).reshape(-1, 2)
+    owner, poly_owner = np.array([k for k, _ in circles], dtype=int), np.array(polys, dtype=int)
+    centres = np.array([z.center_m for _, z in circles], dtype=np.float64).reshape(-1, 2)
 
     def grown(margins: list[float]) -> ZoneSet:
-        return ZoneSet(owner, centres, np.array([zones[k].radius_m + margins[k] for k in circles], dtype=float),
+        radii = np.array([z.radius_m + margins[k] for k, z in circles], dtype=np.float64)
+        return ZoneSet(owner, centres, radii,
                        poly_owner, np.array([zone_geometry(zones[k], margins[k]) for k in polys], dtype=object))
 
     return grown(margins_m), grown(true_margins_m)

@@ -75,7 +75,7 @@ def cheapest_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray
     preds = pred.tolist()
     nodes: list[list[list[int]]] = []
     for i, s in enumerate(sources.tolist()):
-        row = []
+        row: list[list[int]] = []
         back = preds[i]
         for ok, g in zip(finite[i], goals.tolist(), strict=True):
             if not ok:

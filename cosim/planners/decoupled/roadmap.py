@@ -42,20 +42,17 @@ class Roadmap:
     edges: np.ndarray
 
 
-def unique_rows(x: np.ndarray, return_inverse: bool = False
-                ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+def unique_rows_inverse(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The distinct rows of an (n, 2) array in lexicographic order (``np.unique(axis=0)``
-    by one lexsort), and optionally each row's index among them."""
+    by one lexsort), and each row's index among them."""
     x = np.asarray(x)
     if len(x) == 0:
-        return (x.copy(), np.zeros(0, dtype=np.intp)) if return_inverse else x.copy()
+        return x.copy(), np.zeros(0, dtype=np.intp)
     order = np.lexsort((x[:, 1], x[:, 0]))
     s = x[order]
     new = np.empty(len(s), dtype=bool)
     new[0] = True
     new[1:] = (s[1:, 0] != s[:-1, 0]) | (s[1:, 1] != s[:-1, 1])
-    if not return_inverse:
-        return s[new]
     inverse = np.empty(len(x), dtype=np.intp)
     inverse[order] = np.cumsum(new) - 1
     return s[new], inverse
@@ -82,7 +79,7 @@ def border_nodes(points_m: np.ndarray, margin_m: float) -> np.ndarray:
 
     As in the thesis, the nodes sit at a quarter, half, three quarters and all of each edge
     (the corner at the minimum is not used, the one at the maximum is shared, so it appears
-    twice: the roadmap's sites go through :func:`unique_rows`).
+    twice: the roadmap's sites go through :func:`unique_rows_inverse`).
 
     Parameters
     ----------
@@ -120,7 +117,7 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     objects = _object_sites(zones, threats)
     box = np.concatenate([objects, np.asarray(terminals_m, dtype=float).reshape(-1, 2)])
     # + 0.0 turns -0.0 into 0.0, so that equal sites compare equal.
-    sites = unique_rows(np.round(np.concatenate([objects, border_nodes(box, margin_m)]), 9) + 0.0)
+    sites, _ = unique_rows_inverse(np.round(np.concatenate([objects, border_nodes(box, margin_m)]), 9) + 0.0)
     try:
         vor = Voronoi(sites)
     except QhullError as exc:
@@ -128,13 +125,13 @@ def build_roadmap(zones: tuple[Zone, ...], threats: tuple[Threat, ...], terminal
     # Cocircular sites (the symmetric border nodes) give repeated vertices: merge them as the
     # thesis does (unique at 1e-6 m), then drop the zero-length and repeated ridges.
     rounded = np.round(vor.vertices, 6) + 0.0
-    verts, inverse = unique_rows(rounded, return_inverse=True)
+    verts, inverse = unique_rows_inverse(rounded)
     ridges = np.asarray(vor.ridge_vertices, dtype=int).reshape(-1, 2)
     ridges = ridges[(ridges >= 0).all(axis=1)]
     inverse = inverse.reshape(-1)
     e = inverse[ridges]
     e = np.sort(e[e[:, 0] != e[:, 1]], axis=1)
-    e = unique_rows(e)
+    e, _ = unique_rows_inverse(e)
     used = np.unique(e)
     remap = np.full(len(verts), -1)
     remap[used] = np.arange(len(used))
@@ -162,10 +159,10 @@ def connect(vertices_m: np.ndarray, points_m: np.ndarray, obst: Obstacles, k: in
     a = np.repeat(pts, n_try, axis=0)
     b = vertices_m[order.reshape(-1)]
     hit = obst.inflated.blocked(a, b).reshape(len(pts), n_try)
-    pairs = []
+    pairs: list[tuple[int, int]] = []
     for i in range(len(pts)):
         free = order[i][~hit[i]][:k]
         if len(free) < k:
             free = np.concatenate([free, order[i][hit[i]][: k - len(free)]])
         pairs.extend((i, int(j)) for j in free)
-    return np.array(pairs, dtype=int).reshape(-1, 2)
+    return np.array(pairs, dtype=np.intp).reshape(-1, 2)

@@ -111,8 +111,9 @@ def _keep_clear(los: ZoneSet, radii: np.ndarray, a: list, b: list, trial: list[t
     starts = np.array([x for r, _, pt in trial for x in (a[r], pt)], dtype=float)
     ends = np.array([x for r, _, pt in trial for x in (pt, b[r])], dtype=float)
     owner = np.repeat([r for r, _, _ in trial], 2)
-    bad = los.blocked(starts, ends, radii[owner]).reshape(-1, 2).any(axis=1)
-    for (r, new_len, new_pt), blocked in zip(trial, bad.tolist(), strict=True):
+    hit = np.asarray(los.blocked(starts, ends, radii[owner])).reshape(-1, 2)
+    for q, (r, new_len, new_pt) in enumerate(trial):
+        blocked = bool(hit[q, 0] or hit[q, 1])
         if not blocked and new_len < length[r]:
             length[r], point[r] = new_len, new_pt
 
