@@ -115,6 +115,13 @@ def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
     ), result
 
 
+def _thesis_start(sc: Scenario) -> Scenario:
+    """``sc`` with the decoupled planner's thesis start (``turn_in: false``)."""
+    from dataclasses import replace
+
+    return replace(sc, planner=replace(sc.planner, decoupled=replace(sc.planner.decoupled, turn_in=False)))
+
+
 def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats: int = 5,
                       nfz_policy: str = "fly-through", out_dir: Path | None = None,
                       on_progress: Callable[[str], None] | None = None) -> list[ComparisonRow]:
@@ -135,7 +142,8 @@ def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats
     from cosim.compare.optima import equal_optima_cost_range
 
     rows: list[ComparisonRow] = []
-    scenarios = [load_scenario(p) for p in paths]  # all input errors before any work
+    # Table 3 is the thesis's planners: its decoupled paths start along their first leg.
+    scenarios = [_thesis_start(load_scenario(p)) for p in paths]  # all input errors before any work
     for sc in scenarios:
         for planner in PLANNERS:
             if on_progress:

@@ -213,8 +213,12 @@ class DecoupledOptions:
     connect_vertices : int
         Roadmap vertices each UAV start and target is joined to (``connect_vrn.m``: 3).
     turn_in : bool
-        Begin each path with a minimum-radius turn from the UAV's initial course (the thesis
-        ignores the initial heading: ``false``).
+        Begin each path at the UAV's course: a straight roll-in for the roll time, then a
+        minimum-radius turn onto the first leg (the thesis ignores the initial heading:
+        ``false``).
+    roll_in_s : float or None
+        Roll time before that turn, seconds; ``None``: the aircraft's bank limit over its
+        roll-rate limit (``autopilot.yaml``).
     tighten : bool
         Pull each line-of-sight path taut around the zones after the greedy shortening
         (beyond the thesis, whose greedy jumps stop at the roadmap's nodes): each corner
@@ -231,8 +235,9 @@ class DecoupledOptions:
     max_tasks_per_uav: int = 3
     border_margin_m: float = 25.0
     connect_vertices: int = 3
-    turn_in: bool = False
+    turn_in: bool = True
     tighten: bool = True
+    roll_in_s: float | None = None
 
 
 @dataclass(frozen=True)

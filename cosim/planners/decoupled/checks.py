@@ -8,17 +8,18 @@ import numpy as np
 from cosim.planners.decoupled.costs import path_costs
 from cosim.planners.decoupled.fillets import fillet_many
 from cosim.planners.decoupled.obstacles import Obstacles
-from cosim.planners.path import Arc, Path
+from cosim.planners.path import Path, Segment
 
 #: Largest step between the points of a sampled arc in the final check, metres.
 CHECK_ARC_STEP_M = 0.25
 
 
-def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], radius_m: float,
+def fillet_and_check(polylines_m: list[np.ndarray], leads: list[tuple[Segment, ...]], radius_m: float,
                      obst: Obstacles, penalty: float
                      ) -> list[tuple[Path, list[str], np.ndarray, bool, float]]:
-    """:func:`.fillets.fillet_many` of the polylines, each path after its lead arc (a turn-in,
-    or ``None``), then :func:`check_and_cost` of those paths with their filleted polylines.
+    """:func:`.fillets.fillet_many` of the polylines, each path after its lead segments (the
+    roll-in and turn of :mod:`.start`, or none), then :func:`check_and_cost` of those paths
+    with their filleted polylines.
 
     Returns
     -------
@@ -29,7 +30,7 @@ def fillet_and_check(polylines_m: list[np.ndarray], leads: list[Arc | None], rad
     if not polylines_m:
         return []
     results = fillet_many(polylines_m, radius_m, obst)
-    paths = [r[0] if lead is None else Path((lead,) + r[0].segments)
+    paths = [Path(lead + r[0].segments) if lead else r[0]
              for lead, r in zip(leads, results, strict=True)]
     polys = [r[2] for r in results]
     bad, costs = check_and_cost(paths, obst, penalty, polys)

@@ -10,20 +10,20 @@ planned exactly like a path to a target.
 
 from __future__ import annotations
 
-import math
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
-from cosim.planners.decoupled.heading import turn_in
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many
+from cosim.planners.decoupled.start import Lead, leads, roll_out_drift_m
 from cosim.planners.decoupled.tighten import tighten_many
-from cosim.planners.path import Arc, Path
+from cosim.planners.path import Path, Segment
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
 
@@ -34,6 +34,8 @@ class Context:
     opts: DecoupledOptions
     obst: Obstacles
     roadmap: Roadmap
+    #: Roll-in time before a path's first turn, seconds (:func:`.start.roll_time_s`).
+    roll_s: float = 0.0
     _edges: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -92,7 +94,8 @@ class Candidate:
 
 
 def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
-                 box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str]) -> Context:
+                 box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str],
+                 roll_s: float = 0.0) -> Context:
     """Obstacles, roadmap and roadmap edge costs of a snapshot.
 
     Parameters
@@ -104,10 +107,12 @@ def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: Dec
         UAV starts and targets: with the objects they set the border nodes' box.
     terminals_m, terminal_names
         Every endpoint a path may start or end at (for the zones' safety margins).
+    roll_s : float
+        Roll-in time before a path's first turn, seconds.
     """
     obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
     rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
-    return Context(opts=opts, obst=obst, roadmap=rm)
+    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s)
 
 
 def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
@@ -165,12 +170,12 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     if ctx.opts.tighten and keys:
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
         short.update(zip(keys, taut, strict=True))
-    leads = {k: _lead(ctx, pts, los[k], ranges[k], vels[k]) for k, pts in short.items()}
-    fks = list(leads)
+    starts = {k: _lead(ctx, pts, los[k], ranges[k], vels[k]) for k, pts in short.items()}
+    fks = list(starts)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
-            [leads[k][1] for k in fks], [leads[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
+            [starts[k][1] for k in fks], [starts[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
             ctx.opts.threat_penalty), strict=True):
-        notes = leads[k][2] + fnotes
+        notes = starts[k][2] + fnotes
         if bad:
             out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
                                tuple(notes + ["no fillet keeps this path out of the no-fly zones"]), los[k])
@@ -180,39 +185,60 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
 
 
 def _lead(ctx: Context, pts: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
-          velocity_mps: tuple[float, float] | None) -> tuple[Arc | None, np.ndarray, list[str]]:
-    """The turn-in arc a path starts with (``None``: none), the polyline after it, and a
-    note on it; with the ``turn_in`` option off, or no velocity, the polyline as it is."""
-    if not (ctx.opts.turn_in and velocity_mps is not None and len(pts) >= 2):
-        return None, pts, []
-    ti = _turn_in(ctx, pts, los, threat_ranges_m, velocity_mps)
-    if ti is None:
-        return None, pts, ["no turn-in from the initial course fits here; the path starts along its first leg"]
-    lead, rest = ti
-    return lead, rest, [f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
-                        f"from the initial course ({lead.length_m:.1f} m)"]
-
-
-def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
-             velocity_mps: tuple[float, float]) -> tuple[Arc, np.ndarray] | None:
-    """The turn-in arc and the polyline after it (see :func:`.heading.turn_in`).
+          velocity_mps: tuple[float, float] | None) -> tuple[tuple[Segment, ...], np.ndarray, list[str]]:
+    """The segments a path starts with (the roll-in and the turn onto its first leg, see
+    :mod:`.start`), the polyline after them, and a note on them; with the ``turn_in`` option
+    off, or no velocity, none and the polyline as it is.
 
     A taut first leg touches the zone it goes around, so the leg from the end of a turn
-    towards its corner, which starts beside the old one, can clip that zone. Then the turn
-    towards the line-of-sight corner (which has room to spare) is taken, and only the rest of
-    the path, from that corner on, is tightened (with the path's line-of-sight
-    ``threat_ranges_m``). Only when neither fits does the aircraft turn the other way round.
+    towards its corner, which starts beside the old one, can clip that zone (or come closer
+    than the roll-out drift, :func:`.start.roll_out_drift_m`): the turns towards the
+    line-of-sight corner (which has room to spare) are tried too, that path tightened again
+    from the turn's end on (with the path's line-of-sight ``threat_ranges_m`` and the zones
+    grown by the drift). The shortest total wins.
     """
-    r = ctx.opts.min_turn_radius_m
-    ti = turn_in(taut, velocity_mps, r, ctx.obst, both_ways=False)
-    if ti is None and ctx.opts.tighten and len(los) >= 2 and not np.array_equal(los, taut):
-        ti = turn_in(los, velocity_mps, r, ctx.obst, both_ways=False)
-        if ti is not None:
-            lead, pts = ti
-            rest = (tighten_many([pts[1:]], ctx.obst, [ctx.obst.los_radii(threat_ranges_m)])[0]
-                    if len(pts) > 3 else pts[1:])
-            ti = lead, np.vstack([pts[:1], rest])
-    return ti if ti is not None else turn_in(taut, velocity_mps, r, ctx.obst)
+    if not (ctx.opts.turn_in and velocity_mps is not None and len(pts) >= 2):
+        return (), pts, []
+    r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
+    found = [(ld.length_m + _length(ld.rest_m), ld) for ld in leads(pts, velocity_mps, r, roll, ctx.obst)]
+    if ctx.opts.tighten and len(los) >= 2 and not np.array_equal(los, pts):
+        drift = roll_out_drift_m(float(np.hypot(*velocity_mps)), roll, r)
+        radii = ctx.obst.los_radii(threat_ranges_m)
+        radii[:len(ctx.obst.inflated.radii_m)] += drift
+        for ld in leads(los, velocity_mps, r, roll, ctx.obst):
+            taut = _retightened(ctx, ld, velocity_mps, radii)
+            found.append((taut.length_m + _length(taut.rest_m), taut))
+    if not found:
+        return (), pts, ["no turn from the initial course fits here; the path starts along its first leg"]
+    _, best = min(found, key=lambda x: x[0])
+    return best.segments, best.rest_m, [best.note()] if best.segments else []
+
+
+def _retightened(ctx: Context, lead: Lead, velocity_mps: tuple[float, float], radii: np.ndarray,
+                 rounds: int = 3) -> Lead:
+    """``lead`` with the polyline after it tightened from the turn's end on (``radii``: the
+    line-of-sight radii with the zones grown by the roll-out drift).
+
+    Tightening may move or drop the first corner, which the turn was tangent to; the turn is
+    then built again towards the new corner, and so on until the corner stays (at most
+    ``rounds`` times). A turn that never settles keeps its line-of-sight polyline, which it
+    is tangent to and which is clear.
+    """
+    start = lead.segments[0].start_m if lead.segments else lead.rest_m[0]
+    cur = lead
+    for _ in range(rounds):
+        rest = tighten_many([cur.rest_m], ctx.obst, [radii])[0] if len(cur.rest_m) > 2 else cur.rest_m
+        if len(rest) == len(cur.rest_m) and np.allclose(rest[1], cur.rest_m[1], atol=1e-6):
+            return dataclasses.replace(cur, rest_m=rest)
+        again = leads(np.vstack([start, rest[1:]]), velocity_mps, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst)
+        if not again:
+            break
+        cur = again[0]
+    return lead
+
+
+def _length(p: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,

@@ -11,6 +11,7 @@ import numpy as np
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.decoupled.start import roll_time_s
 from cosim.planners.path import Path
 from cosim.scenario.model import Scenario
 
@@ -76,10 +77,13 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
     pts = [u.position_m for u in scenario.uavs] + [t.position_m for t in scenario.targets
                                                    if t.appears_s <= known_at_s]
     box = np.array(pts + [tuple(start_m)], dtype=float).reshape(-1, 2)
-    ctx = make_context(zones, threats, opts, box, np.vstack([start_m, home]), [who, "the base"])
+    ctx = make_context(zones, threats, opts, box, np.vstack([start_m, home]), [who, "the base"],
+                       roll_time_s(scenario))
     vel = None
     if course_rad is not None:
-        vel = (math.sin(course_rad), math.cos(course_rad))
+        # The roll-in's length is speed x roll time: the UAV's speed, or the fastest one's.
+        speed = scenario.uav(uav_id).speed_mps if uav_id else max((u.speed_mps for u in scenario.uavs), default=0.0)
+        vel = (speed * math.sin(course_rad), speed * math.cos(course_rad))
     cand = home_candidates(ctx, start_m[None, :], home, [vel])[0]
     if cand.path is None:
         raise NoPlanError(f"no flyable path home from {who}: " + "; ".join(cand.notes))

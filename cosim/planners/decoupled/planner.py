@@ -19,6 +19,7 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.decoupled.start import roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -143,7 +144,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     terminals = np.concatenate([uav_xy, tgt_xy])
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
-                       names + ["the base"])
+                       names + ["the base"], roll_time_s(scenario))
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)

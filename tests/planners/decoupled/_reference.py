@@ -12,7 +12,7 @@ from scipy.optimize import linear_sum_assignment
 from scipy.sparse import csgraph, csr_matrix
 from shapely.geometry import Point
 
-from cosim.scenario.model import Battlefield, CircleZone, Scenario, Target, Uav
+from cosim.scenario.model import Battlefield, CircleZone, DecoupledOptions, PlannerOptions, Scenario, Target, Uav
 
 
 def random_scenario(seed: int, n_uav: int | None = None, n_zone: int | None = None) -> Scenario:
@@ -43,8 +43,10 @@ def random_scenario(seed: int, n_uav: int | None = None, n_zone: int | None = No
         zones.append(CircleZone(f"nfz{len(zones) + 1}", (float(c[0]), float(c[1])), r))
     uavs = tuple(Uav(f"uav{k + 1}", (float(p[0]), float(p[1])), (13.41, 0.0)) for k, p in enumerate(starts))
     targets = tuple(Target(f"targ{k + 1}", (float(p[0]), float(p[1]))) for k, p in enumerate(goals))
+    # The thesis's start (along the first leg): the references are shortest paths from the start.
     return Scenario(name=f"random-{seed}", battlefield=Battlefield(0, 0, size, size), altitude_m=50.0,
-                    aircraft="mav85", uavs=uavs, targets=targets, nfz=tuple(zones))
+                    aircraft="mav85", uavs=uavs, targets=targets, nfz=tuple(zones),
+                    planner=PlannerOptions(decoupled=DecoupledOptions(turn_in=False)))
 
 
 def zone_polygons(scenario: Scenario, inflate: float, quad_segs: int = 8) -> list:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import pytest
@@ -13,9 +14,16 @@ from cosim.scenario.model import Scenario
 SCENARIOS = REPO_ROOT / "scenarios"
 
 
+def thesis_start(sc: Scenario) -> Scenario:
+    """``sc`` with the thesis's start (``turn_in: false``: the path starts along its first leg)."""
+    opts = dataclasses.replace(sc.planner.decoupled, turn_in=False)
+    return dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, decoupled=opts))
+
+
 @pytest.fixture(scope="session")
 def thesis() -> dict[str, Scenario]:
-    return {n: load_scenario(SCENARIOS / f"{n}.yaml") for n in ("s1", "s2", "s3", "s4", "s5")}
+    """s1-s5 as the thesis planned them (``turn_in: false``)."""
+    return {n: thesis_start(load_scenario(SCENARIOS / f"{n}.yaml")) for n in ("s1", "s2", "s3", "s4", "s5")}
 
 
 @pytest.fixture

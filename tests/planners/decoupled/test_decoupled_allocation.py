@@ -100,8 +100,8 @@ targets:
   - {id: targ1, position: [12, 14]}
   - {id: targ2, position: [30, 40]}
 """
-    s_sum = plan_decoupled(parse(text))
-    s_max = plan_decoupled(parse(text + "planner: {decoupled: {objective: min-max}}\n"))
+    s_sum = plan_decoupled(parse(text + "planner: {decoupled: {turn_in: false}}\n"))
+    s_max = plan_decoupled(parse(text + "planner: {decoupled: {objective: min-max, turn_in: false}}\n"))
     assert s_sum.uavs["uav1"].targets == ("targ1",)
     assert s_max.uavs["uav1"].targets == ("targ2",)
     speed = {"uav1": 13.41, "uav2": 2.0}
@@ -217,7 +217,7 @@ targets:
   - {id: t2, position: [30, 60]}
   - {id: t3, position: [60, 40]}
   - {id: t4, position: [75, 70]}
-planner: {decoupled: {allocation: multi, objective: min-max, max_tasks_per_uav: 4}}
+planner: {decoupled: {allocation: multi, objective: min-max, max_tasks_per_uav: 4, turn_in: false}}
 """
 
 

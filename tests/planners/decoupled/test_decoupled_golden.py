@@ -46,19 +46,19 @@ def _with(sc: Scenario, **decoupled: object) -> Scenario:
 
 
 def _case(name: str) -> Scenario:
-    """The thesis scenarios as written, with turn-in and multi-task variants, and seeded
-    random fields large enough for every stage's bulk path."""
+    """The thesis scenarios with the thesis's start (``turn_in: false``), as written (the
+    state-aware start, ``-turnin``), multi-task variants, and seeded random fields."""
     if name in ("s1", "s2", "s3", "s4", "s5", "m1"):
-        return load_scenario(SCENARIOS / f"{name}.yaml")
+        return _with(load_scenario(SCENARIOS / f"{name}.yaml"), turn_in=False)
     base, _, variant = name.partition("-")
     if base.startswith("r"):
         seed, n = int(base[1:]), int(variant)
         return random_scenario(seed, n_uav=n, n_zone=min(n // 3, 8))
     sc = load_scenario(SCENARIOS / f"{base}.yaml")
     if variant == "turnin":
-        return _with(sc, turn_in=True)
+        return sc
     if variant == "multi":
-        return _with(sc, allocation="multi", objective="min-max", max_tasks_per_uav=2)
+        return _with(sc, allocation="multi", objective="min-max", max_tasks_per_uav=2, turn_in=False)
     raise ValueError(name)
 
 

@@ -37,6 +37,7 @@ targets:
   - {id: targ1, position: [55, 10]}
 nfz:
   - {id: nfz1, center: [28, 28], radius_m: 8}
+planner: {decoupled: {turn_in: false}}
 """)
     path = plan_home(sc, (45.0, 45.0), math.radians(45.0))
     assert plan_home(sc, position_m=(45.0, 45.0)).length_m == pytest.approx(path.length_m)
@@ -77,13 +78,17 @@ nfz:
 
 def test_home_turn_in_from_the_current_course(thesis):
     from cosim.planners.decoupled.heading import initial_direction
+    from cosim.planners.decoupled.start import roll_time_s
 
     sc = thesis["s4"]
     sc = dataclasses.replace(sc, planner=dataclasses.replace(
         sc.planner, decoupled=dataclasses.replace(sc.planner.decoupled, turn_in=True)))
     course = math.radians(90.0)  # flying east, home is south-west
     path = plan_home(sc, (30.0, 27.0), course)
-    assert type(path.segments[0]).__name__ == "Arc"
+    # The roll-in along the course (the fastest UAV's speed times the roll time), then the turn.
+    roll, turn = path.segments[:2]
+    assert type(roll).__name__ == "Line" and type(turn).__name__ == "Arc"
+    assert roll.length_m == pytest.approx(max(u.speed_mps for u in sc.uavs) * roll_time_s(sc))
     assert np.allclose(initial_direction(path), (1.0, 0.0), atol=1e-9)
     assert np.allclose(path.end_m, (0.0, 0.0))
     assert _clear(sc, path) >= -1e-6

@@ -53,12 +53,13 @@ def test_turn_in_starts_along_the_initial_velocity(thesis):
     plan = plan_decoupled(sc2)
     for u in sc2.uavs:
         up = plan.uavs[u.id]
-        assert type(up.path.segments[0]).__name__ == "Arc"
-        assert up.path.segments[0].radius_m == pytest.approx(6.5)
+        roll, turn = up.path.segments[:2]
+        assert type(roll).__name__ == "Line" and type(turn).__name__ == "Arc"
+        assert turn.radius_m == pytest.approx(6.5)
         d = initial_direction(up.path)
         v = np.asarray(u.velocity_mps) / u.speed_mps
         assert np.allclose(d, v, atol=1e-9)
-        assert any("turn-in" in n for n in up.notes)
+        assert any("roll-in" in n for n in up.notes)
         pts = up.path.sample(0.05, 0.05)
         assert (np.linalg.norm(pts - [19, 19], axis=1) >= 3 - 1e-6).all()
     # The turn-in is part of the planned length from start to last target.
@@ -69,13 +70,14 @@ def test_turn_in_starts_along_the_initial_velocity(thesis):
 def test_turn_in_before_a_taut_leg_turns_towards_it(parse):
     """The taut first leg grazes the zone ahead, so the leg from the end of a short left turn
     would clip it: the turn goes towards the line-of-sight corner instead of looping round the
-    other way (350 deg, as it did before the fallback)."""
+    other way (350 deg, as it did before the fallback). (The zone is 24 m ahead: the 5 m
+    roll-in leaves room for the turn.)"""
     sc = parse("""
 battlefield: [0, 0, 80, 60]
 altitude_m: 50
 aircraft: mav85
 uavs:
-  - {id: uav1, position: [18.7, 30], velocity: [13.41, 0]}
+  - {id: uav1, position: [13.7, 30], velocity: [13.41, 0]}
 targets:
   - {id: t1, position: [60, 30]}
 nfz:
@@ -83,12 +85,12 @@ nfz:
 planner: {decoupled: {turn_in: true}}
 """)
     up = plan_decoupled(sc).uavs["uav1"]
-    lead = up.path.segments[0]
+    lead = up.path.segments[1]
     assert type(lead).__name__ == "Arc" and abs(math.degrees(lead.sweep_rad)) < 30
     pts = up.path.sample(0.05, 0.05)
     assert (np.linalg.norm(pts - [38, 30], axis=1) >= 3 - 1e-6).all()
     # Round the zone, not round a loop: within a few metres of the straight distance.
-    assert up.length_m < 41.3 + 5.0
+    assert up.length_m < 46.3 + 5.0
 
 
 def test_details_are_plain_and_complete(thesis):
@@ -175,7 +177,8 @@ def test_benchmark_quick_runs():
 
 
 def test_pop_up_zone_is_unknown_until_it_appears(parse):
-    sc = parse(HEAD + "nfz:\n  - {id: pop, center: [25.5, 21.5], radius_m: 2, appears_s: 5}\n")
+    sc = parse(HEAD + "planner: {decoupled: {turn_in: false}}\n"
+               "nfz:\n  - {id: pop, center: [25.5, 21.5], radius_m: 2, appears_s: 5}\n")
     straight = np.hypot(9.5, 12.0)
     assert plan_decoupled(sc).cost_m == pytest.approx(straight)
     later = plan_decoupled(sc, known_at_s=10.0)
