@@ -21,7 +21,7 @@ from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many
-from cosim.planners.decoupled.start import Lead, leads, roll_out_drift_m
+from cosim.planners.decoupled.start import Lead, leads_many, roll_out_drift_m
 from cosim.planners.decoupled.tighten import tighten_many
 from cosim.planners.path import Path, Segment
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
@@ -147,7 +147,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     when the ``turn_in`` option is set. The zone and threat tests of all paths are batched.
     """
     n = len(raws)
-    vels = velocities_mps if velocities_mps is not None else [None] * n
+    vels: list[tuple[float, float] | None] = list(velocities_mps) if velocities_mps is not None else [None] * n
     out: list[Candidate | None] = [None] * n
     short: dict[int, np.ndarray] = {}
     ranges: dict[int, np.ndarray] = {}
@@ -170,7 +170,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     if ctx.opts.tighten and keys:
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
         short.update(zip(keys, taut, strict=True))
-    starts = {k: _lead(ctx, pts, los[k], ranges[k], vels[k]) for k, pts in short.items()}
+    starts = _starts(ctx, short, los, ranges, vels)
     fks = list(starts)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
             [starts[k][1] for k in fks], [starts[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
@@ -184,57 +184,77 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     return out  # type: ignore[return-value]
 
 
-def _lead(ctx: Context, pts: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
-          velocity_mps: tuple[float, float] | None) -> tuple[tuple[Segment, ...], np.ndarray, list[str]]:
-    """The segments a path starts with (the roll-in and the turn onto its first leg, see
+def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarray], ranges: dict[int, np.ndarray],
+            vels: list[tuple[float, float] | None]) -> dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]]:
+    """The segments each path starts with (the roll-in and the turn onto its first leg, see
     :mod:`.start`), the polyline after them, and a note on them; with the ``turn_in`` option
-    off, or no velocity, none and the polyline as it is.
+    off, or no velocity, none and the polyline as it is. All paths' zone tests together.
 
     A taut first leg touches the zone it goes around, so the leg from the end of a turn
     towards its corner, which starts beside the old one, can clip that zone (or come closer
     than the roll-out drift, :func:`.start.roll_out_drift_m`): the turns towards the
     line-of-sight corner (which has room to spare) are tried too, that path tightened again
-    from the turn's end on (with the path's line-of-sight ``threat_ranges_m`` and the zones
-    grown by the drift). The shortest total wins.
+    from the turn's end on (with the path's line-of-sight ``ranges`` and the zones grown by
+    the drift). The shortest total wins.
     """
-    if not (ctx.opts.turn_in and velocity_mps is not None and len(pts) >= 2):
-        return (), pts, []
+    out: dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]] = {k: ((), p, []) for k, p in short.items()}
+    on = [k for k, p in short.items() if ctx.opts.turn_in and vels[k] is not None and len(p) >= 2]
     r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
-    found = [(ld.length_m + _length(ld.rest_m), ld) for ld in leads(pts, velocity_mps, r, roll, ctx.obst)]
-    if ctx.opts.tighten and len(los) >= 2 and not np.array_equal(los, pts):
-        drift = roll_out_drift_m(float(np.hypot(*velocity_mps)), roll, r)
-        radii = ctx.obst.los_radii(threat_ranges_m)
-        radii[:len(ctx.obst.inflated.radii_m)] += drift
-        for ld in leads(los, velocity_mps, r, roll, ctx.obst):
-            taut = _retightened(ctx, ld, velocity_mps, radii)
-            found.append((taut.length_m + _length(taut.rest_m), taut))
-    if not found:
-        return (), pts, ["no turn from the initial course fits here; the path starts along its first leg"]
-    _, best = min(found, key=lambda x: x[0])
-    return best.segments, best.rest_m, [best.note()] if best.segments else []
+    found: dict[int, list[Lead]] = {k: [] for k in on}
+    for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst),  # type: ignore[misc]
+                      strict=True):
+        found[k].extend(lds)
+    alt = [k for k in on if ctx.opts.tighten and len(los[k]) >= 2 and not np.array_equal(los[k], short[k])]
+    alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst)  # type: ignore[misc]
+    # A re-tightened path is never shorter than its turn plus the straight line on from it:
+    # a turn that cannot beat the path's best taut start is not tightened.
+    best_taut = {k: min((ld.length_m + _length(ld.rest_m) for ld in found[k]), default=np.inf) for k in alt}
+    flat = [(k, ld) for k, lds in zip(alt, alt_leads, strict=True) for ld in lds
+            if ld.length_m + float(np.linalg.norm(ld.rest_m[-1] - ld.rest_m[0])) < best_taut[k]]
+    for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges), strict=True):
+        found[k].append(ld)
+    for k in on:
+        if not found[k]:
+            out[k] = ((), short[k], ["no turn from the initial course fits here; the path starts along its first leg"])
+            continue
+        best = min(found[k], key=lambda ld: ld.length_m + _length(ld.rest_m))
+        out[k] = (best.segments, best.rest_m, [best.note()] if best.segments else [])
+    return out
 
 
-def _retightened(ctx: Context, lead: Lead, velocity_mps: tuple[float, float], radii: np.ndarray,
-                 rounds: int = 3) -> Lead:
-    """``lead`` with the polyline after it tightened from the turn's end on (``radii``: the
-    line-of-sight radii with the zones grown by the roll-out drift).
+def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[float, float] | None],
+                 ranges: dict[int, np.ndarray], rounds: int = 3) -> list[Lead]:
+    """Each lead (of path ``k``) with the polyline after it tightened from the turn's end on,
+    with the path's line-of-sight radii and the zones grown by its roll-out drift.
 
     Tightening may move or drop the first corner, which the turn was tangent to; the turn is
     then built again towards the new corner, and so on until the corner stays (at most
     ``rounds`` times). A turn that never settles keeps its line-of-sight polyline, which it
     is tangent to and which is clear.
     """
-    start = lead.segments[0].start_m if lead.segments else lead.rest_m[0]
-    cur = lead
+    out = [ld for _, ld in items]
+    r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
+    radii = {}
+    for k, _ in items:
+        if k not in radii:
+            grown = ctx.obst.los_radii(ranges[k])
+            grown[:len(ctx.obst.inflated.radii_m)] += roll_out_drift_m(float(np.hypot(*vels[k])), roll, r)  # type: ignore[misc]
+            radii[k] = grown
+    todo = [(q, k, ld) for q, (k, ld) in enumerate(items)]
     for _ in range(rounds):
-        rest = tighten_many([cur.rest_m], ctx.obst, [radii])[0] if len(cur.rest_m) > 2 else cur.rest_m
-        if len(rest) == len(cur.rest_m) and np.allclose(rest[1], cur.rest_m[1], atol=1e-6):
-            return dataclasses.replace(cur, rest_m=rest)
-        again = leads(np.vstack([start, rest[1:]]), velocity_mps, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst)
-        if not again:
+        if not todo:
             break
-        cur = again[0]
-    return lead
+        taut = tighten_many([ld.rest_m for _, _, ld in todo], ctx.obst, [radii[k] for _, k, _ in todo])
+        again = []
+        for (q, k, ld), rest in zip(todo, taut, strict=True):
+            if len(rest) == len(ld.rest_m) and np.allclose(rest[1], ld.rest_m[1], atol=1e-6):
+                out[q] = dataclasses.replace(ld, rest_m=rest)
+            else:
+                start = ld.segments[0].start_m if ld.segments else ld.rest_m[0]
+                again.append((q, k, np.vstack([start, rest[1:]])))
+        rebuilt = leads_many([p for _, _, p in again], [vels[k] for _, k, _ in again], r, roll, ctx.obst)  # type: ignore[misc]
+        todo = [(q, k, lds[0]) for (q, k, _), lds in zip(again, rebuilt, strict=True) if lds]
+    return out
 
 
 def _length(p: np.ndarray) -> float:

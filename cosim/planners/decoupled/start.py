@@ -24,9 +24,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import shapely
 
-from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 from cosim.planners.path import Arc, Line, Segment
 from cosim.scenario.model import Scenario
 
@@ -113,15 +112,10 @@ def _turns(p: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float) -> 
     return out
 
 
-def leads(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
-          obst: Obstacles) -> list[Lead]:
-    """Every flyable start of the polyline ``points_m`` (its first point the release
-    position) from the release velocity, shortest total first.
-
-    Returns an empty list when no turn fits (the corner inside both turn circles, or the
-    roll-in, the arc or the new leg through a zone), and a lead without an arc when the
-    course already points at the first corner.
-    """
+def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float
+                ) -> list[Lead] | None:
+    """Both turns of one polyline, shortest total first (not yet tested against the zones);
+    ``None`` when the course already points at the first corner (no turn needed)."""
     p = np.asarray(points_m, dtype=float)
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
@@ -132,22 +126,47 @@ def leads(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: flo
     start = p[0] + roll_m * h
     rel = p[1] - p[0]
     if abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9) and h @ rel > 0:
-        return [Lead((), p, 0.0, 0.0)]
+        return None
     roll = (Line(tuple(p[0]), tuple(start)),) if roll_m > 0 else ()
     found = []
     for arc, end in _turns(p, start, h, radius_m):
         rest = np.vstack([end, p[1:]])
         found.append((roll_m + arc.length_m + _polyline_length(rest), Lead(roll + (arc,), rest, roll_m, arc.sweep_rad)))
     found.sort(key=lambda x: x[0])
-    drift = roll_out_drift_m(speed, roll_s, radius_m)
-    return [ld for _, ld in found if _clear(ld, obst, drift)]
+    return [ld for _, ld in found]
 
 
-def _clear(lead: Lead, obst: Obstacles, drift_m: float) -> bool:
-    """Whether the roll-in and the arc stay out of the true zones and the new first leg out
-    of the inflated ones, their circles grown by ``drift_m`` (polygons as they are)."""
-    pts = np.vstack([s.sample(LEAD_TEST_STEP_M) for s in lead.segments])
-    if obst.true.touched(shapely.linestrings(pts)).any():
-        return False
-    grown = obst.inflated.radii_m + drift_m
-    return not obst.inflated.blocked(lead.rest_m[:1], lead.rest_m[1:2], grown).any()
+def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, float]], radius_m: float,
+               roll_s: float, obst: Obstacles) -> list[list[Lead]]:
+    """Every flyable start of each polyline (its first point the release position) from its
+    release velocity, shortest total first; the zone tests of all of them in one call each.
+
+    A polyline gets an empty list when no turn fits (the corner inside both turn circles, or
+    the roll-in, the arc or the new leg through a zone), and a lead without an arc when the
+    course already points at the first corner.
+    """
+    cands = [_candidates(p, v, radius_m, roll_s) for p, v in zip(polylines_m, velocities_mps, strict=True)]
+    flat = [(k, ld) for k, c in enumerate(cands) if c for ld in c]
+    ok = _clear_many([ld for _, ld in flat],
+                     [roll_out_drift_m(float(np.hypot(*velocities_mps[k])), roll_s, radius_m) for k, _ in flat], obst)
+    out: list[list[Lead]] = [[] if c is not None else [Lead((), np.asarray(p, dtype=float), 0.0, 0.0)]
+                             for c, p in zip(cands, polylines_m, strict=True)]
+    for (k, ld), good in zip(flat, ok, strict=True):
+        if good:
+            out[k].append(ld)
+    return out
+
+
+def _clear_many(leads: list[Lead], drifts_m: list[float], obst: Obstacles) -> list[bool]:
+    """Whether each lead's roll-in and arc stay out of the true zones and its new first leg
+    out of the inflated ones, their circles grown by the lead's roll-out drift (polygons as
+    they are)."""
+    if not leads:
+        return []
+    lines = lines_of([np.vstack([s.sample(LEAD_TEST_STEP_M) for s in ld.segments]) for ld in leads])
+    bad = obst.true.touched(lines)
+    grown = obst.inflated.radii_m[None, :] + np.asarray(drifts_m, dtype=float)[:, None]
+    a = np.array([ld.rest_m[0] for ld in leads])
+    b = np.array([ld.rest_m[1] for ld in leads])
+    bad |= obst.inflated.blocked(a, b, grown)
+    return (~bad).tolist()
