@@ -51,6 +51,7 @@ _CHOICES = {
     "formulation": ("thesis", "improved"),
     "allocation": ("one-per-uav", "multi"),
     "objective": ("min-sum", "min-max"),
+    "roadmap": ("voronoi", "visibility"),
     "threats_fire": ("once", "always"),
     "replan_planner": ("decoupled", "combined"),
     "after": ("stop", "loiter", "return"),

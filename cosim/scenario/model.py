@@ -219,6 +219,9 @@ class DecoupledOptions:
     roll_in_s : float or None
         Roll time before that turn, seconds; ``None``: the aircraft's bank limit over its
         roll-rate limit (``autopilot.yaml``).
+    roadmap : str
+        ``"voronoi"`` (the thesis's roadmap) or ``"visibility"`` (the tangent graph of the
+        inflated zones: exact shortest paths up to the fillets).
     tighten : bool
         Pull each line-of-sight path taut around the zones after the greedy shortening
         (beyond the thesis, whose greedy jumps stop at the roadmap's nodes): each corner
@@ -238,6 +241,7 @@ class DecoupledOptions:
     turn_in: bool = True
     tighten: bool = True
     roll_in_s: float | None = None
+    roadmap: str = "voronoi"
 
 
 @dataclass(frozen=True)

@@ -20,9 +20,10 @@ from cosim.planners.decoupled.costs import edge_costs
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
-from cosim.planners.decoupled.shorten import shorten_many
+from cosim.planners.decoupled.shorten import shorten_many, split_polyline
 from cosim.planners.decoupled.start import Lead, leads_many, roll_out_drift_m
 from cosim.planners.decoupled.tighten import tighten_many
+from cosim.planners.decoupled.visibility import visibility_graph
 from cosim.planners.path import Path, Segment
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
 
@@ -36,6 +37,8 @@ class Context:
     roadmap: Roadmap
     #: Roll-in time before a path's first turn, seconds (:func:`.start.roll_time_s`).
     roll_s: float = 0.0
+    #: Fastest UAV's speed, m/s (for the visibility graph's roll-out clearance).
+    speed_mps: float = 0.0
     _edges: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -95,7 +98,7 @@ class Candidate:
 
 def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
                  box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str],
-                 roll_s: float = 0.0) -> Context:
+                 roll_s: float = 0.0, speed_mps: float = 0.0) -> Context:
     """Obstacles, roadmap and roadmap edge costs of a snapshot.
 
     Parameters
@@ -109,10 +112,12 @@ def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: Dec
         Every endpoint a path may start or end at (for the zones' safety margins).
     roll_s : float
         Roll-in time before a path's first turn, seconds.
+    speed_mps : float
+        Fastest UAV's speed, m/s.
     """
     obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
     rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
-    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s)
+    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s, speed_mps=speed_mps)
 
 
 def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
@@ -129,11 +134,16 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
 
 def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, goals: np.ndarray
                   ) -> tuple[Graph, np.ndarray, list[list[np.ndarray]]]:
-    """Dijkstra between terminals (indices into ``terminals_m``).
+    """Dijkstra between terminals (indices into ``terminals_m``), on the Voronoi roadmap or
+    the visibility graph (``roadmap`` option).
 
     Returns the graph, the cost matrix (sources x goals) and each path's node positions.
     """
-    g = terminal_graph(ctx, terminals_m)
+    if ctx.opts.roadmap == "visibility":
+        clearance = roll_out_drift_m(ctx.speed_mps, ctx.roll_s, ctx.opts.min_turn_radius_m) if ctx.opts.turn_in else 0.0
+        g = visibility_graph(terminals_m, ctx.obst, ctx.opts.threat_penalty, clearance)
+    else:
+        g = terminal_graph(ctx, terminals_m)
     cost, nodes = cheapest_paths(g, sources, goals)
     pts = [[g.nodes_m[seq] if seq else np.zeros((0, 2)) for seq in row] for row in nodes]
     return g, cost, pts
@@ -157,8 +167,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         if len(raw) == 0:
             out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
     todo = [k for k in range(n) if out[k] is None]
-    for k, (pts, clear, rng) in zip(todo, shorten_many([raws[k] for k in todo], ctx.obst,
-                                                        ctx.opts.split_segments), strict=True):
+    for k, (pts, clear, rng) in zip(todo, _shortened(ctx, [raws[k] for k in todo]), strict=True):
         if not clear:
             out[k] = Candidate(raws[k], roadmap_costs[k], pts, None, inf, inf,
                                ("every roadmap path crosses an inflated no-fly zone",))
@@ -167,7 +176,8 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         los[k] = pts
         ranges[k] = rng
     keys = [k for k in short if len(short[k]) > 2]
-    if ctx.opts.tighten and keys:
+    # Visibility paths are taut already.
+    if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
         short.update(zip(keys, taut, strict=True))
     starts = _starts(ctx, short, los, ranges, vels)
@@ -184,6 +194,18 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     return out  # type: ignore[return-value]
 
 
+#: Corners a path's start may skip (see :func:`_starts`).
+SKIP_CORNERS = 12
+
+
+def _shortened(ctx: Context, raws: list[np.ndarray]) -> list[tuple[np.ndarray, bool, np.ndarray]]:
+    """Line-of-sight shortening of Voronoi paths (:func:`.shorten.shorten_many`); visibility
+    paths are shortest paths already, kept with the full threat ranges."""
+    if ctx.opts.roadmap == "voronoi":
+        return shorten_many(raws, ctx.obst, ctx.opts.split_segments)
+    return [(split_polyline(r, 1), True, ctx.obst.threat_range_m.copy()) for r in raws]
+
+
 def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarray], ranges: dict[int, np.ndarray],
             vels: list[tuple[float, float] | None]) -> dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]]:
     """The segments each path starts with (the roll-in and the turn onto its first leg, see
@@ -195,7 +217,8 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     than the roll-out drift, :func:`.start.roll_out_drift_m`): the turns towards the
     line-of-sight corner (which has room to spare) are tried too, that path tightened again
     from the turn's end on (with the path's line-of-sight ``ranges`` and the zones grown by
-    the drift). The shortest total wins.
+    the drift); on a visibility path, turns onto a later corner, skipping up to
+    :data:`SKIP_CORNERS`. The shortest total wins.
     """
     out: dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]] = {k: ((), p, []) for k, p in short.items()}
     on = [k for k, p in short.items() if ctx.opts.turn_in and vels[k] is not None and len(p) >= 2]
@@ -203,6 +226,13 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     found: dict[int, list[Lead]] = {k: [] for k in on}
     for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst),  # type: ignore[misc]
                       strict=True):
+        found[k].extend(lds)
+    # On a visibility path the turn may also go straight for a later corner, skipping the
+    # first ones: those round a zone are tangent from the start, not from the turn's end.
+    skips = [(k, np.vstack([short[k][:1], short[k][j + 1:]])) for k in on for j in range(1, SKIP_CORNERS + 1)
+             if len(short[k]) > j + 1 and ctx.opts.roadmap == "visibility"]
+    for (k, _), lds in zip(skips, leads_many([p for _, p in skips], [vels[k] for k, _ in skips], r, roll,  # type: ignore[misc]
+                                             ctx.obst), strict=True):
         found[k].extend(lds)
     alt = [k for k in on if ctx.opts.tighten and len(los[k]) >= 2 and not np.array_equal(los[k], short[k])]
     alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst)  # type: ignore[misc]

@@ -78,7 +78,7 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
                                                    if t.appears_s <= known_at_s]
     box = np.array(pts + [tuple(start_m)], dtype=float).reshape(-1, 2)
     ctx = make_context(zones, threats, opts, box, np.vstack([start_m, home]), [who, "the base"],
-                       roll_time_s(scenario))
+                       roll_time_s(scenario), max((u.speed_mps for u in scenario.uavs), default=0.0))
     vel = None
     if course_rad is not None:
         # The roll-in's length is speed x roll time: the UAV's speed, or the fastest one's.

@@ -144,7 +144,8 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     terminals = np.concatenate([uav_xy, tgt_xy])
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
-                       names + ["the base"], roll_time_s(scenario))
+                       names + ["the base"], roll_time_s(scenario),
+                       max((u.speed_mps for u in uavs), default=0.0))
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)

@@ -75,11 +75,12 @@ def visibility_lengths(starts: np.ndarray, goals: np.ndarray, polygons: list) ->
     return dist[:, len(starts):len(starts) + len(goals)]
 
 
-def optimal_cost(scenario: Scenario, inflate: float) -> float:
-    """Least total length of a one-to-one assignment around the zones grown by ``inflate``."""
+def optimal_cost(scenario: Scenario, inflate: float, quad_segs: int = 8) -> float:
+    """Least total length of a one-to-one assignment around the zones grown by ``inflate``
+    (as inscribed polygons of ``4 * quad_segs`` sides: a lower bound, exact as they grow)."""
     starts = np.array([u.position_m for u in scenario.uavs])
     goals = np.array([t.position_m for t in scenario.targets])
-    lengths = visibility_lengths(starts, goals, zone_polygons(scenario, inflate))
+    lengths = visibility_lengths(starts, goals, zone_polygons(scenario, inflate, quad_segs))
     r, c = linear_sum_assignment(lengths)
     return float(lengths[r, c].sum())
 
