@@ -1,13 +1,20 @@
-"""Benchmark of the partially decoupled planner: thesis scenarios s1-s5 and a large
-generated scenario (20 UAVs, 20 targets, 15 no-fly zones, 10 threats, fixed seed).
+"""Benchmark of the partially decoupled planner: thesis scenarios s1-s5, a large generated
+scenario (20 UAVs, 20 targets, 15 no-fly zones, 10 threats, fixed seed) and, in the full run,
+the swarm-scale cases of issue #16 (100 x 100 and 200 x 200 with 30 zones on a 2 km field).
 
-The s1-s5 target (a quarter of the combined planner's time) is a ratio of two planners:
-:mod:`cosim.bench.planners` measures it, calling both in turn."""
+The swarm rows carry their targets against the figures measured on main before issue #16
+(9.9 s and 566 MB at 100 x 100; 39 s and 1.6 GB at 200 x 200, both from the issue): a fifth
+of each. Those figures come from another machine and load, so the rows report the measured
+time and peak memory (the process's, ``ru_maxrss``) beside them; the planners' side-by-side
+comparison on s1-s5 is in :mod:`cosim.bench.planners`."""
 
 from __future__ import annotations
 
+import json
 import math
 import statistics
+import subprocess
+import sys
 import time
 from typing import Any
 
@@ -20,6 +27,10 @@ from cosim.scenario.model import Battlefield, CircleZone, Scenario, Target, Thre
 
 #: The large case must plan within this median time, seconds.
 LARGE_LIMIT_S = 0.5
+#: Swarm cases (UAVs = targets) and issue #16's measurements before it, (seconds, MB).
+SWARM_BEFORE = {100: (9.9, 566.0), 200: (39.0, 1600.0)}
+#: The swarm targets: this fraction of the time and memory before.
+SWARM_FRACTION = 0.2
 
 
 def large_scenario(seed: int = 20261213, n_uav: int = 20, n_target: int = 20, n_zone: int = 15,
@@ -85,11 +96,30 @@ def run(quick: bool = False) -> dict[str, Any]:
     big = large_scenario()
     t_big = _median_s(big, large_n)
     rows.append({"case": "large 20x20, 15 zones, 10 threats", "median_s": t_big, "repeats": large_n})
-    return {
-        "name": "decoupled planner",
-        "rows": rows,
-        "targets": [
-            {"what": "large scenario median < 0.5 s", "value": t_big, "limit": LARGE_LIMIT_S,
-             "ok": t_big < LARGE_LIMIT_S},
-        ],
-    }
+    targets = [{"what": "large scenario median < 0.5 s", "value": t_big, "limit": LARGE_LIMIT_S,
+                "ok": t_big < LARGE_LIMIT_S}]
+    if not quick:
+        for n, (before_s, before_mb) in SWARM_BEFORE.items():
+            row = _swarm(n)
+            rows.append(row)
+            targets += [{"what": f"swarm {n}x{n} time <= {SWARM_FRACTION:g} x {before_s:g} s", "value": row["time_s"],
+                         "limit": SWARM_FRACTION * before_s, "ok": row["time_s"] <= SWARM_FRACTION * before_s},
+                        {"what": f"swarm {n}x{n} peak memory <= {SWARM_FRACTION:g} x {before_mb:g} MB",
+                         "value": row["peak_mb"], "limit": SWARM_FRACTION * before_mb,
+                         "ok": row["peak_mb"] <= SWARM_FRACTION * before_mb}]
+    return {"name": "decoupled planner", "rows": rows, "targets": targets}
+
+
+def _swarm(n: int) -> dict[str, Any]:
+    """One swarm-scale plan in a fresh process (so that its peak memory is its own)."""
+    code = ("import json, resource, time\n"
+            "from cosim.bench.decoupled import large_scenario\n"
+            "from cosim.planners.decoupled import plan_decoupled\n"
+            f"sc = large_scenario(n_uav={n}, n_target={n}, n_zone=30)\n"
+            "t0 = time.perf_counter()\n"
+            "plan_decoupled(sc, progress=lambda m: None)\n"
+            "rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024\n"
+            "print(json.dumps([time.perf_counter() - t0, rss]))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    t, mb = json.loads(out.stdout.strip().splitlines()[-1])
+    return {"case": f"swarm {n}x{n}, 30 zones, 2 km", "time_s": t, "peak_mb": mb}

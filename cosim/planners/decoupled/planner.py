@@ -7,7 +7,9 @@ in ``Plan.details`` as plain lists (see :mod:`cosim.planners.decoupled.details`)
 
 from __future__ import annotations
 
+import sys
 import time
+from collections.abc import Callable
 from itertools import pairwise
 
 import numpy as np
@@ -23,6 +25,15 @@ from cosim.planners.decoupled.start import roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
+
+#: Plans taking longer than this report their progress, seconds.
+PROGRESS_AFTER_S = 2.0
+#: Candidate paths refined together.
+REFINE_CHUNK = 1000
+
+
+def _stderr(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
 
 
 def check_terminals(uavs: tuple[Uav, ...], targets: tuple[Target, ...], zones: tuple[Zone, ...]) -> None:
@@ -106,7 +117,8 @@ def _uav_route(u: Uav, target_ids: list[str], chain: list[Candidate], back: Cand
     return path, s_m, notes
 
 
-def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
+def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
+                   progress: Callable[[str], None] | None = None) -> Plan:
     """Plan ``scenario`` with the partially decoupled method.
 
     Parameters
@@ -115,6 +127,9 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
         The snapshot to plan (positions, remaining targets, known zones and threats).
     known_at_s : float
         Objects with ``appears_s`` up to this time are known; later pop-ups are not.
+    progress : callable, optional
+        Receives a line after each chunk of :data:`REFINE_CHUNK` refined paths once planning
+        has taken longer than :data:`PROGRESS_AFTER_S` (default: standard error).
 
     Returns
     -------
@@ -151,9 +166,17 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0) -> Plan:
     goals = nu + np.arange(npt)
     graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
-    refined = refine_many(ctx, [raws[i][j] for i, j in pairs], [float(rcost[i, j]) for i, j in pairs],
-                          [uavs[i].velocity_mps if i < nu else None for i, _ in pairs])
-    cands: dict[tuple[int, int], Candidate] = dict(zip(pairs, refined, strict=True))
+    cands: dict[tuple[int, int], Candidate] = {}
+    # In chunks: each path is refined on its own, so the chunks change nothing but the
+    # memory held at once and how often a long plan reports.
+    for at in range(0, len(pairs), REFINE_CHUNK):
+        chunk = pairs[at:at + REFINE_CHUNK]
+        refined = refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
+                              [uavs[i].velocity_mps if i < nu else None for i, _ in chunk])
+        cands.update(zip(chunk, refined, strict=True))
+        if time.perf_counter() - t0 > PROGRESS_AFTER_S:
+            (progress or _stderr)(f"decoupled planner: {len(cands)} of {len(pairs)} paths refined, "
+                                  f"{time.perf_counter() - t0:.1f} s")
 
     cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
     sequences = _allocate(opts, uavs, ptargets, planned, slots, cands, cost)
