@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
+from itertools import pairwise
 
 import numpy as np
 
 from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
-from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
+from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles, lines_of, threat_penalty
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many, split_polyline
@@ -149,13 +150,65 @@ def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, go
     return g, cost, pts
 
 
+#: Other roadmap routes tried per path (:func:`route_alternatives`), and the factor on the
+#: edges of the routes found so far.
+ALTERNATIVES = 2
+ALTERNATIVE_PENALTY = 3.0
+
+
+def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.ndarray,
+                       count: int = ALTERNATIVES) -> list[list[list[np.ndarray]]]:
+    """Up to ``count`` other roadmap routes from each source to each goal.
+
+    Line of sight and tightening only shorten a route within its way round the zones, so a
+    cheapest roadmap route on the wrong side of a zone stays there (15 % longer than the
+    shortest path was seen). Each round multiplies the cost of every edge the source's
+    routes so far use by :data:`ALTERNATIVE_PENALTY` and runs Dijkstra again: the next
+    cheapest routes that leave those edges. :func:`refine_many` keeps the best of them after
+    shortening.
+
+    Returns
+    -------
+    list
+        ``alts[i][j]``: the node positions of the other routes from ``sources[i]`` to
+        ``goals[j]`` (repeats of an earlier route left out).
+    """
+    lo = np.minimum(graph.edges[:, 0], graph.edges[:, 1])
+    hi = np.maximum(graph.edges[:, 0], graph.edges[:, 1])
+    key = lo * len(graph.nodes_m) + hi
+    out: list[list[list[np.ndarray]]] = []
+    _, first = cheapest_paths(graph, sources, goals)
+    for i, s in enumerate(np.asarray(sources, dtype=int).tolist()):
+        cost = graph.cost.copy()
+        seen = [{tuple(seq)} for seq in first[i]]
+        routes: list[list[np.ndarray]] = [[] for _ in goals]
+        latest = first[i]
+        for _ in range(count):
+            used = np.array([min(a, b) * len(graph.nodes_m) + max(a, b) for seq in latest for a, b in pairwise(seq)])
+            cost = np.where(np.isin(key, used), cost * ALTERNATIVE_PENALTY, cost)
+            _, nodes = cheapest_paths(Graph(graph.nodes_m, graph.edges, cost), np.array([s]), goals)
+            latest = nodes[0]
+            for j, seq in enumerate(latest):
+                if seq and tuple(seq) not in seen[j]:
+                    seen[j].add(tuple(seq))
+                    routes[j].append(graph.nodes_m[seq])
+        out.append(routes)
+    return out
+
+
 def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],
-                velocities_mps: list[tuple[float, float] | None] | None = None) -> list[Candidate]:
+                velocities_mps: list[tuple[float, float] | None] | None = None,
+                alternatives: list[list[np.ndarray]] | None = None) -> list[Candidate]:
     """Shorten, tighten, fillet and re-cost roadmap paths (``path_shrtng.m``).
 
     ``velocities_mps`` (a UAV's initial velocity per path, or ``None``) adds a turn-in arc
-    when the ``turn_in`` option is set. The zone and threat tests of all paths are batched.
+    when the ``turn_in`` option is set. ``alternatives`` (other roadmap routes per path, see
+    :func:`route_alternatives`) are shortened and tightened beside each path, and the
+    shortest clear one (length plus threat penalty) goes on. The zone and threat tests of all
+    paths are batched.
     """
+    if alternatives is not None:
+        raws = _best_routes(ctx, raws, alternatives)
     n = len(raws)
     vels: list[tuple[float, float] | None] = list(velocities_mps) if velocities_mps is not None else [None] * n
     out: list[Candidate | None] = [None] * n
@@ -196,6 +249,29 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
 
 #: Corners a path's start may skip (see :func:`_starts`).
 SKIP_CORNERS = 12
+
+
+def _best_routes(ctx: Context, raws: list[np.ndarray], alternatives: list[list[np.ndarray]]) -> list[np.ndarray]:
+    """Per path, the roadmap route (itself or an alternative) whose shortened and tightened
+    polyline is clear and cheapest (length plus Eq. 3's penalty)."""
+    flat = [(k, r) for k, (raw, alts) in enumerate(zip(raws, alternatives, strict=True)) for r in [raw, *alts]
+            if len(r)]
+    if not flat:
+        return raws
+    shortened = _shortened(ctx, [r for _, r in flat])
+    polys = [p for p, _, _ in shortened]
+    multi = [q for q, p in enumerate(polys) if len(p) > 2]
+    if ctx.opts.tighten and multi:
+        for q, p in zip(multi, tighten_many([polys[q] for q in multi], ctx.obst,
+                                            [ctx.obst.los_radii(shortened[q][2]) for q in multi]), strict=True):
+            polys[q] = p
+    score = [_length(p) for p in polys] + threat_penalty(ctx.obst, lines_of(polys), ctx.opts.threat_penalty)
+    best: dict[int, tuple[float, np.ndarray]] = {}
+    for (k, r), (_, clear, _), sc in zip(flat, shortened, score.tolist(), strict=True):
+        key = sc if clear else np.inf
+        if k not in best or key < best[k][0]:
+            best[k] = (key, r)
+    return [best[k][1] if k in best else raw for k, raw in enumerate(raws)]
 
 
 def _shortened(ctx: Context, raws: list[np.ndarray]) -> list[tuple[np.ndarray, bool, np.ndarray]]:

@@ -16,7 +16,13 @@ import numpy as np
 
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
-from cosim.planners.decoupled.context import Candidate, make_context, refine_many, roadmap_paths
+from cosim.planners.decoupled.context import (
+    Candidate,
+    make_context,
+    refine_many,
+    roadmap_paths,
+    route_alternatives,
+)
 from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
@@ -165,6 +171,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)
     graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
+    alts = route_alternatives(ctx, graph, sources, goals) if opts.roadmap == "voronoi" else None
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
     cands: dict[tuple[int, int], Candidate] = {}
     # In chunks: each path is refined on its own, so the chunks change nothing but the
@@ -172,7 +179,8 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     for at in range(0, len(pairs), REFINE_CHUNK):
         chunk = pairs[at:at + REFINE_CHUNK]
         refined = refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
-                              [uavs[i].velocity_mps if i < nu else None for i, _ in chunk])
+                              [uavs[i].velocity_mps if i < nu else None for i, _ in chunk],
+                              None if alts is None else [alts[i][j] for i, j in chunk])
         cands.update(zip(chunk, refined, strict=True))
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
             (progress or _stderr)(f"decoupled planner: {len(cands)} of {len(pairs)} paths refined, "
