@@ -1,0 +1,83 @@
+"""The state-aware start: roll-in, the shorter of the two turns, clear of the zones."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from cosim.planners.decoupled.heading import final_direction, initial_direction
+from cosim.planners.decoupled.obstacles import build_obstacles
+from cosim.planners.decoupled.start import leads_many, roll_out_drift_m, roll_time_s
+from cosim.planners.path import Path
+from cosim.scenario.model import CircleZone
+
+SPEED = 13.41
+ROLL_S = 0.37
+R = 6.5
+
+
+def _obst(*zones):
+    return build_obstacles(tuple(zones), (), 1.15, np.zeros((0, 2)), [])
+
+
+def _total(lead):
+    rest = lead.rest_m
+    return lead.length_m + float(np.linalg.norm(np.diff(rest, axis=0), axis=1).sum())
+
+
+def test_roll_time_is_the_bank_limit_over_the_roll_rate_limit(thesis):
+    sc = thesis["s4"]
+    gains = yaml.safe_load((sc.aircraft_dir / "autopilot.yaml").read_text())["gains"]
+    assert roll_time_s(sc) == pytest.approx(gains["bank_limit_rad"] / gains["bank_rate_rps"])
+    assert 0.3 < roll_time_s(sc) < 0.45
+
+
+def test_the_shorter_turn_is_first_and_the_lead_is_tangent_continuous():
+    p = np.array([[0.0, 0.0], [5.0, -40.0]])  # ahead and far to the right
+    (leads,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst())
+    assert len(leads) == 2 and _total(leads[0]) < _total(leads[1])
+    first = leads[0]
+    assert first.turn_rad < 0  # right
+    roll, arc = first.segments
+    assert roll.length_m == pytest.approx(SPEED * ROLL_S)
+    assert arc.radius_m == pytest.approx(R)
+    path = Path(first.segments + Path.polyline(first.rest_m).segments)
+    assert np.allclose(initial_direction(path), (1.0, 0.0))
+    # The arc ends on the course to the corner.
+    d = first.rest_m[1] - first.rest_m[0]
+    assert np.allclose(final_direction(Path(first.segments)), d / np.linalg.norm(d), atol=1e-9)
+    assert np.allclose(first.segments[-1].end_m, first.rest_m[0])
+
+
+def test_a_zone_on_the_shorter_side_takes_the_other_turn():
+    p = np.array([[0.0, 0.0], [5.0, -40.0]])
+    # A zone on the right turn's arc (45 deg into it): only the left turn stays clear of it.
+    centre = np.array([SPEED * ROLL_S, -R]) + R * np.array([math.cos(math.pi / 4), math.sin(math.pi / 4)])
+    zone = CircleZone("z", tuple(centre), 1.0)
+    (leads,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst(zone))
+    assert [ld.turn_rad > 0 for ld in leads] == [True]
+
+
+def test_a_course_already_on_the_first_leg_needs_no_turn():
+    p = np.array([[0.0, 0.0], [30.0, 0.0], [40.0, 10.0]])
+    (leads,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst())
+    assert len(leads) == 1 and leads[0].segments == () and np.array_equal(leads[0].rest_m, p)
+
+
+def test_the_new_leg_keeps_the_roll_out_drift_from_an_inflated_zone():
+    drift = roll_out_drift_m(SPEED, ROLL_S, R)
+    assert drift == pytest.approx((SPEED * ROLL_S) ** 2 / (6 * R))
+    p = np.array([[0.0, 0.0], [40.0, 20.0]])
+    (free,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst())
+    leg_a, leg_b = free[0].rest_m[0], free[0].rest_m[1]
+    # A zone whose inflated circle passes the new leg at half the drift blocks that turn.
+    u = (leg_b - leg_a) / np.linalg.norm(leg_b - leg_a)
+    normal = np.array([-u[1], u[0]])
+    radius = 3.0
+    centre = 0.5 * (leg_a + leg_b) + normal * (1.15 * radius + 0.5 * drift)
+    (blocked,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst(CircleZone("z", tuple(centre), radius)))
+    assert all(not np.allclose(ld.rest_m[0], leg_a) for ld in blocked)
+    assert math.isfinite(drift)
