@@ -44,12 +44,14 @@ def test_load_scenario_rejects_bad_input(tmp_path: Path) -> None:
 
 def test_plan_with_overrides_changes_the_plan() -> None:
     sc = cosim.load_scenario(S4)
-    base = cosim.plan(sc, "decoupled")
-    wide = cosim.plan(sc, "decoupled", inflate=2.0)  # a wider margin round nfz1: a longer way
+    # The thesis's start: its straight first legs pass nfz1, so a wider margin lengthens them
+    # (the default start's turns already keep clear of it on s4).
+    base = cosim.plan(sc, "decoupled", turn_in=False)
+    wide = cosim.plan(sc, "decoupled", inflate=2.0, turn_in=False)  # a wider margin round nfz1: a longer way
     assert base.to_json()["uavs"].keys() == wide.to_json()["uavs"].keys()
     assert wide.cost_m > base.cost_m
     assert sc.planner.decoupled.inflate == 1.15  # the scenario record is not changed
-    assert cosim.plan(S4, "decoupled").cost_m == base.cost_m  # a path works as well as a record
+    assert cosim.plan(S4, "decoupled", turn_in=False).cost_m == base.cost_m  # a path works as well as a record
 
 
 def test_plan_rejects_unknown_planner_option_and_bad_values() -> None:

@@ -32,9 +32,15 @@ def test_plan_json_is_the_contract(run_cli, repo_root, planner):
     assert doc["cost_m"] == pytest.approx(total, abs=1e-3)
 
 
-def test_thesis_scenario4_costs(run_cli, repo_root):
-    code, out, _ = run_cli("plan", repo_root / "scenarios" / "s4.yaml", "--planner", "decoupled", "--json")
+def test_thesis_scenario4_costs(run_cli, repo_root, tmp_path):
+    # Table 3's decoupled cost is the thesis's start (turn_in: false); the default start
+    # from the release course adds the roll-in and the turn.
+    s4 = tmp_path / "s4.yaml"
+    s4.write_text((repo_root / "scenarios" / "s4.yaml").read_text() + "planner: {decoupled: {turn_in: false}}\n")
+    code, out, _ = run_cli("plan", s4, "--planner", "decoupled", "--json")
     assert json.loads(out)["cost_m"] == pytest.approx(30.6, abs=0.3)
+    code, out, _ = run_cli("plan", repo_root / "scenarios" / "s4.yaml", "--planner", "decoupled", "--json")
+    assert json.loads(out)["cost_m"] > 30.6 + 5.0
     code, out, _ = run_cli("plan", repo_root / "scenarios" / "s4.yaml", "--planner", "combined", "--json")
     assert json.loads(out)["objective"] == pytest.approx(2.004, abs=1e-6)
 

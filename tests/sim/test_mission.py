@@ -188,10 +188,14 @@ def test_replans_start_from_the_aircraft_course(turn_in):
     if turn_in:
         assert r.mission["end"] == "every target destroyed or dismissed; every UAV home"
         assert completes <= 2 and len(r.replans) <= 6
-        # Every replan's path for uav1 starts with its turn-in (the first plan has none).
-        replans = [p for t, p in sim.plans if t > 0]
-        assert replans and all("turn-in" in " ".join(p.uavs["uav1"].notes) for p in replans)
-        assert "turn-in" not in " ".join(sim.plans[0][1].uavs["uav1"].notes)
+        # Every replan's path for uav1 starts from its course: a roll-in and a turn, or (the
+        # zone popping up 15 m ahead, too close for the roll-in and the turn) along the first
+        # leg, said so; the first plan has none.
+        replans = [" ".join(p.uavs["uav1"].notes) for t, p in sim.plans if t > 0]
+        assert replans and all("path starts with a" in n or "no turn from the initial course fits" in n
+                               for n in replans)
+        assert sum("path starts with a" in n for n in replans) >= 2
+        assert "path starts with a" not in " ".join(sim.plans[0][1].uavs["uav1"].notes)
     else:
         assert r.mission["end"] == "mission time limit 20 s"
         assert completes >= 10

@@ -22,13 +22,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+import yaml
 
+from cosim.errors import FlightError
 from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 from cosim.planners.path import Arc, Line, Segment
 from cosim.scenario.model import Scenario
 
+#: The autopilot's gains file in an aircraft folder (written by ``cosim.flight.design``).
+GAINS_FILE = "autopilot.yaml"
 #: Sampling step of the lead's arc in its zone test, metres.
 LEAD_TEST_STEP_M = 0.25
 
@@ -74,11 +79,15 @@ def roll_time_s(scenario: Scenario) -> float:
         return float(opts.roll_in_s)
     if scenario.aircraft_dir is None:
         return 0.0
-    # The flight layer owns the gains file; the planner only reads two of its values.
-    from cosim.flight.autopilot import load_gains
-
-    g = load_gains(scenario.aircraft_dir)
-    return g.bank_limit_rad / g.bank_rate_rps
+    # The flight layer (below the planners' users, above the planners) owns and validates the
+    # gains file; the planner reads the two values it needs from the data, not the module.
+    path = Path(scenario.aircraft_dir) / GAINS_FILE
+    try:
+        gains = yaml.safe_load(path.read_text(encoding="utf-8"))["gains"]
+        return float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
+    except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
+        raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
+                            "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
 
 
 def roll_out_drift_m(speed_mps: float, roll_s: float, radius_m: float) -> float:
