@@ -38,9 +38,8 @@ def test_design_gains_match_the_golden_file(s4_case: Case, request: pytest.Fixtu
 
 def test_broken_course_gain_fails_with_a_table_of_what_moved(s4_case: Case) -> None:
     gains = load_gains(s4_case.scenario().aircraft_dir)
-    # A course gain at 0.1 times its design: the aircraft turns late and wide. (At 0.3 the
-    # state-aware start, which needs no sharp capture, still flies s4 within tolerance.)
-    broken = dataclasses.replace(gains, course_kp=0.1 * gains.course_kp)
+    # A course gain at 0.3 times its design: the aircraft turns late and wide.
+    broken = dataclasses.replace(gains, course_kp=0.3 * gains.course_kp)
     r = run_case(s4_case, options=dataclasses.replace(SUITE_OPTIONS, gains=broken))
     assert hard_failures(r) == []  # the plan is unchanged and the aircraft stays in its envelope
     text = "\n".join(golden_failures(r))
