@@ -48,9 +48,11 @@ def test_broken_course_gain_fails_with_a_table_of_what_moved(s4_case: Case) -> N
     for column in ("golden", "now", "diff", "tolerance", "result"):
         assert column in header
     failed = {line.split()[0] for line in text.splitlines() if line.rstrip().endswith("FAIL")}
-    for quantity in ("uav1.xtrack_max_m", "uav1.xtrack_mean_m", "uav1.targets.targ1.miss_m",
-                     "uav2.xtrack_max_m", "uav2.targets.targ2.miss_m"):
+    for quantity in ("uav1.xtrack_max_m", "uav1.xtrack_mean_m", "uav2.xtrack_max_m"):
         assert quantity in failed, text
+    # Each UAV's miss at its target (which target is the plan's to choose).
+    for uav in ("uav1", "uav2"):
+        assert any(q.startswith(f"{uav}.targets.") and q.endswith(".miss_m") for q in failed), text
     # The planned quantities did not move, so they are not in the table.
     assert "cost_m" not in failed and "uav1.planned_m" not in failed
     row = next(line for line in text.splitlines() if line.split()[:1] == ["uav1.xtrack_max_m"])
