@@ -10,38 +10,36 @@ planned exactly like a path to a target.
 
 from __future__ import annotations
 
-import math
+import dataclasses
 from dataclasses import dataclass, field
+from itertools import pairwise
 
 import numpy as np
 
-from cosim.planners.decoupled.checks import check_and_cost, fillet_and_check
+from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
-from cosim.planners.decoupled.heading import turn_in
-from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles
+from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles, lines_of, threat_penalty
 from cosim.planners.decoupled.paths import Graph, cheapest_paths
-from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap
-from cosim.planners.decoupled.shorten import shorten_many
-from cosim.planners.decoupled.terminals import join_terminals
+from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
+from cosim.planners.decoupled.shorten import shorten_many, split_polyline
+from cosim.planners.decoupled.start import Lead, leads_many, roll_out_drift_m
 from cosim.planners.decoupled.tighten import tighten_many
-from cosim.planners.path import Arc, Path
+from cosim.planners.decoupled.visibility import visibility_graph
+from cosim.planners.path import Path, Segment
 from cosim.scenario.model import DecoupledOptions, Threat, Zone
-
-#: The final check under the name it had here.
-_check_and_cost = check_and_cost
 
 
 @dataclass(frozen=True)
 class Context:
-    """What all paths of one snapshot share.
-
-    The roadmap edges' costs are computed with the first terminals joined to the roadmap
-    (their zone tests share one call, see :mod:`.terminals`) and kept for later ones.
-    """
+    """What all paths of one snapshot share (the roadmap edges' costs computed on first use)."""
 
     opts: DecoupledOptions
     obst: Obstacles
     roadmap: Roadmap
+    #: Roll-in time before a path's first turn, seconds (:func:`.start.roll_time_s`).
+    roll_s: float = 0.0
+    #: Fastest UAV's speed, m/s (for the visibility graph's roll-out clearance).
+    speed_mps: float = 0.0
     _edges: dict = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -100,7 +98,8 @@ class Candidate:
 
 
 def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
-                 box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str]) -> Context:
+                 box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str],
+                 roll_s: float = 0.0, speed_mps: float = 0.0) -> Context:
     """Obstacles, roadmap and roadmap edge costs of a snapshot.
 
     Parameters
@@ -112,10 +111,14 @@ def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: Dec
         UAV starts and targets: with the objects they set the border nodes' box.
     terminals_m, terminal_names
         Every endpoint a path may start or end at (for the zones' safety margins).
+    roll_s : float
+        Roll-in time before a path's first turn, seconds.
+    speed_mps : float
+        Fastest UAV's speed, m/s.
     """
     obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
     rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
-    return Context(opts=opts, obst=obst, roadmap=rm)
+    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s, speed_mps=speed_mps)
 
 
 def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
@@ -123,8 +126,8 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
     t = np.asarray(terminals_m, dtype=float).reshape(-1, 2)
     k = len(t)
     v = ctx.roadmap.vertices_m
-    pairs, ccost, ctx._edges["costs"] = join_terminals(v, ctx.roadmap.edges, t, ctx.obst, ctx.opts.connect_vertices,
-                                                       ctx.opts.threat_penalty, ctx._edges.get("costs"))
+    pairs = connect(v, t, ctx.obst, ctx.opts.connect_vertices)
+    ccost, _, _ = edge_costs(t[pairs[:, 0]], v[pairs[:, 1]], ctx.obst, ctx.opts.threat_penalty)
     edges = np.concatenate([ctx.roadmap.edges + k, pairs + [0, k]])
     return Graph(nodes_m=np.concatenate([t, v]), edges=edges.astype(int),
                  cost=np.concatenate([ctx.vertex_cost, ccost]))
@@ -132,25 +135,82 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
 
 def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, goals: np.ndarray
                   ) -> tuple[Graph, np.ndarray, list[list[np.ndarray]]]:
-    """Dijkstra between terminals (indices into ``terminals_m``).
+    """Dijkstra between terminals (indices into ``terminals_m``), on the Voronoi roadmap or
+    the visibility graph (``roadmap`` option).
 
     Returns the graph, the cost matrix (sources x goals) and each path's node positions.
     """
-    g = terminal_graph(ctx, terminals_m)
+    if ctx.opts.roadmap == "visibility":
+        clearance = roll_out_drift_m(ctx.speed_mps, ctx.roll_s, ctx.opts.min_turn_radius_m) if ctx.opts.turn_in else 0.0
+        g = visibility_graph(terminals_m, ctx.obst, ctx.opts.threat_penalty, clearance)
+    else:
+        g = terminal_graph(ctx, terminals_m)
     cost, nodes = cheapest_paths(g, sources, goals)
     pts = [[g.nodes_m[seq] if seq else np.zeros((0, 2)) for seq in row] for row in nodes]
     return g, cost, pts
 
 
+#: Other roadmap routes tried per path (:func:`route_alternatives`), and the factor on the
+#: edges of the routes found so far.
+ALTERNATIVES = 2
+ALTERNATIVE_PENALTY = 3.0
+
+
+def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.ndarray,
+                       count: int = ALTERNATIVES) -> list[list[list[np.ndarray]]]:
+    """Up to ``count`` other roadmap routes from each source to each goal.
+
+    Line of sight and tightening only shorten a route within its way round the zones, so a
+    cheapest roadmap route on the wrong side of a zone stays there (15 % longer than the
+    shortest path was seen). Each round multiplies the cost of every edge the source's
+    routes so far use by :data:`ALTERNATIVE_PENALTY` and runs Dijkstra again: the next
+    cheapest routes that leave those edges. :func:`refine_many` keeps the best of them after
+    shortening.
+
+    Returns
+    -------
+    list
+        ``alts[i][j]``: the node positions of the other routes from ``sources[i]`` to
+        ``goals[j]`` (repeats of an earlier route left out).
+    """
+    lo = np.minimum(graph.edges[:, 0], graph.edges[:, 1])
+    hi = np.maximum(graph.edges[:, 0], graph.edges[:, 1])
+    key = lo * len(graph.nodes_m) + hi
+    out: list[list[list[np.ndarray]]] = []
+    _, first = cheapest_paths(graph, sources, goals)
+    for i, s in enumerate(np.asarray(sources, dtype=int).tolist()):
+        cost = graph.cost.copy()
+        seen = [{tuple(seq)} for seq in first[i]]
+        routes: list[list[np.ndarray]] = [[] for _ in goals]
+        latest = first[i]
+        for _ in range(count):
+            used = np.array([min(a, b) * len(graph.nodes_m) + max(a, b) for seq in latest for a, b in pairwise(seq)])
+            cost = np.where(np.isin(key, used), cost * ALTERNATIVE_PENALTY, cost)
+            _, nodes = cheapest_paths(Graph(graph.nodes_m, graph.edges, cost), np.array([s]), goals)
+            latest = nodes[0]
+            for j, seq in enumerate(latest):
+                if seq and tuple(seq) not in seen[j]:
+                    seen[j].add(tuple(seq))
+                    routes[j].append(graph.nodes_m[seq])
+        out.append(routes)
+    return out
+
+
 def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],
-                velocities_mps: list[tuple[float, float] | None] | None = None) -> list[Candidate]:
+                velocities_mps: list[tuple[float, float] | None] | None = None,
+                alternatives: list[list[np.ndarray]] | None = None) -> list[Candidate]:
     """Shorten, tighten, fillet and re-cost roadmap paths (``path_shrtng.m``).
 
     ``velocities_mps`` (a UAV's initial velocity per path, or ``None``) adds a turn-in arc
-    when the ``turn_in`` option is set. The zone and threat tests of all paths are batched.
+    when the ``turn_in`` option is set. ``alternatives`` (other roadmap routes per path, see
+    :func:`route_alternatives`) are shortened and tightened beside each path, and the
+    shortest clear one (length plus threat penalty) goes on. The zone and threat tests of all
+    paths are batched.
     """
+    if alternatives is not None:
+        raws = _best_routes(ctx, raws, alternatives)
     n = len(raws)
-    vels = velocities_mps if velocities_mps is not None else [None] * n
+    vels: list[tuple[float, float] | None] = list(velocities_mps) if velocities_mps is not None else [None] * n
     out: list[Candidate | None] = [None] * n
     short: dict[int, np.ndarray] = {}
     ranges: dict[int, np.ndarray] = {}
@@ -160,8 +220,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         if len(raw) == 0:
             out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
     todo = [k for k in range(n) if out[k] is None]
-    for k, (pts, clear, rng) in zip(todo, shorten_many([raws[k] for k in todo], ctx.obst,
-                                                        ctx.opts.split_segments)):
+    for k, (pts, clear, rng) in zip(todo, _shortened(ctx, [raws[k] for k in todo]), strict=True):
         if not clear:
             out[k] = Candidate(raws[k], roadmap_costs[k], pts, None, inf, inf,
                                ("every roadmap path crosses an inflated no-fly zone",))
@@ -170,31 +229,16 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         los[k] = pts
         ranges[k] = rng
     keys = [k for k in short if len(short[k]) > 2]
-    if ctx.opts.tighten and keys:
+    # Visibility paths are taut already.
+    if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
-        short.update(zip(keys, taut))
-    leads: dict[int, tuple[Arc | None, np.ndarray, list[str]]] = {}
-    for k, pts in short.items():
-        notes: list[str] = []
-        lead = None
-        vel = vels[k]
-        if ctx.opts.turn_in and vel is not None and len(pts) >= 2:
-            ti = _turn_in(ctx, pts, los[k], ranges[k], vel)
-            if ti is None:
-                notes.append("no turn-in from the initial course fits here; the path starts along "
-                             "its first leg")
-            else:
-                lead, pts = ti
-                notes.append(f"path starts with a {math.degrees(abs(lead.sweep_rad)):.0f} deg turn-in "
-                             f"from the initial course ({lead.length_m:.1f} m)")
-        leads[k] = (lead, pts, notes)
-    # All paths filleted and checked together: their first arc tests and final checks are
-    # one batch.
-    fks = list(leads)
+        short.update(zip(keys, taut, strict=True))
+    starts = _starts(ctx, short, los, ranges, vels)
+    fks = list(starts)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
-            [leads[k][1] for k in fks], [leads[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
-            ctx.opts.threat_penalty)):
-        notes = leads[k][2] + fnotes
+            [starts[k][1] for k in fks], [starts[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
+            ctx.opts.threat_penalty), strict=True):
+        notes = starts[k][2] + fnotes
         if bad:
             out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
                                tuple(notes + ["no fillet keeps this path out of the no-fly zones"]), los[k])
@@ -203,26 +247,124 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     return out  # type: ignore[return-value]
 
 
-def _turn_in(ctx: Context, taut: np.ndarray, los: np.ndarray, threat_ranges_m: np.ndarray,
-             velocity_mps: tuple[float, float]) -> tuple[Arc, np.ndarray] | None:
-    """The turn-in arc and the polyline after it (see :func:`.heading.turn_in`).
+#: Corners a path's start may skip (see :func:`_starts`).
+SKIP_CORNERS = 12
+
+
+def _best_routes(ctx: Context, raws: list[np.ndarray], alternatives: list[list[np.ndarray]]) -> list[np.ndarray]:
+    """Per path, the roadmap route (itself or an alternative) whose shortened and tightened
+    polyline is clear and cheapest (length plus Eq. 3's penalty)."""
+    flat = [(k, r) for k, (raw, alts) in enumerate(zip(raws, alternatives, strict=True)) for r in [raw, *alts]
+            if len(r)]
+    if not flat:
+        return raws
+    shortened = _shortened(ctx, [r for _, r in flat])
+    polys = [p for p, _, _ in shortened]
+    multi = [q for q, p in enumerate(polys) if len(p) > 2]
+    if ctx.opts.tighten and multi:
+        for q, p in zip(multi, tighten_many([polys[q] for q in multi], ctx.obst,
+                                            [ctx.obst.los_radii(shortened[q][2]) for q in multi]), strict=True):
+            polys[q] = p
+    score = [_length(p) for p in polys] + threat_penalty(ctx.obst, lines_of(polys), ctx.opts.threat_penalty)
+    best: dict[int, tuple[float, np.ndarray]] = {}
+    for (k, r), (_, clear, _), sc in zip(flat, shortened, score.tolist(), strict=True):
+        key = sc if clear else np.inf
+        if k not in best or key < best[k][0]:
+            best[k] = (key, r)
+    return [best[k][1] if k in best else raw for k, raw in enumerate(raws)]
+
+
+def _shortened(ctx: Context, raws: list[np.ndarray]) -> list[tuple[np.ndarray, bool, np.ndarray]]:
+    """Line-of-sight shortening of Voronoi paths (:func:`.shorten.shorten_many`); visibility
+    paths are shortest paths already, kept with the full threat ranges."""
+    if ctx.opts.roadmap == "voronoi":
+        return shorten_many(raws, ctx.obst, ctx.opts.split_segments)
+    return [(split_polyline(r, 1), True, ctx.obst.threat_range_m.copy()) for r in raws]
+
+
+def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarray], ranges: dict[int, np.ndarray],
+            vels: list[tuple[float, float] | None]) -> dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]]:
+    """The segments each path starts with (the roll-in and the turn onto its first leg, see
+    :mod:`.start`), the polyline after them, and a note on them; with the ``turn_in`` option
+    off, or no velocity, none and the polyline as it is. All paths' zone tests together.
 
     A taut first leg touches the zone it goes around, so the leg from the end of a turn
-    towards its corner, which starts beside the old one, can clip that zone. Then the turn
-    towards the line-of-sight corner (which has room to spare) is taken, and only the rest of
-    the path, from that corner on, is tightened (with the path's line-of-sight
-    ``threat_ranges_m``). Only when neither fits does the aircraft turn the other way round.
+    towards its corner, which starts beside the old one, can clip that zone (or come closer
+    than the roll-out drift, :func:`.start.roll_out_drift_m`): the turns towards the
+    line-of-sight corner (which has room to spare) are tried too, that path tightened again
+    from the turn's end on (with the path's line-of-sight ``ranges`` and the zones grown by
+    the drift); on a visibility path, turns onto a later corner, skipping up to
+    :data:`SKIP_CORNERS`. The shortest total wins.
     """
-    r = ctx.opts.min_turn_radius_m
-    ti = turn_in(taut, velocity_mps, r, ctx.obst, both_ways=False)
-    if ti is None and ctx.opts.tighten and len(los) >= 2 and not np.array_equal(los, taut):
-        ti = turn_in(los, velocity_mps, r, ctx.obst, both_ways=False)
-        if ti is not None:
-            lead, pts = ti
-            rest = (tighten_many([pts[1:]], ctx.obst, [ctx.obst.los_radii(threat_ranges_m)])[0]
-                    if len(pts) > 3 else pts[1:])
-            ti = lead, np.vstack([pts[:1], rest])
-    return ti if ti is not None else turn_in(taut, velocity_mps, r, ctx.obst)
+    out: dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]] = {k: ((), p, []) for k, p in short.items()}
+    on = [k for k, p in short.items() if ctx.opts.turn_in and vels[k] is not None and len(p) >= 2]
+    r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
+    found: dict[int, list[Lead]] = {k: [] for k in on}
+    for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst),  # type: ignore[misc]
+                      strict=True):
+        found[k].extend(lds)
+    # On a visibility path the turn may also go straight for a later corner, skipping the
+    # first ones: those round a zone are tangent from the start, not from the turn's end.
+    skips = [(k, np.vstack([short[k][:1], short[k][j + 1:]])) for k in on for j in range(1, SKIP_CORNERS + 1)
+             if len(short[k]) > j + 1 and ctx.opts.roadmap == "visibility"]
+    for (k, _), lds in zip(skips, leads_many([p for _, p in skips], [vels[k] for k, _ in skips], r, roll,  # type: ignore[misc]
+                                             ctx.obst), strict=True):
+        found[k].extend(lds)
+    alt = [k for k in on if ctx.opts.tighten and len(los[k]) >= 2 and not np.array_equal(los[k], short[k])]
+    alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst)  # type: ignore[misc]
+    # A re-tightened path is never shorter than its turn plus the straight line on from it:
+    # a turn that cannot beat the path's best taut start is not tightened.
+    best_taut = {k: min((ld.length_m + _length(ld.rest_m) for ld in found[k]), default=np.inf) for k in alt}
+    flat = [(k, ld) for k, lds in zip(alt, alt_leads, strict=True) for ld in lds
+            if ld.length_m + float(np.linalg.norm(ld.rest_m[-1] - ld.rest_m[0])) < best_taut[k]]
+    for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges), strict=True):
+        found[k].append(ld)
+    for k in on:
+        if not found[k]:
+            out[k] = ((), short[k], ["no turn from the initial course fits here; the path starts along its first leg"])
+            continue
+        best = min(found[k], key=lambda ld: ld.length_m + _length(ld.rest_m))
+        out[k] = (best.segments, best.rest_m, [best.note()] if best.segments else [])
+    return out
+
+
+def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[float, float] | None],
+                 ranges: dict[int, np.ndarray], rounds: int = 3) -> list[Lead]:
+    """Each lead (of path ``k``) with the polyline after it tightened from the turn's end on,
+    with the path's line-of-sight radii and the zones grown by its roll-out drift.
+
+    Tightening may move or drop the first corner, which the turn was tangent to; the turn is
+    then built again towards the new corner, and so on until the corner stays (at most
+    ``rounds`` times). A turn that never settles keeps its line-of-sight polyline, which it
+    is tangent to and which is clear.
+    """
+    out = [ld for _, ld in items]
+    r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
+    radii = {}
+    for k, _ in items:
+        if k not in radii:
+            grown = ctx.obst.los_radii(ranges[k])
+            grown[:len(ctx.obst.inflated.radii_m)] += roll_out_drift_m(float(np.hypot(*vels[k])), roll, r)  # type: ignore[misc]
+            radii[k] = grown
+    todo = [(q, k, ld) for q, (k, ld) in enumerate(items)]
+    for _ in range(rounds):
+        if not todo:
+            break
+        taut = tighten_many([ld.rest_m for _, _, ld in todo], ctx.obst, [radii[k] for _, k, _ in todo])
+        again = []
+        for (q, k, ld), rest in zip(todo, taut, strict=True):
+            if len(rest) == len(ld.rest_m) and np.allclose(rest[1], ld.rest_m[1], atol=1e-6):
+                out[q] = dataclasses.replace(ld, rest_m=rest)
+            else:
+                start = ld.segments[0].start_m if ld.segments else ld.rest_m[0]
+                again.append((q, k, np.vstack([start, rest[1:]])))
+        rebuilt = leads_many([p for _, _, p in again], [vels[k] for _, k, _ in again], r, roll, ctx.obst)  # type: ignore[misc]
+        todo = [(q, k, lds[0]) for (q, k, _), lds in zip(again, rebuilt, strict=True) if lds]
+    return out
+
+
+def _length(p: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,
@@ -246,10 +388,9 @@ def roadmap_details(ctx: Context, graph: Graph) -> dict:
         "inflated_zones": [
             {"id": zid, "center": list(map(float, ctx.obst.inflated.centres_m[k])),
              "radius_m": float(ctx.obst.inflated.radii_m[k])}
-            for k, zid in zip(range(len(ctx.obst.inflated.radii_m)),
-                              [ctx.obst.zone_ids[o] for o in ctx.obst.inflated.circle_owner])
+            for k, zid in enumerate(ctx.obst.zone_ids[o] for o in ctx.obst.inflated.circle_owner)
         ] + [
             {"id": ctx.obst.zone_ids[o], "polygon": np.asarray(p.exterior.coords).tolist()}
-            for o, p in zip(ctx.obst.inflated.poly_owner, ctx.obst.inflated.polygons)
+            for o, p in zip(ctx.obst.inflated.poly_owner, ctx.obst.inflated.polygons, strict=True)
         ],
     }
