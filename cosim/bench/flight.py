@@ -27,7 +27,7 @@ from typing import Any
 from cosim.bench.workloads import write_fleet_scenario
 from cosim.flight.jsbsim_adapter import JSBSimAdapter
 from cosim.flight.vehicle import Vehicle
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import load_scenario
 from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.model import Origin, Scenario

@@ -7,8 +7,9 @@ summary are attachments, the run's identity and end status metadata records. Whe
 recorded is decided by :mod:`cosim.record.cadence`.
 """
 
+from cosim.record.null import NullRecorder
 from cosim.record.reader import DecodedMessage, RunLog, TopicInfo, iter_messages, read_log
-from cosim.record.writer import NullRecorder, Recorder, UavSample
+from cosim.record.writer import Recorder, UavSample
 
 __all__ = ["DecodedMessage", "NullRecorder", "Recorder", "RunLog", "TopicInfo", "UavSample",
            "iter_messages", "read_log"]

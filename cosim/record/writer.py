@@ -13,7 +13,6 @@ on a topic (a :class:`RecordError` says so), so every topic of a log is in time 
 from __future__ import annotations
 
 import math
-import os
 from collections import deque
 from pathlib import Path
 from types import TracebackType
@@ -42,7 +41,7 @@ from foxglove.messages import (
 
 import foxglove
 from cosim._version import __version__
-from cosim.errors import LogExistsError, RecordError
+from cosim.errors import RecordError
 from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
@@ -52,6 +51,7 @@ from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
 from cosim.record.layout import layout_path, scenario_layout
 from cosim.record.live import LiveView
+from cosim.record.logfile import check_rate, check_status, create_exclusively, exit_status
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 from cosim.sim.sample import UavSample
@@ -75,38 +75,6 @@ _EMPTY: Mapping[str, str] = {}
 #: The state channel's schema as the SDK wants it (its name is the JSON schema's title).
 _STATE_SCHEMA = foxglove.Schema(name=topics.STATE_SCHEMA_NAME, encoding="jsonschema",
                                 data=topics.dumps(topics.STATE_SCHEMA).encode("utf-8"))
-
-
-def _check_rate(pose_rate_hz: float) -> float:
-    rate = float(pose_rate_hz)
-    if not (math.isfinite(rate) and rate > 0.0):
-        raise RecordError(f"pose_rate_hz must be a positive number, got {pose_rate_hz!r}")
-    return rate
-
-
-def _check_status(status: str) -> None:
-    if status not in topics.CLOSE_STATUSES:
-        raise RecordError(f"close status must be one of {', '.join(topics.CLOSE_STATUSES)}, "
-                          f"got {status!r}")
-
-
-def _create_exclusively(path: Path) -> None:
-    """Create ``path`` empty, failing if it exists (``O_EXCL``): no two logs share a file."""
-    try:
-        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-    except FileExistsError:
-        raise LogExistsError(f"{path}: exists; a log is never overwritten") from None
-    except OSError as exc:
-        raise RecordError(f"{path}: cannot create the log: {exc.strerror or exc}") from exc
-    os.close(fd)
-
-
-def _exit_status(exc_type: type[BaseException] | None) -> str:
-    if exc_type is None:
-        return "complete"
-    if issubclass(exc_type, (KeyboardInterrupt, SystemExit)):
-        return "interrupted"  # Ctrl-C, or SIGTERM turned into KeyboardInterrupt by the CLI
-    return "failed"
 
 
 class Recorder:
@@ -144,7 +112,7 @@ class Recorder:
 
     def __init__(self, path: Path, *, scenario: Scenario, scenario_text: str,
                  pose_rate_hz: float = 20.0, live: LiveView | None = None) -> None:
-        self.pose_rate_hz = _check_rate(pose_rate_hz)
+        self.pose_rate_hz = check_rate(pose_rate_hz)
         self._live = live
         self.path = Path(path)
         self._closed = True  # until the file is open, close() has nothing to finish
@@ -152,7 +120,7 @@ class Recorder:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise RecordError(f"{self.path}: cannot create its folder: {exc}") from exc
-        _create_exclusively(self.path)
+        create_exclusively(self.path)
         self._ctx = foxglove.Context()
         try:
             # The SDK checks for an existing file and then creates it, which two processes can
@@ -240,7 +208,7 @@ class Recorder:
     def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
                  tb: TracebackType | None) -> None:
         reason = "" if exc is None else f"{exc_type.__name__}: {exc}" if exc_type else str(exc)
-        self.close(status=_exit_status(exc_type), reason=reason)
+        self.close(status=exit_status(exc_type), reason=reason)
 
     @property
     def closed(self) -> bool:
@@ -569,7 +537,7 @@ class Recorder:
         if error is not None:
             raise error
         if bad_status:
-            _check_status(status)
+            check_status(status)
 
     def _store_end(self, summary: Mapping[str, object] | None, status: str, reason: str) -> None:
         self._write_steps()
@@ -588,55 +556,3 @@ class Recorder:
             "nonfinite_poses": str(self._nonfinite_poses),
             "summary": "yes" if summary is not None else "no",
         })
-
-
-class NullRecorder:
-    """The same API as :class:`Recorder`, recording nothing (``cosim fly --no-record``)."""
-
-    def __init__(self, path: Path | None = None, *, scenario: Scenario | None = None,
-                 scenario_text: str = "", pose_rate_hz: float = 20.0) -> None:
-        self.pose_rate_hz = _check_rate(pose_rate_hz)
-        self.path = None
-        self._closed = False
-
-    def __enter__(self) -> "NullRecorder":
-        return self
-
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
-        self.close(status=_exit_status(exc_type))
-
-    @property
-    def closed(self) -> bool:
-        return self._closed
-
-    def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = _EMPTY,
-              threat_states: Mapping[str, str] = _EMPTY) -> None:
-        """Record nothing."""
-
-    def plan(self, t_s: float, plan: Plan) -> None:
-        """Record nothing."""
-
-    def pose_due(self, tick: int, tick_hz: float) -> bool:
-        """Never: nothing is recorded, so the loop builds no pose samples."""
-        return False
-
-    def uav(self, t_s: float, uav_id: str, s: UavSample) -> None:
-        """Record nothing."""
-
-    def poses(self, t_s: float, samples: Iterable[tuple[str, UavSample]]) -> None:
-        """Record nothing."""
-
-    def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
-              subject: str = "") -> None:
-        """Record nothing."""
-
-    def end(self, t_s: float, text: str, summary: Mapping[str, object] | None = None, *,
-            status: str = "complete", reason: str = "") -> None:
-        """Record nothing; close."""
-        self.close(summary, status=status, reason=reason)
-
-    def close(self, summary: Mapping[str, object] | None = None, *, status: str = "complete",
-              reason: str = "") -> None:
-        """Record nothing; idempotent."""
-        self._closed = True

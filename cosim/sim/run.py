@@ -14,7 +14,8 @@ from cosim.errors import CosimError, LogExistsError, RecordError, RunFailed, Run
 from cosim.planners.plan import Plan
 from cosim.record.layout import layout_path
 from cosim.record.live import LiveView
-from cosim.record.writer import NullRecorder, Recorder
+from cosim.record.null import NullRecorder
+from cosim.record.writer import Recorder
 from cosim.scenario.limits import safe_component
 from cosim.scenario.model import Scenario
 from cosim.sim.inputs import check_fly_inputs

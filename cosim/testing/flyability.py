@@ -30,7 +30,7 @@ import yaml
 from cosim.errors import ScenarioError
 from cosim.flight.envelope import load_envelope
 from cosim.planners.plan import Plan
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario.load import load_scenario, parse_scenario
 from cosim.scenario.model import Scenario
 from cosim.sim.loop import CoSimulation

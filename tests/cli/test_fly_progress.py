@@ -6,7 +6,7 @@ import pytest
 
 import cosim.sim.loop as loop
 from cosim.cli import _common
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import load_scenario
 from cosim.sim.loop import CoSimulation
 

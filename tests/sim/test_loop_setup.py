@@ -10,7 +10,7 @@ import yaml
 import cosim.flight.autopilot
 import cosim.flight.envelope
 import cosim.flight.guidance_gains
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import parse_scenario
 from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.strict_yaml import DuplicateKeyError, StrictSafeLoader

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 import yaml
 
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import parse_scenario
 from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions

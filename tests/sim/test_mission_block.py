@@ -7,7 +7,7 @@ import math
 import pytest
 import yaml
 
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import parse_scenario
 from cosim.sim.loop import CoSimulation
 from cosim.sim.mission import DynamicMission, StaticMission, make_mission

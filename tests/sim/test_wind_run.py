@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import pytest
 
-from cosim.record.writer import NullRecorder
+from cosim.record.null import NullRecorder
 from cosim.scenario import load_scenario
 from cosim.scenario.wind import Wind
 from cosim.sim.loop import CoSimulation
