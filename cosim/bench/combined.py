@@ -33,7 +33,7 @@ import numpy as np
 from cosim.errors import NoPlanError
 from cosim.planners.combined import plan_combined
 from cosim.scenario import load_scenario
-from cosim.scenario.aircraft_path import REPO_ROOT
+from cosim.scenario.aircraft_path import examples_dir
 from cosim.scenario.model import CircleZone, Scenario, Target, Uav
 
 THESIS_SCENARIOS = ("s1", "s2", "s3", "s4", "s5")
@@ -60,7 +60,7 @@ def _with(sc: Scenario, **options: Any) -> Scenario:
 def uav_case(n_uavs: int, seed: int = SEED) -> Scenario:
     """s4 itself for 2 UAVs; otherwise s4's field and zone, one more zone, ``n_uavs`` UAVs
     south-west of the zones and ``n_uavs // 2 + 1`` targets north-east of them (fixed seed)."""
-    s4 = load_scenario(REPO_ROOT / "scenarios" / "s4.yaml")
+    s4 = load_scenario(examples_dir() / "s4.yaml")
     if n_uavs == 2:
         return s4
     rng = np.random.default_rng(seed + n_uavs)
@@ -88,7 +88,7 @@ def uav_case(n_uavs: int, seed: int = SEED) -> Scenario:
 def _thesis_rows(repeats: int) -> list[dict[str, Any]]:
     rows = []
     for name in THESIS_SCENARIOS:
-        sc = load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")
+        sc = load_scenario(examples_dir() / f"{name}.yaml")
         plan_combined(sc)  # warm-up: imports and caches
         solve, build, cpu = [], [], []
         for _ in range(repeats):
@@ -113,7 +113,7 @@ def _seed_rows(seeds: range) -> list[dict[str, Any]]:
 
     rows = []
     for name in THESIS_SCENARIOS:
-        milp = build_thesis(prepare(load_scenario(REPO_ROOT / "scenarios" / f"{name}.yaml")))
+        milp = build_thesis(prepare(load_scenario(examples_dir() / f"{name}.yaml")))
         times, objs = [], set()
         for seed in seeds:
             h = highs.load(milp, time_limit_s=60.0)

@@ -19,7 +19,7 @@ from typing import Any, Callable
 from cosim.planners.combined import plan_combined
 from cosim.planners.decoupled import plan_decoupled
 from cosim.scenario import load_scenario
-from cosim.scenario.aircraft_path import REPO_ROOT
+from cosim.scenario.aircraft_path import examples_dir
 from cosim.scenario.model import Scenario
 
 #: Scenarios of the comparison.
@@ -78,6 +78,6 @@ def run(quick: bool = False) -> dict[str, Any]:
         Fewer repeats (a smoke run).
     """
     repeats = 5 if quick else 40
-    rows = [side_by_side(load_scenario(REPO_ROOT / "scenarios" / f"{n}.yaml"), repeats)
+    rows = [side_by_side(load_scenario(examples_dir() / f"{n}.yaml"), repeats)
             for n in THESIS_SCENARIOS]
     return summarise(rows)
