@@ -55,6 +55,7 @@ design:
       step_overshoot_pct: 1.722
       step_settle_5pct_s: 0.233
       step_settle_2pct_s: 0.292
+      bandwidth_rps: 21.997
     yaw damper:
       gm_db: 31.293
       pm_deg: 81.395
@@ -67,6 +68,7 @@ design:
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
+      bandwidth_rps: none
     sideslip:
       gm_db: 11.807
       pm_deg: 96.171
@@ -79,6 +81,7 @@ design:
       step_overshoot_pct: none
       step_settle_5pct_s: none
       step_settle_2pct_s: none
+      bandwidth_rps: none
     course:
       gm_db: 21.777
       pm_deg: 73.568
@@ -91,6 +94,7 @@ design:
       step_overshoot_pct: 10.986
       step_settle_5pct_s: 9.242
       step_settle_2pct_s: 13.633
+      bandwidth_rps: 1.327
     pitch:
       gm_db: 18.417
       pm_deg: 95.967
@@ -103,6 +107,7 @@ design:
       step_overshoot_pct: 0.0
       step_settle_5pct_s: 0.95
       step_settle_2pct_s: 1.233
+      bandwidth_rps: 2.977
     altitude:
       gm_db: 18.313
       pm_deg: 47.717
@@ -115,6 +120,7 @@ design:
       step_overshoot_pct: 27.898
       step_settle_5pct_s: 4.825
       step_settle_2pct_s: 7.192
+      bandwidth_rps: 2.648
     airspeed:
       gm_db: 25.882
       pm_deg: 102.083
@@ -127,6 +133,7 @@ design:
       step_overshoot_pct: 0.0
       step_settle_5pct_s: 7.508
       step_settle_2pct_s: 11.758
+      bandwidth_rps: 1.079
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 104.782

@@ -1,4 +1,5 @@
-"""``cosim design AIRCRAFT``: design the autopilot gains with python-control and write autopilot.yaml."""
+"""``cosim design AIRCRAFT``: design the autopilot and the L1 follower's gains with python-control;
+write autopilot.yaml, then guidance.yaml (designed against the autopilot just written)."""
 
 from __future__ import annotations
 
@@ -7,17 +8,21 @@ import math
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    p = sub.add_parser("design", help="design the autopilot gains with python-control and write autopilot.yaml",
-                       description="design the autopilot gains with python-control and write autopilot.yaml "
-                                   "(regenerated from the model, never typed in).")
+    p = sub.add_parser("design", help="design the autopilot and guidance gains with python-control; write "
+                            "autopilot.yaml and guidance.yaml",
+                       description="design the autopilot gains with python-control and write autopilot.yaml, "
+                                   "then the L1 follower's gains against that autopilot and write "
+                                   "guidance.yaml (regenerated from the model, never typed in).")
     p.add_argument("aircraft", metavar="AIRCRAFT", help="aircraft name (a folder under aircraft/) or a folder path")
     return p
 
 
 def run(args: argparse.Namespace) -> int:
-    """Regenerate ``autopilot.yaml`` and print each loop's margins."""
+    """Regenerate ``autopilot.yaml`` and ``guidance.yaml`` and print each loop's margins."""
     from cosim.flight.autopilot import dump_gains
     from cosim.flight.design import design
+    from cosim.flight.guidance_design import design as design_guidance
+    from cosim.flight.guidance_gains import dump_l1_gains
     from cosim.scenario.aircraft_path import aircraft_folder
 
     folder = aircraft_folder(args.aircraft)
@@ -39,4 +44,12 @@ def run(args: argparse.Namespace) -> int:
                      for k, v in a.surfaces.items() if len(v.poles()))
     print(f"servo lag (s): {lags}; thrust lag {a.thrust_tau_s:.3f} s")
     print(f"bank limit {math.degrees(d.gains.bank_limit_rad):.1f} deg; wrote {path}")
+    # The follower is designed against the autopilot just written (its roll bandwidth, bank
+    # limit and rate limit, and a JSBSim turn entry flown through it).
+    l1, rep = design_guidance(folder)
+    gpath = dump_l1_gains(folder, l1, rep)
+    print(f"L1 period {l1.period_s:.3f} s (L1 {rep['l1_at_cruise_m']:.2f} m at "
+          f"{rep['cruise_mps']:.2f} m/s), roll lag {rep['roll_lag_s']:.4f} s, phase margin "
+          f"{rep['phase_margin_deg']:.1f} deg, turn-rate delay {rep['turn_rate_delay_s']:.3f} s; "
+          f"wrote {gpath}")
     return 0

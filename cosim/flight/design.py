@@ -30,7 +30,7 @@ from cosim.flight.autopilot import Gains, write_system
 from cosim.flight.jsbsim_adapter import INTEGRATORS, JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
-from cosim.flight.margins import LoopReport, loop_report, step_figures
+from cosim.flight.margins import LoopReport, closed_loop_bandwidth_rps, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
 from cosim.scenario.strict_yaml import load as load_yaml
 
@@ -248,7 +248,8 @@ def loop_reports(model: LoopModel, g: LoopGains, has_rudder: bool) -> dict[str, 
         if name in _STEPS and r.stable:
             inp, outp, broken = _STEPS[name]
             T = model.closed_loop(g, [inp], [outp], broken=broken)
-            r = dataclasses.replace(r, step=step_figures(T, 60.0 / r.wc_rps))
+            r = dataclasses.replace(r, step=step_figures(T, 60.0 / r.wc_rps),
+                                    bandwidth_rps=closed_loop_bandwidth_rps(T))
         out[name] = r
     return out
 

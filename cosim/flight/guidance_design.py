@@ -1,8 +1,9 @@
 """Design the L1 follower's gains of an aircraft with python-control: ``guidance.yaml``.
 
-``python -m cosim.flight.guidance_design <aircraft>`` reads the aircraft's autopilot design
-(``autopilot.yaml``: the roll loop's bandwidth, the bank-rate limit) and envelope (cruise
-speed, minimum turn radius), and writes ``guidance.yaml``.
+``cosim design <aircraft>`` (:mod:`cosim.cli.design`) runs it right after the autopilot
+design: it reads the autopilot that the follower flies through (``autopilot.yaml``: the roll
+loop's closed-loop bandwidth with the servo model, the bank-rate limit) and the envelope
+(cruise speed, bank limit), and the result is written to ``guidance.yaml``.
 
 The cross-track loop, linearised about a straight line at cruise ``V``: the cross-track
 ``y`` has ``y'' = g * phi``; the bank follows its command through the roll loop, a first-order
@@ -25,7 +26,6 @@ out.
 
 from __future__ import annotations
 
-import argparse
 import math
 from pathlib import Path
 
@@ -37,9 +37,8 @@ from scipy.optimize import brentq
 from cosim.flight.autopilot import GAINS_FILE, load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
 from cosim.flight.envelope import load_envelope
-from cosim.flight.guidance_gains import L1Gains, dump_l1_gains
+from cosim.flight.guidance_gains import L1Gains
 from cosim.flight.vehicle import Vehicle
-from cosim.scenario.aircraft_path import find_aircraft
 from cosim.scenario.model import Origin
 
 #: Park, Deyst & How's damping (K = 2).
@@ -53,7 +52,8 @@ GUIDANCE_HZ = 40.0
 
 def roll_lag_s(aircraft_dir: Path) -> float:
     """Time constant of the roll loop as a first-order lag, s: 1 / its closed-loop bandwidth
-    from the autopilot design report."""
+    (bank command to bank, servo and frame delays included) from the autopilot design
+    report."""
     doc = yaml.safe_load((Path(aircraft_dir) / GAINS_FILE).read_text())
     return 1.0 / float(doc["design"]["loops"]["roll"]["bandwidth_rps"])
 
@@ -143,20 +143,3 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
         "roll_in_bank_deg": round(math.degrees(bank), 2),
     }
     return gains, report
-
-
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("aircraft", help="aircraft folder name under aircraft/, or a path")
-    args = ap.parse_args(argv)
-    folder = find_aircraft(args.aircraft) or Path(args.aircraft)
-    gains, report = design(folder)
-    path = dump_l1_gains(folder, gains, report)
-    print(f"L1 period {gains.period_s:.3f} s (L1 {report['l1_at_cruise_m']:.2f} m at "
-          f"{report['cruise_mps']:.2f} m/s), phase margin {report['phase_margin_deg']:.1f} deg; "
-          f"wrote {path}")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

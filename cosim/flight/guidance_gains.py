@@ -1,6 +1,7 @@
 """The follower's gains of one aircraft: ``<aircraft>/guidance.yaml``.
 
-Written by :mod:`cosim.flight.guidance_design` from the aircraft's autopilot design, read by
+Designed by :mod:`cosim.flight.guidance_design` (``cosim design <aircraft>``) from the
+aircraft's autopilot design, read by
 the co-simulation for every UAV.
 """
 
@@ -61,7 +62,7 @@ def load_l1_gains(aircraft_dir: Path) -> L1Gains:
     """
     path = Path(aircraft_dir) / GUIDANCE_FILE
     if not path.is_file():
-        raise FlightError(f"{path}: missing; run python -m cosim.flight.guidance_design "
+        raise FlightError(f"{path}: missing; run cosim design "
                           f"{Path(aircraft_dir).name}")
     doc = load_yaml(path.read_text())
     block = doc.get("l1") if isinstance(doc, dict) else None
@@ -77,7 +78,7 @@ def load_l1_gains(aircraft_dir: Path) -> L1Gains:
 def dump_l1_gains(aircraft_dir: Path, gains: L1Gains, report: dict) -> Path:
     """Write ``guidance.yaml``: the gains plus the design report."""
     path = Path(aircraft_dir) / GUIDANCE_FILE
-    doc = {"generated_by": f"python -m cosim.flight.guidance_design {Path(aircraft_dir).name}",
+    doc = {"generated_by": f"cosim design {Path(aircraft_dir).name}",
            "note": "generated from the autopilot design; do not edit by hand",
            "l1": {k: float(f"{v:.10g}") for k, v in dataclasses.asdict(gains).items()},
            "design": report}

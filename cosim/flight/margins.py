@@ -42,6 +42,8 @@ class LoopReport:
     stable: bool
     w180_rps: float = math.nan
     step: StepFigures = StepFigures()
+    #: Closed-loop -3 dB bandwidth of command to output, rad/s (command loops only).
+    bandwidth_rps: float = math.nan
 
     @property
     def delay_margin_frames(self) -> float:
@@ -57,7 +59,8 @@ class LoopReport:
                 "stable": self.stable, "step_rise_s": _finite(s.rise_s),
                 "step_overshoot_pct": _finite(s.overshoot_pct),
                 "step_settle_5pct_s": _finite(s.settle_5pct_s),
-                "step_settle_2pct_s": _finite(s.settle_2pct_s)}
+                "step_settle_2pct_s": _finite(s.settle_2pct_s),
+                "bandwidth_rps": _finite(self.bandwidth_rps)}
 
 
 def _finite(x: float) -> float | str:
@@ -136,6 +139,28 @@ def loop_report(name: str, L: ct.LTI) -> LoopReport:
     gm, wpc = upper_gain_margin(L)
     return LoopReport(name, 20.0 * math.log10(gm) if math.isfinite(gm) else math.inf,
                       pm, wc, dm, dt, is_stable(ct.feedback(L, 1)), wpc)
+
+
+def closed_loop_bandwidth_rps(T: ct.LTI) -> float:
+    """Lowest frequency at which the discrete closed loop ``T`` falls 3 dB below its DC gain,
+    rad/s (``nan`` if it never does below Nyquist).
+
+    The gain at :data:`W_MIN_RPS` stands for the DC gain: the neutral heading and altitude
+    modes put near-cancelled poles at ``z = 1``, where the response is singular.
+    """
+    w = frequency_grid(float(T.dt))
+    mag = np.abs(_response(T, w))
+    dc = float(mag[0])
+    below = np.nonzero(mag < dc / math.sqrt(2.0))[0]
+    if not np.isfinite(dc) or dc == 0.0 or len(below) == 0:
+        return math.nan
+    i = int(below[0])
+    if i == 0:
+        return float(w[0])
+    # Interpolate the crossing of the -3 dB level between the grid points either side.
+    lvl = dc / math.sqrt(2.0)
+    f = (mag[i - 1] - lvl) / (mag[i - 1] - mag[i])
+    return float(w[i - 1] + f * (w[i] - w[i - 1]))
 
 
 def step_figures(T: ct.LTI, horizon_s: float) -> StepFigures:
