@@ -55,6 +55,7 @@ design:
       step_overshoot_pct: 2.921
       step_settle_5pct_s: 0.61
       step_settle_2pct_s: 1.73
+      bandwidth_rps: 7.496
     course:
       gm_db: 19.358
       pm_deg: 74.059
@@ -67,6 +68,7 @@ design:
       step_overshoot_pct: 11.027
       step_settle_5pct_s: 23.14
       step_settle_2pct_s: 34.12
+      bandwidth_rps: 0.517
     pitch:
       gm_db: 22.204
       pm_deg: 53.246
@@ -79,6 +81,7 @@ design:
       step_overshoot_pct: 1.849
       step_settle_5pct_s: 0.85
       step_settle_2pct_s: 0.99
+      bandwidth_rps: 2.533
     altitude:
       gm_db: 25.877
       pm_deg: 68.139
@@ -91,6 +94,7 @@ design:
       step_overshoot_pct: 15.085
       step_settle_5pct_s: 17.54
       step_settle_2pct_s: 22.23
+      bandwidth_rps: 0.724
     airspeed:
       gm_db: 33.97
       pm_deg: 102.778
@@ -103,6 +107,7 @@ design:
       step_overshoot_pct: 0.0
       step_settle_5pct_s: 8.04
       step_settle_2pct_s: 23.4
+      bandwidth_rps: 0.407
   trimmed_turns:
   - bank_deg: 10.0
     radius_m: 190.37

@@ -1,19 +1,19 @@
-generated_by: python -m cosim.flight.guidance_design zagi
+generated_by: cosim design zagi
 note: generated from the autopilot design; do not edit by hand
 l1:
-  period_s: 4.387089319
+  period_s: 5.676780301
   damping: 0.7071067812
   preview_ahead_s: 0.3878918553
   preview_window_s: 0.5555555555
 design:
   cruise_mps: 18.0
-  l1_at_cruise_m: 17.774
-  roll_lag_s: 0.0973
+  l1_at_cruise_m: 22.999
+  roll_lag_s: 0.1334
   turn_rate_delay_s: 0.3879
   delay_s: 0.025
   guidance_hz: 40.0
   phase_margin_deg: 50.0
-  gain_margin_db: 25.29
-  crossover_rps: 2.184
+  gain_margin_db: 27.4
+  crossover_rps: 1.684
   stable: true
   roll_in_bank_deg: 50.0

@@ -18,6 +18,15 @@ ORIGIN = Origin(39.65, -79.95, 300.0)
 ALT_M = 50.0
 
 
+def settle_2pct_s(aircraft_dir: Path, loop: str) -> float:
+    """The 2 % settling time of a command loop from the aircraft's autopilot design report, s
+    (tests wait on the loop the design says, not on a constant of an older autopilot)."""
+    import yaml
+
+    doc = yaml.safe_load((Path(aircraft_dir) / "autopilot.yaml").read_text())
+    return float(doc["design"]["loops"][loop]["step_settle_2pct_s"])
+
+
 def wrap_pi(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 

@@ -7,7 +7,7 @@ import dataclasses
 import math
 
 import pytest
-from flight_helpers import ALT_M, vehicle
+from flight_helpers import ALT_M, settle_2pct_s, vehicle
 
 from cosim.scenario.wind import Gust, Wind
 
@@ -67,12 +67,15 @@ def test_jsbsim_flies_the_profile_from_the_step_it_starts(mav85_dir):
 def test_a_crosswind_gust_pushes_the_aircraft_off_and_it_comes_back(mav85_dir):
     """Flying north, a 4 m/s gust blowing east for 1.5 s: the autopilot holds the *ground*
     course, so the aircraft turns into the gust, drifts east only while the loop catches up,
-    and is back on its course, speed and altitude after it."""
+    and is back on its course, speed and altitude after it: judged once the course loop's
+    2 % settling time of the design has passed since the gust ended (its PI integral's tail
+    decays at the loop's zero, 13.6 s to 2 % for the servo-retuned mav85)."""
     gust = Gust(1.0, east_mps=4.0, rise_s=0.5, hold_s=0.5, fall_s=0.5)
     calm, gusty = vehicle(mav85_dir), vehicle(mav85_dir, wind=Wind(gusts=(gust,)))
+    horizon_s = gust.end_s + settle_2pct_s(mav85_dir, "course")
     try:
         drift, course, end = [], [], None
-        for _ in range(int(6.0 / calm.dt_s) // 12):
+        for _ in range(int(horizon_s / calm.dt_s) // 12):
             calm.step(0.0, 13.41, ALT_M, n=12)
             gusty.step(0.0, 13.41, ALT_M, n=12)
             a, b = calm.state(), gusty.state()

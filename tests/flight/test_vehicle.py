@@ -6,7 +6,7 @@ import dataclasses
 import math
 
 import pytest
-from flight_helpers import ALT_M, ORIGIN, fly, step_metrics, vehicle, wrap_pi
+from flight_helpers import ALT_M, ORIGIN, fly, settle_2pct_s, step_metrics, vehicle, wrap_pi
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import load_gains
@@ -193,7 +193,10 @@ def test_commanded_climb_is_not_divergence(mav85_dir):
 def test_airspeed_command_clipped_to_envelope(mav85_dir):
     env = load_envelope(mav85_dir)
     veh = vehicle(mav85_dir)
-    states = fly(veh, 15.0, 0.0, 2.0, n=6)  # far below the slowest steady speed
+    # Far below the slowest steady speed. The throttle sits at idle for the first ~8 s and
+    # the speed undershoots to ~6.3 m/s on the back side of the drag curve; judged after that
+    # plus the airspeed loop's 2 % settling time of the design.
+    states = fly(veh, 15.0 + settle_2pct_s(mav85_dir, "airspeed"), 0.0, 2.0, n=6)
     assert states[-1].airspeed_mps == pytest.approx(env.min_speed_mps, abs=0.3)
 
 

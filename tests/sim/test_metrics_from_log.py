@@ -76,9 +76,11 @@ def test_planned_position_is_recorded_only_for_plans_with_time_steps(logs):
 def test_time_errors_and_arrival_errors_recomputed(logs):
     result, states = logs["combined"]
     out = result.to_json()["flight"]["uavs"]
+    # The time errors are those of the first plan: a replan gives the UAV a new schedule.
+    until_s = result.replans[0].time_s if result.replans else math.inf
     for uid, s in states.items():
         up = result.plan.uavs[uid]
-        t = up.times_s[up.times_s <= s["t_s"][-1]]
+        t = up.times_s[(up.times_s <= s["t_s"][-1]) & (up.times_s < until_s)]
         fx, fy = np.interp(t, s["t_s"], s["x_m"]), np.interp(t, s["t_s"], s["y_m"])
         d = np.hypot(fx - up.waypoints_m[: len(t), 0], fy - up.waypoints_m[: len(t), 1])
         assert out[uid]["time_error_max_m"] == pytest.approx(d.max(), abs=POS_TOL_M)
