@@ -57,7 +57,7 @@ def test_jsbsim_flies_the_profile_from_the_step_it_starts(mav85_dir):
             t = f.get("t_s") - v._t0
             now = (f.get("total_wind_east_mps"), f.get("total_wind_north_mps"), f.get("total_wind_down_mps"))
             want = on_grid.velocity_mps(t - v.dt_s)
-            worst = max(worst, max(abs(a - b) for a, b in zip(now, want)))
+            worst = max(worst, max(abs(a - b) for a, b in zip(now, want, strict=True)))
             n += 1
         assert n > 10 and worst < 1e-9
     finally:
