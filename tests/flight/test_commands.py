@@ -27,17 +27,22 @@ def mav85_copy(tmp_path, mav85_dir):
 
 def test_design_command_prints_margins_and_rewrites_the_same_gains(mav85_copy, mav85_dir,
                                                                     capsys):
+    """The design writes autopilot.yaml and then guidance.yaml, the follower's gains designed
+    against that autopilot: both as committed."""
     (mav85_copy / "autopilot.yaml").unlink()
+    (mav85_copy / "guidance.yaml").unlink()
     assert run(design_cmd, mav85_copy) == 0
     out = capsys.readouterr().out
     for loop in ("roll", "yaw damper", "sideslip", "course", "pitch", "altitude", "airspeed"):
         assert loop in out
-    assert "GM dB" in out and "PM deg" in out
-    fresh = yaml.safe_load((mav85_copy / "autopilot.yaml").read_text())["gains"]
-    committed = yaml.safe_load((mav85_dir / "autopilot.yaml").read_text())["gains"]
-    assert fresh.keys() == committed.keys()
-    for k in fresh:
-        assert fresh[k] == pytest.approx(committed[k], rel=1e-8, abs=1e-12), k
+    assert "GM dB" in out and "PM deg" in out and "L1 period" in out
+    # guidance.yaml keeps 10 significant digits.
+    for name, block, rel in (("autopilot.yaml", "gains", 1e-8), ("guidance.yaml", "l1", 1e-6)):
+        fresh = yaml.safe_load((mav85_copy / name).read_text())[block]
+        committed = yaml.safe_load((mav85_dir / name).read_text())[block]
+        assert fresh.keys() == committed.keys()
+        for k in fresh:
+            assert fresh[k] == pytest.approx(committed[k], rel=rel, abs=1e-12), (name, k)
 
 
 @pytest.mark.slow
