@@ -63,6 +63,7 @@ def test_an_initial_speed_above_the_envelope_exits_2_naming_the_field(run_cli, r
 def test_an_initial_speed_not_flown_as_given_is_said(run_cli, repo_root, tmp_path):
     """A speed below the envelope (or off cruise) is the planners' initial state, and the
     aircraft is released at cruise: never silently (a warning on stderr and in the log)."""
+    from cosim.flight.envelope import load_envelope
     from cosim.scenario import load_scenario
     from cosim.sim.inputs import check_fly_inputs
     from cosim.sim.options import FlyOptions
@@ -72,7 +73,9 @@ def test_an_initial_speed_not_flown_as_given_is_said(run_cli, repo_root, tmp_pat
     notes = check_fly_inputs(load_scenario(_scenario(tmp_path, repo_root, uavs=doc["uavs"])), FlyOptions())
     assert len(notes) == 1
     assert "uavs[0].velocity: uav1 is released at mav85's cruise 13.41 m/s, not at the given 0.00 m/s" in notes[0]
-    assert "below its slowest steady flight 6.91 m/s" in notes[0]
+    # The slowest steady flight is the measured envelope's (the servo models moved it).
+    vmin = load_envelope(repo_root / "aircraft" / "mav85").min_speed_mps
+    assert f"below its slowest steady flight {vmin:.2f} m/s" in notes[0]
     assert check_fly_inputs(load_scenario(repo_root / "scenarios" / "s4.yaml"), FlyOptions()) == []
 
 
