@@ -15,13 +15,15 @@ at Park's 0.707, the period is the shortest that leaves ``PHASE_MARGIN_DEG`` of 
 with the lag and delay (a shorter period is a shorter L1: stiffer, until the roll loop's lag
 makes it ring).
 
-The curvature preview is centred ahead by the delay of the aircraft's turn-rate response,
-measured in JSBSim (:func:`turn_rate_delay_s`): a bank commanded as the follower commands it,
-ramping to the bank limit at the rate limit, against an aircraft that would turn at the
-coordinated-turn rate of the commanded bank at once; the delay between the two reaching half
-the final turn rate. It holds the roll loop's lag and the load factor's build-up (the mav85
-reaches half its turn rate 0.1 s later than the ideal), which the linear model above leaves
-out.
+The curvature preview is centred ahead by the delay of the aircraft's turn behind the turn
+the follower commands, measured in JSBSim (:func:`turn_rate_delay_s`): a turn at the bank
+limit commanded as the preview commands it (``tan(bank)`` ramped in and out over the preview
+window), and the time shift that best aligns the flown course rate with the commanded
+coordinated-turn rate over entry, turn and exit. It holds the roll loop's lag, the bank-rate
+limit clipping the steep start of a ``tan``-linear ramp, and the lift's build-up and decay
+(mav85 with its servos: 0.225 s; the half-rate crossing of a bank step measured before gave
+0.138 s and left the fillets flown 2-5 times farther off), which the linear model above
+leaves out.
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ from pathlib import Path
 import control
 import numpy as np
 import yaml
-from scipy.optimize import brentq
+from scipy.optimize import brentq, minimize_scalar
 
 from cosim.flight.autopilot import GAINS_FILE, load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
@@ -58,38 +60,63 @@ def roll_lag_s(aircraft_dir: Path) -> float:
     return 1.0 / float(doc["design"]["loops"]["roll"]["bandwidth_rps"])
 
 
-def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float) -> float:
-    """Delay of the aircraft's turn-rate response behind an ideal coordinated turn, s (see
-    the module), from a step of bank command ``bank_rad`` held ``hold_s`` per command."""
+def _preview_fraction(t_s: float, turn_s: float, window_s: float) -> float:
+    """The follower's curvature preview of an arc ``turn_s`` long seen through a window
+    ``window_s`` wide, as a fraction of the arc's ``tan(bank)``: a trapezoid in time."""
+    if not 0.0 < t_s < turn_s + window_s:
+        return 0.0
+    return min(t_s, turn_s + window_s - t_s, window_s, turn_s) / window_s
+
+
+def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
+                      window_s: float) -> float:
+    """Delay of the aircraft's turn behind the turn the follower commands, s (see the module).
+
+    A turn at ``bank_rad`` twice as long as the preview window ``window_s`` is commanded as
+    the follower's curvature preview commands it (``tan(bank)`` ramping in over the window,
+    held, ramping out), each command held ``hold_s``. The delay is the time shift that best
+    aligns, in least squares, the course rate flown with the coordinated-turn rate
+    commanded, over the whole entry, turn and exit: it holds the roll loop's lag, the bank
+    rate limit clipping the start of the ramp, and the lift's build-up and decay.
+    """
     env = load_envelope(aircraft_dir)
     v = Vehicle(aircraft_dir, origin=Origin(0.0, 0.0, 300.0), position_m=(0.0, 0.0),
                 altitude_m=50.0, course_rad=0.0, airspeed_mps=env.cruise_mps)
+    turn_s = 2.0 * window_s
     try:
         g = v.gains
         loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
         comp = IntegralCompensator(loop)
         n = max(1, round(hold_s / v.dt_s))
-        final_rate = G_MPS2 * math.tan(bank_rad) / env.cruise_mps
-        t_prev, c_prev, t0 = None, 0.0, None
-        for _ in range(int(3.0 / (n * v.dt_s))):
+        t0 = v.state().t_s
+        ts: list[float] = []
+        courses: list[float] = []
+        wanted: list[float] = []
+        while not ts or ts[-1] < turn_s + window_s + 2.0:
             st = v.state()
-            if t0 is None:
-                t0 = st.t_s
-            if t_prev is not None and st.t_s > t_prev:
-                rate = (st.course_rad - c_prev + math.pi) % (2 * math.pi) - math.pi
-                if rate / (st.t_s - t_prev) >= 0.5 * final_rate:
-                    measured = 0.5 * (st.t_s + t_prev) - t0
-                    break
-            t_prev, c_prev = st.t_s, st.course_rad
-            cmd = bank_to_course_cmd(loop, st.course_rad, bank_rad, st.groundspeed_mps, hold_s)
+            ts.append(st.t_s - t0)
+            courses.append(st.course_rad)
+            tan_bank = _preview_fraction(ts[-1], turn_s, window_s) * math.tan(bank_rad)
+            wanted.append(G_MPS2 * tan_bank / env.cruise_mps)
+            cmd = bank_to_course_cmd(loop, st.course_rad, math.atan(tan_bank),
+                                     st.groundspeed_mps, hold_s)
             v.step(comp.command(st.t_s, st.course_rad, cmd), env.cruise_mps, 50.0, n=n)
-        else:
-            raise ValueError("the aircraft never reached half its commanded turn rate")
     finally:
         v.close()
-    # The ideal reaches half the final rate when tan(bank(t)) = tan(bank_rad) / 2.
-    ideal = math.atan(0.5 * math.tan(bank_rad)) / g.bank_rate_rps
-    return max(measured - ideal, 0.0)
+    t = np.asarray(ts)
+    mid = 0.5 * (t[1:] + t[:-1])
+    flown = np.diff(np.unwrap(np.asarray(courses))) / np.diff(t)
+    # The commanded rate of each interval is the one held over it (its start's).
+    commanded = np.asarray(wanted[:-1])
+
+    def misfit(delay_s: float) -> float:
+        return float(np.sum((np.interp(mid - delay_s, mid, commanded) - flown) ** 2))
+
+    shifts = np.arange(0.0, 1.0, 0.5 * hold_s / n)
+    coarse = float(shifts[int(np.argmin([misfit(d) for d in shifts]))])
+    res = minimize_scalar(misfit, bounds=(max(coarse - hold_s, 0.0), coarse + hold_s),
+                          method="bounded", options={"xatol": 1e-5})
+    return float(res.x)
 
 
 def cross_track_loop(period_s: float, damping: float, speed_mps: float, lag_s: float,
@@ -129,9 +156,10 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     poles = control.poles(closed)
     # The tightest turn the aircraft flies is at its bank limit, rolled in at the rate limit.
     bank = env.bank_limit_rad
-    turn_delay = turn_rate_delay_s(aircraft_dir, bank, delay)
+    window = bank / ap.bank_rate_rps
+    turn_delay = turn_rate_delay_s(aircraft_dir, bank, delay, window)
     gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=turn_delay,
-                    preview_window_s=bank / ap.bank_rate_rps)
+                    preview_window_s=window)
     report = {
         "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
         "roll_lag_s": round(lag, 4), "turn_rate_delay_s": round(turn_delay, 4),
