@@ -19,7 +19,7 @@ from __future__ import annotations
 import dataclasses
 import weakref
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Union
+from typing import TYPE_CHECKING, Any, Callable, Sequence, Union
 
 from cosim.errors import InputError
 
@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from cosim.record.live import LiveView
     from cosim.record.reader import RunLog
     from cosim.scenario.model import Scenario
+    from cosim.scenario.overrides import Override
     from cosim.sim.result import FlightResult
 
 #: A scenario as the API takes it: a loaded record, a file path or the YAML text itself.
@@ -37,7 +38,7 @@ ScenarioLike = Union["Scenario", str, Path]
 _TEXTS: weakref.WeakKeyDictionary[Any, str] = weakref.WeakKeyDictionary()
 
 
-def load_scenario(path_or_text: str | Path) -> Scenario:
+def load_scenario(path_or_text: str | Path, overrides: Sequence[str | Override] = ()) -> Scenario:
     """Load and validate a scenario.
 
     Parameters
@@ -46,6 +47,9 @@ def load_scenario(path_or_text: str | Path) -> Scenario:
         A scenario file, or the scenario's YAML text itself (a string holding a line
         break). Aircraft of a text scenario are searched from the current folder, then
         ``COSIM_AIRCRAFT_PATH``, then the installed ones.
+    overrides : sequence of str
+        ``KEY=VALUE`` overrides of scenario keys, applied before validation as the command
+        line's ``--set`` (e.g. ``"planner.decoupled.turn_in=false"``, ``"uavs[0].position=[1, 2]"``).
 
     Returns
     -------
@@ -59,17 +63,20 @@ def load_scenario(path_or_text: str | Path) -> Scenario:
     """
     from cosim.scenario import load_scenario as load_file
     from cosim.scenario import parse_scenario
+    from cosim.scenario.overrides import as_overrides, effective_text
 
+    sets = as_overrides(overrides)
     if isinstance(path_or_text, str) and "\n" in path_or_text:
-        text = path_or_text
-        scenario = parse_scenario(text, source="<text>", base_dir=Path.cwd())
+        text, source = path_or_text, "<text>"
+        scenario = parse_scenario(text, source=source, base_dir=Path.cwd(), overrides=sets)
     elif isinstance(path_or_text, (str, Path)):
-        scenario = load_file(path_or_text)
-        text = Path(path_or_text).read_text(encoding="utf-8")
+        scenario = load_file(path_or_text, overrides=sets)
+        text, source = Path(path_or_text).read_text(encoding="utf-8"), str(path_or_text)
     else:
         raise InputError("cosim.load_scenario", "path_or_text",
                          f"must be a path or YAML text, got {type(path_or_text).__name__}")
-    _TEXTS[scenario] = text
+    # What a log stores: the scenario as flown, overrides applied.
+    _TEXTS[scenario] = effective_text(text, source, sets)
     return scenario
 
 

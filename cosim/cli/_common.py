@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import sys
 from pathlib import Path
@@ -140,3 +141,14 @@ def writable_folder(text: str, flag: str) -> Path:
     except OSError as exc:
         raise InputError(flag, "", f"cannot write in {out}: {exc.strerror or exc}") from None
     return out
+
+
+def add_set_option(p: argparse.ArgumentParser) -> None:
+    """``--set KEY=VALUE`` (repeatable): dotted scenario overrides, parsed as the flag is read
+    (a malformed one is a one-line error, exit 2) and applied by ``load_scenario``."""
+    from cosim.scenario.overrides import parse_override
+
+    p.add_argument("--set", dest="overrides", metavar="KEY=VALUE", action="append", default=[],
+                   type=parse_override,
+                   help="override a scenario key before validation (repeatable), value as YAML: "
+                        "planner.decoupled.turn_in=true, altitude_m=60, uavs[0].position=[1,2]")

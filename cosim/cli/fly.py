@@ -11,6 +11,7 @@ from cosim.cli._common import (
     PLANNER_CHOICES,
     PLOT_SUFFIXES,
     ProgressLine,
+    add_set_option,
     new_output_file,
     print_json,
     warn,
@@ -63,6 +64,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     live.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"live view port (default {DEFAULT_PORT}; 0: any)")
     live.add_argument("--speed", default="1", metavar="K|max",
                       help="live view pace: K x real time (default 1), or max for unpaced")
+    add_set_option(p)
     return p
 
 
@@ -110,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
     from cosim.sim.inputs import check_fly_inputs
     from cosim.sim.run import every_uav_diverged
 
-    scenario = api.load_scenario(Path(args.scenario))
+    scenario = api.load_scenario(Path(args.scenario), overrides=args.overrides)
     options = _options(args, _wind(args, scenario.wind))
     # Every limit is checked before a folder, a plot or a log is created (fly checks again
     # for callers of the library, and reports the warnings).

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, new_output_file, print_json
+from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, add_set_option, new_output_file, print_json
 from cosim.errors import EXIT_OK, InputError
 
 
@@ -18,6 +18,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png", help="draw field, zones, roadmap and paths to a PNG "
                                                      "(or .pdf, .svg); the folder must exist")
     p.add_argument("--force", action="store_true", help="overwrite an existing --plot file")
+    add_set_option(p)
     return p
 
 
@@ -25,7 +26,7 @@ def run(args: argparse.Namespace) -> int:
     from cosim.planners import make_plan
     from cosim.scenario import load_scenario
 
-    scenario = load_scenario(args.scenario)
+    scenario = load_scenario(args.scenario, overrides=args.overrides)
     # Checked (and the file claimed) before planning: a bad --plot fails in no time.
     png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
     try:

@@ -7,7 +7,7 @@ import datetime as _dt
 import sys
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, nonneg_float, positive_int, print_json
+from cosim.cli._common import PLANNER_CHOICES, add_set_option, nonneg_float, positive_int, print_json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -31,6 +31,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--csv", metavar="FILE.csv", help="also write the per-run rows as CSV")
     p.add_argument("--resume", action="store_true", help="continue the sweep in --out")
     p.add_argument("--json", action="store_true", help="print the aggregate as JSON")
+    add_set_option(p)
     return p
 
 
@@ -49,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     from cosim.sweep import Perturbation, run_sweep
     from cosim.sweep.report import format_sweep, write_csv
 
-    scenario = load_scenario(args.scenario)  # bad input fails here, before any worker starts
+    scenario = load_scenario(args.scenario, overrides=args.overrides)  # bad input fails here, before any worker starts
     if args.resume and not args.out:
         raise InputError("--resume", "", "needs --out FILE.jsonl naming the sweep to continue")
     planners = PLANNER_CHOICES if args.planner == "both" else (args.planner,)
@@ -63,6 +64,7 @@ def run(args: argparse.Namespace) -> int:
             out = Path("logs") / f"{scenario.name}-{planner}-sweep-{stamp}.jsonl"
         res = run_sweep(args.scenario, planner=planner, runs=args.runs, seed=args.seed, perturbation=pert,
                         workers=args.workers, scheduler=args.scheduler, out_path=out, resume=args.resume,
+                        overrides=tuple(args.overrides),
                         on_row=None if args.json else _bar)
         if args.csv:
             csv = Path(args.csv) if len(planners) == 1 else Path(args.csv).with_suffix(f".{planner}.csv")

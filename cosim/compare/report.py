@@ -1,11 +1,14 @@
-"""Text, Markdown and JSON forms of a comparison: the thesis's Tables 3 and 4, and the flights."""
+"""Text, Markdown and JSON forms of a comparison: the thesis's Tables 3 and 4 and the flights,
+or the variants' head-to-head table."""
 
 from __future__ import annotations
 
 from typing import Any, Sequence
 
+from cosim.compare.figures import FIGURES, shown
 from cosim.compare.run import ComparisonRow
 from cosim.compare.thesis import REPRODUCED_TOLERANCE_M
+from cosim.compare.variants import VARIANTS
 
 
 def _by(rows: Sequence[ComparisonRow]) -> dict[str, dict[str, ComparisonRow]]:
@@ -19,8 +22,37 @@ def _f(v: float | None, nd: int = 1) -> str:
     return "-" if v is None else f"{v:.{nd}f}"
 
 
-def tables(rows: Sequence[ComparisonRow]) -> list[tuple[str, list[str], list[list[str]]]]:
+Table = tuple[str, list[str], list[list[str]]]
+
+
+def variant_table(rows: Sequence[ComparisonRow]) -> Table:
+    """One row per scenario, planner and variant, one column per figure."""
+    head = ["scenario", "planner", "variant"] + [f.label for f in FIGURES] + ["status"]
+    body = [[r.scenario, r.planner, r.variant]
+            + [shown(f, (r.figures or {}).get(f.key)) for f in FIGURES] + [r.flight_status]
+            for r in rows]
+    return ("Thesis versus improved" if {r.variant for r in rows} == {"thesis", "improved"}
+            else "Variants", head, body)
+
+
+def variant_notes(rows: Sequence[ComparisonRow]) -> list[str]:
+    out = [f"{name}: {what} ({', '.join(sets)})" for name, (what, sets) in VARIANTS.items()
+           if any(r.variant == name for r in rows)]
+    out.append("Cost: planned mission cost (Table 3's measure); plan s: the planner's median time (this "
+               "machine, wall clock); flown m: summed over UAVs; xt: cross-track error from the planned path, "
+               "m, while capturing it after release and while tracking it (max over UAVs); NFZ in and threat "
+               "s: summed over UAVs; miss max: worst closest approach to a target; t-err: flown against "
+               "planned position at each planned time step (plans with time steps); arrival err: worst "
+               "|flown − planned| arrival time; sep min: closest approach of two flown UAVs. "
+               "— : not reported by this flight.")
+    out.extend(f"{r.scenario} {r.label}: {r.reason}" for r in rows if r.reason)
+    return out
+
+
+def tables(rows: Sequence[ComparisonRow]) -> list[Table]:
     """(title, header, rows) of each table."""
+    if any(r.variant for r in rows):
+        return [variant_table(rows)]
     by = _by(rows)
     t3, t4, t5 = [], [], []
     for sc, d in by.items():
@@ -64,6 +96,8 @@ def tables(rows: Sequence[ComparisonRow]) -> list[tuple[str, list[str], list[lis
 
 
 def notes(rows: Sequence[ComparisonRow]) -> list[str]:
+    if any(r.variant for r in rows):
+        return variant_notes(rows)
     dec = [r for r in rows if r.planner == "decoupled" and r.reproduced is not None]
     com = [r for r in rows if r.planner == "combined" and r.reproduced is not None]
     out = []
@@ -93,8 +127,8 @@ def format_text(rows: Sequence[ComparisonRow]) -> str:
     for title, head, body in tables(rows):
         widths = [max(len(h), *(len(b[i]) for b in body)) if body else len(h) for i, h in enumerate(head)]
         parts.append(title)
-        parts.append("  ".join(h.rjust(w) for h, w in zip(head, widths)))
-        parts.extend("  ".join(c.rjust(w) for c, w in zip(b, widths)) for b in body)
+        parts.append("  ".join(h.rjust(w) for h, w in zip(head, widths, strict=True)))
+        parts.extend("  ".join(c.rjust(w) for c, w in zip(b, widths, strict=True)) for b in body)
         parts.append("")
     parts.extend(f"- {n}" for n in notes(rows))
     return "\n".join(parts)

@@ -1,4 +1,5 @@
-"""Run both planners (and optionally the flights) on each scenario, row by row."""
+"""Run both planners (and optionally the flights) on each scenario, row by row: with the
+thesis's settings beside its Tables 3 and 4, or under named variants head to head."""
 
 from __future__ import annotations
 
@@ -7,12 +8,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
+from cosim.compare.figures import Value, figures, statuses
 from cosim.compare.thesis import REPRODUCED_TOLERANCE_M, thesis_cost_m, thesis_time_s
+from cosim.compare.variants import THESIS, variant_overrides
 from cosim.errors import NoPlanError
 from cosim.planners import make_plan
 from cosim.planners.plan import Plan
 from cosim.scenario import load_scenario
 from cosim.scenario.model import Scenario
+from cosim.scenario.overrides import Override, effective_text
 
 PLANNERS = ("decoupled", "combined")
 
@@ -53,6 +57,17 @@ class ComparisonRow:
     #: The flight itself (tracks included) and the scenario, for the figures; not in the JSON.
     flight: Any = None
     scenario_record: Scenario | None = None
+    #: The variant (``--variants``), or "" beside the thesis's tables.
+    variant: str = ""
+    #: The head-to-head figures (:data:`cosim.compare.figures.FIGURES`) of a variant's row.
+    figures: dict[str, Value] | None = None
+    #: ``done``, the UAVs' other end states, or ``not flown``.
+    flight_status: str = ""
+
+    @property
+    def label(self) -> str:
+        """``planner`` or ``planner (variant)``."""
+        return f"{self.planner} ({self.variant})" if self.variant else self.planner
 
     @property
     def reproduced(self) -> bool | None:
@@ -73,6 +88,10 @@ class ComparisonRow:
             else round(self.cost_m - self.thesis_cost_m, 3),
             "reproduced": self.reproduced,
         }
+        if self.variant:
+            out["variant"] = self.variant
+            out["figures"] = self.figures
+            out["flight_status"] = self.flight_status
         if self.reason:
             out["reason"] = self.reason
         if self.cost_range_m is not None:
@@ -91,11 +110,12 @@ def _timed_plan(scenario: Scenario, planner: str, repeats: int) -> Plan:
 
 
 def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
-         out_dir: Path | None) -> tuple[FlownSummary, Any]:
+         out_dir: Path | None, overrides: Sequence[Override]) -> tuple[FlownSummary, Any]:
     from cosim.sim.options import FlyOptions
     from cosim.sim.run import fly
 
-    text = scenario.source.read_text(encoding="utf-8") if scenario.source else ""
+    text = (effective_text(scenario.source.read_text(encoding="utf-8"), str(scenario.source), overrides)
+            if scenario.source else "")
     result = fly(scenario, planner, options=FlyOptions(nfz_policy=nfz_policy), log_dir=out_dir,
                  scenario_text=text, plan=plan)
     u = list(result.uavs.values())
@@ -115,16 +135,31 @@ def _fly(scenario: Scenario, planner: str, plan: Plan, nfz_policy: str,
     ), result
 
 
-def _thesis_start(sc: Scenario) -> Scenario:
-    """``sc`` with the decoupled planner's thesis start (``turn_in: false``)."""
-    from dataclasses import replace
+def _row(sc: Scenario, planner: str, variant: str, overrides: Sequence[Override], *, fly: bool, repeats: int,
+         nfz_policy: str, out_dir: Path | None) -> ComparisonRow:
+    from cosim.compare.optima import equal_optima_cost_range
 
-    return replace(sc, planner=replace(sc.planner, decoupled=replace(sc.planner.decoupled, turn_in=False)))
+    thesis = ((None, None) if variant else (thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner)))
+    try:
+        plan = _timed_plan(sc, planner, repeats)
+    except NoPlanError as exc:
+        return ComparisonRow(sc.name, planner, "no plan", None, None, None, *thesis, reason=str(exc),
+                             scenario_record=sc, variant=variant,
+                             figures=figures({}, None) if variant else None, flight_status="no plan")
+    # The span of equal optima belongs to Table 3 (the thesis's combined costs are one pick among them).
+    cost_range = equal_optima_cost_range(sc) if planner == "combined" and not variant else None
+    flown, flight = _fly(sc, planner, plan, nfz_policy, out_dir, overrides) if fly else (None, None)
+    flight_json = flight.to_json()["flight"] if flight is not None else None
+    return ComparisonRow(sc.name, planner, plan.status, plan.cost_m, plan.solve_s, plan.objective, *thesis,
+                         cost_range_m=cost_range, flown=flown, plan=plan, flight=flight, scenario_record=sc,
+                         variant=variant, figures=figures(plan.to_json(), flight_json) if variant else None,
+                         flight_status=statuses(flight_json))
 
 
 def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats: int = 5,
                       nfz_policy: str = "fly-through", out_dir: Path | None = None,
-                      on_progress: Callable[[str], None] | None = None) -> list[ComparisonRow]:
+                      on_progress: Callable[[str], None] | None = None, variants: Sequence[str] = (),
+                      overrides: Sequence[Override] = ()) -> list[ComparisonRow]:
     """Plan each scenario with both planners (and fly the plans with ``fly``).
 
     Parameters
@@ -138,27 +173,19 @@ def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats
         Flights fly through no-fly zones by default so that incursions are measured whole.
     out_dir : Path, optional
         Record each flight's MCAP log here.
+    variants : names in :data:`cosim.compare.variants.VARIANTS`
+        Without: the thesis's settings, rows beside Tables 3 and 4. With: each planner under
+        each variant, rows with the head-to-head figures.
+    overrides : ``--set`` overrides, applied to every scenario after the variant's.
     """
-    from cosim.compare.optima import equal_optima_cost_range
-
+    runs = [(v, variant_overrides(v if v else THESIS) + tuple(overrides)) for v in (variants or ("",))]
+    # All input errors before any work.
+    loaded = [(load_scenario(p, overrides=ov), v, ov) for p in paths for v, ov in runs]
     rows: list[ComparisonRow] = []
-    # Table 3 is the thesis's planners: its decoupled paths start along their first leg.
-    scenarios = [_thesis_start(load_scenario(p)) for p in paths]  # all input errors before any work
-    for sc in scenarios:
+    for sc, variant, ov in loaded:
         for planner in PLANNERS:
             if on_progress:
-                on_progress(f"{sc.name}: {planner}")
-            try:
-                plan = _timed_plan(sc, planner, repeats)
-            except NoPlanError as exc:
-                rows.append(ComparisonRow(sc.name, planner, "no plan", None, None, None,
-                                          thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
-                                          reason=str(exc), scenario_record=sc))
-                continue
-            cost_range = equal_optima_cost_range(sc) if planner == "combined" else None
-            flown, flight = _fly(sc, planner, plan, nfz_policy, out_dir) if fly else (None, None)
-            rows.append(ComparisonRow(sc.name, planner, plan.status, plan.cost_m, plan.solve_s, plan.objective,
-                                      thesis_cost_m(sc.name, planner), thesis_time_s(sc.name, planner),
-                                      cost_range_m=cost_range, flown=flown, plan=plan, flight=flight,
-                                      scenario_record=sc))
+                on_progress(f"{sc.name}: {planner}" + (f" ({variant})" if variant else ""))
+            rows.append(_row(sc, planner, variant, ov, fly=fly, repeats=repeats, nfz_policy=nfz_policy,
+                             out_dir=out_dir))
     return rows

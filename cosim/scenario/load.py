@@ -12,7 +12,7 @@ import math
 import types
 import typing
 from pathlib import Path
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Mapping, Sequence
 
 import yaml
 from shapely.geometry import Polygon
@@ -38,6 +38,7 @@ from cosim.scenario.model import (
     Uav,
     Zone,
 )
+from cosim.scenario.overrides import Override, Written, apply_overrides, as_overrides, attribute
 from cosim.scenario.wind import TURBULENCE_LEVELS, Gust, Wind, gust_overlap_text, overlapping_gust
 
 _TOP_KEYS = {
@@ -65,9 +66,11 @@ class _Checker:
 
     def __init__(self, source: str) -> None:
         self.source = source
+        #: What ``--set`` overrides wrote: their fields' errors name the override, not the file.
+        self.written: tuple[Written, ...] = ()
 
     def fail(self, field: str, message: str) -> typing.NoReturn:
-        raise ScenarioError(self.source, field, message)
+        raise attribute(ScenarioError(self.source, field, message), self.written)
 
     def keys(self, obj: Any, field: str, allowed: set[str], required: tuple[str, ...] = ()) -> dict:
         if not isinstance(obj, dict):
@@ -173,8 +176,9 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-def load_scenario(path: str | Path) -> Scenario:
-    """Read, validate and return the scenario in ``path``.
+def load_scenario(path: str | Path, overrides: Sequence[Override | str] = ()) -> Scenario:
+    """Read, validate and return the scenario in ``path``, with ``overrides`` (``--set
+    KEY=VALUE``, see :mod:`cosim.scenario.overrides`) applied before validation.
 
     Raises
     ------
@@ -196,14 +200,17 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(source, "", f"cannot be read ({exc.__class__.__name__})") from None
     return parse_scenario(text, source=source, default_name=safe_component(p.stem),
                           base_dir=p.resolve().parent,
-                          file_path=p.resolve())
+                          file_path=p.resolve(), overrides=overrides)
 
 
 def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str = "scenario",
-                   base_dir: Path | None = None, file_path: Path | None = None) -> Scenario:
+                   base_dir: Path | None = None, file_path: Path | None = None,
+                   overrides: Sequence[Override | str] = ()) -> Scenario:
     """Validate scenario YAML text; see :func:`load_scenario`."""
     c = _Checker(source)
     data = _document(c, text)
+    if overrides:
+        data, c.written = apply_overrides(data, as_overrides(overrides))
     c.keys(data, "", _TOP_KEYS, _REQUIRED_TOP)
 
     name = c.ident(data["name"], "name") if "name" in data else safe_component(default_name)

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator
 
 from cosim.errors import InputError
+from cosim.scenario.overrides import Override
 from cosim.sweep.runs import Perturbation, RunSpec, run_one, specs_for
 from cosim.sweep.stats import aggregate
 
@@ -101,16 +102,19 @@ def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
         client.close()
 
 
-def _resumed(out_path: Path | None, resume: bool, seed: int, planner: str) -> dict[int, dict[str, Any]]:
+def _resumed(out_path: Path | None, resume: bool, seed: int, planner: str,
+             overrides: tuple[Override, ...]) -> dict[int, dict[str, Any]]:
     """The rows already done in ``out_path`` (with ``resume``); refuses to mix sweeps."""
     if out_path is None:
         return {}
     if out_path.exists() and not resume:
         raise InputError(str(out_path), "", "exists; pass --resume to continue that sweep, or another --out")
     done = _read_done(out_path) if resume else {}
+    sets = [o.text for o in overrides]
     for row in done.values():
-        if row.get("seed") != seed or row.get("planner") != planner:
-            raise InputError(str(out_path), "", "holds a sweep with another seed or planner; cannot resume it")
+        if row.get("seed") != seed or row.get("planner") != planner or row.get("overrides", []) != sets:
+            raise InputError(str(out_path), "", "holds a sweep with another seed, planner or --set; "
+                                                "cannot resume it")
     out_path.parent.mkdir(parents=True, exist_ok=True)
     return done
 
@@ -122,7 +126,8 @@ NO_PERTURBATION = Perturbation()
 def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int = 0,
               perturbation: Perturbation = NO_PERTURBATION, workers: int | None = None,
               scheduler: str | None = None, out_path: Path | None = None, resume: bool = False,
-              on_row: Callable[[int, int], None] | None = None) -> SweepResult:
+              on_row: Callable[[int, int], None] | None = None,
+              overrides: tuple[Override, ...] = ()) -> SweepResult:
     """Run ``runs`` seeded flights of a scenario.
 
     Parameters
@@ -143,9 +148,12 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
         Keep the rows already in ``out_path`` and run only the missing ones.
     on_row : callable(done, total), optional
         Progress callback.
+    overrides : tuple of Override
+        ``--set`` overrides every run applies to the scenario (recorded in each row).
     """
-    specs_all = specs_for(scenario_path, planner=planner, seed=seed, runs=runs, perturbation=perturbation)
-    done = _resumed(out_path, resume, seed, planner)
+    specs_all = specs_for(scenario_path, planner=planner, seed=seed, runs=runs, perturbation=perturbation,
+                          overrides=overrides)
+    done = _resumed(out_path, resume, seed, planner, overrides)
     resumed = len(done)
     todo = [s for s in specs_all if s.index not in done]
     n_workers = workers or os.cpu_count() or 1

@@ -18,6 +18,7 @@ import numpy as np
 
 from cosim.errors import CosimError, InputError, NoPlanError
 from cosim.scenario import Scenario, Uav, load_scenario, parse_scenario
+from cosim.scenario.overrides import Override
 from cosim.scenario.wind import Wind
 
 # Imported here, not in run_one: forked workers then inherit JSBSim, HiGHS and the planners
@@ -64,6 +65,8 @@ class RunSpec:
     aircraft_root : str or None
         The folder whose ``aircraft/`` held the aircraft on the driver; used only where it
         exists (a local worker), else the worker's installed aircraft are used.
+    overrides : tuple of Override
+        ``--set`` overrides, applied on the worker as it parses the text.
     """
 
     scenario_text: str
@@ -74,6 +77,7 @@ class RunSpec:
     index: int
     perturbation: Perturbation = Perturbation()
     aircraft_root: str | None = None
+    overrides: tuple[Override, ...] = ()
 
 
 def _perturbed(scenario: Scenario, spec: RunSpec, rng: np.random.Generator) -> tuple[Scenario, Any]:
@@ -110,6 +114,8 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     row: dict[str, Any] = {"index": spec.index, "seed": spec.seed, "run_seed": run_seed,
                            "planner": spec.planner, "scenario": scenario.name,
                            "perturbation": asdict(spec.perturbation)}
+    if spec.overrides:
+        row["overrides"] = [o.text for o in spec.overrides]
     try:
         result = fly(scenario, spec.planner, options=FlyOptions(seed=run_seed, wind=wind))
     except NoPlanError as exc:
@@ -153,7 +159,7 @@ def scenario_of(spec: RunSpec) -> Scenario:
     root = Path(spec.aircraft_root) if spec.aircraft_root else None
     base = root if root is not None and (root / "aircraft" / spec.aircraft).is_dir() else None
     scenario = parse_scenario(spec.scenario_text, source=f"{spec.scenario_name}.yaml",
-                              default_name=spec.scenario_name, base_dir=base)
+                              default_name=spec.scenario_name, base_dir=base, overrides=spec.overrides)
     if scenario.aircraft != spec.aircraft:
         raise InputError(f"{spec.scenario_name}.yaml", "aircraft",
                          f"the run names {spec.aircraft!r}, its scenario text {scenario.aircraft!r}")
@@ -161,10 +167,12 @@ def scenario_of(spec: RunSpec) -> Scenario:
 
 
 def specs_for(scenario_path: str | Path, *, planner: str, seed: int, runs: int,
-              perturbation: Perturbation = Perturbation()) -> list[RunSpec]:
-    """The runs of a sweep of the scenario file ``scenario_path`` (read once, here)."""
-    scenario = load_scenario(scenario_path)
+              perturbation: Perturbation = Perturbation(),
+              overrides: tuple[Override, ...] = ()) -> list[RunSpec]:
+    """The runs of a sweep of the scenario file ``scenario_path`` (read once, here), with
+    ``overrides`` (``--set``) applied."""
+    scenario = load_scenario(scenario_path, overrides=overrides)
     text = Path(scenario_path).read_text(encoding="utf-8")
     root = scenario.aircraft_dir.parent.parent if scenario.aircraft_dir is not None else None
     return [RunSpec(text, Path(scenario_path).stem, scenario.aircraft, planner, seed, i, perturbation,
-                    str(root) if root is not None else None) for i in range(runs)]
+                    str(root) if root is not None else None, overrides) for i in range(runs)]
