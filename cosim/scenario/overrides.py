@@ -103,7 +103,9 @@ def _source(origin: str, field: str) -> str:
 
 
 def _kind(v: Any) -> str:
-    return {dict: "a mapping", list: "a list"}.get(type(v), f"{type(v).__name__} {v!r}")
+    if isinstance(v, dict):
+        return "a mapping"
+    return "a list" if isinstance(v, list) else f"{type(v).__name__} {v!r}"
 
 
 @dataclass(frozen=True)

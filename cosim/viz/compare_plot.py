@@ -45,7 +45,7 @@ def _draw_run(ax, r, sc_name: str) -> tuple[bool, Labels]:  # noqa: ANN001
             xy = r.flight.uavs[uid].track.xy_m
             ax.plot(xy[:, 0], xy[:, 1], color=c, lw=1.2, label=f"{uid} flown")
             entered |= draw_incursions(ax, sc, xy) > 0
-    title = f"{sc_name}, {r.planner}: planned {r.cost_m:.1f} m"
+    title = f"{sc_name}, {r.label}: planned {r.cost_m:.1f} m"
     if r.flown is not None:
         title += f", flown {r.flown.flown_m:.1f} m, xtrack max {r.flown.xtrack_max_m:.1f} m"
         if r.flown.nfz_incursions:
@@ -64,7 +64,7 @@ def scenario_figure(sc_name: str, rs: Sequence) -> Any:  # noqa: ANN001, ANN401 
     labels: list[Labels] = []
     for ax, r in zip(axes[0], rs, strict=True):
         if r.plan is None or r.scenario_record is None:
-            ax.set_title(f"{sc_name} {r.planner}: no plan")
+            ax.set_title(f"{sc_name} {r.label}: no plan")
             continue
         hit, lab = _draw_run(ax, r, sc_name)
         entered |= hit
@@ -91,8 +91,34 @@ def plot_comparison(rows: Sequence, out_dir: Path) -> list[Path]:  # noqa: ANN00
         by.setdefault(r.scenario, []).append(r)
     for sc_name, rs in by.items():
         files.append(save_figure(scenario_figure(sc_name, rs), out_dir / f"{sc_name}.png"))
-    files.append(_summary(plt, rows, out_dir))
+    files.append(_variant_summary(plt, rows, out_dir) if any(r.variant for r in rows)
+                 else _summary(plt, rows, out_dir))
     return files
+
+
+def _variant_summary(plt, rows: Sequence, out_dir: Path) -> Path:  # noqa: ANN001
+    """Planned cost and worst flown cross-track per scenario, one bar per planner and variant."""
+    scen = list(dict.fromkeys(r.scenario for r in rows))
+    labels = list(dict.fromkeys(r.label for r in rows))
+    x = np.arange(len(scen))
+    width = 0.8 / max(len(labels), 1)
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    for ax, key, ylabel in ((axes[0], "cost_m", "planned mission cost (m)"),
+                            (axes[1], "xtrack_max_m", "max cross-track error flown (m)")):
+        for k, label in enumerate(labels):
+            vals = []
+            for s in scen:
+                r = next((r for r in rows if r.scenario == s and r.label == label), None)
+                v = (r.figures or {}).get(key) if r is not None else None
+                vals.append(v if isinstance(v, (int, float)) else np.nan)
+            ax.bar(x + (k - (len(labels) - 1) / 2) * width, vals, width, label=label)
+        ax.set_xticks(x, scen)
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=8)
+    axes[0].set_title("Planned")
+    axes[1].set_title("Flown in JSBSim: deviation from the plan")
+    fig.tight_layout()
+    return save_figure(fig, out_dir / "summary.png")
 
 
 def _summary(plt, rows: Sequence, out_dir: Path) -> Path:  # noqa: ANN001
