@@ -19,7 +19,9 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("scenarios", metavar="SCENARIO", nargs="+", help="scenario YAML files")
     p.add_argument("--fly", action="store_true", help="fly every plan in JSBSim and measure it")
     p.add_argument("--json", action="store_true", help="print the comparison as JSON")
-    p.add_argument("--markdown", metavar="FILE", help="write the tables as Markdown")
+    p.add_argument("--markdown", metavar="FILE",
+                   help="write the tables as Markdown (into a file holding a '<!-- cosim compare: begin -->' "
+                        "... end block, only that block is replaced)")
     p.add_argument("--plot", metavar="DIR", help="write per-scenario figures and a summary chart")
     p.add_argument("--repeats", type=positive_int, default=5, help="planning repeats for the timing median")
     p.add_argument("--nfz-policy", choices=("crash", "fly-through"), default="fly-through",
@@ -46,14 +48,16 @@ def _variants(text: str) -> tuple[str, ...]:
 
 def run(args: argparse.Namespace) -> int:
     from cosim.compare import compare_scenarios
-    from cosim.compare.report import format_markdown, format_text, to_json
+    from cosim.compare.report import format_markdown, format_text, splice_markdown, to_json
 
     rows = compare_scenarios(args.scenarios, fly=args.fly, repeats=args.repeats, nfz_policy=args.nfz_policy,
                              out_dir=Path(args.out) if args.out else None,
                              on_progress=None if args.json else progress, variants=args.variants or (),
                              overrides=args.overrides)
     if args.markdown:
-        Path(args.markdown).write_text(format_markdown(rows), encoding="utf-8")
+        md = Path(args.markdown)
+        old = md.read_text(encoding="utf-8") if md.is_file() else ""
+        md.write_text(splice_markdown(old, rows) or format_markdown(rows), encoding="utf-8")
     if args.plot:
         from cosim.viz.compare_plot import plot_comparison
 

@@ -134,14 +134,32 @@ def format_text(rows: Sequence[ComparisonRow]) -> str:
     return "\n".join(parts)
 
 
-def format_markdown(rows: Sequence[ComparisonRow]) -> str:
-    parts = ["# cosim comparison", ""]
+def _markdown(rows: Sequence[ComparisonRow], heading: str) -> list[str]:
+    parts: list[str] = []
     for title, head, body in tables(rows):
-        parts += [f"## {title}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        parts += [heading.format(title), "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
         parts += ["| " + " | ".join(b) + " |" for b in body]
         parts.append("")
-    parts += ["## Notes", ""] + [f"- {n}" for n in notes(rows)] + [""]
-    return "\n".join(parts)
+    return parts + [heading.format("Notes"), ""] + [f"- {n}" for n in notes(rows)] + [""]
+
+
+def format_markdown(rows: Sequence[ComparisonRow]) -> str:
+    return "\n".join(["# cosim comparison", ""] + _markdown(rows, "## {}"))
+
+
+#: A Markdown file holding this pair of lines gets only the text between them replaced (e.g.
+#: the README's table, so that it is the command's output, not typed in).
+BLOCK_BEGIN, BLOCK_END = "<!-- cosim compare: begin -->", "<!-- cosim compare: end -->"
+
+
+def splice_markdown(existing: str, rows: Sequence[ComparisonRow]) -> str | None:
+    """``existing`` with the text between :data:`BLOCK_BEGIN` and :data:`BLOCK_END` replaced
+    by the tables and notes; ``None`` when it has no such block."""
+    start, end = existing.find(BLOCK_BEGIN), existing.find(BLOCK_END)
+    if start < 0 or end < start:
+        return None
+    block = "\n".join(_markdown(rows, "**{}**"))
+    return existing[:start + len(BLOCK_BEGIN)] + "\n\n" + block + "\n" + existing[end:]
 
 
 def to_json(rows: Sequence[ComparisonRow]) -> dict[str, Any]:
