@@ -48,10 +48,6 @@ class Override:
     value: Any
     origin: str = "--set"
 
-    @property
-    def key(self) -> str:
-        return format_path(self.path)
-
 
 def format_path(path: Sequence[Step]) -> str:
     """``("uavs", 0, "position")`` -> ``"uavs[0].position"`` (the loader's field notation)."""
