@@ -28,6 +28,9 @@ def test_variants_are_the_issues_settings():
     if "roadmap" in {f.name for f in dataclasses.fields(DecoupledOptions)}:
         assert thesis["planner.decoupled.roadmap"] == "voronoi"
         assert improved["planner.decoupled.roadmap"] == "visibility"
+    # Once the improved MILP can start from the aircraft's state (#16 point 2), the variant uses it.
+    if "state_aware" in {f.name for f in dataclasses.fields(CombinedOptions)}:
+        assert improved["planner.combined.state_aware"] == "true"
     # Every key a variant sets is a scenario key today (a variant never fails validation).
     known = {"decoupled": {f.name for f in dataclasses.fields(DecoupledOptions)},
              "combined": {f.name for f in dataclasses.fields(CombinedOptions)}}
