@@ -44,7 +44,8 @@ def variant_notes(rows: Sequence[ComparisonRow]) -> list[str]:
                "s: summed over UAVs; miss max: worst closest approach to a target; t-err: flown against "
                "planned position at each planned time step (plans with time steps); arrival err: worst "
                "|flown − planned| arrival time; sep min: closest approach of two flown UAVs. "
-               "— : not reported by this flight.")
+               "capture s \"never\": a UAV never settled on its path (its tracking figures are then "
+               "left out); —: not reported by this flight or plan, or no UAV reached that phase.")
     out.extend(f"{r.scenario} {r.label}: {r.reason}" for r in rows if r.reason)
     return out
 
