@@ -29,7 +29,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", help="record each flight's MCAP log in DIR")
     p.add_argument("--variants", metavar="NAMES", type=_variants,
                    help="comma-separated variants compared head to head instead of the thesis's tables: "
-                        + "; ".join(f"{k}: {what}" for k, (what, _) in _known().items()))
+                        + "; ".join(f"{k}: {v.what}" for k, v in _known().items()))
     add_set_option(p)
     return p
 

@@ -36,8 +36,8 @@ def variant_table(rows: Sequence[ComparisonRow]) -> Table:
 
 
 def variant_notes(rows: Sequence[ComparisonRow]) -> list[str]:
-    out = [f"{name}: {what} ({', '.join(sets)})" for name, (what, sets) in VARIANTS.items()
-           if any(r.variant == name for r in rows)]
+    out = [f"{name}: {v.what} ({', '.join(v.sets + tuple(f'{k} = the envelope’s {a}' for k, a in v.from_envelope))})"
+           for name, v in VARIANTS.items() if any(r.variant == name for r in rows)]
     out.append("Cost: planned mission cost (Table 3's measure); plan s: the planner's median time (this "
                "machine, wall clock); flown m: summed over UAVs; xt: cross-track error from the planned path, "
                "m, while capturing it after release and while tracking it (max over UAVs); NFZ in and threat "

@@ -156,6 +156,18 @@ def _row(sc: Scenario, planner: str, variant: str, overrides: Sequence[Override]
                          flight_status=statuses(flight_json))
 
 
+def _load(path: str | Path, variant: str, overrides: tuple[Override, ...]
+          ) -> tuple[Scenario, str, tuple[Override, ...]]:
+    """The scenario under ``variant`` ("": the thesis's settings) and the user's ``overrides``,
+    with the overrides applied; the variant's envelope values are those of its aircraft."""
+    name = variant or THESIS
+    sc = load_scenario(path, overrides=variant_overrides(name) + overrides)
+    full = variant_overrides(name, sc.aircraft_dir) + overrides
+    if len(full) > len(overrides) + len(variant_overrides(name)):
+        sc = load_scenario(path, overrides=full)
+    return sc, variant, full
+
+
 def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats: int = 5,
                       nfz_policy: str = "fly-through", out_dir: Path | None = None,
                       on_progress: Callable[[str], None] | None = None, variants: Sequence[str] = (),
@@ -178,9 +190,8 @@ def compare_scenarios(paths: Sequence[str | Path], *, fly: bool = False, repeats
         each variant, rows with the head-to-head figures.
     overrides : ``--set`` overrides, applied to every scenario after the variant's.
     """
-    runs = [(v, variant_overrides(v if v else THESIS) + tuple(overrides)) for v in (variants or ("",))]
     # All input errors before any work.
-    loaded = [(load_scenario(p, overrides=ov), v, ov) for p in paths for v, ov in runs]
+    loaded = [_load(p, v, tuple(overrides)) for p in paths for v in (variants or ("",))]
     rows: list[ComparisonRow] = []
     for sc, variant, ov in loaded:
         for planner in PLANNERS:

@@ -1,26 +1,54 @@
 """Named planner settings compared head to head (``cosim compare --variants thesis,improved``).
 
 A variant is data: a set of scenario overrides (the ``--set KEY=VALUE`` notation), applied
-to every scenario before validation and before the user's own ``--set``. Adding a variant
-is adding an entry here.
+to every scenario before validation and before the user's own ``--set``, plus keys whose
+values come from the scenario's aircraft (its measured ``envelope.yaml``), so that one
+variant fits every airframe. Adding a variant is adding an entry here.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from pathlib import Path
+
 from cosim.errors import InputError
+from cosim.flight.envelope import load_envelope
 from cosim.scenario.overrides import Override, parse_override
 
-#: name -> (what it is, its overrides).
-VARIANTS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "thesis": (
+
+@dataclass(frozen=True)
+class Variant:
+    """One named set of settings.
+
+    Attributes
+    ----------
+    what : str
+        What it is, in a few words.
+    sets : tuple of str
+        ``KEY=VALUE`` overrides.
+    from_envelope : tuple of (str, str)
+        (scenario key, :class:`~cosim.flight.envelope.Envelope` attribute): the key is set to
+        that value of the scenario's aircraft.
+    """
+
+    what: str
+    sets: tuple[str, ...]
+    from_envelope: tuple[tuple[str, str], ...] = ()
+
+
+VARIANTS: dict[str, Variant] = {
+    "thesis": Variant(
         "the thesis's settings: the start ignores the initial course, thesis MILP",
         ("planner.decoupled.turn_in=false",
          "planner.combined.formulation=thesis"),
     ),
-    "improved": (
-        "state-aware start (turn-in from the release course), improved MILP",
+    "improved": Variant(
+        "state-aware start (turn-in from the release course), improved MILP limited to the "
+        "aircraft's tightest turn and slowest speed",
         ("planner.decoupled.turn_in=true",
          "planner.combined.formulation=improved"),
+        (("planner.combined.turn_radius_m", "min_turn_radius_m"),
+         ("planner.combined.vmin_mps", "min_speed_mps")),
     ),
 }
 
@@ -29,9 +57,19 @@ VARIANTS: dict[str, tuple[str, tuple[str, ...]]] = {
 THESIS = "thesis"
 
 
-def variant_overrides(name: str) -> tuple[Override, ...]:
-    """The overrides of variant ``name``; their errors name ``--variants NAME``."""
-    return tuple(parse_override(text, origin=f"--variants {name}") for text in VARIANTS[name][1])
+def variant_sets(name: str, aircraft_dir: Path | None = None) -> tuple[str, ...]:
+    """The ``KEY=VALUE`` overrides of variant ``name``; with ``aircraft_dir``, those taken
+    from its envelope too (without, they are left out: e.g. to find the aircraft first)."""
+    v = VARIANTS[name]
+    if aircraft_dir is None or not v.from_envelope:
+        return v.sets
+    env = load_envelope(aircraft_dir)
+    return v.sets + tuple(f"{key}={float(getattr(env, attr))!r}" for key, attr in v.from_envelope)
+
+
+def variant_overrides(name: str, aircraft_dir: Path | None = None) -> tuple[Override, ...]:
+    """:func:`variant_sets` parsed; their errors name ``--variants NAME``."""
+    return tuple(parse_override(text, origin=f"--variants {name}") for text in variant_sets(name, aircraft_dir))
 
 
 def parse_variants(text: str) -> tuple[str, ...]:
@@ -45,4 +83,4 @@ def parse_variants(text: str) -> tuple[str, ...]:
     return names
 
 
-__all__ = ["THESIS", "VARIANTS", "parse_variants", "variant_overrides"]
+__all__ = ["THESIS", "VARIANTS", "Variant", "parse_variants", "variant_overrides", "variant_sets"]

@@ -9,14 +9,21 @@ import statistics
 
 import pytest
 
-from cosim.compare.variants import VARIANTS
+from cosim.compare.variants import VARIANTS, Variant, variant_sets
+from cosim.flight.envelope import load_envelope
 from cosim.scenario.model import CombinedOptions, DecoupledOptions
 
 PLANNERS = ("decoupled", "combined")
 
 
 def _settings(name):
-    return dict(text.split("=", 1) for text in VARIANTS[name][1])
+    return dict(text.split("=", 1) for text in VARIANTS[name].sets)
+
+
+def _root():
+    from pathlib import Path
+
+    return Path(__file__).resolve().parents[2]
 
 
 def test_variants_are_the_issues_settings():
@@ -28,14 +35,18 @@ def test_variants_are_the_issues_settings():
     if "roadmap" in {f.name for f in dataclasses.fields(DecoupledOptions)}:
         assert thesis["planner.decoupled.roadmap"] == "voronoi"
         assert improved["planner.decoupled.roadmap"] == "visibility"
-    # Once the improved MILP can start from the aircraft's state (#16 point 2), the variant uses it.
-    if "state_aware" in {f.name for f in dataclasses.fields(CombinedOptions)}:
-        assert improved["planner.combined.state_aware"] == "true"
+    # The improved MILP is limited by the aircraft's own envelope (#16 point 2).
+    assert dict(VARIANTS["improved"].from_envelope) == {"planner.combined.turn_radius_m": "min_turn_radius_m",
+                                                        "planner.combined.vmin_mps": "min_speed_mps"}
+    mav85 = load_envelope(_root() / "aircraft" / "mav85")
+    resolved = dict(t.split("=", 1) for t in variant_sets("improved", _root() / "aircraft" / "mav85"))
+    assert float(resolved["planner.combined.turn_radius_m"]) == mav85.min_turn_radius_m
+    assert float(resolved["planner.combined.vmin_mps"]) == mav85.min_speed_mps
     # Every key a variant sets is a scenario key today (a variant never fails validation).
     known = {"decoupled": {f.name for f in dataclasses.fields(DecoupledOptions)},
              "combined": {f.name for f in dataclasses.fields(CombinedOptions)}}
     for name in VARIANTS:
-        for key in _settings(name):
+        for key in [*_settings(name), *dict(VARIANTS[name].from_envelope)]:
             top, planner, option = key.split(".")
             assert top == "planner" and option in known[planner], (name, key)
 
@@ -96,7 +107,7 @@ def test_figures_match_separate_plan_and_fly_runs(run_cli, repo_root, scenario):
     rows = json.loads(out)["rows"]
     assert [(r["variant"], r["planner"]) for r in rows] == [(v, p) for v in ("thesis", "improved") for p in PLANNERS]
     for r in rows:
-        sets = list(VARIANTS[r["variant"]][1]) + extra
+        sets = list(variant_sets(r["variant"], repo_root / "aircraft" / "mav85")) + extra
         flown = _fly_json(run_cli, path, r["planner"], sets)
         code, plan_out, err = run_cli("plan", path, "--planner", r["planner"], "--json",
                                       *[a for s in sets for a in ("--set", s)])
@@ -136,7 +147,7 @@ def test_unknown_variant_is_one_line(run_cli, repo_root):
 
 
 def test_a_variants_bad_key_names_the_variant(run_cli, repo_root, monkeypatch):
-    monkeypatch.setitem(VARIANTS, "improved", ("planted", ("planner.decoupled.nokey=1",)))
+    monkeypatch.setitem(VARIANTS, "improved", Variant("planted", ("planner.decoupled.nokey=1",)))
     code, _, err = run_cli("compare", repo_root / "scenarios" / "s4.yaml", "--variants", "improved")
     assert code == 2
     assert err.startswith("error: --variants improved planner.decoupled.nokey: unknown key") and err.count("\n") == 1
@@ -153,7 +164,7 @@ def test_tables_use_the_thesis_variant(run_cli, repo_root, monkeypatch):
         doc = json.loads(out)
         return {r["planner"]: r["cost_m"] for r in doc["rows"]} if "rows" in doc else doc["cost_m"]
 
-    thesis_sets = [a for s in VARIANTS["thesis"][1] for a in ("--set", s)]
+    thesis_sets = [a for s in VARIANTS["thesis"].sets for a in ("--set", s)]
     tables = cost("compare", s4, "--repeats", "1", "--json")
     assert tables["decoupled"] == pytest.approx(cost("plan", s4, "--planner", "decoupled", "--json", *thesis_sets),
                                                 abs=1e-3)
