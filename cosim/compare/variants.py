@@ -38,14 +38,16 @@ class Variant:
 
 VARIANTS: dict[str, Variant] = {
     "thesis": Variant(
-        "the thesis's settings: the start ignores the initial course, thesis MILP",
-        ("planner.decoupled.turn_in=false",
+        "the thesis's settings: Voronoi roadmap, the start ignores the initial course, thesis MILP",
+        ("planner.decoupled.roadmap=voronoi",
+         "planner.decoupled.turn_in=false",
          "planner.combined.formulation=thesis"),
     ),
     "improved": Variant(
-        "state-aware start (turn-in from the release course), improved MILP limited to the "
-        "aircraft's tightest turn and slowest speed",
-        ("planner.decoupled.turn_in=true",
+        "exact shortest paths (visibility graph), state-aware start (turn-in from the release "
+        "course), improved MILP limited to the aircraft's tightest turn and slowest speed",
+        ("planner.decoupled.roadmap=visibility",
+         "planner.decoupled.turn_in=true",
          "planner.combined.formulation=improved"),
         (("planner.combined.turn_radius_m", "min_turn_radius_m"),
          ("planner.combined.vmin_mps", "min_speed_mps")),
