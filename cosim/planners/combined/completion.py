@@ -72,22 +72,10 @@ def _clear_face(normals: np.ndarray, offsets: np.ndarray, *points: np.ndarray) -
     return k if slack[k] >= -_TOL else None
 
 
-def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: float
-                   ) -> tuple[np.ndarray, np.ndarray, float] | None:
-    """All integer columns of ``milp`` for the visits ``b_start``, and the HiGHS time.
-
-    Parameters
-    ----------
-    b_start : ndarray, shape (Nw, Nv, Nt)
-        The visits to start from (each target by one UAV at one step); a UAV whose steps
-        do not fit its dynamics keeps its targets at steps of its own choosing.
-    time_limit_s : float
-        Shared by the single-UAV solves.
-
-    Returns None when a UAV's trajectory is not found in time. Identical UAVs swap plans
-    where the symmetry rows need it.
-    """
-    o = pb.options
+def _uav_trajectories(pb: Problem, b_start: np.ndarray, time_limit_s: float
+                      ) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """Each UAV's states (Nv, Nt+1, 4) and visits (Nw, Nv, Nt) for the visits ``b_start``,
+    and the HiGHS time (s); None when a UAV's trajectory is not found in time."""
     nv, nt = pb.nv, pb.steps
     t0 = time.perf_counter()
     states = np.zeros((nv, nt + 1, 4))
@@ -108,17 +96,30 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
             return None
         states[p], b[targets, p, :], dt = got
         run_s += dt
-    step = np.arange(1, nt + 1)
-    last = np.where(b.any(axis=0).any(axis=1), (b.any(axis=0) * step).max(axis=1), 0)
+    return states, b, run_s
+
+
+def _last_steps(b: np.ndarray) -> np.ndarray:
+    """Each UAV's last visit step (1-based; 0 for a UAV that visits nothing), shape (Nv,)."""
+    visits: np.ndarray = np.any(b, axis=0)                               # (nv, nt)
+    step = np.arange(1, visits.shape[1] + 1)
+    return np.where(np.any(visits, axis=1), (visits * step).max(axis=1), 0)
+
+
+def _order_symmetric(milp: Milp, pb: Problem, states: np.ndarray, b: np.ndarray, last: np.ndarray) -> None:
+    """Swap identical UAVs' plans in place so that ``last`` is non-increasing in each group."""
     for grp in milp.info.get("symmetric_groups", []):
         # Identical UAVs may swap plans; the symmetry rows want tp non-increasing in a group.
         idx = np.array([pb.uav_ids.index(u) for u in grp])
         order = idx[np.argsort(-last[idx], kind="stable")]
         states[idx], b[:, idx], last[idx] = states[order], b[:, order], last[order]
-    pos, vel = states[..., 0:2], states[..., 2:4]
-    x: dict[str, np.ndarray] = {"b": b}
-    x["tp"] = last.astype(float)
-    x["tbar"] = np.array(float(last.max()))
+
+
+def _piece_faces(pb: Problem, pos: np.ndarray) -> dict[str, np.ndarray] | None:
+    """The ``d{j}`` columns: per obstacle piece a face each segment of ``pos`` (Nv, Nt+1, 2)
+    clears (0) and the rest 1; None when a segment clears no face."""
+    nv, nt = pb.nv, pb.steps
+    x: dict[str, np.ndarray] = {}
     for j, pc in enumerate(pb.pieces):
         d = np.ones((pc.faces, nv, nt))
         for p in range(nv):
@@ -130,15 +131,27 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
                     return None
                 d[k, p, t] = 0.0
         x[f"d{j}"] = d
-    if "vmin" in milp.blocks:
-        u = polygon_coefficients(o.polygon_sides)
-        proj = np.einsum("mk,ptk->ptm", u, vel[:, 1:])                    # (nv, nt, M)
-        c = np.zeros_like(proj)
-        best = proj.argmax(axis=-1)
-        np.put_along_axis(c, best[..., None], 1.0, axis=-1)
-        if np.any(np.take_along_axis(proj, best[..., None], axis=-1) < pb.vmin_mps - _TOL):
-            return None
-        x["vmin"] = c
+    return x
+
+
+def _vmin_faces(pb: Problem, vel: np.ndarray) -> np.ndarray | None:
+    """The ``vmin`` columns: per step the minimum-speed polygon's face the velocity of
+    ``vel`` (Nv, Nt+1, 2) is beyond most; None when a step is slower than ``vmin_mps``."""
+    u = polygon_coefficients(pb.options.polygon_sides)
+    proj = np.einsum("mk,ptk->ptm", u, vel[:, 1:])                    # (nv, nt, M)
+    c = np.zeros_like(proj)
+    best = proj.argmax(axis=-1)
+    np.put_along_axis(c, best[..., None], 1.0, axis=-1)
+    if np.any(np.take_along_axis(proj, best[..., None], axis=-1) < pb.vmin_mps - _TOL):
+        return None
+    return c
+
+
+def _threat_faces(milp: Milp, pb: Problem, pos: np.ndarray) -> dict[str, np.ndarray]:
+    """The ``threat{j}_face`` columns the model has: a face each point of ``pos`` clears
+    (0), where the model's bounds leave the column free."""
+    nv, nt = pb.nv, pb.steps
+    x: dict[str, np.ndarray] = {}
     for j, (pc, _pok) in enumerate(pb.threat_pieces):
         name = f"threat{j}_face"
         if name not in milp.blocks:
@@ -151,11 +164,51 @@ def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: f
                 if k is not None:
                     e[k, p, t] = 0.0
         x[name] = e * near
-    idx, val = [], []
-    for name, v in x.items():
-        cols = milp.blocks[name]
-        idx.append(cols.ravel())
-        val.append(np.asarray(v, float).ravel())
-    idx_a, val_a = np.concatenate(idx), np.concatenate(val)
-    keep = milp.integrality[idx_a] == 1
-    return idx_a[keep], val_a[keep], run_s
+    return x
+
+
+def _integer_columns(milp: Milp, x: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """The indices and values of the integer columns among the blocks ``x`` gives."""
+    idx = np.concatenate([milp.blocks[name].ravel() for name in x])
+    val = np.concatenate([np.asarray(v, float).ravel() for v in x.values()])
+    keep = milp.integrality[idx] == 1
+    return idx[keep], val[keep]
+
+
+def complete_start(milp: Milp, pb: Problem, b_start: np.ndarray, time_limit_s: float
+                   ) -> tuple[np.ndarray, np.ndarray, float] | None:
+    """All integer columns of ``milp`` for the visits ``b_start``, and the HiGHS time.
+
+    Parameters
+    ----------
+    b_start : ndarray, shape (Nw, Nv, Nt)
+        The visits to start from (each target by one UAV at one step); a UAV whose steps
+        do not fit its dynamics keeps its targets at steps of its own choosing.
+    time_limit_s : float
+        Shared by the single-UAV solves.
+
+    Returns None when a UAV's trajectory is not found in time. Identical UAVs swap plans
+    where the symmetry rows need it.
+    """
+    got = _uav_trajectories(pb, b_start, time_limit_s)
+    if got is None:
+        return None
+    states, b, run_s = got
+    last = _last_steps(b)
+    _order_symmetric(milp, pb, states, b, last)
+    pos, vel = states[..., 0:2], states[..., 2:4]
+    x: dict[str, np.ndarray] = {"b": b}
+    x["tp"] = last.astype(float)
+    x["tbar"] = np.array(float(last.max()))
+    d = _piece_faces(pb, pos)
+    if d is None:
+        return None
+    x.update(d)
+    if "vmin" in milp.blocks:
+        c = _vmin_faces(pb, vel)
+        if c is None:
+            return None
+        x["vmin"] = c
+    x.update(_threat_faces(milp, pb, pos))
+    idx, val = _integer_columns(milp, x)
+    return idx, val, run_s
