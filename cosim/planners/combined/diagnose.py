@@ -42,32 +42,48 @@ def precheck(pb: Problem, visit_ub: np.ndarray) -> None:
     visit_ub : ndarray, shape (Nw, Nv, Nt)
         1 where a visit is possible by the implied bounds (see ``visit_upper_bounds``).
     """
-    o = pb.options
-    if o.formulation == "thesis":
-        coef = polygon_coefficients(o.polygon_sides)
-        # One product for the common case (every UAV within its polygon and the box): the
-        # box's faces are the unit vectors, whose products are the velocity components.
-        if (pb.v0_mps @ _speed_faces(o.polygon_sides) <= o.vmax_mps + 1e-9).all():
-            bad = np.zeros(pb.nv, bool)
-        else:
-            bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | \
-                np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
-        for p in np.flatnonzero(bad):
-            raise NoPlanError(f"{pb.uav_ids[p]}'s initial speed {np.hypot(*pb.v0_mps[p]):.2f} m/s is beyond "
-                              f"vmax_mps = {o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
+    if pb.options.formulation == "thesis":
+        _check_initial_speeds(pb)
     if pb.pieces and pb.nw:
-        # All pieces' faces in one product (this runs before every build, whose cost is per
-        # numpy call); the same comparisons as piece by piece, and the first piece (then
-        # target) found inside raises, as the loop over pieces did.
-        normals = np.concatenate([pc.normals for pc in pb.pieces])
-        offsets = np.concatenate([pc.offsets_m for pc in pb.pieces])
-        starts = np.cumsum([0] + [pc.faces for pc in pb.pieces[:-1]])
-        inside = np.logical_and.reduceat(pb.targets_m @ normals.T < offsets + 1e-9, starts, axis=1)
-        if inside.any():
-            j = int(np.flatnonzero(inside.any(axis=0))[0])
-            i = int(np.flatnonzero(inside[:, j])[0])
-            raise NoPlanError(f"{pb.target_ids[i]} lies inside the polygon the {o.formulation} formulation uses "
-                              f"for no-fly zone {pb.pieces[j].zone_id}; no plan can visit it")
+        _check_targets_outside_zones(pb)
+    _check_visits(pb, visit_ub)
+
+
+def _check_initial_speeds(pb: Problem) -> None:
+    """Raise for the first UAV whose initial velocity is outside the speed polygon or box."""
+    o = pb.options
+    coef = polygon_coefficients(o.polygon_sides)
+    # One product for the common case (every UAV within its polygon and the box): the
+    # box's faces are the unit vectors, whose products are the velocity components.
+    if (pb.v0_mps @ _speed_faces(o.polygon_sides) <= o.vmax_mps + 1e-9).all():
+        return
+    bad = np.any(pb.v0_mps @ coef.T > o.vmax_mps + 1e-9, axis=1) | \
+        np.any(np.abs(pb.v0_mps) > o.vmax_mps + 1e-9, axis=1)
+    for q in np.flatnonzero(bad):
+        raise NoPlanError(f"{pb.uav_ids[q]}'s initial speed {np.hypot(*pb.v0_mps[q]):.2f} m/s is beyond "
+                          f"vmax_mps = {o.vmax_mps:g} (its {o.polygon_sides}-gon); lower it or raise vmax_mps")
+
+
+def _check_targets_outside_zones(pb: Problem) -> None:
+    """Raise for the first target inside a modelled no-fly-zone piece."""
+    # All pieces' faces in one product (this runs before every build, whose cost is per
+    # numpy call); the same comparisons as piece by piece, and the first piece (then
+    # target) found inside raises, as the loop over pieces did.
+    normals = np.concatenate([pc.normals for pc in pb.pieces])
+    offsets = np.concatenate([pc.offsets_m for pc in pb.pieces])
+    starts = np.cumsum([0] + [pc.faces for pc in pb.pieces[:-1]])
+    inside = np.logical_and.reduceat(pb.targets_m @ normals.T < offsets + 1e-9, starts, axis=1)
+    if inside.any():
+        j = int(np.flatnonzero(inside.any(axis=0))[0])
+        i = int(np.flatnonzero(inside[:, j])[0])
+        raise NoPlanError(f"{pb.target_ids[i]} lies inside the polygon the {pb.options.formulation} formulation "
+                          f"uses for no-fly zone {pb.pieces[j].zone_id}; no plan can visit it")
+
+
+def _check_visits(pb: Problem, visit_ub: np.ndarray) -> None:
+    """Raise for the first target no UAV reaches in time (or at too few steps), or for
+    more targets than UAVs with one target per UAV."""
+    o = pb.options
     if visit_ub.any(axis=(1, 2)).all() and (o.formulation != "improved" or o.visits == 1) \
             and not (o.formulation == "improved" and o.one_target_per_uav and pb.nw > pb.nv):
         return  # the common case, without building any message
