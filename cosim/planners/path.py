@@ -9,6 +9,7 @@ user-facing course convention (clockwise from north) is converted where it is sh
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 from typing import Iterable, Union
@@ -110,7 +111,7 @@ class Path:
         """Lines through ``points``, dropping repeated points."""
         pts = [tuple(map(float, p)) for p in points]
         segs: list[Segment] = []
-        for a, b in zip(pts, pts[1:]):
+        for a, b in itertools.pairwise(pts):
             if math.hypot(b[0] - a[0], b[1] - a[1]) > 1e-9:
                 segs.append(Line(a, b))  # type: ignore[arg-type]
         if not segs and pts:

@@ -141,7 +141,7 @@ def build_thesis_reference(pb: Problem, *, tighten: bool = True) -> Milp:
     lo = s_lo[:, 1:, 0:2]
     hi = s_hi[:, 1:, 0:2]
     # Eq. 16 for all pieces with the same number of faces at once: rows (j, k, p, t).
-    for (k, js), d in zip(groups, d_blocks):
+    for (k, js), d in zip(groups, d_blocks, strict=True):
         fcols = np.empty(d.shape + (3,), dtype=np.int64)
         fcols[..., 0:2] = pos
         fcols[..., 2] = d
@@ -153,10 +153,10 @@ def build_thesis_reference(pb: Problem, *, tighten: bool = True) -> Milp:
     tcols = np.empty((2, nw, nv, nt, 2), dtype=np.int64)
     tcols[..., 0] = pos.transpose(2, 0, 1)[:, None]
     tcols[..., 1] = b
-    tcols = tcols.reshape(-1, 2)
+    pairs = tcols.reshape(-1, 2)
     up, up_hi, dn, dn_lo = _target_values(pb, lo, hi, big_r)
-    rows.add("target", tcols, up, -INF, up_hi)
-    rows.add("target", tcols, dn, dn_lo, INF)
+    rows.add("target", pairs, up, -INF, up_hi)
+    rows.add("target", pairs, dn, dn_lo, INF)
 
     rows.add("hit_target", b.reshape(nw, -1), 1.0, o.visits, o.visits)
     steps = np.arange(1, nt + 1, dtype=float)
@@ -265,7 +265,7 @@ def build_thesis(pb: Problem, *, tighten: bool = True) -> Milp:
     lo = s_lo[:, 1:, 0:2]
     hi = s_hi[:, 1:, 0:2]
     big_r = ref.info["big_r"]
-    for (_, js), (e0, e1, q0, q1) in zip(groups, t.zone_terms):
+    for (_, js), (e0, e1, q0, q1) in zip(groups, t.zone_terms, strict=True):
         fvals, fc = _zone_values(pb, js, lo, hi, big_r)
         data[e0:e1] = fvals.ravel()
         row_lo[q0:q1] = fc
