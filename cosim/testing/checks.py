@@ -122,42 +122,66 @@ def check_plan(plan: Plan, scenario: Scenario, *, min_turn_radius_m: float, min_
     for uid, up in plan.uavs.items():
         if not up.targets:
             continue
-        found: list[PlanIssue] = []
-        for seg in up.path.segments:
-            if isinstance(seg, Arc) and seg.length_m > 1e-6 and seg.radius_m < r_ok:
-                found.append(PlanIssue(uid, "curvature", _xy(seg.start_m),
-                                       f"arc of radius {seg.radius_m:.2f} m; the aircraft turns no tighter than "
-                                       f"{min_turn_radius_m:.2f} m"))
         wp = np.asarray(up.waypoints_m, dtype=float)
-        if not any(isinstance(s, Arc) for s in up.path.segments):
-            for i in range(1, len(wp) - 1):
-                rmax = corner_radius_limit_m(wp[i - 1], wp[i], wp[i + 1])
-                if rmax < r_ok:
-                    found.append(PlanIssue(uid, "curvature", _xy(wp[i]),
-                                           f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
-                                           f"needs {min_turn_radius_m:.2f} m"))
-        found += _speed_issues(uid, up, wp, min_speed_mps, max_speed_mps)
         line = up.path.linestring()
-        for zone in scenario.nfz:
-            inside = line.intersection(zone.geometry())
-            if not inside.is_empty and inside.length > 1e-6:
-                entry = shapely.get_coordinates(inside)[0]
-                found.append(PlanIssue(uid, "no-fly zone", _xy(entry),
-                                       f"{inside.length:.2f} m of path inside {zone.id}, up to "
-                                       f"{zone_depth_m(zone, inside):.2f} m deep"))
-        for tid in up.targets:
-            try:
-                t = scenario.target(tid)
-            except KeyError:
-                continue  # duplicates of a target carry derived ids; they are checked as the original
-            d = line.distance(shapely.Point(t.position_m))
-            if d > target_tolerance_m:
-                found.append(PlanIssue(uid, "target", tid, f"the path passes {d:.2f} m from it"))
-            zones = [z.id for z in scenario.nfz if z.signed_distance_m(t.position_m) <= 0]
-            if zones:
-                found.append(PlanIssue(uid, "target", tid, f"inside no-fly zone {', '.join(zones)}: unreachable"))
+        found = _curvature_issues(uid, up, wp, min_turn_radius_m, r_ok)
+        found += _speed_issues(uid, up, wp, min_speed_mps, max_speed_mps)
+        found += _zone_issues(uid, line, scenario)
+        found += _target_issues(uid, up, line, scenario, target_tolerance_m)
         issues += [replace(i, plan_s=plan_s) for i in found]
     return issues
+
+
+def _curvature_issues(uid: str, up: UavPlan, wp: np.ndarray, min_turn_radius_m: float,
+                      r_ok_m: float) -> list[PlanIssue]:
+    """One issue per arc tighter than ``r_ok_m``; for a path of lines only, one per corner
+    whose legs leave room for no turn of ``r_ok_m``."""
+    found: list[PlanIssue] = []
+    for seg in up.path.segments:
+        if isinstance(seg, Arc) and seg.length_m > 1e-6 and seg.radius_m < r_ok_m:
+            found.append(PlanIssue(uid, "curvature", _xy(seg.start_m),
+                                   f"arc of radius {seg.radius_m:.2f} m; the aircraft turns no tighter than "
+                                   f"{min_turn_radius_m:.2f} m"))
+    if not any(isinstance(s, Arc) for s in up.path.segments):
+        for i in range(1, len(wp) - 1):
+            rmax = corner_radius_limit_m(wp[i - 1], wp[i], wp[i + 1])
+            if rmax < r_ok_m:
+                found.append(PlanIssue(uid, "curvature", _xy(wp[i]),
+                                       f"corner fits a turn of at most {rmax:.2f} m radius; the aircraft "
+                                       f"needs {min_turn_radius_m:.2f} m"))
+    return found
+
+
+def _zone_issues(uid: str, line: shapely.Geometry, scenario: Scenario) -> list[PlanIssue]:
+    """One issue per no-fly zone the path ``line`` runs inside."""
+    found: list[PlanIssue] = []
+    for zone in scenario.nfz:
+        inside = line.intersection(zone.geometry())
+        if not inside.is_empty and inside.length > 1e-6:
+            entry = shapely.get_coordinates(inside)[0]
+            found.append(PlanIssue(uid, "no-fly zone", _xy(entry),
+                                   f"{inside.length:.2f} m of path inside {zone.id}, up to "
+                                   f"{zone_depth_m(zone, inside):.2f} m deep"))
+    return found
+
+
+def _target_issues(uid: str, up: UavPlan, line: shapely.Geometry, scenario: Scenario,
+                   target_tolerance_m: float) -> list[PlanIssue]:
+    """One issue per assigned target the path ``line`` misses by more than
+    ``target_tolerance_m``, and one per assigned target inside a no-fly zone."""
+    found: list[PlanIssue] = []
+    for tid in up.targets:
+        try:
+            t = scenario.target(tid)
+        except KeyError:
+            continue  # duplicates of a target carry derived ids; they are checked as the original
+        d = line.distance(shapely.Point(t.position_m))
+        if d > target_tolerance_m:
+            found.append(PlanIssue(uid, "target", tid, f"the path passes {d:.2f} m from it"))
+        zones = [z.id for z in scenario.nfz if z.signed_distance_m(t.position_m) <= 0]
+        if zones:
+            found.append(PlanIssue(uid, "target", tid, f"inside no-fly zone {', '.join(zones)}: unreachable"))
+    return found
 
 
 def _speed_issues(uid: str, up: UavPlan, wp: np.ndarray, min_speed_mps: float,

@@ -187,6 +187,8 @@ def fly_checked(scenario: Scenario, planner: str, *, options: FlyOptions = SUITE
     """
     sim = CoSimulation(scenario, planner, options=options, recorder=NullRecorder(), plan=plan)
     result = sim.run()
+    # The flight has launched, so the folder was resolved (CoSimulation refuses a scenario without one).
+    assert scenario.aircraft_dir is not None
     envelope = load_envelope(scenario.aircraft_dir)
     issues: list[PlanIssue] = []
     for t_s, p in sim.plans:
