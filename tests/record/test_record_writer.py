@@ -146,10 +146,12 @@ def test_pose_fix_and_state_values(log_path: Path, scenario) -> None:  # noqa: A
     assert fix.altitude == pytest.approx(o.ground_m + s.altitude_m)
     st = got["/uav/uav2/state"]
     d = 0.5 * 10.0 ** -topics.STATE_DECIMALS  # the state is rounded to STATE_DECIMALS
-    assert st["xtrack_m"] == pytest.approx(s.xtrack_m, abs=d) and st["airspeed_mps"] == pytest.approx(s.airspeed_mps, abs=d)
+    assert st["xtrack_m"] == pytest.approx(s.xtrack_m, abs=d)
+    assert st["airspeed_mps"] == pytest.approx(s.airspeed_mps, abs=d)
     assert st["bank_deg"] == pytest.approx(s.bank_deg, abs=d) and st["altitude_m"] == pytest.approx(s.altitude_m, abs=d)
     assert st["heading_deg"] == pytest.approx(math.degrees(s.heading_rad) % 360.0, abs=d)
-    assert st["throttle"] == pytest.approx(s.throttle, abs=d) and st["course_cmd_deg"] == pytest.approx(s.course_cmd_deg, abs=d)
+    assert st["throttle"] == pytest.approx(s.throttle, abs=d)
+    assert st["course_cmd_deg"] == pytest.approx(s.course_cmd_deg, abs=d)
 
 
 @pytest.mark.parametrize("heading_deg, pitch_deg, roll_deg, axis, want", [
@@ -277,7 +279,7 @@ def test_state_values_are_rounded_alike_with_and_without_nonfinite_ones() -> Non
         fast = json.loads(topics.state_json(1_234_567_890, tuple(values)))
         slow = json.loads(topics.state_json(1_234_567_890, tuple(values[:-1]) + (float("nan"),)))
         assert fast["t_s"] == round(values[0], 9) == slow["t_s"]
-        for name, v in zip(topics.STATE_EXTRA_FIELDS[1:] + topics.STATE_FIELDS[:-1], values[1:-1]):
+        for name, v in zip(topics.STATE_EXTRA_FIELDS[1:] + topics.STATE_FIELDS[:-1], values[1:-1], strict=True):
             assert fast[name] == round(v, topics.STATE_DECIMALS) == slow[name], name
         assert fast["throttle"] == round(values[-1], topics.STATE_DECIMALS) and slow["throttle"] is None
         assert fast["timestamp"] == {"sec": 1, "nsec": 234_567_890}

@@ -178,7 +178,7 @@ def test_step_boxes_equal_one_bound_at_a_time(seed: int) -> None:
     args = (p0, v0, steps, pm, 13.41, float(rng.uniform(0.5, 3.0)), np.array([0.0, -2.0]), np.array([40.0, 50.0]))
     got = step_boxes(*args)
     want = _step_boxes_one_at_a_time(*args)
-    for g, w in zip((got.pos_lo_m, got.pos_hi_m, got.vel_lo_mps, got.vel_hi_mps), want):
+    for g, w in zip((got.pos_lo_m, got.pos_hi_m, got.vel_lo_mps, got.vel_hi_mps), want, strict=True):
         assert _same(g, w)
 
 

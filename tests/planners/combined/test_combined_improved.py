@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -34,11 +35,11 @@ def test_no_segment_cuts_a_true_zone_and_every_target_is_visited(seed):
     assert visited == sorted(t.id for t in sc.targets)
     for uid, steps in plan.details["steps"].items():
         assert len(steps) == sc.planner.combined.time_steps + 1
-        for a, b in zip(steps[:-1], steps[1:]):
+        for a, b in itertools.pairwise(steps):
             for z in sc.nfz:
                 assert segment_incursion_m(a, b, z) == 0.0, (uid, a, b, z.id)
     for up in plan.uavs.values():
-        for tid, s_m in zip(up.targets, up.target_s_m):
+        for tid, s_m in zip(up.targets, up.target_s_m, strict=True):
             assert Point(up.path.point_at(s_m)).distance(Point(sc.target(tid).position_m)) < 1e-4
 
 
@@ -58,7 +59,7 @@ def test_thesis_zones_leave_room_inside_the_circle_the_improved_ones_do_not():
     improved = plan_combined(_options(sc, formulation="improved", warm_start=False))
     assert improved.status == "optimal"
     for st in improved.details["steps"].values():
-        for a, b in zip(st[:-1], st[1:]):
+        for a, b in itertools.pairwise(st):
             assert segment_incursion_m(a, b, sc.nfz[0]) == 0.0
 
 
@@ -239,7 +240,7 @@ def test_three_visits_with_one_target_per_uav():
     sc = dataclasses.replace(sc, targets=sc.targets[:2])
     plan = plan_combined(sc)
     per_target: dict[str, list[int]] = {}
-    for step, uid, tid in plan.details["visits"]:
+    for step, _uid, tid in plan.details["visits"]:
         per_target.setdefault(tid, []).append(step)
     assert sorted(per_target) == sorted(t.id for t in sc.targets)
     assert all(len(v) == 3 and len(set(v)) == 3 for v in per_target.values())

@@ -52,33 +52,8 @@ def appendix_c_objective(scenario) -> float:
                             for lo, hi in ((0, posmax), (0, posmax), (-vmax, vmax), (-vmax, vmax),
                                            (-fmax, fmax), (-fmax, fmax)))
     for p in uavs:
-        h.addConstr(x[p.id, 0] == p.position_m[0])
-        h.addConstr(y[p.id, 0] == p.position_m[1])
-        h.addConstr(xd[p.id, 0] == p.velocity_mps[0])
-        h.addConstr(yd[p.id, 0] == p.velocity_mps[1])
-        for t in range(nt):
-            h.addConstr(x[p.id, t + 1] == x[p.id, t] + xd[p.id, t] + 5.8824 * fx[p.id, t])
-            h.addConstr(y[p.id, t + 1] == y[p.id, t] + yd[p.id, t] + 5.8824 * fy[p.id, t])
-            h.addConstr(xd[p.id, t + 1] == xd[p.id, t] + 11.765 * fx[p.id, t])
-            h.addConstr(yd[p.id, t + 1] == yd[p.id, t] + 11.765 * fy[p.id, t])
-        for t in range(nt + 1):
-            for s, c in APPENDIX_C_COEF:
-                h.addConstr(fx[p.id, t] * s + fy[p.id, t] * c <= fmax)
-                h.addConstr(xd[p.id, t] * s + yd[p.id, t] * c <= vmax)
-        for t in range(1, nt + 1):
-            for j, (xl, yl, xr, yr) in enumerate(APPENDIX_D_NFZ):
-                # Eq. 16: k = 1 +X, 2 -X, 3 +Y, 4 -Y.
-                h.addConstr(x[p.id, t] - xr >= -big_r * d[j, 0, p.id, t])
-                h.addConstr(xl - x[p.id, t] >= -big_r * d[j, 1, p.id, t])
-                h.addConstr(y[p.id, t] - yr >= -big_r * d[j, 2, p.id, t])
-                h.addConstr(yl - y[p.id, t] >= -big_r * d[j, 3, p.id, t])
-                h.addConstr(sum(d[j, k, p.id, t] for k in range(4)) <= 3)
-            for i in targets:
-                wx, wy = i.position_m
-                h.addConstr(x[p.id, t] - wx <= big_r * (1 - b[i.id, p.id, t]))
-                h.addConstr(x[p.id, t] - wx >= -big_r * (1 - b[i.id, p.id, t]))
-                h.addConstr(y[p.id, t] - wy <= big_r * (1 - b[i.id, p.id, t]))
-                h.addConstr(y[p.id, t] - wy >= -big_r * (1 - b[i.id, p.id, t]))
+        _add_appendix_c_motion(h, p, nt, x, y, xd, yd, fx, fy, fmax, vmax)
+        _add_appendix_c_zones_targets(h, p, nt, targets, x, y, b, d, big_r)
     for i in targets:
         h.addConstr(sum(b[i.id, p.id, t] for p in uavs for t in range(1, nt + 1)) == attack)
     for p in uavs:
@@ -88,6 +63,41 @@ def appendix_c_objective(scenario) -> float:
     h.minimize(tbar + sigma1 * sum(tp.values()))
     assert h.getModelStatus() == highspy.HighsModelStatus.kOptimal
     return float(h.getInfo().objective_function_value)
+
+
+def _add_appendix_c_motion(h, p, nt, x, y, xd, yd, fx, fy, fmax, vmax) -> None:
+    """Appendix C's initial conditions, dynamics and force and speed polygons for UAV ``p``."""
+    h.addConstr(x[p.id, 0] == p.position_m[0])
+    h.addConstr(y[p.id, 0] == p.position_m[1])
+    h.addConstr(xd[p.id, 0] == p.velocity_mps[0])
+    h.addConstr(yd[p.id, 0] == p.velocity_mps[1])
+    for t in range(nt):
+        h.addConstr(x[p.id, t + 1] == x[p.id, t] + xd[p.id, t] + 5.8824 * fx[p.id, t])
+        h.addConstr(y[p.id, t + 1] == y[p.id, t] + yd[p.id, t] + 5.8824 * fy[p.id, t])
+        h.addConstr(xd[p.id, t + 1] == xd[p.id, t] + 11.765 * fx[p.id, t])
+        h.addConstr(yd[p.id, t + 1] == yd[p.id, t] + 11.765 * fy[p.id, t])
+    for t in range(nt + 1):
+        for s, c in APPENDIX_C_COEF:
+            h.addConstr(fx[p.id, t] * s + fy[p.id, t] * c <= fmax)
+            h.addConstr(xd[p.id, t] * s + yd[p.id, t] * c <= vmax)
+
+
+def _add_appendix_c_zones_targets(h, p, nt, targets, x, y, b, d, big_r) -> None:
+    """Appendix C's no-fly-zone (Eq. 16) and target (Eq. 17) rows for UAV ``p``."""
+    for t in range(1, nt + 1):
+        for j, (xl, yl, xr, yr) in enumerate(APPENDIX_D_NFZ):
+            # Eq. 16: k = 1 +X, 2 -X, 3 +Y, 4 -Y.
+            h.addConstr(x[p.id, t] - xr >= -big_r * d[j, 0, p.id, t])
+            h.addConstr(xl - x[p.id, t] >= -big_r * d[j, 1, p.id, t])
+            h.addConstr(y[p.id, t] - yr >= -big_r * d[j, 2, p.id, t])
+            h.addConstr(yl - y[p.id, t] >= -big_r * d[j, 3, p.id, t])
+            h.addConstr(sum(d[j, k, p.id, t] for k in range(4)) <= 3)
+        for i in targets:
+            wx, wy = i.position_m
+            h.addConstr(x[p.id, t] - wx <= big_r * (1 - b[i.id, p.id, t]))
+            h.addConstr(x[p.id, t] - wx >= -big_r * (1 - b[i.id, p.id, t]))
+            h.addConstr(y[p.id, t] - wy <= big_r * (1 - b[i.id, p.id, t]))
+            h.addConstr(y[p.id, t] - wy >= -big_r * (1 - b[i.id, p.id, t]))
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
@@ -165,8 +175,10 @@ def test_discretisation_is_c2d_zoh():
     assert pm.vel_per_force_mps_per_n == pytest.approx(11.765, abs=1e-3)
     for dt in (1.0, 0.25, 0.1):
         pm = point_mass(dt, 0.085)
-        a = np.zeros((4, 4)); a[0, 2] = a[1, 3] = 1.0
-        b = np.zeros((4, 2)); b[2, 0] = b[3, 1] = 1.0 / 0.085
+        a = np.zeros((4, 4))
+        a[0, 2] = a[1, 3] = 1.0
+        b = np.zeros((4, 2))
+        b[2, 0] = b[3, 1] = 1.0 / 0.085
         sysd = control.c2d(control.ss(a, b, np.eye(4), np.zeros((4, 2))), dt, "zoh")
         assert np.allclose(sysd.A, pm.a) and np.allclose(sysd.B, pm.b)
 
