@@ -49,8 +49,8 @@ def test_partial_column_reproduced(table):
 def test_combined_costs_are_a_range_of_equal_optima(table):
     for s, row in rows(table, "combined").items():
         lo, hi = row["cost_range_m"]
-        assert lo <= row["cost_m"] + 1e-6 and row["cost_m"] <= hi + 1e-6
-        assert hi > lo  # the objective fixes times, not lengths
+        assert lo <= row["cost_m"] + 1e-6 and row["cost_m"] <= hi + 1e-6, s
+        assert hi > lo, s  # the objective fixes times, not lengths
     assert rows(table, "combined")["s4"]["objective"] == pytest.approx(2.004)
     assert any("equally optimal" in n for n in table["notes"])
 

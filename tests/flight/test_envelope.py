@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -22,7 +23,7 @@ def test_load_every_envelope(aircraft_dir):
     assert env.climb_mps > 0.5
     banks = sorted(env.turn_table)
     radii = [env.turn_table[b] for b in banks]
-    assert all(r1 > r2 for r1, r2 in zip(radii, radii[1:])), "radius falls as bank grows"
+    assert all(r1 > r2 for r1, r2 in itertools.pairwise(radii)), "radius falls as bank grows"
     assert banks[-1] == pytest.approx(math.degrees(env.bank_limit_rad))
     assert env.min_turn_radius_m == pytest.approx(radii[-1])
     assert env.radius_at(env.bank_limit_rad) == pytest.approx(env.min_turn_radius_m)
