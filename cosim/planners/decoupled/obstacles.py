@@ -74,13 +74,24 @@ class ZoneSet:
         """(geometry, circle) index pairs where a geometry comes within a circle's radius
         (``radii`` of shape (C,), or (G, C) for a radius per geometry and circle).
 
-        The centres' STRtree proposes the pairs within the largest radius; the exact
-        ``shapely.dwithin`` test keeps those within each pair's own radius.
+        The centres' STRtree proposes the centres inside each geometry's bounding box grown
+        by the largest radius (an envelope query: no distance computed in the tree, which
+        took 40 % of a swarm plan when the tree's ``dwithin`` computed every exact distance
+        that the test below computes again); the exact ``shapely.dwithin`` test keeps those
+        within each pair's own radius. The boxes hold every centre within the largest radius,
+        so the pairs are those of an exact ``dwithin`` query.
         """
         if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        gi, ci = self._tree("c").query(geoms, predicate="dwithin", distance=float(radii.max()))
-        keep = shapely.dwithin(geoms[gi], self.points[ci], _pick(radii, gi, ci))
+        r = float(radii.max())
+        box = shapely.bounds(geoms) + np.array([-r, -r, r, r])
+        gi, ci = self._tree("c").query(shapely.box(box[:, 0], box[:, 1], box[:, 2], box[:, 3]))
+        rad = _pick(radii, gi, ci)
+        # The same box test with each pair's own radius, in numpy, spares most exact tests.
+        lo, hi, c = box[gi, :2] + r - rad[:, None], box[gi, 2:] - r + rad[:, None], self.centres_m[ci]
+        near = np.flatnonzero(np.all((c >= lo) & (c <= hi), axis=1))
+        gi, ci = gi[near], ci[near]
+        keep = shapely.dwithin(geoms[gi], self.points[ci], rad[near])
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
