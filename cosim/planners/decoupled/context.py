@@ -207,8 +207,11 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     shortest clear one (length plus threat penalty) goes on. The zone and threat tests of all
     paths are batched.
     """
+    # Each route is shortened and tightened on its own, so the chosen route's results from
+    # the comparison are what shortening and tightening it again would give.
+    done: dict[int, tuple[tuple[np.ndarray, bool, np.ndarray], np.ndarray | None]] = {}
     if alternatives is not None:
-        raws = _best_routes(ctx, raws, alternatives)
+        raws, done = _best_routes(ctx, raws, alternatives)
     n = len(raws)
     vels: list[tuple[float, float] | None] = list(velocities_mps) if velocities_mps is not None else [None] * n
     out: list[Candidate | None] = [None] * n
@@ -219,8 +222,11 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     for k, raw in enumerate(raws):
         if len(raw) == 0:
             out[k] = Candidate(raw, inf, raw, None, inf, inf, ("no roadmap path",))
-    todo = [k for k in range(n) if out[k] is None]
-    for k, (pts, clear, rng) in zip(todo, _shortened(ctx, [raws[k] for k in todo]), strict=True):
+    todo = [k for k in range(n) if out[k] is None and k not in done]
+    shortened = dict(zip(todo, _shortened(ctx, [raws[k] for k in todo]), strict=True))
+    shortened.update((k, sh) for k, (sh, _) in done.items())
+    for k in sorted(shortened):
+        pts, clear, rng = shortened[k]
         if not clear:
             out[k] = Candidate(raws[k], roadmap_costs[k], pts, None, inf, inf,
                                ("every roadmap path crosses an inflated no-fly zone",))
@@ -228,7 +234,8 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         short[k] = pts
         los[k] = pts
         ranges[k] = rng
-    keys = [k for k in short if len(short[k]) > 2]
+    short.update([(k, done[k][1]) for k in short if k in done and done[k][1] is not None])
+    keys = [k for k in short if len(short[k]) > 2 and (k not in done or done[k][1] is None)]
     # Visibility paths are taut already.
     if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
         taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
@@ -251,27 +258,32 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
 SKIP_CORNERS = 12
 
 
-def _best_routes(ctx: Context, raws: list[np.ndarray], alternatives: list[list[np.ndarray]]) -> list[np.ndarray]:
+def _best_routes(ctx: Context, raws: list[np.ndarray], alternatives: list[list[np.ndarray]]
+                 ) -> tuple[list[np.ndarray], dict[int, tuple[tuple[np.ndarray, bool, np.ndarray], np.ndarray | None]]]:
     """Per path, the roadmap route (itself or an alternative) whose shortened and tightened
-    polyline is clear and cheapest (length plus Eq. 3's penalty)."""
+    polyline is clear and cheapest (length plus Eq. 3's penalty), and for each path with a
+    route, that route's shortening (:func:`_shortened`) and its tightened polyline (``None``
+    where it was not tightened)."""
     flat = [(k, r) for k, (raw, alts) in enumerate(zip(raws, alternatives, strict=True)) for r in [raw, *alts]
             if len(r)]
     if not flat:
-        return raws
+        return raws, {}
     shortened = _shortened(ctx, [r for _, r in flat])
     polys = [p for p, _, _ in shortened]
+    taut: list[np.ndarray | None] = [None] * len(polys)
     multi = [q for q, p in enumerate(polys) if len(p) > 2]
     if ctx.opts.tighten and multi:
         for q, p in zip(multi, tighten_many([polys[q] for q in multi], ctx.obst,
                                             [ctx.obst.los_radii(shortened[q][2]) for q in multi]), strict=True):
-            polys[q] = p
+            polys[q] = taut[q] = p
     score = [_length(p) for p in polys] + threat_penalty(ctx.obst, lines_of(polys), ctx.opts.threat_penalty)
-    best: dict[int, tuple[float, np.ndarray]] = {}
-    for (k, r), (_, clear, _), sc in zip(flat, shortened, score.tolist(), strict=True):
+    best: dict[int, tuple[float, int]] = {}
+    for q, ((k, _), (_, clear, _), sc) in enumerate(zip(flat, shortened, score.tolist(), strict=True)):
         key = sc if clear else np.inf
         if k not in best or key < best[k][0]:
-            best[k] = (key, r)
-    return [best[k][1] if k in best else raw for k, raw in enumerate(raws)]
+            best[k] = (key, q)
+    chosen = [flat[best[k][1]][1] if k in best else raw for k, raw in enumerate(raws)]
+    return chosen, {k: (shortened[q], taut[q]) for k, (_, q) in best.items()}
 
 
 def _shortened(ctx: Context, raws: list[np.ndarray]) -> list[tuple[np.ndarray, bool, np.ndarray]]:
