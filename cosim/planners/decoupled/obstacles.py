@@ -25,6 +25,8 @@ __all__ = ["Obstacles", "ZoneSet", "build_obstacles", "known_objects", "lines_of
 #: the chords of sampled arcs and rounding.
 TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
+#: A segment's numpy distance this close to a circle's radius goes to shapely's exact test, metres.
+SEGMENT_AMBIGUITY_M = 1e-6
 
 
 @dataclass(frozen=True)
@@ -74,24 +76,54 @@ class ZoneSet:
         """(geometry, circle) index pairs where a geometry comes within a circle's radius
         (``radii`` of shape (C,), or (G, C) for a radius per geometry and circle).
 
-        The centres' STRtree proposes the centres inside each geometry's bounding box grown
-        by the largest radius (an envelope query: no distance computed in the tree, which
-        took 40 % of a swarm plan when the tree's ``dwithin`` computed every exact distance
-        that the test below computes again); the exact ``shapely.dwithin`` test keeps those
-        within each pair's own radius. The boxes hold every centre within the largest radius,
-        so the pairs are those of an exact ``dwithin`` query.
+        Candidates from :meth:`_box_pairs`; the exact ``shapely.dwithin`` test keeps those
+        within each pair's own radius.
         """
         if not len(self.radii_m) or not len(geoms) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        gi, ci, rad = self._box_pairs(shapely.bounds(geoms), radii)
+        keep = shapely.dwithin(geoms[gi], self.points[ci], rad)
+        return gi[keep], ci[keep]
+
+    def _box_pairs(self, bounds: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(geometry, circle) candidate pairs and their radii: the centres inside each
+        geometry's bounding box (``bounds``: xmin, ymin, xmax, ymax) grown by the pair's radius.
+
+        The centres' STRtree answers an envelope query with the boxes grown by the largest
+        radius (no distance computed in the tree: its ``dwithin`` query computed every exact
+        distance that the exact test computes again, 40 % of a swarm plan), then numpy keeps
+        the centres within each pair's own radius of the box. Every circle the geometry
+        comes within is among them.
+        """
         r = float(radii.max())
-        box = shapely.bounds(geoms) + np.array([-r, -r, r, r])
+        box = bounds + np.array([-r, -r, r, r])
         gi, ci = self._tree("c").query(shapely.box(box[:, 0], box[:, 1], box[:, 2], box[:, 3]))
         rad = _pick(radii, gi, ci)
-        # The same box test with each pair's own radius, in numpy, spares most exact tests.
-        lo, hi, c = box[gi, :2] + r - rad[:, None], box[gi, 2:] - r + rad[:, None], self.centres_m[ci]
-        near = np.flatnonzero(np.all((c >= lo) & (c <= hi), axis=1))
-        gi, ci = gi[near], ci[near]
-        keep = shapely.dwithin(geoms[gi], self.points[ci], rad[near])
+        grow = (rad - r)[:, None]
+        c = self.centres_m[ci]
+        near = np.flatnonzero(np.all((c >= box[gi, :2] - grow) & (c <= box[gi, 2:] + grow), axis=1))
+        return gi[near], ci[near], rad[near]
+
+    def segment_circle_pairs(self, a: np.ndarray, b: np.ndarray, radii: np.ndarray
+                             ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`circle_pairs` of the segments ``a[i]``-``b[i]`` without making lines for
+        the clear cases: numpy's distance from each candidate centre to its segment decides
+        the pairs more than :data:`SEGMENT_AMBIGUITY_M` from the radius (float error is
+        about 1e-12 m at these coordinates), ``shapely.dwithin`` the rest, so the pairs are
+        those of the exact test."""
+        if not len(self.radii_m) or not len(a) or radii.max() <= 0:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        gi, ci, rad = self._box_pairs(np.hstack([np.minimum(a, b), np.maximum(a, b)]), radii)
+        pa, d = a[gi], b[gi] - a[gi]
+        c = self.centres_m[ci]
+        L2 = np.einsum("ij,ij->i", d, d)
+        t = np.clip(np.einsum("ij,ij->i", c - pa, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+        dist = np.linalg.norm(pa + t[:, None] * d - c, axis=1)
+        keep = dist < rad - SEGMENT_AMBIGUITY_M
+        unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
+        if len(unsure):
+            lines = shapely.linestrings(np.stack([pa[unsure], b[gi[unsure]]], axis=1))
+            keep[unsure] = shapely.dwithin(lines, self.points[ci[unsure]], rad[unsure])
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -129,9 +161,15 @@ class ZoneSet:
         """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?"""
         a = np.asarray(a_m, dtype=float).reshape(-1, 2)
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
+        out = np.zeros(len(a), dtype=bool)
         if len(a) == 0 or self.empty:
-            return np.zeros(len(a), dtype=bool)
-        return self.touched(shapely.linestrings(np.stack([a, b], axis=1)), radii_m)
+            return out
+        gi, _ = self.segment_circle_pairs(a, b, self._radii(radii_m))
+        out[gi] = True
+        if len(self.polygons):
+            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
+            out[gp] = True
+        return out
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
