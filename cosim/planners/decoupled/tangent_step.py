@@ -72,7 +72,7 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     across: list[set[int]] = [set() for _ in range(m)]
     for r, c in zip(*los.circle_pairs(shapely.polygons(tri), radii), strict=True):
         inside[int(r)].append(int(c))
-    for r, c in zip(*los.circle_pairs(shapely.linestrings(tri[:, ::2]), radii), strict=True):
+    for r, c in zip(*los.segment_circle_pairs(tri[:, 0], tri[:, 2], radii), strict=True):
         across[int(r)].add(int(c))
     length: list[float] = []
     point: list[tuple[float, float]] = []
