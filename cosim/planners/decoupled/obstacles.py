@@ -27,6 +27,8 @@ TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
 #: A segment's numpy distance this close to a circle's radius goes to shapely's exact test, metres.
 SEGMENT_AMBIGUITY_M = 1e-6
+#: Segments tested together by :meth:`ZoneSet.blocked`.
+SEGMENT_CHUNK = 4096
 
 
 @dataclass(frozen=True)
@@ -164,8 +166,13 @@ class ZoneSet:
         out = np.zeros(len(a), dtype=bool)
         if len(a) == 0 or self.empty:
             return out
-        gi, _ = self.segment_circle_pairs(a, b, self._radii(radii_m))
-        out[gi] = True
+        radii = self._radii(radii_m)
+        # In chunks: the candidate pairs of a whole batch (tens per segment) would set the
+        # plan's peak memory.
+        for at in range(0, len(a), SEGMENT_CHUNK):
+            part = slice(at, at + SEGMENT_CHUNK)
+            gi, _ = self.segment_circle_pairs(a[part], b[part], radii if radii.ndim == 1 else radii[part])
+            out[at + gi] = True
         if len(self.polygons):
             gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
             out[gp] = True
