@@ -234,7 +234,10 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         short[k] = pts
         los[k] = pts
         ranges[k] = rng
-    short.update([(k, done[k][1]) for k in short if k in done and done[k][1] is not None])
+    for k in short:
+        taut_k = done[k][1] if k in done else None
+        if taut_k is not None:
+            short[k] = taut_k
     keys = [k for k in short if len(short[k]) > 2 and (k not in done or done[k][1] is None)]
     # Visibility paths are taut already.
     if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
