@@ -234,15 +234,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         short[k] = pts
         los[k] = pts
         ranges[k] = rng
-    for k in short:
-        taut_k = done[k][1] if k in done else None
-        if taut_k is not None:
-            short[k] = taut_k
-    keys = [k for k in short if len(short[k]) > 2 and (k not in done or done[k][1] is None)]
-    # Visibility paths are taut already.
-    if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
-        taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
-        short.update(zip(keys, taut, strict=True))
+    _tighten_into(ctx, short, ranges, done)
     starts = _starts(ctx, short, los, ranges, vels)
     fks = list(starts)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
@@ -255,6 +247,21 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         else:
             out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, cost, tuple(notes), los[k])
     return out  # type: ignore[return-value]
+
+
+def _tighten_into(ctx: Context, short: dict[int, np.ndarray], ranges: dict[int, np.ndarray],
+                  done: dict[int, tuple[tuple[np.ndarray, bool, np.ndarray], np.ndarray | None]]) -> None:
+    """Replace each shortened polyline in ``short`` by its tightened one: taken from ``done``
+    (the alternatives' comparison) where it was tightened there, else tightened here."""
+    for k in short:
+        taut_k = done[k][1] if k in done else None
+        if taut_k is not None:
+            short[k] = taut_k
+    keys = [k for k in short if len(short[k]) > 2 and (k not in done or done[k][1] is None)]
+    # Visibility paths are taut already.
+    if ctx.opts.tighten and keys and ctx.opts.roadmap == "voronoi":
+        taut = tighten_many([short[k] for k in keys], ctx.obst, [ctx.obst.los_radii(ranges[k]) for k in keys])
+        short.update(zip(keys, taut, strict=True))
 
 
 #: Corners a path's start may skip (see :func:`_starts`).
