@@ -57,6 +57,31 @@ class L1Law:
         g = self.gains
         return g.period_s * g.damping * max(groundspeed_mps, 1.0) / math.pi
 
+    def max_intercept_rad(self, groundspeed_mps: float) -> float:
+        """The steepest intercept of a line the law commands, radians.
+
+        Reaching the L1 circle (``|e| = L1``) on an intercept ``theta``, the aircraft still
+        flies ``V sin(theta) * phi_max / p`` toward the line while it rolls in at the rate
+        limit ``p`` to the bank limit ``phi_max`` (its course barely moves yet), then turns
+        ``R (1 - cos(theta))`` onto it at ``R = V^2 / (g tan(phi_max))``. Their sum equal to L1
+        gives ``theta``. A 90 deg intercept (the plain law beyond L1) needs more than L1 for
+        any realistic roll rate: the mav85 (120 deg/s, 72 deg, L1 7.65 m at 13.41 m/s) gets
+        46 deg, and from 8 m off at 90 deg it overshot the line by 8 m and never captured.
+        """
+        vg = max(groundspeed_mps, 1.0)
+        lim = self.loop.bank_limit_rad
+        p = self.loop.bank_rate_rps
+        a = vg * lim / p if p > 0.0 else 0.0
+        r = vg * vg / (G_MPS2 * math.tan(lim))
+        l1 = self.l1_m(vg)
+        # a sin(theta) + r (1 - cos(theta)) = L1, i.e. hypot(a, r) sin(theta - atan2(r, a)) = L1 - r
+        q = (l1 - r) / math.hypot(a, r)
+        if q >= 1.0:
+            return _HALF_PI
+        theta = math.atan2(r, a) + math.asin(max(-1.0, q))
+        # No root (a slow roll, a large circle): the shallowest intercept that still closes.
+        return max(math.radians(5.0), min(_HALF_PI, theta))
+
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
         """Course command (rad) before the integral compensation."""
@@ -72,11 +97,11 @@ class L1Law:
         l1 = self.l1_m(vg)
         e = loc.xtrack_m
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
-        # The L1 point on the tangent line: |e| >= L1 has none, so head square to the path.
-        if abs(e) >= l1:
-            chi_l1 = chi_t - math.copysign(_HALF_PI, e)
-        else:
-            chi_l1 = chi_t - math.atan2(e, math.sqrt(l1 * l1 - e * e))
+        # The L1 point on the tangent line, at no more than the intercept angle the aircraft
+        # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
+        e_c = max(-1.0, min(1.0, e / l1)) * l1
+        e_c = math.copysign(min(abs(e_c), l1 * math.sin(self.max_intercept_rad(vg))), e)
+        chi_l1 = chi_t - math.atan2(e_c, math.sqrt(l1 * l1 - e_c * e_c))
         accel_path = 0.0
         if vg > 0.0:
             g = self.gains
