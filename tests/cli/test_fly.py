@@ -144,11 +144,13 @@ def test_an_unavoidable_incursion_is_reported_before_the_flight(run_cli, tmp_pat
     assert warn[0].level == 3  # foxglove.Log.Level.WARNING
     code, text, _ = run_cli("inspect", doc["mcap"])
     assert code == 0
-    assert "    release      no turn keeps it out of nfz1: even the best (left) goes 0.15 m inside" in text
+    # 0.61 m is the release model's hardest left at the retuned autopilot's 120 deg/s bank-rate
+    # limit (0.15 m at the old 200 deg/s: the slower roll-in carries it 0.46 m further in).
+    assert "    release      no turn keeps it out of nfz1: even the best (left) goes 0.61 m inside" in text
     code, out, _ = run_cli("fly", scenarios_dir / "s1.yaml", "--planner", "decoupled", "--no-record",
                            "--nfz-policy", "fly-through")
     assert code == 0
-    assert "uav2: released where no turn keeps it out of nfz1: even the hardest left turn goes 0.15 m" in out
+    assert "uav2: released where no turn keeps it out of nfz1: even the hardest left turn goes 0.61 m" in out
 
 
 def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
