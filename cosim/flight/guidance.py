@@ -224,13 +224,18 @@ class PathFollower:
 def make_law(guidance: str, loop: CourseLoop, turn_radius_m: float,
              l1_gains: L1Gains | None = None) -> LateralLaw:
     """The lateral law named ``guidance`` (:data:`GUIDANCE_LAWS`) with its default gains; the
-    L1 law needs the aircraft's ``l1_gains``."""
+    L1 law needs the aircraft's ``l1_gains``. Given them, the vector field previews the
+    path's curvature over the same designed window (centred by the turn-rate delay measured
+    against the aircraft's autopilot) instead of its own constants."""
     if guidance == "l1":
         if l1_gains is None:
             raise ValueError("guidance 'l1' needs l1_gains (the aircraft's guidance.yaml)")
         return L1Law(l1_gains, loop)
     if guidance == "vector-field":
-        return VectorFieldLaw(loop, turn_radius_m)
+        if l1_gains is None:
+            return VectorFieldLaw(loop, turn_radius_m)
+        return VectorFieldLaw(loop, turn_radius_m, preview_s=l1_gains.preview_ahead_s,
+                              preview_window_s=l1_gains.preview_window_s)
     raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {guidance!r}")
 
 

@@ -48,7 +48,10 @@ K_PATH_PER_M = 0.32
 #: 6.5 m the mav85 banks 70 of its 74 deg and has little turn rate left to correct with.
 K_ORBIT = 1.0
 #: Preview: the lead uses the path's mean course rate over a window of ground travel centred
-#: this far ahead, s (tuned on the mav85: about half its 0.35 s roll-in).
+#: this far ahead, s. Defaults only, tuned on the first mav85 autopilot (200 deg/s, about half
+#: its 0.35 s roll-in); :func:`cosim.flight.guidance.make_law` passes the aircraft's designed
+#: preview (``guidance.yaml``) instead: at the retuned 120 deg/s these overshot the first
+#: corner of the filleted square by 2.4 m.
 PREVIEW_S = 0.15
 PREVIEW_WINDOW_S = 0.3
 #: Fraction of the field's own turn rate that the lead covers (0 is B&M's plain field).
