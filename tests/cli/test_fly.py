@@ -173,21 +173,39 @@ def test_each_wind_flag_replaces_its_part_of_the_scenario_wind(tmp_path):
     assert (w.east_mps, w.north_mps, w.turbulence, w.gusts) == (0.0, 0.0, "severe", ())
 
 
-def test_a_gust_moves_the_flight(run_cli, repo_root):
+def _closest_to_zone_m(doc: dict, uav_id: str, zone) -> float:
+    """Least signed distance of a flown track (from its MCAP states) to ``zone``, metres."""
+    rows = [m.message for m in iter_messages(doc["mcap"], [f"/uav/{uav_id}/state"])]
+    return float(signed_distances_m(zone, np.array([(r["x_m"], r["y_m"]) for r in rows])).min())
+
+
+def test_a_gust_moves_the_flight(run_cli, repo_root, tmp_path):
     s2 = repo_root / "scenarios" / "s2.yaml"
-    # Flown by the vector field, whose uav2 the gust pushes into the zone (the L1 follower's
-    # uav2 stays 0.73 m clear of it: the gust still moves both of its flights).
-    vf = ("--guidance", "vector-field")
-    calm = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record", *vf)[1])
-    # 3 m/s towards the south, 0.5 s after release: both flights change, and uav2 is pushed
-    # into nfz1's edge.
-    gusty = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--no-record", *vf,
-                               "--nfz-policy", "fly-through", "--gust", "0.5,0,-3,0.5,1,0.5")[1])
+    nfz1 = next(z for z in load_scenario(s2).nfz if z.id == "nfz1")
+    # Flown by the vector field, whose uav2 passes south-west of nfz1 after release: a gust
+    # blowing south pushes it towards the zone. (With the first, 200 deg/s autopilot it passed
+    # close enough to be pushed in; the retuned one flies it 3.7 m clear in calm air, so the
+    # test measures the push instead of requiring an incursion.)
+    vf = ("--guidance", "vector-field", "--nfz-policy", "fly-through")
+    calm = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--out", tmp_path / "calm",
+                              *vf)[1])
+    # 3 m/s towards the south, 0.5 s after release: both flights change, and uav2 comes closer
+    # to nfz1.
+    gusty = json.loads(run_cli("fly", s2, "--planner", "decoupled", "--json", "--out", tmp_path / "gust",
+                               *vf, "--gust", "0.5,0,-3,0.5,1,0.5")[1])
     for uid, u in calm["flight"]["uavs"].items():
         g = gusty["flight"]["uavs"][uid]
         assert g["status"] == "done" and g["xtrack_mean_m"] != u["xtrack_mean_m"]
     assert calm["flight"]["uavs"]["uav2"]["nfz_incursions"] == 0
-    assert gusty["flight"]["uavs"]["uav2"]["nfz_incursions"] == 1
+    clear_calm_m = _closest_to_zone_m(calm, "uav2", nfz1)
+    clear_gust_m = _closest_to_zone_m(gusty, "uav2", nfz1)
+    # Uncorrected, the gust (3 m/s; rise 0.5 s, hold 1 s, fall 0.5 s) drifts the aircraft
+    # 3 * (0.25 + 1 + 0.25) = 4.5 m south; the follower takes most of it back. At least 0.5 m
+    # of it must remain at the closest point (measured: 3.74 -> 2.49 m clear).
+    assert clear_gust_m < clear_calm_m - 0.5, (clear_calm_m, clear_gust_m)
+    # Any incursion the push causes is the metrics' to report, consistent with the track.
+    g2 = gusty["flight"]["uavs"]["uav2"]
+    assert (g2["nfz_incursions"] > 0) == (clear_gust_m < 0.0)
     gust = [e for e in gusty["events"] if e["kind"] == "gust"]
     assert gust == [{"time_s": 0.5, "kind": "gust", "subject": "wind",
                      "outcome": "1 - cos gust of 3.0 m/s blowing to 180 deg (rise 0.5 s, hold 1 s, fall 0.5 s)"}]
