@@ -143,9 +143,13 @@ def test_a_flight_records_poses_at_the_declared_rate(tmp_path: Path) -> None:
     from cosim.scenario.aircraft_path import examples_dir
 
     result = cosim.fly(examples_dir() / "s2.yaml", "decoupled", record=tmp_path / "s2.mcap")
-    poses = [ns for topic, ns in _file_order(Path(result.mcap)) if topic == topics.TF]
-    # The last pose is where the flight ended, off the grid; every one before is on it.
-    assert {b - a for a, b in pairwise(poses[:-1])} == {50_000_000}
+    order = _file_order(Path(result.mcap))
+    for uid in result.uavs:
+        poses = [ns for topic, ns in order if topic == topics.state_topic(uid)]
+        # Each UAV's last pose is where its flight ended, off the grid (the UAVs of s2 end at
+        # different ticks); every one before is on it.
+        assert len(poses) > 20
+        assert {b - a for a, b in pairwise(poses[:-1])} == {50_000_000}, uid
 
 
 @pytest.mark.parametrize(("tick_hz", "pose_hz"), [(40.0, 20.0), (40.0, 15.0), (40.0, 80.0), (120.0, 7.3),
