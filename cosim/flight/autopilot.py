@@ -25,11 +25,8 @@ import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
-from cosim.errors import FlightError
+from cosim.flight.gains_file import dump_block, load_block
 from cosim.flight.jsbsim_adapter import M_PER_FT
-from cosim.scenario.strict_yaml import load as load_yaml
 
 #: File name of the generated system, under ``<aircraft>/Systems/``.
 SYSTEM_FILE = "cosim_autopilot.xml"
@@ -115,28 +112,13 @@ def load_gains(aircraft_dir: Path) -> Gains:
     FlightError
         If the file is missing or does not hold exactly the fields of :class:`Gains`.
     """
-    path = Path(aircraft_dir) / GAINS_FILE
-    if not path.is_file():
-        raise FlightError(f"{path}: missing; run cosim design "
-                          f"{Path(aircraft_dir).name}")
-    doc = load_yaml(path.read_text())
-    gains = doc.get("gains") if isinstance(doc, dict) else None
-    names = {f.name for f in dataclasses.fields(Gains)}
-    if not isinstance(gains, dict) or set(gains) != names:
-        raise FlightError(f"{path}: gains must have exactly the keys {sorted(names)}")
-    return Gains(**{k: float(v) for k, v in gains.items()})
+    return load_block(Path(aircraft_dir) / GAINS_FILE, "gains", Gains)
 
 
 def dump_gains(aircraft_dir: Path, gains: Gains, report: dict) -> Path:
     """Write ``autopilot.yaml``: the gains plus the design report (margins, bandwidths)."""
-    path = Path(aircraft_dir) / GAINS_FILE
-    doc = {"generated_by": f"cosim design {Path(aircraft_dir).name}",
-           "note": "generated from the model; do not edit by hand",
-           # 10 significant digits: regenerating gives the same file despite round-off.
-           "gains": {k: float(f"{v:.10g}") for k, v in dataclasses.asdict(gains).items()},
-           "design": report}
-    path.write_text(yaml.safe_dump(doc, sort_keys=False))
-    return path
+    return dump_block(Path(aircraft_dir) / GAINS_FILE, "gains", gains, report,
+                      "generated from the model; do not edit by hand")
 
 
 # ---------------------------------------------------------------------------------------

@@ -7,14 +7,10 @@ the co-simulation for every UAV.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
-
-from cosim.errors import FlightError
-from cosim.scenario.strict_yaml import load as load_yaml
+from cosim.flight.gains_file import dump_block, load_block
 
 #: File name of the gains, in the aircraft folder.
 GUIDANCE_FILE = "guidance.yaml"
@@ -60,27 +56,10 @@ def load_l1_gains(aircraft_dir: Path) -> L1Gains:
         If ``guidance.yaml`` is missing or its ``l1`` block does not hold exactly the fields
         of :class:`L1Gains`.
     """
-    path = Path(aircraft_dir) / GUIDANCE_FILE
-    if not path.is_file():
-        raise FlightError(f"{path}: missing; run cosim design "
-                          f"{Path(aircraft_dir).name}")
-    doc = load_yaml(path.read_text())
-    block = doc.get("l1") if isinstance(doc, dict) else None
-    names = {f.name for f in dataclasses.fields(L1Gains)}
-    if not isinstance(block, dict) or set(block) != names:
-        raise FlightError(f"{path}: l1: must have exactly the keys {sorted(names)}")
-    try:
-        return L1Gains(**{k: float(v) for k, v in block.items()})
-    except (TypeError, ValueError) as exc:
-        raise FlightError(f"{path}: l1: {exc}") from None
+    return load_block(Path(aircraft_dir) / GUIDANCE_FILE, "l1", L1Gains)
 
 
 def dump_l1_gains(aircraft_dir: Path, gains: L1Gains, report: dict) -> Path:
     """Write ``guidance.yaml``: the gains plus the design report."""
-    path = Path(aircraft_dir) / GUIDANCE_FILE
-    doc = {"generated_by": f"cosim design {Path(aircraft_dir).name}",
-           "note": "generated from the autopilot design; do not edit by hand",
-           "l1": {k: float(f"{v:.10g}") for k, v in dataclasses.asdict(gains).items()},
-           "design": report}
-    path.write_text(yaml.safe_dump(doc, sort_keys=False))
-    return path
+    return dump_block(Path(aircraft_dir) / GUIDANCE_FILE, "l1", gains, report,
+                      "generated from the autopilot design; do not edit by hand")

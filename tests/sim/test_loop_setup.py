@@ -45,17 +45,17 @@ def test_aircraft_files_use_the_strict_c_loader_and_parse_alike():
 def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
     parsed: Counter[str] = Counter()
 
-    def counting(module, key):
-        real = module.load_yaml
+    def counting(module, key, name):
+        real = getattr(module, name)
 
-        def load(text):
+        def load(*args, **kwargs):
             parsed[key] += 1
-            return real(text)
-        monkeypatch.setattr(module, "load_yaml", load)
+            return real(*args, **kwargs)
+        monkeypatch.setattr(module, name, load)
 
-    counting(cosim.flight.autopilot, "autopilot.yaml")
-    counting(cosim.flight.envelope, "envelope.yaml")
-    counting(cosim.flight.guidance_gains, "guidance.yaml")
+    counting(cosim.flight.autopilot, "autopilot.yaml", "load_block")
+    counting(cosim.flight.envelope, "envelope.yaml", "load_yaml")
+    counting(cosim.flight.guidance_gains, "guidance.yaml", "load_block")
     sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=0.2), recorder=NullRecorder())
     result = sim.run()
     assert len(sim.agents) == 3 and {u.status for u in result.uavs.values()} == {"timeout"}
