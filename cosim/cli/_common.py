@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -117,6 +119,19 @@ def new_output_file(text: str, flag: str, *, force: bool, suffixes: tuple[str, .
     except OSError as exc:
         raise InputError(flag, "", f"{path}: cannot be written ({exc.strerror or exc})") from None
     return path
+
+
+@contextmanager
+def claimed_output(text: str | None, flag: str, *, force: bool, suffixes: tuple[str, ...]) -> Iterator[Path | None]:
+    """The output file a flag names (:func:`new_output_file`), or ``None`` without the flag;
+    the empty file claimed for it is removed again if the block fails (never a forced one)."""
+    path = new_output_file(text, flag, force=force, suffixes=suffixes) if text else None
+    try:
+        yield path
+    except BaseException:
+        if path is not None and not force:
+            path.unlink(missing_ok=True)
+        raise
 
 
 def writable_folder(text: str, flag: str) -> Path:

@@ -12,7 +12,7 @@ from cosim.cli._common import (
     PLOT_SUFFIXES,
     ProgressLine,
     add_set_option,
-    new_output_file,
+    claimed_output,
     print_json,
     warn,
     writable_folder,
@@ -121,10 +121,9 @@ def run(args: argparse.Namespace) -> int:
         raise InputError("--live", "", "serves the log as it is written; drop --no-record")
     speed = parse_speed(args.speed) if args.live else None
     out = None if args.no_record else writable_folder(args.out, "--out")
-    png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
     # A progress line for people at a terminal; never with --json or into a pipe or file.
     line = ProgressLine() if not args.json and ProgressLine.wanted() else None
-    try:
+    with claimed_output(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) as png:
         with _live_view(args, speed) as live:
             try:
                 result = api.fly(scenario, args.planner, record=out, live=live, on_progress=line,
@@ -134,10 +133,6 @@ def run(args: argparse.Namespace) -> int:
                     line.close()
         if png is not None:
             _plot(scenario, result, png)
-    except BaseException:
-        if png is not None and not args.force:
-            png.unlink(missing_ok=True)  # the empty file claimed above
-        raise
     if args.json:
         print_json(result.to_json())
     else:

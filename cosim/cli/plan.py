@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, add_set_option, new_output_file, print_json
+from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, add_set_option, claimed_output, print_json
 from cosim.errors import EXIT_OK, InputError
 
 
@@ -28,15 +28,10 @@ def run(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario, overrides=args.overrides)
     # Checked (and the file claimed) before planning: a bad --plot fails in no time.
-    png = new_output_file(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) if args.plot else None
-    try:
+    with claimed_output(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) as png:
         plan = make_plan(scenario, args.planner)
         if png is not None:
             _plot(scenario, plan, png)
-    except BaseException:
-        if png is not None and not args.force:
-            png.unlink(missing_ok=True)  # the empty file claimed above
-        raise
     if args.json:
         print_json(plan.to_json())
     else:
