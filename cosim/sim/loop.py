@@ -24,19 +24,15 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, replace
-from pathlib import Path as FsPath
-from typing import Protocol
+from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
 from cosim.errors import CosimError, FlightError, NoPlanError
-from cosim.flight.autopilot import Gains, load_gains
 from cosim.flight.course_loop import CourseLoop
-from cosim.flight.envelope import Envelope, load_envelope
+from cosim.flight.envelope import Envelope
 from cosim.flight.guidance import PathFollower, make_law
-from cosim.flight.guidance_gains import L1Gains, load_l1_gains
 from cosim.flight.schedule import Schedule, clamped_speeds, leg_speeds_mps
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.planners import make_plan
@@ -46,9 +42,11 @@ from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import Scenario, Uav
 from cosim.scenario.wind import Gust, Wind
 from cosim.sim.agent import UavAgent, course_deg
+from cosim.sim.aircraft_files import AircraftFiles
 from cosim.sim.metrics import compute_metrics, separation
 from cosim.sim.mission import make_mission
 from cosim.sim.options import FlyOptions
+from cosim.sim.recording import RecorderLike
 from cosim.sim.release import best_escape
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
 from cosim.sim.sample import UavSample
@@ -59,42 +57,6 @@ from cosim.sim.world import MissionEnd, MissionEvent, PopUp, Shot, UavView, Worl
 PROGRESS_AFTER_S = 3.0
 PROGRESS_EVERY_S = 1.0
 PROGRESS_TICKS = 64
-
-
-class RecorderLike(Protocol):
-    """What the loop records to (:class:`cosim.record.writer.Recorder` and its null twin)."""
-
-    pose_rate_hz: float
-
-    def scene(self, t_s: float, scenario: Scenario, *, target_states: Mapping[str, str] = ...,
-              threat_states: Mapping[str, str] = ...) -> None: ...
-    def plan(self, t_s: float, plan: Plan) -> None: ...
-    def pose_due(self, tick: int, tick_hz: float) -> bool: ...
-    def uav(self, t_s: float, uav_id: str, s: UavSample) -> None: ...
-    def poses(self, t_s: float, samples: Iterable[tuple[str, UavSample]]) -> None: ...
-    def event(self, t_s: float, text: str, *, level: str = ..., kind: str = ..., subject: str = ...) -> None: ...
-
-
-@dataclass(frozen=True)
-class _AircraftFiles:
-    """The aircraft folder's files, parsed once per run (not once per vehicle).
-
-    ``design`` is ``autopilot.yaml`` (the autopilot as designed, which the follower models);
-    ``gains`` what the vehicles fly (``FlyOptions.gains``, else the design); ``l1`` is
-    ``guidance.yaml`` when the L1 follower flies.
-    """
-
-    folder: FsPath
-    envelope: Envelope
-    design: Gains
-    gains: Gains
-    l1: L1Gains | None
-
-    @classmethod
-    def load(cls, folder: FsPath, opt: FlyOptions) -> _AircraftFiles:
-        design = load_gains(folder)
-        return cls(folder, load_envelope(folder), design, opt.gains if opt.gains is not None else design,
-                   load_l1_gains(folder) if opt.guidance == "l1" else None)
 
 
 class CoSimulation:
@@ -152,7 +114,7 @@ class CoSimulation:
         folder = sc.aircraft_dir
         if folder is None:
             raise FlightError(f"scenario {sc.name}: its aircraft folder was not resolved at load time")
-        files = _AircraftFiles.load(folder, opt)
+        files = AircraftFiles.load(folder, opt)
         for i, u in enumerate(sc.uavs):
             agent = self._agent(i, u, plan.uavs.get(u.id), files)
             if agent.release is not None and agent.release.unavoidable:
@@ -170,7 +132,7 @@ class CoSimulation:
             cruise = min(a.airspeed_cmd_mps for a in self.agents.values())
             self._time_limit_s = 2.0 * longest / cruise + 30.0
 
-    def _agent(self, index: int, u: Uav, up: UavPlan | None, files: _AircraftFiles) -> UavAgent:
+    def _agent(self, index: int, u: Uav, up: UavPlan | None, files: AircraftFiles) -> UavAgent:
         """One UAV in JSBSim with its follower on its planned path (straight on without one)."""
         sc, opt = self.scenario, self.options
         # The aircraft flies at its cruise speed whatever the scenario's initial speed
