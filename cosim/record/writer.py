@@ -46,6 +46,7 @@ from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.cadence import pose_due_at, pose_ratio
+from cosim.record.channels import json_channel, open_channel
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
@@ -71,11 +72,6 @@ FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
 WRITE_BATCH_POSES = 120
 
 _EMPTY: Mapping[str, str] = {}
-
-#: The state channel's schema as the SDK wants it (its name is the JSON schema's title).
-_STATE_SCHEMA = foxglove.Schema(name=topics.STATE_SCHEMA_NAME, encoding="jsonschema",
-                                data=topics.dumps(topics.STATE_SCHEMA).encode("utf-8"))
-
 
 class Recorder:
     """Records one run to an MCAP file for Foxglove; a context manager.
@@ -244,32 +240,13 @@ class Recorder:
         ch = self._per_uav.get(uav_id)
         if ch is None:
             ch = (f"/uav/{uav_id}", self._open(LocationFixChannel, topics.fix_topic(uav_id)),
-                  self._open(self._json_channel, topics.state_topic(uav_id)),
+                  self._open(json_channel, topics.state_topic(uav_id)),
                   color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0))))
             self._per_uav[uav_id] = ch
         return ch
 
     def _open(self, make: Callable[..., Any], topic: str) -> Any:  # noqa: ANN401 - the SDK's channel classes
-        """A channel of ``topic`` made by ``make(topic, context=...)``: the file's, or with a
-        live view one that logs to the file and to the view (:class:`cosim.record.live.TeeChannel`)."""
-        channel = make(topic, context=self._ctx)
-        if self._live is None:
-            return channel
-        return self._live.tee(topic, channel, make(topic, context=self._live.context))
-
-    @staticmethod
-    def _json_channel(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
-        """A JSON channel of ``context``; its ``log`` takes bytes and ``log_time``.
-
-        ``foxglove.Channel`` keeps every channel it makes in a module-level registry for
-        ``foxglove.log``, which never looks at other contexts: a sweep making thousands of
-        recorders in one process would keep every one of them (about 10 kB per run). The
-        context's own factory makes the same channel without the registry.
-        """
-        create = getattr(context, "_create_channel", None)
-        if create is None:  # an SDK without it: the public class, registry and all
-            return foxglove.Channel(topic, schema=topics.STATE_SCHEMA, context=context).base
-        return create(topic, message_encoding="json", schema=_STATE_SCHEMA)
+        return open_channel(make, topic, self._ctx, self._live)
 
     # --- what the sim loop records ------------------------------------------------------
 

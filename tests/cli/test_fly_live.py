@@ -41,26 +41,30 @@ def _start(repo_root, tmp_path, *extra: str) -> tuple[subprocess.Popen, str]:
 
 
 async def _watch(url: str) -> tuple[str, set[str], dict[str, int], int]:
-    """Connect, subscribe to everything; count data messages per topic and time messages."""
+    """Connect and subscribe to every channel as it is advertised (the recorder creates its
+    channels one by one, so a client that connects early sees them in several advertise
+    messages); count data messages per topic and time messages."""
     async with websockets.connect(url, subprotocols=[SUBPROTOCOL]) as ws:
-        topics: dict[int, str] = {}
-        while not topics:
-            frame = json.loads(await asyncio.wait_for(ws.recv(), 30))
-            if frame["op"] == "advertise":
-                topics = {c["id"]: c["topic"] for c in frame["channels"]}
-        await ws.send(json.dumps({"op": "subscribe", "subscriptions": [
-            {"id": i, "channelId": cid} for i, cid in enumerate(topics)]}))
-        subs = dict(enumerate(topics))
+        topics: dict[int, str] = {}   # channel id -> topic
+        subs: dict[int, int] = {}     # subscription id -> channel id
         counts: dict[str, int] = {}
         times = 0
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline and (times < 3 or len(counts) < 3):
             data = await asyncio.wait_for(ws.recv(), 30)
-            if isinstance(data, bytes) and data[0] == MESSAGE_DATA:
-                sub = struct.unpack("<I", data[1:5])[0]
-                topic = topics[subs[sub]]
+            if isinstance(data, str):
+                frame = json.loads(data)
+                if frame["op"] == "advertise":
+                    new = [c for c in frame["channels"] if c["id"] not in topics]
+                    topics.update({c["id"]: c["topic"] for c in new})
+                    first = len(subs)
+                    subs.update({first + i: c["id"] for i, c in enumerate(new)})
+                    await ws.send(json.dumps({"op": "subscribe", "subscriptions": [
+                        {"id": first + i, "channelId": c["id"]} for i, c in enumerate(new)]}))
+            elif data[0] == MESSAGE_DATA:
+                topic = topics[subs[struct.unpack("<I", data[1:5])[0]]]
                 counts[topic] = counts.get(topic, 0) + 1
-            elif isinstance(data, bytes) and data[0] == TIME:
+            elif data[0] == TIME:
                 times += 1
         return ws.subprotocol, set(topics.values()), counts, times
 
