@@ -148,10 +148,11 @@ def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
 
 
 def test_time_limit_reports_the_best_plan_and_its_gap():
-    # Four UAVs, three zones, ten steps: the proof takes minutes. A straight-line start
-    # (completed per UAV: about 0.45 s of its 4.5 s share on an idle machine, 2.4 s with the
-    # machine loaded 4x) gives a plan.
-    sc = random_scenario(4, n_uavs=4, n_zones=3, time_steps=10, dt_s=0.6, time_limit_s=15.0)
+    # Four UAVs, four zones, twelve steps: far from proved in 8 s (the ten-step, three-zone
+    # case of the previous version of this test proved optimal in 9-27 s once the completion
+    # time was solved first, so it no longer tested the limit). A straight-line start,
+    # completed per UAV, gives a plan at once.
+    sc = random_scenario(4, n_uavs=4, n_zones=4, time_steps=12, dt_s=0.6, time_limit_s=8.0)
     uavs = {}
     for k, t in enumerate(sc.targets):
         u = sc.uavs[k]
@@ -162,8 +163,9 @@ def test_time_limit_reports_the_best_plan_and_its_gap():
     assert plan.status == "time_limit"
     assert plan.gap is not None and plan.gap > 0.0
     assert plan.details["bound"] < plan.objective
-    # The limit covers the completion and every stage (HiGHS may overrun it a little).
-    assert plan.solve_s < 1.5 * 15.0
+    # The limit covers the completion and every stage (HiGHS may overrun it a little; the
+    # factor leaves room for a loaded machine).
+    assert plan.solve_s < 2.0 * 8.0
     assert plan.details["stages"]["length"]["status"] == "skipped: time_limit_s reached"
     assert plan.to_json()["gap"] == pytest.approx(plan.gap, abs=1e-4)
 
