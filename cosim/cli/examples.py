@@ -30,9 +30,9 @@ def example_files() -> list[Path]:
 
 
 def _description(path: Path) -> str:
-    import yaml
+    from cosim.scenario import strict_yaml
 
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    data = strict_yaml.load(path.read_text(encoding="utf-8"))
     return str(data.get("description", "")) if isinstance(data, dict) else ""
 
 

@@ -18,6 +18,7 @@ from typing import Any, Sequence, Union
 import yaml
 
 from cosim.errors import ScenarioError
+from cosim.scenario import strict_yaml
 
 #: One step of a path: a mapping key or a list index.
 Step = Union[str, int]
@@ -81,8 +82,8 @@ def parse_override(text: str, origin: str = "--set") -> Override:
         raise ScenarioError(origin, "", f"{text!r}: must be KEY=VALUE, e.g. planner.decoupled.turn_in=true")
     path = _parse_path(key, origin, text)
     try:
-        value = yaml.safe_load(raw) if raw.strip() else None
-    except yaml.YAMLError:
+        value = strict_yaml.load(raw) if raw.strip() else None
+    except yaml.YAMLError:  # DuplicateKeyError too
         raise ScenarioError(_source(origin, format_path(path)), "",
                             f"value {raw!r} is not valid YAML (quote strings with ':' or '#')") from None
     return Override(text, path, value, origin)
@@ -204,7 +205,7 @@ def effective_text(text: str, source: str, overrides: Sequence[Override]) -> str
     so that a log still explains itself)."""
     if not overrides:
         return text
-    data, _ = apply_overrides(yaml.safe_load(text), overrides)
+    data, _ = apply_overrides(strict_yaml.load(text), overrides)
     head = [f"# {source} with overrides:"] + [f"#   {o.origin} {o.text}" for o in overrides]
     return "\n".join(head) + "\n" + yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
 

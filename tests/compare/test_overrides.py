@@ -63,6 +63,9 @@ def test_later_set_wins_and_scalars_are_yaml(run_cli, repo_root):
     (["planner.decoupled.turn_in=maybe"],
      "error: --set planner.decoupled.turn_in: must be true or false, got the string 'maybe'"),
     (["altitude_m=-5"], "error: --set altitude_m: must be positive, got -5"),
+    # A value is read by the scenario's strict loader too: a repeated key is not dropped.
+    (["planner.decoupled={inflate: 1.1, inflate: 1.2}"],
+     "error: --set planner.decoupled: value '{inflate: 1.1, inflate: 1.2}' is not valid YAML"),
     (["uavs[0].position=[1,2,3]"], "error: --set uavs[0].position: must have 2 numbers, got 3"),
     (["uavs[0].position=[19,19]"], "error: --set uavs[0].position: inside no-fly zone nfz1"),
     (["uavs[1].id=uav1"], "error: --set uavs[1].id: duplicate id 'uav1' (already used in uavs[0])"),
