@@ -359,7 +359,7 @@ class CoSimulation:
 
     def _home_path(self, a: UavAgent) -> Path:
         st = a.state
-        return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad)
+        return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad, bank_rad=st.bank_rad)
 
     # -- replanning ------------------------------------------------------------------------
     def replan(self, t: float, trigger: str) -> None:

@@ -134,10 +134,6 @@ def test_popup_zone_in_the_way_crashes_the_uav():
     assert esc[0].outcome.startswith("when wall appeared, no turn keeps it out of wall: even the hardest")
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known bug (#16): on the way home at 10.35 s (heading 279 deg, banked 50 deg right, the wall "
-    "14.5 m ahead) the decoupled home planner finds no start turn that fits and falls back to a "
-    "straight line; reversing the bank at 120 deg/s carries the UAV into the wall at 11.47 s"))
 def test_popup_zone_with_room_to_turn_gives_no_escape_warning():
     # The same zone appearing 20 m further ahead leaves room: no warning, and the replan avoids it.
     sc = scenario(targets=[{"id": "t1", "position": [60, 30]}],
@@ -146,6 +142,11 @@ def test_popup_zone_with_room_to_turn_gives_no_escape_warning():
     r = fly(sc)
     assert not [e for e in r.events if e.kind == "escape"]
     assert r.uavs["uav1"].metrics.nfz_incursions == 0
+    # On the way home (t1 destroyed at 10.35 s, heading 279 deg, banked right, the wall 14.5 m
+    # ahead) the path home goes on with the right turn under way, round the loop and past the
+    # wall; reversing the bank at once would carry the UAV into the wall.
+    assert r.mission["end"] == "every target destroyed or dismissed; every UAV home"
+    assert "home" in kinds(r, "uav1") and r.uavs["uav1"].status == "done"
 
 
 def test_same_seed_same_mission_other_seed_differs():

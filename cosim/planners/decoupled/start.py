@@ -36,6 +36,11 @@ from cosim.scenario.model import Scenario
 GAINS_FILE = "autopilot.yaml"
 #: Sampling step of the lead's arc in its zone test, metres.
 LEAD_TEST_STEP_M = 0.25
+#: Standard gravity, m/s^2 (a coordinated turn at bank phi has radius speed**2 / (g tan phi)).
+G_MPS2 = 9.80665
+#: Largest bank a state is taken at, radians (80 deg: beyond any bank limit, short of the
+#: vertical, where a coordinated turn has no radius).
+MAX_BANK_RAD = math.radians(80.0)
 
 
 @dataclass(frozen=True)
@@ -102,59 +107,126 @@ def _polyline_length(p: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
-def _turns(p: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float) -> list[tuple[Arc, np.ndarray]]:
-    """The left and right minimum-radius arcs from ``start`` on course ``h`` onto a tangent
-    line through ``p[1]``, each with its end point (a side whose circle holds ``p[1]`` has
-    no such tangent)."""
-    q = p[1]
-    out = []
-    for s in (1.0, -1.0):
-        c = start + radius_m * s * np.array([-h[1], h[0]])
-        dist = float(np.linalg.norm(q - c))
-        if dist <= radius_m * (1 + 1e-9):
-            continue
-        beta = math.atan2(q[1] - c[1], q[0] - c[0]) - s * math.acos(radius_m / dist)
-        beta0 = math.atan2(start[1] - c[1], start[0] - c[0])
-        sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
-        arc = Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
-        out.append((arc, np.array(arc.end_m)))
-    return out
+def _rotated(h: np.ndarray, angle_rad: float) -> np.ndarray:
+    """Direction ``h`` turned by ``angle_rad`` (positive to the left, counter-clockwise)."""
+    c, s = math.cos(angle_rad), math.sin(angle_rad)
+    return np.array([h[0] * c - h[1] * s, h[0] * s + h[1] * c])
 
 
-def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float
-                ) -> list[Lead] | None:
+def _held_turn(start: np.ndarray, h: np.ndarray, side: float, curvature_per_m: float,
+               length_m: float) -> tuple[Segment, np.ndarray, np.ndarray]:
+    """``length_m`` flown at ``curvature_per_m`` (>= 0) towards ``side`` (+1 left, -1 right):
+    a line when it is 0. Returns the segment, its end point and end direction."""
+    if curvature_per_m < 1e-9:
+        end = start + length_m * h
+        return Line(tuple(start), tuple(end)), end, h
+    radius = 1.0 / curvature_per_m
+    c = start + radius * side * np.array([-h[1], h[0]])
+    sweep = side * length_m / radius
+    arc = Arc((float(c[0]), float(c[1])), float(radius), math.atan2(start[1] - c[1], start[0] - c[0]), float(sweep))
+    return arc, np.array(arc.end_m), _rotated(h, sweep)
+
+
+def _roll(p0: np.ndarray, h: np.ndarray, speed_mps: float, radius_m: float, roll_s: float, side: float,
+          bank_rad: float) -> tuple[tuple[Segment, ...], np.ndarray, np.ndarray]:
+    """The roll onto a minimum-radius turn to ``side`` (+1 left, -1 right) from the bank
+    ``bank_rad`` (positive right wing down, i.e. turning right): its segments, end point and
+    end direction.
+
+    The roll to the turn's bank ``atan(speed**2 / (g R))`` from wings level takes ``roll_s``;
+    from another bank, the same rate. Rolling in, the curvature the roll starts at is kept
+    (wings level: today's straight roll-in; banked towards ``side``: the current turn goes on
+    for the rest of the roll, none when already at the turn's bank). Banked the other way,
+    the aircraft first rolls to wings level, still turning the other way: an arc that turns
+    the course as much as that linear roll-out does (``g T (-ln cos phi0) / (V phi0)`` over
+    its time ``T``); then the straight roll-in.
+    """
+    g_v2 = G_MPS2 / speed_mps ** 2
+    full_rad = math.atan(radius_m ** -1 / g_v2) if radius_m > 0 else math.pi / 2
+    towards = -side * bank_rad
+    if towards >= 0.0:
+        rest = speed_mps * roll_s * max(0.0, 1.0 - towards / full_rad)
+        if rest <= 0:
+            return (), p0, h
+        seg, p0, h = _held_turn(p0, h, side, g_v2 * math.tan(min(towards, full_rad)), rest)
+        return (seg,), p0, h
+    away = min(-towards, MAX_BANK_RAD)
+    out_m = speed_mps * roll_s * away / full_rad
+    seg, p0, h = _held_turn(p0, h, -side, g_v2 * -math.log(math.cos(away)) / away, out_m)
+    if roll_s <= 0:
+        return (seg,), p0, h
+    seg_in, p0, h = _held_turn(p0, h, side, 0.0, speed_mps * roll_s)
+    return (seg, seg_in), p0, h
+
+
+def _turn(q: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float, s: float) -> Arc | None:
+    """The minimum-radius arc to ``s`` (+1 left, -1 right) from ``start`` on course ``h``
+    onto a tangent line through ``q`` (``None`` when its circle holds ``q``)."""
+    c = start + radius_m * s * np.array([-h[1], h[0]])
+    dist = float(np.linalg.norm(q - c))
+    if dist <= radius_m * (1 + 1e-9):
+        return None
+    beta = math.atan2(q[1] - c[1], q[0] - c[0]) - s * math.acos(radius_m / dist)
+    beta0 = math.atan2(start[1] - c[1], start[0] - c[0])
+    sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
+    return Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
+
+
+def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
+              side: float, bank_rad: float = 0.0) -> Lead | None:
+    """The start of the polyline ``points_m`` (its first point the aircraft's position) with
+    its turn to ``side`` (+1 left, -1 right): the roll (:func:`_roll`, from the bank
+    ``bank_rad``, radians, positive right wing down) and the minimum-radius arc onto the
+    tangent line through the first corner. Not tested against the zones; ``None`` when the
+    turn's circle holds the corner or the aircraft does not move."""
+    p = np.asarray(points_m, dtype=float)
+    v = np.asarray(velocity_mps, dtype=float)
+    speed = float(np.hypot(*v))
+    if len(p) < 2 or not speed > 0:
+        return None
+    roll, start, h = _roll(p[0], v / speed, speed, radius_m, roll_s, side, bank_rad)
+    arc = _turn(p[1], start, h, radius_m, side)
+    if arc is None:
+        return None
+    roll_m = sum(sg.length_m for sg in roll)
+    return Lead(roll + (arc,), np.vstack([np.array(arc.end_m), p[1:]]), roll_m, arc.sweep_rad)
+
+
+def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
+                bank_rad: float = 0.0) -> list[Lead] | None:
     """Both turns of one polyline, shortest total first (not yet tested against the zones);
-    ``None`` when the course already points at the first corner (no turn needed)."""
+    ``None`` when the aircraft is wings level and its course already points at the first
+    corner (no turn needed)."""
     p = np.asarray(points_m, dtype=float)
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
     if len(p) < 2 or not speed > 0:
         return []
     h = v / speed
-    roll_m = speed * roll_s
-    start = p[0] + roll_m * h
     rel = p[1] - p[0]
-    if abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9) and h @ rel > 0:
+    if (bank_rad == 0.0 and abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9)
+            and h @ rel > 0):
         return None
-    roll = (Line(tuple(p[0]), tuple(start)),) if roll_m > 0 else ()
-    found = []
-    for arc, end in _turns(p, start, h, radius_m):
-        rest = np.vstack([end, p[1:]])
-        found.append((roll_m + arc.length_m + _polyline_length(rest), Lead(roll + (arc,), rest, roll_m, arc.sweep_rad)))
-    found.sort(key=lambda x: x[0])
-    return [ld for _, ld in found]
+    found = [ld for ld in (side_lead(p, velocity_mps, radius_m, roll_s, s, bank_rad) for s in (1.0, -1.0))
+             if ld is not None]
+    found.sort(key=lambda ld: ld.length_m + _polyline_length(ld.rest_m))
+    return found
 
 
 def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, float]], radius_m: float,
-               roll_s: float, obst: Obstacles) -> list[list[Lead]]:
+               roll_s: float, obst: Obstacles, banks_rad: list[float] | None = None) -> list[list[Lead]]:
     """Every flyable start of each polyline (its first point the release position) from its
     release velocity, shortest total first; the zone tests of all of them in one call each.
 
     A polyline gets an empty list when no turn fits (the corner inside both turn circles, or
     the roll-in, the arc or the new leg through a zone), and a lead without an arc when the
-    course already points at the first corner.
+    course already points at the first corner. ``banks_rad`` (each aircraft's bank, radians,
+    positive right wing down; default wings level) shapes the roll before each turn
+    (:func:`_roll`).
     """
-    cands = [_candidates(p, v, radius_m, roll_s) for p, v in zip(polylines_m, velocities_mps, strict=True)]
+    banks = [0.0] * len(polylines_m) if banks_rad is None else banks_rad
+    cands = [_candidates(p, v, radius_m, roll_s, b)
+             for p, v, b in zip(polylines_m, velocities_mps, banks, strict=True)]
     flat = [(k, ld) for k, c in enumerate(cands) if c for ld in c]
     ok = _clear_many([ld for _, ld in flat],
                      [roll_out_drift_m(float(np.hypot(*velocities_mps[k])), roll_s, radius_m) for k, _ in flat], obst)
