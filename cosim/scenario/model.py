@@ -66,11 +66,16 @@ class Battlefield:
 
 @dataclass(frozen=True)
 class Uav:
-    """A UAV at release: position (m) and velocity (m/s) in the local frame."""
+    """A UAV at release: position (m) and velocity (m/s) in the local frame.
+
+    ``bank_rad`` is its bank, radians, positive right wing down (turning right): 0 in a
+    scenario (released wings level); a UAV's bank when the mission replans from its state.
+    """
 
     id: str
     position_m: Vec2
     velocity_mps: Vec2
+    bank_rad: float = 0.0
 
     @property
     def speed_mps(self) -> float:

@@ -270,7 +270,7 @@ class CoSimulation:
             st = a.last_state
             if st is not None:
                 views.append(UavView(a.uav_id, a.status, a.phase, st.x_m, st.y_m, st.vx_mps, st.vy_mps,
-                                     st.course_rad, finished_path=a.uav_id in finished))
+                                     st.course_rad, finished_path=a.uav_id in finished, bank_rad=st.bank_rad))
         return WorldSnapshot(self.t_s, tuple(views))
 
     def _apply(self, e: MissionEvent) -> None:

@@ -32,6 +32,8 @@ class UavView:
         Ground course, radians clockwise from north.
     finished_path : bool
         It passed the end of its mission path in this tick.
+    bank_rad : float
+        Bank, radians, positive right wing down (turning right).
     """
 
     uav_id: str
@@ -43,6 +45,7 @@ class UavView:
     vy_mps: float
     course_rad: float
     finished_path: bool = False
+    bank_rad: float = 0.0
 
     @property
     def flying(self) -> bool:

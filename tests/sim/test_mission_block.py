@@ -182,3 +182,10 @@ def test_a_run_cut_short_during_a_replan_has_its_time_at_the_last_event():
         sim.run()
     assert rec.event_times == sorted(rec.event_times) and rec.event_times[-1] > 0.9
     assert sim.t_s >= rec.event_times[-1]
+
+
+def test_the_planning_world_has_the_uavs_bank():
+    m = make_mission(scenario())
+    banked = UavView("uav1", "flying", "mission", 12, 31, 13.41, 0.0, math.pi / 2, bank_rad=0.4)
+    assert m.planning_world(snap(2.0, banked)).uavs[0].bank_rad == 0.4
+    assert m.planning_world(snap(2.0, view(12, 31))).uavs[0].bank_rad == 0.0

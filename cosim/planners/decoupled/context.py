@@ -198,11 +198,14 @@ def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: n
 
 def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],
                 velocities_mps: list[tuple[float, float] | None] | None = None,
-                alternatives: list[list[np.ndarray]] | None = None) -> list[Candidate]:
+                alternatives: list[list[np.ndarray]] | None = None,
+                banks_rad: list[float] | None = None) -> list[Candidate]:
     """Shorten, tighten, fillet and re-cost roadmap paths (``path_shrtng.m``).
 
     ``velocities_mps`` (a UAV's initial velocity per path, or ``None``) adds a turn-in arc
-    when the ``turn_in`` option is set. ``alternatives`` (other roadmap routes per path, see
+    when the ``turn_in`` option is set; ``banks_rad`` (the UAV's bank per path, radians,
+    positive right wing down; default wings level) shapes the roll before it
+    (:func:`.start.leads_many`). ``alternatives`` (other roadmap routes per path, see
     :func:`route_alternatives`) are shortened and tightened beside each path, and the
     shortest clear one (length plus threat penalty) goes on. The zone and threat tests of all
     paths are batched.
@@ -214,6 +217,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         raws, done = _best_routes(ctx, raws, alternatives)
     n = len(raws)
     vels: list[tuple[float, float] | None] = list(velocities_mps) if velocities_mps is not None else [None] * n
+    banks = list(banks_rad) if banks_rad is not None else [0.0] * n
     out: list[Candidate | None] = [None] * n
     short: dict[int, np.ndarray] = {}
     ranges: dict[int, np.ndarray] = {}
@@ -235,7 +239,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
         los[k] = pts
         ranges[k] = rng
     _tighten_into(ctx, short, ranges, done)
-    starts = _starts(ctx, short, los, ranges, vels)
+    starts = _starts(ctx, short, los, ranges, vels, banks)
     fks = list(starts)
     for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
             [starts[k][1] for k in fks], [starts[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
@@ -305,7 +309,8 @@ def _shortened(ctx: Context, raws: list[np.ndarray]) -> list[tuple[np.ndarray, b
 
 
 def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarray], ranges: dict[int, np.ndarray],
-            vels: list[tuple[float, float] | None]) -> dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]]:
+            vels: list[tuple[float, float] | None], banks: list[float]
+            ) -> dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]]:
     """The segments each path starts with (the roll-in and the turn onto its first leg, see
     :mod:`.start`), the polyline after them, and a note on them; with the ``turn_in`` option
     off, or no velocity, none and the polyline as it is. All paths' zone tests together.
@@ -322,24 +327,25 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     on = [k for k, p in short.items() if ctx.opts.turn_in and vels[k] is not None and len(p) >= 2]
     r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
     found: dict[int, list[Lead]] = {k: [] for k in on}
-    for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst),  # type: ignore[misc]
-                      strict=True):
+    for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst,  # type: ignore[misc]
+                                     [banks[k] for k in on]), strict=True):
         found[k].extend(lds)
     # On a visibility path the turn may also go straight for a later corner, skipping the
     # first ones: those round a zone are tangent from the start, not from the turn's end.
     skips = [(k, np.vstack([short[k][:1], short[k][j + 1:]])) for k in on for j in range(1, SKIP_CORNERS + 1)
              if len(short[k]) > j + 1 and ctx.opts.roadmap == "visibility"]
     for (k, _), lds in zip(skips, leads_many([p for _, p in skips], [vels[k] for k, _ in skips], r, roll,  # type: ignore[misc]
-                                             ctx.obst), strict=True):
+                                             ctx.obst, [banks[k] for k, _ in skips]), strict=True):
         found[k].extend(lds)
     alt = [k for k in on if ctx.opts.tighten and len(los[k]) >= 2 and not np.array_equal(los[k], short[k])]
-    alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst)  # type: ignore[misc]
+    alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst,  # type: ignore[misc]
+                           [banks[k] for k in alt])
     # A re-tightened path is never shorter than its turn plus the straight line on from it:
     # a turn that cannot beat the path's best taut start is not tightened.
     best_taut = {k: min((ld.length_m + _length(ld.rest_m) for ld in found[k]), default=np.inf) for k in alt}
     flat = [(k, ld) for k, lds in zip(alt, alt_leads, strict=True) for ld in lds
             if ld.length_m + float(np.linalg.norm(ld.rest_m[-1] - ld.rest_m[0])) < best_taut[k]]
-    for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges), strict=True):
+    for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges, banks), strict=True):
         found[k].append(ld)
     for k in on:
         if not found[k]:
@@ -351,7 +357,7 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
 
 
 def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[float, float] | None],
-                 ranges: dict[int, np.ndarray], rounds: int = 3) -> list[Lead]:
+                 ranges: dict[int, np.ndarray], banks: list[float], rounds: int = 3) -> list[Lead]:
     """Each lead (of path ``k``) with the polyline after it tightened from the turn's end on,
     with the path's line-of-sight radii and the zones grown by its roll-out drift.
 
@@ -380,7 +386,8 @@ def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[f
             else:
                 start = ld.segments[0].start_m if ld.segments else ld.rest_m[0]
                 again.append((q, k, np.vstack([start, rest[1:]])))
-        rebuilt = leads_many([p for _, _, p in again], [vels[k] for _, k, _ in again], r, roll, ctx.obst)  # type: ignore[misc]
+        rebuilt = leads_many([p for _, _, p in again], [vels[k] for _, k, _ in again], r, roll, ctx.obst,  # type: ignore[misc]
+                             [banks[k] for _, k, _ in again])
         todo = [(q, k, lds[0]) for (q, k, _), lds in zip(again, rebuilt, strict=True) if lds]
     return out
 

@@ -180,7 +180,8 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
         chunk = pairs[at:at + REFINE_CHUNK]
         refined = refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
                               [uavs[i].velocity_mps if i < nu else None for i, _ in chunk],
-                              None if alts is None else [alts[i][j] for i, j in chunk])
+                              None if alts is None else [alts[i][j] for i, j in chunk],
+                              [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
         cands.update(zip(chunk, refined, strict=True))
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
             (progress or _stderr)(f"decoupled planner: {len(cands)} of {len(pairs)} paths refined, "

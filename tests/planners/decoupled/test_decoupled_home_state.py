@@ -157,3 +157,20 @@ def test_home_with_turn_in_off_ignores_the_state(wall):
     path = plan_home(sc, s["position"], math.radians(s["course_deg"]), bank_rad=math.radians(s["bank_deg"]))
     assert path.length_m == pytest.approx(plan_home(sc, s["position"]).length_m)
     assert roll_time_s(sc) > 0
+
+
+def test_a_replan_from_a_banked_uav_goes_on_with_its_turn(wall):
+    """The task planner's start takes the UAV's bank too: banked right with the target to the
+    right, the path starts with the rest of the roll, flown at the current turn's radius."""
+    from cosim.planners.decoupled import plan_decoupled
+    from cosim.scenario.model import Target, Uav
+
+    sc = dataclasses.replace(wall, targets=(Target("t1", (40.0, 10.0)),))
+    level = Uav("uav1", (20.0, 10.0), (0.0, SPEED))
+    banked = dataclasses.replace(level, bank_rad=TURN_BANK / 2)
+    first_level = plan_decoupled(dataclasses.replace(sc, uavs=(level,))).uavs["uav1"].path.segments[0]
+    path = plan_decoupled(dataclasses.replace(sc, uavs=(banked,))).uavs["uav1"].path
+    assert isinstance(first_level, Line)
+    first = path.segments[0]
+    assert isinstance(first, Arc) and first.sweep_rad < 0 and first.radius_m > 2 * R
+    assert first.length_m == pytest.approx(first_level.length_m / 2, rel=0.05) and _smooth(path)
