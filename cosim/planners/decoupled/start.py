@@ -16,6 +16,12 @@ drifts off the new leg towards the turn's inside by about ``(speed * t_roll)**2 
 (linear roll-out; 0.63 m for the mav85, measured 0.64 m on s2). A taut first leg grazes the
 inflated zone it goes around, whose margin (0.45 m for a 3 m zone) that drift can exceed, so
 the new leg must clear the inflated circles grown by it (:func:`roll_out_drift_m`).
+
+An aircraft already banked (a replan or the path home mid-mission) rolls from its bank, at
+the same rate (:func:`_roll`): banked towards the turn, its current turn goes on for the rest
+of the roll; banked away from it, it first rolls out through wings level, still turning the
+other way, then rolls in. Each side's turn thus starts where that side's roll ends, and the
+shorter total is taken as before.
 """
 
 from __future__ import annotations
@@ -50,11 +56,12 @@ class Lead:
     Attributes
     ----------
     segments : tuple of Segment
-        The roll-in line (if its length is positive) and the arc (if the course must change).
+        The roll (a line from wings level; arcs at the current turn's curvature when banked,
+        see :func:`_roll`; none when its length is 0) and the arc onto the first leg.
     rest_m : ndarray, shape (n, 2)
         The polyline the path goes on with, from the arc's end (or the roll-in's) on.
     roll_in_m : float
-        Length of the roll-in, metres.
+        Length of the roll, metres.
     turn_rad : float
         Signed course change of the arc, radians (positive to the left).
     """
