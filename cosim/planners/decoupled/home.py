@@ -5,12 +5,13 @@ fillets.
 From an aircraft's state mid-mission (the ``turn_in`` option, on by default) the path starts
 with the roll and the minimum-radius turn of :mod:`.start`, from the aircraft's course and
 bank: a turn under way goes on at once, a turn the other way first rolls through wings level.
-The turn must end on a leg the aircraft can fly on from there, so the path home is planned
-again from the turn's end and the turn aimed at that path's first corner, until the corner
-stays (:data:`AIM_ROUNDS`); a leg that clears the inflated zones only by less than the
-roll-out drift (:func:`.start.roll_out_drift_m`) is planned once more around zones grown by
-it. Of the turns to the left and to the right that fit, the shorter whole path is taken;
-where neither fits, the path starts along its first leg, and the release check of the
+The turn must end on a leg the aircraft can fly on from there: beside the task planner's
+start (the turn onto the path from the aircraft's position, :func:`.context.refine_many`),
+the path home is planned again from each turn's end and the turn aimed at that path's first
+corner, until the corner stays (:data:`AIM_ROUNDS`); a leg that clears the inflated zones
+only by less than the roll-out drift (:func:`.start.roll_out_drift_m`) is planned once more
+around zones grown by it. Of the starts that fit, the shorter whole path is taken; where
+none fits, the path starts along its first leg, and the release check of the
 mission (:mod:`cosim.sim.release`) says whether any manoeuvre could have kept clear.
 """
 
@@ -23,6 +24,7 @@ import numpy as np
 
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
+from cosim.planners.decoupled.heading import initial_direction
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.decoupled.start import leads_many, roll_out_drift_m, roll_time_s, side_lead
 from cosim.planners.path import Path
@@ -34,18 +36,23 @@ AIM_ROUNDS = 4
 AIM_TOL_M = 1e-6
 
 
-def home_candidates(ctx: Context, starts_m: np.ndarray, home_m: np.ndarray) -> list[Candidate]:
-    """A path from each start to ``home_m`` in the snapshot ``ctx``, along its first leg.
+def home_candidates(ctx: Context, starts_m: np.ndarray, home_m: np.ndarray,
+                    velocities_mps: list[tuple[float, float] | None] | None = None,
+                    banks_rad: list[float] | None = None) -> list[Candidate]:
+    """A path from each start to ``home_m`` in the snapshot ``ctx``.
 
     One Dijkstra from the base covers every start (edges are flown both ways); each roadmap
-    path is reversed, then shortened and filleted from its start.
+    path is reversed, then shortened and filleted from its start. ``velocities_mps`` and
+    ``banks_rad`` (per start, or ``None``) give it the task planner's start with the
+    ``turn_in`` option (:func:`.context.refine_many`); without, it starts along its first leg.
     """
     starts = np.asarray(starts_m, dtype=float).reshape(-1, 2)
     if len(starts) == 0:
         return []
     terminals = np.vstack([np.asarray(home_m, dtype=float).reshape(1, 2), starts])
     _, cost, raws = roadmap_paths(ctx, terminals, np.array([0]), 1 + np.arange(len(starts)))
-    return refine_many(ctx, [raws[0][k][::-1] for k in range(len(starts))], [float(c) for c in cost[0]])
+    return refine_many(ctx, [raws[0][k][::-1] for k in range(len(starts))], [float(c) for c in cost[0]],
+                       velocities_mps, banks_rad=banks_rad)
 
 
 def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None,
@@ -108,8 +115,20 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
     velocity = (speed * math.sin(course_rad), speed * math.cos(course_rad))
     drift = roll_out_drift_m(speed, ctx.roll_s, opts.min_turn_radius_m)
     routes = [ctx] + ([context(_grown(zones, drift, opts.inflate))] if drift > 0 else [])
-    best = _turned(ctx, routes, cand.shortened_m, home, velocity, bank_rad)
-    return cand.path if best is None else best
+    # The task planner's start (the turn onto the path from the aircraft's position, that path
+    # tightened again from the turn's end) beside the aimed turns; the shorter that starts
+    # along the course wins.
+    direct = home_candidates(ctx, start_m[None, :], home, [velocity], [bank_rad])[0].path
+    fits = [p for p in (direct, _turned(ctx, routes, cand.shortened_m, home, velocity, bank_rad))
+            if p is not None and _along(p, velocity)]
+    return min(fits, key=lambda p: p.length_m) if fits else cand.path
+
+
+def _along(path: Path, velocity_mps: tuple[float, float]) -> bool:
+    """Whether ``path`` starts along ``velocity_mps`` (a start that fits, not the fallback
+    along the first leg)."""
+    d = initial_direction(path)
+    return d is not None and bool(np.allclose(d, np.asarray(velocity_mps) / math.hypot(*velocity_mps), atol=1e-6))
 
 
 def _check_ends(zones: tuple[Zone, ...], start_m: np.ndarray, home_m: np.ndarray, who: str) -> None:
