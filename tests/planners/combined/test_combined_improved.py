@@ -150,15 +150,14 @@ def test_identical_uavs_get_symmetry_rows_and_different_ones_do_not():
 def test_time_limit_reports_the_best_plan_and_its_gap():
     # Four UAVs, four zones, twelve steps: far from proved in 8 s (the ten-step, three-zone
     # case of the previous version of this test proved optimal in 9-27 s once the completion
-    # time was solved first, so it no longer tested the limit). A straight-line start,
-    # completed per UAV, gives a plan at once.
+    # time was solved first, so it no longer tested the limit). Started, as by default, from
+    # the decoupled plan: its visits complete within the start's time share even on a loaded
+    # machine (a hand-made straight-line start, through the zones, did not at load 6 on two
+    # cores, and then HiGHS found no plan at all).
     sc = random_scenario(4, n_uavs=4, n_zones=4, time_steps=12, dt_s=0.6, time_limit_s=8.0)
-    uavs = {}
-    for k, t in enumerate(sc.targets):
-        u = sc.uavs[k]
-        path = Path.polyline([u.position_m, t.position_m])
-        uavs[u.id] = UavPlan(u.id, (t.id,), path, path.waypoints(), target_s_m=(path.length_m,))
-    plan = plan_combined(sc, warm_start=Plan(sc.name, "decoupled", "optimal", 0.0, uavs))
+    o = dataclasses.replace(sc.planner.combined, warm_start=True)
+    plan = plan_combined(dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, combined=o)))
+    assert plan.details["warm_start"]["source"] == "decoupled"
     assert plan.details["warm_start"]["status"] == "given"
     assert plan.status == "time_limit"
     assert plan.gap is not None and plan.gap > 0.0
