@@ -27,7 +27,7 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.start import roll_time_s
+from cosim.planners.decoupled.start import flight_velocities, roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -164,9 +164,11 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     home = np.array(scenario.home_m, dtype=float)
     terminals = np.concatenate([uav_xy, tgt_xy])
     names = [u.id for u in uavs] + [t.id for t in ptargets]
+    # The turn-in is planned at the speed flown (the aircraft's cruise), not the given one.
+    flown = flight_velocities(scenario)
     ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
                        names + ["the base"], roll_time_s(scenario),
-                       max((u.speed_mps for u in uavs), default=0.0))
+                       max((float(np.hypot(*v)) for v in flown), default=0.0))
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)
@@ -179,7 +181,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     for at in range(0, len(pairs), REFINE_CHUNK):
         chunk = pairs[at:at + REFINE_CHUNK]
         refined = refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
-                              [uavs[i].velocity_mps if i < nu else None for i, _ in chunk],
+                              [flown[i] if i < nu else None for i, _ in chunk],
                               None if alts is None else [alts[i][j] for i, j in chunk],
                               [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
         cands.update(zip(chunk, refined, strict=True))

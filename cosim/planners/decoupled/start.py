@@ -1,19 +1,24 @@
 """The state-aware start (issue #16): a path that begins at the released position and course.
 
-The aircraft is released wings level on its course. Before it can fly a minimum-radius turn
-it must roll to the turn's bank, which at the autopilot's roll-rate limit takes
-``t_roll = bank limit / roll-rate limit`` (``autopilot.yaml``: 1.29 rad / 3.49 rad/s = 0.37 s
-for the mav85): the path starts with a straight *roll-in* of ``speed * t_roll`` along the
-course. (A clothoid would be the exact shape; over the roll-in it leaves the straight line by
-``speed * t_roll**2 * speed / (6 R)``, about 0.6 m for the mav85, on the inside of the turn,
-where the guidance's capture takes it up.) Then a minimum-radius arc, left or right, ends on
+The aircraft is released wings level on its course, at its cruise speed whatever speed the
+scenario gives (:func:`flight_velocities`): the path is planned at the speed that is flown.
+Before it can fly a minimum-radius turn it must roll to the turn's bank, which at the
+autopilot's roll-rate limit takes ``t_roll = bank limit / roll-rate limit``
+(``autopilot.yaml``: 1.29 rad / 2.09 rad/s = 0.62 s for the mav85): the path starts with a
+straight *roll-in* of ``speed * t_roll`` along the course (8.3 m at the mav85's 13.41 m/s).
+Planned at a slower given speed (s3's 9.06 m/s: 5.6 m) the turn came 2.7 m early for the
+aircraft, which was still rolling in at its start and peaked 1.16 m off the turn's exit
+instead of 0.54 m. (A clothoid would be the exact shape; flown by the L1 follower it gained
+little over the straight roll-in, 0.44 against 0.54 m on a 100 deg turn, and lost on others.)
+Then a minimum-radius arc, left or right, ends on
 the tangent line to the path's first corner; of the two turns (on the taut polyline, and on
 the line-of-sight one whose corner has room to spare) the shortest total that keeps the
 roll-in and the arc out of the true zones and the new leg out of the inflated ones is taken.
 
 Rolling out of the arc takes the roll time too, and the aircraft keeps turning meanwhile: it
 drifts off the new leg towards the turn's inside by about ``(speed * t_roll)**2 / (6 R)``
-(linear roll-out; 0.63 m for the mav85, measured 0.64 m on s2). A taut first leg grazes the
+(a linear roll-out begun at the arc's end; 1.75 m for the mav85, an upper bound: the L1
+follower rolls out ahead of the end and peaks 0.5-0.8 m off on s2-s5). A taut first leg grazes the
 inflated zone it goes around, whose margin (0.45 m for a 3 m zone) that drift can exceed, so
 the new leg must clear the inflated circles grown by it (:func:`roll_out_drift_m`).
 
@@ -40,6 +45,8 @@ from cosim.scenario.model import Scenario
 
 #: The autopilot's gains file in an aircraft folder (written by ``cosim.flight.design``).
 GAINS_FILE = "autopilot.yaml"
+#: The measured envelope in an aircraft folder (written by ``cosim envelope``).
+ENVELOPE_FILE = "envelope.yaml"
 #: Sampling step of the lead's arc in its zone test, metres.
 LEAD_TEST_STEP_M = 0.25
 #: Standard gravity, m/s^2 (a coordinated turn at bank phi has radius speed**2 / (g tan phi)).
@@ -100,6 +107,40 @@ def roll_time_s(scenario: Scenario) -> float:
     except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
                             "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
+
+
+def flight_speed_mps(scenario: Scenario) -> float | None:
+    """The speed the UAVs fly, m/s: the aircraft's cruise (``envelope.yaml``), at which the
+    flight releases every UAV whatever its given speed; ``None`` when the aircraft folder is
+    not known (a scenario built in code without one: the given speeds stand)."""
+    if scenario.aircraft_dir is None:
+        return None
+    # Read as data like the gains (the flight layer owns and validates the envelope).
+    path = Path(scenario.aircraft_dir) / ENVELOPE_FILE
+    try:
+        cruise = float(yaml.safe_load(path.read_text(encoding="utf-8"))["cruise_mps"])
+    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+        raise FlightError(f"{path}: no cruise speed for the state-aware start ({exc}); "
+                          "run cosim envelope") from None
+    if not (math.isfinite(cruise) and cruise > 0.0):
+        raise FlightError(f"{path}: cruise_mps must be a positive speed, got {cruise:g}")
+    return cruise
+
+
+def flight_velocities(scenario: Scenario) -> list[tuple[float, float]]:
+    """Each UAV's release velocity as flown, m/s: the given velocity's course at
+    :func:`flight_speed_mps` (the given velocity where that is not known, or where the
+    given speed is zero and has no course)."""
+    speed = flight_speed_mps(scenario)
+    out = []
+    for u in scenario.uavs:
+        v = u.velocity_mps
+        given = math.hypot(*v)
+        if speed is None or not given > 0.0:
+            out.append((float(v[0]), float(v[1])))
+        else:
+            out.append((v[0] * speed / given, v[1] * speed / given))
+    return out
 
 
 def roll_out_drift_m(speed_mps: float, roll_s: float, radius_m: float) -> float:
