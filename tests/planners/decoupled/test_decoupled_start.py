@@ -2,17 +2,28 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 import yaml
 
-from cosim.planners.decoupled.heading import final_direction, initial_direction
+from cosim.planners.decoupled import plan_decoupled
+from cosim.planners.decoupled.heading import course_deg, final_direction, initial_direction
 from cosim.planners.decoupled.obstacles import build_obstacles
-from cosim.planners.decoupled.start import leads_many, roll_out_drift_m, roll_time_s
-from cosim.planners.path import Path
+from cosim.planners.decoupled.start import (
+    flight_speed_mps,
+    flight_velocities,
+    leads_many,
+    roll_out_drift_m,
+    roll_time_s,
+)
+from cosim.planners.path import Arc, Line, Path
+from cosim.scenario import load_scenario
 from cosim.scenario.model import CircleZone
+
+from .conftest import SCENARIOS
 
 SPEED = 13.41
 ROLL_S = 0.37
@@ -81,3 +92,35 @@ def test_the_new_leg_keeps_the_roll_out_drift_from_an_inflated_zone():
     (blocked,) = leads_many([p], [(SPEED, 0.0)], R, ROLL_S, _obst(CircleZone("z", tuple(centre), radius)))
     assert all(not np.allclose(ld.rest_m[0], leg_a) for ld in blocked)
     assert math.isfinite(drift)
+
+
+def _cruise(sc):
+    return yaml.safe_load((sc.aircraft_dir / "envelope.yaml").read_text())["cruise_mps"]
+
+
+def test_release_velocities_are_the_given_courses_at_the_aircraft_cruise():
+    sc = load_scenario(SCENARIOS / "s3.yaml")  # given 9.06 m/s; the mav85 cruises at 13.41
+    cruise = _cruise(sc)
+    assert flight_speed_mps(sc) == pytest.approx(cruise)
+    for u, v in zip(sc.uavs, flight_velocities(sc), strict=True):
+        assert math.hypot(*v) == pytest.approx(cruise)
+        assert course_deg(np.asarray(v)) == pytest.approx(course_deg(np.asarray(u.velocity_mps)))
+    # Without an aircraft folder the given velocities stand.
+    bare = dataclasses.replace(sc, aircraft_dir=None)
+    assert flight_speed_mps(bare) is None
+    assert flight_velocities(bare) == [u.velocity_mps for u in sc.uavs]
+
+
+@pytest.mark.parametrize("name", ["s2", "s3", "s5"])
+def test_the_first_turn_begins_a_roll_time_at_the_flown_speed_after_release(name):
+    """The aircraft flies its cruise whatever the scenario's speed (s2 9.46, s3 9.06, s5 13
+    m/s): the path's first curvature change is the roll time at that speed from the release,
+    so that the aircraft can roll to the turn's bank before it (at the given speed it came
+    2.4-2.7 m early on s2 and s3)."""
+    sc = load_scenario(SCENARIOS / f"{name}.yaml")
+    roll_m = _cruise(sc) * roll_time_s(sc)
+    for up in plan_decoupled(sc).uavs.values():
+        first, second = up.path.segments[:2]
+        assert isinstance(first, Line) and isinstance(second, Arc)
+        assert first.length_m == pytest.approx(roll_m, rel=1e-9)
+        assert second.radius_m == pytest.approx(sc.planner.decoupled.min_turn_radius_m)
