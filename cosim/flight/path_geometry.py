@@ -107,11 +107,30 @@ def turn_between(segs: Sequence[ManagedSegment], i: int, a_m: float, b_m: float)
     """Course change of the path (rad, clockwise) between ``a_m`` and ``b_m`` metres past the
     start of segment ``i``: its curvature integrated, so that it is exact for any turn and
     zero across a sharp corner (which has no curvature to lead). Before the segment's start
-    the segment is extended; past the last segment the path is straight."""
+    the path runs back through the segments before it (before the path's start, its first
+    segment is extended); past the last segment the path is straight.
+
+    Looking back matters at every join: a follower's preview window that starts behind the
+    aircraft would otherwise see the new segment's curvature where the old one's is, and its
+    feed-forward jump at the switch (an arc's 8 deg of turn lost in one step, 1 m behind the
+    aircraft, when the mav85's L1 switches onto the leg after a 6.5 m arc).
+    """
     n = len(segs)
     turn = 0.0
     if a_m < 0.0:
-        turn += segs[i].course_rate_per_m * (min(b_m, 0.0) - a_m)
+        hi = min(b_m, 0.0)
+        end = 0.0  # the end of segment j, metres past the start of segment i
+        j = i - 1
+        while j >= 0 and hi > a_m:
+            start = end - segs[j].length_m
+            lo = max(a_m, start)
+            if hi > lo:
+                turn += segs[j].course_rate_per_m * (hi - lo)
+            hi = min(hi, start)
+            end = start
+            j -= 1
+        if hi > a_m:
+            turn += segs[0].course_rate_per_m * (hi - a_m)
         a_m = 0.0
     while i < n and b_m > a_m:
         length = segs[i].length_m
