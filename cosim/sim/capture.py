@@ -11,13 +11,8 @@ two. Here:
 - ``xtrack_capture_max_m``: the largest cross-track before it (the whole flight if never);
 - ``xtrack_track_max_m``, ``xtrack_track_rms_m``: after it (``None`` if never captured).
 
-The cross-track is the distance to the path followed at that time, and beyond either end of
-it the distance to its tangent line there: the sample on which the follower sees the end
-passed lies up to a step (0.34 m at 13.41 m/s and 40 Hz) past the end point, and its distance
-to that point would add the along-track overshoot (s1's uav1: 0.58 m instead of the 0.54 m it
-was off the path; the sequencer's own cross-track, from the hold line on along the final
-course, is the perpendicular one too). The course error is the measured ground course against
-the path's tangent at the nearest point of it.
+The cross-track is the distance to the path followed at that time; the course error is the
+measured ground course against the path's tangent at the nearest point of it.
 """
 
 from __future__ import annotations
@@ -37,8 +32,6 @@ CAPTURE_XTRACK_M = 1.0
 CAPTURE_HOLD_S = 0.5
 #: Half the chord over which the path's tangent is taken, m.
 _TANGENT_HALF_M = 0.05
-#: A nearest point this close to an end of the path is that end, m.
-_END_TOL_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -53,9 +46,8 @@ class Phases:
 
 def path_errors(xy: np.ndarray, course_rad: np.ndarray, path: Path
                 ) -> tuple[np.ndarray, np.ndarray]:
-    """Distance of each point to ``path`` (m; beyond an end, to the path's tangent line there)
-    and its course error against the path's tangent at the nearest point (rad, absolute, in
-    [0, pi])."""
+    """Distance of each point to ``path`` (m) and its course error against the path's tangent
+    at the nearest point (rad, absolute, in [0, pi])."""
     line = path.linestring()
     pts = shapely.points(xy)
     d = shapely.distance(line, pts)
@@ -64,16 +56,6 @@ def path_errors(xy: np.ndarray, course_rad: np.ndarray, path: Path
     b = shapely.get_coordinates(shapely.line_interpolate_point(line, s + _TANGENT_HALF_M))
     tangent = np.arctan2(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1])
     err = np.abs((course_rad - tangent + math.pi) % (2 * math.pi) - math.pi)
-    length = float(line.length)
-    if length > 2 * _TANGENT_HALF_M and len(xy):
-        rel_xy = np.asarray(xy, dtype=float).reshape(-1, 2)
-        for at, ahead in ((length, 1.0), (0.0, -1.0)):
-            end, near = shapely.get_coordinates(shapely.line_interpolate_point(
-                line, [at, at - ahead * 2 * _TANGENT_HALF_M]))
-            u = (end - near) / np.linalg.norm(end - near)  # outward along the path
-            rel = rel_xy - end
-            beyond = (np.abs(s - at) <= _END_TOL_M) & (rel @ u > 0.0)
-            d[beyond] = np.abs(rel[beyond, 0] * u[1] - rel[beyond, 1] * u[0])
     return d, err
 
 

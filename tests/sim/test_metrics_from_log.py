@@ -115,12 +115,6 @@ def test_capture_and_tracking_recomputed(logs, planner):
         pts = shapely.points(np.column_stack([s["x_m"], s["y_m"]]))
         xt = shapely.distance(line, pts)
         along = shapely.line_locate_point(line, pts)
-        # Past the path's end (both plans end on a straight leg) the cross-track is measured
-        # off its last leg, not to its end point.
-        (x0, y0), (x1, y1) = np.asarray(line.coords)[-2:]
-        ux, uy = (x1 - x0) / math.hypot(x1 - x0, y1 - y0), (y1 - y0) / math.hypot(x1 - x0, y1 - y0)
-        past = (along >= line.length - 1e-9) & ((s["x_m"] - x1) * ux + (s["y_m"] - y1) * uy > 0)
-        xt = np.where(past, np.abs((s["x_m"] - x1) * uy - (s["y_m"] - y1) * ux), xt)
         a = shapely.get_coordinates(shapely.line_interpolate_point(line, along - 0.05))
         b = shapely.get_coordinates(shapely.line_interpolate_point(line, along + 0.05))
         tangent = np.degrees(np.arctan2(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]))
