@@ -37,7 +37,8 @@ def check_fly_inputs(scenario: Scenario, options: FlyOptions) -> list[str]:
     list of str
         Warnings: each UAV whose initial speed is not flown as given (below the aircraft's
         slowest steady flight, or simply not its cruise: the aircraft is released at cruise on
-        the velocity's course, the planners start from the velocity as given).
+        the velocity's course; the decoupled planner plans its turn-in at that speed, the
+        combined planner starts from the velocity as given).
 
     Raises
     ------
@@ -108,7 +109,8 @@ def _release_speeds(scenario: Scenario, envelope: Envelope) -> list[str]:
                 if speed < envelope.min_speed_mps else "")
         notes.append(f"{src}: {field}: {u.id} is released at {scenario.aircraft}'s cruise "
                      f"{envelope.cruise_mps:.2f} m/s, not at the given {speed:.2f} m/s{slow} "
-                     "(the planners start from the given velocity)")
+                     "(the decoupled planner's turn-in is planned at the cruise, the combined "
+                     "planner starts from the given velocity)")
     return notes
 
 
