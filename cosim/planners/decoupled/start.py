@@ -10,17 +10,17 @@ Planned at a slower given speed (s3's 9.06 m/s: 5.6 m) the turn came 2.7 m early
 aircraft, which was still rolling in at its start and peaked 1.16 m off the turn's exit
 instead of 0.54 m. (A clothoid would be the exact shape; flown by the L1 follower it gained
 little over the straight roll-in, 0.44 against 0.54 m on a 100 deg turn, and lost on others.)
-Then a minimum-radius arc, left or right, ends on
-the tangent line to the path's first corner; of the two turns (on the taut polyline, and on
-the line-of-sight one whose corner has room to spare) the shortest total that keeps the
-roll-in and the arc out of the true zones and the new leg out of the inflated ones is taken.
+Then a minimum-radius arc, left or right, ends on the tangent line to the path's first
+corner; of the two turns (on the taut polyline, and on the line-of-sight one whose corner has
+room to spare) the shortest total that keeps the roll-in and the arc out of the true zones and
+the new leg out of the inflated ones is taken.
 
 Rolling out of the arc takes the roll time too, and the aircraft keeps turning meanwhile: it
 drifts off the new leg towards the turn's inside by about ``(speed * t_roll)**2 / (6 R)``
 (a linear roll-out begun at the arc's end; 1.75 m for the mav85, an upper bound: the L1
-follower rolls out ahead of the end and peaks 0.5-0.8 m off on s2-s5). A taut first leg grazes the
-inflated zone it goes around, whose margin (0.45 m for a 3 m zone) that drift can exceed, so
-the new leg must clear the inflated circles grown by it (:func:`roll_out_drift_m`).
+follower rolls out ahead of the end and peaks 0.5-0.8 m off on s2-s5). A taut first leg
+grazes the inflated zone it goes around, whose margin (0.45 m for a 3 m zone) that drift can
+exceed, so the new leg must clear the inflated circles grown by it (:func:`roll_out_drift_m`).
 
 An aircraft already banked (a replan or the path home mid-mission) rolls from its bank, at
 the same rate (:func:`_roll`): banked towards the turn, its current turn goes on for the rest
