@@ -7,6 +7,9 @@ reports rows and targets of the documented shape.
 from __future__ import annotations
 
 import json
+import math
+import sys
+import types
 
 import pytest
 
@@ -29,6 +32,24 @@ def test_planner_ratio_is_the_ratio_of_the_medians_over_s1_s5():
 def test_unknown_benchmark_is_input_error(run_cli):
     code, out, err = run_cli("bench", "--only", "nope")
     assert code == 2 and err.startswith("error: --only: unknown benchmark 'nope'")
+
+
+def test_a_target_not_reached_is_null_in_json_and_a_dash_in_text(run_cli, monkeypatch):
+    # An unsolved case's time is infinite (the improved 30-step row under load): JSON has no
+    # infinity, so the CLI once failed with a traceback instead of reporting the MISS.
+    fake = types.ModuleType("cosim_fake_bench")
+    fake.run = lambda quick=False: {  # type: ignore[attr-defined]
+        "name": "fake", "rows": [{"case": "unsolved", "solve_s": math.inf, "times": (1.0, math.nan)}],
+        "targets": [{"what": "solved in 1 s", "value": math.inf, "limit": 1.0, "ok": False}]}
+    monkeypatch.setitem(sys.modules, "cosim_fake_bench", fake)
+    monkeypatch.setitem(__import__("cosim.bench").bench.BENCHMARKS, "fake", "cosim_fake_bench")
+    code, out, err = run_cli("bench", "--only", "fake", "--json")
+    assert code == 0, err
+    (b,) = json.loads(out)["benchmarks"]
+    assert b["rows"] == [{"case": "unsolved", "solve_s": None, "times": [1.0, None]}]
+    assert b["targets"][0]["value"] is None and b["targets"][0]["ok"] is False
+    code, out, err = run_cli("bench", "--only", "fake")
+    assert code == 0 and "[MISS] solved in 1 s: - (limit 1)" in out
 
 
 @pytest.mark.slow

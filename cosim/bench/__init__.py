@@ -11,6 +11,7 @@ would otherwise decide), never against a timed unit test.
 from __future__ import annotations
 
 import importlib
+import math
 from typing import Any, Sequence
 
 #: benchmark name -> module
@@ -39,8 +40,20 @@ def run_benchmarks(*, quick: bool = False, only: Sequence[str] | None = None) ->
         mod = importlib.import_module(BENCHMARKS[n])
         r = mod.run(quick=quick)
         r.setdefault("key", n)
-        results.append(r)
+        results.append(_finite(r))
     return results
+
+
+def _finite(obj: Any) -> Any:
+    """``obj`` with every non-finite float as None: a target not reached in a run (an
+    unsolved case's time) has no value, and JSON has no infinity."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    return obj
 
 
 def format_results(results: list[dict[str, Any]]) -> str:
@@ -57,6 +70,8 @@ def format_results(results: list[dict[str, Any]]) -> str:
 
 
 def _fmt(v: Any) -> str:
+    if v is None:
+        return "-"
     if isinstance(v, float):
         return f"{v:.4g}"
     return str(v)
