@@ -26,7 +26,7 @@ from cosim.errors import NoPlanError
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.heading import initial_direction
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.start import leads_many, roll_out_drift_m, roll_time_s, side_lead
+from cosim.planners.decoupled.start import flight_speed_mps, leads_many, roll_out_drift_m, roll_time_s, side_lead
 from cosim.planners.path import Path
 from cosim.scenario.model import CircleZone, Scenario, Zone
 
@@ -99,8 +99,10 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
     pts = [u.position_m for u in scenario.uavs] + [t.position_m for t in scenario.targets
                                                    if t.appears_s <= known_at_s]
     box = np.array(pts + [tuple(start_m)], dtype=float).reshape(-1, 2)
-    # The roll-in's length is speed x roll time: the UAV's speed, or the fastest one's.
-    speed = scenario.uav(uav_id).speed_mps if uav_id else max((u.speed_mps for u in scenario.uavs), default=0.0)
+    # The roll-in's length is speed x roll time: the speed flown (the aircraft's cruise, as in
+    # the task plan's start), else the UAV's given speed or the fastest one's.
+    speed = flight_speed_mps(scenario) or (scenario.uav(uav_id).speed_mps if uav_id
+                                           else max((u.speed_mps for u in scenario.uavs), default=0.0))
 
     def context(zs: tuple[Zone, ...]) -> Context:
         return make_context(zs, threats, opts, box, np.vstack([start_m, home]), [who, "the base"],

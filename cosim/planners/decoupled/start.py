@@ -41,6 +41,7 @@ import yaml
 from cosim.errors import FlightError
 from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 from cosim.planners.path import Arc, Line, Segment
+from cosim.scenario import strict_yaml
 from cosim.scenario.model import Scenario
 
 #: The autopilot's gains file in an aircraft folder (written by ``cosim.flight.design``).
@@ -102,7 +103,7 @@ def roll_time_s(scenario: Scenario) -> float:
     # gains file; the planner reads the two values it needs from the data, not the module.
     path = Path(scenario.aircraft_dir) / GAINS_FILE
     try:
-        gains = yaml.safe_load(path.read_text(encoding="utf-8"))["gains"]
+        gains = strict_yaml.load(path.read_text(encoding="utf-8"))["gains"]
         return float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
     except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
@@ -118,7 +119,7 @@ def flight_speed_mps(scenario: Scenario) -> float | None:
     # Read as data like the gains (the flight layer owns and validates the envelope).
     path = Path(scenario.aircraft_dir) / ENVELOPE_FILE
     try:
-        cruise = float(yaml.safe_load(path.read_text(encoding="utf-8"))["cruise_mps"])
+        cruise = float(strict_yaml.load(path.read_text(encoding="utf-8"))["cruise_mps"])
     except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no cruise speed for the state-aware start ({exc}); "
                           "run cosim envelope") from None
