@@ -3,13 +3,15 @@ note: generated from the autopilot design; do not edit by hand
 l1:
   period_s: 5.676780301
   damping: 0.7071067812
-  preview_ahead_s: 0.3934355937
+  preview_ahead_s: 0.3320747999
+  preview_exit_s: 0.3690299499
   preview_window_s: 0.5555555555
 design:
   cruise_mps: 18.0
   l1_at_cruise_m: 22.999
   roll_lag_s: 0.1334
-  turn_rate_delay_s: 0.3934
+  turn_entry_delay_s: 0.3321
+  turn_exit_delay_s: 0.369
   delay_s: 0.025
   guidance_hz: 40.0
   phase_margin_deg: 50.0

@@ -50,6 +50,7 @@ def run(args: argparse.Namespace) -> int:
     gpath = dump_l1_gains(folder, l1, rep)
     print(f"L1 period {l1.period_s:.3f} s (L1 {rep['l1_at_cruise_m']:.2f} m at "
           f"{rep['cruise_mps']:.2f} m/s), roll lag {rep['roll_lag_s']:.4f} s, phase margin "
-          f"{rep['phase_margin_deg']:.1f} deg, turn-rate delay {rep['turn_rate_delay_s']:.3f} s; "
+          f"{rep['phase_margin_deg']:.1f} deg, turn delay {rep['turn_entry_delay_s']:.3f} s in, "
+          f"{rep['turn_exit_delay_s']:.3f} s out; "
           f"wrote {gpath}")
     return 0

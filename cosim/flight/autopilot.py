@@ -46,16 +46,23 @@ class Gains:
         d_r     = beta_kp*(-beta) + beta_ki*int(-beta) - yaw_kd*(r - g/V*sin(phi)*cos(theta))
                   (a yaw damper about the steady-turn yaw rate, under the sideslip PI)
         theta_c = clip(theta_trim + theta_per_mps*(V_c - trim_airspeed_mps)
-                       + theta_turn*(1/cos(phi) - 1)
+                       + theta_turn*(1/cos(phi_r) - 1)
                        + alt_kp*e_h + alt_ki*int(e_h), +-pitch_limit_rad),
                   e_h clipped to +-alt_err_limit_m
         d_e     = elevator_trim + elevator_per_mps*(V_c - trim_airspeed_mps)
-                  + elevator_turn*(1/cos(phi) - 1)
-                  + pitch_kp*(theta_c - theta) - pitch_kd*(q - g/V*sin(phi)*tan(phi))
+                  + elevator_turn*(1/cos(phi_r) - 1)
+                  + pitch_kp*(theta_c - theta) - pitch_kd*(q - g/V*sin(phi_r)*tan(phi_r))
                   + alpha_kp*max(0, alpha - alpha_limit_rad)      (stall protection)
         thr     = clip(throttle_trim + throttle_per_mps*(V_c - trim_airspeed_mps)
-                       + throttle_turn*(1/cos(phi) - 1)
+                       + throttle_turn*(1/cos(phi_r) - 1)
                        + speed_kp*e_V + speed_ki*int(e_V), 0, 1)
+
+    with ``phi_r`` the rate-limited bank command. The turn's feed-forwards follow the command,
+    not the bank: the bank follows the command through the roll loop's lag and the lift
+    follows the elevator through the short period's, so fed from the bank the lift of a
+    turn came late (mav85, 6.5 m turn at 13.41 m/s: 1.0 g at 37 deg of bank, then 3.8 g
+    pulled against the 3.0 g of the steady turn, 0.58 m of height lost); fed from the
+    command it comes with the bank (3.4 g at most, 0.2 m).
     """
 
     roll_kp: float
@@ -165,7 +172,7 @@ def system_xml() -> str:
              "  <property value=\"0\">ap/course-cmd-rad</property>\n"
              "  <property value=\"0\">ap/airspeed-cmd-mps</property>\n"
              "  <property value=\"0\">ap/h-cmd-m</property>\n")
-    phi_ff = (f"<max><min>{_p('attitude/phi-rad')}{_v(_FF_BANK_RAD)}</min>"
+    phi_ff = (f"<max><min>{_p('ap/roll-cmd-limited-rad')}{_v(_FF_BANK_RAD)}</min>"
               f"{_v(-_FF_BANK_RAD)}</max>")
     turn = f"<difference><quotient>{_v(1.0)}<cos>{phi_ff}</cos></quotient>{_v(1.0)}</difference>"
     lat = ""

@@ -235,7 +235,8 @@ def make_law(guidance: str, loop: CourseLoop, turn_radius_m: float,
         if l1_gains is None:
             return VectorFieldLaw(loop, turn_radius_m)
         return VectorFieldLaw(loop, turn_radius_m, preview_s=l1_gains.preview_ahead_s,
-                              preview_window_s=l1_gains.preview_window_s)
+                              preview_window_s=l1_gains.preview_window_s,
+                              preview_exit_s=l1_gains.preview_exit_s)
     raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {guidance!r}")
 
 

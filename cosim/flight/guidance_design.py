@@ -16,14 +16,15 @@ with the lag and delay (a shorter period is a shorter L1: stiffer, until the rol
 makes it ring).
 
 The curvature preview is centred ahead by the delay of the aircraft's turn behind the turn
-the follower commands, measured in JSBSim (:func:`turn_rate_delay_s`): a turn at the bank
+the follower commands, measured in JSBSim (:func:`turn_rate_delays_s`): a turn at the bank
 limit commanded as the preview commands it (``tan(bank)`` ramped in and out over the preview
 window), and the time shift that best aligns the flown course rate with the commanded
-coordinated-turn rate over entry, turn and exit. It holds the roll loop's lag, the bank-rate
-limit clipping the steep start of a ``tan``-linear ramp, and the lift's build-up and decay
-(mav85 with its servos: 0.225 s; the half-rate crossing of a bank step measured before gave
-0.138 s and left the fillets flown 2-5 times farther off), which the linear model above
-leaves out.
+coordinated-turn rate, over the entry and over the exit apart. It holds the roll loop's lag,
+the bank-rate limit clipping the steep start (entry) or end (exit) of a ``tan``-linear ramp,
+and the lift's build-up and decay, which the linear model above leaves out. The two differ
+(mav85 with its servos: 0.222 s in, 0.095 s out; one fit over both gave 0.165 s, which
+rolled out of every arc early and left the aircraft outside the exit line:
+:mod:`cosim.flight.preview`).
 """
 
 from __future__ import annotations
@@ -68,16 +69,18 @@ def _preview_fraction(t_s: float, turn_s: float, window_s: float) -> float:
     return min(t_s, turn_s + window_s - t_s, window_s, turn_s) / window_s
 
 
-def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
-                      window_s: float) -> float:
-    """Delay of the aircraft's turn behind the turn the follower commands, s (see the module).
+def turn_rate_delays_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
+                       window_s: float) -> tuple[float, float]:
+    """Delays of the aircraft's turn behind the turn the follower commands, s: ``(entry,
+    exit)`` (see the module).
 
     A turn at ``bank_rad`` twice as long as the preview window ``window_s`` is commanded as
     the follower's curvature preview commands it (``tan(bank)`` ramping in over the window,
-    held, ramping out), each command held ``hold_s``. The delay is the time shift that best
+    held, ramping out), each command held ``hold_s``. Each delay is the time shift that best
     aligns, in least squares, the course rate flown with the coordinated-turn rate
-    commanded, over the whole entry, turn and exit: it holds the roll loop's lag, the bank
-    rate limit clipping the start of the ramp, and the lift's build-up and decay.
+    commanded, over the entry (up to the middle of the held turn) or the exit (from there):
+    it holds the roll loop's lag, the bank-rate limit clipping the steep start (entry) or end
+    (exit) of the ramp, and the lift's build-up and decay.
     """
     env = load_envelope(aircraft_dir)
     v = Vehicle(aircraft_dir, origin=Origin(0.0, 0.0, 300.0), position_m=(0.0, 0.0),
@@ -109,12 +112,22 @@ def turn_rate_delay_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
     # The commanded rate of each interval is the one held over it (its start's).
     commanded = np.asarray(wanted[:-1])
 
-    def misfit(delay_s: float) -> float:
-        return float(np.sum((np.interp(mid - delay_s, mid, commanded) - flown) ** 2))
+    entry = mid < 0.5 * (turn_s + window_s)
+    grid_s = 0.5 * hold_s / n
+    return (_best_shift_s(mid, commanded, flown, entry, grid_s, hold_s),
+            _best_shift_s(mid, commanded, flown, ~entry, grid_s, hold_s))
 
-    shifts = np.arange(0.0, 1.0, 0.5 * hold_s / n)
+
+def _best_shift_s(t: np.ndarray, commanded: np.ndarray, flown: np.ndarray, sel: np.ndarray,
+                  grid_s: float, span_s: float) -> float:
+    """The delay of ``flown`` behind ``commanded`` (least squares over ``sel``), s: the best
+    of a ``grid_s`` grid, refined within ``span_s`` of it."""
+    def misfit(delay_s: float) -> float:
+        return float(np.sum(((np.interp(t - delay_s, t, commanded) - flown) ** 2)[sel]))
+
+    shifts = np.arange(0.0, 1.0, grid_s)
     coarse = float(shifts[int(np.argmin([misfit(d) for d in shifts]))])
-    res = minimize_scalar(misfit, bounds=(max(coarse - hold_s, 0.0), coarse + hold_s),
+    res = minimize_scalar(misfit, bounds=(max(coarse - span_s, 0.0), coarse + span_s),
                           method="bounded", options={"xatol": 1e-5})
     return float(res.x)
 
@@ -157,12 +170,13 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     # The tightest turn the aircraft flies is at its bank limit, rolled in at the rate limit.
     bank = env.bank_limit_rad
     window = bank / ap.bank_rate_rps
-    turn_delay = turn_rate_delay_s(aircraft_dir, bank, delay, window)
-    gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=turn_delay,
-                    preview_window_s=window)
+    entry_delay, exit_delay = turn_rate_delays_s(aircraft_dir, bank, delay, window)
+    gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=entry_delay,
+                    preview_exit_s=exit_delay, preview_window_s=window)
     report = {
         "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
-        "roll_lag_s": round(lag, 4), "turn_rate_delay_s": round(turn_delay, 4),
+        "roll_lag_s": round(lag, 4), "turn_entry_delay_s": round(entry_delay, 4),
+        "turn_exit_delay_s": round(exit_delay, 4),
         "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
         "phase_margin_deg": round(float(pm), 2),
         "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,

@@ -28,8 +28,11 @@ class L1Gains:
     damping : float
         Damping ratio of that loop (Park's ``K = 2`` is 0.707).
     preview_ahead_s : float
-        Centre of the curvature preview window, seconds of ground travel ahead: the roll
-        loop's lag plus the guidance's sample delay.
+        Centre of the curvature preview window for a turn's entry, seconds of ground travel
+        ahead: the delay of the aircraft's roll-in behind the command
+        (:func:`cosim.flight.guidance_design.turn_rate_delays_s`).
+    preview_exit_s : float
+        The same for a turn's exit (the roll-out's delay; shorter: :mod:`cosim.flight.preview`).
     preview_window_s : float
         Width of that window, s: the roll-in time to the bank limit at the autopilot's
         bank-rate limit, so that the fed-forward bank of the tightest turn ramps in as fast
@@ -39,11 +42,12 @@ class L1Gains:
     period_s: float
     damping: float
     preview_ahead_s: float
+    preview_exit_s: float
     preview_window_s: float
 
     def __post_init__(self) -> None:
         if not (self.period_s > 0 and self.damping > 0 and self.preview_window_s > 0
-                and self.preview_ahead_s >= 0):
+                and self.preview_ahead_s >= 0 and self.preview_exit_s >= 0):
             raise ValueError(f"L1 gains must be positive: {self}")
 
 

@@ -26,6 +26,7 @@ import math
 from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd, rollout_course_rad
 from cosim.flight.guidance_gains import L1Gains
 from cosim.flight.path_geometry import wrap_pi
+from cosim.flight.preview import AveragedCourse, previewed_turn_rad
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 _HALF_PI = 0.5 * math.pi
@@ -51,6 +52,7 @@ class L1Law:
         self._period_s = 0.0
         self._course_prev = 0.0
         self._bank_est_rad = 0.0
+        self._averaged = AveragedCourse(gains.preview_window_s)
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""
@@ -97,6 +99,9 @@ class L1Law:
         l1 = self.l1_m(vg)
         e = loc.xtrack_m
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
+        # The course the preview makes the aircraft fly here, not the path's tangent: the
+        # feedback corrects what the feed-forward does not explain (:mod:`cosim.flight.preview`).
+        chi_t = self._averaged.course_rad(t_s, seq, loc, chi_t, vg)
         # The L1 point on the tangent line, at no more than the intercept angle the aircraft
         # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
         e_c = max(-1.0, min(1.0, e / l1)) * l1
@@ -105,9 +110,8 @@ class L1Law:
         accel_path = 0.0
         if vg > 0.0:
             g = self.gains
-            half = 0.5 * g.preview_window_s
-            turn = seq.turn_ahead(loc, vg * (g.preview_ahead_s - half),
-                                  vg * (g.preview_ahead_s + half))
+            turn = previewed_turn_rad(seq, loc, vg, g.preview_ahead_s, g.preview_exit_s,
+                                      g.preview_window_s)
             accel_path = vg * turn / g.preview_window_s  # V * (course rate the path asks)
         # The course the aircraft will still turn while it rolls back to the path's bank at
         # the rate limit: the L1 angle is taken from there, so that a capture rolls out in

@@ -38,6 +38,7 @@ import math
 
 from cosim.flight.course_loop import G_MPS2, CourseLoop, rollout_course_rad
 from cosim.flight.path_geometry import ManagedSegment, wrap_pi
+from cosim.flight.preview import AveragedCourse, previewed_turn_rad
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
@@ -82,7 +83,7 @@ class VectorFieldLaw:
                  chi_inf_rad: float = CHI_INF_RAD, k_path_per_m: float = K_PATH_PER_M,
                  k_orbit: float = K_ORBIT, preview_s: float = PREVIEW_S,
                  preview_window_s: float = PREVIEW_WINDOW_S,
-                 field_lead: float = FIELD_LEAD) -> None:
+                 field_lead: float = FIELD_LEAD, preview_exit_s: float | None = None) -> None:
         if not 0 < chi_inf_rad <= 0.5 * math.pi:
             raise ValueError(f"chi_inf_rad must be in (0, pi/2], got {chi_inf_rad!r}")
         if k_path_per_m <= 0 or k_orbit <= 0 or preview_window_s <= 0 or field_lead < 0:
@@ -94,10 +95,13 @@ class VectorFieldLaw:
         self.k_path_per_m = float(k_path_per_m)
         self.k_orbit = float(k_orbit)
         self.preview_s = float(preview_s)
+        #: The exit's preview centre (:func:`cosim.flight.preview.previewed_turn_rad`).
+        self.preview_exit_s = self.preview_s if preview_exit_s is None else float(preview_exit_s)
         self.preview_window_s = float(preview_window_s)
         self.field_lead = float(field_lead)
         self._course_prev: tuple[float, float] | None = None
         self._bank_est_rad = 0.0
+        self._averaged = AveragedCourse(self.preview_window_s)
 
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
@@ -105,14 +109,15 @@ class VectorFieldLaw:
         vg = max(groundspeed_mps, 0.0)
         self._estimate_bank(t_s, course_rad, vg)
         seg, e = loc.segment, loc.xtrack_m
-        if seg.is_arc:
-            chi_c = seg.course_at(loc.along_m) + self._pull(e, self.k_orbit / seg.radius_m)
-        else:
-            chi_c = seg.course_rad + self._pull(e, self.k_path_per_m)
+        chi_p = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
+        # The field about the course the preview makes the aircraft fly (as L1's feedback).
+        chi_p = self._averaged.course_rad(t_s, seq, loc, chi_p, vg)
+        k = self.k_orbit / seg.radius_m if seg.is_arc else self.k_path_per_m
+        chi_c = chi_p + self._pull(e, k)
         if vg <= 0.0:
             return chi_c
-        half = 0.5 * self.preview_window_s
-        turn = seq.turn_ahead(loc, vg * (self.preview_s - half), vg * (self.preview_s + half))
+        turn = previewed_turn_rad(seq, loc, vg, self.preview_s, self.preview_exit_s,
+                                  self.preview_window_s)
         rate = turn / self.preview_window_s
         rate += self.field_lead * self._field_rate_rps(seg, e, course_rad, vg, loc)
         cap = vg / self.turn_radius_m

@@ -39,7 +39,8 @@ LOOP = CourseLoop(course_kp=V_MPS * 1.6 / G_MPS2, course_ki=0.0,
 #: and the 50 Hz guidance's delay; the curvature preview centred on that lag.
 L1_GAINS = L1Gains(period_s=brentq(lambda p: phase_margin_deg(p, DAMPING, V_MPS, 0.05, 0.02)
                                    - 50.0, 0.2, 30.0),
-                   damping=DAMPING, preview_ahead_s=0.06, preview_window_s=0.1)
+                   damping=DAMPING, preview_ahead_s=0.06, preview_exit_s=0.06,
+                   preview_window_s=0.1)
 
 SQUARE = Path.polyline([(0, 0), (40, 0), (40, 40), (0, 40), (0, 0), (40, 0)])
 #: A bow tie: two lobes turning opposite ways, 135 deg corners, 40 m and 56.6 m legs.
@@ -208,7 +209,8 @@ def test_bad_arguments_are_rejected():
     with pytest.raises(ValueError):
         _follower(SQUARE).loiter(1, radius_m=R_M / 2)
     with pytest.raises(ValueError):
-        L1Gains(period_s=0.0, damping=0.7, preview_ahead_s=0.0, preview_window_s=0.1)
+        L1Gains(period_s=0.0, damping=0.7, preview_ahead_s=0.0, preview_exit_s=0.0,
+                preview_window_s=0.1)
 
 
 # --- flying the test paths ----------------------------------------------------------------

@@ -30,7 +30,7 @@ def test_guidance_yaml_is_what_the_design_gives(name):
     folder = REPO_ROOT / "aircraft" / name
     gains, report = design(folder)
     stored = load_l1_gains(folder)
-    for f in ("period_s", "damping", "preview_ahead_s", "preview_window_s"):
+    for f in ("period_s", "damping", "preview_ahead_s", "preview_exit_s", "preview_window_s"):
         assert getattr(stored, f) == pytest.approx(getattr(gains, f), rel=1e-6), f
     assert report["stable"] and report["phase_margin_deg"] == pytest.approx(PHASE_MARGIN_DEG)
 
@@ -48,7 +48,8 @@ def test_the_period_is_the_shortest_with_the_phase_margin():
 
 
 def test_gains_file_write_then_read(tmp_path):
-    g = L1Gains(period_s=2.5, damping=0.8, preview_ahead_s=0.1, preview_window_s=0.3)
+    g = L1Gains(period_s=2.5, damping=0.8, preview_ahead_s=0.1, preview_exit_s=0.05,
+                preview_window_s=0.3)
     dump_l1_gains(tmp_path, g, {"note": "test"})
     assert load_l1_gains(tmp_path) == g
 
@@ -57,7 +58,7 @@ def test_gains_file_with_unknown_or_missing_keys_is_rejected(tmp_path):
     with pytest.raises(FlightError, match="missing"):
         load_l1_gains(tmp_path)
     (tmp_path / "guidance.yaml").write_text(json.dumps(
-        {"l1": {"period_s": 2.0, "damping": 0.7, "preview_ahead_s": 0.1,
+        {"l1": {"period_s": 2.0, "damping": 0.7, "preview_ahead_s": 0.1, "preview_exit_s": 0.05,
                 "preview_window_s": 0.3, "k_extra": 1.0}}))
     with pytest.raises(FlightError, match="exactly the keys"):
         load_l1_gains(tmp_path)

@@ -1,0 +1,115 @@
+"""The followers' curvature preview, and the course it makes the aircraft fly.
+
+The feed-forward banks for the path's mean course rate over a window ``W`` of ground travel
+(the roll-in time to the bank limit at the rate limit), centred ahead by the delay of the
+aircraft's turn behind the command. That delay is not one number: rolling in, the bank-rate
+limit clips the steep start of the ramp and the lift builds up after the bank; rolling out,
+the ramp's steep end is clipped instead, where the bank is small (mav85: 0.22 s in, 0.10 s
+out, :func:`cosim.flight.guidance_design.turn_rate_delays_s`). :func:`previewed_turn_rad`
+takes each turn's entry from the window centred at the entry delay and its exit from the one
+at the exit delay: of the two windows' turns, the larger where they agree in sense (the
+entry window sees a coming turn first, the exit window still sees the one ending), the entry
+window's where they disagree (a reversal: the new bank is wanted as early as roll-in allows).
+
+Flying that preview, the aircraft turns the path's course averaged over the window centred on
+itself: it rolls in before each arc and out before its end. :class:`AveragedCourse` is that
+course, for the L1 feedback to hold instead of the path's own tangent; held to the tangent,
+the feedback banked out of the early roll-in (on the line before an arc the aircraft turns
+off it) and the aircraft came out of the arc late.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from cosim.flight.path_geometry import wrap_pi
+from cosim.flight.sequencer import Location, SegmentSequencer
+
+#: Quadrature intervals per half window of :class:`AveragedCourse`.
+_NODES = 8
+
+
+def previewed_turn_rad(seq: SegmentSequencer, loc: Location, groundspeed_mps: float,
+                       entry_s: float, exit_s: float, window_s: float) -> float:
+    """The path's course change over the preview window (rad, clockwise), from the windows
+    centred ``entry_s`` and ``exit_s`` ahead (see the module); the fed-forward course rate
+    is this over ``window_s``."""
+    half = 0.5 * window_s
+    v = groundspeed_mps
+    turn_in = seq.turn_ahead(loc, v * (entry_s - half), v * (entry_s + half))
+    if exit_s == entry_s:
+        return turn_in
+    turn_out = seq.turn_ahead(loc, v * (exit_s - half), v * (exit_s + half))
+    if turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
+        return turn_out
+    return turn_in
+
+
+class AveragedCourse:
+    """The path's course averaged over a window of ground travel centred on the aircraft
+    (one per follower: it keeps the path's course at the points already passed).
+
+    Parameters
+    ----------
+    window_s : float
+        Width of the window, seconds of ground travel.
+    """
+
+    __slots__ = ("window_s", "_seq", "_hist", "_dist_m", "_t_prev")
+
+    def __init__(self, window_s: float) -> None:
+        self.window_s = float(window_s)
+        self._seq: SegmentSequencer | None = None
+        #: (distance flown m, path course at the aircraft's point rad), oldest first.
+        self._hist: deque[tuple[float, float]] = deque()
+        self._dist_m = 0.0
+        self._t_prev: float | None = None
+
+    def course_rad(self, t_s: float, seq: SegmentSequencer, loc: Location,
+                   path_course_rad: float, groundspeed_mps: float) -> float:
+        """The averaged course at the aircraft's point, radians (unwrapped like
+        ``path_course_rad``, within pi of it)."""
+        if seq is not self._seq:
+            # A new path: the points passed of the old one are no part of it.
+            self._seq, self._t_prev = seq, None
+            self._hist.clear()
+        if self._t_prev is not None:
+            self._dist_m += groundspeed_mps * max(t_s - self._t_prev, 0.0)
+        self._t_prev = t_s
+        hist = self._hist
+        chi = path_course_rad
+        if hist:
+            chi = hist[-1][1] + wrap_pi(chi - hist[-1][1])
+        hist.append((self._dist_m, chi))
+        half_m = 0.5 * self.window_s * groundspeed_mps
+        while len(hist) > 2 and hist[1][0] <= self._dist_m - half_m:
+            hist.popleft()
+        if half_m <= 0.0:
+            return path_course_rad
+        du = half_m / _NODES
+        # The course change from here to each node, ahead along the path and behind along
+        # the points passed (before the first point kept: the course there).
+        ahead, cum = [0.0], 0.0
+        for k in range(_NODES):
+            cum += seq.turn_ahead(loc, k * du, (k + 1) * du)
+            ahead.append(cum)
+        behind = [self._passed_course(self._dist_m - k * du) - chi for k in range(_NODES + 1)]
+        mean = (_trapezoid(ahead) + _trapezoid(behind)) / (2.0 * _NODES)
+        return path_course_rad + mean
+
+    def _passed_course(self, dist_m: float) -> float:
+        """The path's course at the aircraft's point when it had flown ``dist_m``, rad."""
+        hist = self._hist
+        d0, c0 = hist[0]
+        if dist_m <= d0:
+            return c0
+        for d1, c1 in list(hist)[1:]:
+            if dist_m <= d1:
+                return c0 + (c1 - c0) * (dist_m - d0) / (d1 - d0) if d1 > d0 else c1
+            d0, c0 = d1, c1
+        return c0
+
+
+def _trapezoid(ys: list[float]) -> float:
+    """Trapezoid sum of equally spaced samples, in units of the spacing."""
+    return sum(ys) - 0.5 * (ys[0] + ys[-1])
