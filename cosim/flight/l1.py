@@ -26,7 +26,7 @@ import math
 from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd, rollout_course_rad
 from cosim.flight.guidance_gains import L1Gains
 from cosim.flight.path_geometry import wrap_pi
-from cosim.flight.preview import AveragedCourse, previewed_turn_rad
+from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 _HALF_PI = 0.5 * math.pi
@@ -52,7 +52,8 @@ class L1Law:
         self._period_s = 0.0
         self._course_prev = 0.0
         self._bank_est_rad = 0.0
-        self._averaged = AveragedCourse(gains.preview_window_s)
+        self._preview = PathPreview(gains.preview_window_s, gains.preview_ahead_s,
+                                    gains.preview_exit_s)
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""
@@ -101,7 +102,8 @@ class L1Law:
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
         # The course the preview makes the aircraft fly here, not the path's tangent: the
         # feedback corrects what the feed-forward does not explain (:mod:`cosim.flight.preview`).
-        chi_t = self._averaged.course_rad(t_s, seq, loc, chi_t, vg)
+        self._preview.observe(t_s, seq, chi_t, vg)
+        chi_t = self._preview.averaged_course_rad(seq, loc, chi_t)
         # The L1 point on the tangent line, at no more than the intercept angle the aircraft
         # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
         e_c = max(-1.0, min(1.0, e / l1)) * l1
@@ -110,8 +112,7 @@ class L1Law:
         accel_path = 0.0
         if vg > 0.0:
             g = self.gains
-            turn = previewed_turn_rad(seq, loc, vg, g.preview_ahead_s, g.preview_exit_s,
-                                      g.preview_window_s)
+            turn = self._preview.turn_rad(seq, loc)
             accel_path = vg * turn / g.preview_window_s  # V * (course rate the path asks)
         # The course the aircraft will still turn while it rolls back to the path's bank at
         # the rate limit: the L1 angle is taken from there, so that a capture rolls out in

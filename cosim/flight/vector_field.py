@@ -38,7 +38,7 @@ import math
 
 from cosim.flight.course_loop import G_MPS2, CourseLoop, rollout_course_rad
 from cosim.flight.path_geometry import ManagedSegment, wrap_pi
-from cosim.flight.preview import AveragedCourse, previewed_turn_rad
+from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 #: Approach angle far from a line (B&M recommend below 90 deg so the field points forward).
@@ -95,13 +95,13 @@ class VectorFieldLaw:
         self.k_path_per_m = float(k_path_per_m)
         self.k_orbit = float(k_orbit)
         self.preview_s = float(preview_s)
-        #: The exit's preview centre (:func:`cosim.flight.preview.previewed_turn_rad`).
+        #: The exit's preview centre (:class:`cosim.flight.preview.PathPreview`).
         self.preview_exit_s = self.preview_s if preview_exit_s is None else float(preview_exit_s)
         self.preview_window_s = float(preview_window_s)
         self.field_lead = float(field_lead)
         self._course_prev: tuple[float, float] | None = None
         self._bank_est_rad = 0.0
-        self._averaged = AveragedCourse(self.preview_window_s)
+        self._preview = PathPreview(self.preview_window_s, self.preview_s, self.preview_exit_s)
 
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
@@ -111,13 +111,13 @@ class VectorFieldLaw:
         seg, e = loc.segment, loc.xtrack_m
         chi_p = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
         # The field about the course the preview makes the aircraft fly (as L1's feedback).
-        chi_p = self._averaged.course_rad(t_s, seq, loc, chi_p, vg)
+        self._preview.observe(t_s, seq, chi_p, vg)
+        chi_p = self._preview.averaged_course_rad(seq, loc, chi_p)
         k = self.k_orbit / seg.radius_m if seg.is_arc else self.k_path_per_m
         chi_c = chi_p + self._pull(e, k)
         if vg <= 0.0:
             return chi_c
-        turn = previewed_turn_rad(seq, loc, vg, self.preview_s, self.preview_exit_s,
-                                  self.preview_window_s)
+        turn = self._preview.turn_rad(seq, loc)
         rate = turn / self.preview_window_s
         rate += self.field_lead * self._field_rate_rps(seg, e, course_rad, vg, loc)
         cap = vg / self.turn_radius_m
