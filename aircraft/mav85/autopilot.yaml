@@ -35,6 +35,7 @@ gains:
   theta_per_mps: -0.007098913248
   alpha_zero_lift_rad: -0.01656032376
   trim_airspeed_mps: 13.41
+  roll_lag_s: 0.04546107442
   rate_hz: 120.0
 design:
   trim:

@@ -35,6 +35,7 @@ gains:
   theta_per_mps: -0.01133366237
   alpha_zero_lift_rad: -0.02326997807
   trim_airspeed_mps: 18.0
+  roll_lag_s: 0.1333971718
   rate_hz: 100.0
 design:
   trim:

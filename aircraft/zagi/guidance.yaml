@@ -1,17 +1,17 @@
 generated_by: cosim design zagi
 note: generated from the autopilot design; do not edit by hand
 l1:
-  period_s: 5.676780301
+  period_s: 5.676519413
   damping: 0.7071067812
-  preview_ahead_s: 0.3320747999
-  preview_exit_s: 0.3690299499
+  preview_ahead_s: 0.3500721666
+  preview_exit_s: 0.3713724088
   preview_window_s: 0.5555555555
 design:
   cruise_mps: 18.0
-  l1_at_cruise_m: 22.999
+  l1_at_cruise_m: 22.998
   roll_lag_s: 0.1334
-  turn_entry_delay_s: 0.3321
-  turn_exit_delay_s: 0.369
+  turn_entry_delay_s: 0.3501
+  turn_exit_delay_s: 0.3714
   delay_s: 0.025
   guidance_hz: 40.0
   phase_margin_deg: 50.0

@@ -57,12 +57,14 @@ class Gains:
                        + throttle_turn*(1/cos(phi_r) - 1)
                        + speed_kp*e_V + speed_ki*int(e_V), 0, 1)
 
-    with ``phi_r`` the rate-limited bank command. The turn's feed-forwards follow the command,
-    not the bank: the bank follows the command through the roll loop's lag and the lift
-    follows the elevator through the short period's, so fed from the bank the lift of a
-    turn came late (mav85, 6.5 m turn at 13.41 m/s: 1.0 g at 37 deg of bank, then 3.8 g
-    pulled against the 3.0 g of the steady turn, 0.58 m of height lost); fed from the
-    command it comes with the bank (3.4 g at most, 0.2 m).
+    with ``phi_r = phi + roll_lag_s * p`` the bank one roll-loop lag ahead. The lift follows
+    the elevator through the short period, so fed from the bank itself the lift of a turn
+    came late (mav85, 6.5 m turn at 13.41 m/s: 1.0 g at 37 deg of bank, then 3.8 g pulled
+    against the 3.0 g of the steady turn, 0.58 m of height lost). For a first-order roll
+    loop ``phi + tau * p`` is the bank command while the command is within the rate limit;
+    the rate-limited command itself leads the bank by more while the roll is at the limit,
+    and fed from it the lift of a capture's roll-out dropped while the aircraft was still
+    banked (it then turned late and overshot the line by 0.4 m more).
     """
 
     roll_kp: float
@@ -99,6 +101,7 @@ class Gains:
     theta_per_mps: float
     alpha_zero_lift_rad: float
     trim_airspeed_mps: float
+    roll_lag_s: float
     rate_hz: float
 
     def properties(self) -> dict[str, float]:
@@ -172,7 +175,8 @@ def system_xml() -> str:
              "  <property value=\"0\">ap/course-cmd-rad</property>\n"
              "  <property value=\"0\">ap/airspeed-cmd-mps</property>\n"
              "  <property value=\"0\">ap/h-cmd-m</property>\n")
-    phi_ff = (f"<max><min>{_p('ap/roll-cmd-limited-rad')}{_v(_FF_BANK_RAD)}</min>"
+    phi_ff = (f"<max><min><sum>{_p('attitude/phi-rad')}<product>{_p('ap/roll_lag_s')}"
+              f"{_p('velocities/p-rad_sec')}</product></sum>{_v(_FF_BANK_RAD)}</min>"
               f"{_v(-_FF_BANK_RAD)}</max>")
     turn = f"<difference><quotient>{_v(1.0)}<cos>{phi_ff}</cos></quotient>{_v(1.0)}</difference>"
     lat = ""

@@ -306,6 +306,8 @@ def design(aircraft_dir: Path, spec: DesignSpec | None = None) -> Design:
         theta_per_mps=(fast.theta_rad - slow.theta_rad) / (2 * dv),
         # Lift ~ V^2 (alpha - alpha_0): alpha_0 from the trims either side of cruise.
         alpha_zero_lift_rad=_zero_lift_alpha(slow, fast), trim_airspeed_mps=V,
+        # The roll loop as a first-order lag: 1 / its closed-loop bandwidth.
+        roll_lag_s=1.0 / loops["roll"].bandwidth_rps,
         rate_hz=spec.rate_hz)
     gains = Gains(**{k: float(v) for k, v in dataclasses.asdict(gains).items()})
     return Design(gains=gains, trim=tp, model=lm, loops=loops, turn_trims=turns,

@@ -22,9 +22,9 @@ window), and the time shift that best aligns the flown course rate with the comm
 coordinated-turn rate, over the entry and over the exit apart. It holds the roll loop's lag,
 the bank-rate limit clipping the steep start (entry) or end (exit) of a ``tan``-linear ramp,
 and the lift's build-up and decay, which the linear model above leaves out. The two differ
-(mav85 with its servos: 0.222 s in, 0.095 s out; one fit over both gave 0.165 s, which
-rolled out of every arc early and left the aircraft outside the exit line:
-:mod:`cosim.flight.preview`).
+(mav85 with its servos: 0.244 s in, 0.130 s out; one delay fitted over both, measured with
+an earlier turn feed-forward, rolled out of every arc early and left the aircraft outside
+the exit line: :mod:`cosim.flight.preview`).
 """
 
 from __future__ import annotations
@@ -34,10 +34,9 @@ from pathlib import Path
 
 import control
 import numpy as np
-import yaml
 from scipy.optimize import brentq, minimize_scalar
 
-from cosim.flight.autopilot import GAINS_FILE, load_gains
+from cosim.flight.autopilot import load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
 from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance_gains import L1Gains
@@ -55,10 +54,9 @@ GUIDANCE_HZ = 40.0
 
 def roll_lag_s(aircraft_dir: Path) -> float:
     """Time constant of the roll loop as a first-order lag, s: 1 / its closed-loop bandwidth
-    (bank command to bank, servo and frame delays included) from the autopilot design
-    report."""
-    doc = yaml.safe_load((Path(aircraft_dir) / GAINS_FILE).read_text())
-    return 1.0 / float(doc["design"]["loops"]["roll"]["bandwidth_rps"])
+    (bank command to bank, servo and frame delays included), as the autopilot design wrote
+    it to ``autopilot.yaml``."""
+    return load_gains(aircraft_dir).roll_lag_s
 
 
 def _preview_fraction(t_s: float, turn_s: float, window_s: float) -> float:

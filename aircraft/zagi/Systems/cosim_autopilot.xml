@@ -35,6 +35,7 @@
   <property value="0">ap/elevator_per_mps</property>
   <property value="0">ap/theta_per_mps</property>
   <property value="0">ap/trim_airspeed_mps</property>
+  <property value="0">ap/roll_lag_s</property>
   <property value="0">ap/enabled</property>
   <property value="0">ap/course-cmd-rad</property>
   <property value="0">ap/airspeed-cmd-mps</property>
@@ -99,14 +100,14 @@
       <trigger>ap/alt-windup</trigger>
     </pid>
     <fcs_function name="ap/theta-cmd-rad">
-      <function><sum><property>ap/theta_trim_rad</property><property>ap/theta-pi-rad</property><product><property>ap/theta_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/theta_turn_rad</property><difference><quotient><value>1.0</value><cos><max><min><property>ap/roll-cmd-limited-rad</property><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product></sum></function>
+      <function><sum><property>ap/theta_trim_rad</property><property>ap/theta-pi-rad</property><product><property>ap/theta_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/theta_turn_rad</property><difference><quotient><value>1.0</value><cos><max><min><sum><property>attitude/phi-rad</property><product><property>ap/roll_lag_s</property><property>velocities/p-rad_sec</property></product></sum><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product></sum></function>
       <clipto> <min>-ap/pitch_limit_rad</min> <max>ap/pitch_limit_rad</max> </clipto>
     </fcs_function>
     <fcs_function name="ap/q-ff-rad_sec">
-      <function><quotient><product><property>accelerations/gravity-ft_sec2</property><value>0.3048</value><sin><max><min><property>ap/roll-cmd-limited-rad</property><value>1.4</value></min><value>-1.4</value></max></sin><tan><max><min><property>ap/roll-cmd-limited-rad</property><value>1.4</value></min><value>-1.4</value></max></tan></product><max><property>ap/airspeed-mps</property><value>1.0</value></max></quotient></function>
+      <function><quotient><product><property>accelerations/gravity-ft_sec2</property><value>0.3048</value><sin><max><min><sum><property>attitude/phi-rad</property><product><property>ap/roll_lag_s</property><property>velocities/p-rad_sec</property></product></sum><value>1.4</value></min><value>-1.4</value></max></sin><tan><max><min><sum><property>attitude/phi-rad</property><product><property>ap/roll_lag_s</property><property>velocities/p-rad_sec</property></product></sum><value>1.4</value></min><value>-1.4</value></max></tan></product><max><property>ap/airspeed-mps</property><value>1.0</value></max></quotient></function>
     </fcs_function>
     <fcs_function name="fcs/elevator-cmd-norm">
-      <function><quotient><sum><property>ap/elevator_trim_rad</property><product><property>ap/elevator_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/elevator_turn_rad</property><difference><quotient><value>1.0</value><cos><max><min><property>ap/roll-cmd-limited-rad</property><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product><product><property>ap/pitch_kp</property><difference><property>ap/theta-cmd-rad</property><property>attitude/theta-rad</property></difference></product><product><value>-1.0</value><property>ap/pitch_kd</property><difference><property>velocities/q-rad_sec</property><property>ap/q-ff-rad_sec</property></difference></product><product><property>ap/alpha_kp</property><max><value>0.0</value><difference><property>aero/alpha-rad</property><property>ap/alpha_limit_rad</property></difference></max></product></sum><property>ap/elevator_max_rad</property></quotient></function>
+      <function><quotient><sum><property>ap/elevator_trim_rad</property><product><property>ap/elevator_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/elevator_turn_rad</property><difference><quotient><value>1.0</value><cos><max><min><sum><property>attitude/phi-rad</property><product><property>ap/roll_lag_s</property><property>velocities/p-rad_sec</property></product></sum><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product><product><property>ap/pitch_kp</property><difference><property>ap/theta-cmd-rad</property><property>attitude/theta-rad</property></difference></product><product><value>-1.0</value><property>ap/pitch_kd</property><difference><property>velocities/q-rad_sec</property><property>ap/q-ff-rad_sec</property></difference></product><product><property>ap/alpha_kp</property><max><value>0.0</value><difference><property>aero/alpha-rad</property><property>ap/alpha_limit_rad</property></difference></max></product></sum><property>ap/elevator_max_rad</property></quotient></function>
       <clipto> <min>-1.0</min> <max>1.0</max> </clipto>
     </fcs_function>
     <fcs_function name="ap/speed-err-mps">
@@ -122,7 +123,7 @@
       <trigger>ap/speed-windup</trigger>
     </pid>
     <fcs_function name="fcs/throttle-cmd-norm">
-      <function><sum><property>ap/throttle_trim</property><product><property>ap/throttle_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/throttle_turn</property><difference><quotient><value>1.0</value><cos><max><min><property>ap/roll-cmd-limited-rad</property><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product><property>ap/throttle-pi</property></sum></function>
+      <function><sum><property>ap/throttle_trim</property><product><property>ap/throttle_per_mps</property><difference><property>ap/airspeed-cmd-mps</property><property>ap/trim_airspeed_mps</property></difference></product><product><property>ap/throttle_turn</property><difference><quotient><value>1.0</value><cos><max><min><sum><property>attitude/phi-rad</property><product><property>ap/roll_lag_s</property><property>velocities/p-rad_sec</property></product></sum><value>1.4</value></min><value>-1.4</value></max></cos></quotient><value>1.0</value></difference></product><property>ap/throttle-pi</property></sum></function>
       <clipto> <min>0.0</min> <max>1.0</max> </clipto>
     </fcs_function>
   </channel>
