@@ -14,9 +14,10 @@ window's where they disagree (a reversal: the new bank is wanted as early as rol
 
 Flying that preview, the aircraft turns the path's course averaged over the window centred on
 itself: it rolls in before each arc and out before its end.
-:meth:`PathPreview.averaged_course_rad` is that course, for the L1 feedback to hold instead of the path's own tangent; held to the tangent,
-the feedback banked out of the early roll-in (on the line before an arc the aircraft turns
-off it) and the aircraft came out of the arc late.
+:meth:`PathPreview.averaged_course_rad` is that course, for the followers' feedback to hold
+instead of the path's own tangent; held to the tangent, the feedback banked out of the early
+roll-in (on the line before an arc the aircraft turns off it) and the aircraft came out of
+the arc late.
 
 Both windows reach behind the aircraft. Behind it the path is what it has flown past (the
 path's course at each point passed, kept for half a window), not the segment it is on
