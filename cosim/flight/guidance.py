@@ -224,9 +224,8 @@ class PathFollower:
 def make_law(guidance: str, loop: CourseLoop, turn_radius_m: float,
              l1_gains: L1Gains | None = None) -> LateralLaw:
     """The lateral law named ``guidance`` (:data:`GUIDANCE_LAWS`) with its default gains; the
-    L1 law needs the aircraft's ``l1_gains``. Given them, the vector field previews the
-    path's curvature over the same designed window (centred by the turn-rate delay measured
-    against the aircraft's autopilot) instead of its own constants."""
+    L1 law needs the aircraft's ``l1_gains``. Given them, the vector field is designed from
+    them too (:meth:`VectorFieldLaw.designed`) instead of its hand-tuned constants."""
     if guidance == "l1":
         if l1_gains is None:
             raise ValueError("guidance 'l1' needs l1_gains (the aircraft's guidance.yaml)")
@@ -234,9 +233,7 @@ def make_law(guidance: str, loop: CourseLoop, turn_radius_m: float,
     if guidance == "vector-field":
         if l1_gains is None:
             return VectorFieldLaw(loop, turn_radius_m)
-        return VectorFieldLaw(loop, turn_radius_m, preview_s=l1_gains.preview_ahead_s,
-                              preview_window_s=l1_gains.preview_window_s,
-                              preview_exit_s=l1_gains.preview_exit_s)
+        return VectorFieldLaw.designed(loop, turn_radius_m, l1_gains)
     raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {guidance!r}")
 
 

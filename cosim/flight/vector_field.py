@@ -26,10 +26,24 @@ turned while rolling back to the path's bank at the rate limit::
     chi_c -= g / (V_g * p) * sign(phi - phi_p) * (L(phi) - L(phi_p) - tan(phi_p) * (phi - phi_p)),
     L(phi) = -ln(cos(phi))
 
-Everything is on the ground track (wind-aware: commands are ground courses). The gains below
-were tuned in JSBSim on the mav85 (squares filleted at 6.5, 8 and 9.5 m and the figure eight,
-guidance at 20-60 Hz); the L1 follower (:mod:`cosim.flight.l1`), whose gains are designed
-per aircraft, is the default.
+Everything is on the ground track (wind-aware: commands are ground courses).
+
+Designed (:meth:`VectorFieldLaw.designed`, what :func:`cosim.flight.guidance.make_law` builds
+from the aircraft's ``guidance.yaml``), the field takes its shape from the L1 follower's
+design: the approach angle ``chi_inf`` is the steepest intercept the aircraft can turn out of
+within L1 (:meth:`cosim.flight.l1.L1Law.max_intercept_rad`, where L1 caps its own), and the
+field bends over L1 (``k = 1 / L1`` per metre, line and orbit alike), the distance that
+turning out of ``chi_inf`` takes. Linearised about a line through the proportional course
+loop (``phi_c = kp (chi_c - chi)``, ``e'' = g phi``, the field lead ``c`` adding ``c K V / g``
+of ``e'``), the loop is ``s^2 + (g kp / V + c K V) s + g kp K`` with ``K = chi_inf 2/pi k``;
+``c`` gives it L1's damping ``zeta``::
+
+    c = (2 zeta sqrt(g kp K) - g kp / V) / (K V)
+
+(mav85 at 13.41 m/s: ``chi_inf`` 46 deg, ``k`` 0.13 /m, ``c`` 0.38). The module's constants
+are the field as first tuned by hand in JSBSim on the mav85 (squares filleted at 6.5, 8 and
+9.5 m and the figure eight, guidance at 20-60 Hz, on the first autopilot): a bare
+:class:`VectorFieldLaw`'s defaults, kept for comparison. The L1 follower is the default.
 """
 
 from __future__ import annotations
@@ -37,6 +51,8 @@ from __future__ import annotations
 import math
 
 from cosim.flight.course_loop import G_MPS2, CourseLoop, rollout_course_rad
+from cosim.flight.guidance_gains import L1Gains
+from cosim.flight.l1 import L1Law
 from cosim.flight.path_geometry import ManagedSegment, wrap_pi
 from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
@@ -77,13 +93,17 @@ class VectorFieldLaw:
         The autopilot's course loop.
     turn_radius_m : float
         The plan's turn radius: the lead's course rate is capped at ``V_g / turn_radius_m``.
+    design : L1Law, optional
+        The L1 law the field is designed from (see the module); then ``chi_inf_rad``,
+        ``k_path_per_m``, ``k_orbit`` and ``field_lead`` are not used.
     """
 
     def __init__(self, loop: CourseLoop, turn_radius_m: float, *,
                  chi_inf_rad: float = CHI_INF_RAD, k_path_per_m: float = K_PATH_PER_M,
                  k_orbit: float = K_ORBIT, preview_s: float = PREVIEW_S,
                  preview_window_s: float = PREVIEW_WINDOW_S,
-                 field_lead: float = FIELD_LEAD, preview_exit_s: float | None = None) -> None:
+                 field_lead: float = FIELD_LEAD, preview_exit_s: float | None = None,
+                 design: L1Law | None = None) -> None:
         if not 0 < chi_inf_rad <= 0.5 * math.pi:
             raise ValueError(f"chi_inf_rad must be in (0, pi/2], got {chi_inf_rad!r}")
         if k_path_per_m <= 0 or k_orbit <= 0 or preview_window_s <= 0 or field_lead < 0:
@@ -99,9 +119,33 @@ class VectorFieldLaw:
         self.preview_exit_s = self.preview_s if preview_exit_s is None else float(preview_exit_s)
         self.preview_window_s = float(preview_window_s)
         self.field_lead = float(field_lead)
+        self.design = design
         self._course_prev: tuple[float, float] | None = None
         self._bank_est_rad = 0.0
         self._preview = PathPreview(self.preview_window_s, self.preview_s, self.preview_exit_s)
+
+    @classmethod
+    def designed(cls, loop: CourseLoop, turn_radius_m: float, gains: L1Gains) -> VectorFieldLaw:
+        """The field designed from the L1 follower's ``gains`` (see the module), with its
+        curvature preview."""
+        return cls(loop, turn_radius_m, preview_s=gains.preview_ahead_s,
+                   preview_window_s=gains.preview_window_s, preview_exit_s=gains.preview_exit_s,
+                   design=L1Law(gains, loop))
+
+    def field(self, vg_mps: float, seg: ManagedSegment) -> tuple[float, float, float]:
+        """``(chi_inf rad, k 1/m, field lead)`` of the field on ``seg`` at ``vg_mps``."""
+        d = self.design
+        if d is None:
+            k = self.k_orbit / seg.radius_m if seg.is_arc else self.k_path_per_m
+            return self.chi_inf_rad, k, self.field_lead
+        v = max(vg_mps, 1.0)
+        chi_inf = d.max_intercept_rad(v)
+        k = 1.0 / d.l1_m(v)
+        kp = self.loop.course_kp
+        gain = chi_inf * (2.0 / math.pi) * k
+        w_n = math.sqrt(G_MPS2 * kp * gain)
+        lead = (2.0 * d.gains.damping * w_n - G_MPS2 * kp / v) / (gain * v)
+        return chi_inf, k, max(lead, 0.0)
 
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
@@ -113,13 +157,13 @@ class VectorFieldLaw:
         # The field about the course the preview makes the aircraft fly (as L1's feedback).
         self._preview.observe(t_s, seq, chi_p, vg)
         chi_p = self._preview.averaged_course_rad(seq, loc, chi_p)
-        k = self.k_orbit / seg.radius_m if seg.is_arc else self.k_path_per_m
-        chi_c = chi_p + self._pull(e, k)
+        chi_inf, k, lead = self.field(vg, seg)
+        chi_c = chi_p + _pull(e, chi_inf, k)
         if vg <= 0.0:
             return chi_c
         turn = self._preview.turn_rad(seq, loc)
         rate = turn / self.preview_window_s
-        rate += self.field_lead * self._field_rate_rps(seg, e, course_rad, vg, loc)
+        rate += lead * _field_rate_rps(seg, e, course_rad, vg, loc, chi_inf, k)
         cap = vg / self.turn_radius_m
         rate = max(-cap, min(cap, rate))
         chi_c += lead_rad(rate, vg, self.loop.course_kp)
@@ -135,18 +179,17 @@ class VectorFieldLaw:
             self._bank_est_rad = math.atan(vg * wrap_pi(course_rad - c0) / (t_s - t0) / G_MPS2)
         self._course_prev = (t_s, course_rad)
 
-    def _pull(self, e_m: float, k_per_m: float) -> float:
-        return -self.chi_inf_rad * (2.0 / math.pi) * math.atan(k_per_m * e_m)
 
-    def _field_rate_rps(self, seg: ManagedSegment, e_m: float, course_rad: float,
-                        vg_mps: float, loc: Location) -> float:
-        """Rate at which the pull term turns as the aircraft closes on the path, rad/s."""
-        if seg.is_arc:
-            chi_t = seg.course_at(loc.along_m)
-            # The cross-track (outward for left turns) rate: the velocity off the tangent.
-            e_dot = vg_mps * math.sin(course_rad - chi_t)
-            k = self.k_orbit / seg.radius_m
-        else:
-            e_dot = vg_mps * math.sin(course_rad - seg.course_rad)
-            k = self.k_path_per_m
-        return -self.chi_inf_rad * (2.0 / math.pi) * k / (1.0 + (k * e_m) ** 2) * e_dot
+
+def _pull(e_m: float, chi_inf_rad: float, k_per_m: float) -> float:
+    """The field's pull toward the path, rad."""
+    return -chi_inf_rad * (2.0 / math.pi) * math.atan(k_per_m * e_m)
+
+
+def _field_rate_rps(seg: ManagedSegment, e_m: float, course_rad: float, vg_mps: float,
+                    loc: Location, chi_inf_rad: float, k_per_m: float) -> float:
+    """Rate at which the pull term turns as the aircraft closes on the path, rad/s."""
+    chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
+    # The cross-track rate: the velocity off the tangent (outward for left turns on arcs).
+    e_dot = vg_mps * math.sin(course_rad - chi_t)
+    return -chi_inf_rad * (2.0 / math.pi) * k_per_m / (1.0 + (k_per_m * e_m) ** 2) * e_dot

@@ -17,17 +17,17 @@ class AircraftFiles:
 
     ``design`` is ``autopilot.yaml`` (the autopilot as designed, which the follower models);
     ``gains`` what the vehicles fly (``FlyOptions.gains``, else the design); ``l1`` is
-    ``guidance.yaml`` when the L1 follower flies.
+    ``guidance.yaml``, which both followers are designed from.
     """
 
     folder: Path
     envelope: Envelope
     design: Gains
     gains: Gains
-    l1: L1Gains | None
+    l1: L1Gains
 
     @classmethod
     def load(cls, folder: Path, opt: FlyOptions) -> AircraftFiles:
         design = load_gains(folder)
         return cls(folder, load_envelope(folder), design, opt.gains if opt.gains is not None else design,
-                   load_l1_gains(folder) if opt.guidance == "l1" else None)
+                   load_l1_gains(folder))

@@ -85,14 +85,7 @@ def _fly(path: Path, start_m: tuple[float, float], course_rad: float, *, law: st
 @pytest.mark.parametrize("path", [_filleted(SQUARE), _filleted(EIGHT), _filleted(SQUARE, 9.5)],
                          ids=["square", "figure-eight", "square-9.5m"])
 @pytest.mark.parametrize("start", [(-20.0, -4.0), (-15.0, -8.0)], ids=["4m-off", "8m-off"])
-def test_filleted_paths_flown_within_1_m(path, start, law, request):
-    if request.node.callspec.id == "8m-off-figure-eight-vector-field":
-        # Known shortfall: the vector field's approach angle, line gain and lead were tuned on
-        # the old aircraft (200 deg/s roll rate, ideal servos) and are not yet designed from the
-        # aircraft's files as L1's are; from 8 m off it captures only round the first 135 deg
-        # corner and misses it by 1.85 m. Strict: this turns red once the design lands.
-        request.applymarker(pytest.mark.xfail(
-            strict=True, reason="vector field not redesigned for the servo autopilot"))
+def test_filleted_paths_flown_within_1_m(path, start, law):
     f, track, _, _ = _fly(path, start, math.pi / 2, law=law)
     assert f.done and f.issues == ()
     assert track[-1][0] < 30.0  # done at the end, not by the 60 s limit
