@@ -3,95 +3,95 @@ note: measured in JSBSim under the autopilot; do not edit by hand
 cruise_mps: 13.41
 min_speed_mps: 7.41
 max_speed_mps: 25.91
-bank_limit_deg: 72.0
-min_turn_radius_m: 5.727
+bank_limit_deg: 74.0
+min_turn_radius_m: 5.074
 climb_mps: 5.063
 rate_hz: 120.0
 turn_table:
 - bank_deg: 20.0
   radius_m: 51.559
   formula_radius_m: 50.364
-  altitude_dev_m: 0.085
+  altitude_dev_m: 0.082
   airspeed_dev_mps: 0.001
   mean_bank_deg: 19.66
   held: true
 - bank_deg: 30.0
   radius_m: 32.138
   formula_radius_m: 31.75
-  altitude_dev_m: 0.14
-  airspeed_dev_mps: 0.004
+  altitude_dev_m: 0.127
+  airspeed_dev_mps: 0.003
   mean_bank_deg: 29.74
   held: true
 - bank_deg: 40.0
   radius_m: 21.957
   formula_radius_m: 21.846
-  altitude_dev_m: 0.199
-  airspeed_dev_mps: 0.009
+  altitude_dev_m: 0.167
+  airspeed_dev_mps: 0.008
   mean_bank_deg: 39.82
   held: true
 - bank_deg: 50.0
-  radius_m: 15.36
+  radius_m: 15.359
   formula_radius_m: 15.382
-  altitude_dev_m: 0.267
-  airspeed_dev_mps: 0.016
+  altitude_dev_m: 0.197
+  airspeed_dev_mps: 0.014
   mean_bank_deg: 49.91
   held: true
 - bank_deg: 60.0
-  radius_m: 10.48
+  radius_m: 10.477
   formula_radius_m: 10.583
-  altitude_dev_m: 0.366
-  airspeed_dev_mps: 0.028
+  altitude_dev_m: 0.222
+  airspeed_dev_mps: 0.023
   mean_bank_deg: 59.99
   held: true
 - bank_deg: 62.0
-  radius_m: 9.628
+  radius_m: 9.625
   formula_radius_m: 9.747
-  altitude_dev_m: 0.396
-  airspeed_dev_mps: 0.032
-  mean_bank_deg: 62.01
+  altitude_dev_m: 0.23
+  airspeed_dev_mps: 0.024
+  mean_bank_deg: 62.0
   held: true
 - bank_deg: 64.0
-  radius_m: 8.803
+  radius_m: 8.802
   formula_radius_m: 8.941
-  altitude_dev_m: 0.43
-  airspeed_dev_mps: 0.04
+  altitude_dev_m: 0.24
+  airspeed_dev_mps: 0.026
   mean_bank_deg: 64.02
   held: true
 - bank_deg: 66.0
-  radius_m: 8.0
+  radius_m: 8.009
   formula_radius_m: 8.162
-  altitude_dev_m: 0.474
-  airspeed_dev_mps: 0.056
+  altitude_dev_m: 0.255
+  airspeed_dev_mps: 0.032
   mean_bank_deg: 66.04
   held: true
 - bank_deg: 68.0
-  radius_m: 7.213
+  radius_m: 7.238
   formula_radius_m: 7.406
-  altitude_dev_m: 0.531
-  airspeed_dev_mps: 0.075
+  altitude_dev_m: 0.278
+  airspeed_dev_mps: 0.034
   mean_bank_deg: 68.05
   held: true
 - bank_deg: 70.0
-  radius_m: 6.45
+  radius_m: 6.492
   formula_radius_m: 6.672
-  altitude_dev_m: 0.61
-  airspeed_dev_mps: 0.121
+  altitude_dev_m: 0.313
+  airspeed_dev_mps: 0.043
   mean_bank_deg: 70.06
   held: true
 - bank_deg: 72.0
-  radius_m: 5.727
+  radius_m: 5.769
   formula_radius_m: 5.956
-  altitude_dev_m: 0.872
-  airspeed_dev_mps: 0.206
-  mean_bank_deg: 72.03
+  altitude_dev_m: 0.374
+  airspeed_dev_mps: 0.053
+  mean_bank_deg: 72.05
   held: true
 - bank_deg: 74.0
-  radius_m: 5.265
+  radius_m: 5.074
   formula_radius_m: 5.256
-  altitude_dev_m: 1.5
-  airspeed_dev_mps: 0.385
-  mean_bank_deg: 73.9
-  held: false
+  altitude_dev_m: 0.493
+  airspeed_dev_mps: 0.079
+  mean_bank_deg: 74.04
+  held: true
 level_flight:
 - airspeed_mps: 6.91
   altitude_dev_m: 0.0946
@@ -288,7 +288,7 @@ level_flight:
 - airspeed_mps: 23.41
   altitude_dev_m: 0.0069
   airspeed_err_mps: 0.0012
-  alpha_max_rad: 0.0042
+  alpha_max_rad: 0.0043
   throttle: 0.8591
   diverged: false
 - airspeed_mps: 23.91

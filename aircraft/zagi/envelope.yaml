@@ -4,37 +4,37 @@ cruise_mps: 18.0
 min_speed_mps: 13.5
 max_speed_mps: 28.0
 bank_limit_deg: 50.0
-min_turn_radius_m: 27.757
+min_turn_radius_m: 27.705
 climb_mps: 3.883
 rate_hz: 100.0
 turn_table:
 - bank_deg: 20.0
-  radius_m: 92.064
+  radius_m: 92.052
   formula_radius_m: 90.742
-  altitude_dev_m: 0.136
-  airspeed_dev_mps: 0.008
+  altitude_dev_m: 0.098
+  airspeed_dev_mps: 0.006
   mean_bank_deg: 20.01
   held: true
 - bank_deg: 30.0
-  radius_m: 57.748
+  radius_m: 57.728
   formula_radius_m: 57.205
-  altitude_dev_m: 0.303
-  airspeed_dev_mps: 0.018
+  altitude_dev_m: 0.213
+  airspeed_dev_mps: 0.015
   mean_bank_deg: 30.13
   held: true
 - bank_deg: 40.0
-  radius_m: 39.585
+  radius_m: 39.553
   formula_radius_m: 39.361
-  altitude_dev_m: 0.491
-  airspeed_dev_mps: 0.033
+  altitude_dev_m: 0.321
+  airspeed_dev_mps: 0.026
   mean_bank_deg: 40.27
   held: true
 - bank_deg: 50.0
-  radius_m: 27.757
+  radius_m: 27.705
   formula_radius_m: 27.713
-  altitude_dev_m: 0.68
-  airspeed_dev_mps: 0.061
-  mean_bank_deg: 50.44
+  altitude_dev_m: 0.382
+  airspeed_dev_mps: 0.048
+  mean_bank_deg: 50.45
   held: true
 level_flight:
 - airspeed_mps: 13.0

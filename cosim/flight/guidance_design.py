@@ -22,7 +22,7 @@ window), and the time shift that best aligns the flown course rate with the comm
 coordinated-turn rate, over the entry and over the exit apart. It holds the roll loop's lag,
 the bank-rate limit clipping the steep start (entry) or end (exit) of a ``tan``-linear ramp,
 and the lift's build-up and decay, which the linear model above leaves out. The two differ
-(mav85 with its servos: 0.244 s in, 0.130 s out; one delay fitted over both, measured with
+(mav85 with its servos: 0.253 s in, 0.134 s out; one delay fitted over both, measured with
 an earlier turn feed-forward, rolled out of every arc early and left the aircraft outside
 the exit line: :mod:`cosim.flight.preview`).
 """

@@ -40,7 +40,7 @@ of ``e'``), the loop is ``s^2 + (g kp / V + c K V) s + g kp K`` with ``K = chi_i
 
     c = (2 zeta sqrt(g kp K) - g kp / V) / (K V)
 
-(mav85 at 13.41 m/s: ``chi_inf`` 46 deg, ``k`` 0.13 /m, ``c`` 0.38). The module's constants
+(mav85 at 13.41 m/s: ``chi_inf`` 47 deg, ``k`` 0.13 /m, ``c`` 0.39). The module's constants
 are the field as first tuned by hand in JSBSim on the mav85 (squares filleted at 6.5, 8 and
 9.5 m and the figure eight, guidance at 20-60 Hz, on the first autopilot): a bare
 :class:`VectorFieldLaw`'s defaults, kept for comparison. The L1 follower is the default.
