@@ -1,4 +1,5 @@
-"""The recorder's channels: the SDK's typed ones, the JSON state channel, and live tees."""
+"""The recorder's channels: the SDK's typed ones, raw ones for pre-encoded messages (the
+JSON state, the protobuf poses), and live tees."""
 
 from __future__ import annotations
 
@@ -13,8 +14,9 @@ STATE_SCHEMA = foxglove.Schema(name=topics.STATE_SCHEMA_NAME, encoding="jsonsche
                                data=topics.dumps(topics.STATE_SCHEMA).encode("utf-8"))
 
 
-def json_channel(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
-    """A JSON state channel of ``context``; its ``log`` takes bytes and ``log_time``.
+def _raw_channel(topic: str, encoding: str, schema: foxglove.Schema,
+                 context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
+    """A channel of ``context`` whose ``log`` takes encoded bytes and ``log_time``.
 
     ``foxglove.Channel`` keeps every channel it makes in a module-level registry for
     ``foxglove.log``, which never looks at other contexts: a sweep making thousands of
@@ -23,8 +25,28 @@ def json_channel(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN4
     """
     create = getattr(context, "_create_channel", None)
     if create is None:  # an SDK without it: the public class, registry and all
-        return foxglove.Channel(topic, schema=topics.STATE_SCHEMA, context=context).base
-    return create(topic, message_encoding="json", schema=STATE_SCHEMA)
+        return foxglove.Channel(topic, message_encoding=encoding, schema=schema, context=context).base
+    return create(topic, message_encoding=encoding, schema=schema)
+
+
+def json_channel(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
+    """A JSON state channel of ``context``; its ``log`` takes bytes and ``log_time``."""
+    return _raw_channel(topic, "json", STATE_SCHEMA, context)
+
+
+def protobuf_channel(message: type) -> Callable[..., Any]:
+    """A factory ``make(topic, context=...)`` of channels for one of the SDK's message types
+    whose ``log`` takes the message already encoded (:mod:`cosim.record.wire`).
+
+    The schema is the SDK's own (``message.get_schema()``), the one its typed channel of
+    that message writes, so the file's schema and channel records are the same.
+    """
+    schema = message.get_schema()  # type: ignore[attr-defined]  # every foxglove.messages class has it
+
+    def make(topic: str, *, context: foxglove.Context) -> Any:  # noqa: ANN401 - SDK channel
+        return _raw_channel(topic, "protobuf", schema, context)
+
+    return make
 
 
 def open_channel(make: Callable[..., Any], topic: str, context: foxglove.Context,

@@ -82,31 +82,40 @@ STATE_SCHEMA: dict[str, Any] = {
 STATE_DECIMALS = 4
 
 _STATE_ORDER = STATE_EXTRA_FIELDS + STATE_FIELDS
-_STATE_TEMPLATE = ('{"timestamp":{"sec":%d,"nsec":%d},'
-                   + ",".join(f'"{name}":%s' for name in _STATE_ORDER) + "}")
-#: The same message when every value is finite, the rounding done by the format itself
-#: (``%.Nf`` rounds correctly, as ``round`` does): one formatting call instead of eleven.
-_STATE_FINITE = ('{"timestamp":{"sec":%d,"nsec":%d},'
-                 + ",".join(f'"{name}":%.{9 if name == "t_s" else STATE_DECIMALS}f' for name in _STATE_ORDER)
-                 + "}")
+#: The message up to the value of ``t_s``, its first field (the same for every UAV of a step).
+_STATE_HEAD = b'{"timestamp":{"sec":%d,"nsec":%d},"t_s":'
+#: The remaining fields when every value is finite, the rounding done by the format itself
+#: (``%.Nf`` rounds correctly, as ``round`` does): one formatting call instead of ten.
+_STATE_FINITE = b"".join(b',"%s":%%.%df' % (name.encode(), STATE_DECIMALS) for name in _STATE_ORDER[1:])
+#: The same fields, each value given already formatted (``null`` where not finite).
+_STATE_ANY = b"".join(b',"%s":%%s' % name.encode() for name in _STATE_ORDER[1:])
+_STATE_PLANNED = b"".join(b',"%s":%%s' % name.encode() for name in STATE_PLANNED_FIELDS)
+_STATE_VALUES = len(_STATE_ORDER) - 1
 
 
-def _state_value(x: float, decimals: int) -> str:
+def _state_value(x: float, decimals: int = STATE_DECIMALS) -> bytes:
     x = float(x)
-    return repr(round(x, decimals)) if math.isfinite(x) else "null"
+    return repr(round(x, decimals)).encode() if math.isfinite(x) else b"null"
 
 
-def state_json(log_time_ns: int, values: tuple[float, ...],
-               planned_m: tuple[float, float] | None = None) -> bytes:
-    """The JSON of one ``/uav/<id>/state`` message.
+def state_head(log_time_ns: int, t_s: float) -> bytes:
+    """The start of every ``/uav/<id>/state`` message of one step: its ``timestamp`` and
+    ``t_s`` (rounded to ns; ``null`` if not finite), for :func:`state_message`."""
+    sec, nsec = divmod(log_time_ns, 1_000_000_000)
+    return _STATE_HEAD % (sec, nsec) + (b"%.9f" % t_s if math.isfinite(t_s) else b"null")
+
+
+def state_message(head: bytes, values: tuple[float, ...],
+                  planned_m: tuple[float, float] | None = None) -> bytes:
+    """The JSON of one ``/uav/<id>/state`` message from its step's :func:`state_head`.
 
     Parameters
     ----------
-    log_time_ns : int
-        The message's log time; also its ``timestamp``.
+    head : bytes
+        :func:`state_head` of the message's log time and ``t_s``.
     values : tuple of float
-        In the order ``STATE_EXTRA_FIELDS + STATE_FIELDS``; a value that is not finite is
-        written as ``null``, the others rounded to :data:`STATE_DECIMALS` (``t_s`` to ns).
+        The fields after ``t_s``, in the order ``STATE_EXTRA_FIELDS + STATE_FIELDS``; a value
+        that is not finite is written as ``null``, the others rounded to :data:`STATE_DECIMALS`.
     planned_m : (float, float), optional
         The planned position at this time (:data:`STATE_PLANNED_FIELDS`), for plans with
         time steps.
@@ -116,20 +125,34 @@ def state_json(log_time_ns: int, values: tuple[float, ...],
     Formatted directly rather than through :func:`json.dumps`: this runs for every UAV at
     every recorded step. ``repr`` of a finite float is valid JSON.
     """
-    if len(values) != len(_STATE_ORDER):
-        raise ValueError(f"state_json wants {len(_STATE_ORDER)} values, got {len(values)}")
-    sec, nsec = divmod(log_time_ns, 1_000_000_000)
+    if len(values) != _STATE_VALUES:
+        raise ValueError(f"state_message wants {_STATE_VALUES} values, got {len(values)}")
     # A finite sum means no value is NaN or infinite (either makes the sum so).
     if math.isfinite(sum(values)):
-        text = _STATE_FINITE % (sec, nsec, *values)
+        body = _STATE_FINITE % values
     else:
-        parts = [_state_value(values[0], 9)] + [_state_value(v, STATE_DECIMALS)
-                                                for v in values[1:]]
-        text = _STATE_TEMPLATE % (sec, nsec, *parts)
+        body = _STATE_ANY % tuple(_state_value(v) for v in values)
     if planned_m is not None:
-        text = (text[:-1] + "".join(f',"{k}":{_state_value(v, STATE_DECIMALS)}' for k, v in
-                                    zip(STATE_PLANNED_FIELDS, planned_m, strict=True)) + "}")
-    return text.encode("ascii")
+        body += _STATE_PLANNED % tuple(_state_value(v) for v in planned_m)
+    return head + body + b"}"
+
+
+def state_json(log_time_ns: int, values: tuple[float, ...],
+               planned_m: tuple[float, float] | None = None) -> bytes:
+    """The JSON of one ``/uav/<id>/state`` message (:func:`state_message` with its head).
+
+    Parameters
+    ----------
+    log_time_ns : int
+        The message's log time; also its ``timestamp``.
+    values : tuple of float
+        In the order ``STATE_EXTRA_FIELDS + STATE_FIELDS`` (``t_s`` first, rounded to ns).
+    planned_m : (float, float), optional
+        As for :func:`state_message`.
+    """
+    if len(values) != len(_STATE_ORDER):
+        raise ValueError(f"state_json wants {len(_STATE_ORDER)} values, got {len(values)}")
+    return state_message(state_head(log_time_ns, values[0]), tuple(values[1:]), planned_m)
 
 
 def fix_topic(uav_id: str) -> str:

@@ -18,26 +18,9 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any, Callable, Iterable, Mapping
 
-from foxglove.channels import (
-    FrameTransformsChannel,
-    GeoJsonChannel,
-    LocationFixChannel,
-    LogChannel,
-    SceneUpdateChannel,
-)
+from foxglove.channels import GeoJsonChannel, LogChannel, SceneUpdateChannel
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
-from foxglove.messages import (
-    Color,
-    FrameTransform,
-    FrameTransforms,
-    GeoJson,
-    LocationFix,
-    Log,
-    LogLevel,
-    Quaternion,
-    Timestamp,
-    Vector3,
-)
+from foxglove.messages import FrameTransforms, GeoJson, LocationFix, Log, LogLevel
 
 import foxglove
 from cosim._version import __version__
@@ -46,7 +29,7 @@ from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.cadence import pose_due_at, pose_ratio
-from cosim.record.channels import json_channel, open_channel
+from cosim.record.channels import json_channel, open_channel, protobuf_channel
 from cosim.record.frames import body_to_enu_quaternion
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
@@ -54,6 +37,7 @@ from cosim.record.layout import layout_path, scenario_layout
 from cosim.record.live import LiveView
 from cosim.record.logfile import check_rate, check_status, create_exclusively, exit_status
 from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
+from cosim.record.wire import PoseEncoder, StepStamp
 from cosim.scenario.model import Scenario
 from cosim.sim.sample import UavSample
 
@@ -72,6 +56,10 @@ FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
 WRITE_BATCH_POSES = 120
 
 _EMPTY: Mapping[str, str] = {}
+
+#: Channel factories of the pose topics, whose messages are logged encoded (:mod:`cosim.record.wire`).
+_TF_CHANNEL = protobuf_channel(FrameTransforms)
+_FIX_CHANNEL = protobuf_channel(LocationFix)
 
 class Recorder:
     """Records one run to an MCAP file for Foxglove; a context manager.
@@ -139,20 +127,21 @@ class Recorder:
     def _setup(self, scenario: Scenario, scenario_text: str) -> None:
         """Channels, the run's metadata record, the scenario attachment and the UAV markers."""
         self._origin = scenario.origin
+        self._ground_m = scenario.origin.ground_m
         self._frame = LocalFrame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.ground_m)
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
         self._uav_ids = tuple(u.id for u in scenario.uavs)
-        self._tf = self._open(FrameTransformsChannel, topics.TF)
+        self._tf = self._open(_TF_CHANNEL, topics.TF)
         self._scene = self._open(SceneUpdateChannel, topics.SCENE)
         self._plan = self._open(SceneUpdateChannel, topics.PLAN)
         self._uavs = self._open(SceneUpdateChannel, topics.UAVS)
         self._events = self._open(LogChannel, topics.EVENTS)
         self._map = self._open(GeoJsonChannel, topics.MAP)
-        #: Per UAV: its time key, fix channel, state channel and colour (built once, not per pose).
-        self._per_uav: dict[str, tuple[str, LocationFixChannel, Any, Color]] = {}
+        #: Per UAV: its time key, pose encoder, fix channel and state channel (built once, not per pose).
+        self._per_uav: dict[str, tuple[str, PoseEncoder, Any, Any]] = {}
         self._cadence: tuple[float, tuple[int, int]] | None = None  # (tick_hz, pose_ratio)
-        self._tf_pending: list[FrameTransform] = []  # this time step's transforms, see uav()
+        self._tf_pending: list[bytes] = []  # this time step's encoded transforms, see poses()
         self._tf_pending_ids: set[str] = set()
         self._tf_pending_ns = topics.EPOCH_NS
         #: Steps given to poses() and not written yet: (log time, t_s, [(uav id, sample)]).
@@ -236,12 +225,13 @@ class Recorder:
             self._emit_tf()
         return ns
 
-    def _channels_of(self, uav_id: str) -> tuple[str, LocationFixChannel, Any, Color]:
+    def _channels_of(self, uav_id: str) -> tuple[str, PoseEncoder, Any, Any]:
         ch = self._per_uav.get(uav_id)
         if ch is None:
-            ch = (f"/uav/{uav_id}", self._open(LocationFixChannel, topics.fix_topic(uav_id)),
-                  self._open(json_channel, topics.state_topic(uav_id)),
-                  color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0))))
+            rgba = color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))
+            ch = (f"/uav/{uav_id}", PoseEncoder(uav_id, topics.WORLD_FRAME, rgba),
+                  self._open(_FIX_CHANNEL, topics.fix_topic(uav_id)),
+                  self._open(json_channel, topics.state_topic(uav_id)))
             self._per_uav[uav_id] = ch
         return ch
 
@@ -354,57 +344,64 @@ class Recorder:
         order across topics; a live view gets each step at once (it paces by them).
         """
         steps = self._steps
-        ground_m = self._origin.ground_m
         while steps:
             ns, t_s, rows = steps.popleft()  # taken before writing: an interrupt never writes it twice
             self._steps_poses -= len(rows)
             if self._tf_pending and ns > self._tf_pending_ns:
                 self._emit_tf()  # a UAV of the earlier step had ended
-            ts = timestamp(ns)
-            for uav_id, s in rows:
-                _, fix_ch, state_ch, rgba = self._per_uav[uav_id]
-                if self._tf_pending and uav_id in self._tf_pending_ids:
-                    self._emit_tf()  # the same UAV twice at one time: two steps, two messages
-                # A finite sum means every term is finite (NaN or an infinity makes the sum so).
-                if math.isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
-                    self._log_pose(ns, ts, uav_id, s, fix_ch, rgba, ground_m)
-                else:
-                    self._nonfinite_poses += 1
-                state_ch.log(topics.state_json(ns, (
-                    t_s, s.x_m, s.y_m, math.degrees(s.heading_rad) % 360.0,
-                    s.airspeed_mps, s.altitude_m, s.bank_deg, s.course_deg, s.course_cmd_deg, s.xtrack_m,
-                    s.throttle), s.planned_m), log_time=ns)
-                self._messages += 1
+            self._write_step(ns, t_s, rows)
             if ns - self._last_flush_ns >= FLUSH_INTERVAL_NS:
                 self._writer.flush()
                 self._last_flush_ns = ns
 
-    def _log_pose(self, ns: int, ts: Timestamp, uav_id: str, s: UavSample, fix_ch: LocationFixChannel,
-                  rgba: Color, ground_m: float) -> None:
+    def _write_step(self, ns: int, t_s: float, rows: list[tuple[str, UavSample]]) -> None:
+        """The poses of one step: each UAV's transform (into the step's ``/tf``), fix and state.
+
+        The step's timestamp is encoded once (:class:`~cosim.record.wire.StepStamp`,
+        :func:`~cosim.record.topics.state_head`); per pose only its numbers are.
+        """
+        stamp = StepStamp(ns)
+        head = topics.state_head(ns, t_s)
+        per_uav = self._per_uav
+        degrees, isfinite = math.degrees, math.isfinite
+        for uav_id, s in rows:
+            _, encoder, fix_ch, state_ch = per_uav[uav_id]
+            if uav_id in self._tf_pending_ids:
+                self._emit_tf()  # the same UAV twice at one time: two steps, two messages
+            # A finite sum means every term is finite (NaN or an infinity makes the sum so).
+            if isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
+                self._log_pose(stamp, uav_id, s, encoder, fix_ch)
+            else:
+                self._nonfinite_poses += 1
+            state_ch.log(topics.state_message(head, (
+                s.x_m, s.y_m, degrees(s.heading_rad) % 360.0, s.airspeed_mps, s.altitude_m, s.bank_deg,
+                s.course_deg, s.course_cmd_deg, s.xtrack_m, s.throttle), s.planned_m), log_time=ns)
+        self._messages += len(rows)
+
+    def _log_pose(self, stamp: StepStamp, uav_id: str, s: UavSample, encoder: PoseEncoder,
+                  fix_ch: Any) -> None:  # noqa: ANN401 - the SDK's channel
         """The transform (pending for this step's ``/tf``) and the fix of one finite pose."""
-        qx, qy, qz, qw = body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)
-        self._tf_pending.append(FrameTransform(
-            timestamp=ts, parent_frame_id=topics.WORLD_FRAME, child_frame_id=uav_id,
-            translation=Vector3(x=s.x_m, y=s.y_m, z=s.altitude_m),
-            rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
-        self._tf_pending_ids.add(uav_id)
+        ns = stamp.ns
+        self._tf_pending.append(encoder.transform(
+            stamp, s.x_m, s.y_m, s.altitude_m, body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)))
+        ids = self._tf_pending_ids
+        ids.add(uav_id)
         self._tf_pending_ns = ns
-        if len(self._tf_pending_ids) == len(self._uav_ids) and self._tf_pending_ids.issuperset(self._uav_ids):
+        if len(ids) == len(self._uav_ids) and ids.issuperset(self._uav_ids):
             self._emit_tf()  # every UAV of this step is in: written on its own tick
         if s.lat_deg is None or s.lon_deg is None:
             lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
         else:
             lat, lon = s.lat_deg, s.lon_deg
-        fix_ch.log(LocationFix(timestamp=ts, frame_id=uav_id, latitude=lat, longitude=lon,
-                               altitude=ground_m + s.altitude_m, heading=s.heading_rad % math.tau,
-                               color=rgba), log_time=ns)
+        fix_ch.log(encoder.fix(stamp, lat, lon, self._ground_m + s.altitude_m, s.heading_rad % math.tau),
+                   log_time=ns)
         self._messages += 1
 
     def _emit_tf(self) -> None:
         """Write the pending transforms (one time step) as one ``/tf`` message."""
         pending, ns = self._tf_pending, self._tf_pending_ns
         self._tf_pending, self._tf_pending_ids = [], set()
-        self._tf.log(FrameTransforms(transforms=pending), log_time=ns)
+        self._tf.log(b"".join(pending), log_time=ns)
         self._messages += 1
         if self._live is not None:  # once per recorded step: the view's clock and pace
             self._live.pace(topics.sim_seconds(ns), ns)
