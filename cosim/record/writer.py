@@ -90,9 +90,13 @@ class Recorder:
     ``failed``; call :meth:`close` first to store the summary.
     """
 
-    #: Chunk compression. Zstd: 2-3x smaller than none at about the same speed; a class
+    #: Chunk compression. Zstd: 3x smaller than none, 1.25x smaller than lz4; a class
     #: attribute, not an argument, so only a benchmark's subclass changes it.
     _compression: MCAPCompression | None = MCAPCompression.Zstd
+    #: Zstd level 1 in the writing thread: a replayed 6-UAV, 15 s flight's chunks cost 1.4 ms
+    #: of CPU against 3.1 ms at the SDK's default (level 3, a worker thread per core) for a
+    #: file of the same size (316.8 kB against 317.5 kB; lz4 0.6 ms but 397 kB).
+    _compression_level = 1
 
     def __init__(self, path: Path, *, scenario: Scenario, scenario_text: str,
                  pose_rate_hz: float = 20.0, live: LiveView | None = None) -> None:
@@ -111,7 +115,9 @@ class Recorder:
             # both pass; the empty file made above with O_EXCL is this run's alone.
             self._writer = foxglove.open_mcap(
                 self.path, allow_overwrite=True, context=self._ctx,
-                writer_options=MCAPWriteOptions(compression=self._compression))
+                writer_options=MCAPWriteOptions(compression=self._compression,
+                                                compression_level=self._compression_level,
+                                                compression_threads=0))
         except Exception as exc:  # the SDK raises plain exceptions for I/O failures
             self.path.unlink(missing_ok=True)
             raise RecordError(f"{self.path}: cannot create the log: {exc}") from exc
