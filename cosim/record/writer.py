@@ -57,6 +57,16 @@ WRITE_BATCH_POSES = 120
 
 _EMPTY: Mapping[str, str] = {}
 
+#: :class:`UavSample`'s fields in the order the pose writer unpacks them (once per pose
+#: rather than an attribute look-up per use); checked on import, so a changed sample fails
+#: loudly here instead of being misread.
+_SAMPLE_FIELDS = ("x_m", "y_m", "altitude_m", "roll_rad", "pitch_rad", "heading_rad", "airspeed_mps",
+                  "course_deg", "course_cmd_deg", "xtrack_m", "throttle", "bank_deg", "planned_m",
+                  "lat_deg", "lon_deg")
+if UavSample._fields != _SAMPLE_FIELDS:
+    raise ImportError(f"cosim.record.writer unpacks UavSample as {_SAMPLE_FIELDS}, "
+                      f"but its fields are {UavSample._fields}")
+
 #: Channel factories of the pose topics, whose messages are logged encoded (:mod:`cosim.record.wire`).
 _TF_CHANNEL = protobuf_channel(FrameTransforms)
 _FIX_CHANNEL = protobuf_channel(LocationFix)
@@ -364,44 +374,40 @@ class Recorder:
         """The poses of one step: each UAV's transform (into the step's ``/tf``), fix and state.
 
         The step's timestamp is encoded once (:class:`~cosim.record.wire.StepStamp`,
-        :func:`~cosim.record.topics.state_head`); per pose only its numbers are.
+        :func:`~cosim.record.topics.state_head`); per pose only its numbers are, from the
+        sample's fields unpacked once (:data:`_SAMPLE_FIELDS`).
         """
         stamp = StepStamp(ns)
         head = topics.state_head(ns, t_s)
-        per_uav = self._per_uav
-        degrees, isfinite = math.degrees, math.isfinite
+        per_uav, ground_m = self._per_uav, self._ground_m
+        state_message, degrees, isfinite, tau = topics.state_message, math.degrees, math.isfinite, math.tau
         for uav_id, s in rows:
             _, encoder, fix_ch, state_ch = per_uav[uav_id]
+            x, y, alt, roll, pitch, hdg, airspeed, course, course_cmd, xtrack, throttle, bank, planned, lat, lon = s
             if uav_id in self._tf_pending_ids:
                 self._emit_tf()  # the same UAV twice at one time: two steps, two messages
             # A finite sum means every term is finite (NaN or an infinity makes the sum so).
-            if isfinite(s.x_m + s.y_m + s.altitude_m + s.roll_rad + s.pitch_rad + s.heading_rad):
-                self._log_pose(stamp, uav_id, s, encoder, fix_ch)
+            if isfinite(x + y + alt + roll + pitch + hdg):
+                self._tf_pending.append(encoder.transform(stamp, x, y, alt, body_to_enu_quaternion(roll, pitch, hdg)))
+                self._tf_step_in(uav_id, ns)
+                if lat is None or lon is None:
+                    lat, lon, _ = self._frame.to_geodetic(x, y, alt)
+                fix_ch.log(encoder.fix(stamp, lat, lon, ground_m + alt, hdg % tau), log_time=ns)
+                self._messages += 1
             else:
                 self._nonfinite_poses += 1
-            state_ch.log(topics.state_message(head, (
-                s.x_m, s.y_m, degrees(s.heading_rad) % 360.0, s.airspeed_mps, s.altitude_m, s.bank_deg,
-                s.course_deg, s.course_cmd_deg, s.xtrack_m, s.throttle), s.planned_m), log_time=ns)
+            state_ch.log(state_message(head, (x, y, degrees(hdg) % 360.0, airspeed, alt, bank, course, course_cmd,
+                                              xtrack, throttle), planned), log_time=ns)
         self._messages += len(rows)
 
-    def _log_pose(self, stamp: StepStamp, uav_id: str, s: UavSample, encoder: PoseEncoder,
-                  fix_ch: Any) -> None:  # noqa: ANN401 - the SDK's channel
-        """The transform (pending for this step's ``/tf``) and the fix of one finite pose."""
-        ns = stamp.ns
-        self._tf_pending.append(encoder.transform(
-            stamp, s.x_m, s.y_m, s.altitude_m, body_to_enu_quaternion(s.roll_rad, s.pitch_rad, s.heading_rad)))
+    def _tf_step_in(self, uav_id: str, ns: int) -> None:
+        """Note ``uav_id``'s transform at ``ns`` pending; the step's ``/tf`` is written once
+        every UAV of the scenario is in (on its own tick)."""
         ids = self._tf_pending_ids
         ids.add(uav_id)
         self._tf_pending_ns = ns
         if len(ids) == len(self._uav_ids) and ids.issuperset(self._uav_ids):
-            self._emit_tf()  # every UAV of this step is in: written on its own tick
-        if s.lat_deg is None or s.lon_deg is None:
-            lat, lon, _ = self._frame.to_geodetic(s.x_m, s.y_m, s.altitude_m)
-        else:
-            lat, lon = s.lat_deg, s.lon_deg
-        fix_ch.log(encoder.fix(stamp, lat, lon, self._ground_m + s.altitude_m, s.heading_rad % math.tau),
-                   log_time=ns)
-        self._messages += 1
+            self._emit_tf()
 
     def _emit_tf(self) -> None:
         """Write the pending transforms (one time step) as one ``/tf`` message."""
