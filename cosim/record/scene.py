@@ -11,8 +11,9 @@ Heights: the ground is z = 0 (the origin's ``ground_m``), the UAVs fly at the sc
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping, Sequence
 from itertools import pairwise
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import shapely

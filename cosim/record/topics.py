@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 #: MCAP time of simulated t = 0: 2026-01-01T00:00:00Z, nanoseconds since the Unix epoch.
 #: The contract forbids wall-clock times, so every log of a run has the same timestamps.
@@ -192,6 +193,8 @@ def json_safe(obj: Any) -> Any:
     The summary handed to :meth:`cosim.record.Recorder.close` comes from other layers; a
     stray NaN there must not make the file unfinishable.
     """
+    if type(obj) is float:  # most values of a summary: no abstract-base-class checks
+        return obj if math.isfinite(obj) else None
     if isinstance(obj, Mapping):
         return {str(k): json_safe(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
