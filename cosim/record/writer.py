@@ -51,9 +51,12 @@ LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLeve
 FLUSH_INTERVAL_S = 10.0
 FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
 
-#: Poses kept by :meth:`Recorder.poses` before they are written (1 s of 6 UAVs at 20 Hz):
-#: see :meth:`Recorder._write_steps`.
-WRITE_BATCH_POSES = 120
+#: Poses kept by :meth:`Recorder.poses` before they are written (10 s of 6 UAVs at 20 Hz,
+#: 3 s of 20): see :meth:`Recorder._write_steps`. Keeping them costs no durability: they
+#: are written at each flush (every :data:`FLUSH_INTERVAL_S`) at the latest, and a chunk's
+#: messages can be recovered only once the chunk is finished, so a killed process loses
+#: those of the current chunk either way; every other end writes what is kept first.
+WRITE_BATCH_POSES = 1200
 
 _EMPTY: Mapping[str, str] = {}
 
@@ -225,7 +228,8 @@ class Recorder:
         """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times.
 
         A later time on any topic first writes the ``/tf`` message still pending for an
-        earlier step, so the file never steps back in time across topics.
+        earlier step, so the file never steps back in time across topics; the poses kept
+        (:meth:`poses`) are written before it, as they may hold the rest of that step.
         """
         if not (math.isfinite(t_s) and t_s >= 0.0):
             raise RecordError(f"{self.path}: {topic}: time must be finite and >= 0, got {t_s!r}")
@@ -235,7 +239,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {topic}: time goes backwards "
                               f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
         self._last_ns[topic] = ns
-        if self._steps and topic != topics.TF:
+        later_than_tf = bool(self._tf_pending) and ns > self._tf_pending_ns
+        if self._steps and (topic != topics.TF or later_than_tf):
             self._write_steps()  # the poses kept come first: the file stays in time order
         if self._tf_pending and ns > self._tf_pending_ns:
             self._emit_tf()
@@ -347,15 +352,18 @@ class Recorder:
             last_ns[key] = ns
         self._steps.append((ns, t_s, rows))
         self._steps_poses += len(rows)
-        if self._live is not None or self._steps_poses >= WRITE_BATCH_POSES:
+        # Written at a flush at the latest, so a chunk finishes with every step up to its time.
+        if (self._live is not None or self._steps_poses >= WRITE_BATCH_POSES
+                or ns - self._last_flush_ns >= FLUSH_INTERVAL_NS):
             self._write_steps()
 
     def _write_steps(self) -> None:
         """Write the steps :meth:`poses` keeps, oldest first.
 
-        Kept rather than written at once: writing a second of steps in one go keeps the
-        writer's code and data in the CPU's caches, and out of the flight model's between
-        its steps (measured in a 6-UAV flight: 17-20 us a pose written at each tick, 11-12 us batched).
+        Kept rather than written at once: writing many steps in one go keeps the writer's
+        code and data in the CPU's caches, and out of the flight model's between its steps
+        (measured in a 6-UAV flight: 17-20 us a pose written at each tick, 11-12 us in
+        batches of a second).
         Every other message and :meth:`close` writes them first, so the file stays in time
         order across topics; a live view gets each step at once (it paces by them).
         """

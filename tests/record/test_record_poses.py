@@ -57,6 +57,19 @@ def test_close_writes_every_step_kept(tmp_path, scenario):
     assert log.message_counts[f"/uav/{scenario.uavs[1].id}/state"] == 1
 
 
+def test_a_step_split_by_a_write_is_still_one_tf_message(tmp_path, scenario):
+    """One uav() call per UAV: the kept poses are written at a flush (every 10 s) in the
+    middle of a step; the step's other UAVs still join its /tf message."""
+    path = tmp_path / "split.mcap"
+    steps = int(12.0 * 20.0)
+    with Recorder(path, scenario=scenario, scenario_text="", pose_rate_hz=20.0) as rec:
+        _drive(rec, scenario, False, steps)
+    tfs = [m for m in iter_messages(path, ("/tf",))]
+    assert [m.log_time_ns for m in tfs] == sorted({m.log_time_ns for m in tfs})  # one per time
+    assert len(tfs) == steps
+    assert all(len(m.message.transforms) == len(scenario.uavs) for m in tfs)
+
+
 def test_backward_time_is_refused_when_given_not_when_written(tmp_path, scenario):
     uid = scenario.uavs[0].id
     with Recorder(tmp_path / "back.mcap", scenario=scenario, scenario_text="") as rec:
