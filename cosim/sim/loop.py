@@ -487,10 +487,9 @@ def _pose_sample(a: UavAgent) -> UavSample:
     """The recorded sample of ``a`` at its last commanded state (marks it recorded)."""
     st, cmd = a.state, a.command
     a.recorded_s = st.t_s
+    # Positional, in UavSample's field order: keywords cost a third more (built for every pose).
     return UavSample(
-        x_m=st.x_m, y_m=st.y_m, altitude_m=st.altitude_m, roll_rad=st.bank_rad,
-        pitch_rad=st.pitch_rad, heading_rad=st.heading_rad, airspeed_mps=st.airspeed_mps,
-        course_deg=course_deg(st.course_rad), course_cmd_deg=course_deg(cmd.course_cmd_rad),
-        xtrack_m=cmd.xtrack_m, throttle=st.throttle, bank_deg=math.degrees(st.bank_rad),
-        planned_m=a.schedule.position_m(st.t_s) if a.schedule is not None else None,
-        lat_deg=st.lat_deg, lon_deg=st.lon_deg)
+        st.x_m, st.y_m, st.altitude_m, st.bank_rad, st.pitch_rad, st.heading_rad, st.airspeed_mps,
+        course_deg(st.course_rad), course_deg(cmd.course_cmd_rad), cmd.xtrack_m, st.throttle,
+        math.degrees(st.bank_rad), a.schedule.position_m(st.t_s) if a.schedule is not None else None,
+        st.lat_deg, st.lon_deg)
