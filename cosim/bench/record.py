@@ -5,6 +5,8 @@ poses of every UAV at ``pose_rate_hz``) drives a :class:`~cosim.record.Recorder`
 :class:`~cosim.record.NullRecorder`; the difference is the recorder's own cost. The loop
 builds its samples identically in both, so that cost is what remains.
 
+Times are CPU seconds of the process (every thread, so the writer's own threads count; on a
+machine shared with other work the wall clock measures the scheduler as much as the writer).
 The targets are ratios within this run, so the machine's speed does not decide them:
 
 * the writer backend: the recorder writes with the Foxglove SDK (Rust), chosen for speed;
@@ -194,13 +196,13 @@ def run(quick: bool = False) -> dict[str, Any]:
     poses = messages = size = 0
     with tempfile.TemporaryDirectory(prefix="cosim-bench-record-") as tmp:
         for r in range(repeats):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             poses = _drive(NullRecorder(pose_rate_hz=POSE_RATE_HZ), sc, plan)
-            null_s.append(time.perf_counter() - t0)
+            null_s.append(time.process_time() - t0)
             path = Path(tmp) / f"run{r}.mcap"
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             _drive(Recorder(path, scenario=sc, scenario_text=text, pose_rate_hz=POSE_RATE_HZ), sc, plan)
-            rec_s.append(time.perf_counter() - t0)
+            rec_s.append(time.process_time() - t0)
             size = path.stat().st_size
             messages = read_log(path).messages
         raw = Path(tmp) / "uncompressed.mcap"
@@ -209,12 +211,12 @@ def run(quick: bool = False) -> dict[str, Any]:
         frames = _pose_frames(sc)
         sdk_s, py_s = [], []
         for r in range(repeats):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             _write_sdk(Path(tmp) / f"sdk{r}.mcap", frames)
-            sdk_s.append(time.perf_counter() - t0)
-            t0 = time.perf_counter()
+            sdk_s.append(time.process_time() - t0)
+            t0 = time.process_time()
             _write_python(Path(tmp) / f"py{r}.mcap", frames)
-            py_s.append(time.perf_counter() - t0)
+            py_s.append(time.process_time() - t0)
         pose_messages = read_log(Path(tmp) / "py0.mcap").messages
         if read_log(Path(tmp) / "sdk0.mcap").message_counts != read_log(Path(tmp) / "py0.mcap").message_counts:
             raise RuntimeError("the two writers wrote different messages")  # the comparison would be void
