@@ -106,7 +106,10 @@ def _pose(x: float = 0.0, y: float = 0.0, z: float = 0.0) -> Pose:
 def _line(points: Iterable[Sequence[float]], z: float, rgba: RGBA, *, kind: LinePrimitiveLineType
           = LinePrimitiveLineType.LineStrip, thickness_px: float = 2.0, alpha_scale: float = 1.0
           ) -> LinePrimitive:
-    pts = [Point3(x=float(p[0]), y=float(p[1]), z=z) for p in points]
+    # An array's rows as plain floats at once: indexing it point by point costs a numpy
+    # scalar per coordinate (a plan's roadmap has thousands).
+    xy = points[:, :2].tolist() if isinstance(points, np.ndarray) and points.ndim == 2 else points
+    pts = [Point3(x=float(p[0]), y=float(p[1]), z=z) for p in xy]
     return LinePrimitive(type=kind, pose=_pose(), thickness=thickness_px, scale_invariant=True,
                          points=pts, color=color(rgba, alpha_scale))
 
