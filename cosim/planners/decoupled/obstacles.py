@@ -4,8 +4,9 @@ Three sets are kept: the inflated zones (the safety margin every roadmap edge an
 line-of-sight shortcut must clear), the true zones (what a fillet arc must never enter) and
 the inflated threat ranges (a cost, Eq. 3, but blocking for line of sight as in the thesis).
 Circles are tested exactly, as the thesis does (``PC < radius``): a shapely distance from the
-geometry to the centre, candidates found with an STRtree ``dwithin`` query; polygons with a
-prepared shapely ``intersects``.
+geometry to the centre (numpy's for a segment clearly in or out), the candidate centres
+those within each geometry's bounding box grown by the radius (numpy comparisons); polygons
+with an STRtree ``intersects`` query.
 """
 
 from __future__ import annotations
@@ -29,6 +30,8 @@ TRUE_ZONE_GUARD_M = 2e-3
 SEGMENT_AMBIGUITY_M = 1e-6
 #: Segments tested together by :meth:`ZoneSet.blocked`.
 SEGMENT_CHUNK = 4096
+#: (geometry, circle) pairs compared at once by :meth:`ZoneSet._box_pairs`.
+PAIR_CHUNK = 1 << 18
 
 
 @dataclass(frozen=True)
@@ -56,11 +59,11 @@ class ZoneSet:
         for p in self.polygons:
             shapely.prepare(p)
 
-    def _tree(self, key: str) -> STRtree:
-        """The circle-centre (``"c"``) or polygon (``"p"``) tree, built on first use."""
-        if key not in self._cache:
-            self._cache[key] = STRtree(self.points if key == "c" else self.polygons)
-        return self._cache[key]
+    def _tree(self) -> STRtree:
+        """The polygons' tree, built on first use."""
+        if "p" not in self._cache:
+            self._cache["p"] = STRtree(self.polygons)
+        return self._cache["p"]
 
     @property
     def points(self) -> np.ndarray:
@@ -91,20 +94,26 @@ class ZoneSet:
         """(geometry, circle) candidate pairs and their radii: the centres inside each
         geometry's bounding box (``bounds``: xmin, ymin, xmax, ymax) grown by the pair's radius.
 
-        The centres' STRtree answers an envelope query with the boxes grown by the largest
-        radius (no distance computed in the tree: its ``dwithin`` query computed every exact
-        distance that the exact test computes again, 40 % of a swarm plan), then numpy keeps
-        the centres within each pair's own radius of the box. Every circle the geometry
-        comes within is among them.
+        Every circle the geometry comes within is among them. Four numpy comparisons per
+        pair, geometries in chunks of :data:`PAIR_CHUNK` pairs: an STRtree envelope query
+        cost more than this (building the query boxes alone was 14 % of a swarm plan) with the
+        few tens of circles a snapshot has.
         """
-        r = float(radii.max())
-        box = bounds + np.array([-r, -r, r, r])
-        gi, ci = self._tree("c").query(shapely.box(box[:, 0], box[:, 1], box[:, 2], box[:, 3]))
-        rad = _pick(radii, gi, ci)
-        grow = (rad - r)[:, None]
-        c = self.centres_m[ci]
-        near = np.flatnonzero(np.all((c >= box[gi, :2] - grow) & (c <= box[gi, 2:] + grow), axis=1))
-        return gi[near], ci[near], rad[near]
+        c = self.centres_m
+        rows = max(1, PAIR_CHUNK // max(len(c), 1))
+        gis, cis, rads = [], [], []
+        for at in range(0, len(bounds), rows):
+            bd = bounds[at:at + rows]
+            rad = radii[None, :] if radii.ndim == 1 else radii[at:at + rows]
+            near = ((c[None, :, 0] >= bd[:, 0:1] - rad) & (c[None, :, 0] <= bd[:, 2:3] + rad)
+                    & (c[None, :, 1] >= bd[:, 1:2] - rad) & (c[None, :, 1] <= bd[:, 3:4] + rad))
+            gi, ci = np.nonzero(near)
+            gis.append(gi + at)
+            cis.append(ci)
+            rads.append(_pick(radii, gi + at, ci))
+        if not gis:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros(0)
+        return np.concatenate(gis), np.concatenate(cis), np.concatenate(rads)
 
     def segment_circle_pairs(self, a: np.ndarray, b: np.ndarray, radii: np.ndarray
                              ) -> tuple[np.ndarray, np.ndarray]:
@@ -132,7 +141,7 @@ class ZoneSet:
         """(geometry, polygon) index pairs that intersect."""
         if not len(self.polygons) or not len(geoms):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        gi, pi = self._tree("p").query(geoms, predicate="intersects")
+        gi, pi = self._tree().query(geoms, predicate="intersects")
         return gi, pi
 
     def _radii(self, radii_m: np.ndarray | None) -> np.ndarray:
