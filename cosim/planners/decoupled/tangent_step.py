@@ -19,8 +19,6 @@ the caller falls back to the grid search for it.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import shapely
 
@@ -64,100 +62,109 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     """
     m = len(a)
     los = obst.los
-    centres = los.centres_m.tolist()
-    rows = radii.tolist()
-    tri = np.array([[a[r], v[r], b[r], a[r]] for r in range(m)], dtype=float).reshape(m, 4, 2)
+    pa, pv, pb = (np.asarray(x, dtype=float).reshape(m, 2) for x in (a, v, b))
+    tri = np.stack([pa, pv, pb, pa], axis=1)
     # Which circles reach into each triangle, and which of them block its chord.
-    inside: list[list[int]] = [[] for _ in range(m)]
-    across: list[set[int]] = [set() for _ in range(m)]
-    for r, c in zip(*los.circle_pairs(shapely.polygons(tri), radii), strict=True):
-        inside[int(r)].append(int(c))
-    for r, c in zip(*los.segment_circle_pairs(tri[:, 0], tri[:, 2], radii), strict=True):
-        across[int(r)].add(int(c))
-    length: list[float] = []
-    point: list[tuple[float, float]] = []
-    placed: list[bool] = []
-    # Corners with circles inside the triangle but clear of the chord may also pass them on
-    # the outside: those apexes are candidates too, kept only if shapely finds their legs clear.
-    trial: list[tuple[int, float, tuple[float, float]]] = []
-    for r in range(m):
-        inside[r].sort()
-        got = _apex(centres, rows[r], inside[r], a[r], v[r], b[r])
-        if got is None:
-            length.append(math.inf)
-            point.append((v[r][0], v[r][1]))
-            placed.append(False)
-            continue
-        length.append(got[0])
-        point.append(got[1])
-        placed.append(True)
-        free = [c for c in inside[r] if c not in across[r]]
-        if not across[r] or not free or len(free) > MAX_FREE:
-            continue
-        for mask in range((1 << len(free)) - 1):  # all of them kept inside: the apex found
-            kept = sorted(across[r]) + [c for q, c in enumerate(free) if mask >> q & 1]
-            alt = _apex(centres, rows[r], kept, a[r], v[r], b[r])
-            if alt is not None and alt[0] < got[0]:
-                trial.append((r, alt[0], alt[1]))
-    if trial:
-        _keep_clear(los, radii, a, b, trial, length, point)
-    return length, point, placed
+    ri, ci = los.circle_pairs(shapely.polygons(tri), radii)
+    rc, cc = los.segment_circle_pairs(pa, pb, radii)
+    n_c = len(los.radii_m)
+    length, point = _apexes(los.centres_m, pa, pv, pb, ri, ci, radii[ri, ci])
+    placed = np.isfinite(length)
+    point[~placed] = pv[~placed]
+    _outside_trials(los, radii, pa, pv, pb, (ri, ci), (rc, cc), n_c, length, point, placed)
+    return length.tolist(), [tuple(q) for q in point.tolist()], placed.tolist()
 
 
-def _keep_clear(los: ZoneSet, radii: np.ndarray, a: list, b: list, trial: list[tuple[int, float, tuple[float, float]]],
-                length: list[float], point: list[tuple[float, float]]) -> None:
-    """Take each trial corner (row, length, point) whose two legs shapely finds clear and
-    which is shorter than the row's corner so far (``length`` and ``point`` updated)."""
-    starts = np.array([x for r, _, pt in trial for x in (a[r], pt)], dtype=float)
-    ends = np.array([x for r, _, pt in trial for x in (pt, b[r])], dtype=float)
-    owner = np.repeat([r for r, _, _ in trial], 2)
-    hit = np.asarray(los.blocked(starts, ends, radii[owner])).reshape(-1, 2)
-    for q, (r, new_len, new_pt) in enumerate(trial):
-        blocked = bool(hit[q, 0] or hit[q, 1])
-        if not blocked and new_len < length[r]:
-            length[r], point[r] = new_len, new_pt
+def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndarray, pb: np.ndarray,
+                    inside: tuple[np.ndarray, np.ndarray], across: tuple[np.ndarray, np.ndarray], n_c: int,
+                    length: np.ndarray, point: np.ndarray, placed: np.ndarray) -> None:
+    """Corners with circles inside the triangle but clear of the chord may also pass them on
+    the outside: the apex of every such choice (keeping those across the chord inside) that
+    is shorter than the corner's apex is a candidate, taken if shapely finds its legs clear
+    (``length`` and ``point`` updated in place)."""
+    ri, ci = inside
+    rc, cc = across
+    free = ~np.isin(ri * n_c + ci, rc * n_c + cc)
+    n_free = np.bincount(ri[free], minlength=len(pa))
+    n_across = np.bincount(rc, minlength=len(pa))
+    rows = np.flatnonzero(placed & (n_across > 0) & (n_free > 0) & (n_free <= MAX_FREE))
+    if not len(rows):
+        return
+    groups: list[int] = []
+    members: list[list[int]] = []
+    for r in rows.tolist():
+        kept_always = np.unique(cc[rc == r]).tolist()
+        optional = np.unique(ci[(ri == r) & free]).tolist()
+        for mask in range((1 << len(optional)) - 1):  # all of them kept inside: the apex found
+            groups.append(r)
+            members.append(kept_always + [c for q, c in enumerate(optional) if mask >> q & 1])
+    g = np.array(groups, dtype=int)
+    tr = np.repeat(np.arange(len(g)), [len(k) for k in members])
+    tc = np.array([c for k in members for c in k], dtype=int)
+    alt_len, alt_pt = _apexes(los.centres_m, pa[g], pv[g], pb[g], tr, tc, radii[g[tr], tc])
+    better = np.flatnonzero(alt_len < length[g])
+    if len(better):
+        _keep_clear(los, radii, pa, pb, g[better], alt_len[better], alt_pt[better], length, point)
 
 
-def _apex(centres: list[list[float]], radii: list[float], blocking: list[int], a, v, b
-          ) -> tuple[float, tuple[float, float]] | None:
-    """Length and point of the tangents' apex for one corner, or None where it does not apply."""
-    ax, ay, bx, by = a[0], a[1], b[0], b[1]
-    ux, uy = bx - ax, by - ay
-    chord = math.hypot(ux, uy)
-    if chord <= 0.0:
-        return None
-    ux, uy = ux / chord, uy / chord
+def _keep_clear(los: ZoneSet, radii: np.ndarray, a: np.ndarray, b: np.ndarray, rows: np.ndarray,
+                new_len: np.ndarray, new_pt: np.ndarray, length: np.ndarray, point: np.ndarray) -> None:
+    """Take each trial corner (of row ``rows[q]``, ``new_len[q]``, ``new_pt[q]``) whose two legs
+    shapely finds clear and which is shorter than the row's corner so far (``length`` and
+    ``point`` updated in place)."""
+    starts = np.stack([a[rows], new_pt], axis=1).reshape(-1, 2)
+    ends = np.stack([new_pt, b[rows]], axis=1).reshape(-1, 2)
+    hit = np.asarray(los.blocked(starts, ends, radii[np.repeat(rows, 2)])).reshape(-1, 2)
+    for q in np.flatnonzero(~hit.any(axis=1)).tolist():
+        r = int(rows[q])
+        if new_len[q] < length[r]:
+            length[r], point[r] = new_len[q], new_pt[q]
+
+
+def _apexes(centres: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray, pr: np.ndarray,
+            pc: np.ndarray, prad: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Length and point of the tangents' apex of each corner ``a[r]``-``v[r]``-``b[r]`` around
+    its blocking circles (the pairs ``pr``, ``pc`` with radii ``prad``); ``inf`` (and the
+    point ``v``) where the construction does not apply."""
+    m = len(a)
+    ab = b - a
+    chord = np.hypot(ab[:, 0], ab[:, 1])
+    u = ab / np.where(chord > 0, chord, 1.0)[:, None]
+    av, bv = v - a, v - b
+    side = u[:, 0] * av[:, 1] - u[:, 1] * av[:, 0]
     # The normal towards v's side of the chord.
-    side = ux * (v[1] - ay) - uy * (v[0] - ax)
-    if side == 0.0:
-        return None
-    nx, ny = (-uy, ux) if side > 0 else (uy, -ux)
-    if not blocking:
-        # No circle reaches into the triangle: the corner goes (its point is v's foot on the chord).
-        t = min(max((v[0] - ax) * ux + (v[1] - ay) * uy, 0.0), chord)
-        return chord, (ax + t * ux, ay + t * uy)
+    n = np.where((side > 0)[:, None], np.column_stack([-u[:, 1], u[:, 0]]), np.column_stack([u[:, 1], -u[:, 0]]))
+    ok = (chord > 0) & (side != 0)
+    length = np.full(m, np.inf)
+    point = v.copy()
+    # No circle reaches into the triangle: the corner goes (its point is v's foot on the chord).
+    free = ok & (np.bincount(pr, minlength=m) == 0)
+    t = np.clip(np.einsum("ij,ij->i", av, u), 0.0, chord)
+    length[free] = chord[free]
+    point[free] = a[free] + t[free, None] * u[free]
     # Angles are measured from the chord, positive towards v: from a along a->b, from b along b->a.
-    va = math.atan2((v[0] - ax) * nx + (v[1] - ay) * ny, (v[0] - ax) * ux + (v[1] - ay) * uy)
-    vb = math.atan2((v[0] - bx) * nx + (v[1] - by) * ny, -((v[0] - bx) * ux + (v[1] - by) * uy))
-    ta = tb = -math.inf
-    for c in blocking:
-        cx, cy = centres[c]
-        rr = radii[c] * (1.0 + GROW) + GROW_M
-        xa, ya = (cx - ax) * ux + (cy - ay) * uy, (cx - ax) * nx + (cy - ay) * ny
-        xb, yb = -((cx - bx) * ux + (cy - by) * uy), (cx - bx) * nx + (cy - by) * ny
-        da, db = math.hypot(xa, ya), math.hypot(xb, yb)
-        if da <= rr or db <= rr:
-            return None
-        ta = max(ta, math.atan2(ya, xa) + math.asin(rr / da))
-        tb = max(tb, math.atan2(yb, xb) + math.asin(rr / db))
+    va = np.arctan2(np.einsum("ij,ij->i", av, n), np.einsum("ij,ij->i", av, u))
+    vb = np.arctan2(np.einsum("ij,ij->i", bv, n), -np.einsum("ij,ij->i", bv, u))
+    rr = prad * (1.0 + GROW) + GROW_M
+    ca, cb = centres[pc] - a[pr], centres[pc] - b[pr]
+    xa, ya = np.einsum("ij,ij->i", ca, u[pr]), np.einsum("ij,ij->i", ca, n[pr])
+    xb, yb = -np.einsum("ij,ij->i", cb, u[pr]), np.einsum("ij,ij->i", cb, n[pr])
+    da, db = np.hypot(xa, ya), np.hypot(xb, yb)
+    into = (da <= rr) | (db <= rr)
+    ta = np.full(m, -np.inf)
+    tb = np.full(m, -np.inf)
+    np.maximum.at(ta, pr, np.arctan2(ya, xa) + np.arcsin(np.minimum(rr / np.maximum(da, 1e-300), 1.0)))
+    np.maximum.at(tb, pr, np.arctan2(yb, xb) + np.arcsin(np.minimum(rr / np.maximum(db, 1e-300), 1.0)))
+    ok &= ~free & (np.bincount(pr[into], minlength=m) == 0)
     # The apex must lie inside the old triangle a-v-b: between the chord and each old leg.
     # (A circle the old leg already touches gives a tangent equal to the leg's angle up to
     # rounding, hence the slack.)
-    if not (0.0 < ta <= va + ANGLE_SLACK and 0.0 < tb <= vb + ANGLE_SLACK and ta + tb < math.pi):
-        return None
-    s = math.sin(ta + tb)
-    leg_a = chord * math.sin(tb) / s
-    leg_b = chord * math.sin(ta) / s
-    px = leg_a * math.cos(ta)
-    py = leg_a * math.sin(ta)
-    return leg_a + leg_b, (ax + px * ux + py * nx, ay + px * uy + py * ny)
+    ok &= (ta > 0.0) & (ta <= va + ANGLE_SLACK) & (tb > 0.0) & (tb <= vb + ANGLE_SLACK) & (ta + tb < np.pi)
+    k = np.flatnonzero(ok)
+    s = np.sin(ta[k] + tb[k])
+    leg_a = chord[k] * np.sin(tb[k]) / s
+    leg_b = chord[k] * np.sin(ta[k]) / s
+    px, py = leg_a * np.cos(ta[k]), leg_a * np.sin(ta[k])
+    length[k] = leg_a + leg_b
+    point[k] = a[k] + px[:, None] * u[k] + py[:, None] * n[k]
+    return length, point
