@@ -11,7 +11,10 @@ candidates : list of dict
     Per UAV-target pair (and target-target for ``multi``): ``from``, ``to``, ``raw``
     (Dijkstra's path), ``roadmap_cost``, ``line_of_sight`` (the thesis's greedy shortening),
     ``shortened`` (tightened, with any fillet detour: the polyline that was filleted),
-    ``filleted`` (waypoints), ``length_m``, ``cost`` (``None``: infeasible), ``notes``.
+    ``filleted`` (waypoints), ``length_m``, ``cost`` (``None``: infeasible), ``notes``. Every
+    pair up to :data:`.planner.RECORDED_CANDIDATES` pairs, else the chosen legs only.
+candidate_pairs : int
+    How many pairs were refined (all of them, recorded or not).
 cost_matrix : dict
     ``uavs``, ``targets``, ``cost`` (rows UAVs, ``None`` = no path).
 assignment : dict
@@ -57,12 +60,13 @@ def candidate_details(c: Candidate, src: str, dst: str) -> dict[str, Any]:
 def build_details(ctx: Context, graph: Graph, uavs: tuple[Uav, ...], ptargets: list[Target],
                   cands: dict[tuple[int, int], Candidate], cost: np.ndarray,
                   sequences: list[tuple[int, ...]], slots: Slots | None,
-                  targets: tuple[Target, ...], home: list[Candidate | None]) -> dict[str, Any]:
+                  targets: tuple[Target, ...], home: list[Candidate | None], n_pairs: int) -> dict[str, Any]:
     """The plan's ``details`` mapping (see the module docstring for the keys)."""
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     return {
         "roadmap": roadmap_details(ctx, graph),
         "candidates": [candidate_details(c, names[i], ptargets[j].id) for (i, j), c in cands.items()],
+        "candidate_pairs": n_pairs,
         "cost_matrix": {
             "uavs": [u.id for u in uavs],
             "targets": [t.id for t in ptargets],

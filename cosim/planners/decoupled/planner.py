@@ -35,7 +35,10 @@ from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
 #: Plans taking longer than this report their progress, seconds.
 PROGRESS_AFTER_S = 2.0
 #: Candidate paths refined together.
-REFINE_CHUNK = 1000
+REFINE_CHUNK = 250
+#: Up to this many UAV-target (and target-target) pairs, every candidate path is kept for the
+#: plan's details; above it, only each pair's cost until the allocation, and the chosen ones.
+RECORDED_CANDIDATES = 2500
 
 
 def _stderr(message: str) -> None:
@@ -66,9 +69,9 @@ def _infeasible_reason(cost: np.ndarray, uav_ids: list[str], target_ids: list[st
 
 
 def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Target], planned: list[int],
-              slots: Slots | None, cands: dict[tuple[int, int], Candidate], cost: np.ndarray
-              ) -> list[tuple[int, ...]]:
-    """Target sequence per UAV (indices into ``ptargets``)."""
+              slots: Slots | None, pair_cost: np.ndarray, cost: np.ndarray) -> list[tuple[int, ...]]:
+    """Target sequence per UAV (indices into ``ptargets``); ``pair_cost`` has a row per source
+    (the UAVs, then for ``multi`` the targets), ``cost`` the UAVs' rows."""
     nu, npt = cost.shape
     if npt == 0:
         return [() for _ in uavs]
@@ -84,10 +87,7 @@ def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Targ
         if not np.isfinite(cost[:, j]).any():
             raise NoPlanError(f"no flyable path reaches target {t.id} (enclosed by no-fly zones, "
                               "or every roadmap path crosses one)")
-    legs = np.full((npt, npt), np.inf)
-    for (i, j), c in cands.items():
-        if i >= nu:
-            legs[i - nu, j] = c.cost
+    legs = pair_cost[nu:]
     return assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
 
 
@@ -175,25 +175,37 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
     alts = route_alternatives(ctx, graph, sources, goals) if opts.roadmap == "voronoi" else None
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
+
+    def refined(chunk: list[tuple[int, int]]) -> list[Candidate]:
+        return refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
+                           [flown[i] if i < nu else None for i, _ in chunk],
+                           None if alts is None else [alts[i][j] for i, j in chunk],
+                           [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
+
+    keep_all = len(pairs) <= RECORDED_CANDIDATES
+    pair_cost = np.full((len(sources), npt), np.inf)
     cands: dict[tuple[int, int], Candidate] = {}
     # In chunks: each path is refined on its own, so the chunks change nothing but the
     # memory held at once and how often a long plan reports.
     for at in range(0, len(pairs), REFINE_CHUNK):
         chunk = pairs[at:at + REFINE_CHUNK]
-        refined = refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
-                              [flown[i] if i < nu else None for i, _ in chunk],
-                              None if alts is None else [alts[i][j] for i, j in chunk],
-                              [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
-        cands.update(zip(chunk, refined, strict=True))
+        for (i, j), c in zip(chunk, refined(chunk), strict=True):
+            pair_cost[i, j] = c.cost
+            if keep_all:
+                cands[(i, j)] = c
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
-            (progress or _stderr)(f"decoupled planner: {len(cands)} of {len(pairs)} paths refined, "
-                                  f"{time.perf_counter() - t0:.1f} s")
+            (progress or _stderr)(f"decoupled planner: {min(at + REFINE_CHUNK, len(pairs))} of {len(pairs)} "
+                                  f"paths refined, {time.perf_counter() - t0:.1f} s")
 
-    cost = np.array([[cands[(i, j)].cost for j in range(npt)] for i in range(nu)]).reshape(nu, npt)
-    sequences = _allocate(opts, uavs, ptargets, planned, slots, cands, cost)
-
-    chains = [([cands[(i, seq[0])]] + [cands[(nu + a, b)] for a, b in pairwise(seq)]) if seq else []
-              for i, seq in enumerate(sequences)]
+    cost = pair_cost[:nu].copy()
+    sequences = _allocate(opts, uavs, ptargets, planned, slots, pair_cost, cost)
+    chosen = [[(i, seq[0])] + [(nu + a, b) for a, b in pairwise(seq)] if seq else [] for i, seq in enumerate(sequences)]
+    # Above RECORDED_CANDIDATES pairs only the costs were kept: the chosen legs are refined
+    # again (the same result, each path being refined on its own).
+    missing = [q for legs in chosen for q in legs if q not in cands]
+    if missing:
+        cands.update(zip(missing, refined(missing), strict=True))
+    chains = [[cands[q] for q in legs] for legs in chosen]
     ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
     # the mission layer knows where they finished (a replan may change it before then).
@@ -210,7 +222,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
                  for i, (u, (path, s_m, notes)) in enumerate(zip(uavs, routes, strict=True))}
 
     plan_notes = list(ctx.obst.notes)
-    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c)
+    details = build_details(ctx, graph, uavs, ptargets, cands, cost, sequences, slots, targets, home_c, len(pairs))
     if slots is not None and slots.hidden:
         plan_notes.append("hidden until a visible target is done: "
                           + ", ".join(targets[k].id for k in slots.hidden))

@@ -211,3 +211,29 @@ def test_long_plans_report_progress(thesis, monkeypatch, capsys):
     assert plan.cost_m == pytest.approx(plan_decoupled(thesis["s1"], progress=lambda m: None).cost_m)
     plan_decoupled(thesis["s1"])
     assert "4 of 4 paths refined" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("allocation", ["one-per-uav", "multi"])
+def test_above_the_record_limit_only_the_chosen_legs_are_kept(monkeypatch, allocation):
+    """Above RECORDED_CANDIDATES pairs only the costs are kept and the chosen legs are refined
+    again: the same plan, with the chosen legs alone in the details."""
+    from cosim.bench.decoupled import large_scenario
+    from cosim.planners.decoupled import planner
+
+    sc = large_scenario(n_uav=4, n_target=6, n_zone=6, n_threat=3, size_m=600.0)
+    opts = dataclasses.replace(sc.planner.decoupled, allocation=allocation, max_tasks_per_uav=2)
+    sc = dataclasses.replace(sc, planner=dataclasses.replace(sc.planner, decoupled=opts))
+    full = plan_decoupled(sc)
+    monkeypatch.setattr(planner, "RECORDED_CANDIDATES", 0)
+    few = plan_decoupled(sc)
+    for uid, up in full.uavs.items():
+        assert few.uavs[uid].targets == up.targets
+        assert np.array_equal(few.uavs[uid].path.waypoints(), up.path.waypoints())
+    assert few.details["cost_matrix"] == full.details["cost_matrix"]
+    n_pairs = full.details["candidate_pairs"]
+    assert few.details["candidate_pairs"] == n_pairs == len(full.details["candidates"])
+    legs = sum(len(up.targets) for up in full.uavs.values())
+    assert len(few.details["candidates"]) == legs < n_pairs
+    chosen = {(c["from"], c["to"]): c for c in full.details["candidates"]}
+    for c in few.details["candidates"]:
+        assert c == chosen[(c["from"], c["to"])]
