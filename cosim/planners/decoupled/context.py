@@ -325,21 +325,18 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     """
     out: dict[int, tuple[tuple[Segment, ...], np.ndarray, list[str]]] = {k: ((), p, []) for k, p in short.items()}
     on = [k for k, p in short.items() if ctx.opts.turn_in and vels[k] is not None and len(p) >= 2]
-    r, roll = ctx.opts.min_turn_radius_m, ctx.roll_s
     found: dict[int, list[Lead]] = {k: [] for k in on}
-    for k, lds in zip(on, leads_many([short[k] for k in on], [vels[k] for k in on], r, roll, ctx.obst,  # type: ignore[misc]
-                                     [banks[k] for k in on]), strict=True):
+    for k, lds in zip(on, _leads(ctx, [short[k] for k in on], on, vels, banks), strict=True):
         found[k].extend(lds)
     # On a visibility path the turn may also go straight for a later corner, skipping the
     # first ones: those round a zone are tangent from the start, not from the turn's end.
     skips = [(k, np.vstack([short[k][:1], short[k][j + 1:]])) for k in on for j in range(1, SKIP_CORNERS + 1)
              if len(short[k]) > j + 1 and ctx.opts.roadmap == "visibility"]
-    for (k, _), lds in zip(skips, leads_many([p for _, p in skips], [vels[k] for k, _ in skips], r, roll,  # type: ignore[misc]
-                                             ctx.obst, [banks[k] for k, _ in skips]), strict=True):
+    for (k, _), lds in zip(skips, _leads(ctx, [p for _, p in skips], [k for k, _ in skips], vels, banks),
+                           strict=True):
         found[k].extend(lds)
     alt = [k for k in on if ctx.opts.tighten and len(los[k]) >= 2 and not np.array_equal(los[k], short[k])]
-    alt_leads = leads_many([los[k] for k in alt], [vels[k] for k in alt], r, roll, ctx.obst,  # type: ignore[misc]
-                           [banks[k] for k in alt])
+    alt_leads = _leads(ctx, [los[k] for k in alt], alt, vels, banks)
     # A re-tightened path is never shorter than its turn plus the straight line on from it:
     # a turn that cannot beat the path's best taut start is not tightened.
     best_taut = {k: min((ld.length_m + _length(ld.rest_m) for ld in found[k]), default=np.inf) for k in alt}
@@ -354,6 +351,34 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
         best = min(found[k], key=lambda ld: ld.length_m + _length(ld.rest_m))
         out[k] = (best.segments, best.rest_m, [best.note()] if best.segments else [])
     return out
+
+
+def _leads(ctx: Context, polylines: list[np.ndarray], paths: list[int], vels: list[tuple[float, float] | None],
+           banks: list[float]) -> list[list[Lead]]:
+    """:func:`.start.leads_many` of each polyline (of path ``paths[q]``, whose velocity and
+    bank are ``vels`` and ``banks`` at that index), built and tested once per distinct
+    release point, first corner, velocity and bank (paths from one UAV often share their
+    first leg).
+
+    A lead depends on nothing else: its roll, its arc and the zone tests of those and of the
+    new first leg, and the order of the two turns (the rest of the polyline adds the same
+    length to both), so each polyline's leads are its first leg's with the rest appended.
+    """
+    firsts: dict[tuple[float, ...], int] = {}
+    slot = []
+    vk = [vels[k] for k in paths]
+    bk = [banks[k] for k in paths]
+    for p, v, bank in zip(polylines, vk, bk, strict=True):
+        key = (*p[0].tolist(), *p[1].tolist(), *v, bank) if len(p) >= 2 else (len(firsts),)  # type: ignore[misc]
+        slot.append(firsts.setdefault(key, len(firsts)))
+    reps: list[np.ndarray] = [np.zeros((0, 2))] * len(firsts)
+    rep_vels: list[tuple[float, float]] = [(0.0, 0.0)] * len(firsts)
+    rep_banks = [0.0] * len(firsts)
+    for p, v, bank, q in zip(polylines, vk, bk, slot, strict=True):
+        reps[q], rep_vels[q], rep_banks[q] = p[:2], v, bank  # type: ignore[assignment]
+    found = leads_many(reps, rep_vels, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst, rep_banks)
+    return [[dataclasses.replace(ld, rest_m=np.vstack([ld.rest_m[:1], p[1:]])) for ld in found[q]]
+            for p, q in zip(polylines, slot, strict=True)]
 
 
 def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[float, float] | None],
@@ -386,8 +411,7 @@ def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[f
             else:
                 start = ld.segments[0].start_m if ld.segments else ld.rest_m[0]
                 again.append((q, k, np.vstack([start, rest[1:]])))
-        rebuilt = leads_many([p for _, _, p in again], [vels[k] for _, k, _ in again], r, roll, ctx.obst,  # type: ignore[misc]
-                             [banks[k] for _, k, _ in again])
+        rebuilt = _leads(ctx, [p for _, _, p in again], [k for _, k, _ in again], vels, banks)
         todo = [(q, k, lds[0]) for (q, k, _), lds in zip(again, rebuilt, strict=True) if lds]
     return out
 
