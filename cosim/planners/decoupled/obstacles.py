@@ -170,22 +170,31 @@ class ZoneSet:
 
     def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
         """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?"""
+        return self.blocked_pairs(a_m, b_m, radii_m)[0]
+
+    def blocked_pairs(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`blocked`, and the (segment, circle) index pairs where a segment comes
+        within a circle (:meth:`segment_circle_pairs`)."""
         a = np.asarray(a_m, dtype=float).reshape(-1, 2)
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
         out = np.zeros(len(a), dtype=bool)
+        seg, circ = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)]
         if len(a) == 0 or self.empty:
-            return out
+            return out, seg[0], circ[0]
         radii = self._radii(radii_m)
         # In chunks: the candidate pairs of a whole batch (tens per segment) would set the
         # plan's peak memory.
         for at in range(0, len(a), SEGMENT_CHUNK):
             part = slice(at, at + SEGMENT_CHUNK)
-            gi, _ = self.segment_circle_pairs(a[part], b[part], radii if radii.ndim == 1 else radii[part])
+            gi, ci = self.segment_circle_pairs(a[part], b[part], radii if radii.ndim == 1 else radii[part])
             out[at + gi] = True
+            seg.append(at + gi)
+            circ.append(ci)
         if len(self.polygons):
             gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
             out[gp] = True
-        return out
+        return out, np.concatenate(seg), np.concatenate(circ)
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:

@@ -14,21 +14,26 @@ import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 
-#: Nodes tested per round when looking for the farthest visible one.
-LOS_CHUNK = 12
-
 
 def split_polyline(points_m: np.ndarray, parts: int) -> np.ndarray:
     """Every segment of ``points_m`` split into ``parts`` equal parts (end points kept,
     repeated points dropped)."""
+    return _split(points_m, parts)[0]
+
+
+def _split(points_m: np.ndarray, parts: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`split_polyline`, and the index of each of ``points_m`` among its points."""
     p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    vertices = np.arange(len(p))
     if len(p) >= 2 and parts > 1:
         f = (np.arange(parts) / parts)[None, :, None]
         inner = p[:-1, None, :] + f * (p[1:, None, :] - p[:-1, None, :])
         p = np.vstack([inner.reshape(-1, 2), p[-1:]])
+        vertices = vertices * parts
     keep = np.ones(len(p), dtype=bool)
     keep[1:] = np.any(np.abs(np.diff(p, axis=0)) > 1e-12, axis=1)
-    return p[keep]
+    # A dropped repeat is where the point kept before it is.
+    return p[keep], (np.cumsum(keep) - 1)[vertices]
 
 
 def los_threat_ranges(raws_m: list[np.ndarray], obst: Obstacles) -> np.ndarray:
@@ -67,20 +72,27 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
         return []
     raws = [np.asarray(r, dtype=float).reshape(-1, 2) for r in raws_m]
     ranges = los_threat_ranges(raws, obst)
-    pts = [split_polyline(r, split_segments) for r in raws]
+    split = [_split(r, split_segments) for r in raws]
+    pts = [p for p, _ in split]
     radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(pts), len(obst.inflated.radii_m))),
                             ranges], axis=1)
-    moves, clear = _walk(pts, radii, obst)
+    moves, clear = _walk(pts, [v for _, v in split], radii, obst)
     return [(p[mv], ok, rg) for p, mv, ok, rg in zip(pts, moves, clear, ranges, strict=True)]
 
 
-def _walk(pts_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles) -> tuple[list[np.ndarray], list[bool]]:
+def _walk(pts_l: list[np.ndarray], vertices_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles
+          ) -> tuple[list[np.ndarray], list[bool]]:
     """The line-of-sight walk of every path, all paths stepping together.
 
-    From each path's current node, the farthest node with a clear line is looked for in
-    chunks of :data:`LOS_CHUNK` from the goal backwards: the first chunk with a visible node
-    holds the farthest one, and most steps end in the first chunk. A step with no visible
-    node follows the roadmap edge to the next node (the path is then not clear).
+    From each path's current node ``p``, the farthest node with a clear line is found in two
+    rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after
+    it (``vertices_l``: their indices among the split nodes), with the circles that block
+    each line. The nodes between two consecutive coarse nodes lie on the segment between
+    them, and the points ``q`` whose line from ``p`` meets a disc form a convex set (the disc
+    and its shadow): where one circle blocks the lines to both ends, it blocks every line in
+    between, and that run is skipped. Then the nodes of the other runs beyond the farthest
+    visible coarse node. A step with no visible node follows the roadmap edge to the next
+    node (the path is then not clear).
 
     Returns
     -------
@@ -89,36 +101,48 @@ def _walk(pts_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles) -> tuple[
     clear : list of bool
     """
     m = len(pts_l)
+    n_c = len(obst.los.radii_m)
     lens = np.array([len(p) for p in pts_l], dtype=int)
     pts = np.vstack(pts_l)
     base = np.concatenate([[0], np.cumsum(lens)[:-1]])
+    owner = np.repeat(np.arange(m), lens)
+    local = np.arange(len(pts)) - base[owner]
+    is_vertex = np.zeros(len(pts), dtype=bool)
+    is_vertex[np.concatenate([b + v for b, v in zip(base.tolist(), vertices_l, strict=True)] + [[]]).astype(int)] = True
     pos = np.zeros(m, dtype=int)
-    hi = lens - 1
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
     moves_c, moves_p = [np.arange(m)], [np.zeros(m, dtype=int)]
     while active.any():
+        at = pos[owner]
+        coarse = np.flatnonzero(active[owner] & (local > at) & (is_vertex | (local == at + 1)))
+        c = owner[coarse]
+        hit, seg, circ = obst.los.blocked_pairs(pts[base[c] + pos[c]], pts[coarse], radii[c])
+        best = np.full(m, -1)
+        np.maximum.at(best, c, np.where(hit, -1, local[coarse]))
+        # Run q lies between coarse nodes q and q + 1 of the same path; one circle blocking
+        # the lines to both ends blocks the whole run.
+        key = seg * n_c + circ
+        dead = np.zeros(len(coarse), dtype=bool)
+        dead[seg[np.isin(key + n_c, key)]] = True
+        last = np.append(c[1:] != c[:-1], True)
+        live = np.flatnonzero(~dead & ~last)
+        live = live[(coarse[live + 1] - coarse[live] > 1) & (local[coarse[live + 1]] > best[c[live]])]
+        if len(live):
+            cnt = coarse[live + 1] - coarse[live] - 1
+            fine = np.repeat(coarse[live] + 1 - np.cumsum(cnt) + cnt, cnt) + np.arange(int(cnt.sum()))
+            f = owner[fine]
+            ok = ~obst.los.blocked(pts[base[f] + pos[f]], pts[fine], radii[f])
+            np.maximum.at(best, f[ok], local[fine[ok]])
         idx = np.flatnonzero(active)
-        lo = np.maximum(pos[idx] + 1, hi[idx] - LOS_CHUNK + 1)
-        cnt = hi[idx] - lo + 1
-        rep = np.repeat(np.arange(len(idx)), cnt)
-        local = lo[rep] + np.arange(len(rep)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
-        c = idx[rep]
-        hit = obst.los.blocked(pts[base[c] + pos[c]], pts[base[c] + local], radii[c])
-        best = np.full(len(idx), -1)
-        np.maximum.at(best, rep, np.where(hit, -1, local))
-        found = best >= 0
-        retry = ~found & (lo > pos[idx] + 1)
-        forced = ~found & ~retry
-        hi[idx[retry]] = lo[retry] - 1
-        step = idx[found | forced]
-        pos[idx[found]] = best[found]
-        pos[idx[forced]] += 1
-        clear[idx[forced]] = False
-        hi[step] = lens[step] - 1
-        moves_c.append(step)
-        moves_p.append(pos[step].copy())
-        active[step[pos[step] >= lens[step] - 1]] = False
+        found = idx[best[idx] >= 0]
+        forced = idx[best[idx] < 0]
+        pos[found] = best[found]
+        pos[forced] += 1
+        clear[forced] = False
+        moves_c.append(idx)
+        moves_p.append(pos[idx].copy())
+        active[idx[pos[idx] >= lens[idx] - 1]] = False
     mc = np.concatenate(moves_c)
     mp = np.concatenate(moves_p)
     order = np.argsort(mc, kind="stable")
