@@ -90,11 +90,20 @@ def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndar
     rows = np.flatnonzero(placed & (n_across > 0) & (n_free > 0) & (n_free <= MAX_FREE))
     if not len(rows):
         return
+    # The pairs of each row, by row (circle_pairs and segment_circle_pairs give them in any order).
+    oi, oc = np.lexsort((ci, ri)), np.lexsort((cc, rc))
+    ri, ci, fr = ri[oi], ci[oi], free[oi]
+    rc, cc = rc[oc], cc[oc]
+    lo_i, hi_i = np.searchsorted(ri, rows), np.searchsorted(ri, rows, side="right")
+    lo_c, hi_c = np.searchsorted(rc, rows), np.searchsorted(rc, rows, side="right")
+    cl, fl = ci.tolist(), fr.tolist()
+    ccl = cc.tolist()
     groups: list[int] = []
     members: list[list[int]] = []
-    for r in rows.tolist():
-        kept_always = np.unique(cc[rc == r]).tolist()
-        optional = np.unique(ci[(ri == r) & free]).tolist()
+    for r, i0, i1, c0, c1 in zip(rows.tolist(), lo_i.tolist(), hi_i.tolist(), lo_c.tolist(), hi_c.tolist(),
+                                 strict=True):
+        kept_always = sorted(set(ccl[c0:c1]))
+        optional = sorted({cl[q] for q in range(i0, i1) if fl[q]})
         for mask in range((1 << len(optional)) - 1):  # all of them kept inside: the apex found
             groups.append(r)
             members.append(kept_always + [c for q, c in enumerate(optional) if mask >> q & 1])
