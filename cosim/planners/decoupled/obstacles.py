@@ -125,16 +125,37 @@ class ZoneSet:
         if not len(self.radii_m) or not len(a) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
         gi, ci, rad = self._box_pairs(np.hstack([np.minimum(a, b), np.maximum(a, b)]), radii)
-        pa, d = a[gi], b[gi] - a[gi]
-        c = self.centres_m[ci]
-        L2 = np.einsum("ij,ij->i", d, d)
-        t = np.clip(np.einsum("ij,ij->i", c - pa, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
-        dist = np.linalg.norm(pa + t[:, None] * d - c, axis=1)
+        dist = _segment_distance(a[gi], b[gi], self.centres_m[ci])
         keep = dist < rad - SEGMENT_AMBIGUITY_M
         unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
         if len(unsure):
-            lines = shapely.linestrings(np.stack([pa[unsure], b[gi[unsure]]], axis=1))
+            lines = shapely.linestrings(np.stack([a[gi[unsure]], b[gi[unsure]]], axis=1))
             keep[unsure] = shapely.dwithin(lines, self.points[ci[unsure]], rad[unsure])
+        return gi[keep], ci[keep]
+
+    def triangle_circle_pairs(self, a: np.ndarray, v: np.ndarray, b: np.ndarray, radii: np.ndarray
+                              ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`circle_pairs` of the triangles ``a[i]``-``v[i]``-``b[i]``, decided like
+        :meth:`segment_circle_pairs`: numpy's distance from each candidate centre to its
+        triangle (zero inside, else to the nearest side) where it is more than
+        :data:`SEGMENT_AMBIGUITY_M` from the radius, ``shapely.dwithin`` the rest."""
+        if not len(self.radii_m) or not len(a) or radii.max() <= 0:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        pts = np.stack([a, v, b], axis=1)
+        gi, ci, rad = self._box_pairs(np.hstack([pts.min(axis=1), pts.max(axis=1)]), radii)
+        c = self.centres_m[ci]
+        pa, pv, pb = a[gi], v[gi], b[gi]
+        dist = np.minimum(np.minimum(_segment_distance(pa, pv, c), _segment_distance(pv, pb, c)),
+                          _segment_distance(pb, pa, c))
+        # Inside: on the same side of all three sides (either orientation).
+        s1, s2, s3 = _cross(pa, pv, c), _cross(pv, pb, c), _cross(pb, pa, c)
+        inside = ((s1 >= 0) & (s2 >= 0) & (s3 >= 0)) | ((s1 <= 0) & (s2 <= 0) & (s3 <= 0))
+        dist[inside] = 0.0
+        keep = dist < rad - SEGMENT_AMBIGUITY_M
+        unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
+        if len(unsure):
+            tri = shapely.polygons(np.stack([pa[unsure], pv[unsure], pb[unsure], pa[unsure]], axis=1))
+            keep[unsure] = shapely.dwithin(tri, self.points[ci[unsure]], rad[unsure])
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -195,6 +216,19 @@ class ZoneSet:
             gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
             out[gp] = True
         return out, np.concatenate(seg), np.concatenate(circ)
+
+
+def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Distance from each point ``c[i]`` to the segment ``a[i]``-``b[i]``, metres."""
+    d = b - a
+    L2 = np.einsum("ij,ij->i", d, d)
+    t = np.clip(np.einsum("ij,ij->i", c - a, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
+    return np.linalg.norm(a + t[:, None] * d - c, axis=1)
+
+
+def _cross(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """z of (b - a) x (c - a) per row: which side of the line a-b each c lies on."""
+    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:

@@ -9,18 +9,18 @@ corners is the wedge behind that apex, and the length ``|ap| + |pb|`` does not d
 along either of its edges, so the apex is the minimum.) This finds in one construction what
 the grid search of :func:`.tighten.tighten_many` approaches by trying 42 moves.
 
-Geometry tests stay with shapely: which circles reach into each triangle is one query of
-the circles' tree, and the tightened paths are checked against every circle once at the end
-(:func:`.tighten.tighten_many`). The construction itself is trigonometry on the
-chord's frame. A corner it cannot place (an end inside a blocking circle, a tangent past the
-old leg, which means the circle is not between the old path and the chord) is reported, and
-the caller falls back to the grid search for it.
+Which circles reach into each triangle is one :meth:`.obstacles.ZoneSet.triangle_circle_pairs`
+query (numpy for the clear cases, shapely for the close ones), and the tightened paths are
+checked against every circle with shapely once at the end (:func:`.tighten.tighten_many`).
+The construction itself is numpy trigonometry on each chord's frame. A corner it cannot
+place (an end inside a blocking circle, a tangent past the old leg, which means the circle is
+not between the old path and the chord) is reported, and the caller falls back to the grid
+search for it.
 """
 
 from __future__ import annotations
 
 import numpy as np
-import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles, ZoneSet
 
@@ -63,9 +63,8 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     m = len(a)
     los = obst.los
     pa, pv, pb = (np.asarray(x, dtype=float).reshape(m, 2) for x in (a, v, b))
-    tri = np.stack([pa, pv, pb, pa], axis=1)
     # Which circles reach into each triangle, and which of them block its chord.
-    ri, ci = los.circle_pairs(shapely.polygons(tri), radii)
+    ri, ci = los.triangle_circle_pairs(pa, pv, pb, radii)
     rc, cc = los.segment_circle_pairs(pa, pb, radii)
     n_c = len(los.radii_m)
     length, point = _apexes(los.centres_m, pa, pv, pb, ri, ci, radii[ri, ci])

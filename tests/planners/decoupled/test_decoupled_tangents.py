@@ -172,3 +172,24 @@ def test_polygons_use_the_grid_search():
 def test_unknown_keyword_is_rejected():
     with pytest.raises(TypeError):
         tighten.tighten_many([], _obstacles(), [], tangent=True)  # type: ignore[call-arg]
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_triangle_circle_pairs_are_shapelys(seed):
+    """Numpy's triangle-circle decision (with shapely near the radius) gives shapely's pairs,
+    for triangles of either orientation, circles inside, across an edge, and touching one."""
+    rng = np.random.default_rng(seed)
+    zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
+                  enumerate(zip(rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(1, 12, 25), strict=True)))
+    obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
+    a, v, b = (rng.uniform(0, 100, (300, 2)) for _ in range(3))
+    # Some triangles with a side exactly tangent to the first circle.
+    c0, r0 = obst.los.centres_m[0], obst.los.radii_m[0]
+    a[:20] = c0 + [-30.0, r0]
+    b[:20] = c0 + [30.0, r0]
+    radii = np.broadcast_to(obst.los.radii_m, (300, len(zones)))
+    got = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
+    tri = shapely.polygons(np.stack([a, v, b, a], axis=1))
+    want = {(i, c) for i in range(300) for c in range(len(zones))
+            if shapely.dwithin(tri[i], shapely.Point(obst.los.centres_m[c]), obst.los.radii_m[c])}
+    assert got == want and len(want) > 100
