@@ -18,22 +18,40 @@ from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 def split_polyline(points_m: np.ndarray, parts: int) -> np.ndarray:
     """Every segment of ``points_m`` split into ``parts`` equal parts (end points kept,
     repeated points dropped)."""
-    return _split(points_m, parts)[0]
+    return _split_many([np.asarray(points_m, dtype=float).reshape(-1, 2)], parts)[0]
 
 
-def _split(points_m: np.ndarray, parts: int) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`split_polyline`, and the index of each of ``points_m`` among its points."""
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
-    vertices = np.arange(len(p))
-    if len(p) >= 2 and parts > 1:
-        f = (np.arange(parts) / parts)[None, :, None]
-        inner = p[:-1, None, :] + f * (p[1:, None, :] - p[:-1, None, :])
-        p = np.vstack([inner.reshape(-1, 2), p[-1:]])
-        vertices = vertices * parts
-    keep = np.ones(len(p), dtype=bool)
-    keep[1:] = np.any(np.abs(np.diff(p, axis=0)) > 1e-12, axis=1)
-    # A dropped repeat is where the point kept before it is.
-    return p[keep], (np.cumsum(keep) - 1)[vertices]
+def _split_many(polylines: list[np.ndarray], parts: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`split_polyline` of every polyline (each non-empty), all in one array.
+
+    Returns
+    -------
+    points : ndarray, shape (N, 2)
+        The split polylines one after the other.
+    lengths : ndarray of int
+        Points of each.
+    is_vertex : ndarray of bool, shape (N,)
+        Where a point of the input is (a dropped repeat is where the point kept before it is).
+    """
+    raw = np.concatenate(polylines)
+    n = np.array([len(p) for p in polylines], dtype=int)
+    owner = np.repeat(np.arange(len(n)), n)
+    last = np.zeros(len(raw), dtype=bool)
+    last[np.cumsum(n) - 1] = True
+    # Each point but a polyline's last gives `parts` points along its edge to the next.
+    per = np.where(last, 1, max(parts, 1))
+    src = np.repeat(np.arange(len(raw)), per)
+    first = np.cumsum(per) - per
+    f = (np.arange(len(src)) - np.repeat(first, per)) / max(parts, 1)
+    nxt = np.where(last[src], src, np.minimum(src + 1, len(raw) - 1))
+    pts = raw[src] + f[:, None] * (raw[nxt] - raw[src])
+    keep = np.ones(len(pts), dtype=bool)
+    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
+    keep[first[np.r_[0, np.cumsum(n)[:-1]]]] = True
+    is_vertex = np.zeros(len(pts), dtype=bool)
+    is_vertex[(np.cumsum(keep) - 1)[first]] = True
+    lengths = np.bincount(owner[src[keep]], minlength=len(n))
+    return pts[keep], lengths, is_vertex[: int(keep.sum())]
 
 
 def los_threat_ranges(raws_m: list[np.ndarray], obst: Obstacles) -> np.ndarray:
@@ -72,22 +90,22 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
         return []
     raws = [np.asarray(r, dtype=float).reshape(-1, 2) for r in raws_m]
     ranges = los_threat_ranges(raws, obst)
-    split = [_split(r, split_segments) for r in raws]
-    pts = [p for p, _ in split]
-    radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(pts), len(obst.inflated.radii_m))),
+    pts, lens, is_vertex = _split_many(raws, split_segments)
+    radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(raws), len(obst.inflated.radii_m))),
                             ranges], axis=1)
-    moves, clear = _walk(pts, [v for _, v in split], radii, obst)
-    return [(p[mv], ok, rg) for p, mv, ok, rg in zip(pts, moves, clear, ranges, strict=True)]
+    moves, clear = _walk(pts, lens, is_vertex, radii, obst)
+    base = np.cumsum(lens) - lens
+    return [(pts[b + mv], ok, rg) for b, mv, ok, rg in zip(base.tolist(), moves, clear, ranges, strict=True)]
 
 
-def _walk(pts_l: list[np.ndarray], vertices_l: list[np.ndarray], radii: np.ndarray, obst: Obstacles
+def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.ndarray, obst: Obstacles
           ) -> tuple[list[np.ndarray], list[bool]]:
     """The line-of-sight walk of every path, all paths stepping together.
 
     From each path's current node ``p``, the farthest node with a clear line is found in two
     rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after
-    it (``vertices_l``: their indices among the split nodes), with the circles that block
-    each line. The nodes between two consecutive coarse nodes lie on the segment between
+    it (``is_vertex``; ``pts`` holds the paths' nodes one after the other, ``lens`` of
+    each), with the circles that block each line. The nodes between two consecutive coarse nodes lie on the segment between
     them, and the points ``q`` whose line from ``p`` meets a disc form a convex set (the disc
     and its shadow): where one circle blocks the lines to both ends, it blocks every line in
     between, and that run is skipped. Then the nodes of the other runs beyond the farthest
@@ -100,15 +118,11 @@ def _walk(pts_l: list[np.ndarray], vertices_l: list[np.ndarray], radii: np.ndarr
         Per path, the indices of the nodes it keeps (the first and the last included).
     clear : list of bool
     """
-    m = len(pts_l)
+    m = len(lens)
     n_c = len(obst.los.radii_m)
-    lens = np.array([len(p) for p in pts_l], dtype=int)
-    pts = np.vstack(pts_l)
-    base = np.concatenate([[0], np.cumsum(lens)[:-1]])
+    base = np.cumsum(lens) - lens
     owner = np.repeat(np.arange(m), lens)
     local = np.arange(len(pts)) - base[owner]
-    is_vertex = np.zeros(len(pts), dtype=bool)
-    is_vertex[np.concatenate([b + v for b, v in zip(base.tolist(), vertices_l, strict=True)] + [[]]).astype(int)] = True
     pos = np.zeros(m, dtype=int)
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
