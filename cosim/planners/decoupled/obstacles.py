@@ -31,7 +31,7 @@ SEGMENT_AMBIGUITY_M = 1e-6
 #: Segments tested together by :meth:`ZoneSet.blocked`.
 SEGMENT_CHUNK = 4096
 #: (geometry, circle) pairs compared at once by :meth:`ZoneSet._box_pairs`.
-PAIR_CHUNK = 1 << 18
+PAIR_CHUNK = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -189,12 +189,18 @@ class ZoneSet:
         out[gi] = True
         return out
 
-    def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
-        """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?"""
-        return self.blocked_pairs(a_m, b_m, radii_m)[0]
+    def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None,
+                rows: np.ndarray | None = None) -> np.ndarray:
+        """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?
 
-    def blocked_pairs(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        ``radii_m`` as for :meth:`hits`; with ``rows``, segment ``i`` takes the radii of row
+        ``rows[i]`` of a (R, C) ``radii_m`` (no radius row per segment is made for the whole
+        batch).
+        """
+        return self.blocked_pairs(a_m, b_m, radii_m, rows)[0]
+
+    def blocked_pairs(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None,
+                      rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`blocked`, and the (segment, circle) index pairs where a segment comes
         within a circle (:meth:`segment_circle_pairs`)."""
         a = np.asarray(a_m, dtype=float).reshape(-1, 2)
@@ -208,7 +214,11 @@ class ZoneSet:
         # plan's peak memory.
         for at in range(0, len(a), SEGMENT_CHUNK):
             part = slice(at, at + SEGMENT_CHUNK)
-            gi, ci = self.segment_circle_pairs(a[part], b[part], radii if radii.ndim == 1 else radii[part])
+            if radii.ndim == 1:
+                rad = radii
+            else:
+                rad = radii[part] if rows is None else radii[rows[part]]
+            gi, ci = self.segment_circle_pairs(a[part], b[part], rad)
             out[at + gi] = True
             seg.append(at + gi)
             circ.append(ci)

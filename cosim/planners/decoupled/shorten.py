@@ -44,7 +44,9 @@ def _split_many(polylines: list[np.ndarray], parts: int) -> tuple[np.ndarray, np
     first = np.cumsum(per) - per
     f = (np.arange(len(src)) - np.repeat(first, per)) / max(parts, 1)
     nxt = np.where(last[src], src, np.minimum(src + 1, len(raw) - 1))
-    pts = raw[src] + f[:, None] * (raw[nxt] - raw[src])
+    pts = raw[nxt] - raw[src]
+    pts *= f[:, None]
+    pts += raw[src]
     keep = np.ones(len(pts), dtype=bool)
     keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
     keep[first[np.r_[0, np.cumsum(n)[:-1]]]] = True
@@ -103,14 +105,14 @@ def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.nd
     """The line-of-sight walk of every path, all paths stepping together.
 
     From each path's current node ``p``, the farthest node with a clear line is found in two
-    rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after
-    it (``is_vertex``; ``pts`` holds the paths' nodes one after the other, ``lens`` of
-    each), with the circles that block each line. The nodes between two consecutive coarse nodes lie on the segment between
-    them, and the points ``q`` whose line from ``p`` meets a disc form a convex set (the disc
-    and its shadow): where one circle blocks the lines to both ends, it blocks every line in
-    between, and that run is skipped. Then the nodes of the other runs beyond the farthest
-    visible coarse node. A step with no visible node follows the roadmap edge to the next
-    node (the path is then not clear).
+    rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after it
+    (``is_vertex``; ``pts`` holds the paths' nodes one after the other, ``lens`` of each), with
+    the circles that block each line. The nodes between two consecutive coarse nodes lie on the
+    segment between them, and the points ``q`` whose line from ``p`` meets a disc form a convex
+    set (the disc and its shadow): where one circle blocks the lines to both ends, it blocks
+    every line in between, and that run is skipped. Then the nodes of the other runs beyond the
+    farthest visible coarse node. A step with no visible node follows the roadmap edge to the
+    next node (the path is then not clear).
 
     Returns
     -------
@@ -131,7 +133,7 @@ def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.nd
         at = pos[owner]
         coarse = np.flatnonzero(active[owner] & (local > at) & (is_vertex | (local == at + 1)))
         c = owner[coarse]
-        hit, seg, circ = obst.los.blocked_pairs(pts[base[c] + pos[c]], pts[coarse], radii[c])
+        hit, seg, circ = obst.los.blocked_pairs(pts[base[c] + pos[c]], pts[coarse], radii, rows=c)
         best = np.full(m, -1)
         np.maximum.at(best, c, np.where(hit, -1, local[coarse]))
         # Run q lies between coarse nodes q and q + 1 of the same path; one circle blocking
@@ -146,7 +148,7 @@ def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.nd
             cnt = coarse[live + 1] - coarse[live] - 1
             fine = np.repeat(coarse[live] + 1 - np.cumsum(cnt) + cnt, cnt) + np.arange(int(cnt.sum()))
             f = owner[fine]
-            ok = ~obst.los.blocked(pts[base[f] + pos[f]], pts[fine], radii[f])
+            ok = ~obst.los.blocked(pts[base[f] + pos[f]], pts[fine], radii, rows=f)
             np.maximum.at(best, f[ok], local[fine[ok]])
         idx = np.flatnonzero(active)
         found = idx[best[idx] >= 0]
