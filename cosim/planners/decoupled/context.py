@@ -339,16 +339,18 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     alt_leads = _leads(ctx, [los[k] for k in alt], alt, vels, banks)
     # A re-tightened path is never shorter than its turn plus the straight line on from it:
     # a turn that cannot beat the path's best taut start is not tightened.
-    best_taut = {k: min((ld.length_m + _length(ld.rest_m) for ld in found[k]), default=np.inf) for k in alt}
+    totals = {k: [ld.length_m + _length(ld.rest_m) for ld in found[k]] for k in on}
+    best_taut = {k: min(totals[k], default=np.inf) for k in alt}
     flat = [(k, ld) for k, lds in zip(alt, alt_leads, strict=True) for ld in lds
             if ld.length_m + float(np.linalg.norm(ld.rest_m[-1] - ld.rest_m[0])) < best_taut[k]]
     for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges, banks), strict=True):
         found[k].append(ld)
+        totals[k].append(ld.length_m + _length(ld.rest_m))
     for k in on:
         if not found[k]:
             out[k] = ((), short[k], ["no turn from the initial course fits here; the path starts along its first leg"])
             continue
-        best = min(found[k], key=lambda ld: ld.length_m + _length(ld.rest_m))
+        best = found[k][int(np.argmin(totals[k]))]
         out[k] = (best.segments, best.rest_m, [best.note()] if best.segments else [])
     return out
 

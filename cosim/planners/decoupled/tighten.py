@@ -119,7 +119,8 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
         gained = _sweep(obst, ps, active, radii_all, use_tangents)
         for c in range(len(ps)):
             if active[c]:
-                active[c] = gained[c] >= max(tol_m, 1e-5 * _polyline_length(ps[c]))
+                # (The length only where the gain passes the absolute tolerance.)
+                active[c] = gained[c] >= tol_m and gained[c] >= 1e-5 * _polyline_length(ps[c])
     out = [np.array(p, dtype=float).reshape(-1, 2) for p in ps]
     if use_tangents:
         # The tangents are built, not searched: one shapely test of every tightened path
