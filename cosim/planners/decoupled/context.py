@@ -133,6 +133,22 @@ def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
                  cost=np.concatenate([ctx.vertex_cost, ccost]))
 
 
+def roadmap_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
+    """The Voronoi roadmap or the visibility graph (``roadmap`` option) with ``terminals_m``
+    as nodes ``0..K-1``."""
+    if ctx.opts.roadmap == "visibility":
+        clearance = roll_out_drift_m(ctx.speed_mps, ctx.roll_s, ctx.opts.min_turn_radius_m) if ctx.opts.turn_in else 0.0
+        return visibility_graph(terminals_m, ctx.obst, ctx.opts.threat_penalty, clearance)
+    return terminal_graph(ctx, terminals_m)
+
+
+def graph_paths(graph: Graph, sources: np.ndarray, goals: np.ndarray) -> tuple[np.ndarray, list[list[np.ndarray]]]:
+    """Dijkstra from ``sources`` to ``goals`` (node indices): the cost matrix (sources x
+    goals) and each path's node positions (empty where there is none)."""
+    cost, nodes = cheapest_paths(graph, sources, goals)
+    return cost, [[graph.nodes_m[seq] if seq else np.zeros((0, 2)) for seq in row] for row in nodes]
+
+
 def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, goals: np.ndarray
                   ) -> tuple[Graph, np.ndarray, list[list[np.ndarray]]]:
     """Dijkstra between terminals (indices into ``terminals_m``), on the Voronoi roadmap or
@@ -140,14 +156,8 @@ def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, go
 
     Returns the graph, the cost matrix (sources x goals) and each path's node positions.
     """
-    if ctx.opts.roadmap == "visibility":
-        clearance = roll_out_drift_m(ctx.speed_mps, ctx.roll_s, ctx.opts.min_turn_radius_m) if ctx.opts.turn_in else 0.0
-        g = visibility_graph(terminals_m, ctx.obst, ctx.opts.threat_penalty, clearance)
-    else:
-        g = terminal_graph(ctx, terminals_m)
-    cost, nodes = cheapest_paths(g, sources, goals)
-    pts = [[g.nodes_m[seq] if seq else np.zeros((0, 2)) for seq in row] for row in nodes]
-    return g, cost, pts
+    g = roadmap_graph(ctx, terminals_m)
+    return (g, *graph_paths(g, sources, goals))
 
 
 #: Other roadmap routes tried per path (:func:`route_alternatives`), and the factor on the

@@ -18,9 +18,10 @@ from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import (
     Candidate,
+    graph_paths,
     make_context,
     refine_many,
-    roadmap_paths,
+    roadmap_graph,
     route_alternatives,
 )
 from cosim.planners.decoupled.details import build_details
@@ -34,7 +35,7 @@ from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
 
 #: Plans taking longer than this report their progress, seconds.
 PROGRESS_AFTER_S = 2.0
-#: Candidate paths refined together.
+#: Candidate paths refined together (at least one source's).
 REFINE_CHUNK = 250
 #: Up to this many UAV-target (and target-target) pairs, every candidate path is kept for the
 #: plan's details; above it, only each pair's cost until the allocation, and the chosen ones.
@@ -172,30 +173,38 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)
-    graph, rcost, raws = roadmap_paths(ctx, terminals, sources, goals)
-    alts = route_alternatives(ctx, graph, sources, goals) if opts.roadmap == "voronoi" else None
+    graph = roadmap_graph(ctx, terminals)
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
 
     def refined(chunk: list[tuple[int, int]]) -> list[Candidate]:
-        return refine_many(ctx, [raws[i][j] for i, j in chunk], [float(rcost[i, j]) for i, j in chunk],
+        """The candidates of ``chunk``'s pairs, their roadmap routes found here (per chunk,
+        so that no route of every pair is held at once)."""
+        rows = sorted({i for i, _ in chunk})
+        rcost, raws = graph_paths(graph, sources[rows], goals)
+        alts = route_alternatives(ctx, graph, sources[rows], goals) if opts.roadmap == "voronoi" else None
+        at = {i: r for r, i in enumerate(rows)}
+        return refine_many(ctx, [raws[at[i]][j] for i, j in chunk], [float(rcost[at[i], j]) for i, j in chunk],
                            [flown[i] if i < nu else None for i, _ in chunk],
-                           None if alts is None else [alts[i][j] for i, j in chunk],
+                           None if alts is None else [alts[at[i]][j] for i, j in chunk],
                            [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
 
     keep_all = len(pairs) <= RECORDED_CANDIDATES
     pair_cost = np.full((len(sources), npt), np.inf)
     cands: dict[tuple[int, int], Candidate] = {}
-    # In chunks: each path is refined on its own, so the chunks change nothing but the
-    # memory held at once and how often a long plan reports.
-    for at in range(0, len(pairs), REFINE_CHUNK):
-        chunk = pairs[at:at + REFINE_CHUNK]
+    # In chunks of whole sources: each path is refined on its own, so the chunks change
+    # nothing but the memory held at once and how often a long plan reports.
+    per_source = max(1, REFINE_CHUNK // max(npt, 1))
+    done = 0
+    for s0 in range(0, len(sources), per_source):
+        chunk = [(i, j) for i in range(s0, min(s0 + per_source, len(sources))) for j in range(npt) if i != nu + j]
+        done += len(chunk)
         for (i, j), c in zip(chunk, refined(chunk), strict=True):
             pair_cost[i, j] = c.cost
             if keep_all:
                 cands[(i, j)] = c
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
-            (progress or _stderr)(f"decoupled planner: {min(at + REFINE_CHUNK, len(pairs))} of {len(pairs)} "
-                                  f"paths refined, {time.perf_counter() - t0:.1f} s")
+            (progress or _stderr)(f"decoupled planner: {done} of {len(pairs)} paths refined, "
+                                  f"{time.perf_counter() - t0:.1f} s")
 
     cost = pair_cost[:nu].copy()
     sequences = _allocate(opts, uavs, ptargets, planned, slots, pair_cost, cost)

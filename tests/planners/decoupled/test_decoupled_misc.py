@@ -198,15 +198,15 @@ def test_degenerate_snapshots(thesis):
 
 
 def test_long_plans_report_progress(thesis, monkeypatch, capsys):
-    """Past PROGRESS_AFTER_S a plan reports after each chunk of refined paths (the clock is
-    taken out of the test: the threshold set to zero)."""
+    """Past PROGRESS_AFTER_S a plan reports after each chunk of refined paths, whole sources'
+    paths (the clock is taken out of the test: the threshold set to zero)."""
     from cosim.planners.decoupled import planner
 
     monkeypatch.setattr(planner, "PROGRESS_AFTER_S", 0.0)
     monkeypatch.setattr(planner, "REFINE_CHUNK", 3)
     lines: list[str] = []
     plan = plan_decoupled(thesis["s1"], progress=lines.append)
-    assert [ln.split(" paths")[0] for ln in lines] == ["decoupled planner: 3 of 4", "decoupled planner: 4 of 4"]
+    assert [ln.split(" paths")[0] for ln in lines] == ["decoupled planner: 2 of 4", "decoupled planner: 4 of 4"]
     # Chunks change nothing in the plan; by default the lines go to standard error.
     assert plan.cost_m == pytest.approx(plan_decoupled(thesis["s1"], progress=lambda m: None).cost_m)
     plan_decoupled(thesis["s1"])
