@@ -230,10 +230,14 @@ class ZoneSet:
 
 def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Distance from each point ``c[i]`` to the segment ``a[i]``-``b[i]``, metres."""
-    d = b - a
-    L2 = np.einsum("ij,ij->i", d, d)
-    t = np.clip(np.einsum("ij,ij->i", c - a, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
-    return np.linalg.norm(a + t[:, None] * d - c, axis=1)
+    dx, dy = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
+    wx, wy = c[:, 0] - a[:, 0], c[:, 1] - a[:, 1]
+    L2 = dx * dx + dy * dy
+    t = (wx * dx + wy * dy) / np.where(L2 > 0, L2, 1.0)
+    np.clip(t, 0.0, 1.0, out=t)
+    wx -= t * dx
+    wy -= t * dy
+    return np.sqrt(wx * wx + wy * wy)
 
 
 def _cross(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
