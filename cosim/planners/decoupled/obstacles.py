@@ -4,8 +4,9 @@ Three sets are kept: the inflated zones (the safety margin every roadmap edge an
 line-of-sight shortcut must clear), the true zones (what a fillet arc must never enter) and
 the inflated threat ranges (a cost, Eq. 3, but blocking for line of sight as in the thesis).
 Circles are tested exactly, as the thesis does (``PC < radius``): a shapely distance from the
-geometry to the centre, candidates found with an STRtree ``dwithin`` query; polygons with a
-prepared shapely ``intersects``.
+geometry to the centre (numpy's for a segment clearly in or out), the candidate centres
+those within each geometry's bounding box grown by the radius (numpy comparisons); polygons
+with an STRtree ``intersects`` query.
 """
 
 from __future__ import annotations
@@ -29,6 +30,8 @@ TRUE_ZONE_GUARD_M = 2e-3
 SEGMENT_AMBIGUITY_M = 1e-6
 #: Segments tested together by :meth:`ZoneSet.blocked`.
 SEGMENT_CHUNK = 4096
+#: (geometry, circle) pairs compared at once by :meth:`ZoneSet._box_pairs`.
+PAIR_CHUNK = 1 << 16
 
 
 @dataclass(frozen=True)
@@ -56,11 +59,11 @@ class ZoneSet:
         for p in self.polygons:
             shapely.prepare(p)
 
-    def _tree(self, key: str) -> STRtree:
-        """The circle-centre (``"c"``) or polygon (``"p"``) tree, built on first use."""
-        if key not in self._cache:
-            self._cache[key] = STRtree(self.points if key == "c" else self.polygons)
-        return self._cache[key]
+    def _tree(self) -> STRtree:
+        """The polygons' tree, built on first use."""
+        if "p" not in self._cache:
+            self._cache["p"] = STRtree(self.polygons)
+        return self._cache["p"]
 
     @property
     def points(self) -> np.ndarray:
@@ -91,20 +94,26 @@ class ZoneSet:
         """(geometry, circle) candidate pairs and their radii: the centres inside each
         geometry's bounding box (``bounds``: xmin, ymin, xmax, ymax) grown by the pair's radius.
 
-        The centres' STRtree answers an envelope query with the boxes grown by the largest
-        radius (no distance computed in the tree: its ``dwithin`` query computed every exact
-        distance that the exact test computes again, 40 % of a swarm plan), then numpy keeps
-        the centres within each pair's own radius of the box. Every circle the geometry
-        comes within is among them.
+        Every circle the geometry comes within is among them. Four numpy comparisons per
+        pair, geometries in chunks of :data:`PAIR_CHUNK` pairs: an STRtree envelope query
+        cost more than this (building the query boxes alone was 14 % of a swarm plan) with the
+        few tens of circles a snapshot has.
         """
-        r = float(radii.max())
-        box = bounds + np.array([-r, -r, r, r])
-        gi, ci = self._tree("c").query(shapely.box(box[:, 0], box[:, 1], box[:, 2], box[:, 3]))
-        rad = _pick(radii, gi, ci)
-        grow = (rad - r)[:, None]
-        c = self.centres_m[ci]
-        near = np.flatnonzero(np.all((c >= box[gi, :2] - grow) & (c <= box[gi, 2:] + grow), axis=1))
-        return gi[near], ci[near], rad[near]
+        c = self.centres_m
+        rows = max(1, PAIR_CHUNK // max(len(c), 1))
+        gis, cis, rads = [], [], []
+        for at in range(0, len(bounds), rows):
+            bd = bounds[at:at + rows]
+            rad = radii[None, :] if radii.ndim == 1 else radii[at:at + rows]
+            near = ((c[None, :, 0] >= bd[:, 0:1] - rad) & (c[None, :, 0] <= bd[:, 2:3] + rad)
+                    & (c[None, :, 1] >= bd[:, 1:2] - rad) & (c[None, :, 1] <= bd[:, 3:4] + rad))
+            gi, ci = np.nonzero(near)
+            gis.append(gi + at)
+            cis.append(ci)
+            rads.append(_pick(radii, gi + at, ci))
+        if not gis:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros(0)
+        return np.concatenate(gis), np.concatenate(cis), np.concatenate(rads)
 
     def segment_circle_pairs(self, a: np.ndarray, b: np.ndarray, radii: np.ndarray
                              ) -> tuple[np.ndarray, np.ndarray]:
@@ -116,23 +125,44 @@ class ZoneSet:
         if not len(self.radii_m) or not len(a) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
         gi, ci, rad = self._box_pairs(np.hstack([np.minimum(a, b), np.maximum(a, b)]), radii)
-        pa, d = a[gi], b[gi] - a[gi]
-        c = self.centres_m[ci]
-        L2 = np.einsum("ij,ij->i", d, d)
-        t = np.clip(np.einsum("ij,ij->i", c - pa, d) / np.where(L2 > 0, L2, 1.0), 0.0, 1.0)
-        dist = np.linalg.norm(pa + t[:, None] * d - c, axis=1)
+        dist = _segment_distance(a[gi], b[gi], self.centres_m[ci])
         keep = dist < rad - SEGMENT_AMBIGUITY_M
         unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
         if len(unsure):
-            lines = shapely.linestrings(np.stack([pa[unsure], b[gi[unsure]]], axis=1))
+            lines = shapely.linestrings(np.stack([a[gi[unsure]], b[gi[unsure]]], axis=1))
             keep[unsure] = shapely.dwithin(lines, self.points[ci[unsure]], rad[unsure])
+        return gi[keep], ci[keep]
+
+    def triangle_circle_pairs(self, a: np.ndarray, v: np.ndarray, b: np.ndarray, radii: np.ndarray
+                              ) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`circle_pairs` of the triangles ``a[i]``-``v[i]``-``b[i]``, decided like
+        :meth:`segment_circle_pairs`: numpy's distance from each candidate centre to its
+        triangle (zero inside, else to the nearest side) where it is more than
+        :data:`SEGMENT_AMBIGUITY_M` from the radius, ``shapely.dwithin`` the rest."""
+        if not len(self.radii_m) or not len(a) or radii.max() <= 0:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        pts = np.stack([a, v, b], axis=1)
+        gi, ci, rad = self._box_pairs(np.hstack([pts.min(axis=1), pts.max(axis=1)]), radii)
+        c = self.centres_m[ci]
+        pa, pv, pb = a[gi], v[gi], b[gi]
+        dist = np.minimum(np.minimum(_segment_distance(pa, pv, c), _segment_distance(pv, pb, c)),
+                          _segment_distance(pb, pa, c))
+        # Inside: on the same side of all three sides (either orientation).
+        s1, s2, s3 = _cross(pa, pv, c), _cross(pv, pb, c), _cross(pb, pa, c)
+        inside = ((s1 >= 0) & (s2 >= 0) & (s3 >= 0)) | ((s1 <= 0) & (s2 <= 0) & (s3 <= 0))
+        dist[inside] = 0.0
+        keep = dist < rad - SEGMENT_AMBIGUITY_M
+        unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
+        if len(unsure):
+            tri = shapely.polygons(np.stack([pa[unsure], pv[unsure], pb[unsure], pa[unsure]], axis=1))
+            keep[unsure] = shapely.dwithin(tri, self.points[ci[unsure]], rad[unsure])
         return gi[keep], ci[keep]
 
     def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(geometry, polygon) index pairs that intersect."""
         if not len(self.polygons) or not len(geoms):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-        gi, pi = self._tree("p").query(geoms, predicate="intersects")
+        gi, pi = self._tree().query(geoms, predicate="intersects")
         return gi, pi
 
     def _radii(self, radii_m: np.ndarray | None) -> np.ndarray:
@@ -159,24 +189,60 @@ class ZoneSet:
         out[gi] = True
         return out
 
-    def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None) -> np.ndarray:
-        """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?"""
+    def blocked(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None,
+                rows: np.ndarray | None = None) -> np.ndarray:
+        """Boolean per segment ``a_m[i]``-``b_m[i]``: does it touch any member?
+
+        ``radii_m`` as for :meth:`hits`; with ``rows``, segment ``i`` takes the radii of row
+        ``rows[i]`` of a (R, C) ``radii_m`` (no radius row per segment is made for the whole
+        batch).
+        """
+        return self.blocked_pairs(a_m, b_m, radii_m, rows)[0]
+
+    def blocked_pairs(self, a_m: np.ndarray, b_m: np.ndarray, radii_m: np.ndarray | None = None,
+                      rows: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`blocked`, and the (segment, circle) index pairs where a segment comes
+        within a circle (:meth:`segment_circle_pairs`)."""
         a = np.asarray(a_m, dtype=float).reshape(-1, 2)
         b = np.asarray(b_m, dtype=float).reshape(-1, 2)
         out = np.zeros(len(a), dtype=bool)
+        seg, circ = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)]
         if len(a) == 0 or self.empty:
-            return out
+            return out, seg[0], circ[0]
         radii = self._radii(radii_m)
         # In chunks: the candidate pairs of a whole batch (tens per segment) would set the
         # plan's peak memory.
         for at in range(0, len(a), SEGMENT_CHUNK):
             part = slice(at, at + SEGMENT_CHUNK)
-            gi, _ = self.segment_circle_pairs(a[part], b[part], radii if radii.ndim == 1 else radii[part])
+            if radii.ndim == 1:
+                rad = radii
+            else:
+                rad = radii[part] if rows is None else radii[rows[part]]
+            gi, ci = self.segment_circle_pairs(a[part], b[part], rad)
             out[at + gi] = True
+            seg.append(at + gi)
+            circ.append(ci)
         if len(self.polygons):
             gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
             out[gp] = True
-        return out
+        return out, np.concatenate(seg), np.concatenate(circ)
+
+
+def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Distance from each point ``c[i]`` to the segment ``a[i]``-``b[i]``, metres."""
+    dx, dy = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
+    wx, wy = c[:, 0] - a[:, 0], c[:, 1] - a[:, 1]
+    L2 = dx * dx + dy * dy
+    t = (wx * dx + wy * dy) / np.where(L2 > 0, L2, 1.0)
+    np.clip(t, 0.0, 1.0, out=t)
+    wx -= t * dx
+    wy -= t * dy
+    return np.sqrt(wx * wx + wy * wy)
+
+
+def _cross(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """z of (b - a) x (c - a) per row: which side of the line a-b each c lies on."""
+    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
 
 
 def _pick(radii: np.ndarray, g: np.ndarray, c: np.ndarray) -> np.ndarray:
