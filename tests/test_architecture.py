@@ -20,7 +20,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "cosim"
 
 #: The layers, lowest first. A module may import its own layer and the layers below it.
 LAYERS: tuple[tuple[str, ...], ...] = (
-    ("cosim._version", "cosim.errors", "cosim.geo"),
+    ("cosim._version", "cosim.errors", "cosim.geo", "cosim.physics"),
     ("cosim.scenario",),
     ("cosim.planners",),
     ("cosim.flight",),

@@ -27,11 +27,10 @@ from typing import Iterable
 
 import numpy as np
 
+from cosim.physics import G_MPS2
 from cosim.scenario.model import Zone
 from cosim.sim.metrics import signed_distances_m
 
-#: Standard gravity, m/s^2.
-G_MPS2 = 9.80665
 #: Integration step of the manoeuvres, s (about 7 cm of travel at the thesis's 13.41 m/s).
 DT_S = 0.005
 #: The manoeuvres tried, in the order reported on ties.

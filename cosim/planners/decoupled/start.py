@@ -39,6 +39,7 @@ import numpy as np
 import yaml
 
 from cosim.errors import FlightError
+from cosim.physics import G_MPS2
 from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 from cosim.planners.path import Arc, Line, Segment
 from cosim.scenario import strict_yaml
@@ -50,8 +51,6 @@ GAINS_FILE = "autopilot.yaml"
 ENVELOPE_FILE = "envelope.yaml"
 #: Sampling step of the lead's arc in its zone test, metres.
 LEAD_TEST_STEP_M = 0.25
-#: Standard gravity, m/s^2 (a coordinated turn at bank phi has radius speed**2 / (g tan phi)).
-G_MPS2 = 9.80665
 #: Largest bank a state is taken at, radians (80 deg: beyond any bank limit, short of the
 #: vertical, where a coordinated turn has no radius).
 MAX_BANK_RAD = math.radians(80.0)
