@@ -21,8 +21,7 @@ course so that a controller may subtract them directly.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Protocol, Sequence
+from typing import NamedTuple, Protocol, Sequence
 
 from cosim.flight.course_loop import CourseLoop, IntegralCompensator
 from cosim.flight.guidance_gains import L1Gains
@@ -39,9 +38,11 @@ Vec2 = tuple[float, float]
 GUIDANCE_LAWS = ("l1", "vector-field")
 
 
-@dataclass(frozen=True)
-class GuidanceCommand:
+class GuidanceCommand(NamedTuple):
     """What the guidance asks of the autopilot at one step.
+
+    An immutable named tuple, like :class:`~cosim.flight.sequencer.Location`: one is built
+    per UAV per guidance tick, in the loop's hot path.
 
     Attributes
     ----------

@@ -12,7 +12,7 @@ the straight line on along the final course (:func:`hold_line`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from cosim.flight.path_geometry import ManagedSegment, hold_line, turn_between, wrap_pi
 from cosim.flight.path_manager import GuidanceIssue, manage, managed_path
@@ -28,9 +28,12 @@ STALL_PROGRESS_M = 0.5
 MISS_TOL_M = 2.0
 
 
-@dataclass(frozen=True)
-class Location:
+class Location(NamedTuple):
     """Where the aircraft is relative to the path at one step.
+
+    An immutable named tuple rather than a frozen dataclass: one is built per UAV per
+    guidance tick, and a frozen dataclass costs about 0.5 us more to build (each field set
+    through ``object.__setattr__``).
 
     Attributes
     ----------
