@@ -23,6 +23,7 @@ from cosim.scenario.model import Origin
 from cosim.scenario.wind import Wind
 
 _TWO_PI = 2.0 * math.pi
+_new_tuple = tuple.__new__
 
 #: Divergence limits: bank, pitch, altitude error (m) and airspeed as a fraction of the
 #: envelope's slowest steady speed (which is flown at 75 % of the stall incidence, so 0.8 of
@@ -179,6 +180,10 @@ class Vehicle:
         self._nz = n("n_z").get_raw
         self._thr = n("throttle_pos").get_raw
         self._min_speed = DIVERGE_SPEED_FRACTION * self.envelope.min_speed_mps
+        # Plain floats for the per-step arithmetic (no attribute chains in the hot path).
+        self._v_min = self.envelope.min_speed_mps
+        self._v_max = self.envelope.max_speed_mps
+        self._ground_m = origin.ground_m
         # Altitude divergence is judged against the smallest error since the command last
         # changed, so that a commanded climb is not mistaken for a loss of altitude.
         self._h_cmd_last = h_sl
@@ -213,11 +218,9 @@ class Vehicle:
         """
         if self._closed:
             raise FlightError("step() on a closed Vehicle")
-        env = self.envelope
         self._course_cmd(course_cmd_rad)
-        self._speed_cmd(min(max(airspeed_cmd_mps, env.min_speed_mps),
-                                             env.max_speed_mps))
-        h_cmd = self.origin.ground_m + altitude_cmd_m
+        self._speed_cmd(min(max(airspeed_cmd_mps, self._v_min), self._v_max))
+        h_cmd = self._ground_m + altitude_cmd_m
         if h_cmd != self._h_cmd_last:
             self._h_cmd_last = h_cmd
             self._h_err_ref = abs(self._h() - h_cmd)
@@ -242,7 +245,7 @@ class Vehicle:
 
     def _check(self, st: AircraftState, h_cmd: float) -> None:
         vt, phi, theta = st.airspeed_mps, st.bank_rad, st.pitch_rad
-        h = st.altitude_m + self.origin.ground_m
+        h = st.altitude_m + self._ground_m
         if not (math.isfinite(vt) and math.isfinite(phi) and math.isfinite(theta)
                 and math.isfinite(h)):
             raise FlightDiverged("NaN in the flight model state")
@@ -272,10 +275,11 @@ class Vehicle:
         x, y, _ = self._frame.to_local(lat, lon, h)
         vn = self._vn() * M_PER_FT
         ve = self._ve() * M_PER_FT
-        return AircraftState(
-            self._t() - self._t0, x, y, h - self.origin.ground_m, math.degrees(lat), math.degrees(lon),
+        # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
+        return _new_tuple(AircraftState, (
+            self._t() - self._t0, x, y, h - self._ground_m, math.degrees(lat), math.degrees(lon),
             self._vt() * M_PER_FT, math.hypot(vn, ve), ve, vn, math.atan2(ve, vn) % _TWO_PI,
-            self._psi() % _TWO_PI, self._phi(), self._theta(), self._nz(), self._thr())
+            self._psi() % _TWO_PI, self._phi(), self._theta(), self._nz(), self._thr()))
 
     @property
     def adapter(self) -> JSBSimAdapter:

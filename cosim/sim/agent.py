@@ -13,6 +13,7 @@ from cosim.flight.vehicle import AircraftState, Vehicle
 from cosim.planners.path import Path
 from cosim.sim.release import Escape
 from cosim.sim.track import TrackRecorder
+from cosim.sim.zones import ZoneWatch
 
 #: Loiter circles are a little wider than the tightest turn, so wind and roll-in have margin.
 LOITER_RADIUS_FACTOR = 1.2
@@ -39,8 +40,8 @@ class UavAgent:
     last_state: AircraftState | None = None
     #: Time of the last pose written to the log.
     recorded_s: float | None = None
-    #: Zones the UAV is inside now (fly-through policy: one event per entry).
-    inside_zones: set[str] = field(default_factory=set)
+    #: The no-fly zones as this UAV meets them (fly-through policy: one event per entry).
+    zones: ZoneWatch = field(default_factory=lambda: ZoneWatch(()))
     #: When the mission path's end was passed; cross-track error counts until then.
     mission_done_s: float | None = None
     loiter_until_s: float = math.inf
@@ -85,8 +86,6 @@ class UavAgent:
         if self.flying:
             self.status, self.reason, self.done_s = status, reason, t_s
 
-    def sample(self, st: AircraftState, cmd: GuidanceCommand) -> None:
-        self.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
 
 
 def course_deg(course_rad: float) -> float:

@@ -51,6 +51,7 @@ from cosim.sim.release import best_escape
 from cosim.sim.result import Event, FlightResult, Replan, UavResult
 from cosim.sim.sample import UavSample
 from cosim.sim.world import MissionEnd, MissionEvent, PopUp, Shot, UavView, WorldSnapshot
+from cosim.sim.zones import ZoneWatch
 
 #: A progress line (``on_progress``) is first given after this much wall time, then at this
 #: interval; the wall clock is looked at every PROGRESS_TICKS ticks.
@@ -101,6 +102,7 @@ class CoSimulation:
         self.loop_cpu_s = 0.0
         #: Ticks since release (the pose cadence counts them).
         self._ticks = 0
+        self._flying: list[UavAgent] = []
 
     # -- set-up ----------------------------------------------------------------------------
     def _make_plan(self) -> Plan:
@@ -120,6 +122,8 @@ class CoSimulation:
             if agent.release is not None and agent.release.unavoidable:
                 self.event(0.0, "release", u.id, agent.release.describe(), level="warning")
             self.agents[u.id] = agent
+        #: The UAVs flying at the start of the next tick (all at release).
+        self._flying = list(self.agents.values())
         first = next(iter(self.agents.values()))
         self._rate_hz = 1.0 / first.vehicle.dt_s
         self._steps_per_tick = max(1, round(self._rate_hz / opt.guidance_hz))
@@ -154,7 +158,7 @@ class CoSimulation:
         follower = PathFollower(path, law=make_law(opt.guidance, loop, turn_radius_m, files.l1),
                                 airspeed_mps=env.cruise_mps, turn_radius_m=turn_radius_m, loop=loop,
                                 speeds_mps=_speeds(up, env) if has_targets else None)
-        agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m)
+        agent = UavAgent(u.id, vehicle, follower, env.cruise_mps, sc.altitude_m, zones=ZoneWatch(sc.nfz))
         if up is not None and has_targets and up.times_s is not None:
             agent.schedule = Schedule(0.0, up.path, np.asarray(up.waypoints_m, dtype=float),
                                       np.asarray(up.times_s, dtype=float))
@@ -188,7 +192,7 @@ class CoSimulation:
         gusts = list(wind.gusts) if wind is not None else []
         t0, c0 = time.perf_counter(), time.process_time()
         report_at = t0 + PROGRESS_AFTER_S
-        while not self._ended and any(a.flying for a in self.agents.values()):
+        while not self._ended and self._flying:
             self._tick(gusts)
             # The wall clock is read every few ticks only: a progress line is for people.
             if self._on_progress is not None and self._ticks % PROGRESS_TICKS == 0:
@@ -208,7 +212,7 @@ class CoSimulation:
     def _tick(self, gusts: list[Gust]) -> None:
         """One guidance tick: every flying UAV commanded and stepped from its state at the
         tick's time, then the mission's events, then at most one replan."""
-        flying = [a for a in self.agents.values() if a.flying]
+        flying = self._flying
         states = [a.vehicle.state() for a in flying]
         # Every event of this tick is stamped with its time (or earlier gusts' start, logged
         # first), so the event log never goes back in time, even when a replan is cut short.
@@ -225,9 +229,10 @@ class CoSimulation:
                             if self._command(a, st, pose, finished)])
         # Every aircraft steps after all are commanded: JSBSim's runs back to back keep its
         # code and data in the CPU's caches (the UAVs do not interact within a tick).
+        n = self._steps_per_tick
         for a in flying:
             if a.flying:
-                self._step(a)
+                self._step(a, n)
         events = self.mission.observe(self._snapshot(finished)) if self.mission.watches else ()
         triggers = [e.trigger for e in events if e.trigger]
         end: MissionEnd | None = None
@@ -240,7 +245,11 @@ class CoSimulation:
             self.replan(self.t_s, "; ".join(triggers))
         if end is not None:
             self._apply(end)
-        self._record_ended()  # a UAV shot down or ended by the mission ends in the log too
+        # Only the UAVs of this tick can have ended in it (commanded, stepped, or by the
+        # mission's events): the next tick's fleet, and its ends in the log too.
+        self._flying = still = [a for a in flying if a.flying]
+        if len(still) != len(flying):
+            self._record_ended()
 
     def _command(self, a: UavAgent, st: AircraftState, pose: bool, finished: set[str]) -> bool:
         """Guidance and checks of one UAV from its state ``st`` at the tick's time; whether
@@ -249,15 +258,15 @@ class CoSimulation:
         t = st.t_s
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
-        a.sample(st, cmd)
+        a.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
         self._check(a, t, cmd.done, finished)
         return pose or not a.flying
 
-    def _step(self, a: UavAgent) -> None:
-        """The JSBSim steps of one tick of one UAV under its command."""
+    def _step(self, a: UavAgent, n: int) -> None:
+        """The ``n`` JSBSim steps of one tick of one UAV under its command."""
         try:
             cmd = a.command
-            a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n=self._steps_per_tick)
+            a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n)
         except FlightDiverged as exc:
             t = a.state.t_s
             a.end("diverged", str(exc), t)
@@ -320,17 +329,14 @@ class CoSimulation:
     def _check_zones(self, a: UavAgent, t: float) -> bool:
         """Online no-fly-zone check; True when the UAV was lost."""
         st = a.state
-        for z in self.scenario.nfz:
-            if z.appears_s <= t and z.signed_distance_m((st.x_m, st.y_m)) < 0.0:
-                if self.options.nfz_policy == "crash":
-                    a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
-                    self.event(t, "crash", a.uav_id, a.reason, level="warning")
-                    return True
-                if z.id not in a.inside_zones:
-                    a.inside_zones.add(z.id)
-                    self.event(t, "incursion", a.uav_id, f"entered no-fly zone {z.id}", level="warning")
-            else:
-                a.inside_zones.discard(z.id)
+        before = a.zones.inside
+        for z in a.zones.check(t, st.x_m, st.y_m):
+            if self.options.nfz_policy == "crash":
+                a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
+                self.event(t, "crash", a.uav_id, a.reason, level="warning")
+                return True
+            if z.id not in before:
+                self.event(t, "incursion", a.uav_id, f"entered no-fly zone {z.id}", level="warning")
         return False
 
     def _path_done(self, a: UavAgent, t: float) -> None:
