@@ -60,10 +60,11 @@ class IntegralCompensator:
     it further).
     """
 
-    __slots__ = ("loop", "integral_rad_s", "last")
+    __slots__ = ("loop", "integral_rad_s", "last", "_z")
 
     def __init__(self, loop: CourseLoop) -> None:
         self.loop = loop
+        self._z = loop.course_ki / loop.course_kp
         self.integral_rad_s = 0.0
         #: The last command: time, course command, course error commanded.
         self.last: tuple[float, float, float] | None = None
@@ -72,7 +73,7 @@ class IntegralCompensator:
         """``chi_c`` less the autopilot's integral term, as a course command (rad), within pi
         of ``course_rad``."""
         loop = self.loop
-        z = loop.course_ki / loop.course_kp
+        z = self._z
         if z > 0.0 and self.last is not None:
             t0, cmd0, e0 = self.last
             # The autopilot held cmd0 since t0 and integrated its error at every step: the

@@ -30,6 +30,7 @@ from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 _HALF_PI = 0.5 * math.pi
+_MIN_INTERCEPT_RAD = math.radians(5.0)
 
 
 class L1Law:
@@ -47,6 +48,9 @@ class L1Law:
         self.gains = gains
         self.loop = loop
         self._k = 4.0 * gains.damping ** 2
+        # The same products as l1_m and max_intercept_rad had per call, once per follower.
+        self._l1_s = gains.period_s * gains.damping
+        self._g_tan_limit = G_MPS2 * math.tan(loop.bank_limit_rad)
         #: The last update's time and period, s (the command is held for about a period).
         self._t_prev: float | None = None
         self._period_s = 0.0
@@ -57,8 +61,7 @@ class L1Law:
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""
-        g = self.gains
-        return g.period_s * g.damping * max(groundspeed_mps, 1.0) / math.pi
+        return self._l1_s * max(groundspeed_mps, 1.0) / math.pi
 
     def max_intercept_rad(self, groundspeed_mps: float) -> float:
         """The steepest intercept of a line the law commands, radians.
@@ -72,10 +75,10 @@ class L1Law:
         46 deg, and from 8 m off at 90 deg it overshot the line by 8 m and never captured.
         """
         vg = max(groundspeed_mps, 1.0)
-        lim = self.loop.bank_limit_rad
-        p = self.loop.bank_rate_rps
-        a = vg * lim / p if p > 0.0 else 0.0
-        r = vg * vg / (G_MPS2 * math.tan(lim))
+        loop = self.loop
+        p = loop.bank_rate_rps
+        a = vg * loop.bank_limit_rad / p if p > 0.0 else 0.0
+        r = vg * vg / self._g_tan_limit
         l1 = self.l1_m(vg)
         # a sin(theta) + r (1 - cos(theta)) = L1, i.e. hypot(a, r) sin(theta - atan2(r, a)) = L1 - r
         q = (l1 - r) / math.hypot(a, r)
@@ -83,7 +86,7 @@ class L1Law:
             return _HALF_PI
         theta = math.atan2(r, a) + math.asin(max(-1.0, q))
         # No root (a slow roll, a large circle): the shallowest intercept that still closes.
-        return max(math.radians(5.0), min(_HALF_PI, theta))
+        return max(_MIN_INTERCEPT_RAD, min(_HALF_PI, theta))
 
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
