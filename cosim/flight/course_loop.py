@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cosim.flight.path_geometry import wrap_pi
+from cosim.flight.path_geometry import clamp, wrap_pi
 
 #: Standard gravity, m/s^2 (the bank of a coordinated turn; JSBSim's local value differs by
 #: 0.3 %, far below what the followers need).
@@ -81,7 +81,8 @@ class IntegralCompensator:
             e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
             bank = loop.course_kp * (e_mid + z * self.integral_rad_s)
             if not (abs(bank) >= 0.999 * loop.bank_limit_rad and bank * e_mid > 0.0):
-                self.integral_rad_s += e_mid * max(t_s - t0, 0.0)
+                dt = t_s - t0
+                self.integral_rad_s += e_mid * (0.0 if 0.0 > dt else dt)
         e_cmd = wrap_pi(chi_c - course_rad) - z * self.integral_rad_s
         cmd = course_rad + wrap_pi(e_cmd)
         self.last = (t_s, cmd, e_cmd)
@@ -98,14 +99,15 @@ def bank_to_course_cmd(loop: CourseLoop, course_rad: float, bank_rad: float,
     0.06 rad in a 25 ms guidance period, 8 deg of bank by its end. The command therefore
     leads by the course the commanded bank turns in half the period.
     """
-    rate = G_MPS2 * math.tan(bank_rad) / max(groundspeed_mps, 1.0)
+    rate = G_MPS2 * math.tan(bank_rad) / (1.0 if 1.0 > groundspeed_mps else groundspeed_mps)
     return course_rad + bank_rad / loop.course_kp + 0.5 * rate * hold_s
 
 
 def _log_sec(phi_rad: float) -> float:
     """``L(phi) = -ln(cos(phi))``, the integral of ``tan`` from 0 to ``phi`` (bank capped at
     85 deg)."""
-    return -math.log(math.cos(min(abs(phi_rad), 1.48)))
+    a = abs(phi_rad)
+    return -math.log(math.cos(1.48 if 1.48 < a else a))
 
 
 def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
@@ -115,8 +117,8 @@ def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
     like ``bank - bank_ref``; zero when the bank is the path's)."""
     if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
         return 0.0
-    b = max(-1.48, min(1.48, bank_rad))
-    r = max(-1.48, min(1.48, bank_ref_rad))
+    b = clamp(bank_rad, -1.48, 1.48)
+    r = clamp(bank_ref_rad, -1.48, 1.48)
     # L is convex with slope tan: the gap below its tangent at the path's bank is the
     # integral of the excess course rate over the roll, times the rate limit.
     gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)

@@ -25,7 +25,7 @@ import math
 
 from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd, rollout_course_rad
 from cosim.flight.guidance_gains import L1Gains
-from cosim.flight.path_geometry import wrap_pi
+from cosim.flight.path_geometry import clamp, wrap_pi
 from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
 
@@ -61,7 +61,7 @@ class L1Law:
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""
-        return self._l1_s * max(groundspeed_mps, 1.0) / math.pi
+        return self._l1_s * (1.0 if 1.0 > groundspeed_mps else groundspeed_mps) / math.pi
 
     def max_intercept_rad(self, groundspeed_mps: float) -> float:
         """The steepest intercept of a line the law commands, radians.
@@ -74,7 +74,7 @@ class L1Law:
         any realistic roll rate: the mav85 (120 deg/s, 72 deg, L1 7.65 m at 13.41 m/s) gets
         46 deg, and from 8 m off at 90 deg it overshot the line by 8 m and never captured.
         """
-        vg = max(groundspeed_mps, 1.0)
+        vg = 1.0 if 1.0 > groundspeed_mps else groundspeed_mps
         loop = self.loop
         p = loop.bank_rate_rps
         a = vg * loop.bank_limit_rad / p if p > 0.0 else 0.0
@@ -84,14 +84,15 @@ class L1Law:
         q = (l1 - r) / math.hypot(a, r)
         if q >= 1.0:
             return _HALF_PI
-        theta = math.atan2(r, a) + math.asin(max(-1.0, q))
+        theta = math.atan2(r, a) + math.asin(q if q > -1.0 else -1.0)
         # No root (a slow roll, a large circle): the shallowest intercept that still closes.
-        return max(_MIN_INTERCEPT_RAD, min(_HALF_PI, theta))
+        return clamp(theta, _MIN_INTERCEPT_RAD, _HALF_PI)
 
     def course_cmd(self, t_s: float, seq: SegmentSequencer, loc: Location, course_rad: float,
                    groundspeed_mps: float, airspeed_mps: float) -> float:
         """Course command (rad) before the integral compensation."""
-        vg = max(groundspeed_mps, 0.0)
+        # Conditionals, not the builtin max and min: this runs per UAV per guidance tick.
+        vg = 0.0 if 0.0 > groundspeed_mps else groundspeed_mps
         if self._t_prev is not None and t_s > self._t_prev:
             self._period_s = t_s - self._t_prev
             # The bank, from the course rate of a coordinated turn (the follower is given no
@@ -109,8 +110,10 @@ class L1Law:
         chi_t = self._preview.averaged_course_rad(seq, loc, chi_t)
         # The L1 point on the tangent line, at no more than the intercept angle the aircraft
         # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
-        e_c = max(-1.0, min(1.0, e / l1)) * l1
-        e_c = math.copysign(min(abs(e_c), l1 * math.sin(self.max_intercept_rad(vg))), e)
+        e_c = clamp(e / l1, -1.0, 1.0) * l1
+        e_max = l1 * math.sin(self.max_intercept_rad(vg))
+        e_abs = abs(e_c)
+        e_c = math.copysign(e_max if e_max < e_abs else e_abs, e)
         chi_l1 = chi_t - math.atan2(e_c, math.sqrt(l1 * l1 - e_c * e_c))
         accel_path = 0.0
         if vg > 0.0:
@@ -122,8 +125,8 @@ class L1Law:
         # time instead of crossing the path still turning in.
         ahead = rollout_course_rad(self._bank_est_rad, math.atan(accel_path / G_MPS2), vg,
                                    self.loop.bank_rate_rps)
-        eta = max(-_HALF_PI, min(_HALF_PI, wrap_pi(chi_l1 - course_rad - ahead)))
+        eta = clamp(wrap_pi(chi_l1 - course_rad - ahead), -_HALF_PI, _HALF_PI)
         accel = self._k * vg * vg / l1 * math.sin(eta) + accel_path
         lim = self.loop.bank_limit_rad
-        bank = max(-lim, min(lim, math.atan(accel / G_MPS2)))
+        bank = clamp(math.atan(accel / G_MPS2), -lim, lim)
         return bank_to_course_cmd(self.loop, course_rad, bank, vg, self._period_s)

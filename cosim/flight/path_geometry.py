@@ -13,12 +13,23 @@ from typing import Sequence
 
 from cosim.planners.path import Arc, Line
 
+_PI = math.pi
 _TWO_PI = 2.0 * math.pi
 
 
 def wrap_pi(a: float) -> float:
     """``a`` wrapped to [-pi, pi), radians."""
-    return (a + math.pi) % _TWO_PI - math.pi
+    return (a + _PI) % _TWO_PI - _PI
+
+
+def clamp(x: float, lo: float, hi: float) -> float:
+    """``max(lo, min(hi, x))``, exactly (ties and NaN alike), in one call instead of two.
+
+    The followers clamp several times per UAV per guidance tick, and a call of the builtin
+    ``min`` or ``max`` costs about twice a Python comparison chain.
+    """
+    m = x if x < hi else hi
+    return m if m > lo else lo
 
 
 class ManagedSegment:

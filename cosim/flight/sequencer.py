@@ -177,7 +177,7 @@ class SegmentSequencer:
     # --- internals -----------------------------------------------------------------------
 
     def _location(self, i: int, seg: ManagedSegment, along: float, e: float) -> Location:
-        s_local = min(max(along, 0.0), seg.length_m)
+        s_local = _clip_along(along, seg.length_m)
         return Location(i, seg, along, e, seg.src_s0_m + seg.src_scale * s_local,
                         seg.src_index(s_local), self._done)
 
@@ -217,7 +217,7 @@ class SegmentSequencer:
 
     def _check_stall(self, t_s: float, i: int, seg: ManagedSegment, along: float,
                      x_m: float, y_m: float) -> None:
-        s = self._starts_m[i] + min(max(along, 0.0), seg.length_m)
+        s = self._starts_m[i] + _clip_along(along, seg.length_m)
         if s > self._best_s_m + self.stall_progress_m or self._best_s_m == -math.inf:
             self._best_s_m = s
             self._t_best_s = t_s
@@ -234,6 +234,12 @@ class SegmentSequencer:
                where: Vec2) -> None:
         self.issues.append(GuidanceIssue(t_s, seg.src_b, kind, detail,
                                          (float(where[0]), float(where[1]))))
+
+
+def _clip_along(along_m: float, length_m: float) -> float:
+    """``min(max(along_m, 0.0), length_m)``, exactly, without two builtin calls (per tick)."""
+    s = 0.0 if 0.0 > along_m else along_m
+    return length_m if length_m < s else s
 
 
 def _tangent_hold(seg: ManagedSegment, along_m: float) -> ManagedSegment:

@@ -219,7 +219,8 @@ class Vehicle:
         if self._closed:
             raise FlightError("step() on a closed Vehicle")
         self._course_cmd(course_cmd_rad)
-        self._speed_cmd(min(max(airspeed_cmd_mps, self._v_min), self._v_max))
+        v = self._v_min if self._v_min > airspeed_cmd_mps else airspeed_cmd_mps
+        self._speed_cmd(self._v_max if self._v_max < v else v)  # min(max()) without the builtins
         h_cmd = self._ground_m + altitude_cmd_m
         if h_cmd != self._h_cmd_last:
             self._h_cmd_last = h_cmd
