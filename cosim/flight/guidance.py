@@ -195,17 +195,18 @@ class PathFollower:
             Groundspeed, m/s.
         """
         self._t_s = t_s
-        loc = self._seq.locate(t_s, x_m, y_m)
-        va = self._airspeed_at(loc)
-        chi_c = self.law.course_cmd(t_s, self._seq, loc, course_rad, groundspeed_mps, va)
+        seq = self._seq
+        loc = seq.locate(t_s, x_m, y_m)
+        speeds = self._speeds
+        if speeds is None:
+            va = self.airspeed_mps
+        else:
+            k = len(speeds) - 1
+            va = speeds[k if k < loc.src_segment else loc.src_segment]
+        chi_c = self.law.course_cmd(t_s, seq, loc, course_rad, groundspeed_mps, va)
         chi_c = self._comp.command(t_s, course_rad, chi_c)
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
         return GuidanceCommand(chi_c, va, loc.xtrack_m, loc.s_m, loc.src_segment, loc.done)
-
-    def _airspeed_at(self, loc: Location) -> float:
-        if self._speeds is None:
-            return self.airspeed_mps
-        return self._speeds[min(loc.src_segment, len(self._speeds) - 1)]
 
     def _set_path(self, path: Path, speeds_mps: Sequence[float] | None) -> None:
         if speeds_mps is not None:

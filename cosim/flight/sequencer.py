@@ -37,7 +37,7 @@ class Location(NamedTuple):
 
     Attributes
     ----------
-    index : int
+    managed_index : int
         Index of the managed segment flown (past the last one while holding).
     segment : ManagedSegment
         That segment (the hold line after the end).
@@ -53,7 +53,7 @@ class Location(NamedTuple):
         The end of the path is behind (or the follower gave up: a stall).
     """
 
-    index: int
+    managed_index: int
     segment: ManagedSegment
     along_m: float
     xtrack_m: float
@@ -125,7 +125,7 @@ class SegmentSequencer:
         the aircraft's point on it."""
         if self._hold is not None:
             return 0.0
-        return turn_between(self.segments, loc.index, loc.along_m + a_m, loc.along_m + b_m)
+        return turn_between(self.segments, loc.managed_index, loc.along_m + a_m, loc.along_m + b_m)
 
     def add_loiter(self, center_m: Vec2, radius_m: float, direction: int) -> None:
         """Carry on round a circle after the end of the path (previewed like a fillet)."""

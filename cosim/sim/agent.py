@@ -49,10 +49,12 @@ class UavAgent:
     release: Escape | None = None
     #: The time steps of the plan flown first, for plans that have them (the MILP).
     schedule: Schedule | None = None
+    #: ``status == "flying"``, kept by :meth:`end` (a plain attribute: the loop asks for it
+    #: several times per UAV per tick).
+    flying: bool = field(default=True, init=False)
 
-    @property
-    def flying(self) -> bool:
-        return self.status == "flying"
+    def __post_init__(self) -> None:
+        self.flying = self.status == "flying"
 
     @property
     def state(self) -> AircraftState:
@@ -85,6 +87,7 @@ class UavAgent:
     def end(self, status: str, reason: str, t_s: float) -> None:
         if self.flying:
             self.status, self.reason, self.done_s = status, reason, t_s
+            self.flying = status == "flying"
 
 
 

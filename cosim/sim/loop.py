@@ -39,7 +39,7 @@ from cosim.planners import make_plan
 from cosim.planners.decoupled import plan_home
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
-from cosim.scenario.model import Scenario, Uav
+from cosim.scenario.model import Scenario, Uav, Zone
 from cosim.scenario.wind import Gust, Wind
 from cosim.sim.agent import UavAgent, course_deg
 from cosim.sim.aircraft_files import AircraftFiles
@@ -216,7 +216,7 @@ class CoSimulation:
         states = [a.vehicle.state() for a in flying]
         # Every event of this tick is stamped with its time (or earlier gusts' start, logged
         # first), so the event log never goes back in time, even when a replan is cut short.
-        self.t_s = max(st.t_s for st in states)
+        self.t_s = max([st.t_s for st in states])
         while gusts and gusts[0].start_s <= self.t_s:
             g = gusts.pop(0)
             self.event(g.start_s, "gust", "wind", _gust_text(g))
@@ -232,7 +232,11 @@ class CoSimulation:
         n = self._steps_per_tick
         for a in flying:
             if a.flying:
-                self._step(a, n)
+                cmd = a.command
+                try:
+                    a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n)
+                except FlightDiverged as exc:
+                    self._diverged(a, exc)
         events = self.mission.observe(self._snapshot(finished)) if self.mission.watches else ()
         triggers = [e.trigger for e in events if e.trigger]
         end: MissionEnd | None = None
@@ -259,18 +263,14 @@ class CoSimulation:
         cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
-        self._check(a, t, cmd.done, finished)
+        self._check(a, st, cmd.done, finished)
         return pose or not a.flying
 
-    def _step(self, a: UavAgent, n: int) -> None:
-        """The ``n`` JSBSim steps of one tick of one UAV under its command."""
-        try:
-            cmd = a.command
-            a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n)
-        except FlightDiverged as exc:
-            t = a.state.t_s
-            a.end("diverged", str(exc), t)
-            self.event(t, "diverged", a.uav_id, str(exc), level="error")
+    def _diverged(self, a: UavAgent, exc: FlightDiverged) -> None:
+        """The flight model of ``a`` left its envelope in this tick's steps."""
+        t = a.state.t_s
+        a.end("diverged", str(exc), t)
+        self.event(t, "diverged", a.uav_id, str(exc), level="error")
 
     def _snapshot(self, finished: frozenset[str] | set[str] = frozenset()) -> WorldSnapshot:
         """Every UAV at the tick's time (the state it was commanded from), with its status now."""
@@ -311,10 +311,14 @@ class CoSimulation:
             self.recorder.poses(t, [(a.uav_id, _pose_sample(a)) for a in agents[i:j]])
             i = j
 
-    def _check(self, a: UavAgent, t: float, done: bool, finished: set[str]) -> None:
-        """Status changes of one UAV at one tick: zones, end of path, time limit; the UAVs
-        that passed the end of their mission path are added to ``finished``."""
-        if self._check_zones(a, t):
+    def _check(self, a: UavAgent, st: AircraftState, done: bool, finished: set[str]) -> None:
+        """Status changes of one UAV at one tick from its state ``st``: zones, end of path,
+        time limit; the UAVs that passed the end of their mission path are added to
+        ``finished``."""
+        t = st.t_s
+        before = a.zones.inside
+        hits = a.zones.check(t, st.x_m, st.y_m)
+        if hits and self._zones_entered(a, t, hits, before):
             return
         if done:
             if a.phase == "mission":
@@ -326,11 +330,10 @@ class CoSimulation:
             a.end("timeout", f"time limit {self._time_limit_s:.1f} s reached before the end of the path", t)
             self.event(t, "timeout", a.uav_id, a.reason)
 
-    def _check_zones(self, a: UavAgent, t: float) -> bool:
-        """Online no-fly-zone check; True when the UAV was lost."""
-        st = a.state
-        before = a.zones.inside
-        for z in a.zones.check(t, st.x_m, st.y_m):
+    def _zones_entered(self, a: UavAgent, t: float, hits: list[Zone], before: frozenset[str]) -> bool:
+        """The UAV is inside the zones ``hits`` (it was inside ``before``): events, and with
+        the crash policy its loss; True when it was lost."""
+        for z in hits:
             if self.options.nfz_policy == "crash":
                 a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
                 self.event(t, "crash", a.uav_id, a.reason, level="warning")

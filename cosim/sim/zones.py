@@ -17,6 +17,8 @@ from cosim.scenario.model import Zone
 
 #: Slack of the bound, metres: the chords' sum carries float rounding, far below this.
 CLEARANCE_SLACK_M = 1e-6
+#: No zone (shared, never mutated: hits are added by building a new list).
+_NONE: list[Zone] = []
 
 
 class ZoneWatch:
@@ -33,13 +35,14 @@ class ZoneWatch:
         The ids of the zones the UAV was inside at the last :meth:`check`.
     """
 
-    __slots__ = ("_zones", "_flown_m", "_last_xy", "_recheck_m", "inside")
+    __slots__ = ("_zones", "_flown_m", "_x_m", "_y_m", "_recheck_m", "inside")
 
     def __init__(self, zones: Sequence[Zone]) -> None:
         self._zones = tuple(zones)
-        #: Chords from tick to tick summed, metres.
+        #: Chords from tick to tick summed, metres (from the first position checked).
         self._flown_m = 0.0
-        self._last_xy: tuple[float, float] | None = None
+        self._x_m: float | None = None
+        self._y_m = 0.0
         #: Per zone: the distance flown before which the UAV cannot be inside it, metres.
         self._recheck_m = [-math.inf] * len(self._zones)
         self.inside: frozenset[str] = frozenset()
@@ -47,19 +50,18 @@ class ZoneWatch:
     def check(self, t_s: float, x_m: float, y_m: float) -> list[Zone]:
         """The zones (appeared by ``t_s``, s) that contain ``(x_m, y_m)``, in scenario order;
         :attr:`inside` becomes their ids."""
-        last = self._last_xy
-        if last is not None:
-            self._flown_m += math.hypot(x_m - last[0], y_m - last[1])
-        self._last_xy = (x_m, y_m)
+        if self._x_m is not None:
+            self._flown_m += math.hypot(x_m - self._x_m, y_m - self._y_m)
+        self._x_m, self._y_m = x_m, y_m
         flown = self._flown_m
         recheck = self._recheck_m
-        hits: list[Zone] = []
+        hits = _NONE
         for k, z in enumerate(self._zones):
             if flown < recheck[k] or z.appears_s > t_s:
                 continue
             d = z.signed_distance_m((x_m, y_m))
             if d < 0.0:
-                hits.append(z)
+                hits = hits + [z]
             else:
                 recheck[k] = flown + d - CLEARANCE_SLACK_M
         if hits or self.inside:
