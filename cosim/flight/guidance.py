@@ -33,6 +33,7 @@ from cosim.flight.vector_field import VectorFieldLaw
 from cosim.planners.path import Path
 
 Vec2 = tuple[float, float]
+_new_tuple = tuple.__new__
 
 #: The lateral laws, by the name ``FlyOptions.guidance`` and ``cosim fly --guidance`` use.
 GUIDANCE_LAWS = ("l1", "vector-field")
@@ -206,7 +207,8 @@ class PathFollower:
         chi_c = self.law.course_cmd(t_s, seq, loc, course_rad, groundspeed_mps, va)
         chi_c = self._comp.command(t_s, course_rad, chi_c)
         chi_c = course_rad + wrap_pi(chi_c - course_rad)
-        return GuidanceCommand(chi_c, va, loc.xtrack_m, loc.s_m, loc.src_segment, loc.done)
+        # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
+        return _new_tuple(GuidanceCommand, (chi_c, va, loc.xtrack_m, loc.s_m, loc.src_segment, loc.done))
 
     def _set_path(self, path: Path, speeds_mps: Sequence[float] | None) -> None:
         if speeds_mps is not None:

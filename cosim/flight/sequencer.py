@@ -19,6 +19,7 @@ from cosim.flight.path_manager import GuidanceIssue, manage, managed_path
 from cosim.planners.path import Arc, Line, Path
 
 Vec2 = tuple[float, float]
+_new_tuple = tuple.__new__
 
 #: Sweep of the loiter circle, rad: a million turns, which is to say until replaced.
 LOITER_SWEEP_RAD = 2.0e6 * math.pi
@@ -178,8 +179,9 @@ class SegmentSequencer:
 
     def _location(self, i: int, seg: ManagedSegment, along: float, e: float) -> Location:
         s_local = _clip_along(along, seg.length_m)
-        return Location(i, seg, along, e, seg.src_s0_m + seg.src_scale * s_local,
-                        seg.src_index(s_local), self._done)
+        # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
+        return _new_tuple(Location, (i, seg, along, e, seg.src_s0_m + seg.src_scale * s_local,
+                                     seg.src_index(s_local), self._done))
 
     def _passed(self, t_s: float, seg: ManagedSegment, e: float, entered_now: bool,
                 x_m: float, y_m: float) -> None:

@@ -15,39 +15,40 @@ from cosim.flight.vehicle import AircraftState
 #: Columns of a track, in order; every one is SI (angles in radians, course clockwise from north).
 COLUMNS = ("t_s", "x_m", "y_m", "altitude_m", "airspeed_mps", "course_rad", "course_cmd_rad",
            "bank_rad", "load_factor", "throttle", "xtrack_m")
-#: The columns that come from the guidance command; the others are AircraftState fields.
-_FROM_COMMAND = ("course_cmd_rad", "xtrack_m")
 
 
 class TrackRecorder:
     """Accumulates samples; :meth:`freeze` returns the immutable :class:`Track`.
 
     A sample keeps the tick's :class:`AircraftState` itself (already built for guidance) and
-    the command's two values: no per-tick row is assembled, the columns are cut out of the
-    states once, at :meth:`freeze`.
+    the command's two values, each in a list of floats (no container per sample, which the
+    garbage collector would track): no per-tick row is assembled, the columns are cut out of
+    the states once, at :meth:`freeze`.
     """
 
-    __slots__ = ("_cmds", "_states")
+    __slots__ = ("_course_cmds", "_states", "_xtracks")
 
     def __init__(self) -> None:
         self._states: list[AircraftState] = []
-        self._cmds: list[tuple[float, float]] = []
+        self._course_cmds: list[float] = []
+        self._xtracks: list[float] = []
 
     def append(self, state: AircraftState, course_cmd_rad: float, xtrack_m: float) -> None:
         """One sample: the aircraft's state and the guidance's course command and cross-track."""
         self._states.append(state)
-        self._cmds.append((course_cmd_rad, xtrack_m))
+        self._course_cmds.append(course_cmd_rad)
+        self._xtracks.append(xtrack_m)
 
     def __len__(self) -> int:
         return len(self._states)
 
     def freeze(self) -> "Track":
         states = np.asarray(self._states, dtype=float).reshape(-1, len(AircraftState._fields))
-        cmds = np.asarray(self._cmds, dtype=float).reshape(-1, 2)
+        cmds = {"course_cmd_rad": self._course_cmds, "xtrack_m": self._xtracks}
         a = np.empty((len(states), len(COLUMNS)))
         for j, name in enumerate(COLUMNS):
-            if name in _FROM_COMMAND:
-                a[:, j] = cmds[:, _FROM_COMMAND.index(name)]
+            if name in cmds:
+                a[:, j] = cmds[name]
             else:
                 a[:, j] = states[:, AircraftState._fields.index(name)]
         a.setflags(write=False)
