@@ -18,6 +18,7 @@ adapter's share of the loop) and the model with its autopilot system switched of
 
 from __future__ import annotations
 
+import gc
 import statistics
 import tempfile
 import time
@@ -81,7 +82,11 @@ def _fleet_rows(n_uavs: int, leg_m: float, repeats: int) -> tuple[dict[str, Any]
         sc = load_scenario(write_fleet_scenario(Path(tmp), n_uavs, leg_m=leg_m))
     ratios, wall_ratios, loop_sps, bare_sps = [], [], [], []
     for _ in range(repeats):
+        # Each side starts with the garbage collector's counts at zero, so that neither is
+        # charged a full collection the other's allocations (or the planning) brought due.
+        gc.collect()
         cpu, wall, steps_each, per_tick = _whole_loop(sc)
+        gc.collect()
         bare_cpu, bare_wall = _bare_fleet(sc, steps_each, per_tick)
         total = n_uavs * (steps_each // per_tick) * per_tick
         loop_sps.append(n_uavs * steps_each / cpu)
@@ -93,6 +98,10 @@ def _fleet_rows(n_uavs: int, leg_m: float, repeats: int) -> tuple[dict[str, Any]
            "steps_per_cpu_s": round(statistics.median(loop_sps)),
            "bare_steps_per_cpu_s": round(statistics.median(bare_sps)),
            "ratio": round(ratio, 3), "wall_ratio": round(statistics.median(wall_ratios), 3),
+           "steps_per_tick": per_tick,
+           # cosim's own CPU time per UAV and guidance tick, beside JSBSim's.
+           "python_us_per_uav_tick": round(1e6 * per_tick * (1.0 / statistics.median(loop_sps)
+                                                             - 1.0 / statistics.median(bare_sps)), 1),
            "repeats": repeats}
     return row, ratio
 

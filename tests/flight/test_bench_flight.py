@@ -16,6 +16,9 @@ def test_bench_report():
     for row in fleets:
         assert row["steps_per_cpu_s"] > 1000 and row["bare_steps_per_cpu_s"] > row["steps_per_cpu_s"] / 1.2
         assert 0.0 < row["ratio"] <= 1.2 and 0.0 < row["wall_ratio"]
+        # The Python share per UAV and tick is the two rates' difference over a tick's steps.
+        per_step_s = 1.0 / row["steps_per_cpu_s"] - 1.0 / row["bare_steps_per_cpu_s"]
+        assert row["python_us_per_uav_tick"] == pytest.approx(1e6 * row["steps_per_tick"] * per_step_s, abs=0.2)
     assert len(r["rows"]) == len(FLEETS) + 2
     assert [t["what"] for t in r["targets"]] == [
         f"whole loop / bare JSBSim steps per second, {n} UAV" for n in FLEETS]
