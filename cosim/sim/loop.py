@@ -32,7 +32,7 @@ import numpy as np
 from cosim.errors import CosimError, FlightError, NoPlanError
 from cosim.flight.course_loop import CourseLoop
 from cosim.flight.envelope import Envelope
-from cosim.flight.guidance import PathFollower, make_law
+from cosim.flight.guidance import GuidanceCommand, PathFollower, make_law
 from cosim.flight.schedule import Schedule, clamped_speeds, leg_speeds_mps
 from cosim.flight.vehicle import AircraftState, FlightDiverged, Vehicle
 from cosim.planners import make_plan
@@ -224,20 +224,31 @@ class CoSimulation:
         # Poses by integer tick count (every UAV ticks together), never by float time.
         pose = self.recorder.pose_due(self._ticks, self._rate_hz / self._steps_per_tick)
         self._ticks += 1
-        # The tick's poses go to the recorder in one call, before any aircraft steps.
-        self._record_poses([a for a, st in zip(flying, states, strict=True)
-                            if self._command(a, st, pose, finished)])
+        cmds = [self._command(a, st, finished) for a, st in zip(flying, states, strict=True)]
+        # The tick's poses go to the recorder in one call, before any aircraft steps (a UAV
+        # whose flight ended is recorded at once: the log ends where the flight ended).
+        self._record_poses([a for a in flying if pose or not a.flying])
         # Every aircraft steps after all are commanded: JSBSim's runs back to back keep its
         # code and data in the CPU's caches (the UAVs do not interact within a tick).
         n = self._steps_per_tick
-        for a in flying:
+        for a, cmd in zip(flying, cmds, strict=True):
             if a.flying:
-                cmd = a.command
                 try:
                     a.vehicle.step(cmd.course_cmd_rad, cmd.airspeed_cmd_mps, a.altitude_cmd_m, n)
                 except FlightDiverged as exc:
-                    self._diverged(a, exc)
-        events = self.mission.observe(self._snapshot(finished)) if self.mission.watches else ()
+                    a.end("diverged", str(exc), a.state.t_s)
+                    self.event(a.state.t_s, "diverged", a.uav_id, str(exc), level="error")
+        if self.mission.watches:
+            self._observe(finished)
+        # Only the UAVs of this tick can have ended in it (commanded, stepped, or by the
+        # mission's events): the next tick's fleet, and its ends in the log too.
+        self._flying = still = [a for a in flying if a.flying]
+        if len(still) != len(flying):
+            self._record_ended()
+
+    def _observe(self, finished: set[str]) -> None:
+        """The mission's events at the tick's time, applied; one replan if any asked for it."""
+        events = self.mission.observe(self._snapshot(finished))
         triggers = [e.trigger for e in events if e.trigger]
         end: MissionEnd | None = None
         for e in events:
@@ -249,28 +260,14 @@ class CoSimulation:
             self.replan(self.t_s, "; ".join(triggers))
         if end is not None:
             self._apply(end)
-        # Only the UAVs of this tick can have ended in it (commanded, stepped, or by the
-        # mission's events): the next tick's fleet, and its ends in the log too.
-        self._flying = still = [a for a in flying if a.flying]
-        if len(still) != len(flying):
-            self._record_ended()
 
-    def _command(self, a: UavAgent, st: AircraftState, pose: bool, finished: set[str]) -> bool:
-        """Guidance and checks of one UAV from its state ``st`` at the tick's time; whether
-        its pose is to be recorded (with ``pose``, or when its flight ended: the log ends
-        where the flight ended)."""
-        t = st.t_s
-        cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
+    def _command(self, a: UavAgent, st: AircraftState, finished: set[str]) -> GuidanceCommand:
+        """Guidance and checks of one UAV from its state ``st`` at the tick's time; its command."""
+        cmd = a.follower.update(st.t_s, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
         self._check(a, st, cmd.done, finished)
-        return pose or not a.flying
-
-    def _diverged(self, a: UavAgent, exc: FlightDiverged) -> None:
-        """The flight model of ``a`` left its envelope in this tick's steps."""
-        t = a.state.t_s
-        a.end("diverged", str(exc), t)
-        self.event(t, "diverged", a.uav_id, str(exc), level="error")
+        return cmd
 
     def _snapshot(self, finished: frozenset[str] | set[str] = frozenset()) -> WorldSnapshot:
         """Every UAV at the tick's time (the state it was commanded from), with its status now."""
@@ -312,9 +309,8 @@ class CoSimulation:
             i = j
 
     def _check(self, a: UavAgent, st: AircraftState, done: bool, finished: set[str]) -> None:
-        """Status changes of one UAV at one tick from its state ``st``: zones, end of path,
-        time limit; the UAVs that passed the end of their mission path are added to
-        ``finished``."""
+        """Status changes of one UAV from its state ``st``: zones, end of path, time limit;
+        ``finished`` gets it if it passed the end of its mission path."""
         t = st.t_s
         before = a.zones.inside
         hits = a.zones.check(t, st.x_m, st.y_m)
@@ -331,8 +327,7 @@ class CoSimulation:
             self.event(t, "timeout", a.uav_id, a.reason)
 
     def _zones_entered(self, a: UavAgent, t: float, hits: list[Zone], before: frozenset[str]) -> bool:
-        """The UAV is inside the zones ``hits`` (it was inside ``before``): events, and with
-        the crash policy its loss; True when it was lost."""
+        """``a`` is in the zones ``hits`` (was in ``before``): events; True if it crashed."""
         for z in hits:
             if self.options.nfz_policy == "crash":
                 a.end("lost", f"crashed: entered no-fly zone {z.id} at t = {t:.2f} s", t)
