@@ -27,6 +27,7 @@ extended backwards: that lost an arc's exit the moment the aircraft passed the a
 from __future__ import annotations
 
 from collections import deque
+from itertools import islice
 
 from cosim.flight.path_geometry import wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
@@ -127,7 +128,7 @@ class PathPreview:
         d0, c0 = hist[0]
         if dist_m <= d0:
             return c0
-        for d1, c1 in list(hist)[1:]:
+        for d1, c1 in islice(hist, 1, None):  # no copy of the history per call (13 per tick)
             if dist_m <= d1:
                 return c0 + (c1 - c0) * (dist_m - d0) / (d1 - d0) if d1 > d0 else c1
             d0, c0 = d1, c1
