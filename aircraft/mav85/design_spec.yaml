@@ -24,3 +24,5 @@ alt_err_limit_m: 5.0
 stall_alpha_rad: 0.2375 # (CLmax - CL0) / CLalpha of mav85.xml
 bank_rate_dps: 120.0    # roll-in no faster than this: the pitch loop must keep up
 max_yaw_kd: 0.3         # rad rudder per rad/s yaw rate: the search bound of the yaw damper
+plan_turn_radius_m: 6.5 # the planners' min_turn_radius_m of s1-s5 (the thesis's design radius):
+                        # the guidance design's turn (70.5 deg at cruise), an input, not measured

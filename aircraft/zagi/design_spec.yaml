@@ -23,3 +23,5 @@ alpha_margin: 0.45      # of Beard's blending angle 0.4712 rad: about 12 deg, a 
 pitch_limit_deg: 20.0
 alt_err_limit_m: 10.0
 stall_alpha_rad: 0.4712 # Beard's alpha0 (blending angle) for the Zagi
+plan_turn_radius_m: 30.0 # the planners' min_turn_radius_m of m1: the guidance design's turn
+                         # (47.8 deg at cruise), an input, not measured

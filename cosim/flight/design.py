@@ -72,6 +72,10 @@ class DesignSpec:
         Pitch command limit and altitude error saturation.
     stall_alpha_rad : float
         Angle of attack of maximum lift of the model.
+    plan_turn_radius_m : float
+        Radius of the turns the plans fly, m (the planners' ``min_turn_radius_m`` of the
+        aircraft's scenarios): the follower's curvature preview is designed for the bank of
+        this turn at cruise (:mod:`cosim.flight.guidance_design`), not for the bank limit.
     """
 
     rate_hz: float
@@ -94,6 +98,7 @@ class DesignSpec:
     pitch_limit_deg: float
     alt_err_limit_m: float
     stall_alpha_rad: float
+    plan_turn_radius_m: float
 
 
 def load_spec(aircraft_dir: Path) -> DesignSpec:

@@ -38,6 +38,7 @@ from scipy.optimize import brentq, minimize_scalar
 
 from cosim.flight.autopilot import load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
+from cosim.flight.design import load_spec
 from cosim.flight.envelope import load_envelope
 from cosim.flight.guidance_gains import L1Gains
 from cosim.flight.vehicle import Vehicle
@@ -165,8 +166,12 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     gm, pm, _, wc = control.margin(loop)
     closed = control.feedback(loop, 1)
     poles = control.poles(closed)
-    # The tightest turn the aircraft flies is at its bank limit, rolled in at the rate limit.
-    bank = env.bank_limit_rad
+    # The turn the plans fly (the design radius at cruise, within the bank limit), rolled in
+    # at the rate limit: the turn's delays grow with its bank (mav85 at its 74 deg limit:
+    # 0.253 s in, 0.134 s out; at the 70.5 deg of its 6.5 m plans: 0.229 s, 0.155 s), and
+    # designed at the limit the preview rolled out of the plans' arcs early.
+    radius = load_spec(aircraft_dir).plan_turn_radius_m
+    bank = min(math.atan(v * v / (G_MPS2 * radius)), env.bank_limit_rad)
     window = bank / ap.bank_rate_rps
     entry_delay, exit_delay = turn_rate_delays_s(aircraft_dir, bank, delay, window)
     gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=entry_delay,
@@ -180,6 +185,6 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
         "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,
         "crossover_rps": round(float(wc), 3),
         "stable": bool(np.all(np.real(poles) < 0)),
-        "roll_in_bank_deg": round(math.degrees(bank), 2),
+        "plan_turn_radius_m": radius, "roll_in_bank_deg": round(math.degrees(bank), 2),
     }
     return gains, report

@@ -109,15 +109,18 @@ class L1Law:
         e_c = max(-1.0, min(1.0, e / l1)) * l1
         e_c = math.copysign(min(abs(e_c), l1 * math.sin(self.max_intercept_rad(vg))), e)
         chi_l1 = chi_t - math.atan2(e_c, math.sqrt(l1 * l1 - e_c * e_c))
-        accel_path = 0.0
+        accel_path = accel_here = 0.0
         if vg > 0.0:
-            g = self.gains
-            turn = self._preview.turn_rad(seq, loc)
-            accel_path = vg * turn / g.preview_window_s  # V * (course rate the path asks)
-        # The course the aircraft will still turn while it rolls back to the path's bank at
-        # the rate limit: the L1 angle is taken from there, so that a capture rolls out in
-        # time instead of crossing the path still turning in.
-        ahead = rollout_course_rad(self._bank_est_rad, math.atan(accel_path / G_MPS2), vg,
+            w = self.gains.preview_window_s
+            accel_path = vg * self._preview.turn_rad(seq, loc) / w  # V * (course rate asked)
+            accel_here = vg * self._preview.turn_here_rad(seq, loc) / w
+        # The course the aircraft will still turn while it rolls back at the rate limit to
+        # the bank that flying the preview gives here: the L1 angle is taken from there, so
+        # that a capture rolls out in time instead of crossing the path still turning in. The
+        # bank of the preview's own command leads the aircraft's by the turn's delay, which
+        # the preview already allows for; measured from it, an arc's exit counted the
+        # aircraft's lag twice, rolled out early and left it under-turned outside the leg.
+        ahead = rollout_course_rad(self._bank_est_rad, math.atan(accel_here / G_MPS2), vg,
                                    self.loop.bank_rate_rps)
         eta = max(-_HALF_PI, min(_HALF_PI, wrap_pi(chi_l1 - course_rad - ahead)))
         accel = self._k * vg * vg / l1 * math.sin(eta) + accel_path

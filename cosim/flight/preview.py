@@ -95,6 +95,13 @@ class PathPreview:
             return turn_out
         return turn_in
 
+    def turn_here_rad(self, seq: SegmentSequencer, loc: Location) -> float:
+        """The path's course change over the window centred on the aircraft (rad, clockwise):
+        over ``window_s`` it is the course rate the aircraft flies here when it flies the
+        preview (the rate of :meth:`averaged_course_rad`)."""
+        half_m = 0.5 * self.window_s * self._vg
+        return self._turn(seq, loc, -half_m, half_m)
+
     def averaged_course_rad(self, seq: SegmentSequencer, loc: Location,
                             path_course_rad: float) -> float:
         """The path's course averaged over the window centred on the aircraft, radians

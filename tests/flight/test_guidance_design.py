@@ -77,3 +77,26 @@ def test_the_floor_is_below_a_naive_roll_in():
                           p=kw["bank_rate_rps"], tau=0.04, dt=1 / 120, horizon_s=t_arc + 3.0)
     naive_peak = float(shapely.distance(path.linestring(), shapely.points(naive)).max())
     assert 0.02 < floor < 0.5 * naive_peak
+
+
+def test_the_preview_is_designed_for_the_plans_turn_not_the_bank_limit():
+    """The turn delays and the window are those of the design radius's bank at cruise (70.5 deg
+    for mav85's 6.5 m), below the 74 deg bank limit; the delays grow with the bank."""
+    from cosim.flight.autopilot import load_gains
+    from cosim.flight.course_loop import G_MPS2
+    from cosim.flight.design import load_spec
+    from cosim.flight.envelope import load_envelope
+    from cosim.flight.guidance_design import turn_rate_delays_s
+
+    folder = REPO_ROOT / "aircraft" / "mav85"
+    env, ap = load_envelope(folder), load_gains(folder)
+    radius = load_spec(folder).plan_turn_radius_m
+    bank = math.atan(env.cruise_mps ** 2 / (G_MPS2 * radius))
+    assert bank < env.bank_limit_rad
+    gains, report = design(folder)
+    assert report["plan_turn_radius_m"] == radius
+    assert report["roll_in_bank_deg"] == pytest.approx(math.degrees(bank), abs=0.01)
+    assert gains.preview_window_s == pytest.approx(bank / ap.bank_rate_rps, rel=1e-9)
+    at_limit = turn_rate_delays_s(folder, env.bank_limit_rad, report["delay_s"],
+                                  env.bank_limit_rad / ap.bank_rate_rps)
+    assert at_limit[0] > gains.preview_ahead_s

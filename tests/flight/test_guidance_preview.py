@@ -117,3 +117,30 @@ def test_vector_field_designed_from_the_l1_gains():
     # A bare law keeps the hand-tuned constants.
     bare = VectorFieldLaw(LOOP, R_M)
     assert bare.field(13.41, line) == (bare.chi_inf_rad, bare.k_path_per_m, bare.field_lead)
+
+
+def test_turn_here_is_the_course_rate_flown_on_the_path():
+    """Zero on the leg well before the arc, the arc's whole window of turn in its middle
+    (window * V / R), and in between while the window straddles the arc's start."""
+    seq = _corner()
+    start = seq.managed_path.segments[0].length_m
+    arc = seq.managed_path.segments[1].length_m
+    preview = PathPreview(WINDOW_S, GAINS.preview_ahead_s, GAINS.preview_exit_s)
+    path = seq.managed_path
+    half_m = 0.5 * WINDOW_S * V_MPS
+    t, s, seen = 0.0, 0.0, {}
+    while s <= start + 0.5 * arc:
+        x, y = path.point_at(s)
+        loc = seq.locate(t, x, y)
+        seg = loc.segment
+        preview.observe(t, seq, seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad,
+                        V_MPS)
+        seen[s] = preview.turn_here_rad(seq, loc)
+        t, s = t + 0.025, s + V_MPS * 0.025
+    for s, turn in seen.items():
+        if s < start - half_m - 0.5:
+            assert turn == pytest.approx(0.0, abs=1e-9), s
+    mid = max(seen)
+    assert seen[mid] == pytest.approx(WINDOW_S * V_MPS / R_M, rel=0.02)
+    at_start = min(seen, key=lambda k: abs(k - start))
+    assert 0.3 * seen[mid] < seen[at_start] < 0.7 * seen[mid]

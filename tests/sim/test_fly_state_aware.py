@@ -38,9 +38,6 @@ def test_every_uav_stays_within_a_metre_of_its_path_start_included(scenarios_dir
         assert u.metrics.xtrack_max_m <= WHOLE_FLIGHT_M, f"{uid}: {u.metrics.xtrack_max_m:.3f} m"
 
 
-@pytest.mark.xfail(strict=True, reason="the L1 follower's roll-out of the start turn peaks "
-                   "0.53-0.65 m (54-100 deg turns at 6.5 m; the roll floor is 0.33-0.42 m): "
-                   "the follower's side, not the plan's")
 @pytest.mark.parametrize("name", ["s2", "s3", "s5"])
 def test_every_uav_captures_and_tracks_within_half_a_metre(scenarios_dir, name):
     for uid, u in _flight(scenarios_dir, name).uavs.items():
