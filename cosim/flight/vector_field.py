@@ -161,13 +161,15 @@ class VectorFieldLaw:
         chi_c = chi_p + _pull(e, chi_inf, k)
         if vg <= 0.0:
             return chi_c
-        turn = self._preview.turn_rad(seq, loc)
-        rate = turn / self.preview_window_s
-        rate += lead * _field_rate_rps(seg, e, course_rad, vg, loc, chi_inf, k)
+        w = self.preview_window_s
+        field_rate = lead * _field_rate_rps(seg, e, course_rad, vg, loc, chi_inf, k)
         cap = vg / self.turn_radius_m
-        rate = max(-cap, min(cap, rate))
+        rate = max(-cap, min(cap, self._preview.turn_rad(seq, loc) / w + field_rate))
         chi_c += lead_rad(rate, vg, self.loop.course_kp)
-        bank_ref = math.atan(vg * rate / G_MPS2)
+        # Rolled out toward the bank that flying the preview gives here, not toward the
+        # preview's lead command (as L1: :meth:`cosim.flight.l1.L1Law.course_cmd`).
+        here = max(-cap, min(cap, self._preview.turn_here_rad(seq, loc) / w + field_rate))
+        bank_ref = math.atan(vg * here / G_MPS2)
         return chi_c - rollout_course_rad(self._bank_est_rad, bank_ref, vg,
                                           self.loop.bank_rate_rps)
 
