@@ -16,13 +16,16 @@ with the lag and delay (a shorter period is a shorter L1: stiffer, until the rol
 makes it ring).
 
 The curvature preview is centred ahead by the delay of the aircraft's turn behind the turn
-the follower commands, measured in JSBSim (:func:`turn_rate_delays_s`): a turn at the bank
-limit commanded as the preview commands it (``tan(bank)`` ramped in and out over the preview
+the follower commands, measured in JSBSim (:func:`turn_rate_delays_s`): the turn the plans
+fly (the bank of ``design_spec.yaml``'s ``plan_turn_radius_m`` at cruise, within the bank
+limit), commanded as the preview commands it (``tan(bank)`` ramped in and out over the preview
 window), and the time shift that best aligns the flown course rate with the commanded
 coordinated-turn rate, over the entry and over the exit apart. It holds the roll loop's lag,
 the bank-rate limit clipping the steep start (entry) or end (exit) of a ``tan``-linear ramp,
 and the lift's build-up and decay, which the linear model above leaves out. The two differ
-(mav85 with its servos: 0.253 s in, 0.134 s out; one delay fitted over both, measured with
+(mav85 with its servos, at the 70.5 deg of its 6.5 m plans: 0.229 s in, 0.155 s out; at
+its 74 deg bank limit 0.253 s and 0.134 s, and designed there the preview rolled out of the
+plans' arcs early; one delay fitted over both, measured with
 an earlier turn feed-forward, rolled out of every arc early and left the aircraft outside
 the exit line: :mod:`cosim.flight.preview`).
 """

@@ -34,9 +34,10 @@ class L1Gains:
     preview_exit_s : float
         The same for a turn's exit (the roll-out's delay; shorter: :mod:`cosim.flight.preview`).
     preview_window_s : float
-        Width of that window, s: the roll-in time to the bank limit at the autopilot's
-        bank-rate limit, so that the fed-forward bank of the tightest turn ramps in as fast
-        as the autopilot can roll, centred on the turn's start.
+        Width of that window, s: the roll-in time to the bank of the plans' turns
+        (``design_spec.yaml``'s ``plan_turn_radius_m``) at the autopilot's bank-rate limit,
+        so that their fed-forward bank ramps in as fast as the autopilot can roll, centred
+        on the turn's start.
     """
 
     period_s: float

@@ -1,10 +1,10 @@
 """The followers' curvature preview, and the course it makes the aircraft fly.
 
 The feed-forward banks for the path's mean course rate over a window ``W`` of ground travel
-(the roll-in time to the bank limit at the rate limit), centred ahead by the delay of the
+(the roll-in time to the bank of the plans' turns at the rate limit), centred ahead by the delay of the
 aircraft's turn behind the command. That delay is not one number: rolling in, the turn
 waits for the lift to build up after the bank; rolling out, the turn rate falls with the
-bank at once (mav85: 0.25 s in, 0.13 s out, :func:`cosim.flight.guidance_design.
+bank at once (mav85 at the 70.5 deg of a 6.5 m turn: 0.23 s in, 0.16 s out, :func:`cosim.flight.guidance_design.
 turn_rate_delays_s`; the bank-rate limit clipping the ramp's steep start is the smaller
 part: with a ramp shaped to the limit the entry delay was 0.20 s against 0.22 s). :meth:`PathPreview.turn_rad`
 takes each turn's entry from the window centred at the entry delay and its exit from the one

@@ -179,6 +179,18 @@ def _closest_to_zone_m(doc: dict, uav_id: str, zone) -> float:
     return float(signed_distances_m(zone, np.array([(r["x_m"], r["y_m"]) for r in rows])).min())
 
 
+def _largest_gap_m(a: dict, b: dict, uav_id: str) -> float:
+    """Largest distance between two flights' tracks of one UAV at the same instants, metres."""
+    def track(doc: dict) -> dict[float, tuple[float, float]]:
+        return {round(m.log_time_ns * 1e-9, 4): (m.message["x_m"], m.message["y_m"])
+                for m in iter_messages(doc["mcap"], [f"/uav/{uav_id}/state"])}
+
+    ta, tb = track(a), track(b)
+    common = sorted(set(ta) & set(tb))
+    assert len(common) > 10
+    return max(math.dist(ta[t], tb[t]) for t in common)
+
+
 def test_a_gust_moves_the_flight(run_cli, repo_root, tmp_path):
     s2 = repo_root / "scenarios" / "s2.yaml"
     nfz1 = next(z for z in load_scenario(s2).nfz if z.id == "nfz1")
@@ -200,9 +212,12 @@ def test_a_gust_moves_the_flight(run_cli, repo_root, tmp_path):
     clear_calm_m = _closest_to_zone_m(calm, "uav2", nfz1)
     clear_gust_m = _closest_to_zone_m(gusty, "uav2", nfz1)
     # Uncorrected, the gust (3 m/s; rise 0.5 s, hold 1 s, fall 0.5 s) drifts the aircraft
-    # 3 * (0.25 + 1 + 0.25) = 4.5 m south; the follower takes most of it back. At least 0.5 m
-    # of it must remain at the closest point (measured: 3.74 -> 2.49 m clear).
-    assert clear_gust_m < clear_calm_m - 0.5, (clear_calm_m, clear_gust_m)
+    # 3 * (0.25 + 1 + 0.25) = 4.5 m south; the follower takes most of it back. At the same
+    # instants the gusty track is pushed at least 0.5 m off the calm one, and uav2 passes
+    # nfz1 closer (measured: 3.98 -> 3.69 m clear; 3.74 -> 2.49 m with a preview designed at
+    # the bank limit, whose follower took less of the gust back).
+    assert _largest_gap_m(calm, gusty, "uav2") > 0.5
+    assert clear_gust_m < clear_calm_m, (clear_calm_m, clear_gust_m)
     # Any incursion the push causes is the metrics' to report, consistent with the track.
     g2 = gusty["flight"]["uavs"]["uav2"]
     assert (g2["nfz_incursions"] > 0) == (clear_gust_m < 0.0)
