@@ -16,10 +16,7 @@ import math
 from dataclasses import dataclass
 
 from cosim.flight.path_geometry import clamp, wrap_pi
-
-#: Standard gravity, m/s^2 (the bank of a coordinated turn; JSBSim's local value differs by
-#: 0.3 %, far below what the followers need).
-G_MPS2 = 9.80665
+from cosim.physics import G_MPS2  # the followers import it from here (JSBSim's local value differs by 0.3 %)
 
 
 @dataclass(frozen=True)
