@@ -2,6 +2,6 @@
 
 from __future__ import annotations
 
-#: Standard gravity, m/s^2 (the conventional value; JSBSim's own gravity model varies with
-#: altitude by well under 0.1 % at the altitudes flown here).
+#: Standard gravity, m/s^2 (the conventional value; JSBSim's local gravity differs by about
+#: 0.3 %, far below what the planners' turn radii and the followers' banks need).
 G_MPS2 = 9.80665

@@ -16,7 +16,7 @@ import math
 from dataclasses import dataclass
 
 from cosim.flight.path_geometry import clamp, wrap_pi
-from cosim.physics import G_MPS2  # the followers import it from here (JSBSim's local value differs by 0.3 %)
+from cosim.physics import G_MPS2  # the followers import it from here
 
 
 @dataclass(frozen=True)
