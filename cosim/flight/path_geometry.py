@@ -114,40 +114,57 @@ def hold_line(seg: ManagedSegment, length_m: float = 1.0e6) -> ManagedSegment:
                           + seg.src_scale * seg.length_m, 0.0)
 
 
-def turn_between(segs: Sequence[ManagedSegment], i: int, a_m: float, b_m: float) -> float:
-    """Course change of the path (rad, clockwise) between ``a_m`` and ``b_m`` metres past the
-    start of segment ``i``: its curvature integrated, so that it is exact for any turn and
-    zero across a sharp corner (which has no curvature to lead). Before the segment's start
-    the path runs back through the segments before it (before the path's start, its first
-    segment is extended); past the last segment the path is straight.
+def turns_between(segs: Sequence[ManagedSegment], i: int, origin_m: float,
+                  starts_m: Sequence[float], ends_m: Sequence[float]) -> list[float]:
+    """Course changes of the path (rad, clockwise), one per window from ``origin_m +
+    starts_m[k]`` to ``origin_m + ends_m[k]`` metres past the start of segment ``i``: its
+    curvature integrated, so that it is exact for any turn and zero across a sharp corner
+    (which has no curvature to lead). Before the segment's start the path runs back through
+    the segments before it (before the path's start, its first segment is extended); past the
+    last segment the path is straight.
 
     Looking back matters at every join: a follower's preview window that starts behind the
     aircraft would otherwise see the new segment's curvature where the old one's is, and its
     feed-forward jump at the switch (an arc's 8 deg of turn lost in one step, 1 m behind the
     aircraft, when the mav85's L1 switches onto the leg after a 6.5 m arc).
+
+    All the windows of a follower's tick in one call (11 of them): a call per window cost
+    more in calls than in arithmetic. ``min``/``max`` are written as comparisons that pick
+    the same operand as the builtins would, so each window's float is the same as summed
+    alone.
     """
     n = len(segs)
-    turn = 0.0
-    if a_m < 0.0:
-        hi = min(b_m, 0.0)
-        end = 0.0  # the end of segment j, metres past the start of segment i
-        j = i - 1
-        while j >= 0 and hi > a_m:
-            start = end - segs[j].length_m
-            lo = max(a_m, start)
-            if hi > lo:
-                turn += segs[j].course_rate_per_m * (hi - lo)
-            hi = min(hi, start)
-            end = start
-            j -= 1
-        if hi > a_m:
-            turn += segs[0].course_rate_per_m * (hi - a_m)
-        a_m = 0.0
-    while i < n and b_m > a_m:
-        length = segs[i].length_m
-        if a_m < length:
-            turn += segs[i].course_rate_per_m * (min(b_m, length) - a_m)
-        a_m = max(a_m - length, 0.0)
-        b_m -= length
-        i += 1
-    return turn
+    out = []
+    for a_rel, b_rel in zip(starts_m, ends_m, strict=True):
+        a_m = origin_m + a_rel
+        b_m = origin_m + b_rel
+        turn = 0.0
+        if a_m < 0.0:
+            hi = 0.0 if 0.0 < b_m else b_m  # min(b_m, 0.0)
+            end = 0.0  # the end of segment j, metres past the start of segment i
+            j = i - 1
+            while j >= 0 and hi > a_m:
+                start = end - segs[j].length_m
+                lo = start if start > a_m else a_m  # max(a_m, start)
+                if hi > lo:
+                    turn += segs[j].course_rate_per_m * (hi - lo)
+                if start < hi:
+                    hi = start
+                end = start
+                j -= 1
+            if hi > a_m:
+                turn += segs[0].course_rate_per_m * (hi - a_m)
+            a_m = 0.0
+        k = i
+        while k < n and b_m > a_m:
+            seg = segs[k]
+            length = seg.length_m
+            if a_m < length:
+                turn += seg.course_rate_per_m * ((length if length < b_m else b_m) - a_m)
+            a_m -= length
+            if 0.0 > a_m:
+                a_m = 0.0
+            b_m -= length
+            k += 1
+        out.append(turn)
+    return out

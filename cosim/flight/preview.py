@@ -26,19 +26,25 @@ extended backwards: that lost an arc's exit the moment the aircraft passed the a
 
 from __future__ import annotations
 
-from collections import deque
-from itertools import islice
-
 from cosim.flight.path_geometry import wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
 
 #: Quadrature intervals per half window of the averaged course.
 _NODES = 8
+#: Points passed dropped from the front of the history before the lists are compacted.
+_COMPACT = 64
 
 
 class PathPreview:
     """The curvature preview of one follower and the averaged course (it keeps the path's
     course at the points the aircraft has passed, so one per follower).
+
+    Per guidance tick the first call after :meth:`observe` (:meth:`averaged_course_rad`)
+    evaluates every window of the tick at once: the 11 windows ahead in one walk over the
+    segments (:meth:`SegmentSequencer.turns_ahead`), the points passed in one backward pass
+    over the history; :meth:`turn_rad` and :meth:`turn_here_rad` then return what it kept.
+    Each number is computed with the same operations as a window on its own, so the floats
+    do not depend on this grouping.
 
     Parameters
     ----------
@@ -48,98 +54,184 @@ class PathPreview:
         Centres of the entry and exit windows, seconds of ground travel ahead.
     """
 
-    __slots__ = ("window_s", "entry_s", "exit_s", "_seq", "_hist", "_dist_m", "_t_prev",
-                 "_vg")
+    __slots__ = ("window_s", "entry_s", "exit_s", "_seq", "_d", "_c", "_start", "_dist_m",
+                 "_t_prev", "_vg", "_half_s", "_in_lo_s", "_in_hi_s", "_out_lo_s",
+                 "_out_hi_s", "_loc", "_avg_rad", "_turn_rad", "_here_rad")
 
     def __init__(self, window_s: float, entry_s: float, exit_s: float) -> None:
         self.window_s = float(window_s)
         self.entry_s = float(entry_s)
         self.exit_s = float(exit_s)
+        half = self._half_s = 0.5 * self.window_s
+        self._in_lo_s, self._in_hi_s = self.entry_s - half, self.entry_s + half
+        self._out_lo_s, self._out_hi_s = self.exit_s - half, self.exit_s + half
         self._seq: SegmentSequencer | None = None
-        #: (distance flown m, path course at the aircraft's point rad), oldest first.
-        self._hist: deque[tuple[float, float]] = deque()
+        #: Distance flown (m) and path course at the aircraft's point (rad) of the points
+        #: passed, oldest first from ``_start`` (parallel lists: dropping the oldest moves
+        #: the start instead of shifting the lists).
+        self._d: list[float] = []
+        self._c: list[float] = []
+        self._start = 0
         self._dist_m = 0.0
         self._t_prev: float | None = None
         self._vg = 0.0
+        #: The location this tick's windows were evaluated at (None: not yet this tick).
+        self._loc: Location | None = None
+        self._avg_rad = self._turn_rad = self._here_rad = 0.0
 
     def observe(self, t_s: float, seq: SegmentSequencer, path_course_rad: float,
                 groundspeed_mps: float) -> float:
         """Record the path's course at the aircraft's point (call once per update, first);
         returns it unwrapped to continue the course passed."""
+        self._loc = None
+        d, c = self._d, self._c
         if seq is not self._seq:
             # A new path: the points passed of the old one are no part of it.
             self._seq, self._t_prev = seq, None
-            self._hist.clear()
+            d.clear()
+            c.clear()
+            self._start = 0
         if self._t_prev is not None:
             self._dist_m += groundspeed_mps * max(t_s - self._t_prev, 0.0)
         self._t_prev, self._vg = t_s, groundspeed_mps
-        hist = self._hist
         chi = path_course_rad
-        if hist:
-            chi = hist[-1][1] + wrap_pi(chi - hist[-1][1])
-        hist.append((self._dist_m, chi))
+        if d:
+            chi = c[-1] + wrap_pi(chi - c[-1])
+        now = self._dist_m
+        d.append(now)
+        c.append(chi)
         keep_m = 0.5 * self.window_s * groundspeed_mps
-        while len(hist) > 2 and hist[1][0] <= self._dist_m - keep_m:
-            hist.popleft()
+        s = self._start
+        while len(d) - s > 2 and d[s + 1] <= now - keep_m:
+            s += 1
+        if s >= _COMPACT:
+            del d[:s]
+            del c[:s]
+            s = 0
+        self._start = s
         return chi
 
     def turn_rad(self, seq: SegmentSequencer, loc: Location) -> float:
         """The path's course change over the preview window (rad, clockwise): of the entry
         and exit windows' (see the module); the fed-forward course rate is this over
         ``window_s``."""
-        half, v = 0.5 * self.window_s, self._vg
-        turn_in = self._turn(seq, loc, v * (self.entry_s - half), v * (self.entry_s + half))
-        if self.exit_s == self.entry_s:
-            return turn_in
-        turn_out = self._turn(seq, loc, v * (self.exit_s - half), v * (self.exit_s + half))
-        if turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
-            return turn_out
-        return turn_in
+        if loc is not self._loc:
+            self._evaluate(seq, loc)
+        return self._turn_rad
 
     def turn_here_rad(self, seq: SegmentSequencer, loc: Location) -> float:
         """The path's course change over the window centred on the aircraft (rad, clockwise):
         over ``window_s`` it is the course rate the aircraft flies here when it flies the
         preview (the rate of :meth:`averaged_course_rad`)."""
-        half_m = 0.5 * self.window_s * self._vg
-        return self._turn(seq, loc, -half_m, half_m)
+        if loc is not self._loc:
+            self._evaluate(seq, loc)
+        return self._here_rad
 
     def averaged_course_rad(self, seq: SegmentSequencer, loc: Location,
                             path_course_rad: float) -> float:
         """The path's course averaged over the window centred on the aircraft, radians
         (within pi of ``path_course_rad``)."""
-        half_m = 0.5 * self.window_s * self._vg
-        if half_m <= 0.0:
+        if self._half_s * self._vg <= 0.0:
             return path_course_rad
+        if loc is not self._loc:
+            self._evaluate(seq, loc)
+        return path_course_rad + self._avg_rad
+
+    # --- internals -----------------------------------------------------------------------
+
+    def _evaluate(self, seq: SegmentSequencer, loc: Location) -> None:
+        """Every window of this tick: the averaged course's offset, :meth:`turn_rad`'s and
+        :meth:`turn_here_rad`'s turns."""
+        v = self._vg
+        half_m = self._half_s * v
+        two = self.exit_s != self.entry_s
+        # The windows (metres from the aircraft's point): the entry, the exit, here.
+        lo = [v * self._in_lo_s, v * self._out_lo_s if two else 0.0, -half_m]
+        hi = [v * self._in_hi_s, v * self._out_hi_s if two else 0.0, half_m]
+        # Their parts ahead (behind the aircraft is the history's): [max(a, 0), b] for b > 0.
+        starts, ends, ahead_of = [], [], []
+        for a_m, b_m in zip(lo, hi, strict=True):
+            ahead_of.append(b_m > 0.0)
+            if b_m > 0.0:
+                starts.append(0.0 if 0.0 > a_m else a_m)
+                ends.append(b_m)
+        n_win = len(starts)
         du = half_m / _NODES
-        ahead, cum = [0.0], 0.0
-        for k in range(_NODES):
-            cum += seq.turn_ahead(loc, k * du, (k + 1) * du)
-            ahead.append(cum)
+        quad = half_m > 0.0
+        if quad:
+            starts.extend(k * du for k in range(_NODES))
+            ends.extend((k + 1) * du for k in range(_NODES))
+        turns = seq.turns_ahead(loc, starts, ends)
         now = self._dist_m
-        behind = [self._passed(now - k * du) - self._hist[-1][1] for k in range(_NODES + 1)]
-        return path_course_rad + (_trapezoid(ahead) + _trapezoid(behind)) / (2.0 * _NODES)
+        # The points passed each window needs, latest first (the averaged course's are).
+        want = [now - k * du for k in range(_NODES + 1)] if quad else []
+        for a_m, b_m in zip(lo, hi, strict=True):
+            if a_m < 0.0:
+                want.append(now + (0.0 if 0.0 < b_m else b_m))  # now + min(b_m, 0.0)
+                want.append(now + a_m)
+        passed = self._passed(want)
+        n_q = _NODES + 1 if quad else 0
+        out, w, p = [], 0, n_q
+        for a_m, has_ahead in zip(lo, ahead_of, strict=True):
+            turn = turns[w] if has_ahead else 0.0
+            w += has_ahead
+            if a_m < 0.0:
+                turn += passed[p] - passed[p + 1]
+                p += 2
+            out.append(turn)
+        turn_in, turn_out, self._here_rad = out
+        if two and turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
+            turn_in = turn_out
+        self._turn_rad = turn_in
+        if quad:
+            self._avg_rad = _averaged_offset(turns[n_win:], passed[:n_q], self._c[-1])
+        self._loc = loc
 
-    def _turn(self, seq: SegmentSequencer, loc: Location, a_m: float, b_m: float) -> float:
-        """Course change of the path between ``a_m`` and ``b_m`` metres from the aircraft's
-        point, rad: ahead along the path, behind along the points passed."""
-        turn = seq.turn_ahead(loc, max(a_m, 0.0), b_m) if b_m > 0.0 else 0.0
-        if a_m < 0.0:
-            now = self._dist_m
-            turn += self._passed(now + min(b_m, 0.0)) - self._passed(now + a_m)
-        return turn
+    def _passed(self, dists_m: list[float]) -> list[float]:
+        """The path's course at the aircraft's point when it had flown each of ``dists_m``,
+        rad (before the first point kept: the course there; past the last, the last).
 
-    def _passed(self, dist_m: float) -> float:
-        """The path's course at the aircraft's point when it had flown ``dist_m``, rad (before
-        the first point kept: the course there)."""
-        hist = self._hist
-        d0, c0 = hist[0]
-        if dist_m <= d0:
-            return c0
-        for d1, c1 in islice(hist, 1, None):  # no copy of the history per call (13 per tick)
-            if dist_m <= d1:
-                return c0 + (c1 - c0) * (dist_m - d0) / (d1 - d0) if d1 > d0 else c1
-            d0, c0 = d1, c1
-        return c0
+        A backward pass: the distances flown never decrease, so the point kept at or after
+        each distance is found from the end, from where the previous (larger) one was.
+        Linear between points, as ``c0 + (c1 - c0) * (x - d0) / (d1 - d0)``.
+        """
+        d, c, s = self._d, self._c, self._start
+        d0, c0 = d[s], c[s]
+        last = len(d) - 1
+        d_last = d[last]
+        out = []
+        j = last
+        prev = d_last
+        for x in dists_m:
+            if x <= d0:
+                out.append(c0)
+                continue
+            if x > d_last:
+                out.append(c[last])
+                continue
+            if x > prev:
+                j = last  # out of order: search from the end again
+            prev = x
+            # The first point at or past x: d[j - 1] < x <= d[j], j > s.
+            while j - 1 > s and d[j - 1] >= x:
+                j -= 1
+            da, db = d[j - 1], d[j]
+            ca, cb = c[j - 1], c[j]
+            out.append(ca + (cb - ca) * (x - da) / (db - da) if db > da else cb)
+        return out
+
+
+def _averaged_offset(turns_ahead: list[float], passed_rad: list[float], now_rad: float) -> float:
+    """The averaged course less the path's course here, rad: the trapezoid mean over the
+    window of the course ahead (the cumulative ``turns_ahead`` of the half window's
+    intervals) and behind (``passed_rad``, from here back, less the course here ``now_rad``).
+    """
+    ahead, cum = [0.0], 0.0
+    for turn in turns_ahead:
+        cum += turn
+        ahead.append(cum)
+    behind = [x - now_rad for x in passed_rad]
+    return (_trapezoid(ahead) + _trapezoid(behind)) / (2.0 * _NODES)
 
 
 def _trapezoid(ys: list[float]) -> float:

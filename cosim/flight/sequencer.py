@@ -12,9 +12,9 @@ the straight line on along the final course (:func:`hold_line`).
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import NamedTuple, Sequence
 
-from cosim.flight.path_geometry import ManagedSegment, hold_line, turn_between, wrap_pi
+from cosim.flight.path_geometry import ManagedSegment, hold_line, turns_between, wrap_pi
 from cosim.flight.path_manager import GuidanceIssue, manage, managed_path
 from cosim.planners.path import Arc, Line, Path
 
@@ -121,12 +121,13 @@ class SegmentSequencer:
         k = self.last_path
         return self._starts_m[k] + self.segments[k].length_m
 
-    def turn_ahead(self, loc: Location, a_m: float, b_m: float) -> float:
-        """Course change (rad, clockwise) of the path between ``a_m`` and ``b_m`` metres past
-        the aircraft's point on it."""
+    def turns_ahead(self, loc: Location, starts_m: Sequence[float],
+                    ends_m: Sequence[float]) -> list[float]:
+        """Course changes (rad, clockwise) of the path, one per window from ``starts_m[k]`` to
+        ``ends_m[k]`` metres past the aircraft's point on it (:func:`turns_between`)."""
         if self._hold is not None:
-            return 0.0
-        return turn_between(self.segments, loc.managed_index, loc.along_m + a_m, loc.along_m + b_m)
+            return [0.0] * len(starts_m)
+        return turns_between(self.segments, loc.managed_index, loc.along_m, starts_m, ends_m)
 
     def add_loiter(self, center_m: Vec2, radius_m: float, direction: int) -> None:
         """Carry on round a circle after the end of the path (previewed like a fillet)."""

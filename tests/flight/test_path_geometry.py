@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from cosim.flight.path_geometry import ManagedSegment, turn_between
+from cosim.flight.path_geometry import ManagedSegment, turns_between
 from cosim.planners.path import Arc, Line
 
 R = 6.5
@@ -19,6 +19,12 @@ def _segments() -> list[ManagedSegment]:
     return [ManagedSegment(Line((0.0, 0.0), (10.0, 0.0)), 0, 0, 0.0, 1.0),
             ManagedSegment(arc, 1, 1, 10.0, 1.0),
             ManagedSegment(after, 2, 2, 10.0 + arc.length_m, 1.0)]
+
+
+def turn_between(segs: list[ManagedSegment], i: int, a_m: float, b_m: float) -> float:
+    """One window's turn."""
+    (turn,) = turns_between(segs, i, 0.0, [a_m], [b_m])
+    return turn
 
 
 def test_a_window_reaching_back_over_a_join_sees_the_segment_before_it():
@@ -48,3 +54,20 @@ def test_before_the_path_and_past_its_end():
     assert turn_between(segs, 2, 10.0, 50.0) == 0.0
     # The arc alone extended before its start when it is the first segment.
     assert turn_between(segs[1:], 0, -1.0, 0.0) == pytest.approx(-1.0 / R)
+
+
+def test_many_windows_at_once_are_each_window_alone_exactly():
+    segs = _segments()
+    arc_len = segs[1].length_m
+    starts = [-12.0, -3.0, -0.2, 0.0, 0.7, 4.0, arc_len - 1.0, 30.0]
+    ends = [-11.0, 0.5, 8.0, 0.0, 1.4, 25.0, arc_len + 2.0, 31.0]
+    for i, origin in [(0, 3.0), (1, 0.3), (1, -0.4), (2, 1.0)]:
+        together = turns_between(segs, i, origin, starts, ends)
+        alone = [turn_between(segs, i, origin + a, origin + b)
+                 for a, b in zip(starts, ends, strict=True)]
+        assert together == alone  # the same floats, not approximately
+    # Located on the arc 0.3 m in, 0.7 m to 1.4 m ahead is 0.7 m of arc.
+    assert turns_between(segs, 1, 0.3, [0.7], [1.4]) == [pytest.approx(-0.7 / R)]
+    # A start without its end is a caller's mistake.
+    with pytest.raises(ValueError):
+        turns_between(segs, 1, 0.0, [0.0, 1.0], [1.0])
