@@ -134,26 +134,19 @@ def turns_between(segs: Sequence[ManagedSegment], i: int, origin_m: float,
     alone.
     """
     n = len(segs)
+    # A window within segment i (most are): the loop below would do just this.
+    length_i = segs[i].length_m if i < n else -1.0
+    rate_i = segs[i].course_rate_per_m if i < n else 0.0
     out = []
     for a_rel, b_rel in zip(starts_m, ends_m, strict=True):
         a_m = origin_m + a_rel
         b_m = origin_m + b_rel
+        if 0.0 <= a_m < b_m <= length_i:
+            out.append(0.0 + rate_i * (b_m - a_m))
+            continue
         turn = 0.0
         if a_m < 0.0:
-            hi = 0.0 if 0.0 < b_m else b_m  # min(b_m, 0.0)
-            end = 0.0  # the end of segment j, metres past the start of segment i
-            j = i - 1
-            while j >= 0 and hi > a_m:
-                start = end - segs[j].length_m
-                lo = start if start > a_m else a_m  # max(a_m, start)
-                if hi > lo:
-                    turn += segs[j].course_rate_per_m * (hi - lo)
-                if start < hi:
-                    hi = start
-                end = start
-                j -= 1
-            if hi > a_m:
-                turn += segs[0].course_rate_per_m * (hi - a_m)
+            turn = _turn_before(segs, i, a_m, b_m)
             a_m = 0.0
         k = i
         while k < n and b_m > a_m:
@@ -168,3 +161,24 @@ def turns_between(segs: Sequence[ManagedSegment], i: int, origin_m: float,
             k += 1
         out.append(turn)
     return out
+
+
+def _turn_before(segs: Sequence[ManagedSegment], i: int, a_m: float, b_m: float) -> float:
+    """The part of :func:`turns_between`'s window before the start of segment ``i`` (``a_m <
+    0``), rad, summed from ``0.0`` in the same order."""
+    turn = 0.0
+    hi = 0.0 if 0.0 < b_m else b_m  # min(b_m, 0.0)
+    end = 0.0  # the end of segment j, metres past the start of segment i
+    j = i - 1
+    while j >= 0 and hi > a_m:
+        start = end - segs[j].length_m
+        lo = start if start > a_m else a_m  # max(a_m, start)
+        if hi > lo:
+            turn += segs[j].course_rate_per_m * (hi - lo)
+        if start < hi:
+            hi = start
+        end = start
+        j -= 1
+    if hi > a_m:
+        turn += segs[0].course_rate_per_m * (hi - a_m)
+    return turn

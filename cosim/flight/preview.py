@@ -26,6 +26,8 @@ extended backwards: that lost an arc's exit the moment the aircraft passed the a
 
 from __future__ import annotations
 
+import math
+
 from cosim.flight.path_geometry import wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
 
@@ -33,6 +35,10 @@ from cosim.flight.sequencer import Location, SegmentSequencer
 _NODES = 8
 #: Points passed dropped from the front of the history before the lists are compacted.
 _COMPACT = 64
+#: The quadrature nodes' indices as floats (``k * du`` is the same float with ``k`` an int).
+_KS = tuple(float(k) for k in range(_NODES + 1))
+#: The points passed less the course here where the course passed is all one.
+_ZEROS = [0.0] * (_NODES + 1)
 
 
 class PathPreview:
@@ -56,7 +62,7 @@ class PathPreview:
 
     __slots__ = ("window_s", "entry_s", "exit_s", "_seq", "_d", "_c", "_start", "_dist_m",
                  "_t_prev", "_vg", "_half_s", "_in_lo_s", "_in_hi_s", "_out_lo_s",
-                 "_out_hi_s", "_loc", "_avg_rad", "_turn_rad", "_here_rad")
+                 "_out_hi_s", "_same_from", "_loc", "_avg_rad", "_turn_rad", "_here_rad")
 
     def __init__(self, window_s: float, entry_s: float, exit_s: float) -> None:
         self.window_s = float(window_s)
@@ -72,6 +78,8 @@ class PathPreview:
         self._d: list[float] = []
         self._c: list[float] = []
         self._start = 0
+        #: Index of the first of the latest points passed whose courses are all the same float.
+        self._same_from = 0
         self._dist_m = 0.0
         self._t_prev: float | None = None
         self._vg = 0.0
@@ -97,6 +105,8 @@ class PathPreview:
         chi = path_course_rad
         if d:
             chi = c[-1] + wrap_pi(chi - c[-1])
+        if not d or not _same(chi, c[-1]):
+            self._same_from = len(d)
         now = self._dist_m
         d.append(now)
         c.append(chi)
@@ -107,6 +117,7 @@ class PathPreview:
         if s >= _COMPACT:
             del d[:s]
             del c[:s]
+            self._same_from -= s
             s = 0
         self._start = s
         return chi
@@ -144,47 +155,43 @@ class PathPreview:
         :meth:`turn_here_rad`'s turns."""
         v = self._vg
         half_m = self._half_s * v
-        two = self.exit_s != self.entry_s
         # The windows (metres from the aircraft's point): the entry, the exit, here.
-        lo = [v * self._in_lo_s, v * self._out_lo_s if two else 0.0, -half_m]
-        hi = [v * self._in_hi_s, v * self._out_hi_s if two else 0.0, half_m]
+        wins = [(v * self._in_lo_s, v * self._in_hi_s), (-half_m, half_m)]
+        two = self.exit_s != self.entry_s
+        if two:
+            wins.insert(1, (v * self._out_lo_s, v * self._out_hi_s))
         # Their parts ahead (behind the aircraft is the history's): [max(a, 0), b] for b > 0.
-        starts, ends, ahead_of = [], [], []
-        for a_m, b_m in zip(lo, hi, strict=True):
-            ahead_of.append(b_m > 0.0)
-            if b_m > 0.0:
-                starts.append(0.0 if 0.0 > a_m else a_m)
-                ends.append(b_m)
+        starts = [0.0 if 0.0 > a_m else a_m for a_m, b_m in wins if b_m > 0.0]
+        ends = [b_m for _, b_m in wins if b_m > 0.0]
         n_win = len(starts)
         du = half_m / _NODES
         quad = half_m > 0.0
         if quad:
-            starts.extend(k * du for k in range(_NODES))
-            ends.extend((k + 1) * du for k in range(_NODES))
+            starts += [k * du for k in _KS[:-1]]
+            ends += [k * du for k in _KS[1:]]
         turns = seq.turns_ahead(loc, starts, ends)
+        # Where the course passed is all one (a straight leg), every difference of points
+        # passed is 0.0: the backward pass is skipped, not approximated.
+        bent = self._same_from > self._start
         now = self._dist_m
-        # The points passed each window needs, latest first (the averaged course's are).
-        want = [now - k * du for k in range(_NODES + 1)] if quad else []
-        for a_m, b_m in zip(lo, hi, strict=True):
-            if a_m < 0.0:
-                want.append(now + (0.0 if 0.0 < b_m else b_m))  # now + min(b_m, 0.0)
-                want.append(now + a_m)
-        passed = self._passed(want)
-        n_q = _NODES + 1 if quad else 0
-        out, w, p = [], 0, n_q
-        for a_m, has_ahead in zip(lo, ahead_of, strict=True):
-            turn = turns[w] if has_ahead else 0.0
-            w += has_ahead
-            if a_m < 0.0:
-                turn += passed[p] - passed[p + 1]
-                p += 2
-            out.append(turn)
-        turn_in, turn_out, self._here_rad = out
-        if two and turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
-            turn_in = turn_out
+        want = [now - k * du for k in _KS] if quad and bent else []
+        n_q = len(want)
+        if bent:
+            for a_m, b_m in wins:
+                if a_m < 0.0:
+                    want.append(now + (0.0 if 0.0 < b_m else b_m))  # now + min(b_m, 0.0)
+                    want.append(now + a_m)
+        passed = self._passed(want) if want else want
+        out = _window_turns(wins, turns, passed[n_q:] if bent else [])
+        turn_in, self._here_rad = out[0], out[-1]
+        if two:
+            turn_out = out[1]
+            if turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
+                turn_in = turn_out
         self._turn_rad = turn_in
         if quad:
-            self._avg_rad = _averaged_offset(turns[n_win:], passed[:n_q], self._c[-1])
+            self._avg_rad = _averaged_offset(turns[n_win:], passed[:n_q] if bent else _ZEROS,
+                                             self._c[-1] if bent else 0.0)
         self._loc = loc
 
     def _passed(self, dists_m: list[float]) -> list[float]:
@@ -219,6 +226,30 @@ class PathPreview:
             ca, cb = c[j - 1], c[j]
             out.append(ca + (cb - ca) * (x - da) / (db - da) if db > da else cb)
         return out
+
+
+def _window_turns(wins: list[tuple[float, float]], turns_ahead: list[float],
+                  passed_rad: list[float]) -> list[float]:
+    """Each window's turn, rad: its part ahead (``turns_ahead``, one per window reaching
+    ahead) plus, for one reaching behind, the course passed at its end less at its start
+    (``passed_rad``, two per window reaching behind; none where the course passed is all
+    one, whose differences are all 0.0)."""
+    out, w, p = [], 0, 0
+    for a_m, b_m in wins:
+        turn = 0.0
+        if b_m > 0.0:
+            turn = turns_ahead[w]
+            w += 1
+        if a_m < 0.0 and passed_rad:
+            turn += passed_rad[p] - passed_rad[p + 1]
+            p += 2
+        out.append(turn)
+    return out
+
+
+def _same(a: float, b: float) -> bool:
+    """``a`` and ``b`` are the same float (``-0.0`` is not ``0.0`` here: the sums differ)."""
+    return a == b and (a != 0.0 or math.copysign(1.0, a) == math.copysign(1.0, b))
 
 
 def _averaged_offset(turns_ahead: list[float], passed_rad: list[float], now_rad: float) -> float:
