@@ -30,7 +30,8 @@ class UavPlan:
         The path to fly, from the UAV's position to its last target.
     waypoints_m : ndarray, shape (N, 2)
         The points handed to the aircraft (contract: arcs sampled at most 1 m apart; for the
-        combined planner the time-step positions).
+        combined planner the time-step positions, one per vertex of ``path``: a step that
+        stays where the one before was is left out).
     target_s_m : tuple of float
         Distance along ``path`` at which each target in ``targets`` is reached.
     times_s : ndarray or None

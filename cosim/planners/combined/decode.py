@@ -44,15 +44,28 @@ def uav_plans(milp: Milp, pb: Problem, x: np.ndarray) -> tuple[dict[str, UavPlan
         wp = pos[p, :last + 1]
         seg = np.hypot(*np.diff(wp, axis=0).T) if len(wp) > 1 else np.zeros(0)
         cum = np.concatenate(([0.0], np.cumsum(seg)))
+        keep = moving_steps(seg)
         plans[uid] = UavPlan(
             uav_id=uid,
             targets=tuple(tid for _, tid in vs),
             path=Path.polyline(wp),
-            waypoints_m=wp,
+            waypoints_m=wp[keep],
             target_s_m=tuple(float(cum[t]) for t, _ in vs),
-            times_s=np.arange(last + 1) * pb.options.dt_s,
-            velocities_mps=vel[p, :last + 1],
-            forces_n=force[p, :last + 1],
+            times_s=(np.arange(last + 1) * pb.options.dt_s)[keep],
+            velocities_mps=vel[p, :last + 1][keep],
+            forces_n=force[p, :last + 1][keep],
             notes=() if vs else ("no target assigned",),
         )
     return plans, pos
+
+
+def moving_steps(step_lengths_m: np.ndarray) -> np.ndarray:
+    """Indices of the steps kept as waypoints: the first, and each that moves from the one
+    before (by more than :meth:`Path.polyline`'s 1e-9 m), so that waypoints and times match
+    the path's vertices one to one. A step that stays put (a UAV waiting, which the thesis
+    formulation allows) adds no zero-length leg; its wait is part of the next leg's time.
+    A UAV that never moves keeps its first and last steps (the path's one, empty leg)."""
+    moved = np.flatnonzero(step_lengths_m > 1e-9) + 1
+    if moved.size == 0:
+        return np.array([0, step_lengths_m.size]) if step_lengths_m.size else np.array([0, 0])
+    return np.concatenate(([0], moved))
