@@ -31,9 +31,11 @@ shorter total is taken as before.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import yaml
@@ -102,11 +104,23 @@ def roll_time_s(scenario: Scenario) -> float:
     # gains file; the planner reads the two values it needs from the data, not the module.
     path = Path(scenario.aircraft_dir) / GAINS_FILE
     try:
-        gains = strict_yaml.load(path.read_text(encoding="utf-8"))["gains"]
+        gains = _aircraft_doc(path)["gains"]
         return float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
     except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
                             "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
+
+
+def _aircraft_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
+    """An aircraft file's document, parsed once per version of the file: every plan and
+    replan (and every path home) of a mission reads the same two files."""
+    st = path.stat()
+    return _parsed(str(path), st.st_mtime_ns, st.st_size)
+
+
+@functools.lru_cache(maxsize=16)
+def _parsed(path: str, mtime_ns: int, size: int) -> Any:  # noqa: ANN401 - as above
+    return strict_yaml.load(Path(path).read_text(encoding="utf-8"))
 
 
 def flight_speed_mps(scenario: Scenario) -> float | None:
@@ -118,7 +132,7 @@ def flight_speed_mps(scenario: Scenario) -> float | None:
     # Read as data like the gains (the flight layer owns and validates the envelope).
     path = Path(scenario.aircraft_dir) / ENVELOPE_FILE
     try:
-        cruise = float(strict_yaml.load(path.read_text(encoding="utf-8"))["cruise_mps"])
+        cruise = float(_aircraft_doc(path)["cruise_mps"])
     except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no cruise speed for the state-aware start ({exc}); "
                           "run cosim envelope") from None
