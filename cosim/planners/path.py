@@ -17,6 +17,9 @@ from typing import Iterable, Union
 import numpy as np
 from shapely.geometry import LineString
 
+#: Shortest leg a polyline keeps, metres: a point closer than this to the one before repeats it.
+MIN_LEG_M = 1e-9
+
 Vec2 = tuple[float, float]
 
 
@@ -112,7 +115,7 @@ class Path:
         pts = [tuple(map(float, p)) for p in points]
         segs: list[Segment] = []
         for a, b in itertools.pairwise(pts):
-            if math.hypot(b[0] - a[0], b[1] - a[1]) > 1e-9:
+            if math.hypot(b[0] - a[0], b[1] - a[1]) > MIN_LEG_M:
                 segs.append(Line(a, b))  # type: ignore[arg-type]
         if not segs and pts:
             segs.append(Line(pts[0], pts[0]))  # type: ignore[arg-type]

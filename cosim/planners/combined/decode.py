@@ -6,7 +6,7 @@ import numpy as np
 
 from cosim.planners.combined.model import Milp
 from cosim.planners.combined.problem import Problem
-from cosim.planners.path import Path
+from cosim.planners.path import MIN_LEG_M, Path
 from cosim.planners.plan import UavPlan
 
 
@@ -61,11 +61,12 @@ def uav_plans(milp: Milp, pb: Problem, x: np.ndarray) -> tuple[dict[str, UavPlan
 
 def moving_steps(step_lengths_m: np.ndarray) -> np.ndarray:
     """Indices of the steps kept as waypoints: the first, and each that moves from the one
-    before (by more than :meth:`Path.polyline`'s 1e-9 m), so that waypoints and times match
-    the path's vertices one to one. A step that stays put (a UAV waiting, which the thesis
-    formulation allows) adds no zero-length leg; its wait is part of the next leg's time.
+    before by more than :data:`~cosim.planners.path.MIN_LEG_M` (as :meth:`Path.polyline`),
+    so that waypoints and times match the path's vertices one to one. A step that stays put
+    (a UAV waiting, which the thesis formulation allows) adds no zero-length leg; its wait is
+    part of the next leg's time.
     A UAV that never moves keeps its first and last steps (the path's one, empty leg)."""
-    moved = np.flatnonzero(step_lengths_m > 1e-9) + 1
+    moved = np.flatnonzero(step_lengths_m > MIN_LEG_M) + 1
     if moved.size == 0:
         return np.array([0, step_lengths_m.size]) if step_lengths_m.size else np.array([0, 0])
     return np.concatenate(([0], moved))
