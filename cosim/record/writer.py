@@ -13,14 +13,13 @@ on a topic (a :class:`RecordError` says so), so every topic of a log is in time 
 from __future__ import annotations
 
 import math
-from collections import deque
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Callable, Iterable, Mapping
 
 from foxglove.channels import GeoJsonChannel, LogChannel, SceneUpdateChannel
 from foxglove.mcap import MCAPCompression, MCAPWriteOptions
-from foxglove.messages import FrameTransforms, GeoJson, LocationFix, Log, LogLevel
+from foxglove.messages import GeoJson, Log, LogLevel
 
 import foxglove
 from cosim._version import __version__
@@ -29,15 +28,14 @@ from cosim.geo import LocalFrame
 from cosim.planners.plan import Plan
 from cosim.record import topics
 from cosim.record.cadence import pose_due_at, pose_ratio
-from cosim.record.channels import json_channel, open_channel, protobuf_channel
-from cosim.record.frames import body_to_enu_quaternion
+from cosim.record.channels import open_channel
 from cosim.record.geojson import map_geojson
 from cosim.record.layout import dumps as layout_dumps
 from cosim.record.layout import layout_path, scenario_layout
 from cosim.record.live import LiveView
 from cosim.record.logfile import check_rate, check_status, create_exclusively, exit_status
-from cosim.record.scene import color, plan_update, scene_update, timestamp, uav_colors, uavs_update
-from cosim.record.wire import PoseEncoder, StepStamp
+from cosim.record.poses import PoseBatcher
+from cosim.record.scene import plan_update, scene_update, timestamp, uav_colors, uavs_update
 from cosim.scenario.model import Scenario
 from cosim.sim.sample import UavSample
 
@@ -51,28 +49,8 @@ LOG_LEVELS = {"debug": LogLevel.Debug, "info": LogLevel.Info, "warning": LogLeve
 FLUSH_INTERVAL_S = 10.0
 FLUSH_INTERVAL_NS = int(FLUSH_INTERVAL_S * 1e9)
 
-#: Poses kept by :meth:`Recorder.poses` before they are written (10 s of 6 UAVs at 20 Hz,
-#: 3 s of 20): see :meth:`Recorder._write_steps`. Keeping them costs no durability: they
-#: are written at each flush (every :data:`FLUSH_INTERVAL_S`) at the latest, and a chunk's
-#: messages can be recovered only once the chunk is finished, so a killed process loses
-#: those of the current chunk either way; every other end writes what is kept first.
-WRITE_BATCH_POSES = 1200
-
 _EMPTY: Mapping[str, str] = {}
 
-#: :class:`UavSample`'s fields in the order the pose writer unpacks them (once per pose
-#: rather than an attribute look-up per use); checked on import, so a changed sample fails
-#: loudly here instead of being misread.
-_SAMPLE_FIELDS = ("x_m", "y_m", "altitude_m", "roll_rad", "pitch_rad", "heading_rad", "airspeed_mps",
-                  "course_deg", "course_cmd_deg", "xtrack_m", "throttle", "bank_deg", "planned_m",
-                  "lat_deg", "lon_deg")
-if UavSample._fields != _SAMPLE_FIELDS:
-    raise ImportError(f"cosim.record.writer unpacks UavSample as {_SAMPLE_FIELDS}, "
-                      f"but its fields are {UavSample._fields}")
-
-#: Channel factories of the pose topics, whose messages are logged encoded (:mod:`cosim.record.wire`).
-_TF_CHANNEL = protobuf_channel(FrameTransforms)
-_FIX_CHANNEL = protobuf_channel(LocationFix)
 
 class Recorder:
     """Records one run to an MCAP file for Foxglove; a context manager.
@@ -146,30 +124,22 @@ class Recorder:
     def _setup(self, scenario: Scenario, scenario_text: str) -> None:
         """Channels, the run's metadata record, the scenario attachment and the UAV markers."""
         self._origin = scenario.origin
-        self._ground_m = scenario.origin.ground_m
         self._frame = LocalFrame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.ground_m)
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
         self._uav_ids = tuple(u.id for u in scenario.uavs)
-        self._tf = self._open(_TF_CHANNEL, topics.TF)
+        # First: /tf is the log's first channel, as before the poses had a module of their own.
+        self._poses = PoseBatcher(self._ctx, self._live, frame=self._frame, ground_m=scenario.origin.ground_m,
+                                  uav_ids=self._uav_ids, colors=self._colors, flush=self._writer.flush,
+                                  flush_interval_ns=FLUSH_INTERVAL_NS)
         self._scene = self._open(SceneUpdateChannel, topics.SCENE)
         self._plan = self._open(SceneUpdateChannel, topics.PLAN)
         self._uavs = self._open(SceneUpdateChannel, topics.UAVS)
         self._events = self._open(LogChannel, topics.EVENTS)
         self._map = self._open(GeoJsonChannel, topics.MAP)
-        #: Per UAV: its time key, pose encoder, fix channel and state channel (built once, not per pose).
-        self._per_uav: dict[str, tuple[str, PoseEncoder, Any, Any]] = {}
         self._cadence: tuple[float, tuple[int, int]] | None = None  # (tick_hz, pose_ratio)
-        self._tf_pending: list[bytes] = []  # this time step's encoded transforms, see poses()
-        self._tf_pending_ids: set[str] = set()
-        self._tf_pending_ns = topics.EPOCH_NS
-        #: Steps given to poses() and not written yet: (log time, t_s, [(uav id, sample)]).
-        self._steps: deque[tuple[int, float, list[tuple[str, UavSample]]]] = deque()
-        self._steps_poses = 0
         self._last_ns: dict[str, int] = {}
-        self._last_flush_ns = topics.EPOCH_NS
-        self._messages = 0
-        self._nonfinite_poses = 0
+        self._messages = 0  # besides the pose topics' (PoseBatcher.messages)
         self._plans = 0
         self._writer.write_metadata(topics.META_RUN, {
             "scenario": scenario.name,
@@ -185,7 +155,7 @@ class Recorder:
                             data=scenario_text.encode("utf-8"))
         self._store_layout(scenario)
         for uid in self._uav_ids:
-            self._channels_of(uid)
+            self._poses.open_uav(uid)
         self._uavs.log(uavs_update(scenario, topics.EPOCH_NS, self._colors),
                        log_time=topics.EPOCH_NS)
         self._messages += 1
@@ -227,9 +197,9 @@ class Recorder:
     def _stamp(self, topic: str, t_s: float) -> int:
         """MCAP time of ``t_s`` on ``topic``; refuses non-finite, negative or backward times.
 
-        A later time on any topic first writes the ``/tf`` message still pending for an
-        earlier step, so the file never steps back in time across topics; the poses kept
-        (:meth:`poses`) are written before it, as they may hold the rest of that step.
+        The poses kept (:meth:`poses`) and a ``/tf`` message pending for an earlier step are
+        written first (:meth:`PoseBatcher.make_way`), so the file never steps back in time
+        across topics.
         """
         if not (math.isfinite(t_s) and t_s >= 0.0):
             raise RecordError(f"{self.path}: {topic}: time must be finite and >= 0, got {t_s!r}")
@@ -239,22 +209,8 @@ class Recorder:
             raise RecordError(f"{self.path}: {topic}: time goes backwards "
                               f"({topics.sim_seconds(last):.9g} s, then {t_s:.9g} s)")
         self._last_ns[topic] = ns
-        later_than_tf = bool(self._tf_pending) and ns > self._tf_pending_ns
-        if self._steps and (topic != topics.TF or later_than_tf):
-            self._write_steps()  # the poses kept come first: the file stays in time order
-        if self._tf_pending and ns > self._tf_pending_ns:
-            self._emit_tf()
+        self._poses.make_way(ns, pose=topic == topics.TF)
         return ns
-
-    def _channels_of(self, uav_id: str) -> tuple[str, PoseEncoder, Any, Any]:
-        ch = self._per_uav.get(uav_id)
-        if ch is None:
-            rgba = color(self._colors.get(uav_id, (0.6, 0.6, 0.6, 1.0)))
-            ch = (f"/uav/{uav_id}", PoseEncoder(uav_id, topics.WORLD_FRAME, rgba),
-                  self._open(_FIX_CHANNEL, topics.fix_topic(uav_id)),
-                  self._open(json_channel, topics.state_topic(uav_id)))
-            self._per_uav[uav_id] = ch
-        return ch
 
     def _open(self, make: Callable[..., Any], topic: str) -> Any:  # noqa: ANN401 - the SDK's channel classes
         return open_channel(make, topic, self._ctx, self._live)
@@ -341,90 +297,8 @@ class Recorder:
         with ``null`` for the values that are not finite.
         """
         self._check_open()
-        ns = self._stamp(topics.TF, t_s)
-        last_ns = self._last_ns
-        rows = list(samples)
-        for uav_id, _ in rows:
-            key = (self._per_uav.get(uav_id) or self._channels_of(uav_id))[0]
-            last = last_ns.get(key)
-            if last is not None and ns < last:
-                raise RecordError(f"{self.path}: {key}: time goes backwards")
-            last_ns[key] = ns
-        self._steps.append((ns, t_s, rows))
-        self._steps_poses += len(rows)
-        # Written at a flush at the latest, so a chunk finishes with every step up to its time.
-        if (self._live is not None or self._steps_poses >= WRITE_BATCH_POSES
-                or ns - self._last_flush_ns >= FLUSH_INTERVAL_NS):
-            self._write_steps()
-
-    def _write_steps(self) -> None:
-        """Write the steps :meth:`poses` keeps, oldest first.
-
-        Kept rather than written at once: writing many steps in one go keeps the writer's
-        code and data in the CPU's caches, and out of the flight model's between its steps
-        (measured in a 6-UAV flight: 17-20 us a pose written at each tick, 11-12 us in
-        batches of a second).
-        Every other message and :meth:`close` writes them first, so the file stays in time
-        order across topics; a live view gets each step at once (it paces by them).
-        """
-        steps = self._steps
-        while steps:
-            ns, t_s, rows = steps.popleft()  # taken before writing: an interrupt never writes it twice
-            self._steps_poses -= len(rows)
-            if self._tf_pending and ns > self._tf_pending_ns:
-                self._emit_tf()  # a UAV of the earlier step had ended
-            self._write_step(ns, t_s, rows)
-            if ns - self._last_flush_ns >= FLUSH_INTERVAL_NS:
-                self._writer.flush()
-                self._last_flush_ns = ns
-
-    def _write_step(self, ns: int, t_s: float, rows: list[tuple[str, UavSample]]) -> None:
-        """The poses of one step: each UAV's transform (into the step's ``/tf``), fix and state.
-
-        The step's timestamp is encoded once (:class:`~cosim.record.wire.StepStamp`,
-        :func:`~cosim.record.topics.state_head`); per pose only its numbers are, from the
-        sample's fields unpacked once (:data:`_SAMPLE_FIELDS`).
-        """
-        stamp = StepStamp(ns)
-        head = topics.state_head(ns, t_s)
-        per_uav, ground_m = self._per_uav, self._ground_m
-        state_message, degrees, isfinite, tau = topics.state_message, math.degrees, math.isfinite, math.tau
-        for uav_id, s in rows:
-            _, encoder, fix_ch, state_ch = per_uav[uav_id]
-            x, y, alt, roll, pitch, hdg, airspeed, course, course_cmd, xtrack, throttle, bank, planned, lat, lon = s
-            if uav_id in self._tf_pending_ids:
-                self._emit_tf()  # the same UAV twice at one time: two steps, two messages
-            # A finite sum means every term is finite (NaN or an infinity makes the sum so).
-            if isfinite(x + y + alt + roll + pitch + hdg):
-                self._tf_pending.append(encoder.transform(stamp, x, y, alt, body_to_enu_quaternion(roll, pitch, hdg)))
-                self._tf_step_in(uav_id, ns)
-                if lat is None or lon is None:
-                    lat, lon, _ = self._frame.to_geodetic(x, y, alt)
-                fix_ch.log(encoder.fix(stamp, lat, lon, ground_m + alt, hdg % tau), log_time=ns)
-                self._messages += 1
-            else:
-                self._nonfinite_poses += 1
-            state_ch.log(state_message(head, (x, y, degrees(hdg) % 360.0, airspeed, alt, bank, course, course_cmd,
-                                              xtrack, throttle), planned), log_time=ns)
-        self._messages += len(rows)
-
-    def _tf_step_in(self, uav_id: str, ns: int) -> None:
-        """Note ``uav_id``'s transform at ``ns`` pending; the step's ``/tf`` is written once
-        every UAV of the scenario is in (on its own tick)."""
-        ids = self._tf_pending_ids
-        ids.add(uav_id)
-        self._tf_pending_ns = ns
-        if len(ids) == len(self._uav_ids) and ids.issuperset(self._uav_ids):
-            self._emit_tf()
-
-    def _emit_tf(self) -> None:
-        """Write the pending transforms (one time step) as one ``/tf`` message."""
-        pending, ns = self._tf_pending, self._tf_pending_ns
-        self._tf_pending, self._tf_pending_ids = [], set()
-        self._tf.log(b"".join(pending), log_time=ns)
-        self._messages += 1
-        if self._live is not None:  # once per recorded step: the view's clock and pace
-            self._live.pace(topics.sim_seconds(ns), ns)
+        # One time check for every pose topic: /tf's, as each step's messages share its time.
+        self._poses.add(self._stamp(topics.TF, t_s), t_s, samples)
 
     def event(self, t_s: float, text: str, *, level: str = "info", kind: str = "",
               subject: str = "") -> None:
@@ -482,9 +356,7 @@ class Recorder:
         if self._closed:
             return
         try:
-            self._write_steps()
-            if self._tf_pending:
-                self._emit_tf()
+            self._poses.finish()
             at_ns = topics.time_ns(t_s) if math.isfinite(t_s) and t_s >= 0.0 else topics.EPOCH_NS
             ns = max(at_ns, max(self._last_ns.values(), default=topics.EPOCH_NS))
             level = LogLevel.Info if status == "complete" else LogLevel.Warning
@@ -534,9 +406,7 @@ class Recorder:
             check_status(status)
 
     def _store_end(self, summary: Mapping[str, object] | None, status: str, reason: str) -> None:
-        self._write_steps()
-        if self._tf_pending:
-            self._emit_tf()
+        self._poses.finish()
         end_ns = max(self._last_ns.values(), default=topics.EPOCH_NS)
         if summary is not None:
             data = topics.dumps(topics.json_safe(summary)).encode("utf-8")
@@ -546,7 +416,7 @@ class Recorder:
             "status": status,
             "reason": reason,
             "end_time_s": repr(topics.sim_seconds(end_ns)),
-            "messages": str(self._messages),
-            "nonfinite_poses": str(self._nonfinite_poses),
+            "messages": str(self._messages + self._poses.messages),
+            "nonfinite_poses": str(self._poses.nonfinite_poses),
             "summary": "yes" if summary is not None else "no",
         })

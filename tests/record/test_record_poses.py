@@ -10,7 +10,7 @@ import pytest
 
 from cosim.errors import RecordError
 from cosim.record import Recorder, iter_messages, read_log
-from cosim.record.writer import WRITE_BATCH_POSES
+from cosim.record.poses import WRITE_BATCH_POSES
 
 from .conftest import sample
 
