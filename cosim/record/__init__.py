@@ -4,7 +4,8 @@ Topics (see :mod:`cosim.record.topics`): ``/tf``, ``/scene``, ``/plan``, ``/uavs
 ``/uav/<id>/fix``, ``/uav/<id>/state`` and ``/events``; the scenario YAML, the run's Foxglove
 layout (:mod:`cosim.record.layout`, also written beside the log), every plan and the run's
 summary are attachments, the run's identity and end status metadata records. When a pose is
-recorded is decided by :mod:`cosim.record.cadence`.
+recorded is decided by :mod:`cosim.record.cadence`, and the poses are written in batches by
+:mod:`cosim.record.poses`.
 """
 
 from cosim.record.null import NullRecorder

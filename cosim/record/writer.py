@@ -1,9 +1,13 @@
-"""The MCAP recorder the lock-step sim loop calls, and its do-nothing twin.
+"""The MCAP recorder the lock-step sim loop calls (its do-nothing twin: :mod:`cosim.record.null`).
 
 Written with the Foxglove SDK (its Rust writer is about 3x faster than the pure-Python
 ``mcap`` writer), one :class:`foxglove.Context` per recorder so parallel runs never share
 channels. The file is opened in the constructor, before any channel exists, so no message can
 be logged while no file is open (the SDK would drop it silently).
+
+The pose topics (``/tf``, ``/uav/<id>/fix``, ``/uav/<id>/state``) are kept and written in
+batches by :class:`cosim.record.poses.PoseBatcher`; the recorder stamps and checks every
+time, writes the other topics, the attachments and metadata, and finishes the file.
 
 Time: MCAP times are ``2026-01-01T00:00:00Z + t_s`` (:mod:`cosim.record.topics`), never
 wall-clock; every message's own timestamp equals its log time. Times must not go backwards
@@ -123,12 +127,11 @@ class Recorder:
 
     def _setup(self, scenario: Scenario, scenario_text: str) -> None:
         """Channels, the run's metadata record, the scenario attachment and the UAV markers."""
-        self._origin = scenario.origin
         self._frame = LocalFrame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.ground_m)
         self._altitude_m = scenario.altitude_m  # the plan is drawn at the flight altitude
         self._colors = uav_colors([u.id for u in scenario.uavs])
         self._uav_ids = tuple(u.id for u in scenario.uavs)
-        # First: /tf is the log's first channel, as before the poses had a module of their own.
+        # Opens /tf, the log's first channel: channel ids and record order stay those of earlier logs.
         self._poses = PoseBatcher(self._ctx, self._live, frame=self._frame, ground_m=scenario.origin.ground_m,
                                   uav_ids=self._uav_ids, colors=self._colors, flush=self._writer.flush,
                                   flush_interval_ns=FLUSH_INTERVAL_NS)
