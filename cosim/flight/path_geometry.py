@@ -9,6 +9,7 @@ numpy, no shapely). Angles are mathematical (radians, counter-clockwise from eas
 from __future__ import annotations
 
 import math
+from bisect import bisect_right
 from typing import Sequence
 
 from cosim.planners.path import Arc, Line
@@ -114,71 +115,64 @@ def hold_line(seg: ManagedSegment, length_m: float = 1.0e6) -> ManagedSegment:
                           + seg.src_scale * seg.length_m, 0.0)
 
 
-def turns_between(segs: Sequence[ManagedSegment], i: int, origin_m: float,
-                  starts_m: Sequence[float], ends_m: Sequence[float]) -> list[float]:
-    """Course changes of the path (rad, clockwise), one per window from ``origin_m +
-    starts_m[k]`` to ``origin_m + ends_m[k]`` metres past the start of segment ``i``: its
-    curvature integrated, so that it is exact for any turn and zero across a sharp corner
-    (which has no curvature to lead). Before the segment's start the path runs back through
-    the segments before it (before the path's start, its first segment is extended); past the
-    last segment the path is straight.
+class PathTurns:
+    """The path's course change from its start, ``theta(s)`` (rad, clockwise), and its integral
+    ``I(s)`` (rad m), at any distance ``s`` along a sequence of managed segments.
+
+    ``theta`` is the curvature integrated, so that the turn between two distances is exact
+    for any turn and zero across a sharp corner (which has no curvature to lead); before the
+    path's start the first segment is extended, past the last segment the path is straight.
+    Both are tabulated at the segments' starts, so that each evaluation is a bisection and a
+    few products: the followers' preview takes every window of a tick, and the mean course over
+    one, as differences of these (:mod:`cosim.flight.preview`) instead of walking the segments
+    per window and integrating by quadrature.
 
     Looking back matters at every join: a follower's preview window that starts behind the
     aircraft would otherwise see the new segment's curvature where the old one's is, and its
     feed-forward jump at the switch (an arc's 8 deg of turn lost in one step, 1 m behind the
     aircraft, when the mav85's L1 switches onto the leg after a 6.5 m arc).
 
-    All the windows of a follower's tick in one call (11 of them): a call per window cost
-    more in calls than in arithmetic. ``min``/``max`` are written as comparisons that pick
-    the same operand as the builtins would, so each window's float is the same as summed
-    alone.
+    Parameters
+    ----------
+    segments : sequence of ManagedSegment
+        The path, in order (at least one segment).
     """
-    n = len(segs)
-    # A window within segment i (most are): the loop below would do just this.
-    length_i = segs[i].length_m if i < n else -1.0
-    rate_i = segs[i].course_rate_per_m if i < n else 0.0
-    out = []
-    for a_rel, b_rel in zip(starts_m, ends_m, strict=True):
-        a_m = origin_m + a_rel
-        b_m = origin_m + b_rel
-        if 0.0 <= a_m < b_m <= length_i:
-            out.append(0.0 + rate_i * (b_m - a_m))
-            continue
-        turn = 0.0
-        if a_m < 0.0:
-            turn = _turn_before(segs, i, a_m, b_m)
-            a_m = 0.0
-        k = i
-        while k < n and b_m > a_m:
-            seg = segs[k]
-            length = seg.length_m
-            if a_m < length:
-                turn += seg.course_rate_per_m * ((length if length < b_m else b_m) - a_m)
-            a_m -= length
-            if 0.0 > a_m:
-                a_m = 0.0
-            b_m -= length
-            k += 1
-        out.append(turn)
-    return out
 
+    __slots__ = ("starts_m", "_theta0", "_int0", "_rate", "_end_m", "_theta_end", "_int_end")
 
-def _turn_before(segs: Sequence[ManagedSegment], i: int, a_m: float, b_m: float) -> float:
-    """The part of :func:`turns_between`'s window before the start of segment ``i`` (``a_m <
-    0``), rad, summed from ``0.0`` in the same order."""
-    turn = 0.0
-    hi = 0.0 if 0.0 < b_m else b_m  # min(b_m, 0.0)
-    end = 0.0  # the end of segment j, metres past the start of segment i
-    j = i - 1
-    while j >= 0 and hi > a_m:
-        start = end - segs[j].length_m
-        lo = start if start > a_m else a_m  # max(a_m, start)
-        if hi > lo:
-            turn += segs[j].course_rate_per_m * (hi - lo)
-        if start < hi:
-            hi = start
-        end = start
-        j -= 1
-    if hi > a_m:
-        turn += segs[0].course_rate_per_m * (hi - a_m)
-    return turn
+    def __init__(self, segments: Sequence[ManagedSegment]) -> None:
+        if not segments:
+            raise ValueError("PathTurns of no segments")
+        #: Distance along the path to each segment's start, metres.
+        self.starts_m: list[float] = []
+        self._theta0: list[float] = []
+        self._int0: list[float] = []
+        self._rate: list[float] = []
+        s = theta = integral = 0.0
+        for seg in segments:
+            rate, length = seg.course_rate_per_m, seg.length_m
+            self.starts_m.append(s)
+            self._theta0.append(theta)
+            self._int0.append(integral)
+            self._rate.append(rate)
+            integral += length * (theta + 0.5 * rate * length)
+            theta += rate * length
+            s += length
+        self._end_m, self._theta_end, self._int_end = s, theta, integral
+
+    def at(self, s_m: float) -> tuple[float, float]:
+        """``(theta(s_m), I(s_m))``: the course change from the path's start to ``s_m`` metres
+        along it (rad, clockwise) and its integral from the start (rad m)."""
+        if s_m >= self._end_m:
+            return self._theta_end, self._int_end + self._theta_end * (s_m - self._end_m)
+        # The last segment starting at or before s_m (zero-length ones are skipped).
+        k = bisect_right(self.starts_m, s_m) - 1
+        if k < 0:
+            k = 0
+        return self.on(k, s_m - self.starts_m[k])
+
+    def on(self, k: int, u_m: float) -> tuple[float, float]:
+        """:meth:`at` at ``u_m`` metres past the start of segment ``k`` (within it, or before
+        the first), without the bisection."""
+        rate, theta0 = self._rate[k], self._theta0[k]
+        return theta0 + rate * u_m, self._int0[k] + u_m * (theta0 + 0.5 * rate * u_m)

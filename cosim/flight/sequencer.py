@@ -12,9 +12,9 @@ the straight line on along the final course (:func:`hold_line`).
 from __future__ import annotations
 
 import math
-from typing import NamedTuple, Sequence
+from typing import NamedTuple
 
-from cosim.flight.path_geometry import ManagedSegment, hold_line, turns_between, wrap_pi
+from cosim.flight.path_geometry import ManagedSegment, PathTurns, hold_line, wrap_pi
 from cosim.flight.path_manager import GuidanceIssue, manage, managed_path
 from cosim.planners.path import Arc, Line, Path
 
@@ -93,9 +93,9 @@ class SegmentSequencer:
         self.miss_tol_m = float(miss_tol_m)
         self.segments, geometry = manage(path, self.turn_radius_m, t_s)
         self.issues: list[GuidanceIssue] = list(geometry)
-        self._starts_m = [0.0]
-        for seg in self.segments[:-1]:
-            self._starts_m.append(self._starts_m[-1] + seg.length_m)
+        #: The path's turn and its integral along it (the followers' preview).
+        self.turns = PathTurns(self.segments)
+        self._starts_m = self.turns.starts_m
         self._i = 0
         #: Index of the path's last managed segment (a loiter circle may follow it).
         self.last_path = len(self.segments) - 1
@@ -121,13 +121,11 @@ class SegmentSequencer:
         k = self.last_path
         return self._starts_m[k] + self.segments[k].length_m
 
-    def turns_ahead(self, loc: Location, starts_m: Sequence[float],
-                    ends_m: Sequence[float]) -> list[float]:
-        """Course changes (rad, clockwise) of the path, one per window from ``starts_m[k]`` to
-        ``ends_m[k]`` metres past the aircraft's point on it (:func:`turns_between`)."""
-        if self._hold is not None:
-            return [0.0] * len(starts_m)
-        return turns_between(self.segments, loc.managed_index, loc.along_m, starts_m, ends_m)
+    @property
+    def holding(self) -> bool:
+        """Past the end of the path (or given up on it), flying the straight hold line: no
+        turn is ahead."""
+        return self._hold is not None
 
     def add_loiter(self, center_m: Vec2, radius_m: float, direction: int) -> None:
         """Carry on round a circle after the end of the path (previewed like a fillet)."""
@@ -136,9 +134,9 @@ class SegmentSequencer:
         arc = Arc(center_m, radius_m, start, direction * LOITER_SWEEP_RAD)
         n_src = len(self.path.segments) - 1
         del self.segments[self.last_path + 1:]
-        del self._starts_m[self.last_path + 1:]
-        self._starts_m.append(self.path_length_m())
         self.segments.append(ManagedSegment(arc, n_src, n_src, self.path.length_m, 1.0))
+        self.turns = PathTurns(self.segments)
+        self._starts_m = self.turns.starts_m
         if self._hold is not None and self._i == self.last_path:
             # Already past the end and holding: start circling from here.
             self._hold = None

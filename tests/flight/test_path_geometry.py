@@ -1,12 +1,13 @@
-"""The path's turn between two distances (the followers' curvature preview) across joins."""
+"""The path's turn and its integral along it (the followers' curvature preview), across joins."""
 
 from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
-from cosim.flight.path_geometry import ManagedSegment, turns_between
+from cosim.flight.path_geometry import ManagedSegment, PathTurns
 from cosim.planners.path import Arc, Line
 
 R = 6.5
@@ -21,53 +22,54 @@ def _segments() -> list[ManagedSegment]:
             ManagedSegment(after, 2, 2, 10.0 + arc.length_m, 1.0)]
 
 
-def turn_between(segs: list[ManagedSegment], i: int, a_m: float, b_m: float) -> float:
-    """One window's turn."""
-    (turn,) = turns_between(segs, i, 0.0, [a_m], [b_m])
+def _theta_brute(segs: list[ManagedSegment], s_m: float) -> float:
+    """The course change from the start to ``s_m``, summed segment by segment."""
+    turn, start = 0.0, 0.0
+    if s_m < 0.0:
+        return segs[0].course_rate_per_m * s_m
+    for seg in segs:
+        part = min(max(s_m - start, 0.0), seg.length_m)
+        turn += seg.course_rate_per_m * part
+        start += seg.length_m
     return turn
 
 
-def test_a_window_reaching_back_over_a_join_sees_the_segment_before_it():
+def test_the_turn_between_two_distances_across_joins():
     segs = _segments()
-    # Just onto the leg after the arc, a window from 1 m behind to 2 m ahead: 1 m of arc
-    # (a left turn decreases the clockwise course).
-    assert turn_between(segs, 2, -1.0, 2.0) == pytest.approx(-1.0 / R)
-    # Just onto the arc, 1 m behind is the straight leg: only the 2 m ahead turn.
-    assert turn_between(segs, 1, -1.0, 2.0) == pytest.approx(-2.0 / R)
-    # Reaching back over the whole arc onto the first leg: the whole quarter turn.
-    assert turn_between(segs, 2, -(R * math.pi / 2 + 3.0), 0.0) == pytest.approx(-math.pi / 2)
+    turns = PathTurns(segs)
+    arc_end = 10.0 + segs[1].length_m
+
+    def between(a: float, b: float) -> float:
+        return turns.at(b)[0] - turns.at(a)[0]
+
+    # 1 m behind the arc's end to 2 m past it: 1 m of arc (a left turn decreases the course).
+    assert between(arc_end - 1.0, arc_end + 2.0) == pytest.approx(-1.0 / R)
+    # From 1 m before the arc to 2 m into it: only the 2 m of arc turn.
+    assert between(9.0, 12.0) == pytest.approx(-2.0 / R)
+    # The whole quarter turn, and nothing before the path (its first leg extended) or past it.
+    assert between(7.0, arc_end) == pytest.approx(-math.pi / 2)
+    assert between(-5.0, 0.0) == 0.0
+    assert between(arc_end + 10.0, arc_end + 50.0) == 0.0
+    # An arc as the first segment is extended before its start.
+    first_arc = PathTurns(segs[1:])
+    assert first_arc.at(0.0)[0] - first_arc.at(-1.0)[0] == pytest.approx(-1.0 / R)
 
 
-def test_the_turn_is_the_same_from_either_side_of_a_join():
+def test_at_and_on_agree_and_match_a_brute_force_sum_and_integral():
     segs = _segments()
-    arc_len = segs[1].length_m
-    for a, b in [(-1.0, 2.0), (-3.0, 0.5), (-0.2, 8.0)]:
-        # The same stretch of path, located at the end of the arc or the start of the leg.
-        assert turn_between(segs, 1, arc_len + a, arc_len + b) == pytest.approx(
-            turn_between(segs, 2, a, b))
+    turns = PathTurns(segs)
+    s = np.linspace(-3.0, 35.0, 3801)
+    theta = np.array([turns.at(x)[0] for x in s])
+    assert theta == pytest.approx([_theta_brute(segs, x) for x in s], abs=1e-12)
+    # The integral is the integral of theta: against a fine trapezoid of the brute force.
+    integral = np.array([turns.at(x)[1] for x in s])
+    brute = np.concatenate([[0.0], np.cumsum(0.5 * (theta[1:] + theta[:-1]) * np.diff(s))])
+    assert integral - integral[0] == pytest.approx(brute, abs=1e-4)
+    for k, seg in enumerate(segs):
+        for u in (0.0, 0.3 * seg.length_m, 0.99 * seg.length_m):
+            assert turns.on(k, u) == pytest.approx(turns.at(turns.starts_m[k] + u), abs=1e-12)
 
 
-def test_before_the_path_and_past_its_end():
-    segs = _segments()
-    # Before the path's start its first segment is extended (straight), past the end straight.
-    assert turn_between(segs, 0, -5.0, 0.0) == 0.0
-    assert turn_between(segs, 2, 10.0, 50.0) == 0.0
-    # The arc alone extended before its start when it is the first segment.
-    assert turn_between(segs[1:], 0, -1.0, 0.0) == pytest.approx(-1.0 / R)
-
-
-def test_many_windows_at_once_are_each_window_alone_exactly():
-    segs = _segments()
-    arc_len = segs[1].length_m
-    starts = [-12.0, -3.0, -0.2, 0.0, 0.7, 4.0, arc_len - 1.0, 30.0]
-    ends = [-11.0, 0.5, 8.0, 0.0, 1.4, 25.0, arc_len + 2.0, 31.0]
-    for i, origin in [(0, 3.0), (1, 0.3), (1, -0.4), (2, 1.0)]:
-        together = turns_between(segs, i, origin, starts, ends)
-        alone = [turn_between(segs, i, origin + a, origin + b)
-                 for a, b in zip(starts, ends, strict=True)]
-        assert together == alone  # the same floats, not approximately
-    # Located on the arc 0.3 m in, 0.7 m to 1.4 m ahead is 0.7 m of arc.
-    assert turns_between(segs, 1, 0.3, [0.7], [1.4]) == [pytest.approx(-0.7 / R)]
-    # A start without its end is a caller's mistake.
+def test_no_segments_is_a_mistake():
     with pytest.raises(ValueError):
-        turns_between(segs, 1, 0.0, [0.0, 1.0], [1.0])
+        PathTurns([])
