@@ -51,6 +51,10 @@ class L1Law:
         # The same products as l1_m and max_intercept_rad had per call, once per follower.
         self._l1_s = gains.period_s * gains.damping
         self._g_tan_limit = G_MPS2 * math.tan(loop.bank_limit_rad)
+        self._window_s = gains.preview_window_s
+        # Below this fraction of L1 off the line the intercept cap cannot bind: the cap is
+        # never under _MIN_INTERCEPT_RAD (a hair less, for sin's rounding).
+        self._uncapped = math.sin(_MIN_INTERCEPT_RAD) * (1.0 - 1e-9)
         #: The last update's time and period, s (the command is held for about a period).
         self._t_prev: float | None = None
         self._period_s = 0.0
@@ -106,20 +110,20 @@ class L1Law:
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
         # The course the preview makes the aircraft fly here, not the path's tangent: the
         # feedback corrects what the feed-forward does not explain (:mod:`cosim.flight.preview`).
-        self._preview.observe(t_s, seq, chi_t, vg)
-        chi_t = self._preview.averaged_course_rad(seq, loc, chi_t)
+        chi_t, turn, turn_here = self._preview.update(t_s, seq, loc, chi_t, vg)
         # The L1 point on the tangent line, at no more than the intercept angle the aircraft
         # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
         e_c = clamp(e / l1, -1.0, 1.0) * l1
-        e_max = l1 * math.sin(self.max_intercept_rad(vg))
         e_abs = abs(e_c)
-        e_c = math.copysign(e_max if e_max < e_abs else e_abs, e)
+        if e_abs > self._uncapped * l1:
+            e_max = l1 * math.sin(self.max_intercept_rad(vg))
+            e_c = math.copysign(e_max if e_max < e_abs else e_abs, e)
         chi_l1 = chi_t - math.atan2(e_c, math.sqrt(l1 * l1 - e_c * e_c))
         accel_path = accel_here = 0.0
         if vg > 0.0:
-            w = self.gains.preview_window_s
-            accel_path = vg * self._preview.turn_rad(seq, loc) / w  # V * (course rate asked)
-            accel_here = vg * self._preview.turn_here_rad(seq, loc) / w
+            w = self._window_s
+            accel_path = vg * turn / w  # V * (course rate asked)
+            accel_here = vg * turn_here / w
         # The course the aircraft will still turn while it rolls back at the rate limit to
         # the bank that flying the preview gives here: the L1 angle is taken from there, so
         # that a capture rolls out in time instead of crossing the path still turning in. The

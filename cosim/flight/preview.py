@@ -34,10 +34,35 @@ the mean (17 points, 9.3 us of the loop's ~23 us per UAV and tick).
 from __future__ import annotations
 
 from bisect import bisect_left
-from typing import Callable
+from typing import Callable, NamedTuple
 
 from cosim.flight.path_geometry import wrap_pi
 from cosim.flight.sequencer import Location, SegmentSequencer
+
+_new_tuple = tuple.__new__
+
+
+class Previewed(NamedTuple):
+    """The preview of one tick.
+
+    Attributes
+    ----------
+    course_rad : float
+        The path's course averaged over the window centred on the aircraft, radians (within
+        pi of the path's course there): the course the aircraft flies here when it flies the
+        preview, which the followers' feedback holds instead of the path's tangent.
+    turn_rad : float
+        The path's course change over the preview window (rad, clockwise): of the entry and
+        exit windows' (see the module); the fed-forward course rate is this over the window.
+    turn_here_rad : float
+        The course change over the window centred on the aircraft (rad, clockwise): over the
+        window it is the course rate the aircraft flies here when it flies the preview.
+    """
+
+    course_rad: float
+    turn_rad: float
+    turn_here_rad: float
+
 
 #: Points passed dropped from the front of the history before the lists are compacted.
 _COMPACT = 64
@@ -47,9 +72,8 @@ class PathPreview:
     """The curvature preview of one follower and the averaged course (it keeps the path's
     course at the points the aircraft has passed, so one per follower).
 
-    Per guidance tick the first call after :meth:`observe` evaluates every window of the tick
-    at once; :meth:`turn_rad`, :meth:`turn_here_rad` and :meth:`averaged_course_rad` then
-    return what it kept.
+    :meth:`update`, once per guidance tick, records the aircraft's point and evaluates every
+    window of the tick at once.
 
     Parameters
     ----------
@@ -61,7 +85,7 @@ class PathPreview:
 
     __slots__ = ("window_s", "entry_s", "exit_s", "_seq", "_d", "_c", "_j", "_start",
                  "_dist_m", "_t_prev", "_vg", "_half_s", "_in_lo_s", "_in_hi_s", "_out_lo_s",
-                 "_out_hi_s", "_loc", "_avg_rad", "_turn_rad", "_here_rad")
+                 "_out_hi_s", "_avg_rad", "_turn_rad", "_here_rad")
 
     def __init__(self, window_s: float, entry_s: float, exit_s: float) -> None:
         self.window_s = float(window_s)
@@ -82,15 +106,31 @@ class PathPreview:
         self._dist_m = 0.0
         self._t_prev: float | None = None
         self._vg = 0.0
-        #: The location this tick's windows were evaluated at (None: not yet this tick).
-        self._loc: Location | None = None
         self._avg_rad = self._turn_rad = self._here_rad = 0.0
 
-    def observe(self, t_s: float, seq: SegmentSequencer, path_course_rad: float,
-                groundspeed_mps: float) -> float:
-        """Record the path's course at the aircraft's point (call once per update, first);
-        returns it unwrapped to continue the course passed."""
-        self._loc = None
+    def update(self, t_s: float, seq: SegmentSequencer, loc: Location, path_course_rad: float,
+               groundspeed_mps: float) -> Previewed:
+        """The preview at the aircraft's location ``loc`` on ``seq`` (once per guidance tick).
+
+        Parameters
+        ----------
+        t_s : float
+            Simulated time, seconds (non-decreasing).
+        seq, loc : SegmentSequencer, Location
+            The path and where the aircraft is on it.
+        path_course_rad : float
+            The path's course at the aircraft's point, radians clockwise from north.
+        groundspeed_mps : float
+            Groundspeed, m/s (the windows are seconds of ground travel).
+        """
+        self._observe(t_s, seq, path_course_rad, groundspeed_mps)
+        self._evaluate(seq, loc)
+        return _new_tuple(Previewed, (path_course_rad + self._avg_rad, self._turn_rad, self._here_rad))
+
+    def _observe(self, t_s: float, seq: SegmentSequencer, path_course_rad: float,
+                 groundspeed_mps: float) -> None:
+        """Record the path's course at the aircraft's point, unwrapped to continue the
+        course passed."""
         d, c, j = self._d, self._c, self._j
         if seq is not self._seq:
             # A new path: the points passed of the old one are no part of it.
@@ -122,33 +162,6 @@ class PathPreview:
             del j[:s]
             s = 0
         self._start = s
-        return chi
-
-    def turn_rad(self, seq: SegmentSequencer, loc: Location) -> float:
-        """The path's course change over the preview window (rad, clockwise): of the entry
-        and exit windows' (see the module); the fed-forward course rate is this over
-        ``window_s``."""
-        if loc is not self._loc:
-            self._evaluate(seq, loc)
-        return self._turn_rad
-
-    def turn_here_rad(self, seq: SegmentSequencer, loc: Location) -> float:
-        """The path's course change over the window centred on the aircraft (rad, clockwise):
-        over ``window_s`` it is the course rate the aircraft flies here when it flies the
-        preview (the rate of :meth:`averaged_course_rad`)."""
-        if loc is not self._loc:
-            self._evaluate(seq, loc)
-        return self._here_rad
-
-    def averaged_course_rad(self, seq: SegmentSequencer, loc: Location,
-                            path_course_rad: float) -> float:
-        """The path's course averaged over the window centred on the aircraft, radians
-        (within pi of ``path_course_rad``)."""
-        if self._half_s * self._vg <= 0.0:
-            return path_course_rad
-        if loc is not self._loc:
-            self._evaluate(seq, loc)
-        return path_course_rad + self._avg_rad
 
     # --- internals -----------------------------------------------------------------------
 
@@ -178,6 +191,7 @@ class PathPreview:
         th_ahead, i_ahead = theta(s_here + half_m) if theta is not None else (th_here, i_here)
         c_behind, j_behind = passed(now - half_m)
         self._here_rad = th_ahead - th_here + c_now - c_behind
+        self._avg_rad = 0.0
         if half_m > 0.0:
             self._avg_rad = ((i_ahead - i_here - half_m * th_here)
                              + (self._j[-1] - j_behind - half_m * c_now)) / (2.0 * half_m)
@@ -187,7 +201,6 @@ class PathPreview:
         if turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
             turn_in = turn_out
         self._turn_rad = turn_in
-        self._loc = loc
 
     def _window(self, theta: Callable[[float], tuple[float, float]] | None, s_here: float,
                 th_here: float, now: float, c_now: float, a_m: float, b_m: float) -> float:

@@ -155,8 +155,7 @@ class VectorFieldLaw:
         seg, e = loc.segment, loc.xtrack_m
         chi_p = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
         # The field about the course the preview makes the aircraft fly (as L1's feedback).
-        self._preview.observe(t_s, seq, chi_p, vg)
-        chi_p = self._preview.averaged_course_rad(seq, loc, chi_p)
+        chi_p, turn, turn_here = self._preview.update(t_s, seq, loc, chi_p, vg)
         chi_inf, k, lead = self.field(vg, seg)
         chi_c = chi_p + _pull(e, chi_inf, k)
         if vg <= 0.0:
@@ -164,11 +163,11 @@ class VectorFieldLaw:
         w = self.preview_window_s
         field_rate = lead * _field_rate_rps(seg, e, course_rad, vg, loc, chi_inf, k)
         cap = vg / self.turn_radius_m
-        rate = max(-cap, min(cap, self._preview.turn_rad(seq, loc) / w + field_rate))
+        rate = max(-cap, min(cap, turn / w + field_rate))
         chi_c += lead_rad(rate, vg, self.loop.course_kp)
         # Rolled out toward the bank that flying the preview gives here, not toward the
         # preview's lead command (as L1: :meth:`cosim.flight.l1.L1Law.course_cmd`).
-        here = max(-cap, min(cap, self._preview.turn_here_rad(seq, loc) / w + field_rate))
+        here = max(-cap, min(cap, turn_here / w + field_rate))
         bank_ref = math.atan(vg * here / G_MPS2)
         return chi_c - rollout_course_rad(self._bank_est_rad, bank_ref, vg,
                                           self.loop.bank_rate_rps)

@@ -42,8 +42,8 @@ def _fly_on_path(seq: SegmentSequencer, preview: PathPreview, s_end_m: float, dt
         loc = seq.locate(t, x, y)
         seg = loc.segment
         chi = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
-        preview.observe(t, seq, chi, V_MPS)
-        out.append((s, chi, preview.averaged_course_rad(seq, loc, chi), preview.turn_rad(seq, loc)))
+        course, turn, _ = preview.update(t, seq, loc, chi, V_MPS)
+        out.append((s, chi, course, turn))
         t += dt_s
         s += V_MPS * dt_s
     return out
@@ -133,9 +133,8 @@ def test_turn_here_is_the_course_rate_flown_on_the_path():
         x, y = path.point_at(s)
         loc = seq.locate(t, x, y)
         seg = loc.segment
-        preview.observe(t, seq, seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad,
-                        V_MPS)
-        seen[s] = preview.turn_here_rad(seq, loc)
+        seen[s] = preview.update(t, seq, loc, seg.course_at(loc.along_m) if seg.is_arc
+                                 else seg.course_rad, V_MPS).turn_here_rad
         t, s = t + 0.025, s + V_MPS * 0.025
     for s, turn in seen.items():
         if s < start - half_m - 0.5:
