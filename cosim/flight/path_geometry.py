@@ -169,10 +169,6 @@ class PathTurns:
         k = bisect_right(self.starts_m, s_m) - 1
         if k < 0:
             k = 0
-        return self.on(k, s_m - self.starts_m[k])
-
-    def on(self, k: int, u_m: float) -> tuple[float, float]:
-        """:meth:`at` at ``u_m`` metres past the start of segment ``k`` (within it, or before
-        the first), without the bisection."""
+        u = s_m - self.starts_m[k]
         rate, theta0 = self._rate[k], self._theta0[k]
-        return theta0 + rate * u_m, self._int0[k] + u_m * (theta0 + 0.5 * rate * u_m)
+        return theta0 + rate * u, self._int0[k] + u * (theta0 + 0.5 * rate * u)

@@ -183,9 +183,8 @@ class PathPreview:
         if not seq.holding:
             turns = seq.turns
             theta = turns.at
-            k, along = loc.managed_index, loc.along_m
-            s_here = turns.starts_m[k] + along
-            th_here, i_here = turns.on(k, along) if along >= 0.0 else theta(s_here)
+            s_here = turns.starts_m[loc.managed_index] + loc.along_m
+            th_here, i_here = theta(s_here)
         passed = self._passed
         # The window here, [-h, h]: its turn and the mean course over it.
         th_ahead, i_ahead = theta(s_here + half_m) if theta is not None else (th_here, i_here)

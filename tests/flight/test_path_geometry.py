@@ -55,7 +55,7 @@ def test_the_turn_between_two_distances_across_joins():
     assert first_arc.at(0.0)[0] - first_arc.at(-1.0)[0] == pytest.approx(-1.0 / R)
 
 
-def test_at_and_on_agree_and_match_a_brute_force_sum_and_integral():
+def test_at_matches_a_brute_force_sum_and_integral():
     segs = _segments()
     turns = PathTurns(segs)
     s = np.linspace(-3.0, 35.0, 3801)
@@ -65,9 +65,6 @@ def test_at_and_on_agree_and_match_a_brute_force_sum_and_integral():
     integral = np.array([turns.at(x)[1] for x in s])
     brute = np.concatenate([[0.0], np.cumsum(0.5 * (theta[1:] + theta[:-1]) * np.diff(s))])
     assert integral - integral[0] == pytest.approx(brute, abs=1e-4)
-    for k, seg in enumerate(segs):
-        for u in (0.0, 0.3 * seg.length_m, 0.99 * seg.length_m):
-            assert turns.on(k, u) == pytest.approx(turns.at(turns.starts_m[k] + u), abs=1e-12)
 
 
 def test_no_segments_is_a_mistake():
