@@ -1,22 +1,22 @@
 generated_by: cosim design zagi
 note: generated from the autopilot design; do not edit by hand
 l1:
-  period_s: 5.217603757
+  period_s: 5.676519413
   damping: 0.7071067812
   preview_ahead_s: 0.3339181719
   preview_exit_s: 0.371845972
   preview_window_s: 0.5306647172
 design:
   cruise_mps: 18.0
-  l1_at_cruise_m: 21.139
+  l1_at_cruise_m: 22.998
   roll_lag_s: 0.1334
   turn_entry_delay_s: 0.3339
   turn_exit_delay_s: 0.3718
-  sample_s: 0.025
+  delay_s: 0.025
   guidance_hz: 40.0
   phase_margin_deg: 50.0
-  gain_margin_db: 32.62
-  crossover_rps: 1.826
+  gain_margin_db: 27.4
+  crossover_rps: 1.684
   stable: true
   plan_turn_radius_m: 30.0
   roll_in_bank_deg: 47.76

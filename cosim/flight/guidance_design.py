@@ -7,20 +7,9 @@ loop's closed-loop bandwidth with the servo model, the bank-rate limit) and the 
 
 The cross-track loop, linearised about a straight line at cruise ``V``: the cross-track
 ``y`` has ``y'' = g * phi``; the bank follows its command through the roll loop, a first-order
-lag at the roll loop's closed-loop bandwidth. The guidance samples the cross-track and the
-course at ``GUIDANCE_HZ`` and holds the bank it commands until the next tick (the course
-command leads by the course turned in half a period, :func:`cosim.flight.course_loop.
-bank_to_course_cmd`, so that the autopilot banks the commanded bank on average over the
-hold): the loop is closed as the sampled loop it is, the plant discretised with a
-zero-order hold (:func:`control.sample_system`), which is exact for the hold and the
-sampling and comes to about half a period of delay. The state the follower is given is the
-aircraft's at the tick's time (the co-simulation and the bench read it after the step, then
-command), not a tick old: modelled as a delay of a whole period (half for the hold, half for
-a one-tick-old course), the design counted half a period the loop does not have and chose a
-period of 2.53 s for mav85 where the loop has its phase margin at 2.08 s; in a steep turn,
-where the lift the autopilot adds to hold the altitude also turns the aircraft (up to 20 %
-more than ``g tan(phi) / V`` on the arcs of mav85's 6.5 m plans), the softer loop let that
-turn carry the aircraft 0.4 m inside a half circle. The L1 law linearises to
+lag at the roll loop's closed-loop bandwidth; the guidance samples at ``GUIDANCE_HZ`` (a
+delay of one period: half for the hold, half for the one-tick-old course the command is
+built on, Pade-approximated). The L1 law linearises to
 ``phi_c = (K V / (g L1)) * (y' + (V / L1) * y)`` with ``K = 4 zeta**2``. With ``zeta`` fixed
 at Park's 0.707, the period is the shortest that leaves ``PHASE_MARGIN_DEG`` of phase margin
 with the lag and delay (a shorter period is a shorter L1: stiffer, until the roll loop's lag
@@ -146,32 +135,22 @@ def _best_shift_s(t: np.ndarray, commanded: np.ndarray, flown: np.ndarray, sel: 
 
 
 def cross_track_loop(period_s: float, damping: float, speed_mps: float, lag_s: float,
-                     sample_s: float) -> control.TransferFunction:
-    """Open loop of the linearised L1 cross-track loop (broken at the bank command), sampled
-    every ``sample_s`` with the bank held in between (discrete time)."""
+                     delay_s: float) -> control.TransferFunction:
+    """Open loop of the linearised L1 cross-track loop (broken at the bank command)."""
     k = 4.0 * damping ** 2
     l1 = period_s * damping * speed_mps / math.pi
-    # Both measurements (cross-track and its rate, from the course) are plant outputs
-    # sampled at the tick: the PD times the plant is discretised as one.
     ctrl = control.tf([k * speed_mps / (G_MPS2 * l1), k * speed_mps ** 2 / (G_MPS2 * l1 ** 2)],
                       [1.0])
     plant = control.tf([G_MPS2], [1.0, 0.0, 0.0])
     lag = control.tf([1.0], [lag_s, 1.0])
-    return control.sample_system(ctrl * lag * plant, sample_s, method="zoh")
-
-
-def margins(loop: control.TransferFunction) -> tuple[float, float, float]:
-    """Gain margin (ratio), phase margin (deg) and gain crossover (rad/s) of a sampled open
-    loop, from its frequency response on ``z = exp(j w dt)`` (python-control's polynomial
-    method is ill-conditioned for a sampled loop and falls back to this with a warning)."""
-    gm, pm, _, _, wc, _ = control.stability_margins(loop, method="frd")
-    return float(gm), float(pm), float(wc)
+    num, den = control.pade(delay_s, 2)
+    return ctrl * lag * control.tf(num, den) * plant
 
 
 def phase_margin_deg(period_s: float, damping: float, speed_mps: float, lag_s: float,
-                     sample_s: float) -> float:
-    """Phase margin of :func:`cross_track_loop`, degrees."""
-    return margins(cross_track_loop(period_s, damping, speed_mps, lag_s, sample_s))[1]
+                     delay_s: float) -> float:
+    _, pm, _, _ = control.margin(cross_track_loop(period_s, damping, speed_mps, lag_s, delay_s))
+    return float(pm)
 
 
 def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
@@ -180,14 +159,14 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     env = load_envelope(aircraft_dir)
     v = env.cruise_mps
     lag = roll_lag_s(aircraft_dir)
-    sample = 1.0 / GUIDANCE_HZ
+    delay = 1.0 / GUIDANCE_HZ
 
     def excess(p: float) -> float:
-        return phase_margin_deg(p, DAMPING, v, lag, sample) - PHASE_MARGIN_DEG
+        return phase_margin_deg(p, DAMPING, v, lag, delay) - PHASE_MARGIN_DEG
 
     period = float(brentq(excess, 0.2, 30.0, xtol=1e-4))
-    loop = cross_track_loop(period, DAMPING, v, lag, sample)
-    gm, pm, wc = margins(loop)
+    loop = cross_track_loop(period, DAMPING, v, lag, delay)
+    gm, pm, _, wc = control.margin(loop)
     closed = control.feedback(loop, 1)
     poles = control.poles(closed)
     # The turn the plans fly (the design radius at cruise, within the bank limit), rolled in
@@ -197,18 +176,18 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     radius = load_spec(aircraft_dir).plan_turn_radius_m
     bank = min(math.atan(v * v / (G_MPS2 * radius)), env.bank_limit_rad)
     window = bank / ap.bank_rate_rps
-    entry_delay, exit_delay = turn_rate_delays_s(aircraft_dir, bank, sample, window)
+    entry_delay, exit_delay = turn_rate_delays_s(aircraft_dir, bank, delay, window)
     gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=entry_delay,
                     preview_exit_s=exit_delay, preview_window_s=window)
     report = {
         "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
         "roll_lag_s": round(lag, 4), "turn_entry_delay_s": round(entry_delay, 4),
         "turn_exit_delay_s": round(exit_delay, 4),
-        "sample_s": round(sample, 4), "guidance_hz": GUIDANCE_HZ,
+        "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
         "phase_margin_deg": round(float(pm), 2),
         "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,
         "crossover_rps": round(float(wc), 3),
-        "stable": bool(np.all(np.abs(poles) < 1.0)),  # discrete: inside the unit circle
+        "stable": bool(np.all(np.real(poles) < 0)),
         "plan_turn_radius_m": radius, "roll_in_bank_deg": round(math.degrees(bank), 2),
     }
     return gains, report

@@ -35,8 +35,8 @@ R_M = 6.5
 #: The kinematic aircraft's course loop: phi_c = (V k / g) e, k = 1.6 1/s; 75 deg; no rate limit.
 LOOP = CourseLoop(course_kp=V_MPS * 1.6 / G_MPS2, course_ki=0.0,
                   bank_limit_rad=math.radians(75.0), bank_rate_rps=0.0)
-#: Its L1 gains, designed as for an aircraft: 50 deg of phase margin with its 0.05 s bank lag,
-#: sampled by the 50 Hz guidance; the curvature preview centred on that lag.
+#: Its L1 gains, designed as for an aircraft: 50 deg of phase margin with its 0.05 s bank lag
+#: and the 50 Hz guidance's delay; the curvature preview centred on that lag.
 L1_GAINS = L1Gains(period_s=brentq(lambda p: phase_margin_deg(p, DAMPING, V_MPS, 0.05, 0.02)
                                    - 50.0, 0.2, 30.0),
                    damping=DAMPING, preview_ahead_s=0.06, preview_exit_s=0.06,
@@ -291,8 +291,7 @@ def test_hairpins_and_reversals_are_passed_and_reported(law):
     zig = Path.polyline([(0, 0), (10, 0), (2, 3), (12, 5), (3, 9), (14, 10)])
     f = _follower(zig, law)
     track, cmd = fly(f, KinematicUav(0.0, 0.0, math.pi / 2), t_max_s=60.0)
-    # Passed, not stalled: each hairpin costs at most one turn circle beyond the path.
-    assert cmd.done and track[-1].t_s < (zig.length_m + 4 * 2 * math.pi * R_M) / V_MPS
+    assert cmd.done and track[-1].t_s < 10.0
     assert _kinds(f.issues).count("corner") == 4
     rev = Path.polyline([(0, 0), (20, 0), (10, 0), (10, 15)])
     f = _follower(rev, law)

@@ -38,39 +38,13 @@ def test_guidance_yaml_is_what_the_design_gives(name):
 def test_the_period_is_the_shortest_with_the_phase_margin():
     folder = REPO_ROOT / "aircraft" / "mav85"
     gains, report = design(folder)
-    lag, sample, v = roll_lag_s(folder), report["sample_s"], report["cruise_mps"]
-    assert phase_margin_deg(gains.period_s, DAMPING, v, lag, sample) == pytest.approx(
+    lag, delay, v = roll_lag_s(folder), report["delay_s"], report["cruise_mps"]
+    assert phase_margin_deg(gains.period_s, DAMPING, v, lag, delay) == pytest.approx(
         PHASE_MARGIN_DEG, abs=0.01)
-    assert phase_margin_deg(0.8 * gains.period_s, DAMPING, v, lag, sample) < PHASE_MARGIN_DEG
+    assert phase_margin_deg(0.8 * gains.period_s, DAMPING, v, lag, delay) < PHASE_MARGIN_DEG
     # The L1 distance at cruise follows from the period and the damping.
     assert report["l1_at_cruise_m"] == pytest.approx(gains.period_s * DAMPING * v / math.pi,
                                                      abs=1e-3)
-
-
-def test_the_loop_is_sampled_with_the_bank_held_half_a_period_late_on_average():
-    """The sampled loop (zero-order hold, python-control) has the phase margin of the
-    continuous loop with half a period of delay (the hold's), not a whole period: the state
-    the follower is given is the tick's, not a tick old."""
-    import control
-
-    from cosim.flight.course_loop import G_MPS2
-    from cosim.flight.guidance_design import GUIDANCE_HZ, cross_track_loop
-
-    v, lag, period, t = 13.41, 0.0455, 2.2, 1.0 / GUIDANCE_HZ
-
-    def delayed_pm(delay_s: float) -> float:
-        k, l1 = 4.0 * DAMPING ** 2, period * DAMPING * v / math.pi
-        num, den = control.pade(delay_s, 4)
-        loop = (control.tf([k * v / (G_MPS2 * l1), k * v * v / (G_MPS2 * l1 * l1)], [1.0])
-                * control.tf([G_MPS2], [1.0, 0.0, 0.0]) * control.tf([1.0], [lag, 1.0])
-                * control.tf(num, den))
-        return float(control.margin(loop)[1])
-
-    sampled = cross_track_loop(period, DAMPING, v, lag, t)
-    assert sampled.dt == pytest.approx(t)
-    pm = phase_margin_deg(period, DAMPING, v, lag, t)
-    assert pm == pytest.approx(delayed_pm(0.5 * t), abs=0.1)
-    assert delayed_pm(t) < pm - 2.0
 
 
 def test_gains_file_write_then_read(tmp_path):
@@ -123,6 +97,6 @@ def test_the_preview_is_designed_for_the_plans_turn_not_the_bank_limit():
     assert report["plan_turn_radius_m"] == radius
     assert report["roll_in_bank_deg"] == pytest.approx(math.degrees(bank), abs=0.01)
     assert gains.preview_window_s == pytest.approx(bank / ap.bank_rate_rps, rel=1e-9)
-    at_limit = turn_rate_delays_s(folder, env.bank_limit_rad, report["sample_s"],
+    at_limit = turn_rate_delays_s(folder, env.bank_limit_rad, report["delay_s"],
                                   env.bank_limit_rad / ap.bank_rate_rps)
     assert at_limit[0] > gains.preview_ahead_s
