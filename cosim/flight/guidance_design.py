@@ -28,6 +28,23 @@ its 74 deg bank limit 0.253 s and 0.134 s, and designed there the preview rolled
 plans' arcs early; one delay fitted over both, measured with
 an earlier turn feed-forward, rolled out of every arc early and left the aircraft outside
 the exit line: :mod:`cosim.flight.preview`).
+
+A second flight gives the held turn's gain: the course rate flown over the commanded
+``g tan(bank) / V`` while the turn is held, through the longest turn the plans fly (a
+reversal: half a circle at ``plan_turn_radius_m``). It is not 1. Rolling in, the lift lags
+the bank (mav85 on the guidance bench's 180 deg fillet: load factor times cos(bank) down to
+0.85) and the aircraft sinks; the autopilot's pitch and altitude loops then pull more lift
+than level flight needs while they win the height back (that product up to 1.19), and at
+70 deg of bank the excess turns the aircraft 2.7 times as much as it lifts it. mav85 turns
+1.147 times the commanded rate through a reversal (1.21 times early in the hold, 1.09 at
+its end; its trimmed, level turn at 70 deg is only 2.3 % tighter than ``g tan(bank) / V``:
+the rest is the altitude loop winning back the sink); zagi, at 48 deg, 1.012. Over the
+entry and exit ramps the delays account for the turn (the course turned there, flown over
+commanded, is 0.999 and 1.001 for mav85). The preview divides the turn it feeds forward
+into a held turn by the gain (:class:`cosim.flight.preview.PathPreview`): without it the L1
+follower flew 0.40 m inside the guidance bench's 180 deg fillet, turning 7-20 % more than
+the bank it commanded, the feedback too slow for that; the bank 3 deg short of the 70.5 deg
+a 6.5 m circle needs, in the fillet's second half, was the feedback doing what it could.
 """
 
 from __future__ import annotations
@@ -39,6 +56,7 @@ import control
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
+from cosim.errors import FlightError
 from cosim.flight.autopilot import load_gains
 from cosim.flight.course_loop import G_MPS2, CourseLoop, IntegralCompensator, bank_to_course_cmd
 from cosim.flight.design import load_spec
@@ -71,23 +89,15 @@ def _preview_fraction(t_s: float, turn_s: float, window_s: float) -> float:
     return min(t_s, turn_s + window_s - t_s, window_s, turn_s) / window_s
 
 
-def turn_rate_delays_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
-                       window_s: float) -> tuple[float, float]:
-    """Delays of the aircraft's turn behind the turn the follower commands, s: ``(entry,
-    exit)`` (see the module).
-
-    A turn at ``bank_rad`` twice as long as the preview window ``window_s`` is commanded as
-    the follower's curvature preview commands it (``tan(bank)`` ramping in over the window,
-    held, ramping out), each command held ``hold_s``. Each delay is the time shift that best
-    aligns, in least squares, the course rate flown with the coordinated-turn rate
-    commanded, over the entry (up to the middle of the held turn) or the exit (from there):
-    it holds the roll loop's lag, the bank-rate limit clipping the steep start (entry) or end
-    (exit) of the ramp, and the lift's build-up and decay.
-    """
+def _fly_preview_turn(aircraft_dir: Path, bank_rad: float, hold_s: float, window_s: float,
+                      turn_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fly a turn at ``bank_rad`` of ``turn_s`` as the follower's curvature preview commands
+    it (``tan(bank)`` ramping in over the window ``window_s``, held, ramping out), each
+    command held ``hold_s``: the middle of each command interval (s from the start), the
+    coordinated-turn rate commanded over it and the course rate flown (rad/s)."""
     env = load_envelope(aircraft_dir)
     v = Vehicle(aircraft_dir, origin=Origin(0.0, 0.0, 300.0), position_m=(0.0, 0.0),
                 altitude_m=50.0, course_rad=0.0, airspeed_mps=env.cruise_mps)
-    turn_s = 2.0 * window_s
     try:
         g = v.gains
         loop = CourseLoop(g.course_kp, g.course_ki, env.bank_limit_rad, g.bank_rate_rps)
@@ -109,15 +119,45 @@ def turn_rate_delays_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
     finally:
         v.close()
     t = np.asarray(ts)
-    mid = 0.5 * (t[1:] + t[:-1])
     flown = np.diff(np.unwrap(np.asarray(courses))) / np.diff(t)
     # The commanded rate of each interval is the one held over it (its start's).
-    commanded = np.asarray(wanted[:-1])
+    return 0.5 * (t[1:] + t[:-1]), np.asarray(wanted[:-1]), flown
 
+
+def turn_rate_delays_s(aircraft_dir: Path, bank_rad: float, hold_s: float,
+                       window_s: float) -> tuple[float, float]:
+    """Delays of the aircraft's turn behind the turn the follower commands, s: ``(entry,
+    exit)`` (see the module).
+
+    A turn at ``bank_rad`` twice as long as the preview window ``window_s`` is flown as the
+    preview commands it (:func:`_fly_preview_turn`). Each delay is the time shift that best
+    aligns, in least squares, the course rate flown with the coordinated-turn rate
+    commanded, over the entry (up to the middle of the held turn) or the exit (from there):
+    it holds the roll loop's lag, the bank-rate limit clipping the steep start (entry) or end
+    (exit) of the ramp, and the lift's build-up and decay.
+    """
+    turn_s = 2.0 * window_s
+    mid, commanded, flown = _fly_preview_turn(aircraft_dir, bank_rad, hold_s, window_s, turn_s)
     entry = mid < 0.5 * (turn_s + window_s)
-    grid_s = 0.5 * hold_s / n
+    # The grid of the fit: half a JSBSim step (the flight steps at the envelope's rate).
+    grid_s = 0.5 * hold_s / max(1, round(hold_s * load_envelope(aircraft_dir).rate_hz))
     return (_best_shift_s(mid, commanded, flown, entry, grid_s, hold_s),
             _best_shift_s(mid, commanded, flown, ~entry, grid_s, hold_s))
+
+
+def held_turn_gain(aircraft_dir: Path, bank_rad: float, hold_s: float, window_s: float,
+                   turn_s: float, delays_s: tuple[float, float]) -> float:
+    """Course rate flown over the commanded ``g tan(bank) / V`` through a turn of ``turn_s``
+    at ``bank_rad`` flown as the preview commands it, averaged while it is held: from the
+    end of the entry ramp to the start of the exit ramp, each its delay (``delays_s``,
+    entry and exit) late (see the module)."""
+    mid, _, flown = _fly_preview_turn(aircraft_dir, bank_rad, hold_s, window_s, turn_s)
+    held = (mid >= window_s + delays_s[0]) & (mid <= turn_s + delays_s[1])
+    if not np.any(held):
+        raise FlightError(f"{aircraft_dir}: a turn of {turn_s:.3f} s is never held (window "
+                          f"{window_s:.3f} s, delays {delays_s[0]:.3f} s, {delays_s[1]:.3f} s)")
+    env = load_envelope(aircraft_dir)
+    return float(np.mean(flown[held])) / (G_MPS2 * math.tan(bank_rad) / env.cruise_mps)
 
 
 def _best_shift_s(t: np.ndarray, commanded: np.ndarray, flown: np.ndarray, sel: np.ndarray,
@@ -177,12 +217,16 @@ def design(aircraft_dir: Path) -> tuple[L1Gains, dict]:
     bank = min(math.atan(v * v / (G_MPS2 * radius)), env.bank_limit_rad)
     window = bank / ap.bank_rate_rps
     entry_delay, exit_delay = turn_rate_delays_s(aircraft_dir, bank, delay, window)
+    # Over the longest turn the plans fly: a reversal, half a circle at their radius.
+    hold_gain = held_turn_gain(aircraft_dir, bank, delay, window, math.pi * radius / v,
+                               (entry_delay, exit_delay))
     gains = L1Gains(period_s=period, damping=DAMPING, preview_ahead_s=entry_delay,
-                    preview_exit_s=exit_delay, preview_window_s=window)
+                    preview_exit_s=exit_delay, preview_window_s=window,
+                    preview_hold_gain=hold_gain)
     report = {
         "cruise_mps": round(v, 3), "l1_at_cruise_m": round(period * DAMPING * v / math.pi, 3),
         "roll_lag_s": round(lag, 4), "turn_entry_delay_s": round(entry_delay, 4),
-        "turn_exit_delay_s": round(exit_delay, 4),
+        "turn_exit_delay_s": round(exit_delay, 4), "turn_hold_gain": round(hold_gain, 4),
         "delay_s": round(delay, 4), "guidance_hz": GUIDANCE_HZ,
         "phase_margin_deg": round(float(pm), 2),
         "gain_margin_db": round(float(20 * np.log10(gm)), 2) if np.isfinite(gm) else None,

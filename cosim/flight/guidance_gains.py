@@ -30,7 +30,7 @@ class L1Gains:
     preview_ahead_s : float
         Centre of the curvature preview window for a turn's entry, seconds of ground travel
         ahead: the delay of the aircraft's roll-in behind the command
-        (:func:`cosim.flight.guidance_design.turn_rate_delays_s`).
+        (:func:`cosim.flight.guidance_design.turn_response`).
     preview_exit_s : float
         The same for a turn's exit (the roll-out's delay; shorter: :mod:`cosim.flight.preview`).
     preview_window_s : float
@@ -38,6 +38,10 @@ class L1Gains:
         (``design_spec.yaml``'s ``plan_turn_radius_m``) at the autopilot's bank-rate limit,
         so that their fed-forward bank ramps in as fast as the autopilot can roll, centred
         on the turn's start.
+    preview_hold_gain : float
+        The course rate the aircraft flies through a held turn over the commanded
+        coordinated-turn rate ``g tan(bank) / V`` (:func:`cosim.flight.guidance_design.
+        turn_response`): the preview divides the turn it feeds forward into a held turn by it.
     """
 
     period_s: float
@@ -45,10 +49,12 @@ class L1Gains:
     preview_ahead_s: float
     preview_exit_s: float
     preview_window_s: float
+    preview_hold_gain: float
 
     def __post_init__(self) -> None:
         if not (self.period_s > 0 and self.damping > 0 and self.preview_window_s > 0
-                and self.preview_ahead_s >= 0 and self.preview_exit_s >= 0):
+                and self.preview_ahead_s >= 0 and self.preview_exit_s >= 0
+                and self.preview_hold_gain > 0):
             raise ValueError(f"L1 gains must be positive: {self}")
 
 

@@ -61,7 +61,7 @@ class L1Law:
         self._course_prev = 0.0
         self._bank_est_rad = 0.0
         self._preview = PathPreview(gains.preview_window_s, gains.preview_ahead_s,
-                                    gains.preview_exit_s)
+                                    gains.preview_exit_s, hold_gain=gains.preview_hold_gain)
 
     def l1_m(self, groundspeed_mps: float) -> float:
         """The L1 distance at ``groundspeed_mps``, metres."""

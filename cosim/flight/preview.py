@@ -12,6 +12,18 @@ at the exit delay: of the two windows' turns, the larger where they agree in sen
 entry window sees a coming turn first, the exit window still sees the one ending), the entry
 window's where they disagree (a reversal: the new bank is wanted as early as roll-in allows).
 
+Through a held turn the aircraft turns faster than the bank commanded for it, by the held
+turn's gain ``k`` of its design (mav85: 1.147; the lift the autopilot adds to win back the
+roll-in's sink turns it too, :mod:`cosim.flight.guidance_design`). The entry window's turn
+is divided by ``1 + (k - 1) w``, ``w`` the part of it that the aircraft already turns here
+(the turn of the window centred on the aircraft over the entry window's, within [0, 1]): 0
+as a turn starts, 1 through it, so that the excess is taken off as it builds up with the
+turn flown. The exit window's turn is fed forward as it is: rolling out, the turn follows the
+bank down within the exit delay (over the exit ramp the design flight turns 1.001 times the
+course commanded); divided there too (by the entry window's part of it), the L1
+follower's peak on the guidance bench's 180 deg fillet grew to 0.61 m where this gives
+0.37 m (0.40 m without the gain).
+
 Flying that preview, the aircraft turns the path's course averaged over the window centred on
 itself: it rolls in before each arc and out before its end.
 :meth:`PathPreview.averaged_course_rad` is that course, for the followers' feedback to hold
@@ -53,7 +65,8 @@ class Previewed(NamedTuple):
         preview, which the followers' feedback holds instead of the path's tangent.
     turn_rad : float
         The path's course change over the preview window (rad, clockwise): of the entry and
-        exit windows' (see the module); the fed-forward course rate is this over the window.
+        exit windows', the entry window's less the held turn's excess (see the module); the
+        fed-forward course rate is this over the window.
     turn_here_rad : float
         The course change over the window centred on the aircraft (rad, clockwise): over the
         window it is the course rate the aircraft flies here when it flies the preview.
@@ -81,16 +94,24 @@ class PathPreview:
         Width of the preview window, seconds of ground travel.
     entry_s, exit_s : float
         Centres of the entry and exit windows, seconds of ground travel ahead.
+    hold_gain : float
+        Course rate flown through a held turn over the commanded (see the module); 1 feeds
+        every turn forward as it is.
     """
 
-    __slots__ = ("window_s", "entry_s", "exit_s", "_seq", "_d", "_c", "_j", "_start",
-                 "_dist_m", "_t_prev", "_vg", "_half_s", "_in_lo_s", "_in_hi_s", "_out_lo_s",
-                 "_out_hi_s", "_avg_rad", "_turn_rad", "_here_rad")
+    __slots__ = ("window_s", "entry_s", "exit_s", "hold_gain", "_hold_excess", "_seq", "_d",
+                 "_c", "_j", "_start", "_dist_m", "_t_prev", "_vg", "_half_s", "_in_lo_s",
+                 "_in_hi_s", "_out_lo_s", "_out_hi_s", "_avg_rad", "_turn_rad", "_here_rad")
 
-    def __init__(self, window_s: float, entry_s: float, exit_s: float) -> None:
+    def __init__(self, window_s: float, entry_s: float, exit_s: float, *,
+                 hold_gain: float = 1.0) -> None:
+        if not hold_gain > 0:
+            raise ValueError(f"hold_gain must be positive, got {hold_gain!r}")
         self.window_s = float(window_s)
         self.entry_s = float(entry_s)
         self.exit_s = float(exit_s)
+        self.hold_gain = float(hold_gain)
+        self._hold_excess = self.hold_gain - 1.0
         half = self._half_s = 0.5 * self.window_s
         self._in_lo_s, self._in_hi_s = self.entry_s - half, self.entry_s + half
         self._out_lo_s, self._out_hi_s = self.exit_s - half, self.exit_s + half
@@ -189,7 +210,7 @@ class PathPreview:
         # The window here, [-h, h]: its turn and the mean course over it.
         th_ahead, i_ahead = theta(s_here + half_m) if theta is not None else (th_here, i_here)
         c_behind, j_behind = passed(now - half_m)
-        self._here_rad = th_ahead - th_here + c_now - c_behind
+        here = self._here_rad = th_ahead - th_here + c_now - c_behind
         self._avg_rad = 0.0
         if half_m > 0.0:
             self._avg_rad = ((i_ahead - i_here - half_m * th_here)
@@ -198,7 +219,10 @@ class PathPreview:
         turn_in = self._window(theta, s_here, th_here, now, c_now, v * self._in_lo_s, v * self._in_hi_s)
         turn_out = self._window(theta, s_here, th_here, now, c_now, v * self._out_lo_s, v * self._out_hi_s)
         if turn_in * turn_out >= 0.0 and abs(turn_out) > abs(turn_in):
-            turn_in = turn_out
+            turn_in = turn_out  # the exit window's: fed forward as it is
+        elif self._hold_excess != 0.0 and turn_in * here > 0.0:
+            w = here / turn_in
+            turn_in /= 1.0 + self._hold_excess * (1.0 if w > 1.0 else w)
         self._turn_rad = turn_in
 
     def _window(self, theta: Callable[[float], tuple[float, float]] | None, s_here: float,

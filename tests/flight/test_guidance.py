@@ -36,11 +36,12 @@ R_M = 6.5
 LOOP = CourseLoop(course_kp=V_MPS * 1.6 / G_MPS2, course_ki=0.0,
                   bank_limit_rad=math.radians(75.0), bank_rate_rps=0.0)
 #: Its L1 gains, designed as for an aircraft: 50 deg of phase margin with its 0.05 s bank lag
-#: and the 50 Hz guidance's delay; the curvature preview centred on that lag.
+#: and the 50 Hz guidance's delay; the curvature preview centred on that lag. It turns at
+#: exactly g tan(bank) / V: its held turn's gain is 1.
 L1_GAINS = L1Gains(period_s=brentq(lambda p: phase_margin_deg(p, DAMPING, V_MPS, 0.05, 0.02)
                                    - 50.0, 0.2, 30.0),
                    damping=DAMPING, preview_ahead_s=0.06, preview_exit_s=0.06,
-                   preview_window_s=0.1)
+                   preview_window_s=0.1, preview_hold_gain=1.0)
 
 SQUARE = Path.polyline([(0, 0), (40, 0), (40, 40), (0, 40), (0, 0), (40, 0)])
 #: A bow tie: two lobes turning opposite ways, 135 deg corners, 40 m and 56.6 m legs.
@@ -210,7 +211,10 @@ def test_bad_arguments_are_rejected():
         _follower(SQUARE).loiter(1, radius_m=R_M / 2)
     with pytest.raises(ValueError):
         L1Gains(period_s=0.0, damping=0.7, preview_ahead_s=0.0, preview_exit_s=0.0,
-                preview_window_s=0.1)
+                preview_window_s=0.1, preview_hold_gain=1.0)
+    with pytest.raises(ValueError):
+        L1Gains(period_s=2.0, damping=0.7, preview_ahead_s=0.0, preview_exit_s=0.0,
+                preview_window_s=0.1, preview_hold_gain=0.0)
 
 
 # --- flying the test paths ----------------------------------------------------------------

@@ -30,7 +30,8 @@ def test_guidance_yaml_is_what_the_design_gives(name):
     folder = REPO_ROOT / "aircraft" / name
     gains, report = design(folder)
     stored = load_l1_gains(folder)
-    for f in ("period_s", "damping", "preview_ahead_s", "preview_exit_s", "preview_window_s"):
+    for f in ("period_s", "damping", "preview_ahead_s", "preview_exit_s", "preview_window_s",
+              "preview_hold_gain"):
         assert getattr(stored, f) == pytest.approx(getattr(gains, f), rel=1e-6), f
     assert report["stable"] and report["phase_margin_deg"] == pytest.approx(PHASE_MARGIN_DEG)
 
@@ -49,7 +50,7 @@ def test_the_period_is_the_shortest_with_the_phase_margin():
 
 def test_gains_file_write_then_read(tmp_path):
     g = L1Gains(period_s=2.5, damping=0.8, preview_ahead_s=0.1, preview_exit_s=0.05,
-                preview_window_s=0.3)
+                preview_window_s=0.3, preview_hold_gain=1.1)
     dump_l1_gains(tmp_path, g, {"note": "test"})
     assert load_l1_gains(tmp_path) == g
 
@@ -59,7 +60,7 @@ def test_gains_file_with_unknown_or_missing_keys_is_rejected(tmp_path):
         load_l1_gains(tmp_path)
     (tmp_path / "guidance.yaml").write_text(json.dumps(
         {"l1": {"period_s": 2.0, "damping": 0.7, "preview_ahead_s": 0.1, "preview_exit_s": 0.05,
-                "preview_window_s": 0.3, "k_extra": 1.0}}))
+                "preview_window_s": 0.3, "preview_hold_gain": 1.1, "k_extra": 1.0}}))
     with pytest.raises(FlightError, match="exactly the keys"):
         load_l1_gains(tmp_path)
 
@@ -100,3 +101,25 @@ def test_the_preview_is_designed_for_the_plans_turn_not_the_bank_limit():
     at_limit = turn_rate_delays_s(folder, env.bank_limit_rad, report["delay_s"],
                                   env.bank_limit_rad / ap.bank_rate_rps)
     assert at_limit[0] > gains.preview_ahead_s
+
+
+def test_the_held_turn_flown_at_the_bank_the_gain_asks_for_turns_the_plans_rate():
+    """mav85 turns faster than g tan(bank) / V through a held turn (the lift won back after
+    the roll-in's sink); commanded, through a reversal, the bank for the plans' rate over
+    that gain, it turns the plans' rate within 3 %."""
+    from cosim.flight.autopilot import load_gains
+    from cosim.flight.course_loop import G_MPS2
+    from cosim.flight.envelope import load_envelope
+    from cosim.flight.guidance_design import held_turn_gain
+
+    folder = REPO_ROOT / "aircraft" / "mav85"
+    gains, report = design(folder)
+    env, ap = load_envelope(folder), load_gains(folder)
+    radius = report["plan_turn_radius_m"]
+    tan_plan = env.cruise_mps ** 2 / (G_MPS2 * radius)
+    assert gains.preview_hold_gain > 1.05
+    bank = math.atan(tan_plan / gains.preview_hold_gain)
+    gain = held_turn_gain(folder, bank, report["delay_s"], bank / ap.bank_rate_rps,
+                          math.pi * radius / env.cruise_mps,
+                          (gains.preview_ahead_s, gains.preview_exit_s))
+    assert gain * math.tan(bank) == pytest.approx(tan_plan, rel=0.03)

@@ -23,7 +23,7 @@ WINDOW_S = 0.6
 LOOP = CourseLoop(course_kp=1.35, course_ki=0.22, bank_limit_rad=math.radians(72.0),
                   bank_rate_rps=math.radians(120.0))
 GAINS = L1Gains(period_s=2.53, damping=1.0 / math.sqrt(2.0), preview_ahead_s=0.24,
-                preview_exit_s=0.13, preview_window_s=WINDOW_S)
+                preview_exit_s=0.13, preview_window_s=WINDOW_S, preview_hold_gain=1.0)
 
 
 def _corner() -> SegmentSequencer:
@@ -96,6 +96,50 @@ def test_the_exit_window_holds_the_turn_longer_than_the_entry_window():
             assert t_split >= t_single - 1e-12  # exit: the later of the two
     assert any(t_split > t_single + 0.05 for (s, _, _, t_split), (_, _, _, t_single)
                in zip(split, single, strict=True) if s > end - 2.0)
+
+
+def test_the_held_turn_is_fed_forward_over_its_gain_as_the_aircraft_turns_it():
+    """The entry window's turn over ``1 + (k - 1) w``, ``w`` the part of it turned here (0 on
+    the leg before the arc, 1 through the arc); the exit window's as it is. On a reversal
+    (half a circle), long enough to be held."""
+    k = 1.157
+
+    def reversal() -> SegmentSequencer:
+        return SegmentSequencer(Path.polyline([(0.0, 0.0), (40.0, 0.0), (40.0, -2 * R_M),
+                                               (0.0, -2 * R_M)]), R_M, t_s=0.0, stall_s=10.0)
+
+    seq, seq_k, seq_in = reversal(), reversal(), reversal()
+    plain = PathPreview(WINDOW_S, GAINS.preview_ahead_s, GAINS.preview_exit_s)
+    held = PathPreview(WINDOW_S, GAINS.preview_ahead_s, GAINS.preview_exit_s, hold_gain=k)
+    entry = PathPreview(WINDOW_S, GAINS.preview_ahead_s, GAINS.preview_ahead_s)
+    path = seq.managed_path
+    end = sum(seg.length_m for seg in path.segments[:-1])
+    t, s, kinds = 0.0, 0.0, set()
+    while s <= end + 8.0:
+        x, y = path.point_at(s)
+        turns = []
+        for q, pv in ((seq, plain), (seq_k, held), (seq_in, entry)):
+            loc = q.locate(t, x, y)
+            seg = loc.segment
+            _, turn, turn_here = pv.update(t, q, loc, seg.course_at(loc.along_m) if seg.is_arc
+                                           else seg.course_rad, V_MPS)
+            turns.append(turn)
+            if pv is plain:
+                here = turn_here
+        t_plain, t_held, t_entry = turns
+        if t_plain != t_entry:  # the exit window's
+            assert t_held == t_plain
+            kinds.add("exit")
+        elif t_plain * here > 0.0:
+            w = min(1.0, here / t_plain)
+            assert t_held == pytest.approx(t_plain / (1.0 + (k - 1.0) * w), rel=1e-12)
+            kinds.add("held" if w > 1.0 - 1e-9 else "entry")
+        else:
+            assert t_held == t_plain
+        t, s = t + 0.025, s + V_MPS * 0.025
+    assert kinds == {"entry", "held", "exit"}
+    with pytest.raises(ValueError):
+        PathPreview(WINDOW_S, 0.2, 0.1, hold_gain=0.0)
 
 
 def test_vector_field_designed_from_the_l1_gains():
