@@ -6,7 +6,7 @@ aircraft's turn behind the command. That delay is not one number: rolling in, th
 waits for the lift to build up after the bank; rolling out, the turn rate falls with the
 bank at once (mav85 at the 70.5 deg of a 6.5 m turn: 0.23 s in, 0.16 s out, :func:`cosim.flight.guidance_design.
 turn_rate_delays_s`; the bank-rate limit clipping the ramp's steep start is the smaller
-part: with a ramp shaped to the limit the entry delay was 0.20 s against 0.22 s). :meth:`PathPreview.turn_rad`
+part: with a ramp shaped to the limit the entry delay was 0.20 s against 0.22 s). :attr:`Previewed.turn_rad`
 takes each turn's entry from the window centred at the entry delay and its exit from the one
 at the exit delay: of the two windows' turns, the larger where they agree in sense (the
 entry window sees a coming turn first, the exit window still sees the one ending), the entry
@@ -26,7 +26,7 @@ follower's peak on the guidance bench's 180 deg fillet grew to 0.61 m where this
 
 Flying that preview, the aircraft turns the path's course averaged over the window centred on
 itself: it rolls in before each arc and out before its end.
-:meth:`PathPreview.averaged_course_rad` is that course, for the followers' feedback to hold
+:attr:`Previewed.course_rad` is that course, for the followers' feedback to hold
 instead of the path's own tangent; held to the tangent, the feedback banked out of the early
 roll-in (on the line before an arc the aircraft turns off it) and the aircraft came out of
 the arc late.
@@ -187,8 +187,8 @@ class PathPreview:
     # --- internals -----------------------------------------------------------------------
 
     def _evaluate(self, seq: SegmentSequencer, loc: Location) -> None:
-        """Every window of this tick: the averaged course's offset, :meth:`turn_rad`'s and
-        :meth:`turn_here_rad`'s turns.
+        """Every window of this tick: the averaged course's offset and the turns of
+        :class:`Previewed`.
 
         A window from ``a`` to ``b`` metres (from the aircraft's point) turns the path's
         ``theta(S + b) - theta(S + max(a, 0))`` ahead (``b > 0``) plus, reaching behind
