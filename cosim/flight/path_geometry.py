@@ -138,7 +138,8 @@ class PathTurns:
         The path, in order (at least one segment).
     """
 
-    __slots__ = ("starts_m", "_theta0", "_int0", "_rate", "_end_m", "_theta_end", "_int_end")
+    __slots__ = ("starts_m", "_theta0", "_int0", "_rate", "_end_m", "_theta_end", "_int_end",
+                 "_next_turn_m")
 
     def __init__(self, segments: Sequence[ManagedSegment]) -> None:
         if not segments:
@@ -159,6 +160,24 @@ class PathTurns:
             theta += rate * length
             s += length
         self._end_m, self._theta_end, self._int_end = s, theta, integral
+        #: Per segment, where the first curved segment at or after it starts, metres (inf:
+        #: none; zero-length ones turn nothing).
+        self._next_turn_m = [math.inf] * len(segments)
+        nxt = math.inf
+        for k in range(len(segments) - 1, -1, -1):
+            if self._rate[k] != 0.0 and segments[k].length_m > 0.0:
+                nxt = self.starts_m[k]
+            self._next_turn_m[k] = nxt
+
+    def straight(self, s0_m: float, s1_m: float) -> bool:
+        """Whether the path has no curvature from ``s0_m`` to ``s1_m`` metres along it (then
+        every window between them turns 0)."""
+        if s0_m >= self._end_m:
+            return True
+        k = bisect_right(self.starts_m, s0_m) - 1
+        if k < 0:
+            k = 0
+        return self._rate[k] == 0.0 and self._next_turn_m[k] > s1_m
 
     def at(self, s_m: float) -> tuple[float, float]:
         """``(theta(s_m), I(s_m))``: the course change from the path's start to ``s_m`` metres

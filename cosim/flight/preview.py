@@ -101,7 +101,8 @@ class PathPreview:
 
     __slots__ = ("window_s", "entry_s", "exit_s", "hold_gain", "_hold_excess", "_seq", "_d",
                  "_c", "_j", "_start", "_dist_m", "_t_prev", "_vg", "_half_s", "_in_lo_s",
-                 "_in_hi_s", "_out_lo_s", "_out_hi_s", "_avg_rad", "_turn_rad", "_here_rad")
+                 "_in_hi_s", "_out_lo_s", "_out_hi_s", "_reach_s", "_bent", "_avg_rad", "_turn_rad",
+                 "_here_rad")
 
     def __init__(self, window_s: float, entry_s: float, exit_s: float, *,
                  hold_gain: float = 1.0) -> None:
@@ -115,6 +116,8 @@ class PathPreview:
         half = self._half_s = 0.5 * self.window_s
         self._in_lo_s, self._in_hi_s = self.entry_s - half, self.entry_s + half
         self._out_lo_s, self._out_hi_s = self.exit_s - half, self.exit_s + half
+        #: How far ahead the windows reach, seconds of ground travel.
+        self._reach_s = max(self._in_hi_s, self._out_hi_s, half)
         self._seq: SegmentSequencer | None = None
         #: Distance flown (m), path course at the aircraft's point (rad) and that course's
         #: integral over the distance flown (rad m) of the points passed, oldest first from
@@ -124,6 +127,9 @@ class PathPreview:
         self._c: list[float] = []
         self._j: list[float] = []
         self._start = 0
+        #: Index of the last point passed whose course differs from the one before it (the
+        #: course passed is all one from there on).
+        self._bent = 0
         self._dist_m = 0.0
         self._t_prev: float | None = None
         self._vg = 0.0
@@ -159,7 +165,7 @@ class PathPreview:
             d.clear()
             c.clear()
             j.clear()
-            self._start = 0
+            self._start = self._bent = 0
         if self._t_prev is not None:
             self._dist_m += groundspeed_mps * max(t_s - self._t_prev, 0.0)
         self._t_prev, self._vg = t_s, groundspeed_mps
@@ -168,6 +174,8 @@ class PathPreview:
         if d:
             c_prev = c[-1]
             chi = c_prev + wrap_pi(chi - c_prev)
+            if chi != c_prev:
+                self._bent = len(d)
             j.append(j[-1] + 0.5 * (c_prev + chi) * (now - d[-1]))
         else:
             j.append(0.0)
@@ -181,6 +189,7 @@ class PathPreview:
             del d[:s]
             del c[:s]
             del j[:s]
+            self._bent = self._bent - s if self._bent > s else 0
             s = 0
         self._start = s
 
@@ -199,12 +208,18 @@ class PathPreview:
         half_m = self._half_s * v
         c_now = self._c[-1]
         now = self._dist_m
+        holding = seq.holding
+        turns = seq.turns
+        s_here = turns.starts_m[loc.managed_index] + loc.along_m if not holding else 0.0
+        if self._bent <= self._start and (holding or turns.straight(s_here, s_here + v * self._reach_s)):
+            # Nothing turns in any window (a straight leg, flown straight): every turn and
+            # the mean course's offset are zero, exactly.
+            self._avg_rad = self._turn_rad = self._here_rad = 0.0
+            return
         theta = None
-        s_here = th_here = i_here = 0.0
-        if not seq.holding:
-            turns = seq.turns
+        th_here = i_here = 0.0
+        if not holding:
             theta = turns.at
-            s_here = turns.starts_m[loc.managed_index] + loc.along_m
             th_here, i_here = theta(s_here)
         passed = self._passed
         # The window here, [-h, h]: its turn and the mean course over it.
