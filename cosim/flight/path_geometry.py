@@ -177,7 +177,7 @@ class PathTurns:
         k = bisect_right(self.starts_m, s0_m) - 1
         if k < 0:
             k = 0
-        return self._rate[k] == 0.0 and self._next_turn_m[k] > s1_m
+        return self._rate[k] == 0.0 and self._next_turn_m[k] >= s1_m
 
     def at(self, s_m: float) -> tuple[float, float]:
         """``(theta(s_m), I(s_m))``: the course change from the path's start to ``s_m`` metres

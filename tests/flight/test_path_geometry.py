@@ -70,3 +70,18 @@ def test_at_matches_a_brute_force_sum_and_integral():
 def test_no_segments_is_a_mistake():
     with pytest.raises(ValueError):
         PathTurns([])
+
+
+def test_straight_is_true_only_where_no_curved_segment_lies_between():
+    segs = _segments()
+    turns = PathTurns(segs)
+    arc_end = 10.0 + segs[1].length_m
+    assert turns.straight(0.0, 10.0)  # the first leg up to the arc's start
+    assert turns.straight(-5.0, 9.9)  # before the path: its first (straight) leg extended
+    assert not turns.straight(9.0, 10.5)  # reaches onto the arc
+    assert not turns.straight(12.0, 12.5)  # on the arc
+    assert turns.straight(arc_end, arc_end + 100.0)  # the last leg and straight on past it
+    assert not PathTurns(segs[1:]).straight(-2.0, -1.0)  # a first arc extended before its start
+    # A zero-length arc turns nothing.
+    flat = [segs[0], ManagedSegment(Arc((10.0, R), R, -math.pi / 2, 0.0), 1, 1, 10.0, 1.0), segs[2]]
+    assert PathTurns(flat).straight(0.0, 30.0)
