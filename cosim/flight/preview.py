@@ -166,22 +166,24 @@ class PathPreview:
             c.clear()
             j.clear()
             self._start = self._bent = 0
-        if self._t_prev is not None:
-            self._dist_m += groundspeed_mps * max(t_s - self._t_prev, 0.0)
+        t_prev = self._t_prev
+        if t_prev is not None and t_s > t_prev:
+            self._dist_m += groundspeed_mps * (t_s - t_prev)
         self._t_prev, self._vg = t_s, groundspeed_mps
         now = self._dist_m
         chi = path_course_rad
         if d:
             c_prev = c[-1]
-            chi = c_prev + wrap_pi(chi - c_prev)
-            if chi != c_prev:
-                self._bent = len(d)
+            if chi != c_prev:  # (on a leg it is the same float: nothing to unwrap)
+                chi = c_prev + wrap_pi(chi - c_prev)
+                if chi != c_prev:
+                    self._bent = len(d)
             j.append(j[-1] + 0.5 * (c_prev + chi) * (now - d[-1]))
         else:
             j.append(0.0)
         d.append(now)
         c.append(chi)
-        keep_m = 0.5 * self.window_s * groundspeed_mps
+        keep_m = self._half_s * groundspeed_mps
         s = self._start
         while len(d) - s > 2 and d[s + 1] <= now - keep_m:
             s += 1
