@@ -28,8 +28,10 @@ TRUE_ZONE_GUARD = 1e-3
 TRUE_ZONE_GUARD_M = 2e-3
 #: A segment's numpy distance this close to a circle's radius goes to shapely's exact test, metres.
 SEGMENT_AMBIGUITY_M = 1e-6
-#: Segments tested together by :meth:`ZoneSet.blocked`.
-SEGMENT_CHUNK = 4096
+#: Segments tested together by :meth:`ZoneSet.blocked`. Their candidate pairs (a long
+#: segment's box takes in tens of circles, and each pair gets ten float temporaries) set a
+#: swarm plan's peak memory: 4096 took 114 MB at 100 x 100 x 30 zones, 1024 takes 107 MB.
+SEGMENT_CHUNK = 1024
 #: (geometry, circle) pairs compared at once by :meth:`ZoneSet._box_pairs`.
 PAIR_CHUNK = 1 << 16
 

@@ -92,6 +92,21 @@ def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Targ
     return assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
 
 
+def _source_chunks(pairs: list[tuple[int, int]], per_source: int) -> list[list[tuple[int, int]]]:
+    """``pairs`` (source, goal), sorted by source, in runs of the pairs of ``per_source``
+    sources: a chunk's routes are found for its sources only, each to every goal."""
+    chunks: list[list[tuple[int, int]]] = []
+    sources: set[int] = set()
+    for q in pairs:
+        if q[0] not in sources and len(sources) == per_source:
+            sources = set()
+        if not sources:
+            chunks.append([])
+        sources.add(q[0])
+        chunks[-1].append(q)
+    return chunks
+
+
 def _uav_route(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
                home: np.ndarray, end: np.ndarray, turn_in: bool
                ) -> tuple[Path, tuple[float, ...], list[str]]:
@@ -195,8 +210,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     # nothing but the memory held at once and how often a long plan reports.
     per_source = max(1, REFINE_CHUNK // max(npt, 1))
     done = 0
-    for s0 in range(0, len(sources), per_source):
-        chunk = [(i, j) for i in range(s0, min(s0 + per_source, len(sources))) for j in range(npt) if i != nu + j]
+    for chunk in _source_chunks(pairs, per_source):
         done += len(chunk)
         for (i, j), c in zip(chunk, refined(chunk), strict=True):
             pair_cost[i, j] = c.cost
@@ -211,9 +225,9 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     chosen = [[(i, seq[0])] + [(nu + a, b) for a, b in pairwise(seq)] if seq else [] for i, seq in enumerate(sequences)]
     # Above RECORDED_CANDIDATES pairs only the costs were kept: the chosen legs are refined
     # again (the same result, each path being refined on its own).
-    missing = [q for legs in chosen for q in legs if q not in cands]
-    if missing:
-        cands.update(zip(missing, refined(missing), strict=True))
+    missing = sorted({q for legs in chosen for q in legs if q not in cands})
+    for chunk in _source_chunks(missing, per_source):
+        cands.update(zip(chunk, refined(chunk), strict=True))
     chains = [[cands[q] for q in legs] for legs in chosen]
     ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
