@@ -18,6 +18,7 @@ from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import (
     Candidate,
+    Context,
     graph_paths,
     make_context,
     refine_many,
@@ -28,6 +29,7 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
+from cosim.planners.decoupled.paths import Graph
 from cosim.planners.decoupled.start import flight_velocities, roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
@@ -92,19 +94,23 @@ def _allocate(opts: DecoupledOptions, uavs: tuple[Uav, ...], ptargets: list[Targ
     return assign_multi(cost, legs, speed, opts.max_tasks_per_uav, opts.objective)
 
 
-def _source_chunks(pairs: list[tuple[int, int]], per_source: int) -> list[list[tuple[int, int]]]:
-    """``pairs`` (source, goal), sorted by source, in runs of the pairs of ``per_source``
-    sources: a chunk's routes are found for its sources only, each to every goal."""
-    chunks: list[list[tuple[int, int]]] = []
-    sources: set[int] = set()
-    for q in pairs:
-        if q[0] not in sources and len(sources) == per_source:
-            sources = set()
-        if not sources:
-            chunks.append([])
-        sources.add(q[0])
-        chunks[-1].append(q)
-    return chunks
+def _chunk_routes(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.ndarray, chunk: list[tuple[int, int]]
+                  ) -> tuple[list[np.ndarray], list[float], list[list[np.ndarray]] | None]:
+    """Roadmap route, its cost and (Voronoi) its alternatives for each pair (source row, goal
+    column) of ``chunk``. They are found a source at a time (to every goal: its alternatives
+    depend on all its routes) and only the chunk's are kept, so that no route of every pair
+    is held at once."""
+    wanted: dict[int, list[int]] = {}
+    for i, j in chunk:
+        wanted.setdefault(i, []).append(j)
+    found: dict[tuple[int, int], tuple[np.ndarray, float, list[np.ndarray]]] = {}
+    voronoi = ctx.opts.roadmap == "voronoi"
+    for i, js in wanted.items():
+        rcost, raws = graph_paths(graph, sources[[i]], goals)
+        alts = route_alternatives(ctx, graph, sources[[i]], goals)[0] if voronoi else [[] for _ in goals]
+        found.update(((i, j), (raws[0][j], float(rcost[0, j]), alts[j])) for j in js)
+    got = [found[q] for q in chunk]
+    return [r for r, _, _ in got], [c for _, c, _ in got], [a for _, _, a in got] if voronoi else None
 
 
 def _uav_route(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
@@ -192,15 +198,9 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
 
     def refined(chunk: list[tuple[int, int]]) -> list[Candidate]:
-        """The candidates of ``chunk``'s pairs, their roadmap routes found here (per chunk,
-        so that no route of every pair is held at once)."""
-        rows = sorted({i for i, _ in chunk})
-        rcost, raws = graph_paths(graph, sources[rows], goals)
-        alts = route_alternatives(ctx, graph, sources[rows], goals) if opts.roadmap == "voronoi" else None
-        at = {i: r for r, i in enumerate(rows)}
-        return refine_many(ctx, [raws[at[i]][j] for i, j in chunk], [float(rcost[at[i], j]) for i, j in chunk],
-                           [flown[i] if i < nu else None for i, _ in chunk],
-                           None if alts is None else [alts[at[i]][j] for i, j in chunk],
+        """The candidates of ``chunk``'s pairs (routes from :func:`_chunk_routes`)."""
+        raws, rcost, alts = _chunk_routes(ctx, graph, sources, goals, chunk)
+        return refine_many(ctx, raws, rcost, [flown[i] if i < nu else None for i, _ in chunk], alts,
                            [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
 
     keep_all = len(pairs) <= RECORDED_CANDIDATES
@@ -210,7 +210,8 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     # nothing but the memory held at once and how often a long plan reports.
     per_source = max(1, REFINE_CHUNK // max(npt, 1))
     done = 0
-    for chunk in _source_chunks(pairs, per_source):
+    for s0 in range(0, len(sources), per_source):
+        chunk = [(i, j) for i in range(s0, min(s0 + per_source, len(sources))) for j in range(npt) if i != nu + j]
         done += len(chunk)
         for (i, j), c in zip(chunk, refined(chunk), strict=True):
             pair_cost[i, j] = c.cost
@@ -225,9 +226,9 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     chosen = [[(i, seq[0])] + [(nu + a, b) for a, b in pairwise(seq)] if seq else [] for i, seq in enumerate(sequences)]
     # Above RECORDED_CANDIDATES pairs only the costs were kept: the chosen legs are refined
     # again (the same result, each path being refined on its own).
-    missing = sorted({q for legs in chosen for q in legs if q not in cands})
-    for chunk in _source_chunks(missing, per_source):
-        cands.update(zip(chunk, refined(chunk), strict=True))
+    missing = [q for legs in chosen for q in legs if q not in cands]
+    if missing:
+        cands.update(zip(missing, refined(missing), strict=True))
     chains = [[cands[q] for q in legs] for legs in chosen]
     ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when

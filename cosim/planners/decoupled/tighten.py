@@ -140,6 +140,10 @@ def _sweep(obst: Obstacles, ps: list[list[list[float]]], active: list[bool], rad
     """One pass over the corners of the active paths (``ps`` changed in place), corner ``j``
     of every path at once; returns each path's gain in length, metres."""
     gained = [0.0] * len(ps)
+    # Paths that share their first corners (one source's paths to many goals) ask for the
+    # same move: each distinct corner (its three points and its path's radii) is moved once.
+    ids: dict[bytes, int] = {}
+    rid = [ids.setdefault(row.tobytes(), len(ids)) for row in radii_all]
     j = 1
     while True:
         idx = [c for c in range(len(ps)) if active[c] and j < len(ps[c]) - 1]
@@ -148,7 +152,14 @@ def _sweep(obst: Obstacles, ps: list[list[list[float]]], active: list[bool], rad
         a = [ps[c][j - 1] for c in idx]
         v = [ps[c][j] for c in idx]
         b = [ps[c][j + 1] for c in idx]
-        length, point = _corner_moves(obst, radii_all[idx], a, v, b, use_tangents)
+        first: dict[tuple[float, ...], int] = {}
+        slot = [first.setdefault((*a[r], *v[r], *b[r], rid[c]), r) for r, c in enumerate(idx)]
+        rows = list(first.values())
+        ul, up = _corner_moves(obst, radii_all[[idx[r] for r in rows]], [a[r] for r in rows], [v[r] for r in rows],
+                               [b[r] for r in rows], use_tangents)
+        at = dict(zip(rows, range(len(rows)), strict=True))
+        length = [ul[at[q]] for q in slot]
+        point = [up[at[q]] for q in slot]
         for r, c in enumerate(idx):
             old = math.dist(a[r], v[r]) + math.dist(v[r], b[r])
             if math.isfinite(length[r]) and length[r] < old - 1e-9:

@@ -213,22 +213,12 @@ def test_long_plans_report_progress(thesis, monkeypatch, capsys):
     assert "4 of 4 paths refined" in capsys.readouterr().err
 
 
-def test_source_chunks_keep_whole_sources_in_order():
-    """Chunks hold the pairs of at most ``per_source`` sources each, every pair once, in order."""
-    from cosim.planners.decoupled.planner import _source_chunks
-
-    pairs = [(0, 1), (0, 2), (1, 0), (3, 0), (3, 2), (4, 1)]
-    assert _source_chunks(pairs, 2) == [[(0, 1), (0, 2), (1, 0)], [(3, 0), (3, 2), (4, 1)]]
-    assert _source_chunks(pairs, 1) == [[(0, 1), (0, 2)], [(1, 0)], [(3, 0), (3, 2)], [(4, 1)]]
-    assert _source_chunks([], 3) == []
-
-
 @pytest.mark.parametrize("allocation", ["one-per-uav", "multi"])
 @pytest.mark.parametrize("refine_chunk", [250, 5])
 def test_above_the_record_limit_only_the_chosen_legs_are_kept(monkeypatch, allocation, refine_chunk):
     """Above RECORDED_CANDIDATES pairs only the costs are kept and the chosen legs are refined
-    again (in chunks of whole sources, as the first time): the same plan, with the chosen legs
-    alone in the details."""
+    again (with or without chunks before): the same plan, with the chosen legs alone in the
+    details."""
     from cosim.bench.decoupled import large_scenario
     from cosim.planners.decoupled import planner
 
