@@ -389,7 +389,7 @@ def _leads(ctx: Context, polylines: list[np.ndarray], paths: list[int], vels: li
     for p, v, bank, q in zip(polylines, vk, bk, slot, strict=True):
         reps[q], rep_vels[q], rep_banks[q] = p[:2], v, bank  # type: ignore[assignment]
     found = leads_many(reps, rep_vels, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst, rep_banks)
-    return [[dataclasses.replace(ld, rest_m=np.vstack([ld.rest_m[:1], p[1:]])) for ld in found[q]]
+    return [[dataclasses.replace(ld, rest_m=np.concatenate((ld.rest_m[:1], p[1:]))) for ld in found[q]]
             for p, q in zip(polylines, slot, strict=True)]
 
 
@@ -418,7 +418,7 @@ def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[f
         taut = tighten_many([ld.rest_m for _, _, ld in todo], ctx.obst, [radii[k] for _, k, _ in todo])
         again = []
         for (q, k, ld), rest in zip(todo, taut, strict=True):
-            if len(rest) == len(ld.rest_m) and np.allclose(rest[1], ld.rest_m[1], atol=1e-6):
+            if len(rest) == len(ld.rest_m) and _close(rest[1], ld.rest_m[1]):
                 out[q] = dataclasses.replace(ld, rest_m=rest)
             else:
                 start = ld.segments[0].start_m if ld.segments else ld.rest_m[0]
@@ -426,6 +426,12 @@ def _retightened(ctx: Context, items: list[tuple[int, Lead]], vels: list[tuple[f
         rebuilt = _leads(ctx, [p for _, _, p in again], [k for _, k, _ in again], vels, banks)
         todo = [(q, k, lds[0]) for (q, k, _), lds in zip(again, rebuilt, strict=True) if lds]
     return out
+
+
+def _close(a: np.ndarray, b: np.ndarray, atol: float = 1e-6, rtol: float = 1e-5) -> bool:
+    """``np.allclose(a, b, rtol, atol)`` of two finite points, in Python floats (the numpy
+    call cost more than the rest of the comparison loop)."""
+    return all(abs(x - y) <= atol + rtol * abs(y) for x, y in zip(a.tolist(), b.tolist(), strict=True))
 
 
 def _length(p: np.ndarray) -> float:
