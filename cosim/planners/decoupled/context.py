@@ -167,7 +167,8 @@ ALTERNATIVE_PENALTY = 3.0
 
 
 def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.ndarray,
-                       count: int = ALTERNATIVES) -> list[list[list[np.ndarray]]]:
+                       count: int = ALTERNATIVES, first: list[list[list[int]]] | None = None
+                       ) -> list[list[list[np.ndarray]]]:
     """Up to ``count`` other roadmap routes from each source to each goal.
 
     Line of sight and tightening only shorten a route within its way round the zones, so a
@@ -176,6 +177,9 @@ def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: n
     routes so far use by :data:`ALTERNATIVE_PENALTY` and runs Dijkstra again: the next
     cheapest routes that leave those edges. :func:`refine_many` keeps the best of them after
     shortening.
+
+    ``first`` may give the cheapest routes' node indices (:func:`.paths.cheapest_paths` of
+    ``sources`` and ``goals``), found already.
 
     Returns
     -------
@@ -187,7 +191,8 @@ def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: n
     hi = np.maximum(graph.edges[:, 0], graph.edges[:, 1])
     key = lo * len(graph.nodes_m) + hi
     out: list[list[list[np.ndarray]]] = []
-    _, first = cheapest_paths(graph, sources, goals)
+    if first is None:
+        _, first = cheapest_paths(graph, sources, goals)
     for i, s in enumerate(np.asarray(sources, dtype=int).tolist()):
         cost = graph.cost.copy()
         seen = [{tuple(seq)} for seq in first[i]]

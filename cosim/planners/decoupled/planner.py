@@ -19,7 +19,6 @@ from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_
 from cosim.planners.decoupled.context import (
     Candidate,
     Context,
-    graph_paths,
     make_context,
     refine_many,
     roadmap_graph,
@@ -29,7 +28,7 @@ from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.paths import Graph
+from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.start import flight_velocities, roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
@@ -106,9 +105,11 @@ def _chunk_routes(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.nda
     found: dict[tuple[int, int], tuple[np.ndarray, float, list[np.ndarray]]] = {}
     voronoi = ctx.opts.roadmap == "voronoi"
     for i, js in wanted.items():
-        rcost, raws = graph_paths(graph, sources[[i]], goals)
-        alts = route_alternatives(ctx, graph, sources[[i]], goals)[0] if voronoi else [[] for _ in goals]
-        found.update(((i, j), (raws[0][j], float(rcost[0, j]), alts[j])) for j in js)
+        rcost, nodes = cheapest_paths(graph, sources[[i]], goals)
+        alts = (route_alternatives(ctx, graph, sources[[i]], goals, first=nodes)[0] if voronoi
+                else [[] for _ in goals])
+        found.update(((i, j), (graph.nodes_m[nodes[0][j]] if nodes[0][j] else np.zeros((0, 2)),
+                               float(rcost[0, j]), alts[j])) for j in js)
     got = [found[q] for q in chunk]
     return [r for r, _, _ in got], [c for _, c, _ in got], [a for _, _, a in got] if voronoi else None
 
