@@ -31,19 +31,34 @@ ARC_TEST_STEP_M = 0.25
 
 
 def _arc_line(arc: Arc) -> shapely.LineString:
-    return shapely.linestrings(arc.sample(min(ARC_TEST_STEP_M, max(arc.length_m / 4, 1e-3))))
+    return shapely.linestrings(_arc_points(arc))
+
+
+def _arc_points(arc: Arc) -> np.ndarray:
+    """The arc sampled for its zone test."""
+    return arc.sample(min(ARC_TEST_STEP_M, max(arc.length_m / 4, 1e-3)))
 
 
 def _bad_arcs(arcs: list[Arc | None], obst: Obstacles) -> list[tuple[int, int]]:
     """(corner, zone) for every arc that enters a true zone (the first zone found for it)."""
-    idx = [j for j, a in enumerate(arcs) if a is not None]
+    return _bad_arcs_many([arcs], obst)[0]
+
+
+def _bad_arcs_many(arc_lists: list[list[Arc | None]], obst: Obstacles) -> list[list[tuple[int, int]]]:
+    """:func:`_bad_arcs` of each list of arcs, all arcs' lines made and tested in one query."""
+    idx = [(q, j) for q, arcs in enumerate(arc_lists) for j, a in enumerate(arcs) if a is not None]
+    out: list[list[tuple[int, int]]] = [[] for _ in arc_lists]
     if not idx or obst.true.empty:
-        return []
-    gi, zi = obst.true.hits(np.array([_arc_line(arcs[j]) for j in idx], dtype=object))  # type: ignore[arg-type]
-    first: dict[int, int] = {}
+        return out
+    pts = [_arc_points(arc_lists[q][j]) for q, j in idx]  # type: ignore[arg-type]
+    lines = shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(p) for p in pts]))
+    gi, zi = obst.true.hits(lines)
+    first: dict[tuple[int, int], int] = {}
     for g, z in sorted(zip(gi.tolist(), zi.tolist(), strict=True)):
         first.setdefault(idx[g], z)
-    return sorted(first.items())
+    for (q, j), z in sorted(first.items()):
+        out[q].append((j, z))
+    return out
 
 
 def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
@@ -65,16 +80,31 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
     points : ndarray
         The polyline finally filleted (with any detour corners).
     """
-    p = clean_polyline(points_m)
+    return fillet_many([points_m], radius_m, obst)[0]
+
+
+def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
+                obst: Obstacles) -> list[tuple[Path, list[str], np.ndarray]]:
+    """:func:`fillet` of every polyline; the first zone test of all their arcs together
+    (most need no other)."""
+    cleaned = [clean_polyline(q) for q in polylines_m]
+    out: list[tuple[Path, list[str], np.ndarray]] = [(Path.polyline(p), [], p) for p in cleaned]
+    todo = [k for k, p in enumerate(cleaned) if len(p) >= 3]
+    radii = {k: np.full(len(cleaned[k]) - 2, float(radius_m)) for k in todo}
+    built = {k: build_path(cleaned[k], radii[k]) for k in todo}
+    for k, bad in zip(todo, _bad_arcs_many([built[k][1] for k in todo], obst), strict=True):
+        out[k] = _resolved(cleaned[k], radii[k], *built[k], bad, radius_m, obst)
+    return out
+
+
+def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
+              bad: list[tuple[int, int]], radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
+    """The rounds of :func:`fillet` after the first build of a polyline's path (``bad``: its
+    arcs that enter a true zone)."""
     notes: list[str] = []
-    if len(p) < 3:
-        return Path.polyline(p), notes, p
-    radii = np.full(len(p) - 2, float(radius_m))
-    path, arcs, used = build_path(p, radii)
     # Each round resolves the first corner whose arc enters a zone: a detour keeps its radius
     # (and every later round sees the new polyline), a bisection reduces it.
     for _ in range(3 * len(radii) + 2):
-        bad = _bad_arcs(arcs, obst)
         if not bad:
             break
         j, z = bad[0]
@@ -91,10 +121,11 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: turn radius "
                          f"reduced to {r:.2f} m (below the {radius_m:g} m minimum)")
         path, arcs, used = build_path(p, radii)
+        bad = _bad_arcs(arcs, obst)
     else:
         # Out of attempts: the corners whose arcs still enter a zone stay sharp (their legs
         # clear the inflated zones, so the corner itself is outside every zone).
-        for j, z in _bad_arcs(arcs, obst):
+        for j, z in bad:
             radii[j] = 0.0
             v = p[j + 1]
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {obst.zone_ids[z]}: "
@@ -102,12 +133,6 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
         path, arcs, used = build_path(p, radii)
     notes.extend(short_leg_notes(p, radii, used, radius_m))
     return path, notes, p
-
-
-def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
-                obst: Obstacles) -> list[tuple[Path, list[str], np.ndarray]]:
-    """:func:`fillet` of every polyline."""
-    return [fillet(q, radius_m, obst) for q in polylines_m]
 
 
 def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:
