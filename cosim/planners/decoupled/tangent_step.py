@@ -37,7 +37,7 @@ ANGLE_SLACK = 1e-9
 
 
 def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
-                 ) -> tuple[list[float], list[tuple[float, float]], list[bool]]:
+                 ) -> tuple[list[float], list[list[float]], list[bool]]:
     """The shortest single corner of each ``a``-``v``-``b`` around the circles in its triangle.
 
     Parameters
@@ -54,7 +54,7 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     length : list of float
         New length of the corner's two legs, metres (the chord's when no circle reaches into
         the triangle: the corner can go).
-    point : list of (float, float)
+    point : list of [x, y]
         The new corner (on the chord, at ``v``'s foot point, when it can go).
     placed : list of bool
         False where the construction does not apply; the caller must search that corner
@@ -71,7 +71,7 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     placed = np.isfinite(length)
     point[~placed] = pv[~placed]
     _outside_trials(los, radii, pa, pv, pb, (ri, ci), (rc, cc), n_c, length, point, placed)
-    return length.tolist(), [tuple(q) for q in point.tolist()], placed.tolist()
+    return length.tolist(), point.tolist(), placed.tolist()
 
 
 def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndarray, pb: np.ndarray,

@@ -168,7 +168,7 @@ def _sweep(obst: Obstacles, ps: list[list[list[float]]], active: list[bool], rad
         j += 1
 
 
-def _move_corner(p: list[list[float]], j: int, a: list[float], point: tuple[float, float],
+def _move_corner(p: list[list[float]], j: int, a: list[float], point: list[float],
                  b: list[float]) -> None:
     """Put corner ``j`` of ``p`` at ``point``; a corner that reaches a neighbour or the
     chord ``a``-``b`` disappears."""
@@ -183,7 +183,7 @@ def _move_corner(p: list[list[float]], j: int, a: list[float], point: tuple[floa
 
 
 def _corner_moves(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list, use_tangents: bool
-                  ) -> tuple[list[float], list[tuple[float, float]]]:
+                  ) -> tuple[list[float], list[list[float]]]:
     """The best move of one corner of each path (see :func:`tighten_many`): its new length
     of the two legs (``inf``: none) and its point."""
     if not use_tangents:
@@ -204,7 +204,7 @@ def _polyline_length(p: list[list[float]]) -> float:
 
 
 def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray
-          ) -> tuple[list[float], list[tuple[float, float]]]:
+          ) -> tuple[list[float], list[list[float]]]:
     """The grid search of one corner of every path: the coarse fractions through
     :func:`_best`, then the fine grid between the best coarse fraction and its neighbour
     towards the old corner's blocked side."""
@@ -216,4 +216,4 @@ def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
         better = l2 < length[fine]
         length[fine[better]] = l2[better]
         point[fine[better]] = p2[better]
-    return length.tolist(), [tuple(q) for q in point.tolist()]
+    return length.tolist(), point.tolist()

@@ -107,7 +107,7 @@ def test_no_circle_in_the_triangle_removes_the_corner():
 
 def test_an_end_inside_a_blocking_circle_is_left_to_the_grid_search():
     length, point, placed = _step([(2.0, 1.0)], [5.0], (0.0, 0.0), (20.0, 20.0), (40.0, 0.0))
-    assert not placed and math.isinf(length) and point == (20.0, 20.0)
+    assert not placed and math.isinf(length) and point == [20.0, 20.0]
 
 
 def _obstacles(polygon: bool = False):
