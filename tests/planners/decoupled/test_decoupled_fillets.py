@@ -61,3 +61,19 @@ nfz:
     up = plan_decoupled(sc).uavs["uav1"]
     assert any("would enter nfz1" in n for n in up.notes)
     assert _depth(up.path, sc.nfz[0]) >= -1e-6
+
+
+def test_fillets_of_many_paths_are_each_paths_alone():
+    """The batched first zone test changes nothing: paths with and without arcs in a zone,
+    short ones, filleted together and one by one."""
+    from cosim.planners.decoupled.fillets import fillet_many
+
+    wall = CircleZone("nfz2", (CORNER[1][0] + 0.15 + 3.6 * 1.15, 19.0), 3.6)
+    obst = build_obstacles((ZONE, wall), (), 1.15, CORNER[[0, 2]], ["start", "goal"])
+    clear = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 12.0]])
+    polys = [CORNER, clear, CORNER[:2], CORNER + [0.0, 0.5], clear[::-1]]
+    together = fillet_many(polys, 6.5, obst)
+    assert any(notes for _, notes, _ in together) and any(not notes for _, notes, _ in together)
+    for q, (path, notes, poly) in zip(polys, together, strict=True):
+        p1, n1, q1 = fillet(q, 6.5, obst)
+        assert np.array_equal(path.waypoints(), p1.waypoints()) and notes == n1 and np.array_equal(poly, q1)

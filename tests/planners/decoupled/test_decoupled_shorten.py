@@ -49,3 +49,32 @@ def test_walk_is_the_greedy_farthest_visible_node(seed, polygon):
         assert clear == ok
         n_unclear += not ok
     assert 0 < n_unclear < len(raws)
+
+
+def test_repeated_segments_are_tested_once_with_each_paths_own_radii():
+    """The walk's segment tests give what ZoneSet.blocked_pairs gives for every segment,
+    repeats included: the same two points with another path's radii (a threat range shrunk)
+    are another test."""
+    from cosim.planners.decoupled.shorten import _SegmentTests
+
+    rng = np.random.default_rng(3)
+    zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), 6.0)
+                  for k, (x, y) in enumerate(rng.uniform(20, 80, (6, 2))))
+    obst = build_obstacles(zones, (Threat("t1", (50.0, 50.0), 10.0, 0.5),), 1.15, np.zeros((0, 2)), [])
+    # Points repeated at other indices (as one source's paths repeat their first nodes).
+    pts = rng.uniform(0, 100, (30, 2))
+    pts = np.concatenate([pts, pts[:20]])
+    radii = np.array([obst.los_radii(obst.threat_range_m), obst.los_radii(0.3 * obst.threat_range_m)])
+    start, end = rng.integers(0, len(pts), 400), rng.integers(0, len(pts), 400)
+    rows = rng.integers(0, 2, 400)
+    hit, seg, circ = _SegmentTests(pts, radii, obst).blocked_pairs(start, end, rows)
+    want_hit, want_seg, want_circ = obst.los.blocked_pairs(pts[start], pts[end], radii, rows=rows)
+    assert np.array_equal(hit, want_hit)
+    assert (sorted(zip(seg.tolist(), circ.tolist(), strict=True))
+            == sorted(zip(want_seg.tolist(), want_circ.tolist(), strict=True)))
+    # Repeats with either radii, and a hit that only the full threat range makes.
+    key = {(tuple(pts[s]), tuple(pts[e]), r) for s, e, r in zip(start, end, rows, strict=True)}
+    assert len(key) < len(start)
+    same = [(q, w) for q in range(400) for w in range(q) if tuple(pts[start[q]]) == tuple(pts[start[w]])
+            and tuple(pts[end[q]]) == tuple(pts[end[w]]) and rows[q] != rows[w] and hit[q] != hit[w]]
+    assert same

@@ -193,3 +193,21 @@ def test_triangle_circle_pairs_are_shapelys(seed):
     want = {(i, c) for i in range(300) for c in range(len(zones))
             if shapely.dwithin(tri[i], shapely.Point(obst.los.centres_m[c]), obst.los.radii_m[c])}
     assert got == want and len(want) > 100
+
+
+def test_shared_corners_are_moved_once_and_as_alone():
+    """Polylines that share corners (copies, a common start) tighten together exactly as each
+    alone, also where the same corner carries other radii (a threat range shrunk)."""
+    obst = _obstacles()
+    polys = _detours(obst, 12, 11)
+    polys += [polys[0].copy(), np.vstack([polys[0][:-1], [[40.0, 49.0], [48.0, 48.0]]])]
+    radii = [obst.los.radii_m] * len(polys)
+    over = np.array([[18.0, 8.0], [30.0, 16.0], [42.0, 8.0]])  # round threat t1, its chord through it
+    shrunk = obst.los.radii_m.copy()
+    shrunk[-1] *= 0.5
+    polys += [over, over.copy()]
+    radii += [obst.los.radii_m, shrunk]
+    together = tighten.tighten_many(polys, obst, radii)
+    assert together[-1][1][1] < together[-2][1][1] - 1.0  # the smaller range lets the corner lower
+    for p, r, got in zip(polys, radii, together, strict=True):
+        assert np.array_equal(got, tighten.tighten_many([p], obst, [r])[0])
