@@ -5,13 +5,14 @@ the swarm-scale cases of issue #16 (100 x 100 and 200 x 200 with 30 zones on a 2
 The swarm rows carry their targets against the figures measured on main before issue #16
 (9.9 s and 566 MB at 100 x 100; 39 s and 1.6 GB at 200 x 200, both from the issue): a fifth
 of each. Those figures come from another machine and load, so the rows report the measured
-time and peak memory (the process's, ``ru_maxrss``) beside them; the planners' side-by-side
+time and peak memory (the planning process's own, :func:`peak_resident_mb`) beside them; the planners' side-by-side
 comparison on s1-s5 is in :mod:`cosim.bench.planners`."""
 
 from __future__ import annotations
 
 import json
 import math
+import resource
 import statistics
 import subprocess
 import sys
@@ -111,15 +112,31 @@ def run(quick: bool = False) -> dict[str, Any]:
 
 
 def _swarm(n: int) -> dict[str, Any]:
-    """One swarm-scale plan in a fresh process (so that its peak memory is its own)."""
+    """One swarm-scale plan in a fresh process, so that its peak memory is its own: the peak
+    resident size of the new process image (``VmHWM``, Linux). ``ru_maxrss`` would not do
+    there: a child keeps its parent's peak across ``exec`` (119 MB reported for a 109 MB plan
+    when the parent had planned s1-s5 and the large case first); it is the fallback where
+    ``/proc`` is not."""
     code = ("import json, resource, time\n"
-            "from cosim.bench.decoupled import large_scenario\n"
+            "from cosim.bench.decoupled import large_scenario, peak_resident_mb\n"
             "from cosim.planners.decoupled import plan_decoupled\n"
             f"sc = large_scenario(n_uav={n}, n_target={n}, n_zone=30)\n"
             "t0 = time.perf_counter()\n"
             "plan_decoupled(sc, progress=lambda m: None)\n"
-            "rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024\n"
-            "print(json.dumps([time.perf_counter() - t0, rss]))\n")
+            "print(json.dumps([time.perf_counter() - t0, peak_resident_mb()]))\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     t, mb = json.loads(out.stdout.strip().splitlines()[-1])
     return {"case": f"swarm {n}x{n}, 30 zones, 2 km", "time_s": t, "peak_mb": mb}
+
+
+def peak_resident_mb() -> float:
+    """This process image's peak resident size, MB: ``VmHWM`` from ``/proc/self/status``
+    (Linux), else ``ru_maxrss`` (which includes a parent's peak before ``exec``)."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0

@@ -176,6 +176,25 @@ def test_benchmark_quick_runs():
     assert callable(run)
 
 
+def test_a_fresh_process_reports_its_own_peak_memory_not_its_parents():
+    """The swarm rows' child process measures its own peak (ru_maxrss would carry the
+    parent's over exec): a child holding 40 MB reports at least that and less than the
+    300 MB its parent holds."""
+    import subprocess
+    import sys
+
+    held = bytearray(300 * 1024 * 1024)
+    held[::4096] = b"\x01" * len(held[::4096])  # resident, not just reserved
+    code = ("from cosim.bench.decoupled import peak_resident_mb\n"
+            "x = bytearray(40 * 1024 * 1024)\n"
+            "x[::4096] = b'\\x01' * len(x[::4096])\n"
+            "print(peak_resident_mb())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    child_mb = float(out.stdout.strip())
+    assert 40.0 <= child_mb < 300.0
+    del held
+
+
 def test_pop_up_zone_is_unknown_until_it_appears(parse):
     sc = parse(HEAD + "planner: {decoupled: {turn_in: false}}\n"
                "nfz:\n  - {id: pop, center: [25.5, 21.5], radius_m: 2, appears_s: 5}\n")
