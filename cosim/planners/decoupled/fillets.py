@@ -88,13 +88,15 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
     """:func:`fillet` of every polyline; the first zone test of all their arcs together
     (most need no other)."""
     cleaned = [clean_polyline(q) for q in polylines_m]
-    out: list[tuple[Path, list[str], np.ndarray]] = [(Path.polyline(p), [], p) for p in cleaned]
+    # Fewer than three points: no corner to fillet.
+    out: dict[int, tuple[Path, list[str], np.ndarray]] = {
+        k: (Path.polyline(p), [], p) for k, p in enumerate(cleaned) if len(p) < 3}
     todo = [k for k, p in enumerate(cleaned) if len(p) >= 3]
     radii = {k: np.full(len(cleaned[k]) - 2, float(radius_m)) for k in todo}
     built = {k: build_path(cleaned[k], radii[k]) for k in todo}
     for k, bad in zip(todo, _bad_arcs_many([built[k][1] for k in todo], obst), strict=True):
         out[k] = _resolved(cleaned[k], radii[k], *built[k], bad, radius_m, obst)
-    return out
+    return [out[k] for k in range(len(cleaned))]
 
 
 def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
