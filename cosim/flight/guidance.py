@@ -205,8 +205,8 @@ class PathFollower:
             k = len(speeds) - 1
             va = speeds[k if k < loc.src_segment else loc.src_segment]
         chi_c = self.law.course_cmd(t_s, seq, loc, course_rad, groundspeed_mps, va)
+        # (within pi of the course: the compensator wraps what it commands)
         chi_c = self._comp.command(t_s, course_rad, chi_c)
-        chi_c = course_rad + wrap_pi(chi_c - course_rad)
         # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
         return _new_tuple(GuidanceCommand, (chi_c, va, loc.xtrack_m, loc.s_m, loc.src_segment, loc.done))
 

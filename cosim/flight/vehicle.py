@@ -187,6 +187,7 @@ class Vehicle:
         # Altitude divergence is judged against the smallest error since the command last
         # changed, so that a commanded climb is not mistaken for a loss of altitude.
         self._h_cmd_last = h_sl
+        self._v_cmd_last = float(airspeed_mps)
         self._h_err_ref = 0.0
         self._closed = False
         #: Gusts still to start, in time order.
@@ -220,12 +221,15 @@ class Vehicle:
             raise FlightError("step() on a closed Vehicle")
         self._course_cmd(course_cmd_rad)
         v = self._v_min if self._v_min > airspeed_cmd_mps else airspeed_cmd_mps
-        self._speed_cmd(self._v_max if self._v_max < v else v)  # min(max()) without the builtins
+        v = self._v_max if self._v_max < v else v  # min(max()) without the builtins
+        if v != self._v_cmd_last:  # (JSBSim keeps a command until it is set again)
+            self._v_cmd_last = v
+            self._speed_cmd(v)
         h_cmd = self._ground_m + altitude_cmd_m
         if h_cmd != self._h_cmd_last:
             self._h_cmd_last = h_cmd
             self._h_err_ref = abs(self._h() - h_cmd)
-        self._h_cmd(h_cmd)
+            self._h_cmd(h_cmd)
         run = self._run
         gusts = self._gusts
         if gusts and gusts[0].start_s < self._t() - self._t0 + (n + 0.5) * self.dt_s:
