@@ -10,6 +10,7 @@ fleet size; it depends on the machine, so it is a row, not a target.
 
 from __future__ import annotations
 
+import gc
 import statistics
 import tempfile
 import time
@@ -23,6 +24,8 @@ from cosim.sim.run import fly
 
 #: Largest allowed time ratio, recorded / not recorded (issue 6; issue 15 point 7: 1.15).
 MAX_RECORD_OVERHEAD = 1.15
+#: Recorded / not recorded flight pairs per repeat of the benchmark (plus 3).
+PAIRS_PER_REPEAT = 4
 
 
 def _flight(path: Path, mcap: Path | None) -> tuple[float, float]:
@@ -37,6 +40,16 @@ def _timed_flight(path: Path, mcap: Path | None) -> tuple[float, float, float]:
     t0, c0 = time.perf_counter(), time.process_time()
     result = fly(sc, "decoupled", options=FlyOptions(), mcap_path=mcap, scenario_text=path.read_text())
     return time.perf_counter() - t0, time.process_time() - c0, result.sim_s
+
+
+def _pair(path: Path, mcap: Path, recorded_first: bool) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(wall s, CPU s) of ``path`` flown without and with recording, in that order or the other."""
+    out: dict[bool, tuple[float, float]] = {}
+    for rec in (recorded_first, not recorded_first):
+        gc.collect()
+        wall, cpu, _ = _timed_flight(path, mcap if rec else None)
+        out[rec] = (wall, cpu)
+    return out[False], out[True]
 
 
 def run(quick: bool = False) -> dict[str, Any]:
@@ -57,9 +70,12 @@ def run(quick: bool = False) -> dict[str, Any]:
                          "real_time_factor": round(sims[0] / wall, 1),
                          "uav_steps_per_s": round(n * sims[0] * 120.0 / wall)})
         ratios, wall_ratios, plain_cpu, rec_cpu = [], [], [], []
-        for k in range(2 * repeats - 1):
-            w_plain, c_plain, _ = _timed_flight(files[6], None)
-            w_rec, c_rec, _ = _timed_flight(files[6], folder / f"run{k}.mcap")
+        # Pairs of 0.2 s flights: many, each side first in turn and started with the garbage
+        # collector's counts at zero, so that the median is the recorder's cost and not the
+        # order or a collection brought due by the other side (5 pairs gave 1.06-1.33 on one
+        # idle machine, 15 alternating pairs 1.12-1.14).
+        for k in range(PAIRS_PER_REPEAT * repeats + 3):
+            (w_plain, c_plain), (w_rec, c_rec) = _pair(files[6], folder / f"run{k}.mcap", k % 2 == 1)
             ratios.append(c_rec / c_plain)
             wall_ratios.append(w_rec / w_plain)
             plain_cpu.append(c_plain)
