@@ -42,7 +42,9 @@ class UavAgent:
     recorded_s: float | None = None
     #: The no-fly zones as this UAV meets them (fly-through policy: one event per entry).
     zones: ZoneWatch = field(default_factory=lambda: ZoneWatch(()))
-    #: When the mission path's end was passed; cross-track error counts until then.
+    #: When the end of the last path it was given was passed (its mission path's, or its path
+    #: home's when a replan sent it home mid-mission); cross-track error counts until then
+    #: (loitering afterwards follows no planned path). A new mission path clears it.
     mission_done_s: float | None = None
     loiter_until_s: float = math.inf
     #: Its best escape from the release state (:mod:`cosim.sim.release`).

@@ -354,6 +354,10 @@ class CoSimulation:
                 a.follow(t, self._home_path(a), (), phase="home", loiter=True)
         elif a.phase == "home":
             self.event(t, "home", a.uav_id, "returned to base")
+            if a.mission_done_s is None:
+                # Sent home by a replan, its path home was the last one it followed: what it
+                # flies round the base after it is no path following.
+                a.mission_done_s = t
             if self._after == "standby":
                 a.phase = "home-loiter"  # orbiting the base until re-tasked or the mission ends
             else:

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from cosim.record.null import NullRecorder
-from cosim.scenario import parse_scenario
+from cosim.scenario import load_scenario, parse_scenario
 from cosim.sim.loop import CoSimulation
 from cosim.sim.options import FlyOptions
 
@@ -204,3 +204,23 @@ def test_replans_start_from_the_aircraft_course(turn_in):
     else:
         assert r.mission["end"] == "mission time limit 20 s"
         assert completes >= 10
+
+
+def test_circling_the_base_after_a_replan_sent_a_uav_home_is_no_path_following(repo_root):
+    """m1: replans send the UAVs home mid-mission; once home they circle the base. That orbit
+    follows no planned path, so the whole-flight cross-track stops at the base (it measured
+    the orbit against the ended path home: uav2 56 m against the 5.2 m its guidance saw)."""
+    sim = CoSimulation(load_scenario(repo_root / "scenarios" / "m1.yaml"), "decoupled",
+                       options=FlyOptions(), recorder=NullRecorder())
+    result = sim.run()
+    homes = {e.subject: e.time_s for e in sim.events if e.kind == "home"}
+    assert homes, "m1 should bring UAVs home"
+    for uid, a in sim.agents.items():
+        if uid not in homes:
+            continue
+        assert a.mission_done_s is not None and a.mission_done_s <= homes[uid] + 1e-9
+        track = result.uavs[uid].track
+        seen = abs(track.column("xtrack_m")[track.t_s <= a.mission_done_s]).max()
+        # The metric's distance to the planned path and the guidance's to the path it flies
+        # (the same filleted path) agree to centimetres while a path is followed.
+        assert result.uavs[uid].metrics.xtrack_max_m <= seen + 0.05, uid
