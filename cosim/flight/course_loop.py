@@ -117,6 +117,7 @@ def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
     b = clamp(bank_rad, -1.48, 1.48)
     r = clamp(bank_ref_rad, -1.48, 1.48)
     # L is convex with slope tan: the gap below its tangent at the path's bank is the
-    # integral of the excess course rate over the roll, times the rate limit.
-    gap = _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
+    # integral of the excess course rate over the roll, times the rate limit. (On a leg the
+    # path's bank is 0, where L and its slope are 0: the gap is L(b), the same float.)
+    gap = _log_sec(b) if r == 0.0 else _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
     return G_MPS2 / (vg_mps * bank_rate_rps) * math.copysign(gap, b - r)
