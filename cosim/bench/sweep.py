@@ -16,13 +16,17 @@ from cosim.bench.workloads import write_fleet_scenario
 from cosim.sweep import Perturbation, run_sweep
 
 MIN_SPEEDUP = 1.6
+#: Leg of the fleet scenario swept, metres: 6 UAVs flying it take about a second of CPU per
+#: run (400 m took 0.3 s once the loop got faster, and the worker processes' start-up then
+#: weighed on the 2-worker sweep: speed-ups 1.31-1.84 on one idle machine).
+SWEEP_LEG_M = 1600.0
 
 
 def run(quick: bool = False) -> dict[str, Any]:
     runs = 4 if quick else 8
     with tempfile.TemporaryDirectory() as tmp:
         # Runs of a second or two each, so that process start-up does not dominate.
-        path = write_fleet_scenario(Path(tmp), 6, leg_m=400.0)
+        path = write_fleet_scenario(Path(tmp), 6, leg_m=SWEEP_LEG_M)
         pert = Perturbation(position_m=2.0, heading_deg=5.0)
         walls, flown = {}, {}
         for workers in (1, 2):
