@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from cosim.flight.path_geometry import ManagedSegment, PathTurns, hold_line, wrap_pi
+from cosim.flight.path_geometry import ManagedSegment, PathTurns, clamp, hold_line, wrap_pi
 from cosim.flight.path_manager import GuidanceIssue, manage, managed_path
 from cosim.planners.path import Arc, Line, Path
 
@@ -177,7 +177,7 @@ class SegmentSequencer:
     # --- internals -----------------------------------------------------------------------
 
     def _location(self, i: int, seg: ManagedSegment, along: float, e: float) -> Location:
-        s_local = _clip_along(along, seg.length_m)
+        s_local = clamp(along, 0.0, seg.length_m)
         # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
         return _new_tuple(Location, (i, seg, along, e, seg.src_s0_m + seg.src_scale * s_local,
                                      seg.src_index(s_local), self._done))
@@ -218,7 +218,7 @@ class SegmentSequencer:
 
     def _check_stall(self, t_s: float, i: int, seg: ManagedSegment, along: float,
                      x_m: float, y_m: float) -> None:
-        s = self._starts_m[i] + _clip_along(along, seg.length_m)
+        s = self._starts_m[i] + clamp(along, 0.0, seg.length_m)
         if s > self._best_s_m + self.stall_progress_m or self._best_s_m == -math.inf:
             self._best_s_m = s
             self._t_best_s = t_s
@@ -237,15 +237,9 @@ class SegmentSequencer:
                                          (float(where[0]), float(where[1]))))
 
 
-def _clip_along(along_m: float, length_m: float) -> float:
-    """``min(max(along_m, 0.0), length_m)``, exactly, without two builtin calls (per tick)."""
-    s = 0.0 if 0.0 > along_m else along_m
-    return length_m if length_m < s else s
-
-
 def _tangent_hold(seg: ManagedSegment, along_m: float) -> ManagedSegment:
     """Holding after a stall on an arc: the line along the arc's tangent where it stalled."""
-    s = min(max(along_m, 0.0), seg.length_m)
+    s = clamp(along_m, 0.0, seg.length_m)
     p = seg.geometry.point_at(s)
     c = seg.course_at(s)
     return hold_line(ManagedSegment(Line(p, (p[0] + 1e-3 * math.sin(c),
