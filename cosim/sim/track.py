@@ -1,7 +1,8 @@
 """The flown track of one UAV, sampled at the guidance rate.
 
-Appending keeps the tick's state record (no row is built) so the per-step loop stays cheap;
-every metric is computed afterwards from the arrays (:mod:`cosim.sim.metrics`).
+Appending copies the tick's state values into a flat list (no row is built), so the
+per-step loop stays cheap; every metric is computed afterwards from the arrays
+(:mod:`cosim.sim.metrics`).
 """
 
 from __future__ import annotations
@@ -20,37 +21,41 @@ COLUMNS = ("t_s", "x_m", "y_m", "altitude_m", "airspeed_mps", "course_rad", "cou
 class TrackRecorder:
     """Accumulates samples; :meth:`freeze` returns the immutable :class:`Track`.
 
-    A sample keeps the tick's :class:`AircraftState` itself (already built for guidance) and
-    the command's two values, each in a list of floats (no container per sample, which the
-    garbage collector would track): no per-tick row is assembled, the columns are cut out of
-    the states once, at :meth:`freeze`.
+    A sample's values go straight into one flat list of floats: the tick's
+    :class:`AircraftState` fields, then the command's two values. No per-tick row or
+    container is kept. An :class:`AircraftState` kept per sample (a named tuple, which the
+    garbage collector never untracks as it does plain tuples of floats) made every sample a
+    survivor of the young generation: a 20-UAV fleet flight ran 69 collections inside its
+    loop, one of them a full one, where the flat list runs none (floats are not tracked).
+    (``array('d').extend`` would hold 8 bytes a value instead of a pointer to the float, but
+    takes about 1.5 us per sample against 0.15 us.)
     """
 
-    __slots__ = ("_course_cmds", "_states", "_xtracks")
+    __slots__ = ("_data",)
+
+    #: Values per sample: the state's fields, then the course command and the cross-track.
+    WIDTH = len(AircraftState._fields) + 2
 
     def __init__(self) -> None:
-        self._states: list[AircraftState] = []
-        self._course_cmds: list[float] = []
-        self._xtracks: list[float] = []
+        self._data: list[float] = []
 
     def append(self, state: AircraftState, course_cmd_rad: float, xtrack_m: float) -> None:
         """One sample: the aircraft's state and the guidance's course command and cross-track."""
-        self._states.append(state)
-        self._course_cmds.append(course_cmd_rad)
-        self._xtracks.append(xtrack_m)
+        data = self._data
+        data.extend(state)
+        data.append(course_cmd_rad)
+        data.append(xtrack_m)
 
     def __len__(self) -> int:
-        return len(self._states)
+        return len(self._data) // self.WIDTH
 
     def freeze(self) -> "Track":
-        states = np.asarray(self._states, dtype=float).reshape(-1, len(AircraftState._fields))
-        cmds = {"course_cmd_rad": self._course_cmds, "xtrack_m": self._xtracks}
-        a = np.empty((len(states), len(COLUMNS)))
+        rows = np.array(self._data, dtype=float).reshape(-1, self.WIDTH)
+        fields = AircraftState._fields
+        where = {"course_cmd_rad": len(fields), "xtrack_m": len(fields) + 1}
+        a = np.empty((len(rows), len(COLUMNS)))
         for j, name in enumerate(COLUMNS):
-            if name in cmds:
-                a[:, j] = cmds[name]
-            else:
-                a[:, j] = states[:, AircraftState._fields.index(name)]
+            a[:, j] = rows[:, where[name] if name in where else fields.index(name)]
         a.setflags(write=False)
         return Track(a)
 
