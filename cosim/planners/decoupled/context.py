@@ -12,14 +12,13 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass, field
-from itertools import pairwise
 
 import numpy as np
 
 from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles, lines_of, threat_penalty
-from cosim.planners.decoupled.paths import Graph, cheapest_paths
+from cosim.planners.decoupled.paths import Graph, cheapest_paths, cheapest_routes
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many, split_polyline
 from cosim.planners.decoupled.start import Lead, leads_many, roll_out_drift_m
@@ -166,10 +165,9 @@ ALTERNATIVES = 2
 ALTERNATIVE_PENALTY = 3.0
 
 
-def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.ndarray,
-                       count: int = ALTERNATIVES, first: list[list[list[int]]] | None = None
-                       ) -> list[list[list[np.ndarray]]]:
-    """Up to ``count`` other roadmap routes from each source to each goal.
+def routes_from(graph: Graph, source: int, goals: np.ndarray, count: int = ALTERNATIVES
+                ) -> tuple[np.ndarray, list[list[np.ndarray]]]:
+    """The cheapest roadmap route from ``source`` to each goal and up to ``count`` others.
 
     Line of sight and tightening only shorten a route within its way round the zones, so a
     cheapest roadmap route on the wrong side of a zone stays there (15 % longer than the
@@ -178,37 +176,43 @@ def route_alternatives(ctx: Context, graph: Graph, sources: np.ndarray, goals: n
     cheapest routes that leave those edges. :func:`refine_many` keeps the best of them after
     shortening.
 
-    ``first`` may give the cheapest routes' node indices (:func:`.paths.cheapest_paths` of
-    ``sources`` and ``goals``), found already.
+    Every route is a row of node indices (:func:`.paths.cheapest_routes`), the rounds'
+    routes compared as rows.
 
     Returns
     -------
-    list
-        ``alts[i][j]``: the node positions of the other routes from ``sources[i]`` to
-        ``goals[j]`` (repeats of an earlier route left out).
+    cost : ndarray, shape (len(goals),)
+        The cheapest route's cost to each goal (``inf``: none).
+    routes : list of list of ndarray, shape (n, 2)
+        ``routes[j]``: the node positions of the cheapest route to ``goals[j]`` (empty if
+        none), then the other routes (repeats of an earlier route left out).
     """
+    n = len(graph.nodes_m)
     lo = np.minimum(graph.edges[:, 0], graph.edges[:, 1])
-    hi = np.maximum(graph.edges[:, 0], graph.edges[:, 1])
-    key = lo * len(graph.nodes_m) + hi
-    out: list[list[list[np.ndarray]]] = []
-    if first is None:
-        _, first = cheapest_paths(graph, sources, goals)
-    for i, s in enumerate(np.asarray(sources, dtype=int).tolist()):
-        cost = graph.cost.copy()
-        seen = [{tuple(seq)} for seq in first[i]]
-        routes: list[list[np.ndarray]] = [[] for _ in goals]
-        latest = first[i]
-        for _ in range(count):
-            used = np.array([min(a, b) * len(graph.nodes_m) + max(a, b) for seq in latest for a, b in pairwise(seq)])
-            cost = np.where(np.isin(key, used), cost * ALTERNATIVE_PENALTY, cost)
-            _, nodes = cheapest_paths(Graph(graph.nodes_m, graph.edges, cost), np.array([s]), goals)
-            latest = nodes[0]
-            for j, seq in enumerate(latest):
-                if seq and tuple(seq) not in seen[j]:
-                    seen[j].add(tuple(seq))
-                    routes[j].append(graph.nodes_m[seq])
-        out.append(routes)
-    return out
+    key = lo * n + np.maximum(graph.edges[:, 0], graph.edges[:, 1])
+    cost, seqs, lengths = cheapest_routes(graph, np.array([source]), goals)
+    rounds, sizes = [seqs[0]], [lengths[0]]
+    weight = graph.cost
+    for _ in range(count):
+        a, b = rounds[-1][:, :-1], rounds[-1][:, 1:]
+        step = b >= 0
+        used = np.minimum(a[step], b[step]) * n + np.maximum(a[step], b[step])
+        weight = np.where(np.isin(key, used), weight * ALTERNATIVE_PENALTY, weight)
+        _, seqs, lengths = cheapest_routes(graph, np.array([source]), goals, weight)
+        rounds.append(seqs[0])
+        sizes.append(lengths[0])
+    width = max(r.shape[1] for r in rounds)
+    padded = np.stack([np.pad(r, ((0, 0), (0, width - r.shape[1])), constant_values=-1) for r in rounds])
+    # Round q's route to goal j is new if it exists and equals no earlier round's.
+    new = np.stack(sizes) > 0
+    for q in range(1, len(rounds)):
+        new[q] &= ~(padded[:q] == padded[q]).all(axis=2).any(axis=0)
+    new[0] = True
+    # One gather per round; each route is a view of its row.
+    xy = graph.nodes_m[padded]
+    size = np.stack(sizes).tolist()
+    routes = [[xy[q, j, :size[q][j]] for q in np.flatnonzero(new[:, j]).tolist()] for j in range(len(goals))]
+    return cost[0], routes
 
 
 def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 import time
+from array import array
 from collections.abc import Callable
 from itertools import pairwise
 
@@ -17,18 +18,19 @@ import numpy as np
 from cosim.errors import NoPlanError
 from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import (
+    ALTERNATIVES,
     Candidate,
     Context,
     make_context,
     refine_many,
     roadmap_graph,
-    route_alternatives,
+    routes_from,
 )
 from cosim.planners.decoupled.details import build_details
 from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.paths import Graph, cheapest_paths
+from cosim.planners.decoupled.paths import Graph
 from cosim.planners.decoupled.start import flight_velocities, roll_time_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
@@ -105,13 +107,43 @@ def _chunk_routes(ctx: Context, graph: Graph, sources: np.ndarray, goals: np.nda
     found: dict[tuple[int, int], tuple[np.ndarray, float, list[np.ndarray]]] = {}
     voronoi = ctx.opts.roadmap == "voronoi"
     for i, js in wanted.items():
-        rcost, nodes = cheapest_paths(graph, sources[[i]], goals)
-        alts = (route_alternatives(ctx, graph, sources[[i]], goals, first=nodes)[0] if voronoi
-                else [[] for _ in goals])
-        found.update(((i, j), (graph.nodes_m[nodes[0][j]] if nodes[0][j] else np.zeros((0, 2)),
-                               float(rcost[0, j]), alts[j])) for j in js)
+        rcost, routes = routes_from(graph, int(sources[i]), goals, ALTERNATIVES if voronoi else 0)
+        costs = rcost.tolist()
+        found.update(((i, j), (routes[j][0], costs[j], routes[j][1:])) for j in js)
     got = [found[q] for q in chunk]
     return [r for r, _, _ in got], [c for _, c, _ in got], [a for _, _, a in got] if voronoi else None
+
+
+class _KeptRoutes:
+    """Each pair's chosen roadmap route (as node indices, 4 bytes a node) and its roadmap
+    cost, so that a chosen leg is refined again from its route alone.
+
+    :func:`.context.refine_many` with the chosen route and no alternatives gives the same
+    candidate as with them: each route is shortened and tightened on its own, and the chosen
+    one's results are what the comparison computed.
+    """
+
+    def __init__(self, graph: Graph, shape: tuple[int, int]) -> None:
+        self.nodes_m = graph.nodes_m
+        # Any node at a route point's position gives that position back.
+        self._index = {p: k for k, p in enumerate(map(tuple, graph.nodes_m.tolist()))}
+        self._nodes = array("i")
+        self._start = np.zeros(shape, dtype=np.int64)
+        self._stop = np.zeros(shape, dtype=np.int64)
+        self._cost = np.full(shape, np.inf)
+
+    def add(self, pair: tuple[int, int], c: Candidate) -> None:
+        """Keep ``c``'s route and roadmap cost for ``pair`` (source row, goal column)."""
+        self._start[pair] = len(self._nodes)
+        self._nodes.extend(self._index[p] for p in map(tuple, c.raw_m.tolist()))
+        self._stop[pair] = len(self._nodes)
+        self._cost[pair] = c.roadmap_cost
+
+    def get(self, pairs: list[tuple[int, int]]) -> tuple[list[np.ndarray], list[float]]:
+        """The kept routes' node positions and roadmap costs of ``pairs``."""
+        nodes = np.frombuffer(self._nodes, dtype=np.int32) if len(self._nodes) else np.zeros(0, dtype=np.int32)
+        return ([self.nodes_m[nodes[self._start[q]:self._stop[q]]] for q in pairs],
+                [float(self._cost[q]) for q in pairs])
 
 
 def _uav_route(u: Uav, target_ids: list[str], chain: list[Candidate], back: Candidate | None,
@@ -198,14 +230,17 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     graph = roadmap_graph(ctx, terminals)
     pairs = [(i, j) for i in range(len(sources)) for j in range(npt) if i != nu + j]
 
-    def refined(chunk: list[tuple[int, int]]) -> list[Candidate]:
-        """The candidates of ``chunk``'s pairs (routes from :func:`_chunk_routes`)."""
-        raws, rcost, alts = _chunk_routes(ctx, graph, sources, goals, chunk)
+    def refined(chunk: list[tuple[int, int]],
+                routes: tuple[list[np.ndarray], list[float], list[list[np.ndarray]] | None] | None = None
+                ) -> list[Candidate]:
+        """The candidates of ``chunk``'s pairs (``routes``: from :func:`_chunk_routes` if not given)."""
+        raws, rcost, alts = routes or _chunk_routes(ctx, graph, sources, goals, chunk)
         return refine_many(ctx, raws, rcost, [flown[i] if i < nu else None for i, _ in chunk], alts,
                            [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
 
     keep_all = len(pairs) <= RECORDED_CANDIDATES
     pair_cost = np.full((len(sources), npt), np.inf)
+    kept = _KeptRoutes(graph, pair_cost.shape)
     cands: dict[tuple[int, int], Candidate] = {}
     # In chunks of whole sources: each path is refined on its own, so the chunks change
     # nothing but the memory held at once and how often a long plan reports.
@@ -216,6 +251,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
         done += len(chunk)
         for (i, j), c in zip(chunk, refined(chunk), strict=True):
             pair_cost[i, j] = c.cost
+            kept.add((i, j), c)
             if keep_all:
                 cands[(i, j)] = c
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
@@ -225,11 +261,12 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     cost = pair_cost[:nu].copy()
     sequences = _allocate(opts, uavs, ptargets, planned, slots, pair_cost, cost)
     chosen = [[(i, seq[0])] + [(nu + a, b) for a, b in pairwise(seq)] if seq else [] for i, seq in enumerate(sequences)]
-    # Above RECORDED_CANDIDATES pairs only the costs were kept: the chosen legs are refined
-    # again (the same result, each path being refined on its own).
+    # Above RECORDED_CANDIDATES pairs only the costs and routes were kept: the chosen legs
+    # are refined again from their chosen routes (the same result, each path being refined
+    # on its own).
     missing = [q for legs in chosen for q in legs if q not in cands]
     if missing:
-        cands.update(zip(missing, refined(missing), strict=True))
+        cands.update(zip(missing, refined(missing, (*kept.get(missing), None)), strict=True))
     chains = [[cands[q] for q in legs] for legs in chosen]
     ends = np.array([tgt_xy[seq[-1]] if seq else uav_xy[i] for i, seq in enumerate(sequences)]).reshape(-1, 2)
     # Paths home only for UAVs with nothing to do: the others get theirs from plan_home when
