@@ -309,7 +309,7 @@ def _best_routes(ctx: Context, raws: list[np.ndarray], alternatives: list[list[n
         for q, p in zip(multi, tighten_many([polys[q] for q in multi], ctx.obst,
                                             [ctx.obst.los_radii(shortened[q][2]) for q in multi]), strict=True):
             polys[q] = taut[q] = p
-    score = [_length(p) for p in polys] + threat_penalty(ctx.obst, lines_of(polys), ctx.opts.threat_penalty)
+    score = _lengths(polys) + threat_penalty(ctx.obst, lines_of(polys), ctx.opts.threat_penalty)
     best: dict[int, tuple[float, int]] = {}
     for q, ((k, _), (_, clear, _), sc) in enumerate(zip(flat, shortened, score.tolist(), strict=True)):
         key = sc if clear else np.inf
@@ -441,6 +441,15 @@ def _close(a: np.ndarray, b: np.ndarray, atol: float = 1e-6, rtol: float = 1e-5)
     """``np.allclose(a, b, rtol, atol)`` of two finite points, in Python floats (the numpy
     call cost more than the rest of the comparison loop)."""
     return all(abs(x - y) <= atol + rtol * abs(y) for x, y in zip(a.tolist(), b.tolist(), strict=True))
+
+
+def _lengths(polylines: list[np.ndarray]) -> np.ndarray:
+    """:func:`_length` of every polyline (each non-empty), the segment lengths in one call:
+    each polyline's sum is numpy's of its own segments, the same float."""
+    pts = np.concatenate(polylines)
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    ends = np.cumsum([len(p) for p in polylines]).tolist()
+    return np.array([seg[a:b - 1].sum() if b - a > 1 else 0.0 for a, b in zip([0, *ends[:-1]], ends, strict=True)])
 
 
 def _length(p: np.ndarray) -> float:
