@@ -18,42 +18,44 @@ from cosim.planners.decoupled.obstacles import Obstacles, lines_of
 def split_polyline(points_m: np.ndarray, parts: int) -> np.ndarray:
     """Every segment of ``points_m`` split into ``parts`` equal parts (end points kept,
     repeated points dropped)."""
-    return _split_many([np.asarray(points_m, dtype=float).reshape(-1, 2)], parts)[0]
+    nodes = _Nodes([np.asarray(points_m, dtype=float).reshape(-1, 2)], parts)
+    return nodes.points(np.arange(int(nodes.lens[0])))
 
 
-def _split_many(polylines: list[np.ndarray], parts: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """:func:`split_polyline` of every polyline (each non-empty), all in one array.
+class _Nodes:
+    """The split nodes of many polylines, by code, none of them stored.
 
-    Returns
-    -------
-    points : ndarray, shape (N, 2)
-        The split polylines one after the other.
-    lengths : ndarray of int
-        Points of each.
-    is_vertex : ndarray of bool, shape (N,)
-        Where a point of the input is (a dropped repeat is where the point kept before it is).
+    Polyline ``r``'s vertices (each equal to the one before it, to 1e-12 m in both
+    coordinates, dropped) are rows ``vbase[r]...`` of :attr:`vertices_m`; its node ``l``
+    (``0 <= l < lens[r]``) lies ``f = l % parts`` parts along its edge ``e = l // parts``,
+    and has the code ``(vbase[r] + e) * parts + f``: one route's nodes have consecutive codes.
     """
-    raw = np.concatenate(polylines)
-    n = np.array([len(p) for p in polylines], dtype=int)
-    owner = np.repeat(np.arange(len(n)), n)
-    last = np.zeros(len(raw), dtype=bool)
-    last[np.cumsum(n) - 1] = True
-    # Each point but a polyline's last gives `parts` points along its edge to the next.
-    per = np.where(last, 1, max(parts, 1))
-    src = np.repeat(np.arange(len(raw)), per)
-    first = np.cumsum(per) - per
-    f = (np.arange(len(src)) - np.repeat(first, per)) / max(parts, 1)
-    nxt = np.where(last[src], src, np.minimum(src + 1, len(raw) - 1))
-    pts = raw[nxt] - raw[src]
-    pts *= f[:, None]
-    pts += raw[src]
-    keep = np.ones(len(pts), dtype=bool)
-    keep[1:] = np.any(np.abs(np.diff(pts, axis=0)) > 1e-12, axis=1)
-    keep[first[np.r_[0, np.cumsum(n)[:-1]]]] = True
-    is_vertex = np.zeros(len(pts), dtype=bool)
-    is_vertex[(np.cumsum(keep) - 1)[first]] = True
-    lengths = np.bincount(owner[src[keep]], minlength=len(n))
-    return pts[keep], lengths, is_vertex[: int(keep.sum())]
+
+    def __init__(self, polylines: list[np.ndarray], parts: int) -> None:
+        self.parts = p = max(parts, 1)
+        raw = np.concatenate(polylines)
+        n = np.array([len(q) for q in polylines], dtype=int)
+        first = np.cumsum(n) - n
+        keep = np.ones(len(raw), dtype=bool)
+        keep[1:] = np.any(np.abs(np.diff(raw, axis=0)) > 1e-12, axis=1)
+        keep[first] = True
+        owner = np.repeat(np.arange(len(n)), n)[keep]
+        self.vertices_m = raw[keep]
+        nv = np.bincount(owner, minlength=len(n))
+        self.vbase = np.cumsum(nv) - nv
+        self.lens = (nv - 1) * p + 1
+        last = np.zeros(len(self.vertices_m), dtype=bool)
+        last[self.vbase + nv - 1] = True
+        # Each vertex's edge runs to the next vertex; a polyline's last vertex to itself.
+        self.next = np.where(last, np.arange(len(last)), np.arange(len(last)) + 1)
+
+    def points(self, code: np.ndarray) -> np.ndarray:
+        """The nodes' positions, metres: ``(next - vertex) * (f / parts) + vertex``."""
+        v, f = np.divmod(code, self.parts)
+        pts = self.vertices_m[self.next[v]] - self.vertices_m[v]
+        pts *= (f / self.parts)[:, None]
+        pts += self.vertices_m[v]
+        return pts
 
 
 def los_threat_ranges(raws_m: list[np.ndarray], obst: Obstacles) -> np.ndarray:
@@ -92,27 +94,28 @@ def shorten_many(raws_m: list[np.ndarray], obst: Obstacles, split_segments: int
         return []
     raws = [np.asarray(r, dtype=float).reshape(-1, 2) for r in raws_m]
     ranges = los_threat_ranges(raws, obst)
-    pts, lens, is_vertex = _split_many(raws, split_segments)
+    nodes = _Nodes(raws, split_segments)
     radii = np.concatenate([np.broadcast_to(obst.inflated.radii_m, (len(raws), len(obst.inflated.radii_m))),
                             ranges], axis=1)
-    moves, clear = _walk(pts, lens, is_vertex, radii, obst)
-    base = np.cumsum(lens) - lens
-    return [(pts[b + mv], ok, rg) for b, mv, ok, rg in zip(base.tolist(), moves, clear, ranges, strict=True)]
+    moves, clear = _walk(nodes, radii, obst)
+    base = (nodes.vbase * nodes.parts).tolist()
+    pts = nodes.points(np.concatenate([b + mv for b, mv in zip(base, moves, strict=True)]))
+    cuts = np.cumsum([len(mv) for mv in moves]).tolist()
+    return [(pts[a:b], ok, rg) for a, b, ok, rg in zip([0, *cuts[:-1]], cuts, clear, ranges, strict=True)]
 
 
-def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.ndarray, obst: Obstacles
-          ) -> tuple[list[np.ndarray], list[bool]]:
+def _walk(nodes: _Nodes, radii: np.ndarray, obst: Obstacles) -> tuple[list[np.ndarray], list[bool]]:
     """The line-of-sight walk of every path, all paths stepping together.
 
     From each path's current node ``p``, the farthest node with a clear line is found in two
-    rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after it
-    (``is_vertex``; ``pts`` holds the paths' nodes one after the other, ``lens`` of each), with
-    the circles that block each line. The nodes between two consecutive coarse nodes lie on the
-    segment between them, and the points ``q`` whose line from ``p`` meets a disc form a convex
-    set (the disc and its shadow): where one circle blocks the lines to both ends, it blocks
-    every line in between, and that run is skipped. Then the nodes of the other runs beyond the
-    farthest visible coarse node. A step with no visible node follows the roadmap edge to the
-    next node (the path is then not clear).
+    rounds of tests. First the *coarse* nodes: the next node and every roadmap vertex after it,
+    with the circles that block each line. The nodes between two consecutive coarse nodes lie
+    on the segment between them, and the points ``q`` whose line from ``p`` meets a disc form a
+    convex set (the disc and its shadow): where one circle blocks the lines to both ends, it
+    blocks every line in between, and that run is skipped. Then the nodes of the other runs
+    beyond the farthest visible coarse node. A step with no visible node follows the roadmap
+    edge to the next node (the path is then not clear). Only the vertices are held per path;
+    the nodes tested are made from their codes (:class:`_Nodes`).
 
     Returns
     -------
@@ -120,37 +123,45 @@ def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.nd
         Per path, the indices of the nodes it keeps (the first and the last included).
     clear : list of bool
     """
+    lens, p = nodes.lens, nodes.parts
     m = len(lens)
     n_c = len(obst.los.radii_m)
-    tests = _SegmentTests(pts, radii, obst)
-    base = np.cumsum(lens) - lens
-    owner = np.repeat(np.arange(m), lens)
-    local = np.arange(len(pts)) - base[owner]
+    tests = _SegmentTests(nodes, radii, obst)
+    vowner = np.repeat(np.arange(m), (lens - 1) // p + 1)
+    vlocal = (np.arange(len(vowner)) - nodes.vbase[vowner]) * p
+    base = nodes.vbase * p
     pos = np.zeros(m, dtype=int)
     clear = np.ones(m, dtype=bool)
     active = lens >= 2
     moves_c, moves_p = [np.arange(m)], [np.zeros(m, dtype=int)]
     while active.any():
-        at = pos[owner]
-        coarse = np.flatnonzero(active[owner] & (local > at) & (is_vertex | (local == at + 1)))
-        c = owner[coarse]
+        # The coarse nodes: the next node where it is not a vertex, and the vertices after
+        # the current node, in order along each path.
+        nxt = np.flatnonzero(active & ((pos + 1) % p != 0))
+        ahead = np.flatnonzero(active[vowner] & (vlocal > pos[vowner]))
+        c = np.concatenate([nxt, vowner[ahead]])
+        loc = np.concatenate([pos[nxt] + 1, vlocal[ahead]])
+        order = np.lexsort((loc, c))
+        c, loc = c[order], loc[order]
+        coarse = base[c] + loc
         hit, seg, circ = tests.blocked_pairs(base[c] + pos[c], coarse, c)
         best = np.full(m, -1)
-        np.maximum.at(best, c, np.where(hit, -1, local[coarse]))
+        np.maximum.at(best, c, np.where(hit, -1, loc))
         # Run q lies between coarse nodes q and q + 1 of the same path; one circle blocking
         # the lines to both ends blocks the whole run.
-        key = seg * n_c + circ
+        blocks = np.zeros((len(coarse), n_c), dtype=bool)
+        blocks[seg, circ] = True
         dead = np.zeros(len(coarse), dtype=bool)
-        dead[seg[np.isin(key + n_c, key)]] = True
+        dead[:-1] = (blocks[:-1] & blocks[1:]).any(axis=1)
         last = np.append(c[1:] != c[:-1], True)
         live = np.flatnonzero(~dead & ~last)
-        live = live[(coarse[live + 1] - coarse[live] > 1) & (local[coarse[live + 1]] > best[c[live]])]
+        live = live[(coarse[live + 1] - coarse[live] > 1) & (loc[live + 1] > best[c[live]])]
         if len(live):
             cnt = coarse[live + 1] - coarse[live] - 1
             fine = np.repeat(coarse[live] + 1 - np.cumsum(cnt) + cnt, cnt) + np.arange(int(cnt.sum()))
-            f = owner[fine]
+            f = np.repeat(c[live], cnt)
             ok = ~tests.blocked_pairs(base[f] + pos[f], fine, f)[0]
-            np.maximum.at(best, f[ok], local[fine[ok]])
+            np.maximum.at(best, f[ok], fine[ok] - base[f[ok]])
         idx = np.flatnonzero(active)
         found = idx[best[idx] >= 0]
         forced = idx[best[idx] < 0]
@@ -170,29 +181,41 @@ def _walk(pts: np.ndarray, lens: np.ndarray, is_vertex: np.ndarray, radii: np.nd
 
 class _SegmentTests:
     """:meth:`.obstacles.ZoneSet.blocked_pairs` of the line-of-sight set for segments between
-    split nodes, each distinct segment tested once.
+    split nodes (by code, :class:`_Nodes`), each distinct segment tested once.
 
     The paths of one source share their first nodes, so most lines the walk tests are
-    repeats (85 % at 100 x 100): a segment is its two points (by coordinates) and its path's
-    radii, and its repeats take its result.
+    repeats (85 % at 100 x 100): a segment is its two points and its path's radii, and its
+    repeats take its result. A point is its edge's two vertices (by coordinates) and its
+    part along it: equal ids, equal coordinates (two equal points made from different edges
+    are tested apart, with the same result).
     """
 
-    def __init__(self, pts: np.ndarray, radii: np.ndarray, obst: Obstacles) -> None:
-        self.pts, self.radii, self.zones = pts, radii, obst.los
+    def __init__(self, nodes: _Nodes, radii: np.ndarray, obst: Obstacles) -> None:
+        self.nodes, self.radii, self.zones = nodes, radii, obst.los
+        v = nodes.vertices_m
         # (Complex numbers sort natively, rows of a 2-D array do not: 5x faster.)
-        self.point_id = np.unique(pts[:, 0] + 1j * pts[:, 1], return_inverse=True)[1].reshape(-1)
+        vid = np.unique(v[:, 0] + 1j * v[:, 1], return_inverse=True)[1].reshape(-1)
+        n_v = int(vid.max(initial=0)) + 1
+        edge = np.unique(vid * n_v + vid[nodes.next], return_inverse=True)[1].reshape(-1)
+        self.vid, self.edge, self.n_v = vid, edge, n_v
+        self.n_points = n_v + (int(edge.max(initial=0)) + 1) * (nodes.parts - 1)
         ids: dict[bytes, int] = {}
         self.radii_id = np.array([ids.setdefault(r.tobytes(), len(ids)) for r in radii], dtype=np.int64)
-        self.n_points, self.n_radii = int(self.point_id.max(initial=0)) + 1, len(ids)
+        self.n_radii = len(ids)
+
+    def _point_id(self, code: np.ndarray) -> np.ndarray:
+        v, f = np.divmod(code, self.nodes.parts)
+        return np.where(f == 0, self.vid[v], self.n_v + self.edge[v] * (self.nodes.parts - 1) + f - 1)
 
     def blocked_pairs(self, start: np.ndarray, end: np.ndarray, rows: np.ndarray
                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Whether each segment ``pts[start[i]]``-``pts[end[i]]`` (with radii row ``rows[i]``)
-        is blocked, and its (segment, circle) pairs, as ``blocked_pairs`` gives them."""
-        key = (self.point_id[start] * self.n_points + self.point_id[end]) * self.n_radii + self.radii_id[rows]
+        """Whether each segment between the nodes ``start[i]`` and ``end[i]`` (codes, with radii
+        row ``rows[i]``) is blocked, and its (segment, circle) pairs, as ``blocked_pairs``
+        gives them."""
+        key = (self._point_id(start) * self.n_points + self._point_id(end)) * self.n_radii + self.radii_id[rows]
         _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
-        hit, seg, circ = self.zones.blocked_pairs(self.pts[start[first]], self.pts[end[first]], self.radii,
-                                                  rows=rows[first])
+        hit, seg, circ = self.zones.blocked_pairs(self.nodes.points(start[first]), self.nodes.points(end[first]),
+                                                  self.radii, rows=rows[first])
         # Each segment takes its representative's pairs: pairs sorted by representative,
         # then each segment's run of them.
         order = np.argsort(seg, kind="stable")

@@ -55,26 +55,44 @@ def test_repeated_segments_are_tested_once_with_each_paths_own_radii():
     """The walk's segment tests give what ZoneSet.blocked_pairs gives for every segment,
     repeats included: the same two points with another path's radii (a threat range shrunk)
     are another test."""
-    from cosim.planners.decoupled.shorten import _SegmentTests
+    from cosim.planners.decoupled.shorten import _Nodes, _SegmentTests
 
     rng = np.random.default_rng(3)
     zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), 6.0)
                   for k, (x, y) in enumerate(rng.uniform(20, 80, (6, 2))))
     obst = build_obstacles(zones, (Threat("t1", (50.0, 50.0), 10.0, 0.5),), 1.15, np.zeros((0, 2)), [])
-    # Points repeated at other indices (as one source's paths repeat their first nodes).
-    pts = rng.uniform(0, 100, (30, 2))
-    pts = np.concatenate([pts, pts[:20]])
+    # Paths that repeat others' first vertices (as one source's paths do), so that equal
+    # nodes have other codes.
+    head = rng.uniform(0, 100, (4, 2))
+    polys = [np.vstack([head[:int(rng.integers(1, 5))], rng.uniform(0, 100, (int(rng.integers(1, 4)), 2))])
+             for _ in range(6)]
+    nodes = _Nodes(polys, 4)
+    codes = np.concatenate([b + np.arange(n) for b, n in zip((nodes.vbase * 4).tolist(), nodes.lens.tolist(),
+                                                              strict=True)])
+    pts = nodes.points(codes)
     radii = np.array([obst.los_radii(obst.threat_range_m), obst.los_radii(0.3 * obst.threat_range_m)])
-    start, end = rng.integers(0, len(pts), 400), rng.integers(0, len(pts), 400)
+    start, end = rng.choice(codes, 400), rng.choice(codes, 400)
     rows = rng.integers(0, 2, 400)
-    hit, seg, circ = _SegmentTests(pts, radii, obst).blocked_pairs(start, end, rows)
-    want_hit, want_seg, want_circ = obst.los.blocked_pairs(pts[start], pts[end], radii, rows=rows)
+    hit, seg, circ = _SegmentTests(nodes, radii, obst).blocked_pairs(start, end, rows)
+    a, b = nodes.points(start), nodes.points(end)
+    want_hit, want_seg, want_circ = obst.los.blocked_pairs(a, b, radii, rows=rows)
     assert np.array_equal(hit, want_hit)
     assert (sorted(zip(seg.tolist(), circ.tolist(), strict=True))
             == sorted(zip(want_seg.tolist(), want_circ.tolist(), strict=True)))
-    # Repeats with either radii, and a hit that only the full threat range makes.
-    key = {(tuple(pts[s]), tuple(pts[e]), r) for s, e, r in zip(start, end, rows, strict=True)}
+    # Equal nodes under other codes, repeats with either radii, and a hit that only the
+    # full threat range makes.
+    assert len({tuple(q) for q in pts}) < len(codes)
+    key = {(tuple(a[q]), tuple(b[q]), r) for q, r in enumerate(rows.tolist())}
     assert len(key) < len(start)
-    same = [(q, w) for q in range(400) for w in range(q) if tuple(pts[start[q]]) == tuple(pts[start[w]])
-            and tuple(pts[end[q]]) == tuple(pts[end[w]]) and rows[q] != rows[w] and hit[q] != hit[w]]
+    same = [(q, w) for q in range(400) for w in range(q) if tuple(a[q]) == tuple(a[w])
+            and tuple(b[q]) == tuple(b[w]) and rows[q] != rows[w] and hit[q] != hit[w]]
     assert same
+
+
+def test_nodes_are_the_split_points_with_repeats_dropped():
+    """A polyline's nodes: each edge's parts, a repeated vertex dropped, the ends kept."""
+    raw = np.array([[0.0, 0.0], [0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [4.0, 2.0]])
+    pts = split_polyline(raw, 4)
+    assert np.array_equal(pts, [[0, 0], [1, 0], [2, 0], [3, 0], [4, 0], [4, 0.5], [4, 1], [4, 1.5], [4, 2]])
+    assert np.array_equal(split_polyline(raw[:1], 4), raw[:1])
+    assert np.array_equal(split_polyline(raw[:2], 4), raw[:1])
