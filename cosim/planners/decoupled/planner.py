@@ -125,19 +125,28 @@ class _KeptRoutes:
 
     def __init__(self, graph: Graph, shape: tuple[int, int]) -> None:
         self.nodes_m = graph.nodes_m
-        # Any node at a route point's position gives that position back.
-        self._index = {p: k for k, p in enumerate(map(tuple, graph.nodes_m.tolist()))}
+        # Any node at a route point's position gives that position back: the nodes by
+        # position (as complex numbers, which sort natively), found by bisection.
+        z = graph.nodes_m[:, 0] + 1j * graph.nodes_m[:, 1]
+        self._order = np.argsort(z, kind="stable")
+        self._sorted = z[self._order]
         self._nodes = array("i")
         self._start = np.zeros(shape, dtype=np.int64)
         self._stop = np.zeros(shape, dtype=np.int64)
         self._cost = np.full(shape, np.inf)
 
-    def add(self, pair: tuple[int, int], c: Candidate) -> None:
-        """Keep ``c``'s route and roadmap cost for ``pair`` (source row, goal column)."""
-        self._start[pair] = len(self._nodes)
-        self._nodes.extend(self._index[p] for p in map(tuple, c.raw_m.tolist()))
-        self._stop[pair] = len(self._nodes)
-        self._cost[pair] = c.roadmap_cost
+    def add(self, pairs: list[tuple[int, int]], cands: list[Candidate]) -> None:
+        """Keep each candidate's route and roadmap cost for its pair (source row, goal column)."""
+        if not pairs:
+            return
+        n = np.array([len(c.raw_m) for c in cands], dtype=np.int64)
+        pts = np.concatenate([np.asarray(c.raw_m, dtype=float).reshape(-1, 2) for c in cands])
+        at = self._order[np.searchsorted(self._sorted, pts[:, 0] + 1j * pts[:, 1])] if len(pts) else pts[:, 0]
+        rows, cols = np.array(pairs, dtype=np.int64).T
+        self._start[rows, cols] = len(self._nodes) + np.cumsum(n) - n
+        self._stop[rows, cols] = len(self._nodes) + np.cumsum(n)
+        self._cost[rows, cols] = [c.roadmap_cost for c in cands]
+        self._nodes.extend(at.astype(np.int32).tolist())
 
     def get(self, pairs: list[tuple[int, int]]) -> tuple[list[np.ndarray], list[float]]:
         """The kept routes' node positions and roadmap costs of ``pairs``."""
@@ -249,9 +258,10 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     for s0 in range(0, len(sources), per_source):
         chunk = [(i, j) for i in range(s0, min(s0 + per_source, len(sources))) for j in range(npt) if i != nu + j]
         done += len(chunk)
-        for (i, j), c in zip(chunk, refined(chunk), strict=True):
+        got = refined(chunk)
+        kept.add(chunk, got)
+        for (i, j), c in zip(chunk, got, strict=True):
             pair_cost[i, j] = c.cost
-            kept.add((i, j), c)
             if keep_all:
                 cands[(i, j)] = c
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
