@@ -159,7 +159,7 @@ def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, go
     return (g, *graph_paths(g, sources, goals))
 
 
-#: Other roadmap routes tried per path (:func:`route_alternatives`), and the factor on the
+#: Other roadmap routes tried per path (:func:`routes_from`), and the factor on the
 #: edges of the routes found so far.
 ALTERNATIVES = 2
 ALTERNATIVE_PENALTY = 3.0
@@ -232,7 +232,7 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     when the ``turn_in`` option is set; ``banks_rad`` (the UAV's bank per path, radians,
     positive right wing down; default wings level) shapes the roll before it
     (:func:`.start.leads_many`). ``alternatives`` (other roadmap routes per path, see
-    :func:`route_alternatives`) are shortened and tightened beside each path, and the
+    :func:`routes_from`) are shortened and tightened beside each path, and the
     shortest clear one (length plus threat penalty) goes on. The zone and threat tests of all
     paths are batched.
     """
