@@ -8,6 +8,7 @@ import numpy as np
 from cosim.planners.decoupled.costs import path_costs
 from cosim.planners.decoupled.fillets import fillet_many
 from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.pieces import pieces_of, touched
 from cosim.planners.path import Path, Segment
 
 #: Largest step between the points of a sampled arc in the final check, metres.
@@ -40,17 +41,19 @@ def fillet_and_check(polylines_m: list[np.ndarray], leads: list[tuple[Segment, .
 
 def check_and_cost(paths: list[Path], obst: Obstacles, penalty: float,
                    polylines: list[np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Whether each path (arcs sampled every :data:`CHECK_ARC_STEP_M`) touches a true zone,
-    and its cost (:func:`.costs.path_costs`).
+    """Whether each path touches a true zone (circles exactly, :mod:`.pieces`; polygons
+    against the path with its arcs sampled every :data:`CHECK_ARC_STEP_M`), and its cost
+    (:func:`.costs.path_costs`).
 
     ``polylines`` (each path's filleted polyline) adds the test of their legs against the
     inflated zones: a path with a leg through an inflated zone counts as touching.
     """
-    lines = np.array([p.linestring(arc_step_m=CHECK_ARC_STEP_M) for p in paths], dtype=object)
-    bad = obst.true.touched(lines)
+    pc = pieces_of([p.segments for p in paths])
+    bad = touched(obst.true, pc,
+                  lambda: np.array([p.linestring(arc_step_m=CHECK_ARC_STEP_M) for p in paths], dtype=object))
     if polylines is not None:
         a = np.concatenate([q[:-1] for q in polylines] + [np.zeros((0, 2))])
         b = np.concatenate([q[1:] for q in polylines] + [np.zeros((0, 2))])
         owner = np.arange(len(polylines)).repeat([max(len(q) - 1, 0) for q in polylines])
         bad[owner[obst.inflated.blocked(a, b)]] = True
-    return bad, path_costs(paths, obst, penalty, list(lines))
+    return bad, path_costs(paths, obst, penalty, pc)

@@ -12,6 +12,7 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles, threat_penalty
+from cosim.planners.decoupled.pieces import Pieces, pieces_of, zone_hits
 from cosim.planners.path import Path
 
 #: Eq. 2's factor on the length of an edge through an inflated no-fly zone.
@@ -40,15 +41,17 @@ def edge_costs(a_m: np.ndarray, b_m: np.ndarray, obst: Obstacles, penalty: float
     return cost, length, nfz
 
 
-def path_costs(paths: list[Path], obst: Obstacles, penalty: float,
-               lines: list | None = None) -> np.ndarray:
-    """The updated cost of each path: its length plus Eq. 3's threat penalty.
+def path_costs(paths: list[Path], obst: Obstacles, penalty: float, pieces: Pieces | None = None) -> np.ndarray:
+    """The updated cost of each path: its length plus Eq. 3's threat penalty (``penalty``
+    times the POK of every inflated threat range the path touches, its arcs tested exactly:
+    :mod:`.pieces`).
 
-    ``lines`` may give the paths as shapely lines already (arcs sampled).
+    ``pieces`` may give the paths' segments as arrays already (:func:`.pieces.pieces_of`).
     """
     lengths = np.array([p.length_m for p in paths], dtype=float)
     if obst.threats.empty or not paths:
         return lengths
-    if lines is None:
-        lines = [p.linestring(arc_step_m=0.25) for p in paths]
-    return lengths + threat_penalty(obst, np.array(lines, dtype=object), penalty)
+    gi, ti = zone_hits(obst.threats, pieces if pieces is not None else pieces_of([p.segments for p in paths]))
+    extra = np.zeros(len(paths))
+    np.add.at(extra, gi, penalty * obst.threat_pok[ti])
+    return lengths + extra

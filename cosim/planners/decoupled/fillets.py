@@ -22,20 +22,17 @@ import shapely
 
 from cosim.planners.decoupled.fillet_geometry import bisector_moves, build_path, clean_polyline, short_leg_notes
 from cosim.planners.decoupled.obstacles import Obstacles
+from cosim.planners.decoupled.pieces import arcs_pieces, zone_hits
 from cosim.planners.path import Arc, Path
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
 DETOUR_STEPS = (0.02, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1.0)
-#: Longest chord step of an arc in its zone test, metres (a quarter of the arc at most).
+#: Longest chord step of an arc in its polygon test, metres (a quarter of the arc at most).
 ARC_TEST_STEP_M = 0.25
 
 
-def _arc_line(arc: Arc) -> shapely.LineString:
-    return shapely.linestrings(_arc_points(arc))
-
-
 def _arc_points(arc: Arc) -> np.ndarray:
-    """The arc sampled for its zone test."""
+    """The arc sampled for its polygon test."""
     return arc.sample(min(ARC_TEST_STEP_M, max(arc.length_m / 4, 1e-3)))
 
 
@@ -45,16 +42,22 @@ def _bad_arcs(arcs: list[Arc | None], obst: Obstacles) -> list[tuple[int, int]]:
 
 
 def _bad_arcs_many(arc_lists: list[list[Arc | None]], obst: Obstacles) -> list[list[tuple[int, int]]]:
-    """:func:`_bad_arcs` of each list of arcs, all arcs' lines made and tested in one query."""
+    """:func:`_bad_arcs` of each list of arcs, all arcs tested in one query: exactly against
+    the circles (:mod:`.pieces`), sampled (:func:`_arc_points`) against the polygons."""
     idx = [(q, j) for q, arcs in enumerate(arc_lists) for j, a in enumerate(arcs) if a is not None]
     out: list[list[tuple[int, int]]] = [[] for _ in arc_lists]
     if not idx or obst.true.empty:
         return out
-    pts = [_arc_points(arc_lists[q][j]) for q, j in idx]  # type: ignore[arg-type]
-    lines = shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(p) for p in pts]))
-    gi, zi = obst.true.hits(lines)
+    flat: list[Arc] = [arc_lists[q][j] for q, j in idx]  # type: ignore[misc]
+
+    def lines() -> np.ndarray:
+        pts = [_arc_points(a) for a in flat]
+        return shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(p) for p in pts]))
+
+    gi, zi = zone_hits(obst.true, arcs_pieces(flat), lines)
     first: dict[tuple[int, int], int] = {}
-    for g, z in sorted(zip(gi.tolist(), zi.tolist(), strict=True)):
+    # Sorted by arc, then zone: the first pair of an arc names its first zone.
+    for g, z in zip(gi.tolist(), zi.tolist(), strict=True):
         first.setdefault(idx[g], z)
     for (q, j), z in sorted(first.items()):
         out[q].append((j, z))

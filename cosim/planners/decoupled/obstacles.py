@@ -135,6 +135,23 @@ class ZoneSet:
             keep[unsure] = shapely.dwithin(lines, self.points[ci[unsure]], rad[unsure])
         return gi[keep], ci[keep]
 
+    def arc_circle_pairs(self, centre_m: np.ndarray, radius_m: np.ndarray, start_rad: np.ndarray,
+                         sweep_rad: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(arc, circle) index pairs where arc ``i`` (centre, radius, start angle and signed
+        sweep as in :class:`cosim.planners.path.Arc`) comes within a circle's radius
+        (``radii`` as for :meth:`circle_pairs`).
+
+        Exact in closed form (:func:`_arc_distance`), not a sampled arc: the candidates are
+        the centres within the bounding box of the arc's whole circle grown by the radius
+        (which holds the arc's)."""
+        if not len(self.radii_m) or not len(centre_m) or radii.max() <= 0:
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+        reach = np.asarray(radius_m, dtype=float)[:, None]
+        gi, ci, rad = self._box_pairs(np.hstack([centre_m - reach, centre_m + reach]), radii)
+        dist = _arc_distance(centre_m[gi], radius_m[gi], start_rad[gi], sweep_rad[gi], self.centres_m[ci])
+        keep = dist <= rad
+        return gi[keep], ci[keep]
+
     def triangle_circle_pairs(self, a: np.ndarray, v: np.ndarray, b: np.ndarray, radii: np.ndarray
                               ) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`circle_pairs` of the triangles ``a[i]``-``v[i]``-``b[i]``, decided like
@@ -160,7 +177,7 @@ class ZoneSet:
             keep[unsure] = shapely.dwithin(tri, self.points[ci[unsure]], rad[unsure])
         return gi[keep], ci[keep]
 
-    def _polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def polygon_pairs(self, geoms: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(geometry, polygon) index pairs that intersect."""
         if not len(self.polygons) or not len(geoms):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
@@ -179,7 +196,7 @@ class ZoneSet:
         """
         geoms = np.asarray(geoms, dtype=object).reshape(-1)
         gc, ci = self.circle_pairs(geoms, self._radii(radii_m))
-        gp, pi = self._polygon_pairs(geoms)
+        gp, pi = self.polygon_pairs(geoms)
         return (np.concatenate([gc, gp]).astype(int),
                 np.concatenate([self.circle_owner[ci], self.poly_owner[pi]]).astype(int))
 
@@ -225,7 +242,7 @@ class ZoneSet:
             seg.append(at + gi)
             circ.append(ci)
         if len(self.polygons):
-            gp, _ = self._polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
+            gp, _ = self.polygon_pairs(shapely.linestrings(np.stack([a, b], axis=1)))
             out[gp] = True
         return out, np.concatenate(seg), np.concatenate(circ)
 
@@ -240,6 +257,27 @@ def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray
     wx -= t * dx
     wy -= t * dy
     return np.sqrt(wx * wx + wy * wy)
+
+
+def _arc_distance(o: np.ndarray, r: np.ndarray, start: np.ndarray, sweep: np.ndarray, c: np.ndarray
+                  ) -> np.ndarray:
+    """Distance from each point ``c[i]`` to the arc of centre ``o[i]``, radius ``r[i]``, start
+    angle ``start[i]`` and signed sweep ``sweep[i]`` (radians), metres.
+
+    The circle's point nearest ``c`` is the one in the direction of ``c`` from the centre, at
+    ``|d - r|`` (``d`` the distance of ``c`` from the centre; every point when ``d = 0``), and the
+    distance to the circle's points grows with their angle from that direction: so the
+    nearest point of the arc is that one when its direction lies within the sweep, else the
+    nearer end.
+    """
+    wx, wy = c[:, 0] - o[:, 0], c[:, 1] - o[:, 1]
+    d = np.hypot(wx, wy)
+    turn = np.where(sweep >= 0, 1.0, -1.0)
+    within = np.mod((np.arctan2(wy, wx) - start) * turn, 2 * np.pi) <= np.abs(sweep)
+    end = start + sweep
+    d0 = np.hypot(wx - r * np.cos(start), wy - r * np.sin(start))
+    d1 = np.hypot(wx - r * np.cos(end), wy - r * np.sin(end))
+    return np.where(within | (d == 0), np.abs(d - r), np.minimum(d0, d1))
 
 
 def _cross(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
