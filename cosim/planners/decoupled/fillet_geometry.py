@@ -25,28 +25,60 @@ def corners(p: np.ndarray, radii: np.ndarray) -> tuple[np.ndarray, np.ndarray, n
     """Turn angle (rad, 0..pi), side (+1 left, -1 right), tangent length (m) and radius used
     (m) at each interior vertex of the polyline ``p`` (shape (n, 2), no repeated points), for
     the wanted ``radii`` (shape (n - 2,), metres)."""
-    legs = np.diff(p, axis=0)
-    norm = np.linalg.norm(legs, axis=1)
-    u = legs / norm[:, None]
-    cross = u[:-1, 0] * u[1:, 1] - u[:-1, 1] * u[1:, 0]
-    dot = np.einsum("ij,ij->i", u[:-1], u[1:])
+    theta, side, d, r, _, _ = _corners_many(*_stacked([np.asarray(p, dtype=float)], [np.asarray(radii, dtype=float)]))
+    return theta, side, d, r
+
+
+def _stacked(polys: list[np.ndarray], radii: list[np.ndarray]
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Polylines of three points or more end to end: their points, each corner's vertex
+    (index into the points), whether it is its polyline's first and last corner, and the
+    wanted radii."""
+    pts = np.concatenate(polys)
+    counts = np.array([len(q) for q in polys])
+    start = np.cumsum(counts) - counts
+    n_corners = counts - 2
+    first = np.cumsum(n_corners) - n_corners
+    vertex = np.arange(int(n_corners.sum())) - np.repeat(first, n_corners) + np.repeat(start + 1, n_corners)
+    is_first = np.zeros(len(vertex), dtype=bool)
+    is_first[first] = True
+    is_last = np.zeros(len(vertex), dtype=bool)
+    is_last[first + n_corners - 1] = True
+    return pts, vertex, np.stack([is_first, is_last]), np.concatenate(radii)
+
+
+def _corners_many(pts: np.ndarray, vertex: np.ndarray, ends: np.ndarray, radii: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`corners` of every corner of :func:`_stacked` polylines at once (each corner's
+    arithmetic is the same, element by element), and the unit legs before and after each."""
+    back = pts[vertex] - pts[vertex - 1]
+    ahead = pts[vertex + 1] - pts[vertex]
+    norm_back = np.linalg.norm(back, axis=1)
+    norm_ahead = np.linalg.norm(ahead, axis=1)
+    u0 = back / norm_back[:, None]
+    u1 = ahead / norm_ahead[:, None]
+    cross = u0[:, 0] * u1[:, 1] - u0[:, 1] * u1[:, 0]
+    dot = u0[:, 0] * u1[:, 0] + u0[:, 1] * u1[:, 1]
     theta = np.arctan2(np.abs(cross), dot)
     half_tan = np.tan(np.minimum(theta, math.pi - 1e-9) / 2.0)
     side = np.where(cross >= 0, 1.0, -1.0)
-    want = np.asarray(radii, dtype=float) * half_tan
+    want = radii * half_tan
     # Room on the leg before and after each corner: all of an end leg, a proportional share
     # of a leg between two corners when both tangent lengths do not fit on it.
-    inner = norm[1:-1]
-    tot = want[:-1] + want[1:]
+    is_first, is_last = ends
+    mid = np.flatnonzero(~is_last)
+    inner = norm_ahead[mid]
+    tot = want[mid] + want[mid + 1]
+    share_next = np.full(len(vertex), np.inf)
+    share_prev = np.full(len(vertex), np.inf)
     with np.errstate(invalid="ignore", divide="ignore"):
-        share_next = np.where(tot > inner, inner * want[:-1] / tot, np.inf)
-        share_prev = np.where(tot > inner, inner * want[1:] / tot, np.inf)
-    before = np.concatenate([[norm[0]], share_prev])
-    after = np.concatenate([share_next, [norm[-1]]])
-    d = np.minimum(want, np.minimum(before, after))
-    with np.errstate(invalid="ignore", divide="ignore"):
+        share_next[mid] = np.where(tot > inner, inner * want[mid] / tot, np.inf)
+        share_prev[mid + 1] = np.where(tot > inner, inner * want[mid + 1] / tot, np.inf)
+        before = np.where(is_first, norm_back, share_prev)
+        after = np.where(is_last, norm_ahead, share_next)
+        d = np.minimum(want, np.minimum(before, after))
         r = np.where(half_tan > 0, d / half_tan, 0.0)
-    return theta, side, d, r
+    return theta, side, d, r, u0, u1
 
 
 def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
@@ -67,27 +99,48 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
     used : ndarray, shape (n - 2,)
         The radii actually used (smaller where the legs are too short), metres.
     """
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
-    if len(p) < 3:
-        return Path.polyline(p), [], np.zeros(0)
-    theta, side, d, r = corners(p, radii)
-    u = np.diff(p, axis=0)
-    u = u / np.linalg.norm(u, axis=1)[:, None]
+    return build_paths([points_m], [radii])[0]
+
+
+def build_paths(polylines_m: list[np.ndarray], radii: list[np.ndarray]
+                ) -> list[tuple[Path, list[Arc | None], np.ndarray]]:
+    """:func:`build_path` of each polyline, the corners of all of them computed together."""
+    polys = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
+    out: list[tuple[Path, list[Arc | None], np.ndarray]] = [
+        (Path.polyline(q), [], np.zeros(0)) if len(q) < 3 else None for q in polys]  # type: ignore[misc]
+    todo = [k for k, q in enumerate(polys) if len(q) >= 3]
+    if not todo:
+        return out
+    pts, vertex, ends, want = _stacked([polys[k] for k in todo], [np.asarray(radii[k], dtype=float) for k in todo])
+    theta, side, d, r, u0, u1 = _corners_many(pts, vertex, ends, want)
+    v = pts[vertex]
+    t1 = v - d[:, None] * u0
+    t2 = v + d[:, None] * u1
+    centre = t1 + (r * side)[:, None] * np.stack([-u0[:, 1], u0[:, 0]], axis=1)
+    sharp = ((theta < STRAIGHT_RAD) | (r < 1e-9)).tolist()
+    rows = zip(sharp, v.tolist(), t1.tolist(), t2.tolist(), centre.tolist(), r.tolist(), (side * theta).tolist(),
+               strict=True)
+    at = 0
+    for k in todo:
+        n = len(polys[k]) - 2
+        out[k] = _assembled(polys[k], [next(rows) for _ in range(n)], r[at:at + n])
+        at += n
+    return out
+
+
+def _assembled(p: np.ndarray, rows: list[tuple], used: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
+    """One polyline's path from its corners' rows (sharp, vertex, tangent points, centre,
+    radius, sweep): a line up to each arc (none where the arcs meet), the arc, the last leg."""
     segs: list[Segment] = []
     arcs: list[Arc | None] = []
     cur = (float(p[0, 0]), float(p[0, 1]))
-    for j in range(1, len(p) - 1):
-        c = j - 1
-        if theta[c] < STRAIGHT_RAD or r[c] < 1e-9:
-            head = tail = (float(p[j, 0]), float(p[j, 1]))
+    for sharp, vx, t1, t2, c, rad, sweep in rows:
+        if sharp:
+            head = tail = (vx[0], vx[1])
             arc = None
         else:
-            t1 = p[j] - d[c] * u[j - 1]
-            t2 = p[j] + d[c] * u[j]
-            centre = t1 + r[c] * side[c] * np.array([-u[j - 1, 1], u[j - 1, 0]])
-            arc = Arc((float(centre[0]), float(centre[1])), float(r[c]),
-                      math.atan2(t1[1] - centre[1], t1[0] - centre[0]), float(side[c] * theta[c]))
-            head, tail = (float(t1[0]), float(t1[1])), (float(t2[0]), float(t2[1]))
+            arc = Arc((c[0], c[1]), rad, math.atan2(t1[1] - c[1], t1[0] - c[0]), sweep)
+            head, tail = (t1[0], t1[1]), (t2[0], t2[1])
         if math.dist(cur, head) > 1e-12:
             segs.append(Line(cur, head))
         if arc is not None:
@@ -97,7 +150,7 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
     end = (float(p[-1, 0]), float(p[-1, 1]))
     if math.dist(cur, end) > 1e-12 or not segs:
         segs.append(Line(cur, end))
-    return Path(tuple(segs)), arcs, r
+    return Path(tuple(segs)), arcs, used
 
 
 def bisector_moves(p: np.ndarray, j: int, deltas_m: list[float]
@@ -119,6 +172,8 @@ def clean_polyline(points_m: np.ndarray) -> np.ndarray:
     p = np.asarray(points_m, dtype=float).reshape(-1, 2)
     if len(p) == 0:
         return p
+    if _keeps_all(p):
+        return p.copy()
     keep = [0]
     for i in range(1, len(p)):
         if math.dist(p[i], p[keep[-1]]) > 1e-9:
@@ -135,6 +190,21 @@ def clean_polyline(points_m: np.ndarray) -> np.ndarray:
             out.append(p[i])
     out.append(p[-1])
     return np.array(out)
+
+
+def _keeps_all(p: np.ndarray) -> bool:
+    """Whether :func:`clean_polyline` keeps every point of ``p``, decided in numpy where it is
+    clear: every step longer than twice the repeat distance, and every vertex turning by
+    more than twice the collinear tolerance. Then each point is kept against the point
+    before it, which was kept, and each vertex against the kept vertex before it, which is
+    the one before it: exactly the loop's tests, passed with room for rounding. ``False``
+    (the loop decides) otherwise."""
+    u = np.diff(p, axis=0)
+    norm = np.hypot(u[:, 0], u[:, 1])
+    if not bool((norm > 2e-9).all()):
+        return False
+    cross = u[:-1, 0] * u[1:, 1] - u[:-1, 1] * u[1:, 0]
+    return bool((np.abs(cross) > 2e-9 * norm[:-1] * norm[1:]).all())
 
 
 def short_leg_notes(p: np.ndarray, radii: np.ndarray | list[float], used: np.ndarray,

@@ -20,7 +20,13 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.planners.decoupled.fillet_geometry import bisector_moves, build_path, clean_polyline, short_leg_notes
+from cosim.planners.decoupled.fillet_geometry import (
+    bisector_moves,
+    build_path,
+    build_paths,
+    clean_polyline,
+    short_leg_notes,
+)
 from cosim.planners.decoupled.obstacles import Obstacles
 from cosim.planners.decoupled.pieces import arcs_pieces, zone_hits
 from cosim.planners.path import Arc, Path
@@ -96,7 +102,7 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
         k: (Path.polyline(p), [], p) for k, p in enumerate(cleaned) if len(p) < 3}
     todo = [k for k, p in enumerate(cleaned) if len(p) >= 3]
     radii = {k: np.full(len(cleaned[k]) - 2, float(radius_m)) for k in todo}
-    built = {k: build_path(cleaned[k], radii[k]) for k in todo}
+    built = dict(zip(todo, build_paths([cleaned[k] for k in todo], [radii[k] for k in todo]), strict=True))
     for k, bad in zip(todo, _bad_arcs_many([built[k][1] for k in todo], obst), strict=True):
         out[k] = _resolved(cleaned[k], radii[k], *built[k], bad, radius_m, obst)
     return [out[k] for k in range(len(cleaned))]
