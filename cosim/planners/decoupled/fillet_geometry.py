@@ -169,11 +169,24 @@ def bisector_moves(p: np.ndarray, j: int, deltas_m: list[float]
 def clean_polyline(points_m: np.ndarray) -> np.ndarray:
     """Drop repeated points (closer than 1 nm) and vertices where the path does not turn
     (collinear within 1e-9 and going on forward)."""
-    p = np.asarray(points_m, dtype=float).reshape(-1, 2)
+    return clean_polylines([points_m])[0]
+
+
+def clean_polylines(polylines_m: list[np.ndarray]) -> list[np.ndarray]:
+    """:func:`clean_polyline` of each polyline; those it keeps whole found in one numpy pass
+    (:func:`_keep_all`)."""
+    polys = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
+    if not polys:
+        return []
+    whole = _keep_all(polys).tolist()
+    return [p.copy() if ok else _cleaned(p) for p, ok in zip(polys, whole, strict=True)]
+
+
+def _cleaned(p: np.ndarray) -> np.ndarray:
+    """The definition of :func:`clean_polyline`: each point against the last one kept, each
+    vertex against the last vertex kept."""
     if len(p) == 0:
         return p
-    if _keeps_all(p):
-        return p.copy()
     keep = [0]
     for i in range(1, len(p)):
         if math.dist(p[i], p[keep[-1]]) > 1e-9:
@@ -192,19 +205,29 @@ def clean_polyline(points_m: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def _keeps_all(p: np.ndarray) -> bool:
-    """Whether :func:`clean_polyline` keeps every point of ``p``, decided in numpy where it is
+def _keep_all(polys: list[np.ndarray]) -> np.ndarray:
+    """Per polyline, whether :func:`_cleaned` keeps every point, decided in numpy where it is
     clear: every step longer than twice the repeat distance, and every vertex turning by
     more than twice the collinear tolerance. Then each point is kept against the point
     before it, which was kept, and each vertex against the kept vertex before it, which is
     the one before it: exactly the loop's tests, passed with room for rounding. ``False``
     (the loop decides) otherwise."""
-    u = np.diff(p, axis=0)
+    counts = np.array([len(q) for q in polys])
+    pts = np.concatenate(polys)
+    owner = np.repeat(np.arange(len(polys)), counts)
+    # Leg i joins points i and i + 1 of one polyline; a vertex joins legs i and i + 1.
+    leg = np.flatnonzero(owner[1:] == owner[:-1])
+    u = pts[leg + 1] - pts[leg]
     norm = np.hypot(u[:, 0], u[:, 1])
-    if not bool((norm > 2e-9).all()):
-        return False
-    cross = u[:-1, 0] * u[1:, 1] - u[:-1, 1] * u[1:, 0]
-    return bool((np.abs(cross) > 2e-9 * norm[:-1] * norm[1:]).all())
+    # Two legs of one polyline meet where their indices follow on (both ends of each in it).
+    turn = np.flatnonzero(leg[1:] == leg[:-1] + 1)
+    a, b = u[turn], u[turn + 1]
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    fails = np.concatenate([owner[leg[~(norm > 2e-9)]],
+                            owner[leg[turn[~(np.abs(cross) > 2e-9 * norm[turn] * norm[turn + 1])]]]])
+    ok = np.ones(len(polys), dtype=bool)
+    ok[fails] = False
+    return ok
 
 
 def short_leg_notes(p: np.ndarray, radii: np.ndarray | list[float], used: np.ndarray,

@@ -24,7 +24,7 @@ from cosim.planners.decoupled.fillet_geometry import (
     bisector_moves,
     build_path,
     build_paths,
-    clean_polyline,
+    clean_polylines,
     short_leg_notes,
 )
 from cosim.planners.decoupled.obstacles import Obstacles
@@ -96,7 +96,7 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
                 obst: Obstacles) -> list[tuple[Path, list[str], np.ndarray]]:
     """:func:`fillet` of every polyline; the first zone test of all their arcs together
     (most need no other)."""
-    cleaned = [clean_polyline(q) for q in polylines_m]
+    cleaned = clean_polylines(polylines_m)
     # Fewer than three points: no corner to fillet.
     out: dict[int, tuple[Path, list[str], np.ndarray]] = {
         k: (Path.polyline(p), [], p) for k, p in enumerate(cleaned) if len(p) < 3}

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from cosim.planners.decoupled import fillet_geometry
-from cosim.planners.decoupled.fillet_geometry import build_path, build_paths, clean_polyline, corners
+from cosim.planners.decoupled.fillet_geometry import build_path, build_paths, clean_polyline, clean_polylines, corners
 from cosim.planners.path import Arc
 
 
@@ -45,9 +45,10 @@ def test_build_paths_is_build_path_of_each() -> None:
 @pytest.mark.parametrize("seed", [4, 5])
 def test_clean_polyline_shortcut_is_the_loop(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
     polys = _polylines(seed, 500)
-    fast = [clean_polyline(p) for p in polys]
-    monkeypatch.setattr(fillet_geometry, "_keeps_all", lambda p: False)
-    slow = [clean_polyline(p) for p in polys]
+    fast = clean_polylines(polys)
+    assert all(np.array_equal(a, clean_polyline(p)) for a, p in zip(fast, polys, strict=True))
+    monkeypatch.setattr(fillet_geometry, "_keep_all", lambda ps: np.zeros(len(ps), dtype=bool))
+    slow = clean_polylines(polys)
     assert sum(len(a) < len(p) for a, p in zip(slow, polys, strict=True)) > 50
     for a, b in zip(fast, slow, strict=True):
         assert np.array_equal(a, b)
