@@ -11,6 +11,7 @@ planned exactly like a path to a target.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,8 +73,9 @@ class Candidate:
     shortened_m : ndarray
         After line-of-sight shortening, tightening and any fillet detour: the polyline the
         fillets were put in.
-    path : Path or None
-        Shortened and filleted; ``None`` if infeasible.
+    path_source : Path, callable or None
+        The path (:attr:`path`), or what makes it on first use (most candidates of a
+        swarm plan are only costed); ``None`` if infeasible.
     length_m : float
     cost : float
         Updated cost (length plus threat penalty), ``inf`` if infeasible.
@@ -85,15 +87,25 @@ class Candidate:
     raw_m: np.ndarray
     roadmap_cost: float
     shortened_m: np.ndarray
-    path: Path | None
+    path_source: Path | Callable[[], Path] | None
     length_m: float
     cost: float
     notes: tuple[str, ...] = ()
     los_m: np.ndarray | None = None
+    _made: dict = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def path(self) -> Path | None:
+        """Shortened and filleted; ``None`` if infeasible."""
+        if self.path_source is None or isinstance(self.path_source, Path):
+            return self.path_source
+        if "path" not in self._made:
+            self._made["path"] = self.path_source()
+        return self._made["path"]
 
     @property
     def feasible(self) -> bool:
-        return self.path is not None
+        return self.path_source is not None
 
 
 def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
@@ -267,15 +279,16 @@ def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float]
     _tighten_into(ctx, short, ranges, done)
     starts = _starts(ctx, short, los, ranges, vels, banks)
     fks = list(starts)
-    for k, (path, fnotes, poly, bad, cost) in zip(fks, fillet_and_check(
+    for k, ch in zip(fks, fillet_and_check(
             [starts[k][1] for k in fks], [starts[k][0] for k in fks], ctx.opts.min_turn_radius_m, ctx.obst,
             ctx.opts.threat_penalty), strict=True):
-        notes = starts[k][2] + fnotes
-        if bad:
-            out[k] = Candidate(raws[k], roadmap_costs[k], poly, None, inf, inf,
+        notes = starts[k][2] + ch.notes
+        if ch.bad:
+            out[k] = Candidate(raws[k], roadmap_costs[k], ch.points_m, None, inf, inf,
                                tuple(notes + ["no fillet keeps this path out of the no-fly zones"]), los[k])
         else:
-            out[k] = Candidate(raws[k], roadmap_costs[k], poly, path, path.length_m, cost, tuple(notes), los[k])
+            out[k] = Candidate(raws[k], roadmap_costs[k], ch.points_m, ch.make_path, ch.length_m, ch.cost,
+                               tuple(notes), los[k])
     return out  # type: ignore[return-value]
 
 

@@ -12,8 +12,7 @@ import numpy as np
 import shapely
 
 from cosim.planners.decoupled.obstacles import Obstacles, threat_penalty
-from cosim.planners.decoupled.pieces import Pieces, pieces_of, zone_hits
-from cosim.planners.path import Path
+from cosim.planners.decoupled.pieces import Pieces, zone_hits
 
 #: Eq. 2's factor on the length of an edge through an inflated no-fly zone.
 NFZ_FACTOR = 1e30
@@ -41,17 +40,14 @@ def edge_costs(a_m: np.ndarray, b_m: np.ndarray, obst: Obstacles, penalty: float
     return cost, length, nfz
 
 
-def path_costs(paths: list[Path], obst: Obstacles, penalty: float, pieces: Pieces | None = None) -> np.ndarray:
-    """The updated cost of each path: its length plus Eq. 3's threat penalty (``penalty``
-    times the POK of every inflated threat range the path touches, its arcs tested exactly:
-    :mod:`.pieces`).
-
-    ``pieces`` may give the paths' segments as arrays already (:func:`.pieces.pieces_of`).
-    """
-    lengths = np.array([p.length_m for p in paths], dtype=float)
-    if obst.threats.empty or not paths:
+def path_costs(lengths_m: np.ndarray, obst: Obstacles, penalty: float, pieces: Pieces) -> np.ndarray:
+    """The updated cost of each path: its length ``lengths_m`` plus Eq. 3's threat penalty
+    (``penalty`` times the POK of every inflated threat range the path touches, its lines and
+    arcs ``pieces`` tested exactly: :mod:`.pieces`)."""
+    lengths = np.asarray(lengths_m, dtype=float)
+    if obst.threats.empty or not len(lengths):
         return lengths
-    gi, ti = zone_hits(obst.threats, pieces if pieces is not None else pieces_of([p.segments for p in paths]))
-    extra = np.zeros(len(paths))
+    gi, ti = zone_hits(obst.threats, pieces)
+    extra = np.zeros(len(lengths))
     np.add.at(extra, gi, penalty * obst.threat_pok[ti])
     return lengths + extra

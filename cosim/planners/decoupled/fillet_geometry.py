@@ -12,9 +12,11 @@ and of vertices where it does not turn.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.planners.decoupled.pieces import Pieces
 from cosim.planners.path import Arc, Line, Path, Segment
 
 #: Turns below this angle (radians) are treated as straight.
@@ -105,52 +107,146 @@ def build_path(points_m: np.ndarray, radii: np.ndarray) -> tuple[Path, list[Arc 
 def build_paths(polylines_m: list[np.ndarray], radii: list[np.ndarray]
                 ) -> list[tuple[Path, list[Arc | None], np.ndarray]]:
     """:func:`build_path` of each polyline, the corners of all of them computed together."""
-    polys = [np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m]
-    out: list[tuple[Path, list[Arc | None], np.ndarray]] = [
-        (Path.polyline(q), [], np.zeros(0)) if len(q) < 3 else None for q in polys]  # type: ignore[misc]
-    todo = [k for k, q in enumerate(polys) if len(q) >= 3]
-    if not todo:
-        return out
-    pts, vertex, ends, want = _stacked([polys[k] for k in todo], [np.asarray(radii[k], dtype=float) for k in todo])
-    theta, side, d, r, u0, u1 = _corners_many(pts, vertex, ends, want)
-    v = pts[vertex]
-    t1 = v - d[:, None] * u0
-    t2 = v + d[:, None] * u1
-    centre = t1 + (r * side)[:, None] * np.stack([-u0[:, 1], u0[:, 0]], axis=1)
-    sharp = ((theta < STRAIGHT_RAD) | (r < 1e-9)).tolist()
-    rows = zip(sharp, v.tolist(), t1.tolist(), t2.tolist(), centre.tolist(), r.tolist(), (side * theta).tolist(),
-               strict=True)
-    at = 0
-    for k in todo:
-        n = len(polys[k]) - 2
-        out[k] = _assembled(polys[k], [next(rows) for _ in range(n)], r[at:at + n])
-        at += n
-    return out
+    fl = fillet_batch(polylines_m, radii)
+    return [fl.built(k) for k in range(len(fl.polys))]
 
 
-def _assembled(p: np.ndarray, rows: list[tuple], used: np.ndarray) -> tuple[Path, list[Arc | None], np.ndarray]:
-    """One polyline's path from its corners' rows (sharp, vertex, tangent points, centre,
-    radius, sweep): a line up to each arc (none where the arcs meet), the arc, the last leg."""
-    segs: list[Segment] = []
-    arcs: list[Arc | None] = []
-    cur = (float(p[0, 0]), float(p[0, 1]))
-    for sharp, vx, t1, t2, c, rad, sweep in rows:
-        if sharp:
-            head = tail = (vx[0], vx[1])
-            arc = None
-        else:
-            arc = Arc((c[0], c[1]), rad, math.atan2(t1[1] - c[1], t1[0] - c[0]), sweep)
-            head, tail = (t1[0], t1[1]), (t2[0], t2[1])
-        if math.dist(cur, head) > 1e-12:
-            segs.append(Line(cur, head))
-        if arc is not None:
-            segs.append(arc)
-        arcs.append(arc)
-        cur = tail
-    end = (float(p[-1, 0]), float(p[-1, 1]))
-    if math.dist(cur, end) > 1e-12 or not segs:
-        segs.append(Line(cur, end))
-    return Path(tuple(segs)), arcs, used
+@dataclass(frozen=True)
+class Fillets:
+    """The lines and fillet arcs through a batch of polylines (:func:`fillet_batch`), as
+    arrays; a polyline's :class:`Path` is made from them on demand (:meth:`path`).
+
+    Each polyline of ``n`` corners has ``2 n + 1`` slots in order: a line before each
+    corner, the corner's arc, the last line. A line is there if it is longer than 1e-12 m
+    (the last one also when nothing else is), an arc where the corner is not flown sharp.
+
+    Attributes
+    ----------
+    polys : tuple of ndarray
+        The polylines, metres.
+    corner_at, slot_at : ndarray of int
+        Each polyline's first corner and first slot (one more entry: the totals).
+    line_a_m, line_b_m : ndarray, shape (L, 2)
+        Each slot line's ends (one per corner and polyline, present or not), metres.
+    line_on : ndarray of bool
+        Whether each line is there.
+    arc_on : ndarray of bool
+        Per corner: whether it has an arc.
+    centre_m, radius_m, start_rad, sweep_rad : ndarray
+        Per corner: its arc (meaningful where ``arc_on``).
+    slot_length_m : ndarray
+        Length of each slot's segment, 0 where there is none.
+    """
+
+    polys: tuple[np.ndarray, ...]
+    corner_at: np.ndarray
+    slot_at: np.ndarray
+    line_a_m: np.ndarray
+    line_b_m: np.ndarray
+    line_on: np.ndarray
+    arc_on: np.ndarray
+    centre_m: np.ndarray
+    radius_m: np.ndarray
+    start_rad: np.ndarray
+    sweep_rad: np.ndarray
+    slot_length_m: np.ndarray
+
+    def arc(self, c: int) -> Arc | None:
+        """Corner ``c``'s arc (``None``: sharp)."""
+        if not self.arc_on[c]:
+            return None
+        return Arc((float(self.centre_m[c, 0]), float(self.centre_m[c, 1])), float(self.radius_m[c]),
+                   float(self.start_rad[c]), float(self.sweep_rad[c]))
+
+    def path(self, k: int) -> Path:
+        """Polyline ``k``'s path."""
+        c0 = int(self.corner_at[k])
+        segs: list[Segment] = []
+        for j in range(int(self.corner_at[k + 1]) - c0 + 1):
+            line = c0 + k + j
+            if self.line_on[line]:
+                a, b = self.line_a_m[line], self.line_b_m[line]
+                segs.append(Line((float(a[0]), float(a[1])), (float(b[0]), float(b[1]))))
+            arc = self.arc(c0 + j) if c0 + j < self.corner_at[k + 1] else None
+            if arc is not None:
+                segs.append(arc)
+        return Path(tuple(segs))
+
+    def pieces(self, owner_of: np.ndarray, n: int) -> Pieces:
+        """The lines and arcs of each polyline ``k`` with ``owner_of[k] >= 0``, as geometry
+        ``owner_of[k]`` of ``n``."""
+        per = np.diff(self.corner_at)
+        line_owner = np.repeat(owner_of, per + 1)
+        corner_owner = np.repeat(owner_of, per)
+        lk = self.line_on & (line_owner >= 0)
+        ak = self.arc_on & (corner_owner >= 0)
+        return Pieces(n, self.line_a_m[lk], self.line_b_m[lk], line_owner[lk], self.centre_m[ak],
+                      self.radius_m[ak], self.start_rad[ak], self.sweep_rad[ak], corner_owner[ak])
+
+    def built(self, k: int) -> tuple[Path, list[Arc | None], np.ndarray]:
+        """Polyline ``k``'s path, the arc at each corner and the radii used."""
+        c0, c1 = int(self.corner_at[k]), int(self.corner_at[k + 1])
+        return self.path(k), [self.arc(c) for c in range(c0, c1)], self.radius_m[c0:c1].copy()
+
+
+def fillet_batch(polylines_m: list[np.ndarray], radii: list[np.ndarray]) -> Fillets:
+    """Lines and fillet arcs through ``polylines_m`` (each as for :func:`build_path`, at least
+    one point) with the requested radius at each corner, all corners computed together."""
+    polys = tuple(np.asarray(q, dtype=float).reshape(-1, 2) for q in polylines_m)
+    if any(len(q) == 0 for q in polys):
+        raise ValueError("a polyline to fillet has no point")
+    n_corner = np.array([max(len(q) - 2, 0) for q in polys], dtype=int)
+    corner_at = np.concatenate([[0], np.cumsum(n_corner)])
+    m = int(corner_at[-1])
+    turning = [k for k, q in enumerate(polys) if len(q) >= 3]
+    v = np.zeros((m, 2))
+    t1, t2, centre = v.copy(), v.copy(), v.copy()
+    used, sweep, sharp = np.zeros(m), np.zeros(m), np.ones(m, dtype=bool)
+    if turning:
+        pts, vertex, ends, want = _stacked([polys[k] for k in turning], [np.asarray(radii[k], dtype=float)
+                                                                         for k in turning])
+        theta, side, d, used, u0, u1 = _corners_many(pts, vertex, ends, want)
+        v = pts[vertex]
+        t1 = v - d[:, None] * u0
+        t2 = v + d[:, None] * u1
+        centre = t1 + (used * side)[:, None] * np.stack([-u0[:, 1], u0[:, 0]], axis=1)
+        sweep = side * theta
+        sharp = (theta < STRAIGHT_RAD) | (used < 1e-9)
+    head = np.where(sharp[:, None], v, t1)
+    tail = np.where(sharp[:, None], v, t2)
+    # Polyline k's lines: from its first point and each corner's end, to each corner's start
+    # and its last point.
+    first_line = corner_at[:-1] + np.arange(len(polys))
+    last_line = first_line + n_corner
+    n_line = m + len(polys)
+    a = np.empty((n_line, 2))
+    b = np.empty((n_line, 2))
+    is_first = np.zeros(n_line, dtype=bool)
+    is_first[first_line] = True
+    is_last = np.zeros(n_line, dtype=bool)
+    is_last[last_line] = True
+    a[first_line] = np.array([q[0] for q in polys]).reshape(-1, 2)
+    a[~is_first] = tail
+    b[last_line] = np.array([q[-1] for q in polys]).reshape(-1, 2)
+    b[~is_last] = head
+    al, bl = a.tolist(), b.tolist()
+    line_on = np.array([math.dist(p, q) > 1e-12 for p, q in zip(al, bl, strict=True)], dtype=bool)
+    arc_on = ~sharp
+    start = np.array([math.atan2(t[1] - c[1], t[0] - c[0]) for t, c in zip(t1.tolist(), centre.tolist(), strict=True)])
+    # A polyline with no other segment keeps its last line, however short.
+    line_owner = np.repeat(np.arange(len(polys)), n_corner + 1)
+    corner_owner = np.repeat(np.arange(len(polys)), n_corner)
+    others = (np.bincount(line_owner[line_on & ~is_last], minlength=len(polys))
+              + np.bincount(corner_owner[arc_on], minlength=len(polys)))
+    line_on[last_line[others == 0]] = True
+    # Line j of polyline k is its slot 2 j; the arc of its corner j slot 2 j + 1.
+    slot_at = 2 * corner_at + np.arange(len(polys) + 1)
+    line_slot = 2 * np.arange(n_line) - line_owner
+    slot = np.zeros(int(slot_at[-1]))
+    slot[line_slot] = [math.hypot(q[0] - p[0], q[1] - p[1]) if on else 0.0
+                       for p, q, on in zip(al, bl, line_on.tolist(), strict=True)]
+    slot[line_slot[~is_last] + 1] = np.where(arc_on, np.abs(sweep) * used, 0.0)
+    return Fillets(polys, corner_at, slot_at, a, b, line_on, arc_on, centre, used, start, sweep, slot)
 
 
 def bisector_moves(p: np.ndarray, j: int, deltas_m: list[float]

@@ -17,18 +17,21 @@ Two things the thesis did not handle are resolved and reported:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import shapely
 
 from cosim.planners.decoupled.fillet_geometry import (
+    Fillets,
     bisector_moves,
     build_path,
-    build_paths,
     clean_polylines,
+    fillet_batch,
     short_leg_notes,
 )
 from cosim.planners.decoupled.obstacles import Obstacles
-from cosim.planners.decoupled.pieces import arcs_pieces, zone_hits
+from cosim.planners.decoupled.pieces import Pieces, arcs_pieces, zone_hits
 from cosim.planners.path import Arc, Path
 
 #: Outward corner moves tried for a detour, as multiples of the turn radius.
@@ -55,12 +58,7 @@ def _bad_arcs_many(arc_lists: list[list[Arc | None]], obst: Obstacles) -> list[l
     if not idx or obst.true.empty:
         return out
     flat: list[Arc] = [arc_lists[q][j] for q, j in idx]  # type: ignore[misc]
-
-    def lines() -> np.ndarray:
-        pts = [_arc_points(a) for a in flat]
-        return shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(p) for p in pts]))
-
-    gi, zi = zone_hits(obst.true, arcs_pieces(flat), lines)
+    gi, zi = zone_hits(obst.true, arcs_pieces(flat), lambda: _arc_lines(flat))
     first: dict[tuple[int, int], int] = {}
     # Sorted by arc, then zone: the first pair of an arc names its first zone.
     for g, z in zip(gi.tolist(), zi.tolist(), strict=True):
@@ -68,6 +66,12 @@ def _bad_arcs_many(arc_lists: list[list[Arc | None]], obst: Obstacles) -> list[l
     for (q, j), z in sorted(first.items()):
         out[q].append((j, z))
     return out
+
+
+def _arc_lines(arcs: list[Arc]) -> np.ndarray:
+    """The arcs sampled (:func:`_arc_points`) as shapely lines, for the polygon test."""
+    pts = [_arc_points(a) for a in arcs]
+    return shapely.linestrings(np.concatenate(pts), indices=np.repeat(np.arange(len(pts)), [len(p) for p in pts]))
 
 
 def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
@@ -89,29 +93,75 @@ def fillet(points_m: np.ndarray, radius_m: float, obst: Obstacles) -> tuple[Path
     points : ndarray
         The polyline finally filleted (with any detour corners).
     """
-    return fillet_many([points_m], radius_m, obst)[0]
+    f = fillet_many([points_m], radius_m, obst)[0]
+    return f.path(), list(f.notes), f.points_m
 
 
-def fillet_many(polylines_m: list[np.ndarray], radius_m: float,
-                obst: Obstacles) -> list[tuple[Path, list[str], np.ndarray]]:
+@dataclass(frozen=True)
+class Filleted:
+    """One polyline filleted: row ``index`` of the batch ``fillets`` (its path made on
+    demand), the notes on it and the polyline finally filleted (with any detour corners)."""
+
+    fillets: Fillets
+    index: int
+    notes: tuple[str, ...]
+    points_m: np.ndarray
+
+    def path(self) -> Path:
+        return self.fillets.path(self.index)
+
+
+def fillet_many(polylines_m: list[np.ndarray], radius_m: float, obst: Obstacles) -> list[Filleted]:
     """:func:`fillet` of every polyline; the first zone test of all their arcs together
-    (most need no other)."""
+    (most need no other), the paths kept as one batch's arrays (:class:`.Fillets`)."""
     cleaned = clean_polylines(polylines_m)
-    # Fewer than three points: no corner to fillet.
-    out: dict[int, tuple[Path, list[str], np.ndarray]] = {
-        k: (Path.polyline(p), [], p) for k, p in enumerate(cleaned) if len(p) < 3}
-    todo = [k for k, p in enumerate(cleaned) if len(p) >= 3]
-    radii = {k: np.full(len(cleaned[k]) - 2, float(radius_m)) for k in todo}
-    built = dict(zip(todo, build_paths([cleaned[k] for k in todo], [radii[k] for k in todo]), strict=True))
-    for k, bad in zip(todo, _bad_arcs_many([built[k][1] for k in todo], obst), strict=True):
-        out[k] = _resolved(cleaned[k], radii[k], *built[k], bad, radius_m, obst)
-    return [out[k] for k in range(len(cleaned))]
+    radii = [np.full(max(len(p) - 2, 0), float(radius_m)) for p in cleaned]
+    fl = fillet_batch(cleaned, radii)
+    notes: list[list[str]] = []
+    redo = []
+    for k, bad in enumerate(_bad_corners(fl, obst)):
+        if bad:
+            redo.append(k)
+            # The rounds move corners and set radii: the polyline is built again below.
+            nts, cleaned[k] = _resolved(cleaned[k], radii[k], *fl.built(k), bad, radius_m, obst)
+        else:
+            c0, c1 = int(fl.corner_at[k]), int(fl.corner_at[k + 1])
+            nts = short_leg_notes(cleaned[k], radii[k], fl.radius_m[c0:c1], radius_m)
+        notes.append(nts)
+    refs = [(fl, k) for k in range(len(cleaned))]
+    if redo:
+        again = fillet_batch([cleaned[k] for k in redo], [radii[k] for k in redo])
+        for i, k in enumerate(redo):
+            refs[k] = (again, i)
+    return [Filleted(f, i, tuple(n), p) for (f, i), n, p in zip(refs, notes, cleaned, strict=True)]
+
+
+def _bad_corners(fl: Fillets, obst: Obstacles) -> list[list[tuple[int, int]]]:
+    """:func:`_bad_arcs` of every polyline of a batch, from its arrays (Arc objects made only
+    for a polygon test)."""
+    out: list[list[tuple[int, int]]] = [[] for _ in fl.polys]
+    arcs = np.flatnonzero(fl.arc_on)
+    if not len(arcs) or obst.true.empty:
+        return out
+    pc = Pieces(len(arcs), np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0, dtype=int), fl.centre_m[arcs],
+                fl.radius_m[arcs], fl.start_rad[arcs], fl.sweep_rad[arcs], np.arange(len(arcs)))
+    gi, zi = zone_hits(obst.true, pc, lambda: _arc_lines([fl.arc(int(c)) for c in arcs]))  # type: ignore[misc]
+    owner = np.repeat(np.arange(len(fl.polys)), np.diff(fl.corner_at))
+    first: dict[int, int] = {}
+    # Sorted by arc, then zone: the first pair of an arc names its first zone.
+    for g, z in zip(gi.tolist(), zi.tolist(), strict=True):
+        first.setdefault(int(arcs[g]), z)
+    for c, z in sorted(first.items()):
+        k = int(owner[c])
+        out[k].append((c - int(fl.corner_at[k]), z))
+    return out
 
 
 def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
-              bad: list[tuple[int, int]], radius_m: float, obst: Obstacles) -> tuple[Path, list[str], np.ndarray]:
+              bad: list[tuple[int, int]], radius_m: float, obst: Obstacles) -> tuple[list[str], np.ndarray]:
     """The rounds of :func:`fillet` after the first build of a polyline's path (``bad``: its
-    arcs that enter a true zone)."""
+    arcs that enter a true zone): the notes and the polyline finally filleted, with
+    ``radii`` (changed in place) the radii wanted at its corners."""
     notes: list[str] = []
     # Each round resolves the first corner whose arc enters a zone: a detour keeps its radius
     # (and every later round sees the new polyline), a bisection reduces it.
@@ -143,7 +193,7 @@ def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | Non
                          "flown as a sharp corner")
         path, arcs, used = build_path(p, radii)
     notes.extend(short_leg_notes(p, radii, used, radius_m))
-    return path, notes, p
+    return notes, p
 
 
 def _detour(p: np.ndarray, radii: np.ndarray, j: int, obst: Obstacles) -> tuple[float, np.ndarray] | None:

@@ -70,6 +70,12 @@ def pieces_of(geoms: Sequence[Sequence[Segment]]) -> Pieces:
                   ar[:, :2], ar[:, 2], ar[:, 3], ar[:, 4], np.array(arc_of, dtype=int))
 
 
+def concat_pieces(parts: Sequence[Pieces], n: int) -> Pieces:
+    """The pieces of ``parts`` together, as ``n`` geometries (their owner indices kept)."""
+    return Pieces(n, *(np.concatenate([getattr(p, f) for p in parts]) for f in (
+        "line_a_m", "line_b_m", "line_of", "arc_centre_m", "arc_radius_m", "arc_start_rad", "arc_sweep_rad", "arc_of")))
+
+
 def zone_hits(zs: ZoneSet, pc: Pieces, polygon_lines: Callable[[], np.ndarray] | None = None
               ) -> tuple[np.ndarray, np.ndarray]:
     """Distinct (geometry, owner) pairs, sorted, where a geometry touches a member of ``zs``

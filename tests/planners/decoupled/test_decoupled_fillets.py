@@ -73,7 +73,7 @@ def test_fillets_of_many_paths_are_each_paths_alone():
     clear = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 12.0]])
     polys = [CORNER, clear, CORNER[:2], CORNER + [0.0, 0.5], clear[::-1]]
     together = fillet_many(polys, 6.5, obst)
-    assert any(notes for _, notes, _ in together) and any(not notes for _, notes, _ in together)
-    for q, (path, notes, poly) in zip(polys, together, strict=True):
+    assert any(f.notes for f in together) and any(not f.notes for f in together)
+    for q, f in zip(polys, together, strict=True):
         p1, n1, q1 = fillet(q, 6.5, obst)
-        assert np.array_equal(path.waypoints(), p1.waypoints()) and notes == n1 and np.array_equal(poly, q1)
+        assert f.path() == p1 and list(f.notes) == n1 and np.array_equal(f.points_m, q1)
