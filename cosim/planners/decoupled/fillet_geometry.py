@@ -229,10 +229,13 @@ def fillet_batch(polylines_m: list[np.ndarray], radii: list[np.ndarray]) -> Fill
     a[~is_first] = tail
     b[last_line] = np.array([q[-1] for q in polys]).reshape(-1, 2)
     b[~is_last] = head
-    al, bl = a.tolist(), b.tolist()
-    line_on = np.array([math.dist(p, q) > 1e-12 for p, q in zip(al, bl, strict=True)], dtype=bool)
+    # Python's hypot, as Line.length_m takes it (math.dist of the ends is the same number).
+    dx, dy = (b - a).T.tolist()
+    length = np.array([math.hypot(x, y) for x, y in zip(dx, dy, strict=True)])
+    line_on = length > 1e-12
     arc_on = ~sharp
-    start = np.array([math.atan2(t[1] - c[1], t[0] - c[0]) for t, c in zip(t1.tolist(), centre.tolist(), strict=True)])
+    ox, oy = (t1 - centre).T.tolist()
+    start = np.array([math.atan2(y, x) for x, y in zip(ox, oy, strict=True)])
     # A polyline with no other segment keeps its last line, however short.
     line_owner = np.repeat(np.arange(len(polys)), n_corner + 1)
     corner_owner = np.repeat(np.arange(len(polys)), n_corner)
@@ -243,8 +246,7 @@ def fillet_batch(polylines_m: list[np.ndarray], radii: list[np.ndarray]) -> Fill
     slot_at = 2 * corner_at + np.arange(len(polys) + 1)
     line_slot = 2 * np.arange(n_line) - line_owner
     slot = np.zeros(int(slot_at[-1]))
-    slot[line_slot] = [math.hypot(q[0] - p[0], q[1] - p[1]) if on else 0.0
-                       for p, q, on in zip(al, bl, line_on.tolist(), strict=True)]
+    slot[line_slot] = np.where(line_on, length, 0.0)
     slot[line_slot[~is_last] + 1] = np.where(arc_on, np.abs(sweep) * used, 0.0)
     return Fillets(polys, corner_at, slot_at, a, b, line_on, arc_on, centre, used, start, sweep, slot)
 
