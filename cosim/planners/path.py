@@ -93,14 +93,34 @@ class Arc:
         return self.point_at(self.length_m)
 
     def sample(self, max_step_m: float | None = 1.0) -> np.ndarray:
+        """Points from start to end at most ``max_step_m`` apart along the arc, at equal
+        angles (``np.linspace(0, sweep, n + 1)`` from the start angle)."""
         step = 1.0 if max_step_m is None else max_step_m
         n = max(1, math.ceil(self.length_m / step))
-        a = self.start_angle_rad + np.linspace(0.0, self.sweep_rad, n + 1)
-        return np.column_stack((self.center_m[0] + self.radius_m * np.cos(a),
-                                self.center_m[1] + self.radius_m * np.sin(a)))
+        a = self.start_angle_rad + _linspace_from_zero(float(self.sweep_rad), n)
+        out = np.empty((n + 1, 2))
+        out[:, 0] = self.center_m[0] + self.radius_m * np.cos(a)
+        out[:, 1] = self.center_m[1] + self.radius_m * np.sin(a)
+        return out
 
 
 Segment = Union[Line, Arc]
+
+
+def _linspace_from_zero(stop: float, n: int) -> np.ndarray:
+    """``np.linspace(0.0, stop, n + 1)`` (``n >= 1``) by numpy's own arithmetic, without its
+    per-call overhead: ``k * (stop / n)`` (``k / n * stop`` where that step underflows to
+    zero), ``+ 0.0``, the last value set to ``stop``."""
+    y = np.arange(n + 1, dtype=float)
+    step = stop / n
+    if step == 0:
+        y /= n
+        y *= stop
+    else:
+        y *= step
+    y += 0.0
+    y[-1] = stop
+    return y
 
 
 @dataclass(frozen=True)

@@ -52,3 +52,19 @@ def test_batched_sample_of_integer_and_single_segment_paths(python_points: int,
         ref = path_mod._sample_reference(p.segments, None, 1.0)
         assert p.sample(line_step_m=None).tobytes() == ref.tobytes()
     assert Path(()).sample(line_step_m=None).shape == (0, 2)
+
+
+@pytest.mark.parametrize("step", [1.0, 0.25, 1e-3, None])
+def test_arc_sample_is_numpy_linspace(step: float | None) -> None:
+    """Arc.sample's angles by linspace's own arithmetic: the same points as np.linspace's,
+    to the last bit (sweeps of every sign, zero, and one whose step underflows)."""
+    rng = np.random.default_rng(21)
+    for _ in range(400):
+        sweep = float(rng.choice([rng.uniform(-2 * math.pi, 2 * math.pi), 0.0, -0.0, 1e-320, -5e-324]))
+        arc = Arc((float(rng.uniform(-500, 500)), float(rng.uniform(-500, 500))), float(rng.uniform(0.01, 80)),
+                  float(rng.uniform(-4, 4)), sweep)
+        n = max(1, math.ceil(arc.length_m / (1.0 if step is None else step)))
+        a = arc.start_angle_rad + np.linspace(0.0, arc.sweep_rad, n + 1)
+        ref = np.column_stack((arc.center_m[0] + arc.radius_m * np.cos(a), arc.center_m[1] + arc.radius_m * np.sin(a)))
+        got = arc.sample(step)
+        assert got.shape == ref.shape and np.array_equal(got, ref)
