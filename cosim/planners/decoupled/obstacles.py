@@ -127,7 +127,7 @@ class ZoneSet:
         if not len(self.radii_m) or not len(a) or radii.max() <= 0:
             return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
         gi, ci, rad = self._box_pairs(np.hstack([np.minimum(a, b), np.maximum(a, b)]), radii)
-        dist = _segment_distance(a[gi], b[gi], self.centres_m[ci])
+        dist = _segment_distance(a, b, self.centres_m[ci], gi)
         keep = dist < rad - SEGMENT_AMBIGUITY_M
         unsure = np.flatnonzero(np.abs(dist - rad) <= SEGMENT_AMBIGUITY_M)
         if len(unsure):
@@ -164,8 +164,8 @@ class ZoneSet:
         gi, ci, rad = self._box_pairs(np.hstack([pts.min(axis=1), pts.max(axis=1)]), radii)
         c = self.centres_m[ci]
         pa, pv, pb = a[gi], v[gi], b[gi]
-        dist = np.minimum(np.minimum(_segment_distance(pa, pv, c), _segment_distance(pv, pb, c)),
-                          _segment_distance(pb, pa, c))
+        dist = np.minimum(np.minimum(_segment_distance(a, v, c, gi), _segment_distance(v, b, c, gi)),
+                          _segment_distance(b, a, c, gi))
         # Inside: on the same side of all three sides (either orientation).
         s1, s2, s3 = _cross(pa, pv, c), _cross(pv, pb, c), _cross(pb, pa, c)
         inside = ((s1 >= 0) & (s2 >= 0) & (s3 >= 0)) | ((s1 <= 0) & (s2 <= 0) & (s3 <= 0))
@@ -247,12 +247,18 @@ class ZoneSet:
         return out, np.concatenate(seg), np.concatenate(circ)
 
 
-def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-    """Distance from each point ``c[i]`` to the segment ``a[i]``-``b[i]``, metres."""
+def _segment_distance(a: np.ndarray, b: np.ndarray, c: np.ndarray, seg: np.ndarray | None = None) -> np.ndarray:
+    """Distance from each point ``c[i]`` to the segment ``a[j]``-``b[j]``, ``j = seg[i]`` (by
+    default ``i``), metres. Each segment's own terms (its direction and squared length)
+    are computed once and taken per point."""
     dx, dy = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]
-    wx, wy = c[:, 0] - a[:, 0], c[:, 1] - a[:, 1]
     L2 = dx * dx + dy * dy
-    t = (wx * dx + wy * dy) / np.where(L2 > 0, L2, 1.0)
+    L2 = np.where(L2 > 0, L2, 1.0)
+    ax, ay = a[:, 0], a[:, 1]
+    if seg is not None:
+        dx, dy, L2, ax, ay = dx[seg], dy[seg], L2[seg], ax[seg], ay[seg]
+    wx, wy = c[:, 0] - ax, c[:, 1] - ay
+    t = (wx * dx + wy * dy) / L2
     np.clip(t, 0.0, 1.0, out=t)
     wx -= t * dx
     wy -= t * dy
