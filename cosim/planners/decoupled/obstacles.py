@@ -164,8 +164,8 @@ class ZoneSet:
         gi, ci, rad = self._box_pairs(np.hstack([pts.min(axis=1), pts.max(axis=1)]), radii)
         c = self.centres_m[ci]
         pa, pv, pb = a[gi], v[gi], b[gi]
-        dist = np.minimum(np.minimum(_segment_distance(a, v, c, gi), _segment_distance(v, b, c, gi)),
-                          _segment_distance(b, a, c, gi))
+        dist = np.minimum(np.minimum(_segment_distance(pa, pv, c), _segment_distance(pv, pb, c)),
+                          _segment_distance(pb, pa, c))
         # Inside: on the same side of all three sides (either orientation).
         s1, s2, s3 = _cross(pa, pv, c), _cross(pv, pb, c), _cross(pb, pa, c)
         inside = ((s1 >= 0) & (s2 >= 0) & (s3 >= 0)) | ((s1 <= 0) & (s2 <= 0) & (s3 <= 0))
