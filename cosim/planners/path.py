@@ -94,33 +94,12 @@ class Arc:
 
     def sample(self, max_step_m: float | None = 1.0) -> np.ndarray:
         """Points from start to end at most ``max_step_m`` apart along the arc, at equal
-        angles (``np.linspace(0, sweep, n + 1)`` from the start angle)."""
-        step = 1.0 if max_step_m is None else max_step_m
-        n = max(1, math.ceil(self.length_m / step))
-        a = self.start_angle_rad + _linspace_from_zero(float(self.sweep_rad), n)
-        out = np.empty((n + 1, 2))
-        out[:, 0] = self.center_m[0] + self.radius_m * np.cos(a)
-        out[:, 1] = self.center_m[1] + self.radius_m * np.sin(a)
-        return out
+        angles (``np.linspace(0, sweep, n + 1)`` from the start angle): the one-arc path of
+        :func:`_sample_ends_and_arcs`, which builds every arc's angles."""
+        return _sample_ends_and_arcs((self,), max_step_m)
 
 
 Segment = Union[Line, Arc]
-
-
-def _linspace_from_zero(stop: float, n: int) -> np.ndarray:
-    """``np.linspace(0.0, stop, n + 1)`` (``n >= 1``) by numpy's own arithmetic, without its
-    per-call overhead: ``k * (stop / n)`` (``k / n * stop`` where that step underflows to
-    zero), ``+ 0.0``, the last value set to ``stop``."""
-    y = np.arange(n + 1, dtype=float)
-    step = stop / n
-    if step == 0:
-        y /= n
-        y *= stop
-    else:
-        y *= step
-    y += 0.0
-    y[-1] = stop
-    return y
 
 
 @dataclass(frozen=True)
@@ -184,70 +163,6 @@ class Path:
         return float(self.linestring(arc_step_m).project(Point(p)))
 
 
-#: Up to this many arc points, angles are built in Python floats (numpy calls cost more).
-_PYTHON_ARC_POINTS = 400
-
-
-def _assemble_small(segments: tuple[Segment, ...], arcs: list[Arc], arc_n: list[int],
-                    line_rows: list[tuple[float, float]], n_out: int) -> np.ndarray:
-    """The output of :func:`_sample_ends_and_arcs` with the arcs' angles in Python floats.
-
-    ``linspace``'s arithmetic is repeated float by float (``k * step``, or ``k / n * sweep``
-    when the step is zero; ``+ 0.0``; the last angle is the sweep; then ``start +``), which
-    gives the same IEEE results; only cos/sin and the centre offsets run in numpy, on one
-    array of every output row (line rows carry dummy angles and are taken as they are).
-    """
-    ang: list[float] = []
-    cx: list[float] = []
-    cy: list[float] = []
-    rad: list[float] = []
-    lx: list[float] = []
-    ly: list[float] = []
-    is_arc: list[bool] = []
-    li = 0
-    ai = 0
-    for i, s in enumerate(segments):
-        if isinstance(s, Line):
-            for _ in range(2 if i == 0 else 1):
-                x, y = line_rows[li]
-                li += 1
-                ang.append(0.0)
-                cx.append(0.0)
-                cy.append(0.0)
-                rad.append(0.0)
-                lx.append(x)
-                ly.append(y)
-                is_arc.append(False)
-            continue
-        a = arcs[ai]
-        n = arc_n[ai]
-        ai += 1
-        sweep = float(a.sweep_rad)
-        sa = float(a.start_angle_rad)
-        st = sweep / n
-        c0, c1, r = float(a.center_m[0]), float(a.center_m[1]), float(a.radius_m)
-        for k in range(0 if i == 0 else 1, n + 1):
-            if k == n:
-                yk = sweep
-            elif st == 0:
-                yk = float(k) / n * sweep + 0.0
-            else:
-                yk = float(k) * st + 0.0
-            ang.append(sa + yk)
-            cx.append(c0)
-            cy.append(c1)
-            rad.append(r)
-            lx.append(0.0)
-            ly.append(0.0)
-            is_arc.append(True)
-    m = np.array((ang, cx, cy, rad, lx, ly))
-    arc_rows = np.array(is_arc)
-    out = np.empty((n_out, 2))
-    out[:, 0] = np.where(arc_rows, m[1] + m[3] * np.cos(m[0]), m[4])
-    out[:, 1] = np.where(arc_rows, m[2] + m[3] * np.sin(m[0]), m[5])
-    return out
-
-
 def _sample_reference(segments: tuple[Segment, ...], line_step_m: float | None,
                       arc_step_m: float) -> np.ndarray:
     """Segment by segment, each segment's own ``sample``: the definition of :meth:`Path.sample`."""
@@ -258,7 +173,7 @@ def _sample_reference(segments: tuple[Segment, ...], line_step_m: float | None,
     return np.vstack(parts) if parts else np.zeros((0, 2))
 
 
-def _sample_ends_and_arcs(segments: tuple[Segment, ...], arc_step_m: float) -> np.ndarray:
+def _sample_ends_and_arcs(segments: tuple[Segment, ...], arc_step_m: float | None) -> np.ndarray:
     """:func:`_sample_reference` with lines by their ends only, to the last bit, in few numpy calls.
 
     The per-segment ``linspace``/``column_stack``/``vstack`` calls cost more than the
@@ -295,8 +210,6 @@ def _sample_ends_and_arcs(segments: tuple[Segment, ...], arc_step_m: float) -> n
             pos += n + 1 if i == 0 else n
     if not arcs:
         return np.array(line_rows, dtype=float)
-    if sum(arc_n) <= _PYTHON_ARC_POINTS:
-        return _assemble_small(segments, arcs, arc_n, line_rows, pos)
     out = np.empty((pos, 2))
     if line_rows:
         out[line_dest] = line_rows

@@ -28,11 +28,7 @@ def _random_path(rng: np.random.Generator, n: int, first_arc: bool) -> Path:
 
 
 @pytest.mark.parametrize("step", [1.0, 0.25, 0.1, 7.0])
-@pytest.mark.parametrize("python_points", [0, 400, 10**9])
-def test_batched_sample_is_the_reference(step: float, python_points: int,
-                                         monkeypatch: pytest.MonkeyPatch) -> None:
-    # Both assemblies: Python-float angles (small paths) and the numpy batch (large ones).
-    monkeypatch.setattr(path_mod, "_PYTHON_ARC_POINTS", python_points)
+def test_batched_sample_is_the_reference(step: float) -> None:
     rng = np.random.default_rng(11)
     for t in range(300):
         p = _random_path(rng, int(rng.integers(1, 12)), first_arc=bool(t % 2))
@@ -43,10 +39,7 @@ def test_batched_sample_is_the_reference(step: float, python_points: int,
         assert p.waypoints(step).tobytes() == ref.tobytes()
 
 
-@pytest.mark.parametrize("python_points", [0, 10**9])
-def test_batched_sample_of_integer_and_single_segment_paths(python_points: int,
-                                                            monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(path_mod, "_PYTHON_ARC_POINTS", python_points)
+def test_batched_sample_of_integer_and_single_segment_paths() -> None:
     for p in (Path((Line((0, 0), (3, 4)),)), Path((Arc((1, 2), 3, 0, 1.0),)),
               Path((Line((0, 0), (0, 0)),)), Path.polyline([(0.0, 0.0), (1.0, 1.0), (2.0, 0.5)])):
         ref = path_mod._sample_reference(p.segments, None, 1.0)
