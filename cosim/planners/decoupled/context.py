@@ -418,7 +418,7 @@ def _leads(ctx: Context, polylines: list[np.ndarray], paths: list[int], vels: li
     for p, v, bank, q in zip(polylines, vk, bk, slot, strict=True):
         reps[q], rep_vels[q], rep_banks[q] = p[:2], v, bank  # type: ignore[assignment]
     found = leads_many(reps, rep_vels, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst, rep_banks)
-    return [[dataclasses.replace(ld, rest_m=np.concatenate((ld.rest_m[:1], p[1:]))) for ld in found[q]]
+    return [[Lead(ld.segments, np.concatenate((ld.rest_m[:1], p[1:])), ld.roll_in_m, ld.turn_rad) for ld in found[q]]
             for p, q in zip(polylines, slot, strict=True)]
 
 

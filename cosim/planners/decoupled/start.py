@@ -34,6 +34,7 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
@@ -165,10 +166,6 @@ def roll_out_drift_m(speed_mps: float, roll_s: float, radius_m: float) -> float:
     return (speed_mps * roll_s) ** 2 / (6.0 * radius_m) if radius_m > 0 else 0.0
 
 
-def _polyline_length(p: np.ndarray) -> float:
-    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
-
-
 def _rotated(h: np.ndarray, angle_rad: float) -> np.ndarray:
     """Direction ``h`` turned by ``angle_rad`` (positive to the left, counter-clockwise)."""
     c, s = math.cos(angle_rad), math.sin(angle_rad)
@@ -242,23 +239,47 @@ def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m:
     tangent line through the first corner. Not tested against the zones; ``None`` when the
     turn's circle holds the corner or the aircraft does not move."""
     p = np.asarray(points_m, dtype=float)
+    roll = _rolled(p[0], velocity_mps, radius_m, roll_s, side, bank_rad) if len(p) >= 2 else None
+    return None if roll is None else _lead_on(roll, p, radius_m, side)
+
+
+#: A roll as :func:`_roll` gives it: its segments, end point and end direction.
+Roll = tuple[tuple[Segment, ...], np.ndarray, np.ndarray]
+
+
+def _rolled(p0: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float, side: float,
+            bank_rad: float) -> Roll | None:
+    """:func:`_roll` from the release point ``p0`` at ``velocity_mps``; ``None`` when the
+    aircraft does not move."""
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
-    if len(p) < 2 or not speed > 0:
+    if not speed > 0:
         return None
-    roll, start, h = _roll(p[0], v / speed, speed, radius_m, roll_s, side, bank_rad)
+    return _roll(np.asarray(p0, dtype=float), v / speed, speed, radius_m, roll_s, side, bank_rad)
+
+
+def _lead_on(roll: Roll, p: np.ndarray, radius_m: float, side: float) -> Lead | None:
+    """The lead of the polyline ``p`` (at least two points) whose turn to ``side`` follows
+    ``roll``; ``None`` when the turn's circle holds the first corner."""
+    segs, start, h = roll
     arc = _turn(p[1], start, h, radius_m, side)
     if arc is None:
         return None
-    roll_m = sum(sg.length_m for sg in roll)
-    return Lead(roll + (arc,), np.vstack([np.array(arc.end_m), p[1:]]), roll_m, arc.sweep_rad)
+    roll_m = sum(sg.length_m for sg in segs)
+    return Lead(segs + (arc,), np.vstack([np.array(arc.end_m), p[1:]]), roll_m, arc.sweep_rad)
+
+
+def _total_m(ld: Lead) -> float:
+    """The lead's length plus the length of the polyline after it, metres."""
+    return ld.length_m + sum(math.dist(a, b) for a, b in pairwise(ld.rest_m.tolist()))
 
 
 def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
-                bank_rad: float = 0.0) -> list[Lead] | None:
+                bank_rad: float, rolls: dict[tuple[float, ...], Roll | None]) -> list[Lead] | None:
     """Both turns of one polyline, shortest total first (not yet tested against the zones);
     ``None`` when the aircraft is wings level and its course already points at the first
-    corner (no turn needed)."""
+    corner (no turn needed). ``rolls`` keeps each release state's rolls (a roll depends on
+    the release point, velocity, bank and side alone), filled on first use."""
     p = np.asarray(points_m, dtype=float)
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
@@ -269,9 +290,16 @@ def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_
     if (bank_rad == 0.0 and abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9)
             and h @ rel > 0):
         return None
-    found = [ld for ld in (side_lead(p, velocity_mps, radius_m, roll_s, s, bank_rad) for s in (1.0, -1.0))
-             if ld is not None]
-    found.sort(key=lambda ld: ld.length_m + _polyline_length(ld.rest_m))
+    found = []
+    for s in (1.0, -1.0):
+        key = (*p[0].tolist(), *v.tolist(), bank_rad, s)
+        if key not in rolls:
+            rolls[key] = _rolled(p[0], velocity_mps, radius_m, roll_s, s, bank_rad)
+        roll = rolls[key]
+        ld = None if roll is None else _lead_on(roll, p, radius_m, s)
+        if ld is not None:
+            found.append(ld)
+    found.sort(key=_total_m)
     return found
 
 
@@ -284,10 +312,12 @@ def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, 
     the roll-in, the arc or the new leg through a zone), and a lead without an arc when the
     course already points at the first corner. ``banks_rad`` (each aircraft's bank, radians,
     positive right wing down; default wings level) shapes the roll before each turn
-    (:func:`_roll`).
+    (:func:`_roll`). Polylines from one release state (one UAV's paths) share their rolls:
+    each is built and tested once.
     """
     banks = [0.0] * len(polylines_m) if banks_rad is None else banks_rad
-    cands = [_candidates(p, v, radius_m, roll_s, b)
+    rolls: dict[tuple[float, ...], Roll | None] = {}
+    cands = [_candidates(p, v, radius_m, roll_s, b, rolls)
              for p, v, b in zip(polylines_m, velocities_mps, banks, strict=True)]
     flat = [(k, ld) for k, c in enumerate(cands) if c for ld in c]
     ok = _clear_many([ld for _, ld in flat],
@@ -303,11 +333,19 @@ def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, 
 def _clear_many(leads: list[Lead], drifts_m: list[float], obst: Obstacles) -> list[bool]:
     """Whether each lead's roll-in and arc stay out of the true zones and its new first leg
     out of the inflated ones, their circles grown by the lead's roll-out drift (polygons as
-    they are)."""
+    they are).
+
+    The roll and the arc (the lead's last segment) are tested apart: a sampled line touches
+    a zone when one of its pieces does (the arc starts where the roll ends), and the leads of
+    one release state share their roll, tested once.
+    """
     if not leads:
         return []
-    lines = lines_of([np.vstack([s.sample(LEAD_TEST_STEP_M) for s in ld.segments]) for ld in leads])
-    bad = obst.true.touched(lines)
+    rolls: dict[tuple[Segment, ...], int] = {}
+    of = [rolls.setdefault(ld.segments[:-1], len(rolls)) if len(ld.segments) > 1 else -1 for ld in leads]
+    roll_lines = [np.vstack([s.sample(LEAD_TEST_STEP_M) for s in segs]) for segs in rolls]
+    touched = obst.true.touched(lines_of(roll_lines + [ld.segments[-1].sample(LEAD_TEST_STEP_M) for ld in leads]))
+    bad = touched[len(roll_lines):] | (touched[np.asarray(of, dtype=int)] & (np.asarray(of) >= 0))
     grown = obst.inflated.radii_m[None, :] + np.asarray(drifts_m, dtype=float)[:, None]
     a = np.array([ld.rest_m[0] for ld in leads])
     b = np.array([ld.rest_m[1] for ld in leads])
