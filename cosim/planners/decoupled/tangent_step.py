@@ -63,27 +63,37 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     m = len(a)
     los = obst.los
     pa, pv, pb = (np.asarray(x, dtype=float).reshape(m, 2) for x in (a, v, b))
-    # Which circles reach into each triangle, and which of them block its chord.
+    # Which circles reach into each triangle.
     ri, ci = los.triangle_circle_pairs(pa, pv, pb, radii)
-    rc, cc = los.segment_circle_pairs(pa, pb, radii)
-    n_c = len(los.radii_m)
     length, point = _apexes(los.centres_m, pa, pv, pb, ri, ci, radii[ri, ci])
     placed = np.isfinite(length)
     point[~placed] = pv[~placed]
-    _outside_trials(los, radii, pa, pv, pb, (ri, ci), (rc, cc), n_c, length, point, placed)
+    _outside_trials(los, radii, pa, pv, pb, ri, ci, length, point, placed)
     return length.tolist(), point.tolist(), placed.tolist()
 
 
 def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndarray, pb: np.ndarray,
-                    inside: tuple[np.ndarray, np.ndarray], across: tuple[np.ndarray, np.ndarray], n_c: int,
-                    length: np.ndarray, point: np.ndarray, placed: np.ndarray) -> None:
+                    ri: np.ndarray, ci: np.ndarray, length: np.ndarray, point: np.ndarray, placed: np.ndarray
+                    ) -> None:
     """Corners with circles inside the triangle but clear of the chord may also pass them on
     the outside: the apex of every such choice (keeping those across the chord inside) that
     is shorter than the corner's apex is a candidate, taken if shapely finds its legs clear
-    (``length`` and ``point`` updated in place)."""
-    ri, ci = inside
-    rc, cc = across
-    free = ~np.isin(ri * n_c + ci, rc * n_c + cc)
+    (``length`` and ``point`` updated in place). ``ri``, ``ci``: the (corner, circle) pairs
+    of the circles that reach into each triangle.
+
+    A circle that comes within its radius of the chord comes within it of the triangle (the
+    chord is one of its sides), so only a corner with two or more circles in its triangle
+    can have one across the chord and one clear of it: the chord is tested for those alone.
+    """
+    n_c = len(los.radii_m)
+    many = np.flatnonzero(placed & (np.bincount(ri, minlength=len(pa)) >= 2))
+    if not len(many):
+        return
+    rc, cc = los.segment_circle_pairs(pa[many], pb[many], radii[many])
+    rc = many[rc]
+    across = np.zeros((len(pa), n_c), dtype=bool)
+    across[rc, cc] = True
+    free = ~across[ri, ci]
     n_free = np.bincount(ri[free], minlength=len(pa))
     n_across = np.bincount(rc, minlength=len(pa))
     rows = np.flatnonzero(placed & (n_across > 0) & (n_free > 0) & (n_free <= MAX_FREE))
