@@ -85,44 +85,63 @@ def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndar
     chord is one of its sides), so only a corner with two or more circles in its triangle
     can have one across the chord and one clear of it: the chord is tested for those alone.
     """
-    n_c = len(los.radii_m)
-    many = np.flatnonzero(placed & (np.bincount(ri, minlength=len(pa)) >= 2))
+    m, n_c = len(pa), len(los.radii_m)
+    many = np.flatnonzero(placed & (np.bincount(ri, minlength=m) >= 2))
     if not len(many):
         return
     rc, cc = los.segment_circle_pairs(pa[many], pb[many], radii[many])
-    rc = many[rc]
-    across = np.zeros((len(pa), n_c), dtype=bool)
-    across[rc, cc] = True
-    free = ~across[ri, ci]
-    n_free = np.bincount(ri[free], minlength=len(pa))
-    n_across = np.bincount(rc, minlength=len(pa))
-    rows = np.flatnonzero(placed & (n_across > 0) & (n_free > 0) & (n_free <= MAX_FREE))
+    # (Each circle at most once per corner, in either test.)
+    across = np.zeros((m, n_c), dtype=bool)
+    across[many[rc], cc] = True
+    free = np.zeros((m, n_c), dtype=bool)
+    free[ri, ci] = True
+    free &= ~across
+    n_free = free.sum(axis=1)
+    rows = np.flatnonzero(placed & across.any(axis=1) & (n_free > 0) & (n_free <= MAX_FREE))
     if not len(rows):
         return
-    # The pairs of each row, by row (circle_pairs and segment_circle_pairs give them in any order).
-    oi, oc = np.lexsort((ci, ri)), np.lexsort((cc, rc))
-    ri, ci, fr = ri[oi], ci[oi], free[oi]
-    rc, cc = rc[oc], cc[oc]
-    lo_i, hi_i = np.searchsorted(ri, rows), np.searchsorted(ri, rows, side="right")
-    lo_c, hi_c = np.searchsorted(rc, rows), np.searchsorted(rc, rows, side="right")
-    cl, fl = ci.tolist(), fr.tolist()
-    ccl = cc.tolist()
-    groups: list[int] = []
-    members: list[list[int]] = []
-    for r, i0, i1, c0, c1 in zip(rows.tolist(), lo_i.tolist(), hi_i.tolist(), lo_c.tolist(), hi_c.tolist(),
-                                 strict=True):
-        kept_always = sorted(set(ccl[c0:c1]))
-        optional = sorted({cl[q] for q in range(i0, i1) if fl[q]})
-        for mask in range((1 << len(optional)) - 1):  # all of them kept inside: the apex found
-            groups.append(r)
-            members.append(kept_always + [c for q, c in enumerate(optional) if mask >> q & 1])
-    g = np.array(groups, dtype=int)
-    tr = np.repeat(np.arange(len(g)), [len(k) for k in members])
-    tc = np.array([c for k in members for c in k], dtype=int)
+    g, tr, tc = _trials(across[rows], free[rows])
+    g = rows[g]
     alt_len, alt_pt = _apexes(los.centres_m, pa[g], pv[g], pb[g], tr, tc, radii[g[tr], tc])
     better = np.flatnonzero(alt_len < length[g])
     if len(better):
         _keep_clear(los, radii, pa, pb, g[better], alt_len[better], alt_pt[better], length, point)
+
+
+def _trials(across: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every way of passing a corner's free circles but all of them inside (the apex found
+    already), by corner and then by the bit mask of the free circles kept inside (in the
+    circles' order), each keeping the circles across the chord inside.
+
+    Parameters
+    ----------
+    across, free : ndarray of bool, shape (r, C)
+        Per corner, the circles across its chord and those in its triangle clear of it.
+
+    Returns
+    -------
+    g : ndarray of int
+        The corner (row) of each trial.
+    tr, tc : ndarray of int
+        (trial, circle) pairs: the circles each trial keeps inside.
+    """
+    k = free.sum(axis=1)
+    n_trials = (1 << k) - 1
+    first = np.concatenate([[0], np.cumsum(n_trials)[:-1]])
+    g = np.repeat(np.arange(len(k)), n_trials)
+    mask = np.arange(len(g)) - first[g]
+    # The circles across the chord: in every trial of their corner.
+    ar, ac = np.nonzero(across)
+    t_across = np.repeat(first[ar], n_trials[ar]) + (np.arange(n_trials[ar].sum())
+                                                     - np.repeat(np.cumsum(n_trials[ar]) - n_trials[ar], n_trials[ar]))
+    # A free circle (the q-th of its corner): in the trials whose mask has bit q.
+    fr, fc = np.nonzero(free)
+    q = np.arange(len(fr)) - np.concatenate([[0], np.cumsum(k)[:-1]])[fr]
+    ft = np.repeat(np.arange(len(fr)), n_trials[fr])
+    t_free = np.repeat(first[fr], n_trials[fr]) + (np.arange(len(ft)) - np.repeat(np.cumsum(n_trials[fr])
+                                                                                   - n_trials[fr], n_trials[fr]))
+    keep = (mask[t_free] >> q[ft]) & 1 == 1
+    return g, np.concatenate([t_across, t_free[keep]]), np.concatenate([np.repeat(ac, n_trials[ar]), fc[ft][keep]])
 
 
 def _keep_clear(los: ZoneSet, radii: np.ndarray, a: np.ndarray, b: np.ndarray, rows: np.ndarray,

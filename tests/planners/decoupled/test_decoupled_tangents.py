@@ -211,3 +211,42 @@ def test_shared_corners_are_moved_once_and_as_alone():
     assert together[-1][1][1] < together[-2][1][1] - 1.0  # the smaller range lets the corner lower
     for p, r, got in zip(polys, radii, together, strict=True):
         assert np.array_equal(got, tighten.tighten_many([p], obst, [r])[0])
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_chord_pairs_are_among_the_triangle_pairs(seed):
+    """A circle near a triangle's chord is near the triangle: why the outside trials test the
+    chord only for corners with two or more circles in their triangle."""
+    rng = np.random.default_rng(seed)
+    zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
+                  enumerate(zip(rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(1, 12, 25), strict=True)))
+    obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
+    a, v, b = (rng.uniform(0, 100, (400, 2)) for _ in range(3))
+    c0, r0 = obst.los.centres_m[0], obst.los.radii_m[0]
+    a[:20], b[:20] = c0 + [-30.0, r0], c0 + [30.0, r0]  # chords tangent to the first circle
+    radii = np.broadcast_to(obst.los.radii_m, (400, len(zones)))
+    chord = set(zip(*(x.tolist() for x in obst.los.segment_circle_pairs(a, b, radii)), strict=True))
+    tri = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
+    assert chord <= tri and len(chord) > 50
+
+
+def test_trials_are_every_proper_subset_of_the_free_circles():
+    """_trials lists, per corner and mask in order, the circles across the chord and the free
+    circles of the mask: what enumerating the subsets one by one gives."""
+    rng = np.random.default_rng(5)
+    n_c = 9
+    across = rng.random((40, n_c)) < 0.2
+    free = (rng.random((40, n_c)) < 0.25) & ~across
+    free[free.sum(axis=1) > ts.MAX_FREE] = False
+    free[0] = False
+    free[0, [2, 5, 7]] = True  # three free circles: seven trials
+    rows = np.flatnonzero(free.any(axis=1))
+    g, tr, tc = ts._trials(across[rows], free[rows])
+    got = [(int(rows[r]), sorted(tc[tr == t].tolist())) for t, r in enumerate(g.tolist())]
+    want = []
+    for r in rows.tolist():
+        optional = np.flatnonzero(free[r]).tolist()
+        for mask in range((1 << len(optional)) - 1):
+            want.append((r, sorted(np.flatnonzero(across[r]).tolist()
+                                   + [c for q, c in enumerate(optional) if mask >> q & 1])))
+    assert got == want and sum(1 for r, _ in got if r == 0) == 7
