@@ -36,8 +36,8 @@ MAX_FREE = 3
 ANGLE_SLACK = 1e-9
 
 
-def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
-                 ) -> tuple[list[float], list[list[float]], list[bool]]:
+def tangent_step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The shortest single corner of each ``a``-``v``-``b`` around the circles in its triangle.
 
     Parameters
@@ -46,17 +46,17 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
         Its line-of-sight set (circles only) is what the corners go around.
     radii : ndarray, shape (m, C)
         Per corner, its path's radius of every line-of-sight circle, metres.
-    a, v, b : list of (x, y)
+    a, v, b : array_like, shape (m, 2)
         Previous point, corner and next point of each corner, metres.
 
     Returns
     -------
-    length : list of float
+    length : ndarray, shape (m,)
         New length of the corner's two legs, metres (the chord's when no circle reaches into
         the triangle: the corner can go).
-    point : list of [x, y]
+    point : ndarray, shape (m, 2)
         The new corner (on the chord, at ``v``'s foot point, when it can go).
-    placed : list of bool
+    placed : ndarray of bool, shape (m,)
         False where the construction does not apply; the caller must search that corner
         another way (its ``length`` is ``inf``).
     """
@@ -69,7 +69,7 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
     placed = np.isfinite(length)
     point[~placed] = pv[~placed]
     _outside_trials(los, radii, pa, pv, pb, ri, ci, length, point, placed)
-    return length.tolist(), point.tolist(), placed.tolist()
+    return length, point, placed
 
 
 def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndarray, pb: np.ndarray,

@@ -19,9 +19,6 @@ step tests the same corner of every path in one vectorised shapely query.
 
 from __future__ import annotations
 
-import math
-from itertools import pairwise
-
 import numpy as np
 
 from cosim.planners.decoupled.obstacles import Obstacles, lines_of
@@ -109,19 +106,26 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
     legs clear of the line-of-sight circles and polygons, so the result is never longer than
     the input and never less clear.
     """
-    ps = [np.asarray(p, dtype=float).reshape(-1, 2).tolist() for p in polylines]
-    radii_all = np.array(los_radii, dtype=float).reshape(len(ps), -1)
+    pts = [np.asarray(p, dtype=float).reshape(-1, 2) for p in polylines]
+    radii_all = np.array(los_radii, dtype=float).reshape(len(pts), -1)
     use_tangents = tangents and not len(obst.los.polygons) and len(obst.los.radii_m) > 0
-    active = [len(p) > 2 for p in ps]
+    # The polylines padded into one array (n, longest, 2), with their point counts.
+    n_pts = np.array([len(p) for p in pts], dtype=int)
+    ps = np.zeros((len(pts), max(n_pts, default=0), 2))
+    for c, p in enumerate(pts):
+        ps[c, :len(p)] = p
+    active = n_pts > 2
+    # Paths that share their first corners (one source's paths to many goals) ask for the
+    # same move: each distinct corner (its three points and its path's radii) is moved once.
+    rid = np.unique(radii_all, axis=0, return_inverse=True)[1].reshape(-1) if len(pts) else np.zeros(0)
     for _ in range(sweeps):
-        if not any(active):
+        if not active.any():
             break
-        gained = _sweep(obst, ps, active, radii_all, use_tangents)
-        for c in range(len(ps)):
-            if active[c]:
-                # (The length only where the gain passes the absolute tolerance.)
-                active[c] = gained[c] >= tol_m and gained[c] >= 1e-5 * _polyline_length(ps[c])
-    out = [np.array(p, dtype=float).reshape(-1, 2) for p in ps]
+        gained = _sweep(obst, ps, n_pts, active, radii_all, rid.astype(float), use_tangents)
+        # (The length only where the gain passes the absolute tolerance.)
+        active &= gained >= tol_m
+        active[active] = gained[active] >= 1e-5 * _lengths(ps[active], n_pts[active])
+    out = [ps[c, :k].copy() for c, k in enumerate(n_pts.tolist())]
     if use_tangents:
         # The tangents are built, not searched: one shapely test of every tightened path
         # against every circle confirms them, and a path that fails is searched instead.
@@ -135,76 +139,76 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
     return out
 
 
-def _sweep(obst: Obstacles, ps: list[list[list[float]]], active: list[bool], radii_all: np.ndarray,
-           use_tangents: bool) -> list[float]:
-    """One pass over the corners of the active paths (``ps`` changed in place), corner ``j``
-    of every path at once; returns each path's gain in length, metres."""
-    gained = [0.0] * len(ps)
-    # Paths that share their first corners (one source's paths to many goals) ask for the
-    # same move: each distinct corner (its three points and its path's radii) is moved once.
-    ids: dict[bytes, int] = {}
-    rid = [ids.setdefault(row.tobytes(), len(ids)) for row in radii_all]
+def _sweep(obst: Obstacles, ps: np.ndarray, n_pts: np.ndarray, active: np.ndarray, radii_all: np.ndarray,
+           rid: np.ndarray, use_tangents: bool) -> np.ndarray:
+    """One pass over the corners of the active paths (``ps`` and ``n_pts`` changed in place),
+    corner ``j`` of every path at once; returns each path's gain in length, metres.
+
+    ``rid`` numbers the distinct rows of ``radii_all``: a corner is moved once for all paths
+    with the same three points and radii."""
+    gained = np.zeros(len(ps))
     j = 1
     while True:
-        idx = [c for c in range(len(ps)) if active[c] and j < len(ps[c]) - 1]
-        if not idx:
+        idx = np.flatnonzero(active & (n_pts - 1 > j))
+        if not len(idx):
             return gained
-        a = [ps[c][j - 1] for c in idx]
-        v = [ps[c][j] for c in idx]
-        b = [ps[c][j + 1] for c in idx]
-        first: dict[tuple[float, ...], int] = {}
-        slot = [first.setdefault((*a[r], *v[r], *b[r], rid[c]), r) for r, c in enumerate(idx)]
-        rows = list(first.values())
-        ul, up = _corner_moves(obst, radii_all[[idx[r] for r in rows]], [a[r] for r in rows], [v[r] for r in rows],
-                               [b[r] for r in rows], use_tangents)
-        at = dict(zip(rows, range(len(rows)), strict=True))
-        length = [ul[at[q]] for q in slot]
-        point = [up[at[q]] for q in slot]
-        for r, c in enumerate(idx):
-            old = math.dist(a[r], v[r]) + math.dist(v[r], b[r])
-            if math.isfinite(length[r]) and length[r] < old - 1e-9:
-                gained[c] += old - length[r]
-                _move_corner(ps[c], j, a[r], point[r], b[r])
+        a, v, b = ps[idx, j - 1], ps[idx, j], ps[idx, j + 1]
+        key = np.ascontiguousarray(np.column_stack([a, v, b, rid[idx]]))
+        _, first, slot = np.unique(key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).reshape(-1),
+                                   return_index=True, return_inverse=True)
+        ul, up = _corner_moves(obst, radii_all[idx[first]], a[first], v[first], b[first], use_tangents)
+        length, point = ul[slot.reshape(-1)], up[slot.reshape(-1)]
+        old = _dist(a, v) + _dist(v, b)
+        move = np.flatnonzero(np.isfinite(length) & (length < old - 1e-9))
+        gained[idx[move]] += old[move] - length[move]
+        _move_corners(ps, n_pts, idx[move], j, a[move], point[move], b[move])
         j += 1
 
 
-def _move_corner(p: list[list[float]], j: int, a: list[float], point: list[float],
-                 b: list[float]) -> None:
-    """Put corner ``j`` of ``p`` at ``point``; a corner that reaches a neighbour or the
-    chord ``a``-``b`` disappears."""
-    (ax, ay), (px, py), (bx, by) = a, point, b
-    ux, uy, wx, wy = px - ax, py - ay, bx - px, by - py
-    cross = ux * wy - uy * wx
-    nu, nw = math.hypot(ux, uy), math.hypot(wx, wy)
-    if nu < 1e-9 or nw < 1e-9 or (abs(cross) <= 1e-9 * max(nu * nw, 1e-12) and ux * wx + uy * wy >= 0):
-        del p[j]
-    else:
-        p[j] = [px, py]
+def _dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Distance between the rows of ``p`` and ``q``, metres."""
+    return np.hypot(q[:, 0] - p[:, 0], q[:, 1] - p[:, 1])
 
 
-def _corner_moves(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list, use_tangents: bool
-                  ) -> tuple[list[float], list[list[float]]]:
+def _lengths(ps: np.ndarray, n_pts: np.ndarray) -> np.ndarray:
+    """Length of each padded polyline (its first ``n_pts`` points), metres."""
+    if not len(ps):
+        return np.zeros(0)
+    legs = np.hypot(*np.moveaxis(np.diff(ps, axis=1), 2, 0))
+    return np.where(np.arange(ps.shape[1] - 1)[None, :] < n_pts[:, None] - 1, legs, 0.0).sum(axis=1)
+
+
+def _move_corners(ps: np.ndarray, n_pts: np.ndarray, rows: np.ndarray, j: int, a: np.ndarray,
+                  point: np.ndarray, b: np.ndarray) -> None:
+    """Put corner ``j`` of each path ``rows[q]`` at ``point[q]``; a corner that reaches a
+    neighbour or the chord ``a``-``b`` disappears (the points after it move up)."""
+    u, w = point - a, b - point
+    cross = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+    nu, nw = np.hypot(u[:, 0], u[:, 1]), np.hypot(w[:, 0], w[:, 1])
+    gone = ((nu < 1e-9) | (nw < 1e-9)
+            | ((np.abs(cross) <= 1e-9 * np.maximum(nu * nw, 1e-12)) & (np.einsum("ij,ij->i", u, w) >= 0)))
+    ps[rows[~gone], j] = point[~gone]
+    drop = rows[gone]
+    if len(drop):
+        ps[drop, j:-1] = ps[drop, j + 1:]
+        n_pts[drop] -= 1
+
+
+def _corner_moves(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray,
+                  use_tangents: bool) -> tuple[np.ndarray, np.ndarray]:
     """The best move of one corner of each path (see :func:`tighten_many`): its new length
     of the two legs (``inf``: none) and its point."""
     if not use_tangents:
-        return _step(obst, radii, np.array(a), np.array(v), np.array(b))
+        return _step(obst, radii, a, v, b)
     length, point, placed = tangent_step(obst, radii, a, v, b)
-    rest = [r for r, ok in enumerate(placed) if not ok]
-    if rest:
-        l2, p2 = _step(obst, radii[rest], np.array([a[r] for r in rest]), np.array([v[r] for r in rest]),
-                       np.array([b[r] for r in rest]))
-        for r, q, pq in zip(rest, l2, p2, strict=True):
-            length[r], point[r] = q, pq
+    rest = np.flatnonzero(~placed)
+    if len(rest):
+        length[rest], point[rest] = _step(obst, radii[rest], a[rest], v[rest], b[rest])
     return length, point
 
 
-def _polyline_length(p: list[list[float]]) -> float:
-    """Length of a polyline given as a list of points, metres."""
-    return sum(math.dist(o, q) for o, q in pairwise(p))
-
-
 def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray
-          ) -> tuple[list[float], list[list[float]]]:
+          ) -> tuple[np.ndarray, np.ndarray]:
     """The grid search of one corner of every path: the coarse fractions through
     :func:`_best`, then the fine grid between the best coarse fraction and its neighbour
     towards the old corner's blocked side."""
@@ -216,4 +220,4 @@ def _step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: n
         better = l2 < length[fine]
         length[fine[better]] = l2[better]
         point[fine[better]] = p2[better]
-    return length.tolist(), point.tolist()
+    return length, point

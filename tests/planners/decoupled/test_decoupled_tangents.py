@@ -21,7 +21,7 @@ def _step(centres, radii, a, v, b):
                   for k, (c, r) in enumerate(zip(centres, radii, strict=True)))
     obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
     length, point, placed = ts.tangent_step(obst, obst.los.radii_m[None, :], [a], [v], [b])
-    return length[0], point[0], placed[0]
+    return float(length[0]), point[0].tolist(), bool(placed[0])
 
 
 def _clear(p, q, centres, radii):
