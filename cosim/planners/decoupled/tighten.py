@@ -117,7 +117,7 @@ def tighten_many(polylines: list[np.ndarray], obst: Obstacles, los_radii: list[n
     active = n_pts > 2
     # Paths that share their first corners (one source's paths to many goals) ask for the
     # same move: each distinct corner (its three points and its path's radii) is moved once.
-    rid = np.unique(radii_all, axis=0, return_inverse=True)[1].reshape(-1) if len(pts) else np.zeros(0)
+    rid = _distinct(radii_all)[1]
     for _ in range(sweeps):
         if not active.any():
             break
@@ -153,16 +153,29 @@ def _sweep(obst: Obstacles, ps: np.ndarray, n_pts: np.ndarray, active: np.ndarra
         if not len(idx):
             return gained
         a, v, b = ps[idx, j - 1], ps[idx, j], ps[idx, j + 1]
-        key = np.ascontiguousarray(np.column_stack([a, v, b, rid[idx]]))
-        _, first, slot = np.unique(key.view(np.dtype((np.void, key.dtype.itemsize * key.shape[1]))).reshape(-1),
-                                   return_index=True, return_inverse=True)
+        first, slot = _distinct(np.column_stack([a, v, b, rid[idx]]))
         ul, up = _corner_moves(obst, radii_all[idx[first]], a[first], v[first], b[first], use_tangents)
-        length, point = ul[slot.reshape(-1)], up[slot.reshape(-1)]
+        length, point = ul[slot], up[slot]
         old = _dist(a, v) + _dist(v, b)
         move = np.flatnonzero(np.isfinite(length) & (length < old - 1e-9))
         gained[idx[move]] += old[move] - length[move]
         _move_corners(ps, n_pts, idx[move], j, a[move], point[move], b[move])
         j += 1
+
+
+def _distinct(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The first of each distinct row of ``rows`` (equal bytes), in order, and the index of
+    each row's among them (a hash of each row's bytes: cheaper than sorting them)."""
+    if not len(rows):
+        return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
+    r = np.ascontiguousarray(rows, dtype=float).reshape(len(rows), -1)
+    seen: dict[bytes, int] = {}
+    at = [seen.setdefault(x, q) for q, x in enumerate(r.view(np.dtype((np.void, r.itemsize * r.shape[1])))
+                                                       .reshape(-1).tolist())]
+    first = np.fromiter(seen.values(), dtype=int, count=len(seen))
+    order = np.zeros(len(r), dtype=int)
+    order[first] = np.arange(len(first))
+    return first, order[np.asarray(at, dtype=int)]
 
 
 def _dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:

@@ -250,3 +250,11 @@ def test_trials_are_every_proper_subset_of_the_free_circles():
             want.append((r, sorted(np.flatnonzero(across[r]).tolist()
                                    + [c for q, c in enumerate(optional) if mask >> q & 1])))
     assert got == want and sum(1 for r, _ in got if r == 0) == 7
+
+
+def test_distinct_rows_are_numbered_by_first_appearance():
+    rows = np.array([[1.0, 2.0], [3.0, 4.0], [1.0, 2.0], [5.0, 6.0], [3.0, 4.0]])
+    first, slot = tighten._distinct(rows)
+    assert first.tolist() == [0, 1, 3] and slot.tolist() == [0, 1, 0, 2, 1]
+    assert np.array_equal(rows[first][slot], rows)
+    assert [x.tolist() for x in tighten._distinct(np.zeros((0, 3)))] == [[], []]
