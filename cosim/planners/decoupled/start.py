@@ -39,11 +39,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import shapely
 import yaml
 
 from cosim.errors import FlightError
 from cosim.physics import G_MPS2
-from cosim.planners.decoupled.obstacles import Obstacles, lines_of
+from cosim.planners.decoupled.obstacles import Obstacles, ZoneSet, lines_of
 from cosim.planners.path import Arc, Line, Segment
 from cosim.scenario import strict_yaml
 from cosim.scenario.model import Scenario
@@ -337,17 +338,54 @@ def _clear_many(leads: list[Lead], drifts_m: list[float], obst: Obstacles) -> li
 
     The roll and the arc (the lead's last segment) are tested apart: a sampled line touches
     a zone when one of its pieces does (the arc starts where the roll ends), and the leads of
-    one release state share their roll, tested once.
+    one release state share their roll, tested once. An arc is sampled only where its turn
+    circle's disc comes near a true zone (:func:`_arcs_near`): its samples lie on that circle,
+    so the line through them stays in the disc.
     """
     if not leads:
         return []
     rolls: dict[tuple[Segment, ...], int] = {}
     of = [rolls.setdefault(ld.segments[:-1], len(rolls)) if len(ld.segments) > 1 else -1 for ld in leads]
     roll_lines = [np.vstack([s.sample(LEAD_TEST_STEP_M) for s in segs]) for segs in rolls]
-    touched = obst.true.touched(lines_of(roll_lines + [ld.segments[-1].sample(LEAD_TEST_STEP_M) for ld in leads]))
-    bad = touched[len(roll_lines):] | (touched[np.asarray(of, dtype=int)] & (np.asarray(of) >= 0))
+    arcs: list[Arc] = [ld.segments[-1] for ld in leads]  # type: ignore[misc]
+    near = np.flatnonzero(_arcs_near(obst.true, arcs)).tolist()
+    touched = obst.true.touched(lines_of(roll_lines + [arcs[q].sample(LEAD_TEST_STEP_M) for q in near]))
+    rolled = np.asarray(of, dtype=int)
+    bad = np.zeros(len(leads), dtype=bool)
+    bad[rolled >= 0] = touched[rolled[rolled >= 0]]
+    bad[near] |= touched[len(roll_lines):]
     grown = obst.inflated.radii_m[None, :] + np.asarray(drifts_m, dtype=float)[:, None]
     a = np.array([ld.rest_m[0] for ld in leads])
     b = np.array([ld.rest_m[1] for ld in leads])
     bad |= obst.inflated.blocked(a, b, grown)
     return (~bad).tolist()
+
+
+#: Slack of :func:`_arcs_near`'s disc test, metres (rounding of the samples on the circle
+#: is about 1e-13 m at these coordinates).
+NEAR_SLACK_M = 1e-6
+
+
+def _arcs_near(zs: ZoneSet, arcs: list[Arc]) -> np.ndarray:
+    """Boolean per arc: may its sampled line touch a member of ``zs``?
+
+    The samples lie on the arc's circle and the line through them inside its disc (a disc
+    is convex), so the line stays more than a circle's radius from its centre when the
+    disc does (centre distance above the two radii), and meets no polygon whose bounding
+    box misses the disc's. False is certain; True only means "test it".
+    """
+    if not arcs:
+        return np.zeros(0, dtype=bool)
+    centre = np.array([a.center_m for a in arcs], dtype=float).reshape(-1, 2)
+    reach = np.array([a.radius_m for a in arcs], dtype=float) + NEAR_SLACK_M
+    near = np.zeros(len(arcs), dtype=bool)
+    if len(zs.radii_m):
+        gap = np.hypot(centre[:, None, 0] - zs.centres_m[None, :, 0], centre[:, None, 1] - zs.centres_m[None, :, 1])
+        near |= (gap <= reach[:, None] + zs.radii_m[None, :]).any(axis=1)
+    if len(zs.polygons):
+        box = shapely.bounds(zs.polygons)
+        near |= ((centre[:, None, 0] - reach[:, None] <= box[None, :, 2])
+                 & (centre[:, None, 0] + reach[:, None] >= box[None, :, 0])
+                 & (centre[:, None, 1] - reach[:, None] <= box[None, :, 3])
+                 & (centre[:, None, 1] + reach[:, None] >= box[None, :, 1])).any(axis=1)
+    return near

@@ -11,8 +11,11 @@ import yaml
 
 from cosim.planners.decoupled import plan_decoupled
 from cosim.planners.decoupled.heading import course_deg, final_direction, initial_direction
-from cosim.planners.decoupled.obstacles import build_obstacles
+from cosim.planners.decoupled.obstacles import build_obstacles, lines_of
 from cosim.planners.decoupled.start import (
+    LEAD_TEST_STEP_M,
+    _arcs_near,
+    _candidates,
     flight_speed_mps,
     flight_velocities,
     leads_many,
@@ -21,7 +24,7 @@ from cosim.planners.decoupled.start import (
 )
 from cosim.planners.path import Arc, Line, Path
 from cosim.scenario import load_scenario
-from cosim.scenario.model import CircleZone
+from cosim.scenario.model import CircleZone, PolygonZone
 
 from .conftest import SCENARIOS
 
@@ -124,3 +127,41 @@ def test_the_first_turn_begins_a_roll_time_at_the_flown_speed_after_release(name
         assert isinstance(first, Line) and isinstance(second, Arc)
         assert first.length_m == pytest.approx(roll_m, rel=1e-9)
         assert second.radius_m == pytest.approx(sc.planner.decoupled.min_turn_radius_m)
+
+
+@pytest.mark.parametrize("seed", [11, 12])
+def test_leads_are_those_every_sampled_test_keeps(seed):
+    """Sharing the rolls and sampling only the arcs whose turn disc comes near a zone keeps
+    exactly the leads that testing every lead's whole sampled line keeps (zones circles and
+    polygons, many near the turns, aircraft banked either way)."""
+    rng = np.random.default_rng(seed)
+    zones = [CircleZone(f"c{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
+             enumerate(zip(rng.uniform(-40, 40, 12), rng.uniform(-40, 40, 12), rng.uniform(0.5, 4, 12), strict=True))]
+    zones += [PolygonZone(f"p{k}", tuple((float(x + dx), float(y + dy)) for dx, dy in ((0, 0), (3, 0), (1, 2))))
+              for k, (x, y) in enumerate(rng.uniform(-40, 40, (4, 2)))]
+    obst = _obst(*zones)
+    starts = rng.uniform(-10, 10, (6, 2))
+    polys = [np.vstack([starts[q % 6], rng.uniform(-60, 60, 2), rng.uniform(-60, 60, 2)]) for q in range(60)]
+    heading = rng.uniform(0, 2 * math.pi, 6)
+    vels = [(SPEED * math.cos(heading[q % 6]), SPEED * math.sin(heading[q % 6])) for q in range(60)]
+    banks = [float(rng.choice([-0.6, 0.0, 0.4])) if q % 6 else 0.0 for q in range(60)]
+    got = leads_many(polys, vels, R, ROLL_S, obst, banks)
+    drift = roll_out_drift_m(SPEED, ROLL_S, R)
+    want, tested = [], 0
+    for p, v, b in zip(polys, vels, banks, strict=True):
+        cands = _candidates(p, v, R, ROLL_S, b, {})
+        if cands is None:
+            want.append([((), p.tolist())])
+            continue
+        keep = []
+        for ld in cands:
+            tested += 1
+            line = lines_of([np.vstack([s.sample(LEAD_TEST_STEP_M) for s in ld.segments])])
+            leg = obst.inflated.blocked(ld.rest_m[:1], ld.rest_m[1:2], obst.inflated.radii_m[None, :] + drift)
+            if not obst.true.touched(line)[0] and not leg[0]:
+                keep.append((ld.segments, ld.rest_m.tolist()))
+        want.append(keep)
+    kept = [[(ld.segments, ld.rest_m.tolist()) for ld in lds] for lds in got]
+    assert kept == want
+    assert 0 < sum(len(k) for k in kept) < tested  # some leads were cut by a zone
+    assert _arcs_near(obst.true, [ld.segments[-1] for lds in got for ld in lds if ld.segments]).any()
