@@ -221,15 +221,21 @@ def _roll(p0: np.ndarray, h: np.ndarray, speed_mps: float, radius_m: float, roll
 
 def _turn(q: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float, s: float) -> Arc | None:
     """The minimum-radius arc to ``s`` (+1 left, -1 right) from ``start`` on course ``h``
-    onto a tangent line through ``q`` (``None`` when its circle holds ``q``)."""
-    c = start + radius_m * s * np.array([-h[1], h[0]])
-    dist = float(np.linalg.norm(q - c))
+    onto a tangent line through ``q`` (``None`` when its circle holds ``q``).
+
+    In Python floats (a lead per corner of every path; numpy's calls cost more than the
+    arithmetic), the same operations as numpy's on the vectors."""
+    (qx, qy), (sx, sy), (hx, hy) = q.tolist(), start.tolist(), h.tolist()
+    rs = radius_m * s
+    cx, cy = sx + rs * -hy, sy + rs * hx
+    dx, dy = qx - cx, qy - cy
+    dist = math.sqrt(dx * dx + dy * dy)
     if dist <= radius_m * (1 + 1e-9):
         return None
-    beta = math.atan2(q[1] - c[1], q[0] - c[0]) - s * math.acos(radius_m / dist)
-    beta0 = math.atan2(start[1] - c[1], start[0] - c[0])
+    beta = math.atan2(dy, dx) - s * math.acos(radius_m / dist)
+    beta0 = math.atan2(sy - cy, sx - cx)
     sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
-    return Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
+    return Arc((cx, cy), float(radius_m), beta0, float(sweep))
 
 
 def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
@@ -267,7 +273,9 @@ def _lead_on(roll: Roll, p: np.ndarray, radius_m: float, side: float) -> Lead | 
     if arc is None:
         return None
     roll_m = sum(sg.length_m for sg in segs)
-    return Lead(segs + (arc,), np.vstack([np.array(arc.end_m), p[1:]]), roll_m, arc.sweep_rad)
+    rest = p.copy()
+    rest[0] = arc.end_m
+    return Lead(segs + (arc,), rest, roll_m, arc.sweep_rad)
 
 
 def _total_m(ld: Lead) -> float:
@@ -282,18 +290,19 @@ def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_
     corner (no turn needed). ``rolls`` keeps each release state's rolls (a roll depends on
     the release point, velocity, bank and side alone), filled on first use."""
     p = np.asarray(points_m, dtype=float)
-    v = np.asarray(velocity_mps, dtype=float)
-    speed = float(np.hypot(*v))
+    vx, vy = float(velocity_mps[0]), float(velocity_mps[1])
+    speed = float(np.hypot(vx, vy))
     if len(p) < 2 or not speed > 0:
         return []
-    h = v / speed
-    rel = p[1] - p[0]
-    if (bank_rad == 0.0 and abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9)
-            and h @ rel > 0):
+    hx, hy = vx / speed, vy / speed
+    (x0, y0), (x1, y1) = p[0].tolist(), p[1].tolist()
+    rx, ry = x1 - x0, y1 - y0
+    if (bank_rad == 0.0 and abs(hx * ry - hy * rx) < 1e-9 * max(math.sqrt(rx * rx + ry * ry), 1e-9)
+            and hx * rx + hy * ry > 0):
         return None
     found = []
     for s in (1.0, -1.0):
-        key = (*p[0].tolist(), *v.tolist(), bank_rad, s)
+        key = (x0, y0, vx, vy, bank_rad, s)
         if key not in rolls:
             rolls[key] = _rolled(p[0], velocity_mps, radius_m, roll_s, s, bank_rad)
         roll = rolls[key]
