@@ -151,7 +151,7 @@ def _keep_clear(los: ZoneSet, radii: np.ndarray, a: np.ndarray, b: np.ndarray, r
     ``point`` updated in place)."""
     starts = np.stack([a[rows], new_pt], axis=1).reshape(-1, 2)
     ends = np.stack([new_pt, b[rows]], axis=1).reshape(-1, 2)
-    hit = np.asarray(los.blocked(starts, ends, radii[np.repeat(rows, 2)])).reshape(-1, 2)
+    hit = np.asarray(los.blocked(starts, ends, radii, np.repeat(rows, 2))).reshape(-1, 2)
     for q in np.flatnonzero(~hit.any(axis=1)).tolist():
         r = int(rows[q])
         if new_len[q] < length[r]:

@@ -64,7 +64,7 @@ def _moves(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: 
     # The legs each move changes: slide_a-b, a-slide_b, and both legs of a pull.
     starts = np.concatenate([slide_a, A, pull, pull], axis=1).reshape(-1, 2)
     ends = np.concatenate([B, slide_b, A, B], axis=1).reshape(-1, 2)
-    hit = obst.los.blocked(starts, ends, np.repeat(radii, 4 * n, axis=0)).reshape(m, 4 * n)
+    hit = obst.los.blocked(starts, ends, radii, np.repeat(np.arange(m), 4 * n)).reshape(m, 4 * n)
     blocked = hit[:, :3 * n].copy()
     blocked[:, 2 * n:] |= hit[:, 3 * n:]
     cand = np.concatenate([slide_a, slide_b, pull], axis=1)
