@@ -174,23 +174,27 @@ def test_unknown_keyword_is_rejected():
         tighten.tighten_many([], _obstacles(), [], tangent=True)  # type: ignore[call-arg]
 
 
-@pytest.mark.parametrize("seed", range(3))
-def test_triangle_circle_pairs_are_shapelys(seed):
-    """Numpy's triangle-circle decision (with shapely near the radius) gives shapely's pairs,
-    for triangles of either orientation, circles inside, across an edge, and touching one."""
+def _random_triangles(seed, n):
+    """25 random circular zones on a 100 m square and ``n`` random triangles a-v-b, the first
+    20 with their side a-b exactly tangent to the first circle; with each triangle's radii."""
     rng = np.random.default_rng(seed)
     zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
                   enumerate(zip(rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(1, 12, 25), strict=True)))
     obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
-    a, v, b = (rng.uniform(0, 100, (300, 2)) for _ in range(3))
-    # Some triangles with a side exactly tangent to the first circle.
+    a, v, b = (rng.uniform(0, 100, (n, 2)) for _ in range(3))
     c0, r0 = obst.los.centres_m[0], obst.los.radii_m[0]
-    a[:20] = c0 + [-30.0, r0]
-    b[:20] = c0 + [30.0, r0]
-    radii = np.broadcast_to(obst.los.radii_m, (300, len(zones)))
+    a[:20], b[:20] = c0 + [-30.0, r0], c0 + [30.0, r0]
+    return obst, a, v, b, np.broadcast_to(obst.los.radii_m, (n, len(zones)))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_triangle_circle_pairs_are_shapelys(seed):
+    """Numpy's triangle-circle decision (with shapely near the radius) gives shapely's pairs,
+    for triangles of either orientation, circles inside, across an edge, and touching one."""
+    obst, a, v, b, radii = _random_triangles(seed, 300)
     got = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
     tri = shapely.polygons(np.stack([a, v, b, a], axis=1))
-    want = {(i, c) for i in range(300) for c in range(len(zones))
+    want = {(i, c) for i in range(300) for c in range(len(obst.los.radii_m))
             if shapely.dwithin(tri[i], shapely.Point(obst.los.centres_m[c]), obst.los.radii_m[c])}
     assert got == want and len(want) > 100
 
@@ -217,14 +221,7 @@ def test_shared_corners_are_moved_once_and_as_alone():
 def test_chord_pairs_are_among_the_triangle_pairs(seed):
     """A circle near a triangle's chord is near the triangle: why the outside trials test the
     chord only for corners with two or more circles in their triangle."""
-    rng = np.random.default_rng(seed)
-    zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
-                  enumerate(zip(rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(1, 12, 25), strict=True)))
-    obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
-    a, v, b = (rng.uniform(0, 100, (400, 2)) for _ in range(3))
-    c0, r0 = obst.los.centres_m[0], obst.los.radii_m[0]
-    a[:20], b[:20] = c0 + [-30.0, r0], c0 + [30.0, r0]  # chords tangent to the first circle
-    radii = np.broadcast_to(obst.los.radii_m, (400, len(zones)))
+    obst, a, v, b, radii = _random_triangles(seed, 400)
     chord = set(zip(*(x.tolist() for x in obst.los.segment_circle_pairs(a, b, radii)), strict=True))
     tri = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
     assert chord <= tri and len(chord) > 50
