@@ -169,6 +169,8 @@ def _distinct(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     if not len(rows):
         return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
     r = np.ascontiguousarray(rows, dtype=float).reshape(len(rows), -1)
+    if not r.shape[1]:  # (no circles: every row the same, empty one)
+        return np.zeros(1, dtype=int), np.zeros(len(r), dtype=int)
     seen: dict[bytes, int] = {}
     at = [seen.setdefault(x, q) for q, x in enumerate(r.view(np.dtype((np.void, r.itemsize * r.shape[1])))
                                                        .reshape(-1).tolist())]

@@ -255,3 +255,4 @@ def test_distinct_rows_are_numbered_by_first_appearance():
     assert first.tolist() == [0, 1, 3] and slot.tolist() == [0, 1, 0, 2, 1]
     assert np.array_equal(rows[first][slot], rows)
     assert [x.tolist() for x in tighten._distinct(np.zeros((0, 3)))] == [[], []]
+    assert [x.tolist() for x in tighten._distinct(np.zeros((3, 0)))] == [[0], [0, 0, 0]]
