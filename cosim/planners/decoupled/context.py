@@ -378,13 +378,17 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
     alt_leads = _leads(ctx, [los[k] for k in alt], alt, vels, banks)
     # A re-tightened path is never shorter than its turn plus the straight line on from it:
     # a turn that cannot beat the path's best taut start is not tightened.
-    totals = {k: [ld.length_m + _length(ld.rest_m) for ld in found[k]] for k in on}
+    totals: dict[int, list[float]] = {k: [] for k in on}
+    taut = [(k, ld) for k in on for ld in found[k]]
+    for (k, _), total in zip(taut, _totals([ld for _, ld in taut]), strict=True):
+        totals[k].append(total)
     best_taut = {k: min(totals[k], default=np.inf) for k in alt}
     flat = [(k, ld) for k, lds in zip(alt, alt_leads, strict=True) for ld in lds
             if ld.length_m + float(np.linalg.norm(ld.rest_m[-1] - ld.rest_m[0])) < best_taut[k]]
-    for (k, _), ld in zip(flat, _retightened(ctx, flat, vels, ranges, banks), strict=True):
+    again = _retightened(ctx, flat, vels, ranges, banks)
+    for (k, _), ld, total in zip(flat, again, _totals(again), strict=True):
         found[k].append(ld)
-        totals[k].append(ld.length_m + _length(ld.rest_m))
+        totals[k].append(total)
     for k in on:
         if not found[k]:
             out[k] = ((), short[k], ["no turn from the initial course fits here; the path starts along its first leg"])
@@ -392,6 +396,13 @@ def _starts(ctx: Context, short: dict[int, np.ndarray], los: dict[int, np.ndarra
         best = found[k][int(np.argmin(totals[k]))]
         out[k] = (best.segments, best.rest_m, [best.note()] if best.segments else [])
     return out
+
+
+def _totals(leads: list[Lead]) -> list[float]:
+    """Each lead's length plus its polyline's (:func:`_lengths`, one call), metres."""
+    if not leads:
+        return []
+    return [ld.length_m + rest for ld, rest in zip(leads, _lengths([ld.rest_m for ld in leads]).tolist(), strict=True)]
 
 
 def _leads(ctx: Context, polylines: list[np.ndarray], paths: list[int], vels: list[tuple[float, float] | None],
@@ -464,16 +475,13 @@ def _close(a: np.ndarray, b: np.ndarray, atol: float = 1e-6, rtol: float = 1e-5)
 
 
 def _lengths(polylines: list[np.ndarray]) -> np.ndarray:
-    """:func:`_length` of every polyline (each non-empty), the segment lengths in one call:
-    each polyline's sum is numpy's of its own segments, the same float."""
+    """The length of every polyline (each non-empty), metres, the segment lengths in one
+    call: each polyline's sum is numpy's of its own segments, the same float as one at a
+    time."""
     pts = np.concatenate(polylines)
     seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     ends = np.cumsum([len(p) for p in polylines]).tolist()
     return np.array([seg[a:b - 1].sum() if b - a > 1 else 0.0 for a, b in zip([0, *ends[:-1]], ends, strict=True)])
-
-
-def _length(p: np.ndarray) -> float:
-    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
 def refine(ctx: Context, raw_m: np.ndarray, roadmap_cost: float,
