@@ -34,15 +34,17 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import shapely
 import yaml
 
 from cosim.errors import FlightError
 from cosim.physics import G_MPS2
-from cosim.planners.decoupled.obstacles import Obstacles, lines_of
+from cosim.planners.decoupled.obstacles import Obstacles, ZoneSet, lines_of
 from cosim.planners.path import Arc, Line, Segment
 from cosim.scenario import strict_yaml
 from cosim.scenario.model import Scenario
@@ -165,10 +167,6 @@ def roll_out_drift_m(speed_mps: float, roll_s: float, radius_m: float) -> float:
     return (speed_mps * roll_s) ** 2 / (6.0 * radius_m) if radius_m > 0 else 0.0
 
 
-def _polyline_length(p: np.ndarray) -> float:
-    return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
-
-
 def _rotated(h: np.ndarray, angle_rad: float) -> np.ndarray:
     """Direction ``h`` turned by ``angle_rad`` (positive to the left, counter-clockwise)."""
     c, s = math.cos(angle_rad), math.sin(angle_rad)
@@ -223,15 +221,21 @@ def _roll(p0: np.ndarray, h: np.ndarray, speed_mps: float, radius_m: float, roll
 
 def _turn(q: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float, s: float) -> Arc | None:
     """The minimum-radius arc to ``s`` (+1 left, -1 right) from ``start`` on course ``h``
-    onto a tangent line through ``q`` (``None`` when its circle holds ``q``)."""
-    c = start + radius_m * s * np.array([-h[1], h[0]])
-    dist = float(np.linalg.norm(q - c))
+    onto a tangent line through ``q`` (``None`` when its circle holds ``q``).
+
+    In Python floats (a lead per corner of every path; numpy's calls cost more than the
+    arithmetic), the same operations as numpy's on the vectors."""
+    (qx, qy), (sx, sy), (hx, hy) = q.tolist(), start.tolist(), h.tolist()
+    rs = radius_m * s
+    cx, cy = sx + rs * -hy, sy + rs * hx
+    dx, dy = qx - cx, qy - cy
+    dist = math.sqrt(dx * dx + dy * dy)
     if dist <= radius_m * (1 + 1e-9):
         return None
-    beta = math.atan2(q[1] - c[1], q[0] - c[0]) - s * math.acos(radius_m / dist)
-    beta0 = math.atan2(start[1] - c[1], start[0] - c[0])
+    beta = math.atan2(dy, dx) - s * math.acos(radius_m / dist)
+    beta0 = math.atan2(sy - cy, sx - cx)
     sweep = (beta - beta0) % (2 * math.pi) if s > 0 else -((beta0 - beta) % (2 * math.pi))
-    return Arc((float(c[0]), float(c[1])), float(radius_m), beta0, float(sweep))
+    return Arc((cx, cy), float(radius_m), beta0, float(sweep))
 
 
 def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
@@ -242,36 +246,70 @@ def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m:
     tangent line through the first corner. Not tested against the zones; ``None`` when the
     turn's circle holds the corner or the aircraft does not move."""
     p = np.asarray(points_m, dtype=float)
+    roll = _rolled(p[0], velocity_mps, radius_m, roll_s, side, bank_rad) if len(p) >= 2 else None
+    return None if roll is None else _lead_on(roll, p, radius_m, side)
+
+
+#: A roll as :func:`_roll` gives it: its segments, end point and end direction.
+Roll = tuple[tuple[Segment, ...], np.ndarray, np.ndarray]
+
+
+def _rolled(p0: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float, side: float,
+            bank_rad: float) -> Roll | None:
+    """:func:`_roll` from the release point ``p0`` at ``velocity_mps``; ``None`` when the
+    aircraft does not move."""
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
-    if len(p) < 2 or not speed > 0:
+    if not speed > 0:
         return None
-    roll, start, h = _roll(p[0], v / speed, speed, radius_m, roll_s, side, bank_rad)
+    return _roll(np.asarray(p0, dtype=float), v / speed, speed, radius_m, roll_s, side, bank_rad)
+
+
+def _lead_on(roll: Roll, p: np.ndarray, radius_m: float, side: float) -> Lead | None:
+    """The lead of the polyline ``p`` (at least two points) whose turn to ``side`` follows
+    ``roll``; ``None`` when the turn's circle holds the first corner."""
+    segs, start, h = roll
     arc = _turn(p[1], start, h, radius_m, side)
     if arc is None:
         return None
-    roll_m = sum(sg.length_m for sg in roll)
-    return Lead(roll + (arc,), np.vstack([np.array(arc.end_m), p[1:]]), roll_m, arc.sweep_rad)
+    roll_m = sum(sg.length_m for sg in segs)
+    rest = p.copy()
+    rest[0] = arc.end_m
+    return Lead(segs + (arc,), rest, roll_m, arc.sweep_rad)
+
+
+def _total_m(ld: Lead) -> float:
+    """The lead's length plus the length of the polyline after it, metres."""
+    return ld.length_m + sum(math.dist(a, b) for a, b in pairwise(ld.rest_m.tolist()))
 
 
 def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
-                bank_rad: float = 0.0) -> list[Lead] | None:
+                bank_rad: float, rolls: dict[tuple[float, ...], Roll | None]) -> list[Lead] | None:
     """Both turns of one polyline, shortest total first (not yet tested against the zones);
     ``None`` when the aircraft is wings level and its course already points at the first
-    corner (no turn needed)."""
+    corner (no turn needed). ``rolls`` keeps each release state's rolls (a roll depends on
+    the release point, velocity, bank and side alone), filled on first use."""
     p = np.asarray(points_m, dtype=float)
-    v = np.asarray(velocity_mps, dtype=float)
-    speed = float(np.hypot(*v))
+    vx, vy = float(velocity_mps[0]), float(velocity_mps[1])
+    speed = float(np.hypot(vx, vy))
     if len(p) < 2 or not speed > 0:
         return []
-    h = v / speed
-    rel = p[1] - p[0]
-    if (bank_rad == 0.0 and abs(h[0] * rel[1] - h[1] * rel[0]) < 1e-9 * max(float(np.linalg.norm(rel)), 1e-9)
-            and h @ rel > 0):
+    hx, hy = vx / speed, vy / speed
+    (x0, y0), (x1, y1) = p[0].tolist(), p[1].tolist()
+    rx, ry = x1 - x0, y1 - y0
+    if (bank_rad == 0.0 and abs(hx * ry - hy * rx) < 1e-9 * max(math.sqrt(rx * rx + ry * ry), 1e-9)
+            and hx * rx + hy * ry > 0):
         return None
-    found = [ld for ld in (side_lead(p, velocity_mps, radius_m, roll_s, s, bank_rad) for s in (1.0, -1.0))
-             if ld is not None]
-    found.sort(key=lambda ld: ld.length_m + _polyline_length(ld.rest_m))
+    found = []
+    for s in (1.0, -1.0):
+        key = (x0, y0, vx, vy, bank_rad, s)
+        if key not in rolls:
+            rolls[key] = _rolled(p[0], velocity_mps, radius_m, roll_s, s, bank_rad)
+        roll = rolls[key]
+        ld = None if roll is None else _lead_on(roll, p, radius_m, s)
+        if ld is not None:
+            found.append(ld)
+    found.sort(key=_total_m)
     return found
 
 
@@ -284,10 +322,12 @@ def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, 
     the roll-in, the arc or the new leg through a zone), and a lead without an arc when the
     course already points at the first corner. ``banks_rad`` (each aircraft's bank, radians,
     positive right wing down; default wings level) shapes the roll before each turn
-    (:func:`_roll`).
+    (:func:`_roll`). Polylines from one release state (one UAV's paths) share their rolls:
+    each is built and tested once.
     """
     banks = [0.0] * len(polylines_m) if banks_rad is None else banks_rad
-    cands = [_candidates(p, v, radius_m, roll_s, b)
+    rolls: dict[tuple[float, ...], Roll | None] = {}
+    cands = [_candidates(p, v, radius_m, roll_s, b, rolls)
              for p, v, b in zip(polylines_m, velocities_mps, banks, strict=True)]
     flat = [(k, ld) for k, c in enumerate(cands) if c for ld in c]
     ok = _clear_many([ld for _, ld in flat],
@@ -303,13 +343,58 @@ def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, 
 def _clear_many(leads: list[Lead], drifts_m: list[float], obst: Obstacles) -> list[bool]:
     """Whether each lead's roll-in and arc stay out of the true zones and its new first leg
     out of the inflated ones, their circles grown by the lead's roll-out drift (polygons as
-    they are)."""
+    they are).
+
+    The roll and the arc (the lead's last segment) are tested apart: a sampled line touches
+    a zone when one of its pieces does (the arc starts where the roll ends), and the leads of
+    one release state share their roll, tested once. An arc is sampled only where its turn
+    circle's disc comes near a true zone (:func:`_arcs_near`): its samples lie on that circle,
+    so the line through them stays in the disc.
+    """
     if not leads:
         return []
-    lines = lines_of([np.vstack([s.sample(LEAD_TEST_STEP_M) for s in ld.segments]) for ld in leads])
-    bad = obst.true.touched(lines)
+    rolls: dict[tuple[Segment, ...], int] = {}
+    of = [rolls.setdefault(ld.segments[:-1], len(rolls)) if len(ld.segments) > 1 else -1 for ld in leads]
+    roll_lines = [np.vstack([s.sample(LEAD_TEST_STEP_M) for s in segs]) for segs in rolls]
+    arcs: list[Arc] = [ld.segments[-1] for ld in leads]  # type: ignore[misc]
+    near = np.flatnonzero(_arcs_near(obst.true, arcs)).tolist()
+    touched = obst.true.touched(lines_of(roll_lines + [arcs[q].sample(LEAD_TEST_STEP_M) for q in near]))
+    rolled = np.asarray(of, dtype=int)
+    bad = np.zeros(len(leads), dtype=bool)
+    bad[rolled >= 0] = touched[rolled[rolled >= 0]]
+    bad[near] |= touched[len(roll_lines):]
     grown = obst.inflated.radii_m[None, :] + np.asarray(drifts_m, dtype=float)[:, None]
     a = np.array([ld.rest_m[0] for ld in leads])
     b = np.array([ld.rest_m[1] for ld in leads])
     bad |= obst.inflated.blocked(a, b, grown)
     return (~bad).tolist()
+
+
+#: Slack of :func:`_arcs_near`'s disc test, metres (rounding of the samples on the circle
+#: is about 1e-13 m at these coordinates).
+NEAR_SLACK_M = 1e-6
+
+
+def _arcs_near(zs: ZoneSet, arcs: list[Arc]) -> np.ndarray:
+    """Boolean per arc: may its sampled line touch a member of ``zs``?
+
+    The samples lie on the arc's circle and the line through them inside its disc (a disc
+    is convex), so the line stays more than a circle's radius from its centre when the
+    disc does (centre distance above the two radii), and meets no polygon whose bounding
+    box misses the disc's. False is certain; True only means "test it".
+    """
+    if not arcs:
+        return np.zeros(0, dtype=bool)
+    centre = np.array([a.center_m for a in arcs], dtype=float).reshape(-1, 2)
+    reach = np.array([a.radius_m for a in arcs], dtype=float) + NEAR_SLACK_M
+    near = np.zeros(len(arcs), dtype=bool)
+    if len(zs.radii_m):
+        gap = np.hypot(centre[:, None, 0] - zs.centres_m[None, :, 0], centre[:, None, 1] - zs.centres_m[None, :, 1])
+        near |= (gap <= reach[:, None] + zs.radii_m[None, :]).any(axis=1)
+    if len(zs.polygons):
+        box = shapely.bounds(zs.polygons)
+        near |= ((centre[:, None, 0] - reach[:, None] <= box[None, :, 2])
+                 & (centre[:, None, 0] + reach[:, None] >= box[None, :, 0])
+                 & (centre[:, None, 1] - reach[:, None] <= box[None, :, 3])
+                 & (centre[:, None, 1] + reach[:, None] >= box[None, :, 1])).any(axis=1)
+    return near

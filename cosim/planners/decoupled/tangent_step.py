@@ -36,8 +36,8 @@ MAX_FREE = 3
 ANGLE_SLACK = 1e-9
 
 
-def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
-                 ) -> tuple[list[float], list[list[float]], list[bool]]:
+def tangent_step(obst: Obstacles, radii: np.ndarray, a: np.ndarray, v: np.ndarray, b: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The shortest single corner of each ``a``-``v``-``b`` around the circles in its triangle.
 
     Parameters
@@ -46,73 +46,102 @@ def tangent_step(obst: Obstacles, radii: np.ndarray, a: list, v: list, b: list
         Its line-of-sight set (circles only) is what the corners go around.
     radii : ndarray, shape (m, C)
         Per corner, its path's radius of every line-of-sight circle, metres.
-    a, v, b : list of (x, y)
+    a, v, b : array_like, shape (m, 2)
         Previous point, corner and next point of each corner, metres.
 
     Returns
     -------
-    length : list of float
+    length : ndarray, shape (m,)
         New length of the corner's two legs, metres (the chord's when no circle reaches into
         the triangle: the corner can go).
-    point : list of [x, y]
+    point : ndarray, shape (m, 2)
         The new corner (on the chord, at ``v``'s foot point, when it can go).
-    placed : list of bool
+    placed : ndarray of bool, shape (m,)
         False where the construction does not apply; the caller must search that corner
         another way (its ``length`` is ``inf``).
     """
     m = len(a)
     los = obst.los
     pa, pv, pb = (np.asarray(x, dtype=float).reshape(m, 2) for x in (a, v, b))
-    # Which circles reach into each triangle, and which of them block its chord.
+    # Which circles reach into each triangle.
     ri, ci = los.triangle_circle_pairs(pa, pv, pb, radii)
-    rc, cc = los.segment_circle_pairs(pa, pb, radii)
-    n_c = len(los.radii_m)
     length, point = _apexes(los.centres_m, pa, pv, pb, ri, ci, radii[ri, ci])
     placed = np.isfinite(length)
     point[~placed] = pv[~placed]
-    _outside_trials(los, radii, pa, pv, pb, (ri, ci), (rc, cc), n_c, length, point, placed)
-    return length.tolist(), point.tolist(), placed.tolist()
+    _outside_trials(los, radii, pa, pv, pb, ri, ci, length, point, placed)
+    return length, point, placed
 
 
 def _outside_trials(los: ZoneSet, radii: np.ndarray, pa: np.ndarray, pv: np.ndarray, pb: np.ndarray,
-                    inside: tuple[np.ndarray, np.ndarray], across: tuple[np.ndarray, np.ndarray], n_c: int,
-                    length: np.ndarray, point: np.ndarray, placed: np.ndarray) -> None:
+                    ri: np.ndarray, ci: np.ndarray, length: np.ndarray, point: np.ndarray, placed: np.ndarray
+                    ) -> None:
     """Corners with circles inside the triangle but clear of the chord may also pass them on
     the outside: the apex of every such choice (keeping those across the chord inside) that
     is shorter than the corner's apex is a candidate, taken if shapely finds its legs clear
-    (``length`` and ``point`` updated in place)."""
-    ri, ci = inside
-    rc, cc = across
-    free = ~np.isin(ri * n_c + ci, rc * n_c + cc)
-    n_free = np.bincount(ri[free], minlength=len(pa))
-    n_across = np.bincount(rc, minlength=len(pa))
-    rows = np.flatnonzero(placed & (n_across > 0) & (n_free > 0) & (n_free <= MAX_FREE))
+    (``length`` and ``point`` updated in place). ``ri``, ``ci``: the (corner, circle) pairs
+    of the circles that reach into each triangle.
+
+    A circle that comes within its radius of the chord comes within it of the triangle (the
+    chord is one of its sides), so only a corner with two or more circles in its triangle
+    can have one across the chord and one clear of it: the chord is tested for those alone.
+    """
+    m, n_c = len(pa), len(los.radii_m)
+    many = np.flatnonzero(placed & (np.bincount(ri, minlength=m) >= 2))
+    if not len(many):
+        return
+    rc, cc = los.segment_circle_pairs(pa[many], pb[many], radii[many])
+    # (Each circle at most once per corner, in either test.)
+    across = np.zeros((m, n_c), dtype=bool)
+    across[many[rc], cc] = True
+    free = np.zeros((m, n_c), dtype=bool)
+    free[ri, ci] = True
+    free &= ~across
+    n_free = free.sum(axis=1)
+    rows = np.flatnonzero(placed & across.any(axis=1) & (n_free > 0) & (n_free <= MAX_FREE))
     if not len(rows):
         return
-    # The pairs of each row, by row (circle_pairs and segment_circle_pairs give them in any order).
-    oi, oc = np.lexsort((ci, ri)), np.lexsort((cc, rc))
-    ri, ci, fr = ri[oi], ci[oi], free[oi]
-    rc, cc = rc[oc], cc[oc]
-    lo_i, hi_i = np.searchsorted(ri, rows), np.searchsorted(ri, rows, side="right")
-    lo_c, hi_c = np.searchsorted(rc, rows), np.searchsorted(rc, rows, side="right")
-    cl, fl = ci.tolist(), fr.tolist()
-    ccl = cc.tolist()
-    groups: list[int] = []
-    members: list[list[int]] = []
-    for r, i0, i1, c0, c1 in zip(rows.tolist(), lo_i.tolist(), hi_i.tolist(), lo_c.tolist(), hi_c.tolist(),
-                                 strict=True):
-        kept_always = sorted(set(ccl[c0:c1]))
-        optional = sorted({cl[q] for q in range(i0, i1) if fl[q]})
-        for mask in range((1 << len(optional)) - 1):  # all of them kept inside: the apex found
-            groups.append(r)
-            members.append(kept_always + [c for q, c in enumerate(optional) if mask >> q & 1])
-    g = np.array(groups, dtype=int)
-    tr = np.repeat(np.arange(len(g)), [len(k) for k in members])
-    tc = np.array([c for k in members for c in k], dtype=int)
+    g, tr, tc = _trials(across[rows], free[rows])
+    g = rows[g]
     alt_len, alt_pt = _apexes(los.centres_m, pa[g], pv[g], pb[g], tr, tc, radii[g[tr], tc])
     better = np.flatnonzero(alt_len < length[g])
     if len(better):
         _keep_clear(los, radii, pa, pb, g[better], alt_len[better], alt_pt[better], length, point)
+
+
+def _trials(across: np.ndarray, free: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every way of passing a corner's free circles but all of them inside (the apex found
+    already), by corner and then by the bit mask of the free circles kept inside (in the
+    circles' order), each keeping the circles across the chord inside.
+
+    Parameters
+    ----------
+    across, free : ndarray of bool, shape (r, C)
+        Per corner, the circles across its chord and those in its triangle clear of it.
+
+    Returns
+    -------
+    g : ndarray of int
+        The corner (row) of each trial.
+    tr, tc : ndarray of int
+        (trial, circle) pairs: the circles each trial keeps inside.
+    """
+    k = free.sum(axis=1)
+    n_trials = (1 << k) - 1
+    first = np.concatenate([[0], np.cumsum(n_trials)[:-1]])
+    g = np.repeat(np.arange(len(k)), n_trials)
+    mask = np.arange(len(g)) - first[g]
+    # The circles across the chord: in every trial of their corner.
+    ar, ac = np.nonzero(across)
+    t_across = np.repeat(first[ar], n_trials[ar]) + (np.arange(n_trials[ar].sum())
+                                                     - np.repeat(np.cumsum(n_trials[ar]) - n_trials[ar], n_trials[ar]))
+    # A free circle (the q-th of its corner): in the trials whose mask has bit q.
+    fr, fc = np.nonzero(free)
+    q = np.arange(len(fr)) - np.concatenate([[0], np.cumsum(k)[:-1]])[fr]
+    ft = np.repeat(np.arange(len(fr)), n_trials[fr])
+    t_free = np.repeat(first[fr], n_trials[fr]) + (np.arange(len(ft)) - np.repeat(np.cumsum(n_trials[fr])
+                                                                                   - n_trials[fr], n_trials[fr]))
+    keep = (mask[t_free] >> q[ft]) & 1 == 1
+    return g, np.concatenate([t_across, t_free[keep]]), np.concatenate([np.repeat(ac, n_trials[ar]), fc[ft][keep]])
 
 
 def _keep_clear(los: ZoneSet, radii: np.ndarray, a: np.ndarray, b: np.ndarray, rows: np.ndarray,
@@ -122,7 +151,7 @@ def _keep_clear(los: ZoneSet, radii: np.ndarray, a: np.ndarray, b: np.ndarray, r
     ``point`` updated in place)."""
     starts = np.stack([a[rows], new_pt], axis=1).reshape(-1, 2)
     ends = np.stack([new_pt, b[rows]], axis=1).reshape(-1, 2)
-    hit = np.asarray(los.blocked(starts, ends, radii[np.repeat(rows, 2)])).reshape(-1, 2)
+    hit = np.asarray(los.blocked(starts, ends, radii, np.repeat(rows, 2))).reshape(-1, 2)
     for q in np.flatnonzero(~hit.any(axis=1)).tolist():
         r = int(rows[q])
         if new_len[q] < length[r]:

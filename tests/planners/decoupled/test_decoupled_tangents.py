@@ -21,7 +21,7 @@ def _step(centres, radii, a, v, b):
                   for k, (c, r) in enumerate(zip(centres, radii, strict=True)))
     obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
     length, point, placed = ts.tangent_step(obst, obst.los.radii_m[None, :], [a], [v], [b])
-    return length[0], point[0], placed[0]
+    return float(length[0]), point[0].tolist(), bool(placed[0])
 
 
 def _clear(p, q, centres, radii):
@@ -174,23 +174,27 @@ def test_unknown_keyword_is_rejected():
         tighten.tighten_many([], _obstacles(), [], tangent=True)  # type: ignore[call-arg]
 
 
-@pytest.mark.parametrize("seed", range(3))
-def test_triangle_circle_pairs_are_shapelys(seed):
-    """Numpy's triangle-circle decision (with shapely near the radius) gives shapely's pairs,
-    for triangles of either orientation, circles inside, across an edge, and touching one."""
+def _random_triangles(seed, n):
+    """25 random circular zones on a 100 m square and ``n`` random triangles a-v-b, the first
+    20 with their side a-b exactly tangent to the first circle; with each triangle's radii."""
     rng = np.random.default_rng(seed)
     zones = tuple(CircleZone(f"z{k}", (float(x), float(y)), float(r)) for k, (x, y, r) in
                   enumerate(zip(rng.uniform(0, 100, 25), rng.uniform(0, 100, 25), rng.uniform(1, 12, 25), strict=True)))
     obst = build_obstacles(zones, (), 1.0, np.zeros((0, 2)), [])
-    a, v, b = (rng.uniform(0, 100, (300, 2)) for _ in range(3))
-    # Some triangles with a side exactly tangent to the first circle.
+    a, v, b = (rng.uniform(0, 100, (n, 2)) for _ in range(3))
     c0, r0 = obst.los.centres_m[0], obst.los.radii_m[0]
-    a[:20] = c0 + [-30.0, r0]
-    b[:20] = c0 + [30.0, r0]
-    radii = np.broadcast_to(obst.los.radii_m, (300, len(zones)))
+    a[:20], b[:20] = c0 + [-30.0, r0], c0 + [30.0, r0]
+    return obst, a, v, b, np.broadcast_to(obst.los.radii_m, (n, len(zones)))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_triangle_circle_pairs_are_shapelys(seed):
+    """Numpy's triangle-circle decision (with shapely near the radius) gives shapely's pairs,
+    for triangles of either orientation, circles inside, across an edge, and touching one."""
+    obst, a, v, b, radii = _random_triangles(seed, 300)
     got = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
     tri = shapely.polygons(np.stack([a, v, b, a], axis=1))
-    want = {(i, c) for i in range(300) for c in range(len(zones))
+    want = {(i, c) for i in range(300) for c in range(len(obst.los.radii_m))
             if shapely.dwithin(tri[i], shapely.Point(obst.los.centres_m[c]), obst.los.radii_m[c])}
     assert got == want and len(want) > 100
 
@@ -211,3 +215,44 @@ def test_shared_corners_are_moved_once_and_as_alone():
     assert together[-1][1][1] < together[-2][1][1] - 1.0  # the smaller range lets the corner lower
     for p, r, got in zip(polys, radii, together, strict=True):
         assert np.array_equal(got, tighten.tighten_many([p], obst, [r])[0])
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_chord_pairs_are_among_the_triangle_pairs(seed):
+    """A circle near a triangle's chord is near the triangle: why the outside trials test the
+    chord only for corners with two or more circles in their triangle."""
+    obst, a, v, b, radii = _random_triangles(seed, 400)
+    chord = set(zip(*(x.tolist() for x in obst.los.segment_circle_pairs(a, b, radii)), strict=True))
+    tri = set(zip(*(x.tolist() for x in obst.los.triangle_circle_pairs(a, v, b, radii)), strict=True))
+    assert chord <= tri and len(chord) > 50
+
+
+def test_trials_are_every_proper_subset_of_the_free_circles():
+    """_trials lists, per corner and mask in order, the circles across the chord and the free
+    circles of the mask: what enumerating the subsets one by one gives."""
+    rng = np.random.default_rng(5)
+    n_c = 9
+    across = rng.random((40, n_c)) < 0.2
+    free = (rng.random((40, n_c)) < 0.25) & ~across
+    free[free.sum(axis=1) > ts.MAX_FREE] = False
+    free[0] = False
+    free[0, [2, 5, 7]] = True  # three free circles: seven trials
+    rows = np.flatnonzero(free.any(axis=1))
+    g, tr, tc = ts._trials(across[rows], free[rows])
+    got = [(int(rows[r]), sorted(tc[tr == t].tolist())) for t, r in enumerate(g.tolist())]
+    want = []
+    for r in rows.tolist():
+        optional = np.flatnonzero(free[r]).tolist()
+        for mask in range((1 << len(optional)) - 1):
+            want.append((r, sorted(np.flatnonzero(across[r]).tolist()
+                                   + [c for q, c in enumerate(optional) if mask >> q & 1])))
+    assert got == want and sum(1 for r, _ in got if r == 0) == 7
+
+
+def test_distinct_rows_are_numbered_by_first_appearance():
+    rows = np.array([[1.0, 2.0], [3.0, 4.0], [1.0, 2.0], [5.0, 6.0], [3.0, 4.0]])
+    first, slot = tighten._distinct(rows)
+    assert first.tolist() == [0, 1, 3] and slot.tolist() == [0, 1, 0, 2, 1]
+    assert np.array_equal(rows[first][slot], rows)
+    assert [x.tolist() for x in tighten._distinct(np.zeros((0, 3)))] == [[], []]
+    assert [x.tolist() for x in tighten._distinct(np.zeros((3, 0)))] == [[0], [0, 0, 0]]
