@@ -207,41 +207,87 @@ def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
              ) -> tuple[_solve.Solution, Milp]:
     """The primary stage: ``tbar`` first where :func:`_time_split` allows, then the rest.
 
+    ``tbar``'s lower bound (the model's, valid for every plan) is tried first, by solving
+    the rest with ``tbar`` fixed there: a plan found proves it optimal without a time stage
+    (s1-s5: always). Only when that is infeasible (the bound is raised by one step), or
+    when the start ends later, does the time stage minimise ``tbar`` on its own.
+
     Returns the solution (``bound`` in the model's units) and the model the later stages
     start from (``tbar`` fixed at its optimum when it was proved)."""
-    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
     tb = _time_split(milp)
-    base, x0, bound0 = milp, None, 0.0
-    if tb is not None:
-        cost = np.zeros(milp.columns)
-        cost[tb] = 1.0
-        # Whole steps: an absolute gap below one step proves the optimum exactly.
-        h = _solve.load(dataclasses.replace(milp, cost=cost, offset=0.0), time_limit_s=left(),
-                        max_nodes=max_nodes, rel_gap=0.0, abs_gap=0.5)
-        if start is not None:
-            _solve.set_start(h, start[0], start[1])
-        sol_t = _solve.run(h)
-        stages["time"] = _stage_info(sol_t)
-        if sol_t.status != "optimal" or sol_t.x is None:
-            return _as_primary(milp, sol_t), milp
-        t_star = float(np.round(sol_t.x[tb]))
-        lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
-        lo[tb] = hi[tb] = t_star
-        base, x0, bound0 = dataclasses.replace(milp, col_lo=lo, col_hi=hi), sol_t.x, milp.cost[tb] * t_star
+    if tb is None:
+        return _rest(milp, None, 0.0, unit, end, max_nodes, start, stages), milp
+    t_lo = float(milp.col_lo[tb])
+    if start is None or _start_value(start, tb) in (None, t_lo):
+        base = _fixed(milp, tb, t_lo)
+        probe = _rest(base, tb, milp.cost[tb] * t_lo, unit, end, max_nodes, start, {})
+        if probe.x is not None:
+            stages["time"] = {"status": "optimal", "run_s": 0.0, "nodes": 0, "proof": "lower bound reached"}
+            stages["primary"] = _stage_info(probe)
+            return probe, base
+        if probe.status == "infeasible":
+            if t_lo + 1.0 > milp.col_hi[tb]:
+                stages["primary"] = _stage_info(probe)
+                return probe, milp
+            lo = milp.col_lo.copy()
+            lo[tb] = t_lo + 1.0
+            milp = dataclasses.replace(milp, col_lo=lo)
+    return _time_first(milp, tb, unit, end, max_nodes, start, stages)
+
+
+def _start_value(start: tuple[np.ndarray, np.ndarray], col: int) -> float | None:
+    """The start's value of column ``col``, or None when the start leaves it free."""
+    hit = np.flatnonzero(np.asarray(start[0]) == col)
+    return float(np.asarray(start[1])[hit[0]]) if hit.size else None
+
+
+def _fixed(milp: Milp, col: int, value: float) -> Milp:
+    lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+    lo[col] = hi[col] = value
+    return dataclasses.replace(milp, col_lo=lo, col_hi=hi)
+
+
+def _time_first(milp: Milp, tb: int, unit: float, end: float, max_nodes: int | None,
+                start: tuple[np.ndarray, np.ndarray] | None, stages: dict[str, dict[str, object]]
+                ) -> tuple[_solve.Solution, Milp]:
+    """The time stage (``tbar`` alone, whole steps), then the rest with ``tbar`` fixed."""
+    cost = np.zeros(milp.columns)
+    cost[tb] = 1.0
+    # Whole steps: an absolute gap below one step proves the optimum exactly.
+    h = _solve.load(dataclasses.replace(milp, cost=cost, offset=0.0), time_limit_s=_left(end),
+                    max_nodes=max_nodes, rel_gap=0.0, abs_gap=0.5)
+    if start is not None:
+        _solve.set_start(h, start[0], start[1])
+    sol_t = _solve.run(h)
+    stages["time"] = _stage_info(sol_t)
+    if sol_t.status != "optimal" or sol_t.x is None:
+        return _as_primary(milp, sol_t), milp
+    t_star = float(np.round(sol_t.x[tb]))
+    base = _fixed(milp, tb, t_star)
+    x0 = (np.arange(base.columns), sol_t.x)
+    return _rest(base, tb, milp.cost[tb] * t_star, unit, end, max_nodes, x0, stages), base
+
+
+def _left(end: float) -> float:
+    return max(end - time.perf_counter(), MIN_STAGE_S)
+
+
+def _rest(base: Milp, tb: int | None, bound0: float, unit: float, end: float, max_nodes: int | None,
+          start: tuple[np.ndarray, np.ndarray] | None, stages: dict[str, dict[str, object]]) -> _solve.Solution:
+    """The primary objective on ``base`` (``tbar`` fixed when ``tb`` is given, its part of
+    the objective ``bound0``), scaled by ``1 / unit``; records the ``primary`` stage."""
     scaled = dataclasses.replace(base, cost=base.cost / unit, offset=base.offset / unit)
     if tb is not None:
         scaled.cost[tb] = 0.0  # fixed: its constant is bound0
-    h = _solve.load(scaled, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
-    if x0 is not None:
-        _solve.set_start(h, np.arange(base.columns), x0)
-    elif start is not None:
+    h = _solve.load(scaled, time_limit_s=_left(end), max_nodes=max_nodes, rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
+    if start is not None:
         _solve.set_start(h, start[0], start[1])
     sol1 = _solve.run(h)
     stages["primary"] = _stage_info(sol1)
     bound = None if sol1.bound is None else bound0 + sol1.bound * unit
     x = sol1.x
-    obj = None if x is None else float(milp.cost @ x + milp.offset)
-    return dataclasses.replace(sol1, objective=obj, bound=bound), base
+    obj = None if x is None else float(base.cost @ x + base.offset)
+    return dataclasses.replace(sol1, objective=obj, bound=bound)
 
 
 def _as_primary(milp: Milp, sol: _solve.Solution) -> _solve.Solution:
