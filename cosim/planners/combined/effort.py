@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -98,11 +99,37 @@ def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray) -> tuple[Milp, np.nd
     return sub, rows
 
 
+@dataclass(frozen=True)
+class Effort:
+    """The effort stage's answer.
+
+    Attributes
+    ----------
+    x : ndarray or None
+        The plan (columns of the length stage's model), None when a piece was not solved
+        to optimality within the limits.
+    run_s : float
+        HiGHS's run time over all pieces' solves, seconds (building the pieces excluded).
+    cpu_s : float
+        Process CPU time of those runs, seconds.
+    relaxed : int
+        Pieces whose optimum came from the LP relaxation (:func:`_relaxed_optimum`).
+    milp : int
+        Pieces solved as MILPs.
+    """
+
+    x: np.ndarray | None
+    run_s: float
+    cpu_s: float
+    relaxed: int
+    milp: int
+
+
 def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_limit_s: float,
-                 max_nodes: int | None) -> np.ndarray | None:
-    """The least-effort plan among those as short as ``x2``'s (columns of ``milp2``), or
-    None when a piece is not solved to optimality within the limits (the caller keeps
-    ``x2``). ``time_limit_s`` is shared by the pieces, ``max_nodes`` bounds each."""
+                 max_nodes: int | None) -> Effort:
+    """The least-effort plan among those as short as ``x2``'s (columns of ``milp2``); its
+    ``x`` is None when a piece is not solved to optimality within the limits (the caller
+    keeps ``x2``). ``time_limit_s`` is shared by the pieces, ``max_nodes`` bounds each."""
     end = time.perf_counter() + time_limit_s
     model = effort_model(milp2, x2, length_max_m)
     f = milp2.blocks["f"].ravel()
@@ -110,21 +137,26 @@ def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_lim
     fixed = model.col_lo == model.col_hi
     x[fixed] = model.col_lo[fixed]
     out = x.copy()
+    runs: list[_solve.Solution] = []
+    relaxed = solved = 0
+    done: np.ndarray | None = out
     for cols in pieces(model):
         sub, _ = _sub_model(model, cols, x)
         left = end - time.perf_counter()
-        if left <= 0.0:
-            return None
-        xs = _relaxed_optimum(sub, left)
+        xs = _relaxed_optimum(sub, left, runs) if left > 0.0 else None
+        relaxed += xs is not None
         if xs is None:
-            xs = _piece_milp(sub, x[cols], end - time.perf_counter(), max_nodes)
+            xs = _piece_milp(sub, x[cols], end - time.perf_counter(), max_nodes, runs)
+            solved += 1
         if xs is None:
-            return None
+            done = None
+            break
         out[cols] = xs
-    return out[:milp2.columns]
+    return Effort(None if done is None else out[:milp2.columns], sum(r.run_s for r in runs),
+                  sum(r.cpu_s for r in runs), relaxed, solved)
 
 
-def _relaxed_optimum(sub: Milp, time_limit_s: float) -> np.ndarray | None:
+def _relaxed_optimum(sub: Milp, time_limit_s: float, runs: list[_solve.Solution]) -> np.ndarray | None:
     """The piece's optimum from its LP relaxation, or None when that is not shown to be one.
 
     The relaxation's optimum bounds the MILP's from below; when its continuous columns
@@ -132,10 +164,12 @@ def _relaxed_optimum(sub: Milp, time_limit_s: float) -> np.ndarray | None:
     minimise), the point is feasible for the MILP at that bound, so it is the MILP's optimum
     (unique in the weighted forces, and with them in the states). On s1-s5 every UAV piece
     passes: LP 0.7 ms and witnesses 0.15 ms against 5-25 ms for the piece's MILP (measured).
+    Appends its HiGHS runs to ``runs``.
     """
     integer = sub.integrality > 0
     lp = dataclasses.replace(sub, integrality=np.zeros_like(sub.integrality))
-    sol = _solve.run(_solve.load(lp, time_limit_s=max(time_limit_s, 1e-3)))
+    sol = _solve.run(_solve.load(lp, time_limit_s=time_limit_s))
+    runs.append(sol)
     if sol.status != "optimal" or sol.x is None:
         return None
     if not integer.any():
@@ -143,12 +177,15 @@ def _relaxed_optimum(sub: Milp, time_limit_s: float) -> np.ndarray | None:
     lo, hi = sub.col_lo.copy(), sub.col_hi.copy()
     lo[~integer] = hi[~integer] = sol.x[~integer]
     witness = dataclasses.replace(sub, col_lo=lo, col_hi=hi, cost=np.zeros(sub.columns))
-    sol_w = _solve.run(_solve.load(witness, time_limit_s=max(time_limit_s, 1e-3)))
+    sol_w = _solve.run(_solve.load(witness, time_limit_s=max(time_limit_s - sol.run_s, 1e-3)))
+    runs.append(sol_w)
     return sol_w.x if sol_w.status == "optimal" else None
 
 
-def _piece_milp(sub: Milp, start: np.ndarray, time_limit_s: float, max_nodes: int | None) -> np.ndarray | None:
-    """The piece's MILP from the start ``start``, or None when not proved optimal in the limits."""
+def _piece_milp(sub: Milp, start: np.ndarray, time_limit_s: float, max_nodes: int | None,
+                runs: list[_solve.Solution]) -> np.ndarray | None:
+    """The piece's MILP from the start ``start``, or None when not proved optimal in the
+    limits. Appends its HiGHS run to ``runs``."""
     if time_limit_s <= 0.0:
         return None
     h = _solve.load(sub, time_limit_s=time_limit_s, max_nodes=max_nodes, rel_gap=0.0, abs_gap=EFFORT_ABS_GAP_N)
@@ -157,4 +194,5 @@ def _piece_milp(sub: Milp, start: np.ndarray, time_limit_s: float, max_nodes: in
     h.setOptionValue("presolve", "off")
     _solve.set_start(h, np.arange(sub.columns), start)
     sol = _solve.run(h)
+    runs.append(sol)
     return sol.x if sol.status == "optimal" else None

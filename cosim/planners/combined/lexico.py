@@ -232,7 +232,16 @@ def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
             lo = milp.col_lo.copy()
             lo[tb] = t_lo + 1.0
             milp = dataclasses.replace(milp, col_lo=lo)
+        sol, base = _time_first(milp, tb, unit, end, max_nodes, start, stages)
+        return _plus(sol, probe), base
     return _time_first(milp, tb, unit, end, max_nodes, start, stages)
+
+
+def _plus(sol: _solve.Solution, other: _solve.Solution) -> _solve.Solution:
+    """``sol`` with ``other``'s HiGHS run time, CPU time and nodes added (it is HiGHS work
+    that led to ``sol``)."""
+    return dataclasses.replace(sol, run_s=sol.run_s + other.run_s, cpu_s=sol.cpu_s + other.cpu_s,
+                               nodes=sol.nodes + max(other.nodes, 0))
 
 
 def _start_value(start: tuple[np.ndarray, np.ndarray], col: int) -> float | None:
@@ -265,7 +274,7 @@ def _time_first(milp: Milp, tb: int, unit: float, end: float, max_nodes: int | N
     t_star = float(np.round(sol_t.x[tb]))
     base = _fixed(milp, tb, t_star)
     x0 = (np.arange(base.columns), sol_t.x)
-    return _rest(base, tb, milp.cost[tb] * t_star, unit, end, max_nodes, x0, stages), base
+    return _plus(_rest(base, tb, milp.cost[tb] * t_star, unit, end, max_nodes, x0, stages), sol_t), base
 
 
 def _left(end: float) -> float:
@@ -311,16 +320,18 @@ def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_no
     stages["length"] = _stage_info(sol2)
     x2 = sol2.x if sol2.x is not None else x2_start
     status = sol2.status if _rank(sol2.status) > _rank(sol1.status) else sol1.status
-    t3, c3 = time.perf_counter(), time.process_time()
+    t3 = time.perf_counter()
     per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
-    x3 = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
-    run3, cpu3 = time.perf_counter() - t3, time.process_time() - c3
-    stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved", "run_s": round(run3, 6)}
-    if x3 is None and status == "optimal":
+    eff = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
+    stages["effort"] = {"status": "optimal" if eff.x is not None else "not_solved", "run_s": round(eff.run_s, 6),
+                        "wall_s": round(time.perf_counter() - t3, 6), "pieces_relaxed": eff.relaxed,
+                        "pieces_milp": eff.milp}
+    if eff.x is None and status == "optimal":
         status = "feasible"  # shortest, but not the one decided by the effort stage
     return dataclasses.replace(
-        sol1, x=(x3 if x3 is not None else x2)[:milp.columns], status=status,
-        run_s=sol1.run_s + sol2.run_s + run3, cpu_s=sol1.cpu_s + sol2.cpu_s + cpu3, nodes=sol1.nodes + sol2.nodes)
+        sol1, x=(eff.x if eff.x is not None else x2)[:milp.columns], status=status,
+        run_s=sol1.run_s + sol2.run_s + eff.run_s, cpu_s=sol1.cpu_s + sol2.cpu_s + eff.cpu_s,
+        nodes=sol1.nodes + sol2.nodes)
 
 
 def _stage_info(sol: _solve.Solution) -> dict[str, object]:
