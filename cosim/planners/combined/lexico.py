@@ -54,6 +54,8 @@ LENGTH_SIDES = 16
 LENGTH_ABS_GAP_M = 1e-3
 #: Lengths within this of the shortest count as shortest (effort stage), metres.
 LENGTH_TOL_M = 1e-2
+#: Node limit of the try at ``tbar``'s lower bound (:func:`_primary`): the root node.
+PROBE_NODES = 1
 #: Smallest time (s) a later stage is given when the deadline has already passed: the
 #: stage then returns the start it was given.
 MIN_STAGE_S = 0.05
@@ -208,9 +210,11 @@ def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
     """The primary stage: ``tbar`` first where :func:`_time_split` allows, then the rest.
 
     ``tbar``'s lower bound (the model's, valid for every plan) is tried first, by solving
-    the rest with ``tbar`` fixed there: a plan found proves it optimal without a time stage
-    (s1-s5: always). Only when that is infeasible (the bound is raised by one step), or
-    when the start ends later, does the time stage minimise ``tbar`` on its own.
+    the rest with ``tbar`` fixed there: a plan found proves that bound optimal, with no
+    separate time stage (s1-s5 and the improved rows of the benchmark: always; on the
+    2-UAV 30-step case this replaced a 2.4 s time stage by a 0.24 s solve). The start goes
+    in only when it does not end later. When the bound is infeasible it is raised by one
+    step and the time stage minimises ``tbar`` on its own, as before.
 
     Returns the solution (``bound`` in the model's units) and the model the later stages
     start from (``tbar`` fixed at its optimum when it was proved)."""
@@ -218,23 +222,34 @@ def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
     if tb is None:
         return _rest(milp, None, 0.0, unit, end, max_nodes, start, stages), milp
     t_lo = float(milp.col_lo[tb])
-    if start is None or _start_value(start, tb) in (None, t_lo):
-        base = _fixed(milp, tb, t_lo)
-        probe = _rest(base, tb, milp.cost[tb] * t_lo, unit, end, max_nodes, start, {})
-        if probe.x is not None:
-            stages["time"] = {"status": "optimal", "run_s": 0.0, "nodes": 0, "proof": "lower bound reached"}
+    base = _fixed(milp, tb, t_lo)
+    fits = start is not None and _start_value(start, tb) in (None, t_lo)
+    # The root node and half the time left only: a bound not reached there is left to the
+    # time stage, whose objective and start prove a later tbar sooner (4 UAVs, 6 steps:
+    # the probe needed 77 nodes, 5.2 s, to prove its bound infeasible; the time stage 1).
+    probe_nodes = PROBE_NODES if max_nodes is None else min(PROBE_NODES, max_nodes)
+    now = time.perf_counter()
+    probe = _rest(base, tb, milp.cost[tb] * t_lo, unit, now + 0.5 * (end - now), probe_nodes,
+                  start if fits else None, {})
+    if probe.x is not None:
+        stages["time"] = {"status": "optimal", "run_s": 0.0, "nodes": 0, "proof": "lower bound reached"}
+        if probe.status != "optimal" and end - time.perf_counter() > MIN_STAGE_S:
+            # Stopped by the probe's limits: tbar is proved, and the rest continues from
+            # the probe's plan with the full limits.
+            rest = _rest(base, tb, milp.cost[tb] * t_lo, unit, end, max_nodes, (np.arange(base.columns), probe.x),
+                         stages)
+            return _plus(rest, probe), base
+        stages["primary"] = _stage_info(probe)
+        return probe, base
+    if probe.status == "infeasible":
+        if t_lo + 1.0 > milp.col_hi[tb]:
             stages["primary"] = _stage_info(probe)
-            return probe, base
-        if probe.status == "infeasible":
-            if t_lo + 1.0 > milp.col_hi[tb]:
-                stages["primary"] = _stage_info(probe)
-                return probe, milp
-            lo = milp.col_lo.copy()
-            lo[tb] = t_lo + 1.0
-            milp = dataclasses.replace(milp, col_lo=lo)
-        sol, base = _time_first(milp, tb, unit, end, max_nodes, start, stages)
-        return _plus(sol, probe), base
-    return _time_first(milp, tb, unit, end, max_nodes, start, stages)
+            return probe, milp
+        lo = milp.col_lo.copy()
+        lo[tb] = t_lo + 1.0
+        milp = dataclasses.replace(milp, col_lo=lo)
+    sol, base = _time_first(milp, tb, unit, end, max_nodes, start, stages)
+    return _plus(sol, probe), base
 
 
 def _plus(sol: _solve.Solution, other: _solve.Solution) -> _solve.Solution:
