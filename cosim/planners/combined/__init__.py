@@ -4,7 +4,8 @@
 options (``formulation: thesis`` is Appendix C, ``improved`` what the thesis's conclusions
 ask for; see :mod:`.thesis` and :mod:`.improved`), solves it with HiGHS and returns the
 contract's :class:`~cosim.planners.plan.Plan`. Times in the objective are in steps, as in
-the thesis; ``solve_s`` is HiGHS's run alone, the build time is in ``details``.
+the thesis; ``solve_s`` is HiGHS's runs alone (every lexicographic stage's, see
+:mod:`.lexico`), the build time is in ``details``.
 
 The solve is lexicographic (:mod:`.lexico`): the formulation's objective, then the shortest
 path among its optima, then the least force effort, so that the plan is one well-defined

@@ -13,6 +13,11 @@ segment clears, which face of the speed floor a velocity is beyond) stay free: f
 would make the answer depend on the length stage's arbitrary witnesses (seen on s1, s2 and
 s5 under other random seeds).
 
+Each piece is first solved as its LP relaxation (:func:`_relaxed_optimum`): a bound on the
+piece's MILP that is its optimum whenever the relaxed point's continuous columns admit 0/1
+witnesses (on s1-s5 always; on m1 one piece in four). Only the other pieces are solved as
+MILPs.
+
 HiGHS's QP solver would give a strictly convex objective (squared forces); it failed on m1's
 model with every integer fixed (dual infeasibilities it could not remove) and does not take
 integers, hence the weighted 1-norm.

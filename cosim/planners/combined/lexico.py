@@ -9,6 +9,9 @@ depends on its version, seed and presolve. Instead three problems are solved in 
    of ``epsilon`` (the objective is scaled by ``1 / epsilon`` for HiGHS, so its smallest
    meaningful difference, ``epsilon`` times a value weight, is far above the solver's
    tolerances). Primary values closer than :data:`PRIMARY_TOL` epsilon count as equal.
+   Where the objective is ``tbar`` plus smaller terms (:func:`_time_split`), ``tbar`` is
+   decided first: at its lower bound when a plan exists there (found by the rest's solve
+   with ``tbar`` fixed, :func:`_primary`), else by a time stage of its own.
 2. **Length**: with the primary held at its optimum (a row ``primary <= z1 + PRIMARY_TOL``),
    minimise the planned path length, each step's displacement measured by the
    :data:`LENGTH_SIDES`-gon norm (within 2 % of the Euclidean length, and with far fewer exact
@@ -16,12 +19,17 @@ depends on its version, seed and presolve. Instead three problems are solved in 
    :data:`LENGTH_ABS_GAP_M`, relative gap 0.
 3. **Effort**: every integer column fixed to the length stage's values, the path length
    held (``length <= L2 + LENGTH_TOL_M``), minimise the force 1-norm with distinct fixed
-   weights (:func:`effort_lp`): an LP whose optimal vertex, and with it every state, is
-   unique.
+   weights (:mod:`.effort`): its optimal forces, and with them every state, are unique.
+   Each UAV's piece is taken from its LP relaxation when that optimum has integer
+   witnesses, else solved as a MILP.
 
 The result is the optimum of the lexicographic problem (primary, length, effort) up to the
 stated tolerances, whichever equal optimum HiGHS meets first. The length stage is skipped
 when ``tie_break`` is 0 (the plan is then HiGHS's pick among the primary's optima).
+
+The solution's ``run_s`` and ``cpu_s`` are the sum over every HiGHS run of all stages
+(the time stage, a failed try at ``tbar``'s bound and each effort piece included; building
+the stages' models excluded): the plan's ``solve_s``.
 
 Limits: ``time_limit_s`` is one deadline for all stages, ``max_nodes`` bounds each MILP
 stage. A stage that stops at a limit leaves the plan at the best one found so far (status
