@@ -89,14 +89,15 @@ def pieces(milp: Milp) -> list[np.ndarray]:
     return [free[order[bounds[k]:bounds[k + 1]]] for k in range(count)]
 
 
-def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray) -> tuple[Milp, np.ndarray]:
+def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray, a_csc: sp.csc_matrix) -> tuple[Milp, np.ndarray]:
     """The piece ``cols`` on its own: its rows, with the other columns' values (fixed) moved
-    into the row bounds. Returns the sub-model and its rows' indices."""
-    a_csc = milp.a.tocsc()
+    into the row bounds. ``a_csc`` is ``milp.a`` by columns (converted once for all
+    pieces). Returns the sub-model and its rows' indices."""
     rows = np.unique(a_csc[:, cols].indices)
-    rest = np.setdiff1d(np.arange(milp.columns), cols)
+    others = x.copy()
+    others[cols] = 0.0
     a_rows = milp.a[rows]
-    shift = a_rows[:, rest] @ x[rest]
+    shift = a_rows @ others
     sub = dataclasses.replace(
         milp, cost=milp.cost[cols], col_lo=milp.col_lo[cols], col_hi=milp.col_hi[cols],
         integrality=milp.integrality[cols], is_binary=milp.is_binary[cols], a=a_rows[:, cols].tocsr(),
@@ -145,8 +146,9 @@ def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_lim
     runs: list[_solve.Solution] = []
     relaxed = solved = 0
     done: np.ndarray | None = out
+    a_csc = model.a.tocsc()
     for cols in pieces(model):
-        sub, _ = _sub_model(model, cols, x)
+        sub, _ = _sub_model(model, cols, x, a_csc)
         left = end - time.perf_counter()
         xs = _relaxed_optimum(sub, left, runs) if left > 0.0 else None
         relaxed += xs is not None
