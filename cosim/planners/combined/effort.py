@@ -13,6 +13,11 @@ segment clears, which face of the speed floor a velocity is beyond) stay free: f
 would make the answer depend on the length stage's arbitrary witnesses (seen on s1, s2 and
 s5 under other random seeds).
 
+Each piece is first solved as its LP relaxation (:func:`_relaxed_optimum`): a bound on the
+piece's MILP that is its optimum whenever the relaxed point's continuous columns admit 0/1
+witnesses (on s1-s5 always; on m1 one piece in four). Only the other pieces are solved as
+MILPs.
+
 HiGHS's QP solver would give a strictly convex objective (squared forces); it failed on m1's
 model with every integer fixed (dual infeasibilities it could not remove) and does not take
 integers, hence the weighted 1-norm.
@@ -22,6 +27,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -83,14 +89,15 @@ def pieces(milp: Milp) -> list[np.ndarray]:
     return [free[order[bounds[k]:bounds[k + 1]]] for k in range(count)]
 
 
-def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray) -> tuple[Milp, np.ndarray]:
+def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray, a_csc: sp.csc_matrix) -> tuple[Milp, np.ndarray]:
     """The piece ``cols`` on its own: its rows, with the other columns' values (fixed) moved
-    into the row bounds. Returns the sub-model and its rows' indices."""
-    a_csc = milp.a.tocsc()
+    into the row bounds. ``a_csc`` is ``milp.a`` by columns (converted once for all
+    pieces). Returns the sub-model and its rows' indices."""
     rows = np.unique(a_csc[:, cols].indices)
-    rest = np.setdiff1d(np.arange(milp.columns), cols)
+    others = x.copy()
+    others[cols] = 0.0
     a_rows = milp.a[rows]
-    shift = a_rows[:, rest] @ x[rest]
+    shift = a_rows @ others
     sub = dataclasses.replace(
         milp, cost=milp.cost[cols], col_lo=milp.col_lo[cols], col_hi=milp.col_hi[cols],
         integrality=milp.integrality[cols], is_binary=milp.is_binary[cols], a=a_rows[:, cols].tocsr(),
@@ -98,11 +105,37 @@ def _sub_model(milp: Milp, cols: np.ndarray, x: np.ndarray) -> tuple[Milp, np.nd
     return sub, rows
 
 
+@dataclass(frozen=True)
+class Effort:
+    """The effort stage's answer.
+
+    Attributes
+    ----------
+    x : ndarray or None
+        The plan (columns of the length stage's model), None when a piece was not solved
+        to optimality within the limits.
+    run_s : float
+        HiGHS's run time over all pieces' solves, seconds (building the pieces excluded).
+    cpu_s : float
+        Process CPU time of those runs, seconds.
+    relaxed : int
+        Pieces whose optimum came from the LP relaxation (:func:`_relaxed_optimum`).
+    milp : int
+        Pieces solved as MILPs.
+    """
+
+    x: np.ndarray | None
+    run_s: float
+    cpu_s: float
+    relaxed: int
+    milp: int
+
+
 def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_limit_s: float,
-                 max_nodes: int | None) -> np.ndarray | None:
-    """The least-effort plan among those as short as ``x2``'s (columns of ``milp2``), or
-    None when a piece is not solved to optimality within the limits (the caller keeps
-    ``x2``). ``time_limit_s`` is shared by the pieces, ``max_nodes`` bounds each."""
+                 max_nodes: int | None) -> Effort:
+    """The least-effort plan among those as short as ``x2``'s (columns of ``milp2``); its
+    ``x`` is None when a piece is not solved to optimality within the limits (the caller
+    keeps ``x2``). ``time_limit_s`` is shared by the pieces, ``max_nodes`` bounds each."""
     end = time.perf_counter() + time_limit_s
     model = effort_model(milp2, x2, length_max_m)
     f = milp2.blocks["f"].ravel()
@@ -110,18 +143,63 @@ def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_lim
     fixed = model.col_lo == model.col_hi
     x[fixed] = model.col_lo[fixed]
     out = x.copy()
+    runs: list[_solve.Solution] = []
+    relaxed = solved = 0
+    done: np.ndarray | None = out
+    a_csc = model.a.tocsc()
     for cols in pieces(model):
-        sub, _ = _sub_model(model, cols, x)
+        sub, _ = _sub_model(model, cols, x, a_csc)
         left = end - time.perf_counter()
-        if left <= 0.0:
-            return None
-        h = _solve.load(sub, time_limit_s=left, max_nodes=max_nodes, rel_gap=0.0, abs_gap=EFFORT_ABS_GAP_N)
-        # Presolve off: on m1's pieces it cost more than it saved (3.5 s against 7 s at the
-        # root of a 468-column piece, measured).
-        h.setOptionValue("presolve", "off")
-        _solve.set_start(h, np.arange(sub.columns), x[cols])
-        sol = _solve.run(h)
-        if sol.status != "optimal" or sol.x is None:
-            return None
-        out[cols] = sol.x
-    return out[:milp2.columns]
+        xs = _relaxed_optimum(sub, left, runs) if left > 0.0 else None
+        relaxed += xs is not None
+        if xs is None:
+            xs = _piece_milp(sub, x[cols], end - time.perf_counter(), max_nodes, runs)
+            solved += 1
+        if xs is None:
+            done = None
+            break
+        out[cols] = xs
+    return Effort(None if done is None else out[:milp2.columns], sum(r.run_s for r in runs),
+                  sum(r.cpu_s for r in runs), relaxed, solved)
+
+
+def _relaxed_optimum(sub: Milp, time_limit_s: float, runs: list[_solve.Solution]) -> np.ndarray | None:
+    """The piece's optimum from its LP relaxation, or None when that is not shown to be one.
+
+    The relaxation's optimum bounds the MILP's from below; when its continuous columns
+    admit integer witnesses (a second solve with every continuous column fixed, nothing to
+    minimise), the point is feasible for the MILP at that bound, so it is the MILP's optimum
+    (unique in the weighted forces, and with them in the states). On s1-s5 every UAV piece
+    passes: LP 0.7 ms and witnesses 0.15 ms against 5-25 ms for the piece's MILP (measured).
+    Appends its HiGHS runs to ``runs``.
+    """
+    integer = sub.integrality > 0
+    lp = dataclasses.replace(sub, integrality=np.zeros_like(sub.integrality))
+    sol = _solve.run(_solve.load(lp, time_limit_s=time_limit_s))
+    runs.append(sol)
+    if sol.status != "optimal" or sol.x is None:
+        return None
+    if not integer.any():
+        return sol.x
+    lo, hi = sub.col_lo.copy(), sub.col_hi.copy()
+    lo[~integer] = hi[~integer] = sol.x[~integer]
+    witness = dataclasses.replace(sub, col_lo=lo, col_hi=hi, cost=np.zeros(sub.columns))
+    sol_w = _solve.run(_solve.load(witness, time_limit_s=max(time_limit_s - sol.run_s, 1e-3)))
+    runs.append(sol_w)
+    return sol_w.x if sol_w.status == "optimal" else None
+
+
+def _piece_milp(sub: Milp, start: np.ndarray, time_limit_s: float, max_nodes: int | None,
+                runs: list[_solve.Solution]) -> np.ndarray | None:
+    """The piece's MILP from the start ``start``, or None when not proved optimal in the
+    limits. Appends its HiGHS run to ``runs``."""
+    if time_limit_s <= 0.0:
+        return None
+    h = _solve.load(sub, time_limit_s=time_limit_s, max_nodes=max_nodes, rel_gap=0.0, abs_gap=EFFORT_ABS_GAP_N)
+    # Presolve off: on m1's pieces it cost more than it saved (3.5 s against 7 s at the
+    # root of a 468-column piece, measured).
+    h.setOptionValue("presolve", "off")
+    _solve.set_start(h, np.arange(sub.columns), start)
+    sol = _solve.run(h)
+    runs.append(sol)
+    return sol.x if sol.status == "optimal" else None

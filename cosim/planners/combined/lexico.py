@@ -9,6 +9,9 @@ depends on its version, seed and presolve. Instead three problems are solved in 
    of ``epsilon`` (the objective is scaled by ``1 / epsilon`` for HiGHS, so its smallest
    meaningful difference, ``epsilon`` times a value weight, is far above the solver's
    tolerances). Primary values closer than :data:`PRIMARY_TOL` epsilon count as equal.
+   Where the objective is ``tbar`` plus smaller terms (:func:`_time_split`), ``tbar`` is
+   decided first: at its lower bound when a plan exists there (found by the rest's solve
+   with ``tbar`` fixed, :func:`_primary`), else by a time stage of its own.
 2. **Length**: with the primary held at its optimum (a row ``primary <= z1 + PRIMARY_TOL``),
    minimise the planned path length, each step's displacement measured by the
    :data:`LENGTH_SIDES`-gon norm (within 2 % of the Euclidean length, and with far fewer exact
@@ -16,12 +19,17 @@ depends on its version, seed and presolve. Instead three problems are solved in 
    :data:`LENGTH_ABS_GAP_M`, relative gap 0.
 3. **Effort**: every integer column fixed to the length stage's values, the path length
    held (``length <= L2 + LENGTH_TOL_M``), minimise the force 1-norm with distinct fixed
-   weights (:func:`effort_lp`): an LP whose optimal vertex, and with it every state, is
-   unique.
+   weights (:mod:`.effort`): its optimal forces, and with them every state, are unique.
+   Each UAV's piece is taken from its LP relaxation when that optimum has integer
+   witnesses, else solved as a MILP.
 
 The result is the optimum of the lexicographic problem (primary, length, effort) up to the
 stated tolerances, whichever equal optimum HiGHS meets first. The length stage is skipped
 when ``tie_break`` is 0 (the plan is then HiGHS's pick among the primary's optima).
+
+The solution's ``run_s`` and ``cpu_s`` are the sum over every HiGHS run of all stages
+(the time stage, a failed try at ``tbar``'s bound and each effort piece included; building
+the stages' models excluded): the plan's ``solve_s``.
 
 Limits: ``time_limit_s`` is one deadline for all stages, ``max_nodes`` bounds each MILP
 stage. A stage that stops at a limit leaves the plan at the best one found so far (status
@@ -54,6 +62,8 @@ LENGTH_SIDES = 16
 LENGTH_ABS_GAP_M = 1e-3
 #: Lengths within this of the shortest count as shortest (effort stage), metres.
 LENGTH_TOL_M = 1e-2
+#: Node limit of the try at ``tbar``'s lower bound (:func:`_primary`): the root node.
+PROBE_NODES = 1
 #: Smallest time (s) a later stage is given when the deadline has already passed: the
 #: stage then returns the start it was given.
 MIN_STAGE_S = 0.05
@@ -207,41 +217,109 @@ def _primary(milp: Milp, unit: float, end: float, max_nodes: int | None,
              ) -> tuple[_solve.Solution, Milp]:
     """The primary stage: ``tbar`` first where :func:`_time_split` allows, then the rest.
 
+    ``tbar``'s lower bound (the model's, valid for every plan) is tried first, by solving
+    the rest with ``tbar`` fixed there: a plan found proves that bound optimal, with no
+    separate time stage (s1-s5 and the improved rows of the benchmark: always; on the
+    2-UAV 30-step case this replaced a 2.4 s time stage by a 0.24 s solve). The start goes
+    in only when it does not end later. When the bound is infeasible it is raised by one
+    step and the time stage minimises ``tbar`` on its own, as before.
+
     Returns the solution (``bound`` in the model's units) and the model the later stages
     start from (``tbar`` fixed at its optimum when it was proved)."""
-    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
     tb = _time_split(milp)
-    base, x0, bound0 = milp, None, 0.0
-    if tb is not None:
-        cost = np.zeros(milp.columns)
-        cost[tb] = 1.0
-        # Whole steps: an absolute gap below one step proves the optimum exactly.
-        h = _solve.load(dataclasses.replace(milp, cost=cost, offset=0.0), time_limit_s=left(),
-                        max_nodes=max_nodes, rel_gap=0.0, abs_gap=0.5)
-        if start is not None:
-            _solve.set_start(h, start[0], start[1])
-        sol_t = _solve.run(h)
-        stages["time"] = _stage_info(sol_t)
-        if sol_t.status != "optimal" or sol_t.x is None:
-            return _as_primary(milp, sol_t), milp
-        t_star = float(np.round(sol_t.x[tb]))
-        lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
-        lo[tb] = hi[tb] = t_star
-        base, x0, bound0 = dataclasses.replace(milp, col_lo=lo, col_hi=hi), sol_t.x, milp.cost[tb] * t_star
+    if tb is None:
+        return _rest(milp, None, 0.0, unit, end, max_nodes, start, stages), milp
+    t_lo = float(milp.col_lo[tb])
+    base = _fixed(milp, tb, t_lo)
+    fits = start is not None and _start_value(start, tb) in (None, t_lo)
+    # The root node and half the time left only: a bound not reached there is left to the
+    # time stage, whose objective and start prove a later tbar sooner (4 UAVs, 6 steps:
+    # the probe needed 77 nodes, 5.2 s, to prove its bound infeasible; the time stage 1).
+    probe_nodes = PROBE_NODES if max_nodes is None else min(PROBE_NODES, max_nodes)
+    now = time.perf_counter()
+    probe = _rest(base, tb, milp.cost[tb] * t_lo, unit, now + 0.5 * (end - now), probe_nodes,
+                  start if fits else None, {})
+    if probe.x is not None:
+        stages["time"] = {"status": "optimal", "run_s": 0.0, "nodes": 0, "proof": "lower bound reached"}
+        if probe.status != "optimal" and end - time.perf_counter() > MIN_STAGE_S:
+            # Stopped by the probe's limits: tbar is proved, and the rest continues from
+            # the probe's plan with the full limits.
+            rest = _rest(base, tb, milp.cost[tb] * t_lo, unit, end, max_nodes, (np.arange(base.columns), probe.x),
+                         stages)
+            return _plus(rest, probe), base
+        stages["primary"] = _stage_info(probe)
+        return probe, base
+    if probe.status == "infeasible":
+        if t_lo + 1.0 > milp.col_hi[tb]:
+            stages["primary"] = _stage_info(probe)
+            return probe, milp
+        lo = milp.col_lo.copy()
+        lo[tb] = t_lo + 1.0
+        milp = dataclasses.replace(milp, col_lo=lo)
+    sol, base = _time_first(milp, tb, unit, end, max_nodes, start, stages)
+    return _plus(sol, probe), base
+
+
+def _plus(sol: _solve.Solution, other: _solve.Solution) -> _solve.Solution:
+    """``sol`` with ``other``'s HiGHS run time, CPU time and nodes added (it is HiGHS work
+    that led to ``sol``)."""
+    return dataclasses.replace(sol, run_s=sol.run_s + other.run_s, cpu_s=sol.cpu_s + other.cpu_s,
+                               nodes=sol.nodes + max(other.nodes, 0))
+
+
+def _start_value(start: tuple[np.ndarray, np.ndarray], col: int) -> float | None:
+    """The start's value of column ``col``, or None when the start leaves it free."""
+    hit = np.flatnonzero(np.asarray(start[0]) == col)
+    return float(np.asarray(start[1])[hit[0]]) if hit.size else None
+
+
+def _fixed(milp: Milp, col: int, value: float) -> Milp:
+    lo, hi = milp.col_lo.copy(), milp.col_hi.copy()
+    lo[col] = hi[col] = value
+    return dataclasses.replace(milp, col_lo=lo, col_hi=hi)
+
+
+def _time_first(milp: Milp, tb: int, unit: float, end: float, max_nodes: int | None,
+                start: tuple[np.ndarray, np.ndarray] | None, stages: dict[str, dict[str, object]]
+                ) -> tuple[_solve.Solution, Milp]:
+    """The time stage (``tbar`` alone, whole steps), then the rest with ``tbar`` fixed."""
+    cost = np.zeros(milp.columns)
+    cost[tb] = 1.0
+    # Whole steps: an absolute gap below one step proves the optimum exactly.
+    h = _solve.load(dataclasses.replace(milp, cost=cost, offset=0.0), time_limit_s=_left(end),
+                    max_nodes=max_nodes, rel_gap=0.0, abs_gap=0.5)
+    if start is not None:
+        _solve.set_start(h, start[0], start[1])
+    sol_t = _solve.run(h)
+    stages["time"] = _stage_info(sol_t)
+    if sol_t.status != "optimal" or sol_t.x is None:
+        return _as_primary(milp, sol_t), milp
+    t_star = float(np.round(sol_t.x[tb]))
+    base = _fixed(milp, tb, t_star)
+    x0 = (np.arange(base.columns), sol_t.x)
+    return _plus(_rest(base, tb, milp.cost[tb] * t_star, unit, end, max_nodes, x0, stages), sol_t), base
+
+
+def _left(end: float) -> float:
+    return max(end - time.perf_counter(), MIN_STAGE_S)
+
+
+def _rest(base: Milp, tb: int | None, bound0: float, unit: float, end: float, max_nodes: int | None,
+          start: tuple[np.ndarray, np.ndarray] | None, stages: dict[str, dict[str, object]]) -> _solve.Solution:
+    """The primary objective on ``base`` (``tbar`` fixed when ``tb`` is given, its part of
+    the objective ``bound0``), scaled by ``1 / unit``; records the ``primary`` stage."""
     scaled = dataclasses.replace(base, cost=base.cost / unit, offset=base.offset / unit)
     if tb is not None:
         scaled.cost[tb] = 0.0  # fixed: its constant is bound0
-    h = _solve.load(scaled, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
-    if x0 is not None:
-        _solve.set_start(h, np.arange(base.columns), x0)
-    elif start is not None:
+    h = _solve.load(scaled, time_limit_s=_left(end), max_nodes=max_nodes, rel_gap=0.0, abs_gap=PRIMARY_ABS_GAP)
+    if start is not None:
         _solve.set_start(h, start[0], start[1])
     sol1 = _solve.run(h)
     stages["primary"] = _stage_info(sol1)
     bound = None if sol1.bound is None else bound0 + sol1.bound * unit
     x = sol1.x
-    obj = None if x is None else float(milp.cost @ x + milp.offset)
-    return dataclasses.replace(sol1, objective=obj, bound=bound), base
+    obj = None if x is None else float(base.cost @ x + base.offset)
+    return dataclasses.replace(sol1, objective=obj, bound=bound)
 
 
 def _as_primary(milp: Milp, sol: _solve.Solution) -> _solve.Solution:
@@ -265,16 +343,18 @@ def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_no
     stages["length"] = _stage_info(sol2)
     x2 = sol2.x if sol2.x is not None else x2_start
     status = sol2.status if _rank(sol2.status) > _rank(sol1.status) else sol1.status
-    t3, c3 = time.perf_counter(), time.process_time()
+    t3 = time.perf_counter()
     per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
-    x3 = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
-    run3, cpu3 = time.perf_counter() - t3, time.process_time() - c3
-    stages["effort"] = {"status": "optimal" if x3 is not None else "not_solved", "run_s": round(run3, 6)}
-    if x3 is None and status == "optimal":
+    eff = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
+    stages["effort"] = {"status": "optimal" if eff.x is not None else "not_solved", "run_s": round(eff.run_s, 6),
+                        "wall_s": round(time.perf_counter() - t3, 6), "pieces_relaxed": eff.relaxed,
+                        "pieces_milp": eff.milp}
+    if eff.x is None and status == "optimal":
         status = "feasible"  # shortest, but not the one decided by the effort stage
     return dataclasses.replace(
-        sol1, x=(x3 if x3 is not None else x2)[:milp.columns], status=status,
-        run_s=sol1.run_s + sol2.run_s + run3, cpu_s=sol1.cpu_s + sol2.cpu_s + cpu3, nodes=sol1.nodes + sol2.nodes)
+        sol1, x=(eff.x if eff.x is not None else x2)[:milp.columns], status=status,
+        run_s=sol1.run_s + sol2.run_s + eff.run_s, cpu_s=sol1.cpu_s + sol2.cpu_s + eff.cpu_s,
+        nodes=sol1.nodes + sol2.nodes)
 
 
 def _stage_info(sol: _solve.Solution) -> dict[str, object]:
