@@ -259,11 +259,13 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
         chunk = [(i, j) for i in range(s0, min(s0 + per_source, len(sources))) for j in range(npt) if i != nu + j]
         done += len(chunk)
         got = refined(chunk)
-        kept.add(chunk, got)
         for (i, j), c in zip(chunk, got, strict=True):
             pair_cost[i, j] = c.cost
-            if keep_all:
-                cands[(i, j)] = c
+        # Every candidate while they are few; above that, only each chosen route.
+        if keep_all:
+            cands.update(zip(chunk, got, strict=True))
+        else:
+            kept.add(chunk, got)
         if time.perf_counter() - t0 > PROGRESS_AFTER_S:
             (progress or _stderr)(f"decoupled planner: {done} of {len(pairs)} paths refined, "
                                   f"{time.perf_counter() - t0:.1f} s")
