@@ -19,7 +19,7 @@ import numpy as np
 from cosim.planners.decoupled.checks import fillet_and_check
 from cosim.planners.decoupled.costs import edge_costs
 from cosim.planners.decoupled.obstacles import Obstacles, build_obstacles, lines_of, threat_penalty
-from cosim.planners.decoupled.paths import Graph, cheapest_paths, cheapest_routes
+from cosim.planners.decoupled.paths import Graph, cheapest_paths
 from cosim.planners.decoupled.roadmap import Roadmap, build_roadmap, connect
 from cosim.planners.decoupled.shorten import shorten_many, split_polyline
 from cosim.planners.decoupled.start import Lead, leads_many, roll_out_drift_m
@@ -169,69 +169,6 @@ def roadmap_paths(ctx: Context, terminals_m: np.ndarray, sources: np.ndarray, go
     """
     g = roadmap_graph(ctx, terminals_m)
     return (g, *graph_paths(g, sources, goals))
-
-
-#: Other roadmap routes tried per path (:func:`routes_from`), and the factor on the
-#: edges of the routes found so far.
-ALTERNATIVES = 2
-ALTERNATIVE_PENALTY = 3.0
-
-
-def routes_from(graph: Graph, source: int, goals: np.ndarray, count: int = ALTERNATIVES
-                ) -> tuple[np.ndarray, list[list[np.ndarray]]]:
-    """The cheapest roadmap route from ``source`` to each goal and up to ``count`` others.
-
-    Line of sight and tightening only shorten a route within its way round the zones, so a
-    cheapest roadmap route on the wrong side of a zone stays there (15 % longer than the
-    shortest path was seen). Each round multiplies the cost of every edge the source's
-    routes so far use by :data:`ALTERNATIVE_PENALTY` and runs Dijkstra again: the next
-    cheapest routes that leave those edges. :func:`refine_many` keeps the best of them after
-    shortening.
-
-    Every route is a row of node indices (:func:`.paths.cheapest_routes`), the rounds'
-    routes compared as rows.
-
-    Routes are not merged by homotopy class (around the zones and threat ranges): two
-    distinct Voronoi routes enclose a Voronoi cell between them, so they pass its site on
-    different sides, and every inner site is an obstacle; measured at 100 x 100 x 30 zones,
-    0.5 % of the alternatives repeat an earlier route's class (through a terminal's
-    connections). After line of sight 4.5 % do, but their tightened lengths differ by up to
-    59 m (the tightener stops after a few sweeps), so a class is not a result.
-
-    Returns
-    -------
-    cost : ndarray, shape (len(goals),)
-        The cheapest route's cost to each goal (``inf``: none).
-    routes : list of list of ndarray, shape (n, 2)
-        ``routes[j]``: the node positions of the cheapest route to ``goals[j]`` (empty if
-        none), then the other routes (repeats of an earlier route left out).
-    """
-    n = len(graph.nodes_m)
-    lo = np.minimum(graph.edges[:, 0], graph.edges[:, 1])
-    key = lo * n + np.maximum(graph.edges[:, 0], graph.edges[:, 1])
-    cost, seqs, lengths = cheapest_routes(graph, np.array([source]), goals)
-    rounds, sizes = [seqs[0]], [lengths[0]]
-    weight = graph.cost
-    for _ in range(count):
-        a, b = rounds[-1][:, :-1], rounds[-1][:, 1:]
-        step = b >= 0
-        used = np.minimum(a[step], b[step]) * n + np.maximum(a[step], b[step])
-        weight = np.where(np.isin(key, used), weight * ALTERNATIVE_PENALTY, weight)
-        _, seqs, lengths = cheapest_routes(graph, np.array([source]), goals, weight)
-        rounds.append(seqs[0])
-        sizes.append(lengths[0])
-    width = max(r.shape[1] for r in rounds)
-    padded = np.stack([np.pad(r, ((0, 0), (0, width - r.shape[1])), constant_values=-1) for r in rounds])
-    # Round q's route to goal j is new if it exists and equals no earlier round's.
-    new = np.stack(sizes) > 0
-    for q in range(1, len(rounds)):
-        new[q] &= ~(padded[:q] == padded[q]).all(axis=2).any(axis=0)
-    new[0] = True
-    # One gather per round; each route is a view of its row.
-    xy = graph.nodes_m[padded]
-    size = np.stack(sizes).tolist()
-    routes = [[xy[q, j, :size[q][j]] for q in np.flatnonzero(new[:, j]).tolist()] for j in range(len(goals))]
-    return cost[0], routes
 
 
 def refine_many(ctx: Context, raws: list[np.ndarray], roadmap_costs: list[float],

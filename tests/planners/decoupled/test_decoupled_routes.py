@@ -10,8 +10,8 @@ import pytest
 from scipy.sparse import csgraph, csr_matrix
 
 from cosim.bench.decoupled import large_scenario
-from cosim.planners.decoupled.context import ALTERNATIVE_PENALTY, make_context, roadmap_graph, routes_from
-from cosim.planners.decoupled.paths import Graph, cheapest_paths, cheapest_routes
+from cosim.planners.decoupled.context import make_context, roadmap_graph
+from cosim.planners.decoupled.paths import ALTERNATIVE_PENALTY, Graph, cheapest_paths, cheapest_routes, routes_from
 from cosim.planners.decoupled.start import roll_time_s
 
 
