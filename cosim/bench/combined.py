@@ -93,7 +93,7 @@ def _thesis_rows(repeats: int) -> list[dict[str, Any]]:
         solve, build, cpu = [], [], []
         for _ in range(repeats):
             p = plan_combined(sc)
-            solve.append(p.solve_s)
+            solve.append(p.details["highs_s"])
             cpu.append(p.details["solve_cpu_s"])
             build.append(p.details["model"]["build_s"])
         rows.append({"case": f"thesis {name}", "formulation": "thesis", "uavs": len(sc.uavs),
@@ -145,7 +145,7 @@ def _scaling_rows(steps: tuple[int, ...], uav_counts: tuple[int, ...], time_limi
                         t0 = time.perf_counter()
                         p = plan_combined(sc)
                         total.append(time.perf_counter() - t0)
-                        solve.append(p.solve_s)
+                        solve.append(p.details["highs_s"])
                         build.append(p.details["model"]["build_s"])
                 except NoPlanError as exc:
                     row.update(status="no_plan", reason=str(exc))
@@ -176,7 +176,7 @@ def _swarm_row() -> dict[str, Any]:
         return row
     stages = p.details["stages"]
     row.update(status=p.status, objective=p.objective, gap=p.gap, planner_s=time.perf_counter() - t0,
-               solve_s=p.solve_s, columns=p.details["model"]["columns"], rows=p.details["model"]["rows"],
+               solve_s=p.details["highs_s"], columns=p.details["model"]["columns"], rows=p.details["model"]["rows"],
                binaries=p.details["model"]["binaries"],
                stages={k: (v.get("status"), v.get("run_s"), v.get("nodes")) for k, v in stages.items()},
                proved=p.status == "optimal" and all(v.get("status") == "optimal" for v in stages.values()))

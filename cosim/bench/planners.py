@@ -51,7 +51,7 @@ def side_by_side(sc: Scenario, repeats: int) -> dict[str, Any]:
                 dec.append(t)
             else:
                 comb.append(t)
-                highs.append(plan.solve_s)
+                highs.append(plan.details["highs_s"])
     d, c = statistics.median(dec), statistics.median(comb)
     return {"case": sc.name, "decoupled_s": d, "combined_s": c,
             "combined_highs_s": statistics.median(highs), "ratio": d / c, "repeats": repeats}

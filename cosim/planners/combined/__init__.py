@@ -4,8 +4,10 @@
 options (``formulation: thesis`` is Appendix C, ``improved`` what the thesis's conclusions
 ask for; see :mod:`.thesis` and :mod:`.improved`), solves it with HiGHS and returns the
 contract's :class:`~cosim.planners.plan.Plan`. Times in the objective are in steps, as in
-the thesis; ``solve_s`` is HiGHS's runs alone (every lexicographic stage's, see
-:mod:`.lexico`), the build time is in ``details``.
+the thesis; ``solve_s`` is the planner's own time, from the scenario to the plan (as the
+decoupled planner's, so that the two compare), and ``details["highs_s"]`` HiGHS's runs
+alone (every lexicographic stage's, see :mod:`.lexico`, and the warm start's completion);
+the build time is in ``details`` too.
 
 The solve is lexicographic (:mod:`.lexico`): the formulation's objective, then the shortest
 path among its optima, then the least force effort, so that the plan is one well-defined
@@ -206,9 +208,10 @@ def plan_combined(scenario: Scenario, *, warm_start: Plan | None = None) -> Plan
     })
     if milp.info.get("symmetric_groups"):
         details["symmetric_groups"] = milp.info["symmetric_groups"]
-    # solve_s: HiGHS's time, including the small single-UAV solves that completed the start.
+    # HiGHS's time, including the small single-UAV solves that completed the start.
+    details["highs_s"] = round(sol.run_s + completion_s, 6)
     return Plan(
-        scenario=scenario.name, planner="combined", status=sol.status, solve_s=sol.run_s + completion_s,
+        scenario=scenario.name, planner="combined", status=sol.status, solve_s=time.perf_counter() - t0,
         uavs=plans, objective=sol.objective, gap=sol.gap, notes=tuple(notes), details=details,
     )
 

@@ -70,12 +70,14 @@ def test_a_relaxation_without_integer_witnesses_is_not_taken():
 
 
 @pytest.mark.parametrize("name", SCENARIOS)
-def test_tbar_at_its_lower_bound_needs_no_time_stage_and_solve_s_counts_every_stage(repo_root, name):
+def test_tbar_at_its_lower_bound_needs_no_time_stage_and_highs_s_counts_every_stage(repo_root, name):
     plan = plan_combined(load_scenario(repo_root / "scenarios" / f"{name}.yaml"))
     stages = plan.details["stages"]
     assert stages["time"] == {"status": "optimal", "run_s": 0.0, "nodes": 0, "proof": "lower bound reached"}
     counted = sum(float(s["run_s"]) for s in stages.values())
-    assert plan.solve_s == pytest.approx(counted, abs=1e-5)
+    assert plan.details["highs_s"] == pytest.approx(counted, abs=1e-5)
+    # solve_s is the whole planner's time, as the decoupled planner's.
+    assert plan.solve_s >= plan.details["highs_s"]
 
 
 def test_a_loose_lower_bound_falls_back_to_the_time_stage(repo_root):
