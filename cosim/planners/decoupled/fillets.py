@@ -123,7 +123,7 @@ def fillet_many(polylines_m: list[np.ndarray], radius_m: float, obst: Obstacles)
         if bad:
             redo.append(k)
             # The rounds move corners and set radii: the polyline is built again below.
-            nts, cleaned[k] = _resolved(cleaned[k], radii[k], *fl.built(k), bad, radius_m, obst)
+            nts, cleaned[k] = _resolved(cleaned[k], radii[k], bad, radius_m, obst)
         else:
             c0, c1 = int(fl.corner_at[k]), int(fl.corner_at[k + 1])
             nts = short_leg_notes(cleaned[k], radii[k], fl.radius_m[c0:c1], radius_m)
@@ -157,12 +157,13 @@ def _bad_corners(fl: Fillets, obst: Obstacles) -> list[list[tuple[int, int]]]:
     return out
 
 
-def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | None], used: np.ndarray,
-              bad: list[tuple[int, int]], radius_m: float, obst: Obstacles) -> tuple[list[str], np.ndarray]:
-    """The rounds of :func:`fillet` after the first build of a polyline's path (``bad``: its
-    arcs that enter a true zone): the notes and the polyline finally filleted, with
-    ``radii`` (changed in place) the radii wanted at its corners."""
+def _resolved(p: np.ndarray, radii: np.ndarray, bad: list[tuple[int, int]], radius_m: float,
+              obst: Obstacles) -> tuple[list[str], np.ndarray]:
+    """The rounds of :func:`fillet` after the first build of a polyline's path (``bad``, not
+    empty: its arcs that enter a true zone): the notes and the polyline finally filleted,
+    with ``radii`` (changed in place) the radii wanted at its corners."""
     notes: list[str] = []
+    used = np.zeros(0)
     # Each round resolves the first corner whose arc enters a zone: a detour keeps its radius
     # (and every later round sees the new polyline), a bisection reduces it.
     for _ in range(3 * len(radii) + 2):
@@ -181,7 +182,7 @@ def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | Non
             radii[j] = r
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {zid}: turn radius "
                          f"reduced to {r:.2f} m (below the {radius_m:g} m minimum)")
-        path, arcs, used = build_path(p, radii)
+        _, arcs, used = build_path(p, radii)
         bad = _bad_arcs(arcs, obst)
     else:
         # Out of attempts: the corners whose arcs still enter a zone stay sharp (their legs
@@ -191,7 +192,7 @@ def _resolved(p: np.ndarray, radii: np.ndarray, path: Path, arcs: list[Arc | Non
             v = p[j + 1]
             notes.append(f"fillet at ({v[0]:.1f}, {v[1]:.1f}) m would enter {obst.zone_ids[z]}: "
                          "flown as a sharp corner")
-        path, arcs, used = build_path(p, radii)
+        _, _, used = build_path(p, radii)
     notes.extend(short_leg_notes(p, radii, used, radius_m))
     return notes, p
 
