@@ -145,7 +145,7 @@ def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_lim
     out = x.copy()
     runs: list[_solve.Solution] = []
     relaxed = solved = 0
-    done: np.ndarray | None = out
+    complete = True
     a_csc = model.a.tocsc()
     for cols in pieces(model):
         sub, _ = _sub_model(model, cols, x, a_csc)
@@ -156,10 +156,10 @@ def effort_stage(milp2: Milp, x2: np.ndarray, length_max_m: np.ndarray, time_lim
             xs = _piece_milp(sub, x[cols], end - time.perf_counter(), max_nodes, runs)
             solved += 1
         if xs is None:
-            done = None
+            complete = False
             break
         out[cols] = xs
-    return Effort(None if done is None else out[:milp2.columns], sum(r.run_s for r in runs),
+    return Effort(out[:milp2.columns] if complete else None, sum(r.run_s for r in runs),
                   sum(r.cpu_s for r in runs), relaxed, solved)
 
 

@@ -29,7 +29,7 @@ when ``tie_break`` is 0 (the plan is then HiGHS's pick among the primary's optim
 
 The solution's ``run_s`` and ``cpu_s`` are the sum over every HiGHS run of all stages
 (the time stage, a failed try at ``tbar``'s bound and each effort piece included; building
-the stages' models excluded): the plan's ``solve_s``.
+the stages' models excluded): the plan's ``details["highs_s"]``.
 
 Limits: ``time_limit_s`` is one deadline for all stages, ``max_nodes`` bounds each MILP
 stage. A stage that stops at a limit leaves the plan at the best one found so far (status
@@ -333,10 +333,9 @@ def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_no
               stages: dict[str, dict[str, object]]) -> _solve.Solution:
     """The length and effort stages after the primary ``sol1``; fills ``stages``."""
     assert sol1.x is not None
-    left = lambda: max(end - time.perf_counter(), MIN_STAGE_S)  # noqa: E731 - read at each stage
     x = sol1.x
     milp2 = length_model(milp, milp.cost / unit, float(milp.cost @ x) / unit + PRIMARY_TOL)
-    h2 = _solve.load(milp2, time_limit_s=left(), max_nodes=max_nodes, rel_gap=0.0, abs_gap=LENGTH_ABS_GAP_M)
+    h2 = _solve.load(milp2, time_limit_s=_left(end), max_nodes=max_nodes, rel_gap=0.0, abs_gap=LENGTH_ABS_GAP_M)
     x2_start = np.r_[x, step_lengths(milp, x)]
     _solve.set_start(h2, np.arange(milp2.columns), x2_start)
     sol2 = _solve.run(h2)
@@ -345,7 +344,7 @@ def _shortest(milp: Milp, sol1: _solve.Solution, unit: float, end: float, max_no
     status = sol2.status if _rank(sol2.status) > _rank(sol1.status) else sol1.status
     t3 = time.perf_counter()
     per_uav = step_lengths(milp, x2[:milp.columns]).reshape(milp.blocks["s"].shape[0], -1).sum(axis=1)
-    eff = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, left(), max_nodes)
+    eff = effort_stage(milp2, x2, per_uav + LENGTH_TOL_M / per_uav.size, _left(end), max_nodes)
     stages["effort"] = {"status": "optimal" if eff.x is not None else "not_solved", "run_s": round(eff.run_s, 6),
                         "wall_s": round(time.perf_counter() - t3, 6), "pieces_relaxed": eff.relaxed,
                         "pieces_milp": eff.milp}
