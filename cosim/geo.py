@@ -67,6 +67,18 @@ class LocalFrame:
         return (e[0] * dx + e[1] * dy, n[0] * dx + n[1] * dy + n[2] * dz,
                 u[0] * dx + u[1] * dy + u[2] * dz)
 
+    def to_east_north(self, lat_rad: float, lon_rad: float, h_m: float) -> tuple[float, float]:
+        """(latitude rad, longitude rad, height m) -> (east, north) m: :meth:`to_local`'s first
+        two, the same floats, without the up component (the flight loop's position, every
+        step of every aircraft, needs no more)."""
+        sl = math.sin(lat_rad)
+        n_m = _A / math.sqrt(1.0 - _E2 * sl * sl)
+        c = (n_m + h_m) * math.cos(lat_rad)
+        dx, dy = c * math.cos(lon_rad) - self.x0, c * math.sin(lon_rad) - self.y0
+        dz = (n_m * (1.0 - _E2) + h_m) * sl - self.z0
+        e, n = self.e, self.n
+        return e[0] * dx + e[1] * dy, n[0] * dx + n[1] * dy + n[2] * dz
+
     def to_geodetic(self, x_m: float, y_m: float, z_m: float = 0.0) -> tuple[float, float, float]:
         """(east, north, up) m -> (latitude deg, longitude deg, height m)."""
         e, n, u = self.e, self.n, self.u

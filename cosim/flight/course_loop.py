@@ -15,8 +15,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cosim.flight.path_geometry import clamp, wrap_pi
 from cosim.physics import G_MPS2  # the followers import it from here
+
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -69,19 +71,21 @@ class IntegralCompensator:
     def command(self, t_s: float, course_rad: float, chi_c: float) -> float:
         """``chi_c`` less the autopilot's integral term, as a course command (rad), within pi
         of ``course_rad``."""
-        loop = self.loop
+        # (wrap_pi written out, ``(a + pi) % tau - pi``: this runs per UAV per guidance tick.)
         z = self._z
-        if z > 0.0 and self.last is not None:
-            t0, cmd0, e0 = self.last
+        last = self.last
+        if z > 0.0 and last is not None:
+            t0, cmd0, e0 = last
             # The autopilot held cmd0 since t0 and integrated its error at every step: the
             # mean of the error then and now is close to what it added.
-            e_mid = 0.5 * (e0 + wrap_pi(cmd0 - course_rad))
+            e_mid = 0.5 * (e0 + ((cmd0 - course_rad + _PI) % _TWO_PI - _PI))
+            loop = self.loop
             bank = loop.course_kp * (e_mid + z * self.integral_rad_s)
             if not (abs(bank) >= 0.999 * loop.bank_limit_rad and bank * e_mid > 0.0):
                 dt = t_s - t0
                 self.integral_rad_s += e_mid * (0.0 if 0.0 > dt else dt)
-        e_cmd = wrap_pi(chi_c - course_rad) - z * self.integral_rad_s
-        cmd = course_rad + wrap_pi(e_cmd)
+        e_cmd = ((chi_c - course_rad + _PI) % _TWO_PI - _PI) - z * self.integral_rad_s
+        cmd = course_rad + ((e_cmd + _PI) % _TWO_PI - _PI)
         self.last = (t_s, cmd, e_cmd)
         return cmd
 
@@ -114,10 +118,15 @@ def rollout_course_rad(bank_rad: float, bank_ref_rad: float, vg_mps: float,
     like ``bank - bank_ref``; zero when the bank is the path's)."""
     if bank_rate_rps <= 0.0 or vg_mps <= 0.0:
         return 0.0
-    b = clamp(bank_rad, -1.48, 1.48)
-    r = clamp(bank_ref_rad, -1.48, 1.48)
+    b = bank_rad if bank_rad < 1.48 else 1.48  # (clamp written out: per UAV per tick)
+    b = b if b > -1.48 else -1.48
+    r = bank_ref_rad if bank_ref_rad < 1.48 else 1.48
+    r = r if r > -1.48 else -1.48
     # L is convex with slope tan: the gap below its tangent at the path's bank is the
     # integral of the excess course rate over the roll, times the rate limit. (On a leg the
-    # path's bank is 0, where L and its slope are 0: the gap is L(b), the same float.)
-    gap = _log_sec(b) if r == 0.0 else _log_sec(b) - _log_sec(r) - math.tan(r) * (b - r)
+    # path's bank is 0, where L and its slope are 0: the gap is L(b), the same float; b is
+    # already within 1.48, so L(b) is -ln(cos(b)).)
+    gap = -math.log(math.cos(b if b >= 0.0 else -b))
+    if r != 0.0:
+        gap = gap - _log_sec(r) - math.tan(r) * (b - r)
     return G_MPS2 / (vg_mps * bank_rate_rps) * math.copysign(gap, b - r)

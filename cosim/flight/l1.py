@@ -25,10 +25,12 @@ import math
 
 from cosim.flight.course_loop import G_MPS2, CourseLoop, bank_to_course_cmd, rollout_course_rad
 from cosim.flight.guidance_gains import L1Gains
-from cosim.flight.path_geometry import clamp, wrap_pi
+from cosim.flight.path_geometry import clamp
 from cosim.flight.preview import PathPreview
 from cosim.flight.sequencer import Location, SegmentSequencer
 
+_PI = math.pi
+_TWO_PI = 2.0 * math.pi
 _HALF_PI = 0.5 * math.pi
 _MIN_INTERCEPT_RAD = math.radians(5.0)
 
@@ -96,16 +98,19 @@ class L1Law:
                    groundspeed_mps: float, airspeed_mps: float) -> float:
         """Course command (rad) before the integral compensation."""
         # Conditionals, not the builtin max and min: this runs per UAV per guidance tick.
+        # (clamp, wrap_pi and l1_m written out: about 25 small calls per tick were a sixth
+        # of the follower's time in the loop.)
         vg = 0.0 if 0.0 > groundspeed_mps else groundspeed_mps
-        if self._t_prev is not None and t_s > self._t_prev:
-            self._period_s = t_s - self._t_prev
+        t_prev = self._t_prev
+        if t_prev is not None and t_s > t_prev:
+            self._period_s = t_s - t_prev
             # The bank, from the course rate of a coordinated turn (the follower is given no
             # attitude).
-            rate = wrap_pi(course_rad - self._course_prev) / self._period_s
+            rate = ((course_rad - self._course_prev + _PI) % _TWO_PI - _PI) / self._period_s
             self._bank_est_rad = math.atan(vg * rate / G_MPS2)
         self._t_prev, self._course_prev = t_s, course_rad
         seg = loc.segment
-        l1 = self.l1_m(vg)
+        l1 = self._l1_s * (1.0 if 1.0 > vg else vg) / _PI
         e = loc.xtrack_m
         chi_t = seg.course_at(loc.along_m) if seg.is_arc else seg.course_rad
         # The course the preview makes the aircraft fly here, not the path's tangent: the
@@ -113,7 +118,9 @@ class L1Law:
         chi_t, turn, turn_here = self._preview.update(t_s, seq, loc, chi_t, vg)
         # The L1 point on the tangent line, at no more than the intercept angle the aircraft
         # can still turn out of (far off the line, or |e| >= L1 where there is no L1 point).
-        e_c = clamp(e / l1, -1.0, 1.0) * l1
+        q = e / l1
+        q = q if q < 1.0 else 1.0
+        e_c = (q if q > -1.0 else -1.0) * l1
         e_abs = abs(e_c)
         if e_abs > self._uncapped * l1:
             e_max = l1 * math.sin(self.max_intercept_rad(vg))
@@ -132,8 +139,12 @@ class L1Law:
         # aircraft's lag twice, rolled out early and left it under-turned outside the leg.
         ahead = rollout_course_rad(self._bank_est_rad, math.atan(accel_here / G_MPS2), vg,
                                    self.loop.bank_rate_rps)
-        eta = clamp(wrap_pi(chi_l1 - course_rad - ahead), -_HALF_PI, _HALF_PI)
+        eta = (chi_l1 - course_rad - ahead + _PI) % _TWO_PI - _PI
+        eta = eta if eta < _HALF_PI else _HALF_PI
+        eta = eta if eta > -_HALF_PI else -_HALF_PI
         accel = self._k * vg * vg / l1 * math.sin(eta) + accel_path
         lim = self.loop.bank_limit_rad
-        bank = clamp(math.atan(accel / G_MPS2), -lim, lim)
+        bank = math.atan(accel / G_MPS2)
+        bank = bank if bank < lim else lim
+        bank = bank if bank > -lim else -lim
         return bank_to_course_cmd(self.loop, course_rad, bank, vg, self._period_s)

@@ -168,16 +168,23 @@ class SegmentSequencer:
             along, e = self._locate(seg, x_m, y_m)
             entered_now = True
         self._i = i
-        self._check_stall(t_s, i, seg, along, x_m, y_m)
+        # The stall check and the location both want the distance along clamped to the segment.
+        length = seg.length_m
+        s_local = along if along < length else length
+        s_local = s_local if s_local > 0.0 else 0.0
+        self._check_stall(t_s, i, seg, s_local, x_m, y_m)
         if self._hold is not None:
             along, e = self._locate(self._hold, x_m, y_m)
             return self._location(self.last_path + 1, self._hold, along, e)
-        return self._location(i, seg, along, e)
+        return self._location(i, seg, along, e, s_local)
 
     # --- internals -----------------------------------------------------------------------
 
-    def _location(self, i: int, seg: ManagedSegment, along: float, e: float) -> Location:
-        s_local = clamp(along, 0.0, seg.length_m)
+    def _location(self, i: int, seg: ManagedSegment, along: float, e: float,
+                  s_local: float | None = None) -> Location:
+        """The location at ``along`` on ``seg`` (``s_local``: ``along`` clamped to it, if known)."""
+        if s_local is None:
+            s_local = clamp(along, 0.0, seg.length_m)
         # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.
         return _new_tuple(Location, (i, seg, along, e, seg.src_s0_m + seg.src_scale * s_local,
                                      seg.src_index(s_local), self._done))
@@ -216,9 +223,10 @@ class SegmentSequencer:
         return (self._progress_rad * seg.radius_m,
                 seg.direction * (math.hypot(dx, dy) - seg.radius_m))
 
-    def _check_stall(self, t_s: float, i: int, seg: ManagedSegment, along: float,
+    def _check_stall(self, t_s: float, i: int, seg: ManagedSegment, s_local_m: float,
                      x_m: float, y_m: float) -> None:
-        s = self._starts_m[i] + clamp(along, 0.0, seg.length_m)
+        """A stall ends the path; ``s_local_m`` is the distance along ``seg``, clamped to it."""
+        s = self._starts_m[i] + s_local_m
         if s > self._best_s_m + self.stall_progress_m or self._best_s_m == -math.inf:
             self._best_s_m = s
             self._t_best_s = t_s
@@ -228,7 +236,7 @@ class SegmentSequencer:
                         f"(at {s:.1f} m of {self.path_length_m():.1f} m "
                         f"of the filleted path); giving up", (x_m, y_m))
             self._done = True
-            self._hold = hold_line(seg) if not seg.is_arc else _tangent_hold(seg, along)
+            self._hold = hold_line(seg) if not seg.is_arc else _tangent_hold(seg, s_local_m)
             self._entered = False
 
     def _issue(self, t_s: float, seg: ManagedSegment, kind: str, detail: str,

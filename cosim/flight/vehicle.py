@@ -124,6 +124,7 @@ class Vehicle:
         self.origin = origin
         self.wind = wind
         self._frame = LocalFrame(origin.lat_deg, origin.lon_deg, origin.ground_m)
+        self._to_east_north = self._frame.to_east_north
         self._fdm = fdm = JSBSimAdapter(aircraft_dir, self.dt_s)
         fdm.set_property("ap/enabled", 0.0)
         g = self.gains
@@ -251,8 +252,8 @@ class Vehicle:
     def _check(self, st: AircraftState, h_cmd: float) -> None:
         vt, phi, theta = st.airspeed_mps, st.bank_rad, st.pitch_rad
         h = st.altitude_m + self._ground_m
-        if not (math.isfinite(vt) and math.isfinite(phi) and math.isfinite(theta)
-                and math.isfinite(h)):
+        # A finite sum means every term is finite (a NaN or an infinity makes the sum so).
+        if not math.isfinite(vt + phi + theta + h):
             raise FlightDiverged("NaN in the flight model state")
         if vt < self._min_speed:
             raise FlightDiverged(f"airspeed {vt:.1f} m/s below the stall margin "
@@ -277,7 +278,7 @@ class Vehicle:
         lat = self._lat()
         lon = self._lon()
         h = self._h()
-        x, y, _ = self._frame.to_local(lat, lon, h)
+        x, y = self._to_east_north(lat, lon, h)
         vn = self._vn() * M_PER_FT
         ve = self._ve() * M_PER_FT
         # tuple.__new__ directly: the named tuple's generated __new__ is one more Python call.

@@ -263,10 +263,16 @@ class CoSimulation:
 
     def _command(self, a: UavAgent, st: AircraftState, finished: set[str]) -> GuidanceCommand:
         """Guidance and checks of one UAV from its state ``st`` at the tick's time; its command."""
-        cmd = a.follower.update(st.t_s, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
+        t = st.t_s
+        cmd = a.follower.update(t, st.x_m, st.y_m, st.course_rad, st.groundspeed_mps)
         a.last_state, a.last_cmd = st, cmd
         a.track.append(st, cmd.course_cmd_rad, cmd.xtrack_m)
-        self._check(a, st, cmd.done, finished)
+        zones = a.zones
+        before = zones.inside
+        hits = zones.check(t, st.x_m, st.y_m)
+        # Most ticks change nothing: the status checks run when something may have happened.
+        if hits or cmd.done or t >= self._time_limit_s:
+            self._check(a, t, hits, before, cmd.done, finished)
         return cmd
 
     def _snapshot(self, finished: frozenset[str] | set[str] = frozenset()) -> WorldSnapshot:
@@ -308,12 +314,11 @@ class CoSimulation:
             self.recorder.poses(t, [(a.uav_id, _pose_sample(a)) for a in agents[i:j]])
             i = j
 
-    def _check(self, a: UavAgent, st: AircraftState, done: bool, finished: set[str]) -> None:
-        """Status changes of one UAV from its state ``st``: zones, end of path, time limit;
-        ``finished`` gets it if it passed the end of its mission path."""
-        t = st.t_s
-        before = a.zones.inside
-        hits = a.zones.check(t, st.x_m, st.y_m)
+    def _check(self, a: UavAgent, t: float, hits: list[Zone], before: frozenset[str], done: bool,
+               finished: set[str]) -> None:
+        """Status changes of one UAV at ``t``: the zones it is in (``hits``; ``before``: their
+        ids at the tick before), end of path, time limit; ``finished`` gets it if it passed the
+        end of its mission path."""
         if hits and self._zones_entered(a, t, hits, before):
             return
         if done:
