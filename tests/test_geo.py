@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from cosim.geo import LocalFrame, geodetic_to_local, local_to_geodetic
@@ -32,3 +33,15 @@ def test_north_metre_is_a_meridian_arc():
 def test_inverse_function():
     e, n, u = geodetic_to_local(39.65, -79.95, 300.0, *local_to_geodetic(39.65, -79.95, 300.0, 10, -20, 5))
     assert (e, n, u) == pytest.approx((10, -20, 5), abs=1e-6)
+
+
+def test_east_north_are_to_locals_first_two_exactly():
+    """The flight loop's position read (to_east_north) gives to_local's east and north, the
+    same floats, across a field of kilometres and heights of hundreds of metres."""
+    rng = np.random.default_rng(7)
+    f = LocalFrame(39.65, -79.95, 300.0)
+    lat = np.radians(39.65 + rng.uniform(-0.05, 0.05, 500))
+    lon = np.radians(-79.95 + rng.uniform(-0.05, 0.05, 500))
+    h = 300.0 + rng.uniform(0.0, 500.0, 500)
+    for a, b, c in zip(lat.tolist(), lon.tolist(), h.tolist(), strict=True):
+        assert f.to_east_north(a, b, c) == f.to_local(a, b, c)[:2]
