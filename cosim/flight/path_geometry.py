@@ -139,7 +139,7 @@ class PathTurns:
     """
 
     __slots__ = ("starts_m", "_theta0", "_int0", "_rate", "_end_m", "_theta_end", "_int_end",
-                 "_next_turn_m")
+                 "_next_turn_m", "_run")
 
     def __init__(self, segments: Sequence[ManagedSegment]) -> None:
         if not segments:
@@ -168,16 +168,27 @@ class PathTurns:
             if self._rate[k] != 0.0 and segments[k].length_m > 0.0:
                 nxt = self.starts_m[k]
             self._next_turn_m[k] = nxt
+        #: The last straight stretch :meth:`straight` found, ``[lo, hi)`` metres, ``hi`` the
+        #: next turn's start: every distance in it has that answer without a bisection.
+        self._run = (math.inf, -math.inf)
 
     def straight(self, s0_m: float, s1_m: float) -> bool:
         """Whether the path has no curvature from ``s0_m`` to ``s1_m`` metres along it (then
         every window between them turns 0)."""
         if s0_m >= self._end_m:
             return True
+        lo, hi = self._run
+        if lo <= s0_m < hi:
+            # (Every segment starting in [lo, hi) is straight and has the same next turn.)
+            return hi >= s1_m
         k = bisect_right(self.starts_m, s0_m) - 1
         if k < 0:
             k = 0
-        return self._rate[k] == 0.0 and self._next_turn_m[k] >= s1_m
+        if self._rate[k] != 0.0:
+            return False
+        hi = self._next_turn_m[k]
+        self._run = (self.starts_m[k] if k > 0 else -math.inf, hi)
+        return hi >= s1_m
 
     def at(self, s_m: float) -> tuple[float, float]:
         """``(theta(s_m), I(s_m))``: the course change from the path's start to ``s_m`` metres

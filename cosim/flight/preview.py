@@ -172,19 +172,29 @@ class PathPreview:
         self._t_prev, self._vg = t_s, groundspeed_mps
         now = self._dist_m
         chi = path_course_rad
+        s = self._start
         if d:
             c_prev = c[-1]
             if chi != c_prev:  # (on a leg it is the same float: nothing to unwrap)
                 chi = c_prev + wrap_pi(chi - c_prev)
                 if chi != c_prev:
                     self._bent = len(d)
-            j.append(j[-1] + 0.5 * (c_prev + chi) * (now - d[-1]))
+            j_now = j[-1] + 0.5 * (c_prev + chi) * (now - d[-1])
+            if chi == c_prev and len(d) - 2 >= s and c[-2] == chi:
+                # A straight run (three points of one course): its last point moves on, as
+                # the course between its ends is that one course (and the integral is
+                # linear there). A leg keeps two points, not one a tick.
+                d[-1] = now
+                j[-1] = j_now
+            else:
+                d.append(now)
+                c.append(chi)
+                j.append(j_now)
         else:
+            d.append(now)
+            c.append(chi)
             j.append(0.0)
-        d.append(now)
-        c.append(chi)
         keep_m = self._half_s * groundspeed_mps
-        s = self._start
         while len(d) - s > 2 and d[s + 1] <= now - keep_m:
             s += 1
         if s >= _COMPACT:

@@ -85,3 +85,37 @@ def test_straight_is_true_only_where_no_curved_segment_lies_between():
     # A zero-length arc turns nothing.
     flat = [segs[0], ManagedSegment(Arc((10.0, R), R, -math.pi / 2, 0.0), 1, 1, 10.0, 1.0), segs[2]]
     assert PathTurns(flat).straight(0.0, 30.0)
+
+
+def _straight_brute(segs: list[ManagedSegment], s0_m: float, s1_m: float) -> bool:
+    """No segment of non-zero length and curvature overlaps [s0, s1] (the first extended
+    before the start, the path straight past its end)."""
+    start = 0.0
+    for k, seg in enumerate(segs):
+        end = start + seg.length_m
+        lo = -math.inf if k == 0 else start
+        if seg.course_rate_per_m != 0.0 and seg.length_m > 0.0 and lo < s1_m and s0_m < end:
+            return False
+        start = end
+    return True
+
+
+def test_straight_remembers_its_stretch_without_changing_an_answer():
+    """Queries in any order (the cached stretch hit, missed and replaced) answer as the brute
+    force does, on a path of legs, arcs and a zero-length arc."""
+    segs = _segments()
+    far = Line(segs[2].geometry.end_m, (segs[2].geometry.end_m[0], segs[2].geometry.end_m[1] + 5.0))
+    arc2 = Arc((segs[2].geometry.end_m[0] + R, far.end_m[1]), R, math.pi, -math.pi / 3)
+    zero = Arc(far.end_m, R, 0.0, 0.0)
+    s = [0.0, 10.0, 10.0 + segs[1].length_m]
+    extra = [ManagedSegment(far, 3, 3, s[2] + 10.0, 1.0), ManagedSegment(zero, 4, 4, s[2] + 15.0, 1.0),
+             ManagedSegment(arc2, 5, 5, s[2] + 15.0, 1.0)]
+    segs = segs + extra
+    turns = PathTurns(segs)
+    rng = np.random.default_rng(3)
+    s0 = rng.uniform(-5.0, 60.0, 4000)
+    # Runs of nearby queries (as a follower makes) mixed with jumps.
+    s0[::3] = np.sort(s0[::3])
+    s1 = s0 + rng.uniform(0.0, 8.0, 4000)
+    for a, b in zip(s0.tolist(), s1.tolist(), strict=True):
+        assert turns.straight(a, b) == _straight_brute(segs, a, b), (a, b)
