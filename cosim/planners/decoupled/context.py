@@ -38,6 +38,8 @@ class Context:
     roadmap: Roadmap
     #: Roll-in time before a path's first turn, seconds (:func:`.start.roll_time_s`).
     roll_s: float = 0.0
+    #: Delay of the aircraft's turn behind a roll-out, seconds (:func:`.start.turn_exit_delay_s`).
+    exit_delay_s: float = 0.0
     #: Fastest UAV's speed, m/s (for the visibility graph's roll-out clearance).
     speed_mps: float = 0.0
     _edges: dict = field(default_factory=dict, compare=False, repr=False)
@@ -110,7 +112,7 @@ class Candidate:
 
 def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: DecoupledOptions,
                  box_points_m: np.ndarray, terminals_m: np.ndarray, terminal_names: list[str],
-                 roll_s: float = 0.0, speed_mps: float = 0.0) -> Context:
+                 roll_s: float = 0.0, speed_mps: float = 0.0, exit_delay_s: float = 0.0) -> Context:
     """Obstacles, roadmap and roadmap edge costs of a snapshot.
 
     Parameters
@@ -126,10 +128,12 @@ def make_context(zones: tuple[Zone, ...], threats: tuple[Threat, ...], opts: Dec
         Roll-in time before a path's first turn, seconds.
     speed_mps : float
         Fastest UAV's speed, m/s.
+    exit_delay_s : float
+        Delay of the aircraft's turn behind a roll-out, seconds.
     """
     obst = build_obstacles(zones, threats, opts.inflate, terminals_m, terminal_names)
     rm = build_roadmap(zones, threats, box_points_m, opts.border_margin_m)
-    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s, speed_mps=speed_mps)
+    return Context(opts=opts, obst=obst, roadmap=rm, roll_s=roll_s, speed_mps=speed_mps, exit_delay_s=exit_delay_s)
 
 
 def terminal_graph(ctx: Context, terminals_m: np.ndarray) -> Graph:
@@ -365,7 +369,7 @@ def _leads(ctx: Context, polylines: list[np.ndarray], paths: list[int], vels: li
     rep_banks = [0.0] * len(firsts)
     for p, v, bank, q in zip(polylines, vk, bk, slot, strict=True):
         reps[q], rep_vels[q], rep_banks[q] = p[:2], v, bank  # type: ignore[assignment]
-    found = leads_many(reps, rep_vels, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst, rep_banks)
+    found = leads_many(reps, rep_vels, ctx.opts.min_turn_radius_m, ctx.roll_s, ctx.obst, rep_banks, ctx.exit_delay_s)
     return [[Lead(ld.segments, np.concatenate((ld.rest_m[:1], p[1:])), ld.roll_in_m, ld.turn_rad) for ld in found[q]]
             for p, q in zip(polylines, slot, strict=True)]
 

@@ -26,7 +26,14 @@ from cosim.errors import NoPlanError
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.heading import initial_direction
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.start import flight_speed_mps, leads_many, roll_out_drift_m, roll_time_s, side_lead
+from cosim.planners.decoupled.start import (
+    flight_speed_mps,
+    leads_many,
+    roll_out_drift_m,
+    roll_time_s,
+    side_lead,
+    turn_exit_delay_s,
+)
 from cosim.planners.path import Path
 from cosim.scenario.model import CircleZone, Scenario, Zone
 
@@ -106,7 +113,7 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
 
     def context(zs: tuple[Zone, ...]) -> Context:
         return make_context(zs, threats, opts, box, np.vstack([start_m, home]), [who, "the base"],
-                            roll_time_s(scenario), speed)
+                            roll_time_s(scenario), speed, turn_exit_delay_s(scenario))
 
     ctx = context(zones)
     cand = home_candidates(ctx, start_m[None, :], home)[0]
@@ -169,7 +176,7 @@ def _aimed(ctx: Context, route_ctx: Context, polyline_m: np.ndarray, home_m: np.
     opts = ctx.opts
     poly = np.asarray(polyline_m, dtype=float)
     for _ in range(AIM_ROUNDS):
-        lead = side_lead(poly, velocity_mps, opts.min_turn_radius_m, ctx.roll_s, side, bank_rad)
+        lead = side_lead(poly, velocity_mps, opts.min_turn_radius_m, ctx.roll_s, side, bank_rad, ctx.exit_delay_s)
         if lead is None:
             return None
         rest = home_candidates(route_ctx, lead.rest_m[:1], home_m)[0]
@@ -177,7 +184,8 @@ def _aimed(ctx: Context, route_ctx: Context, polyline_m: np.ndarray, home_m: np.
             return None
         aimed = np.vstack([poly[:1], rest.shortened_m[1:]])
         if np.allclose(aimed[1], poly[1], rtol=0.0, atol=AIM_TOL_M):
-            clear = leads_many([aimed], [velocity_mps], opts.min_turn_radius_m, ctx.roll_s, ctx.obst, [bank_rad])[0]
+            clear = leads_many([aimed], [velocity_mps], opts.min_turn_radius_m, ctx.roll_s, ctx.obst, [bank_rad],
+                               ctx.exit_delay_s)[0]
             if any(np.allclose(ld.rest_m[0], lead.rest_m[0], rtol=0.0, atol=AIM_TOL_M) for ld in clear):
                 return Path(lead.segments + rest.path.segments)
             return None

@@ -23,7 +23,7 @@ from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.decoupled.paths import ALTERNATIVES, Graph, routes_from
-from cosim.planners.decoupled.start import flight_velocities, roll_time_s
+from cosim.planners.decoupled.start import flight_velocities, roll_time_s, turn_exit_delay_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -224,7 +224,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     flown = flight_velocities(scenario)
     ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
                        names + ["the base"], roll_time_s(scenario),
-                       max((float(np.hypot(*v)) for v in flown), default=0.0))
+                       max((float(np.hypot(*v)) for v in flown), default=0.0), turn_exit_delay_s(scenario))
 
     sources = np.arange(nu + npt) if multi else np.arange(nu)
     goals = nu + np.arange(npt)

@@ -27,6 +27,21 @@ the same rate (:func:`_roll`): banked towards the turn, its current turn goes on
 of the roll; banked away from it, it first rolls out through wings level, still turning the
 other way, then rolls in. Each side's turn thus starts where that side's roll ends, and the
 shorter total is taken as before.
+
+A banked aircraft also goes on with its turn for the delay of a turn's exit behind its
+command (:func:`turn_exit_delay_s`, measured in JSBSim by the guidance design: zagi 0.37 s,
+mav85 0.16 s) before its turn rate starts to fall: the follower leads every other roll-out
+by that delay, but a new path's cannot be commanded before the path exists. Banked away from
+the turn, the roll-out waits for it; banked towards it, the arc's end comes no sooner.
+Without it a zagi reversing out of a 48 deg turn on m1 turned 22 deg on instead of the 9 deg
+of the roll-out alone and came 4.2-6.2 m off the new path's turn; banked at the turn's bank
+with the target dead ahead, its zero-length arc left it 7.0 m off (tests/sim/test_replan_banked.py).
+
+A turn onto the first leg below :data:`MIN_TURN_RAD` is not flown as an arc (a mission
+replanned from a UAV already on course gave arcs of 0.0001-0.08 m, shorter than a guidance
+tick's travel, which the follower reported as skipped, and a zero sweep whose sign the path
+manager took for a 180 deg kink): the first leg takes the arc's place, and the straight
+roll-in before it, which runs along it, with it.
 """
 
 from __future__ import annotations
@@ -53,6 +68,20 @@ from cosim.scenario.model import Scenario
 GAINS_FILE = "autopilot.yaml"
 #: The measured envelope in an aircraft folder (written by ``cosim envelope``).
 ENVELOPE_FILE = "envelope.yaml"
+#: The follower's design in an aircraft folder (written by ``cosim design``), with the turn
+#: delays it measured in JSBSim.
+GUIDANCE_FILE = "guidance.yaml"
+#: Smallest turn onto the first leg flown as an arc, radians (half a degree: the follower takes
+#: up a smaller heading difference within its L1 distance, 23 m for the zagi, at most 0.1 m
+#: off; the arc it replaces is 0.26 m long at the zagi's 30 m radius, under a guidance tick's
+#: 0.45 m of travel).
+MIN_TURN_RAD = math.radians(0.5)
+#: Smallest bank a start is planned from as banked, radians (a degree: over the zagi's roll
+#: and turn delay, 0.93 s, it turns the course by under 0.3 deg, less than MIN_TURN_RAD;
+#: planned as banked, a mission's UAVs flying their legs at a hundredth of a degree started
+#: with arcs of 10^4-10^5 m radius, roll-outs a millimetre long, and loops round a corner
+#: straight ahead that the held hundredth of a degree had just turned past).
+MIN_BANK_RAD = math.radians(1.0)
 #: Sampling step of the lead's arc in its zone test, metres.
 LEAD_TEST_STEP_M = 0.25
 #: Largest bank a state is taken at, radians (80 deg: beyond any bank limit, short of the
@@ -87,6 +116,8 @@ class Lead:
         return sum(s.length_m for s in self.segments)
 
     def note(self) -> str:
+        if self.turn_rad == 0.0:
+            return f"path starts with a {self.roll_in_m:.1f} m roll-out onto its first leg"
         side = "left" if self.turn_rad > 0 else "right"
         return (f"path starts with a {self.roll_in_m:.1f} m roll-in and a {math.degrees(abs(self.turn_rad)):.0f} deg "
                 f"turn to the {side} from the initial course")
@@ -111,6 +142,25 @@ def roll_time_s(scenario: Scenario) -> float:
     except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
                             "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
+
+
+def turn_exit_delay_s(scenario: Scenario) -> float:
+    """Delay of the aircraft's turn rate behind a commanded roll-out, seconds: the guidance
+    design's ``turn_exit_delay_s`` in the aircraft's ``guidance.yaml`` (measured in JSBSim,
+    :func:`cosim.flight.guidance_design.turn_rate_delays_s`); 0 when the aircraft folder is not
+    known (a scenario built in code without one)."""
+    if scenario.aircraft_dir is None:
+        return 0.0
+    # Read as data like the gains (the flight layer writes and owns the file).
+    path = Path(scenario.aircraft_dir) / GUIDANCE_FILE
+    try:
+        delay = float(_aircraft_doc(path)["design"]["turn_exit_delay_s"])
+    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+        raise FlightError(f"{path}: no turn exit delay for the state-aware start ({exc}); "
+                          "run cosim design") from None
+    if not (math.isfinite(delay) and delay >= 0.0):
+        raise FlightError(f"{path}: design.turn_exit_delay_s must be a delay >= 0 s, got {delay:g}")
+    return delay
 
 
 def _aircraft_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
@@ -188,7 +238,7 @@ def _held_turn(start: np.ndarray, h: np.ndarray, side: float, curvature_per_m: f
 
 
 def _roll(p0: np.ndarray, h: np.ndarray, speed_mps: float, radius_m: float, roll_s: float, side: float,
-          bank_rad: float) -> tuple[tuple[Segment, ...], np.ndarray, np.ndarray]:
+          bank_rad: float, exit_delay_s: float = 0.0) -> tuple[tuple[Segment, ...], np.ndarray, np.ndarray]:
     """The roll onto a minimum-radius turn to ``side`` (+1 left, -1 right) from the bank
     ``bank_rad`` (positive right wing down, i.e. turning right): its segments, end point and
     end direction.
@@ -196,27 +246,37 @@ def _roll(p0: np.ndarray, h: np.ndarray, speed_mps: float, radius_m: float, roll
     The roll to the turn's bank ``atan(speed**2 / (g R))`` from wings level takes ``roll_s``;
     from another bank, the same rate. Rolling in, the curvature the roll starts at is kept
     (wings level: today's straight roll-in; banked towards ``side``: the current turn goes on
-    for the rest of the roll, none when already at the turn's bank). Banked the other way,
-    the aircraft first rolls to wings level, still turning the other way: an arc that turns
-    the course as much as that linear roll-out does (``g T (-ln cos phi0) / (V phi0)`` over
-    its time ``T``); then the straight roll-in.
+    for the rest of the roll), for ``exit_delay_s`` at least (the turn rate's delay behind a
+    roll-out, see the module: the arc's end may come no sooner). Banked the other way, the
+    current turn first goes on for ``exit_delay_s``, then the aircraft rolls to wings level,
+    still turning the other way: an arc that turns the course as much as that linear
+    roll-out does (``g T (-ln cos phi0) / (V phi0)`` over its time ``T``); then the straight
+    roll-in. A turn held at more than the minimum-radius turn's bank is planned at that
+    turn's curvature (no arc tighter than the plan's radius).
     """
     g_v2 = G_MPS2 / speed_mps ** 2
     full_rad = math.atan(radius_m ** -1 / g_v2) if radius_m > 0 else math.pi / 2
     towards = -side * bank_rad
     if towards >= 0.0:
-        rest = speed_mps * roll_s * max(0.0, 1.0 - towards / full_rad)
+        # The turn flown now goes on for the delay at least: banked at the turn's bank, the
+        # arc's end (the roll-out) may come no sooner.
+        rest = max(speed_mps * roll_s * max(0.0, 1.0 - towards / full_rad), speed_mps * exit_delay_s)
         if rest <= 0:
             return (), p0, h
         seg, p0, h = _held_turn(p0, h, side, g_v2 * math.tan(min(towards, full_rad)), rest)
         return (seg,), p0, h
     away = min(-towards, MAX_BANK_RAD)
+    segs: list[Segment] = []
+    if exit_delay_s > 0.0:
+        seg, p0, h = _held_turn(p0, h, -side, g_v2 * math.tan(min(away, full_rad)), speed_mps * exit_delay_s)
+        segs.append(seg)
     out_m = speed_mps * roll_s * away / full_rad
     seg, p0, h = _held_turn(p0, h, -side, g_v2 * -math.log(math.cos(away)) / away, out_m)
-    if roll_s <= 0:
-        return (seg,), p0, h
-    seg_in, p0, h = _held_turn(p0, h, side, 0.0, speed_mps * roll_s)
-    return (seg, seg_in), p0, h
+    segs.append(seg)
+    if roll_s > 0:
+        seg, p0, h = _held_turn(p0, h, side, 0.0, speed_mps * roll_s)
+        segs.append(seg)
+    return tuple(segs), p0, h
 
 
 def _turn(q: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float, s: float) -> Arc | None:
@@ -239,14 +299,15 @@ def _turn(q: np.ndarray, start: np.ndarray, h: np.ndarray, radius_m: float, s: f
 
 
 def side_lead(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
-              side: float, bank_rad: float = 0.0) -> Lead | None:
+              side: float, bank_rad: float = 0.0, exit_delay_s: float = 0.0) -> Lead | None:
     """The start of the polyline ``points_m`` (its first point the aircraft's position) with
     its turn to ``side`` (+1 left, -1 right): the roll (:func:`_roll`, from the bank
-    ``bank_rad``, radians, positive right wing down) and the minimum-radius arc onto the
-    tangent line through the first corner. Not tested against the zones; ``None`` when the
-    turn's circle holds the corner or the aircraft does not move."""
+    ``bank_rad``, radians, positive right wing down, with the turn exit delay
+    ``exit_delay_s``, seconds) and the minimum-radius arc onto the tangent line through the
+    first corner. Not tested against the zones; ``None`` when the turn's circle holds the
+    corner or the aircraft does not move."""
     p = np.asarray(points_m, dtype=float)
-    roll = _rolled(p[0], velocity_mps, radius_m, roll_s, side, bank_rad) if len(p) >= 2 else None
+    roll = _rolled(p[0], velocity_mps, radius_m, roll_s, side, bank_rad, exit_delay_s) if len(p) >= 2 else None
     return None if roll is None else _lead_on(roll, p, radius_m, side)
 
 
@@ -255,27 +316,34 @@ Roll = tuple[tuple[Segment, ...], np.ndarray, np.ndarray]
 
 
 def _rolled(p0: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float, side: float,
-            bank_rad: float) -> Roll | None:
-    """:func:`_roll` from the release point ``p0`` at ``velocity_mps``; ``None`` when the
-    aircraft does not move."""
+            bank_rad: float, exit_delay_s: float = 0.0) -> Roll | None:
+    """:func:`_roll` from the release point ``p0`` at ``velocity_mps`` (wings level below
+    :data:`MIN_BANK_RAD`); ``None`` when the aircraft does not move."""
     v = np.asarray(velocity_mps, dtype=float)
     speed = float(np.hypot(*v))
     if not speed > 0:
         return None
-    return _roll(np.asarray(p0, dtype=float), v / speed, speed, radius_m, roll_s, side, bank_rad)
+    bank = bank_rad if abs(bank_rad) >= MIN_BANK_RAD else 0.0
+    return _roll(np.asarray(p0, dtype=float), v / speed, speed, radius_m, roll_s, side, bank, exit_delay_s)
 
 
 def _lead_on(roll: Roll, p: np.ndarray, radius_m: float, side: float) -> Lead | None:
     """The lead of the polyline ``p`` (at least two points) whose turn to ``side`` follows
-    ``roll``; ``None`` when the turn's circle holds the first corner."""
+    ``roll``; ``None`` when the turn's circle holds the first corner. A turn under
+    :data:`MIN_TURN_RAD` is left out, and a straight roll-in before it too (the first leg
+    starts where that began): such a lead has ``turn_rad`` 0."""
     segs, start, h = roll
     arc = _turn(p[1], start, h, radius_m, side)
     if arc is None:
         return None
-    roll_m = sum(sg.length_m for sg in segs)
     rest = p.copy()
+    if abs(arc.sweep_rad) < MIN_TURN_RAD:
+        if segs and isinstance(segs[-1], Line):
+            segs = segs[:-1]
+        rest[0] = segs[-1].end_m if segs else p[0]
+        return Lead(segs, rest, sum(sg.length_m for sg in segs), 0.0)
     rest[0] = arc.end_m
-    return Lead(segs + (arc,), rest, roll_m, arc.sweep_rad)
+    return Lead(segs + (arc,), rest, sum(sg.length_m for sg in segs), arc.sweep_rad)
 
 
 def _total_m(ld: Lead) -> float:
@@ -284,11 +352,14 @@ def _total_m(ld: Lead) -> float:
 
 
 def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, roll_s: float,
-                bank_rad: float, rolls: dict[tuple[float, ...], Roll | None]) -> list[Lead] | None:
+                bank_rad: float, rolls: dict[tuple[float, ...], Roll | None],
+                exit_delay_s: float = 0.0) -> list[Lead] | None:
     """Both turns of one polyline, shortest total first (not yet tested against the zones);
-    ``None`` when the aircraft is wings level and its course already points at the first
-    corner (no turn needed). ``rolls`` keeps each release state's rolls (a roll depends on
-    the release point, velocity, bank and side alone), filled on first use."""
+    ``None`` when its course already points at the first corner (no turn needed: wings level,
+    within :data:`MIN_TURN_RAD` of it, or the turn under that with no roll before it but a
+    straight roll-in).
+    ``rolls`` keeps each release state's rolls (a roll depends on the release point,
+    velocity, bank and side alone), filled on first use."""
     p = np.asarray(points_m, dtype=float)
     vx, vy = float(velocity_mps[0]), float(velocity_mps[1])
     speed = float(np.hypot(vx, vy))
@@ -297,16 +368,17 @@ def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_
     hx, hy = vx / speed, vy / speed
     (x0, y0), (x1, y1) = p[0].tolist(), p[1].tolist()
     rx, ry = x1 - x0, y1 - y0
-    if (bank_rad == 0.0 and abs(hx * ry - hy * rx) < 1e-9 * max(math.sqrt(rx * rx + ry * ry), 1e-9)
-            and hx * rx + hy * ry > 0):
+    if abs(bank_rad) < MIN_BANK_RAD and abs(math.atan2(hx * ry - hy * rx, hx * rx + hy * ry)) < MIN_TURN_RAD:
         return None
     found = []
     for s in (1.0, -1.0):
         key = (x0, y0, vx, vy, bank_rad, s)
         if key not in rolls:
-            rolls[key] = _rolled(p[0], velocity_mps, radius_m, roll_s, s, bank_rad)
+            rolls[key] = _rolled(p[0], velocity_mps, radius_m, roll_s, s, bank_rad, exit_delay_s)
         roll = rolls[key]
         ld = None if roll is None else _lead_on(roll, p, radius_m, s)
+        if ld is not None and not ld.segments:
+            return None  # no turn needed: the course points at the first corner
         if ld is not None:
             found.append(ld)
     found.sort(key=_total_m)
@@ -314,7 +386,8 @@ def _candidates(points_m: np.ndarray, velocity_mps: tuple[float, float], radius_
 
 
 def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, float]], radius_m: float,
-               roll_s: float, obst: Obstacles, banks_rad: list[float] | None = None) -> list[list[Lead]]:
+               roll_s: float, obst: Obstacles, banks_rad: list[float] | None = None,
+               exit_delay_s: float = 0.0) -> list[list[Lead]]:
     """Every flyable start of each polyline (its first point the release position) from its
     release velocity, shortest total first; the zone tests of all of them in one call each.
 
@@ -322,12 +395,12 @@ def leads_many(polylines_m: list[np.ndarray], velocities_mps: list[tuple[float, 
     the roll-in, the arc or the new leg through a zone), and a lead without an arc when the
     course already points at the first corner. ``banks_rad`` (each aircraft's bank, radians,
     positive right wing down; default wings level) shapes the roll before each turn
-    (:func:`_roll`). Polylines from one release state (one UAV's paths) share their rolls:
-    each is built and tested once.
+    (:func:`_roll`, with the turn exit delay ``exit_delay_s``, seconds). Polylines from one
+    release state (one UAV's paths) share their rolls: each is built and tested once.
     """
     banks = [0.0] * len(polylines_m) if banks_rad is None else banks_rad
     rolls: dict[tuple[float, ...], Roll | None] = {}
-    cands = [_candidates(p, v, radius_m, roll_s, b, rolls)
+    cands = [_candidates(p, v, radius_m, roll_s, b, rolls, exit_delay_s)
              for p, v, b in zip(polylines_m, velocities_mps, banks, strict=True)]
     flat = [(k, ld) for k, c in enumerate(cands) if c for ld in c]
     ok = _clear_many([ld for _, ld in flat],
@@ -354,15 +427,18 @@ def _clear_many(leads: list[Lead], drifts_m: list[float], obst: Obstacles) -> li
     if not leads:
         return []
     rolls: dict[tuple[Segment, ...], int] = {}
-    of = [rolls.setdefault(ld.segments[:-1], len(rolls)) if len(ld.segments) > 1 else -1 for ld in leads]
+    # A lead's arc is its last segment; a lead whose turn was too small for one has none.
+    with_arc = [q for q, ld in enumerate(leads) if ld.turn_rad != 0.0]
+    roll_of = [ld.segments[:-1] if ld.turn_rad != 0.0 else ld.segments for ld in leads]
+    of = [rolls.setdefault(r, len(rolls)) if r else -1 for r in roll_of]
     roll_lines = [np.vstack([s.sample(LEAD_TEST_STEP_M) for s in segs]) for segs in rolls]
-    arcs: list[Arc] = [ld.segments[-1] for ld in leads]  # type: ignore[misc]
-    near = np.flatnonzero(_arcs_near(obst.true, arcs)).tolist()
-    touched = obst.true.touched(lines_of(roll_lines + [arcs[q].sample(LEAD_TEST_STEP_M) for q in near]))
+    arcs: list[Arc] = [leads[q].segments[-1] for q in with_arc]  # type: ignore[misc]
+    near_arcs = np.flatnonzero(_arcs_near(obst.true, arcs)).tolist()
+    touched = obst.true.touched(lines_of(roll_lines + [arcs[i].sample(LEAD_TEST_STEP_M) for i in near_arcs]))
     rolled = np.asarray(of, dtype=int)
     bad = np.zeros(len(leads), dtype=bool)
     bad[rolled >= 0] = touched[rolled[rolled >= 0]]
-    bad[near] |= touched[len(roll_lines):]
+    bad[[with_arc[i] for i in near_arcs]] |= touched[len(roll_lines):]
     grown = obst.inflated.radii_m[None, :] + np.asarray(drifts_m, dtype=float)[:, None]
     a = np.array([ld.rest_m[0] for ld in leads])
     b = np.array([ld.rest_m[1] for ld in leads])
