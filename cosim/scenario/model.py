@@ -70,12 +70,15 @@ class Uav:
 
     ``bank_rad`` is its bank, radians, positive right wing down (turning right): 0 in a
     scenario (released wings level); a UAV's bank when the mission replans from its state.
+    ``roll_rate_rps`` is the bank's rate of change, rad/s (positive rolling right): 0 in a
+    scenario; a UAV's when the mission replans, caught mid-roll.
     """
 
     id: str
     position_m: Vec2
     velocity_mps: Vec2
     bank_rad: float = 0.0
+    roll_rate_rps: float = 0.0
 
     @property
     def speed_mps(self) -> float:

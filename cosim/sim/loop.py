@@ -275,14 +275,17 @@ class CoSimulation:
             self._check(a, t, hits, before, cmd.done, finished)
         return cmd
 
-    def _snapshot(self, finished: frozenset[str] | set[str] = frozenset()) -> WorldSnapshot:
-        """Every UAV at the tick's time (the state it was commanded from), with its status now."""
+    def _snapshot(self, finished: frozenset[str] | set[str] = frozenset(), *,
+                  rolls: bool = False) -> WorldSnapshot:
+        """Every UAV at the tick's time (the state it was commanded from), with its status now;
+        with ``rolls`` (a replan's), its roll rate over the last tick too."""
         views = []
         for a in self.agents.values():
             st = a.last_state
             if st is not None:
                 views.append(UavView(a.uav_id, a.status, a.phase, st.x_m, st.y_m, st.vx_mps, st.vy_mps,
-                                     st.course_rad, finished_path=a.uav_id in finished, bank_rad=st.bank_rad))
+                                     st.course_rad, finished_path=a.uav_id in finished, bank_rad=st.bank_rad,
+                                     roll_rate_rps=a.track.roll_rate_rps() if rolls else 0.0))
         return WorldSnapshot(self.t_s, tuple(views))
 
     def _apply(self, e: MissionEvent) -> None:
@@ -372,12 +375,13 @@ class CoSimulation:
 
     def _home_path(self, a: UavAgent) -> Path:
         st = a.state
-        return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad, bank_rad=st.bank_rad)
+        return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad, bank_rad=st.bank_rad,
+                         roll_rate_rps=a.track.roll_rate_rps())
 
     # -- replanning ------------------------------------------------------------------------
     def replan(self, t: float, trigger: str) -> None:
         """Plan again from every flying UAV's state at the tick's time, with the world known now."""
-        snapshot = self.mission.planning_world(self._snapshot())
+        snapshot = self.mission.planning_world(self._snapshot(rolls=True))
         if not snapshot.uavs:
             return
         planner = self.scenario.mission.replan_planner or self.planner

@@ -84,9 +84,11 @@ class StaticMission:
                        nfz=tuple(z for z in sc.nfz if z.appears_s <= 0.0))
 
     def planning_world(self, snapshot: WorldSnapshot) -> Scenario:
-        """The known world with every flying UAV of ``snapshot`` at its position, velocity and
-        bank (and, with ``replan_turn_in``, decoupled paths that start from its course)."""
-        uavs = tuple(Uav(u.uav_id, (u.x_m, u.y_m), _velocity(u), u.bank_rad) for u in snapshot.flying())
+        """The known world with every flying UAV of ``snapshot`` at its position, velocity,
+        bank and roll rate (and, with ``replan_turn_in``, decoupled paths that start from its
+        course)."""
+        uavs = tuple(Uav(u.uav_id, (u.x_m, u.y_m), _velocity(u), u.bank_rad, u.roll_rate_rps)
+                     for u in snapshot.flying())
         world = replace(self.known_world(), uavs=uavs)
         if self.scenario.mission.replan_turn_in and not world.planner.decoupled.turn_in:
             world = replace(world, planner=replace(world.planner, decoupled=replace(

@@ -18,6 +18,11 @@ COLUMNS = ("t_s", "x_m", "y_m", "altitude_m", "airspeed_mps", "course_rad", "cou
            "bank_rad", "load_factor", "throttle", "xtrack_m")
 
 
+#: Where a sample's time and bank sit in it (the state's fields come first).
+_T = AircraftState._fields.index("t_s")
+_BANK = AircraftState._fields.index("bank_rad")
+
+
 class TrackRecorder:
     """Accumulates samples; :meth:`freeze` returns the immutable :class:`Track`.
 
@@ -48,6 +53,14 @@ class TrackRecorder:
 
     def __len__(self) -> int:
         return len(self._data) // self.WIDTH
+
+    def roll_rate_rps(self) -> float:
+        """The bank's rate of change between the last two samples, rad/s (0 before two)."""
+        data, w = self._data, self.WIDTH
+        if len(data) < 2 * w:
+            return 0.0
+        dt = data[-w + _T] - data[-2 * w + _T]
+        return (data[-w + _BANK] - data[-2 * w + _BANK]) / dt if dt > 0.0 else 0.0
 
     def freeze(self) -> "Track":
         rows = np.array(self._data, dtype=float).reshape(-1, self.WIDTH)

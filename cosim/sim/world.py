@@ -34,6 +34,9 @@ class UavView:
         It passed the end of its mission path in this tick.
     bank_rad : float
         Bank, radians, positive right wing down (turning right).
+    roll_rate_rps : float
+        The bank's rate of change over the last tick, rad/s (positive rolling right); given
+        in the snapshots the mission replans from, 0 in the others.
     """
 
     uav_id: str
@@ -46,6 +49,7 @@ class UavView:
     course_rad: float
     finished_path: bool = False
     bank_rad: float = 0.0
+    roll_rate_rps: float = 0.0
 
     @property
     def flying(self) -> bool:

@@ -27,6 +27,7 @@ from cosim.planners.decoupled.context import Candidate, Context, make_context, r
 from cosim.planners.decoupled.heading import initial_direction
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.decoupled.start import (
+    bank_ahead_rad,
     flight_speed_mps,
     leads_many,
     roll_out_drift_m,
@@ -65,7 +66,7 @@ def home_candidates(ctx: Context, starts_m: np.ndarray, home_m: np.ndarray,
 def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None,
               course_rad: float | None = None, *, uav_id: str | None = None,
               position_m: tuple[float, float] | None = None, known_at_s: float = 0.0,
-              bank_rad: float = 0.0) -> Path:
+              bank_rad: float = 0.0, roll_rate_rps: float = 0.0) -> Path:
     """The path from a UAV (or any point) to the scenario's base (``Scenario.home_m``).
 
     Parameters
@@ -83,6 +84,8 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
         Objects with ``appears_s`` up to this time are known.
     bank_rad : float
         Current bank, radians, positive right wing down (turning right); 0: wings level.
+    roll_rate_rps : float
+        Current roll rate, rad/s, positive rolling right (:func:`.start.bank_ahead_rad`).
 
     Raises
     ------
@@ -122,6 +125,7 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
     if course_rad is None or not opts.turn_in or not speed > 0:
         return cand.path
     velocity = (speed * math.sin(course_rad), speed * math.cos(course_rad))
+    bank_rad = bank_ahead_rad(scenario, bank_rad, roll_rate_rps)
     drift = roll_out_drift_m(speed, ctx.roll_s, opts.min_turn_radius_m)
     routes = [ctx] + ([context(_grown(zones, drift, opts.inflate))] if drift > 0 else [])
     # The task planner's start (the turn onto the path from the aircraft's position, that path

@@ -23,7 +23,7 @@ from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.decoupled.paths import ALTERNATIVES, Graph, routes_from
-from cosim.planners.decoupled.start import flight_velocities, roll_time_s, turn_exit_delay_s
+from cosim.planners.decoupled.start import bank_ahead_rad, flight_velocities, roll_time_s, turn_exit_delay_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone
@@ -222,6 +222,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
     names = [u.id for u in uavs] + [t.id for t in ptargets]
     # The turn-in is planned at the speed flown (the aircraft's cruise), not the given one.
     flown = flight_velocities(scenario)
+    banks = [bank_ahead_rad(scenario, u.bank_rad, u.roll_rate_rps) for u in uavs]
     ctx = make_context(zones, threats, opts, terminals, np.concatenate([terminals, home[None, :]]),
                        names + ["the base"], roll_time_s(scenario),
                        max((float(np.hypot(*v)) for v in flown), default=0.0), turn_exit_delay_s(scenario))
@@ -237,7 +238,7 @@ def plan_decoupled(scenario: Scenario, *, known_at_s: float = 0.0,
         """The candidates of ``chunk``'s pairs (``routes``: from :func:`_chunk_routes` if not given)."""
         raws, rcost, alts = routes or _chunk_routes(ctx, graph, sources, goals, chunk)
         return refine_many(ctx, raws, rcost, [flown[i] if i < nu else None for i, _ in chunk], alts,
-                           [uavs[i].bank_rad if i < nu else 0.0 for i, _ in chunk])
+                           [banks[i] if i < nu else 0.0 for i, _ in chunk])
 
     keep_all = len(pairs) <= RECORDED_CANDIDATES
     pair_cost = np.full((len(sources), npt), np.inf)

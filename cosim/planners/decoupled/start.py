@@ -10,6 +10,12 @@ Planned at a slower given speed (s3's 9.06 m/s: 5.6 m) the turn came 2.7 m early
 aircraft, which was still rolling in at its start and peaked 1.16 m off the turn's exit
 instead of 0.54 m. (A clothoid would be the exact shape; flown by the L1 follower it gained
 little over the straight roll-in, 0.44 against 0.54 m on a 100 deg turn, and lost on others.)
+The follower rolls in over its curvature preview's window centred its entry delay ahead
+(``guidance.yaml``), so the roll-in is never shorter than that delay plus half the window,
+from which the follower's roll ends where the arc begins: the zagi's 0.33 + 0.53 / 2 s is
+longer than its 0.56 s rate-limited roll (the mav85's 0.52 s is not): at 0.56 s a zagi
+entering m1's 330 deg re-attack loops reached the turn's bank 0.35 s into the arc, at its
+bank limit with 2 deg to spare, and came 1.2-1.4 m outside it.
 Then a minimum-radius arc, left or right, ends on the tangent line to the path's first
 corner; of the two turns (on the taut polyline, and on the line-of-sight one whose corner has
 room to spare) the shortest total that keeps the roll-in and the arc out of the true zones and
@@ -124,10 +130,12 @@ class Lead:
 
 
 def roll_time_s(scenario: Scenario) -> float:
-    """Time to roll from wings level to the bank limit at the autopilot's roll-rate limit,
-    seconds: ``planner.decoupled.roll_in_s`` if given, else from the aircraft's
-    ``autopilot.yaml`` (``bank_limit_rad / bank_rate_rps``); 0 when the aircraft folder is
-    not known (a scenario built in code without one)."""
+    """Roll-in time before a minimum-radius turn from wings level, seconds:
+    ``planner.decoupled.roll_in_s`` if given, else the longer of the roll to the bank limit
+    at the autopilot's roll-rate limit (the aircraft's ``autopilot.yaml``: ``bank_limit_rad /
+    bank_rate_rps``) and the follower's roll-in (its ``guidance.yaml``: the measured
+    ``design.turn_entry_delay_s`` plus half ``l1.preview_window_s``, see the module); 0 when
+    the aircraft folder is not known (a scenario built in code without one)."""
     opts = scenario.planner.decoupled
     if opts.roll_in_s is not None:
         return float(opts.roll_in_s)
@@ -138,10 +146,51 @@ def roll_time_s(scenario: Scenario) -> float:
     path = Path(scenario.aircraft_dir) / GAINS_FILE
     try:
         gains = _aircraft_doc(path)["gains"]
-        return float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
+        rolled = float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
     except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
                             "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
+    doc = _guidance_doc(scenario.aircraft_dir)
+    try:
+        follower = float(doc["design"]["turn_entry_delay_s"]) + 0.5 * float(doc["l1"]["preview_window_s"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise FlightError(f"{Path(scenario.aircraft_dir) / GUIDANCE_FILE}: no roll-in for the state-aware "
+                          f"start ({exc}); run cosim design") from None
+    return max(rolled, follower)
+
+
+def _guidance_doc(aircraft_dir: str | Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
+    """The aircraft's ``guidance.yaml`` document (read as data like the gains: the flight
+    layer writes and owns it)."""
+    path = Path(aircraft_dir) / GUIDANCE_FILE
+    try:
+        return _aircraft_doc(path)
+    except (OSError, yaml.YAMLError) as exc:
+        raise FlightError(f"{path}: the state-aware start needs the follower's design ({exc}); "
+                          "run cosim design") from None
+
+
+def bank_ahead_rad(scenario: Scenario, bank_rad: float, roll_rate_rps: float) -> float:
+    """The bank a start is planned from, radians: ``bank_rad`` one roll-loop lag ahead at its
+    rate ``roll_rate_rps`` (rad/s), within the bank limit; both from the aircraft's
+    ``autopilot.yaml`` (the design's ``roll_lag_s``, 1 / the roll loop's closed-loop
+    bandwidth, the lead its bank feed-forward takes too; ``bank_limit_rad``); the bank as it
+    is without the folder or a rate.
+
+    An aircraft caught mid-roll goes on rolling while the new path's command takes hold:
+    planned from its bank alone, a zagi rolling out of a loop through 4-9 deg at m1's replans
+    came 1.2-1.8 m off the loop planned next, and a mav85 rolling in through 55 deg 2.2 m off
+    a reversal (0.5-1.2 m from the bank a lag ahead; two lags ahead overshot on the zagi)."""
+    if scenario.aircraft_dir is None or roll_rate_rps == 0.0:
+        return bank_rad
+    path = Path(scenario.aircraft_dir) / GAINS_FILE
+    try:
+        gains = _aircraft_doc(path)["gains"]
+        lag, limit = float(gains["roll_lag_s"]), float(gains["bank_limit_rad"])
+    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+        raise FlightError(f"{path}: no roll lag for the state-aware start ({exc}); "
+                          "run python -m cosim.flight.design") from None
+    return min(max(bank_rad + lag * roll_rate_rps, -limit), limit)
 
 
 def turn_exit_delay_s(scenario: Scenario) -> float:
@@ -151,11 +200,10 @@ def turn_exit_delay_s(scenario: Scenario) -> float:
     known (a scenario built in code without one)."""
     if scenario.aircraft_dir is None:
         return 0.0
-    # Read as data like the gains (the flight layer writes and owns the file).
     path = Path(scenario.aircraft_dir) / GUIDANCE_FILE
     try:
-        delay = float(_aircraft_doc(path)["design"]["turn_exit_delay_s"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+        delay = float(_guidance_doc(scenario.aircraft_dir)["design"]["turn_exit_delay_s"])
+    except (KeyError, TypeError, ValueError) as exc:
         raise FlightError(f"{path}: no turn exit delay for the state-aware start ({exc}); "
                           "run cosim design") from None
     if not (math.isfinite(delay) and delay >= 0.0):
