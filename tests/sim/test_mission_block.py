@@ -189,3 +189,11 @@ def test_the_planning_world_has_the_uavs_bank():
     banked = UavView("uav1", "flying", "mission", 12, 31, 13.41, 0.0, math.pi / 2, bank_rad=0.4)
     assert m.planning_world(snap(2.0, banked)).uavs[0].bank_rad == 0.4
     assert m.planning_world(snap(2.0, view(12, 31))).uavs[0].bank_rad == 0.0
+
+
+def test_the_planning_world_has_the_uavs_roll_rate():
+    m = make_mission(scenario())
+    rolling = UavView("uav1", "flying", "mission", 12, 31, 13.41, 0.0, math.pi / 2, bank_rad=0.4,
+                      roll_rate_rps=-1.5)
+    assert m.planning_world(snap(2.0, rolling)).uavs[0].roll_rate_rps == -1.5
+    assert m.planning_world(snap(2.0, view(12, 31))).uavs[0].roll_rate_rps == 0.0

@@ -37,3 +37,15 @@ def test_an_empty_track_has_no_rows_and_every_column():
 def test_append_takes_only_its_keywords():
     with pytest.raises(TypeError):
         TrackRecorder().append(_state(0), course_cmd_rad=0.0, xtrack=0.0)  # type: ignore[call-arg]
+
+
+def test_the_roll_rate_is_the_banks_change_over_the_last_two_samples():
+    rec = TrackRecorder()
+    assert rec.roll_rate_rps() == 0.0
+    first = _state(0)._replace(t_s=1.0, bank_rad=0.2)
+    rec.append(first, 0.0, 0.0)
+    assert rec.roll_rate_rps() == 0.0  # one sample: no rate
+    rec.append(first._replace(t_s=1.025, bank_rad=0.15), 0.0, 0.0)
+    assert rec.roll_rate_rps() == pytest.approx(-2.0)
+    rec.append(first._replace(t_s=1.05, bank_rad=0.2), 0.0, 0.0)
+    assert rec.roll_rate_rps() == pytest.approx(2.0)

@@ -378,14 +378,15 @@ def _rolled(p0: np.ndarray, velocity_mps: tuple[float, float], radius_m: float, 
 def _lead_on(roll: Roll, p: np.ndarray, radius_m: float, side: float) -> Lead | None:
     """The lead of the polyline ``p`` (at least two points) whose turn to ``side`` follows
     ``roll``; ``None`` when the turn's circle holds the first corner. A turn under
-    :data:`MIN_TURN_RAD` is left out, and a straight roll-in before it too (the first leg
-    starts where that began): such a lead has ``turn_rad`` 0."""
+    :data:`MIN_TURN_RAD` (or a whole turn less than that) is left out, and a straight roll-in
+    before it too (the first leg starts where that began): such a lead has ``turn_rad`` 0."""
     segs, start, h = roll
     arc = _turn(p[1], start, h, radius_m, side)
     if arc is None:
         return None
     rest = p.copy()
-    if abs(arc.sweep_rad) < MIN_TURN_RAD:
+    # (a whole turn less a hair is the hair the other way: the course points at the corner)
+    if min(abs(arc.sweep_rad), 2 * math.pi - abs(arc.sweep_rad)) < MIN_TURN_RAD:
         if segs and isinstance(segs[-1], Line):
             segs = segs[:-1]
         rest[0] = segs[-1].end_m if segs else p[0]
