@@ -12,12 +12,13 @@ tick reads like the block diagram::
     for every flying UAV:
         aircraft.step(command, n)                        # autopilot + flight model
     events = mission.observe(snapshot at t)              # cosim.sim.mission: records out
-    apply the events; replan once if any asked for it    # from the same snapshot
+    apply the events; replan once if any asked for it    # the world at t, the UAVs after the step
 
 The mission never calls back into the loop (:mod:`cosim.sim.world` holds the records
 between them), and every event of a tick is stamped with the tick's time, so the event log
-never goes back in time. Everything measured is computed from the tracks after the run
-(:mod:`cosim.sim.metrics`).
+never goes back in time. A replan plans from each UAV's state after the step (with its roll
+rate over it), where its new path is first followed, and that path starts at that state's
+time. Everything measured is computed from the tracks after the run (:mod:`cosim.sim.metrics`).
 """
 
 from __future__ import annotations
@@ -275,18 +276,29 @@ class CoSimulation:
             self._check(a, t, hits, before, cmd.done, finished)
         return cmd
 
-    def _snapshot(self, finished: frozenset[str] | set[str] = frozenset(), *,
-                  rolls: bool = False) -> WorldSnapshot:
+    def _snapshot(self, finished: frozenset[str] | set[str] = frozenset(),
+                  now: dict[str, AircraftState] | None = None) -> WorldSnapshot:
         """Every UAV at the tick's time (the state it was commanded from), with its status now;
-        with ``rolls`` (a replan's), its roll rate over the last tick too."""
+        those in ``now`` (a replan's) at that state instead, with their roll rate."""
         views = []
         for a in self.agents.values():
             st = a.last_state
+            rate = 0.0
+            if now is not None and a.uav_id in now:
+                st, rate = now[a.uav_id], self._roll_rate(a, now[a.uav_id])
             if st is not None:
                 views.append(UavView(a.uav_id, a.status, a.phase, st.x_m, st.y_m, st.vx_mps, st.vy_mps,
                                      st.course_rad, finished_path=a.uav_id in finished, bank_rad=st.bank_rad,
-                                     roll_rate_rps=a.track.roll_rate_rps() if rolls else 0.0))
+                                     roll_rate_rps=rate))
         return WorldSnapshot(self.t_s, tuple(views))
+
+    @staticmethod
+    def _roll_rate(a: UavAgent, st: AircraftState) -> float:
+        """``a``'s roll rate at its state ``st``, rad/s: over the step since the tick's state,
+        or (``st`` that state) over the tick before."""
+        last = a.state
+        dt = st.t_s - last.t_s
+        return (st.bank_rad - last.bank_rad) / dt if dt > 0.0 else a.track.roll_rate_rps()
 
     def _apply(self, e: MissionEvent) -> None:
         """Log one mission event and apply it to the UAVs."""
@@ -373,23 +385,30 @@ class CoSimulation:
         elif a.phase == "loiter" and t >= a.loiter_until_s:
             a.end("done", "", t)
 
-    def _home_path(self, a: UavAgent) -> Path:
-        st = a.state
+    def _home_path(self, a: UavAgent, st: AircraftState | None = None) -> Path:
+        """``a``'s path home from its state ``st`` (default: the tick's)."""
+        st = a.state if st is None else st
         return plan_home(self.mission.known_world(), (st.x_m, st.y_m), st.course_rad, bank_rad=st.bank_rad,
-                         roll_rate_rps=a.track.roll_rate_rps())
+                         roll_rate_rps=self._roll_rate(a, st))
 
     # -- replanning ------------------------------------------------------------------------
     def replan(self, t: float, trigger: str) -> None:
-        """Plan again from every flying UAV's state at the tick's time, with the world known now."""
-        snapshot = self.mission.planning_world(self._snapshot(rolls=True))
+        """Plan again, with the world known at the tick's time ``t``, from every flying UAV's
+        state after the tick's step: where the new paths are first followed (planned from the
+        state of ``t``, the aircraft had flown on a tick by then; a mav85 caught rolling in came
+        1.19 m off a reversal planned so, 0.65 m planned from the state after the step).
+        The new paths start at that state's time."""
+        flying = [a for a in self.agents.values() if a.flying]
+        now = {a.uav_id: a.vehicle.state() for a in flying}
+        snapshot = self.mission.planning_world(self._snapshot(now=now))
         if not snapshot.uavs:
             return
         planner = self.scenario.mission.replan_planner or self.planner
-        flying = [a for a in self.agents.values() if a.flying]
         if not snapshot.targets:
             for a in flying:
                 if a.phase not in ("home", "home-loiter"):
-                    a.follow(t, self._home_path(a), (), phase="home", loiter=True)
+                    st = now[a.uav_id]
+                    a.follow(st.t_s, self._home_path(a, st), (), phase="home", loiter=True)
             self.replans.append(Replan(t, trigger, "home", 0.0, "no target left"))
             self.event(t, "replan", "home", f"{trigger}: no target left, every UAV returns to base")
             self._record_world(t)
@@ -404,12 +423,13 @@ class CoSimulation:
         self.plans.append((t, plan))
         for a in flying:
             up = plan.uavs.get(a.uav_id)
+            st = now[a.uav_id]
             if up is not None and up.targets:
-                a.follow(t, up.path, up.targets, phase="mission",
+                a.follow(st.t_s, up.path, up.targets, phase="mission",
                          speeds_mps=_speeds(up, a.vehicle.envelope))
                 a.mission_done_s = None
             elif a.phase not in ("home", "home-loiter"):
-                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
+                a.follow(st.t_s, self._home_path(a, st), (), phase="home", loiter=True)
         self.event(t, "replan", planner, f"{trigger}: {_plan_outcome(plan)}")
         self.recorder.plan(t, plan)
         self._record_world(t)
