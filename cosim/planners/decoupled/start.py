@@ -178,9 +178,9 @@ def bank_ahead_rad(scenario: Scenario, bank_rad: float, roll_rate_rps: float) ->
     is without the folder or a rate.
 
     An aircraft caught mid-roll goes on rolling while the new path's command takes hold:
-    planned from its bank alone, a zagi rolling out of a loop through 4-9 deg at m1's replans
-    came 1.2-1.8 m off the loop planned next, and a mav85 rolling in through 55 deg 2.2 m off
-    a reversal (0.5-1.2 m from the bank a lag ahead; two lags ahead overshot on the zagi)."""
+    planned from its bank alone, a zagi rolling in through 20 deg came 1.15 m off a reversal
+    and a mav85 rolling in through 58 deg 1.42 m; from the bank a lag ahead, 0.77 and 0.65 m
+    (tests/sim/test_replan_banked.py; two lags ahead overshot on the zagi)."""
     if scenario.aircraft_dir is None or roll_rate_rps == 0.0:
         return bank_rad
     path = Path(scenario.aircraft_dir) / GAINS_FILE
