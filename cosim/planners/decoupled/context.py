@@ -36,9 +36,9 @@ class Context:
     opts: DecoupledOptions
     obst: Obstacles
     roadmap: Roadmap
-    #: Roll-in time before a path's first turn, seconds (:func:`.start.roll_time_s`).
+    #: Roll-in time before a path's first turn, seconds (:func:`.aircraft_data.roll_time_s`).
     roll_s: float = 0.0
-    #: Delay of the aircraft's turn behind a roll-out, seconds (:func:`.start.turn_exit_delay_s`).
+    #: Delay of the aircraft's turn behind a roll-out, seconds (:func:`.aircraft_data.turn_exit_delay_s`).
     exit_delay_s: float = 0.0
     #: Fastest UAV's speed, m/s (for the visibility graph's roll-out clearance).
     speed_mps: float = 0.0

@@ -23,18 +23,11 @@ from dataclasses import replace
 import numpy as np
 
 from cosim.errors import NoPlanError
+from cosim.planners.decoupled.aircraft_data import bank_ahead_rad, flight_speed_mps, roll_time_s, turn_exit_delay_s
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_paths
 from cosim.planners.decoupled.heading import initial_direction
 from cosim.planners.decoupled.obstacles import known_objects
-from cosim.planners.decoupled.start import (
-    bank_ahead_rad,
-    flight_speed_mps,
-    leads_many,
-    roll_out_drift_m,
-    roll_time_s,
-    side_lead,
-    turn_exit_delay_s,
-)
+from cosim.planners.decoupled.start import leads_many, roll_out_drift_m, side_lead
 from cosim.planners.path import Path
 from cosim.scenario.model import CircleZone, Scenario, Zone
 
@@ -85,7 +78,7 @@ def plan_home(scenario: Scenario, start: str | tuple[float, float] | None = None
     bank_rad : float
         Current bank, radians, positive right wing down (turning right); 0: wings level.
     roll_rate_rps : float
-        Current roll rate, rad/s, positive rolling right (:func:`.start.bank_ahead_rad`).
+        Current roll rate, rad/s, positive rolling right (:func:`.aircraft_data.bank_ahead_rad`).
 
     Raises
     ------

@@ -16,6 +16,7 @@ from itertools import pairwise
 import numpy as np
 
 from cosim.errors import NoPlanError
+from cosim.planners.decoupled.aircraft_data import bank_ahead_rad, flight_velocities, roll_time_s, turn_exit_delay_s
 from cosim.planners.decoupled.allocation import Slots, assign_multi, assign_one_per_uav, make_slots
 from cosim.planners.decoupled.context import Candidate, Context, make_context, refine_many, roadmap_graph
 from cosim.planners.decoupled.details import build_details
@@ -23,7 +24,6 @@ from cosim.planners.decoupled.heading import course_note, junction_note
 from cosim.planners.decoupled.home import home_candidates
 from cosim.planners.decoupled.obstacles import known_objects
 from cosim.planners.decoupled.paths import ALTERNATIVES, Graph, routes_from
-from cosim.planners.decoupled.start import bank_ahead_rad, flight_velocities, roll_time_s, turn_exit_delay_s
 from cosim.planners.path import Path
 from cosim.planners.plan import Plan, UavPlan
 from cosim.scenario.model import DecoupledOptions, Scenario, Target, Uav, Zone

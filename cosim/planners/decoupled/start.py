@@ -1,7 +1,7 @@
 """The state-aware start (issue #16): a path that begins at the released position and course.
 
 The aircraft is released wings level on its course, at its cruise speed whatever speed the
-scenario gives (:func:`flight_velocities`): the path is planned at the speed that is flown.
+scenario gives (:func:`.aircraft_data.flight_velocities`): the path is planned at the speed that is flown.
 Before it can fly a minimum-radius turn it must roll to the turn's bank, which at the
 autopilot's roll-rate limit takes ``t_roll = bank limit / roll-rate limit``
 (``autopilot.yaml``: 1.29 rad / 2.09 rad/s = 0.62 s for the mav85): the path starts with a
@@ -35,7 +35,7 @@ other way, then rolls in. Each side's turn thus starts where that side's roll en
 shorter total is taken as before.
 
 A banked aircraft also goes on with its turn for the delay of a turn's exit behind its
-command (:func:`turn_exit_delay_s`, measured in JSBSim by the guidance design: zagi 0.37 s,
+command (:func:`.aircraft_data.turn_exit_delay_s`, measured in JSBSim by the guidance design: zagi 0.37 s,
 mav85 0.16 s) before its turn rate starts to fall: the follower leads every other roll-out
 by that delay, but a new path's cannot be commanded before the path exists. Banked away from
 the turn, the roll-out waits for it; banked towards it, the arc's end comes no sooner.
@@ -52,31 +52,17 @@ roll-in before it, which runs along it, with it.
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
 from itertools import pairwise
-from pathlib import Path
-from typing import Any
 
 import numpy as np
 import shapely
-import yaml
 
-from cosim.errors import FlightError
 from cosim.physics import G_MPS2
 from cosim.planners.decoupled.obstacles import Obstacles, ZoneSet, lines_of
 from cosim.planners.path import Arc, Line, Segment
-from cosim.scenario import strict_yaml
-from cosim.scenario.model import Scenario
 
-#: The autopilot's gains file in an aircraft folder (written by ``cosim.flight.design``).
-GAINS_FILE = "autopilot.yaml"
-#: The measured envelope in an aircraft folder (written by ``cosim envelope``).
-ENVELOPE_FILE = "envelope.yaml"
-#: The follower's design in an aircraft folder (written by ``cosim design``), with the turn
-#: delays it measured in JSBSim.
-GUIDANCE_FILE = "guidance.yaml"
 #: Smallest turn onto the first leg flown as an arc, radians (half a degree: the follower takes
 #: up a smaller heading difference within its L1 distance, 23 m for the zagi, at most 0.1 m
 #: off; the arc it replaces is 0.26 m long at the zagi's 30 m radius, under a guidance tick's
@@ -127,134 +113,6 @@ class Lead:
         side = "left" if self.turn_rad > 0 else "right"
         return (f"path starts with a {self.roll_in_m:.1f} m roll-in and a {math.degrees(abs(self.turn_rad)):.0f} deg "
                 f"turn to the {side} from the initial course")
-
-
-def roll_time_s(scenario: Scenario) -> float:
-    """Roll-in time before a minimum-radius turn from wings level, seconds:
-    ``planner.decoupled.roll_in_s`` if given, else the longer of the roll to the bank limit
-    at the autopilot's roll-rate limit (the aircraft's ``autopilot.yaml``: ``bank_limit_rad /
-    bank_rate_rps``) and the follower's roll-in (its ``guidance.yaml``: the measured
-    ``design.turn_entry_delay_s`` plus half ``l1.preview_window_s``, see the module); 0 when
-    the aircraft folder is not known (a scenario built in code without one)."""
-    opts = scenario.planner.decoupled
-    if opts.roll_in_s is not None:
-        return float(opts.roll_in_s)
-    if scenario.aircraft_dir is None:
-        return 0.0
-    # The flight layer (below the planners' users, above the planners) owns and validates the
-    # gains file; the planner reads the two values it needs from the data, not the module.
-    path = Path(scenario.aircraft_dir) / GAINS_FILE
-    try:
-        gains = _aircraft_doc(path)["gains"]
-        rolled = float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
-    except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
-        raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
-                            "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
-    doc = _guidance_doc(scenario.aircraft_dir)
-    try:
-        follower = float(doc["design"]["turn_entry_delay_s"]) + 0.5 * float(doc["l1"]["preview_window_s"])
-    except (KeyError, TypeError, ValueError) as exc:
-        raise FlightError(f"{Path(scenario.aircraft_dir) / GUIDANCE_FILE}: no roll-in for the state-aware "
-                          f"start ({exc}); run cosim design") from None
-    return max(rolled, follower)
-
-
-def _guidance_doc(aircraft_dir: str | Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
-    """The aircraft's ``guidance.yaml`` document (read as data like the gains: the flight
-    layer writes and owns it)."""
-    path = Path(aircraft_dir) / GUIDANCE_FILE
-    try:
-        return _aircraft_doc(path)
-    except (OSError, yaml.YAMLError) as exc:
-        raise FlightError(f"{path}: the state-aware start needs the follower's design ({exc}); "
-                          "run cosim design") from None
-
-
-def bank_ahead_rad(scenario: Scenario, bank_rad: float, roll_rate_rps: float) -> float:
-    """The bank a start is planned from, radians: ``bank_rad`` one roll-loop lag ahead at its
-    rate ``roll_rate_rps`` (rad/s), within the bank limit; both from the aircraft's
-    ``autopilot.yaml`` (the design's ``roll_lag_s``, 1 / the roll loop's closed-loop
-    bandwidth, the lead its bank feed-forward takes too; ``bank_limit_rad``); the bank as it
-    is without the folder or a rate.
-
-    An aircraft caught mid-roll goes on rolling while the new path's command takes hold:
-    planned from its bank alone, a zagi rolling in through 20 deg came 1.15 m off a reversal
-    and a mav85 rolling in through 58 deg 1.42 m; from the bank a lag ahead, 0.77 and 0.65 m
-    (tests/sim/test_replan_banked.py; two lags ahead overshot on the zagi)."""
-    if scenario.aircraft_dir is None or roll_rate_rps == 0.0:
-        return bank_rad
-    path = Path(scenario.aircraft_dir) / GAINS_FILE
-    try:
-        gains = _aircraft_doc(path)["gains"]
-        lag, limit = float(gains["roll_lag_s"]), float(gains["bank_limit_rad"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
-        raise FlightError(f"{path}: no roll lag for the state-aware start ({exc}); "
-                          "run python -m cosim.flight.design") from None
-    return min(max(bank_rad + lag * roll_rate_rps, -limit), limit)
-
-
-def turn_exit_delay_s(scenario: Scenario) -> float:
-    """Delay of the aircraft's turn rate behind a commanded roll-out, seconds: the guidance
-    design's ``turn_exit_delay_s`` in the aircraft's ``guidance.yaml`` (measured in JSBSim,
-    :func:`cosim.flight.guidance_design.turn_rate_delays_s`); 0 when the aircraft folder is not
-    known (a scenario built in code without one)."""
-    if scenario.aircraft_dir is None:
-        return 0.0
-    path = Path(scenario.aircraft_dir) / GUIDANCE_FILE
-    try:
-        delay = float(_guidance_doc(scenario.aircraft_dir)["design"]["turn_exit_delay_s"])
-    except (KeyError, TypeError, ValueError) as exc:
-        raise FlightError(f"{path}: no turn exit delay for the state-aware start ({exc}); "
-                          "run cosim design") from None
-    if not (math.isfinite(delay) and delay >= 0.0):
-        raise FlightError(f"{path}: design.turn_exit_delay_s must be a delay >= 0 s, got {delay:g}")
-    return delay
-
-
-def _aircraft_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
-    """An aircraft file's document, parsed once per version of the file: every plan and
-    replan (and every path home) of a mission reads the same two files."""
-    st = path.stat()
-    return _parsed(str(path), st.st_mtime_ns, st.st_size)
-
-
-@functools.lru_cache(maxsize=16)
-def _parsed(path: str, mtime_ns: int, size: int) -> Any:  # noqa: ANN401 - as above
-    return strict_yaml.load(Path(path).read_text(encoding="utf-8"))
-
-
-def flight_speed_mps(scenario: Scenario) -> float | None:
-    """The speed the UAVs fly, m/s: the aircraft's cruise (``envelope.yaml``), at which the
-    flight releases every UAV whatever its given speed; ``None`` when the aircraft folder is
-    not known (a scenario built in code without one: the given speeds stand)."""
-    if scenario.aircraft_dir is None:
-        return None
-    # Read as data like the gains (the flight layer owns and validates the envelope).
-    path = Path(scenario.aircraft_dir) / ENVELOPE_FILE
-    try:
-        cruise = float(_aircraft_doc(path)["cruise_mps"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
-        raise FlightError(f"{path}: no cruise speed for the state-aware start ({exc}); "
-                          "run cosim envelope") from None
-    if not (math.isfinite(cruise) and cruise > 0.0):
-        raise FlightError(f"{path}: cruise_mps must be a positive speed, got {cruise:g}")
-    return cruise
-
-
-def flight_velocities(scenario: Scenario) -> list[tuple[float, float]]:
-    """Each UAV's release velocity as flown, m/s: the given velocity's course at
-    :func:`flight_speed_mps` (the given velocity where that is not known, or where the
-    given speed is zero and has no course)."""
-    speed = flight_speed_mps(scenario)
-    out = []
-    for u in scenario.uavs:
-        v = u.velocity_mps
-        given = math.hypot(*v)
-        if speed is None or not given > 0.0:
-            out.append((float(v[0]), float(v[1])))
-        else:
-            out.append((v[0] * speed / given, v[1] * speed / given))
-    return out
 
 
 def roll_out_drift_m(speed_mps: float, roll_s: float, radius_m: float) -> float:

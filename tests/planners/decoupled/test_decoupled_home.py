@@ -77,8 +77,8 @@ nfz:
 
 
 def test_home_turn_in_from_the_current_course(thesis):
+    from cosim.planners.decoupled.aircraft_data import roll_time_s
     from cosim.planners.decoupled.heading import initial_direction
-    from cosim.planners.decoupled.start import roll_time_s
 
     sc = thesis["s4"]
     sc = dataclasses.replace(sc, planner=dataclasses.replace(

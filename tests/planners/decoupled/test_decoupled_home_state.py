@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from cosim.planners.decoupled import plan_home
+from cosim.planners.decoupled.aircraft_data import roll_time_s
 from cosim.planners.decoupled.heading import final_direction, initial_direction
 from cosim.planners.decoupled.obstacles import build_obstacles
-from cosim.planners.decoupled.start import G_MPS2, leads_many, roll_time_s, side_lead
+from cosim.planners.decoupled.start import G_MPS2, leads_many, side_lead
 from cosim.planners.path import Arc, Line, Path
 
 SPEED = 13.41

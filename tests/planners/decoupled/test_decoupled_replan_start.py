@@ -11,17 +11,9 @@ import pytest
 import yaml
 
 from cosim.errors import FlightError
+from cosim.planners.decoupled.aircraft_data import bank_ahead_rad, roll_time_s, turn_exit_delay_s
 from cosim.planners.decoupled.obstacles import build_obstacles
-from cosim.planners.decoupled.start import (
-    G_MPS2,
-    MIN_BANK_RAD,
-    MIN_TURN_RAD,
-    bank_ahead_rad,
-    leads_many,
-    roll_time_s,
-    side_lead,
-    turn_exit_delay_s,
-)
+from cosim.planners.decoupled.start import G_MPS2, MIN_BANK_RAD, MIN_TURN_RAD, leads_many, side_lead
 from cosim.planners.path import Arc, Line
 from cosim.scenario import load_scenario
 

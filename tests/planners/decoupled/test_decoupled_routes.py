@@ -10,9 +10,9 @@ import pytest
 from scipy.sparse import csgraph, csr_matrix
 
 from cosim.bench.decoupled import large_scenario
+from cosim.planners.decoupled.aircraft_data import roll_time_s
 from cosim.planners.decoupled.context import make_context, roadmap_graph
 from cosim.planners.decoupled.paths import ALTERNATIVE_PENALTY, Graph, cheapest_paths, cheapest_routes, routes_from
-from cosim.planners.decoupled.start import roll_time_s
 
 
 def _graph(seed: int) -> tuple[Graph, np.ndarray, np.ndarray]:

@@ -10,18 +10,10 @@ import pytest
 import yaml
 
 from cosim.planners.decoupled import plan_decoupled
+from cosim.planners.decoupled.aircraft_data import flight_speed_mps, flight_velocities, roll_time_s
 from cosim.planners.decoupled.heading import course_deg, final_direction, initial_direction
 from cosim.planners.decoupled.obstacles import build_obstacles, lines_of
-from cosim.planners.decoupled.start import (
-    LEAD_TEST_STEP_M,
-    _arcs_near,
-    _candidates,
-    flight_speed_mps,
-    flight_velocities,
-    leads_many,
-    roll_out_drift_m,
-    roll_time_s,
-)
+from cosim.planners.decoupled.start import LEAD_TEST_STEP_M, _arcs_near, _candidates, leads_many, roll_out_drift_m
 from cosim.planners.path import Arc, Line, Path
 from cosim.scenario import load_scenario
 from cosim.scenario.model import CircleZone, PolygonZone
