@@ -6,8 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim.cli._common import add_set_option, positive_int, print_json, progress
-from cosim.errors import EXIT_OK
+from cosim.cli._common import add_set_option, positive_int, print_json, progress, writable_folder
+from cosim.errors import EXIT_OK, InputError
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -46,22 +46,68 @@ def _variants(text: str) -> tuple[str, ...]:
     return parse_variants(text)
 
 
+def _markdown_target(text: str) -> Path:
+    """The ``--markdown`` file, checked before any work: its folder exists, and an existing file
+    holds the block to replace (a file without one is the user's and is never written over)."""
+    from cosim.compare.report import BLOCK_BEGIN, BLOCK_END
+
+    md = Path(text)
+    if not md.parent.is_dir():
+        raise InputError("--markdown", "", f"{md.parent}: no such folder")
+    if md.is_dir():
+        raise InputError("--markdown", "", f"{md}: is a folder")
+    if md.exists():
+        try:
+            old = md.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise InputError("--markdown", "", f"{md}: cannot be read ({exc})") from None
+        if not _has_block(old):
+            raise InputError("--markdown", "", f"{md}: exists and holds no '{BLOCK_BEGIN}' ... '{BLOCK_END}' "
+                                               "block to replace; name a new file or add the two lines")
+    return md
+
+
+def _has_block(text: str) -> bool:
+    from cosim.compare.report import BLOCK_BEGIN, BLOCK_END
+
+    start = text.find(BLOCK_BEGIN)
+    return start >= 0 and text.find(BLOCK_END) > start
+
+
+def _write_markdown(md: Path, rows: list) -> None:
+    """Replace the block in ``md`` (read again: it may have been edited during the run), or
+    write a new file."""
+    from cosim.compare.report import format_markdown, splice_markdown
+
+    try:
+        if md.exists():
+            text = splice_markdown(md.read_text(encoding="utf-8"), rows)
+            if text is None:
+                raise InputError("--markdown", "", f"{md}: its block was removed during the run; not written")
+        else:
+            text = format_markdown(rows)
+        md.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise InputError("--markdown", "", f"{md}: cannot be written ({exc.strerror or exc})") from None
+
+
 def run(args: argparse.Namespace) -> int:
     from cosim.compare import compare_scenarios
-    from cosim.compare.report import format_markdown, format_text, splice_markdown, to_json
+    from cosim.compare.report import format_text, to_json
 
+    # Every output is checked before the (long) comparison runs.
+    md = _markdown_target(args.markdown) if args.markdown else None
+    plots = writable_folder(args.plot, "--plot") if args.plot else None
+    out_dir = writable_folder(args.out, "--out") if args.out else None
     rows = compare_scenarios(args.scenarios, fly=args.fly, repeats=args.repeats, nfz_policy=args.nfz_policy,
-                             out_dir=Path(args.out) if args.out else None,
-                             on_progress=None if args.json else progress, variants=args.variants or (),
-                             overrides=args.overrides)
-    if args.markdown:
-        md = Path(args.markdown)
-        old = md.read_text(encoding="utf-8") if md.is_file() else ""
-        md.write_text(splice_markdown(old, rows) or format_markdown(rows), encoding="utf-8")
-    if args.plot:
+                             out_dir=out_dir, on_progress=None if args.json else progress,
+                             variants=args.variants or (), overrides=args.overrides)
+    if md is not None:
+        _write_markdown(md, rows)
+    if plots is not None:
         from cosim.viz.compare_plot import plot_comparison
 
-        plot_comparison(rows, Path(args.plot))
+        plot_comparison(rows, plots)
     if args.json:
         print_json(to_json(rows))
     else:
