@@ -70,6 +70,9 @@ def test_fly_rejects_unknown_options_before_flying(tmp_path: Path) -> None:
         cosim.fly(S4, "decoupled", speed=2)
     with pytest.raises(InputError, match="nfz_policy"):
         cosim.fly(S4, "decoupled", nfz_policy="ignore")
+    for seed in (-1, 1.5, True):  # numpy would refuse -1 only at the first draw, mid-run
+        with pytest.raises(InputError, match="seed must be a whole number of at least 0"):
+            cosim.fly(S4, "decoupled", seed=seed)
     with pytest.raises(InputError, match="record"):
         cosim.fly(S4, "decoupled", record=tmp_path / "log.txt")
     assert list(tmp_path.iterdir()) == []

@@ -14,6 +14,7 @@ from cosim.cli._common import (
     add_set_option,
     claimed_output,
     print_json,
+    seed_int,
     warn,
     writable_folder,
 )
@@ -37,7 +38,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     p.add_argument("--planner", required=True, choices=PLANNER_CHOICES)
     p.add_argument("--json", action="store_true", help="print only the contract's JSON on stdout")
     p.add_argument("--out", metavar="DIR", default="logs", help="folder of the MCAP log (default: logs/)")
-    p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
+    p.add_argument("--seed", type=seed_int, default=0, help="seed of every random draw (default 0)")
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP log")
     p.add_argument("--wind", metavar="E,N", help="steady wind, m/s east and north (e.g. 2,-1)")
     p.add_argument("--turbulence", choices=TURBULENCE_LEVELS, help="add turbulence")

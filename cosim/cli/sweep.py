@@ -7,7 +7,7 @@ import datetime as _dt
 import sys
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, add_set_option, nonneg_float, positive_int, print_json
+from cosim.cli._common import PLANNER_CHOICES, add_set_option, nonneg_float, positive_int, print_json, seed_int
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -20,14 +20,15 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
                    help="planner, or both (default decoupled)")
     p.add_argument("--workers", type=positive_int, help="local worker processes (default: CPU count)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address (tcp://host:8786)")
-    p.add_argument("--seed", type=int, default=0, help="base seed (default 0)")
+    p.add_argument("--seed", type=seed_int, default=0, help="base seed (default 0)")
     p.add_argument("--perturb-position", type=nonneg_float, default=0.0, metavar="M",
                    help="std. dev. of start positions, m")
     p.add_argument("--perturb-heading", type=nonneg_float, default=0.0, metavar="DEG",
                    help="std. dev. of initial courses, deg")
     p.add_argument("--wind", type=nonneg_float, default=0.0, metavar="MPS",
                    help="random steady wind up to this speed, m/s")
-    p.add_argument("--out", metavar="FILE.jsonl", help="per-run rows (default logs/<scenario>-sweep-<UTC>.jsonl)")
+    p.add_argument("--out", metavar="FILE.jsonl",
+                   help="per-run rows (default logs/<scenario>-<planner>-sweep-<UTC>.jsonl)")
     p.add_argument("--csv", metavar="FILE.csv", help="also write the per-run rows as CSV")
     p.add_argument("--resume", action="store_true", help="continue the sweep in --out")
     p.add_argument("--json", action="store_true", help="print the aggregate as JSON")

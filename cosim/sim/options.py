@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 
 from cosim.flight.autopilot import Gains
@@ -67,6 +68,9 @@ class FlyOptions:
             raise ValueError(f"after must be one of {AFTER_CHOICES}, got {self.after!r}")
         if self.guidance not in GUIDANCE_LAWS:
             raise ValueError(f"guidance must be one of {GUIDANCE_LAWS}, got {self.guidance!r}")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, numbers.Integral) or self.seed < 0:
+            # numpy's generators take no negative seed; refused here, not at the first draw mid-run
+            raise ValueError(f"seed must be a whole number of at least 0, got {self.seed!r}")
         for name in ("guidance_hz", "pose_rate_hz"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"{name} must be positive")

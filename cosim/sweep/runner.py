@@ -33,22 +33,43 @@ class SweepResult:
                 "resumed": self.resumed, "out": self.out_path, "stats": self.stats}
 
 
-def _read_done(path: Path) -> dict[int, dict[str, Any]]:
-    """Rows already in a JSON-lines file (a torn last line from an interruption is ignored)."""
+def _read_done(path: Path) -> tuple[dict[int, dict[str, Any]], int]:
+    """Rows already in a JSON-lines file, and the length in bytes of its complete lines.
+
+    Only the last line may be torn (an interrupted write leaves no newline after it); it is
+    left out of the length so that it can be cut off before rows are appended. Any other
+    line that is not a result row means the file is not a sweep's, and is refused.
+    """
     done: dict[int, dict[str, Any]] = {}
     if not path.exists():
-        return done
-    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
+        return done, 0
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError(str(path), "", f"cannot be read ({exc.strerror or exc})") from None
+    *complete, last = data.split(b"\n")
+    keep = len(data) - len(last)
+    for n, raw in enumerate(complete, 1):
+        row = _row(raw)
+        if row is None:
+            if raw.strip():
+                raise InputError(str(path), f"line {n}", "not a sweep result row; cannot resume it")
             continue
-        try:
-            row = json.loads(line)
-        except json.JSONDecodeError:
-            continue
-        if not isinstance(row, dict) or "index" not in row:
-            raise InputError(str(path), f"line {n}", "not a sweep result row")
         done[int(row["index"])] = row
-    return done
+    tail = _row(last)
+    if tail is not None:  # a whole row whose newline was lost: keep it
+        done[int(tail["index"])] = tail
+        keep = len(data)
+    return done, keep
+
+
+def _row(raw: bytes) -> dict[str, Any] | None:
+    """One JSON-lines row of a sweep, or ``None`` when ``raw`` is not one."""
+    try:
+        row = json.loads(raw.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    return row if isinstance(row, dict) and isinstance(row.get("index"), int) else None
 
 
 #: The worker's native thread-pool limits, kept alive for the life of the worker process.
@@ -92,7 +113,7 @@ def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
         raise InputError("--scheduler", "", "needs dask.distributed: pip install 'cosim[cluster]'") from None
     try:
         client = Client(address, timeout="10s")
-    except (OSError, TimeoutError) as exc:
+    except (OSError, TimeoutError, ValueError) as exc:  # ValueError: a malformed address
         raise InputError("--scheduler", "", f"cannot reach the Dask scheduler at {address} ({exc})") from None
     try:
         futures = client.map(run_one, specs, pure=False)
@@ -104,18 +125,31 @@ def _dask(specs: list[RunSpec], address: str) -> Iterator[dict[str, Any]]:
 
 def _resumed(out_path: Path | None, resume: bool, seed: int, planner: str,
              overrides: tuple[Override, ...]) -> dict[int, dict[str, Any]]:
-    """The rows already done in ``out_path`` (with ``resume``); refuses to mix sweeps."""
+    """The rows already done in ``out_path`` (with ``resume``); refuses to mix sweeps, and
+    cuts off a torn last line so that the rows appended next start on a line of their own."""
     if out_path is None:
         return {}
+    if out_path.is_dir():
+        raise InputError("--out", "", f"{out_path}: is a folder; name the sweep's .jsonl file")
     if out_path.exists() and not resume:
         raise InputError(str(out_path), "", "exists; pass --resume to continue that sweep, or another --out")
-    done = _read_done(out_path) if resume else {}
+    done, keep = _read_done(out_path) if resume else ({}, 0)
     sets = [o.text for o in overrides]
     for row in done.values():
         if row.get("seed") != seed or row.get("planner") != planner or row.get("overrides", []) != sets:
             raise InputError(str(out_path), "", "holds a sweep with another seed, planner or --set; "
                                                 "cannot resume it")
-    out_path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+        if out_path.exists():
+            with out_path.open("r+b") as fh:
+                fh.truncate(keep)
+                fh.seek(max(keep - 1, 0))
+                if keep and fh.read(1) != b"\n":
+                    fh.seek(0, os.SEEK_END)
+                    fh.write(b"\n")
+    except OSError as exc:
+        raise InputError("--out", "", f"cannot write {out_path}: {exc.strerror or exc}") from None
     return done
 
 

@@ -35,6 +35,7 @@ def _one_error_line(code: int, out: str, err: str, prefix: str) -> str:
     (["--wind", "0,inf"], "--wind: north_mps: ", "within ±60 m/s"),
     (["--gust", "2,1e6,0"], "--gust: gusts[0].east_mps: ", "within ±60 m/s"),
     (["--gust", "2,0,nan"], "--gust: ", "finite"),
+    (["--seed", "-1"], "cosim fly: argument --seed: ", "at least 0"),
 ])
 def test_out_of_range_flags_exit_2(run_cli, repo_root, tmp_path, flags, prefix, words):
     out = tmp_path / "logs"
