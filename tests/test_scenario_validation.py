@@ -305,3 +305,22 @@ def test_a_default_name_from_an_unsafe_file_stem_is_made_safe(tmp_path):
     f = tmp_path / "my mission (v2).yaml"
     f.write_text(yaml.safe_dump(data))
     assert load_scenario(f).name == "my_mission__v2_"
+
+
+@pytest.mark.parametrize("text,value", [("1e-3", 0.001), ("1e3", 1000.0), ("2.5e3", 2500.0),
+                                        ("-1E+2", -100.0), (".5e1", 5.0), ("1.0e+2", 100.0)])
+def test_exponent_floats_are_numbers_as_in_yaml_1_2(text, value):
+    """PyYAML (YAML 1.1) left ``1e-3`` a string; scenario files read it as the number it is."""
+    from cosim.scenario.strict_yaml import load
+
+    assert load(f"a: {text}\n")["a"] == value
+    assert load("a: uav1e3\n")["a"] == "uav1e3" and load("a: '1e3'\n")["a"] == "1e3"
+
+
+def test_an_exponent_option_loads_and_an_overflowing_one_is_refused(tmp_path, run_cli):
+    f = tmp_path / "e.yaml"
+    f.write_text(yaml.safe_dump(BASE) + "planner: {combined: {epsilon: 1e-3, time_limit_s: 6e1}}\n")
+    s = load_scenario(f)
+    assert s.planner.combined.epsilon == 0.001 and s.planner.combined.time_limit_s == 60.0
+    code, out, err = run_cli("plan", f, "--planner", "decoupled", "--set", "altitude_m=1e400")
+    assert code == 2 and err == "error: --set altitude_m: must be finite, got inf\n"

@@ -1,13 +1,15 @@
 """Strict YAML reading for scenario files: no duplicate keys, no file too large to parse.
 
 PyYAML keeps the last of two equal keys and drops the first without a word (two ``uavs:``
-blocks lose a fleet). The loader here refuses them, naming the key and both lines. It is
+blocks lose a fleet). The loader here refuses them, naming the key and both lines, and reads
+``1e-3`` as the number YAML 1.2 says it is. It is
 built on PyYAML's C loader (``CSafeLoader``, libyaml) where PyYAML has it, which parses
 about ten times faster than the pure-Python ``SafeLoader``.
 """
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 import yaml
@@ -52,6 +54,14 @@ class StrictSafeLoader(_Base):
                 raise DuplicateKeyError(str(key), first, line)
             seen[key] = line
         return super().construct_mapping(node, deep=deep)
+
+
+# PyYAML resolves YAML 1.1, whose floats need a dot and a signed exponent: ``1e-3``, ``1e3``
+# and ``2.5e3`` were strings, so ``epsilon: 1e-3`` was refused as "a string". YAML 1.2 (and
+# every other YAML reader a user checks with) reads them as numbers; so does this loader.
+# Appended after PyYAML's own resolvers, it sees only what they leave a string.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+StrictSafeLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+0123456789."))
 
 
 def too_large(size_bytes: int) -> str | None:
