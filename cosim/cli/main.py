@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import re
 import signal
 import sys
 import threading
@@ -20,7 +21,15 @@ class UsageError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, but a usage error is one ``error:`` line and exit 2, as the contract says."""
+    """argparse, but a usage error is one ``error:`` line and exit 2, as the contract says, and
+    a value that starts with a minus and a digit is a value."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:  # noqa: ANN401 - argparse's own arguments
+        super().__init__(*args, **kwargs)
+        # argparse takes only plain numbers ("-2", "-0.5") for negative values: "--wind -2,0"
+        # (wind to the west) or "--gust=..." written with a space were "expected one argument".
+        # No cosim option starts with "-<digit>", so every such word is a value.
+        self._negative_number_matcher = re.compile(r"^-\.?\d")
 
     def error(self, message: str) -> NoReturn:
         raise UsageError(f"{self.prog}: {message}")

@@ -125,6 +125,16 @@ def test_wind_moves_the_flight(run_cli, repo_root):
     assert math.isfinite(a) and math.isfinite(b) and a != b
 
 
+def test_a_wind_to_the_west_is_a_value_not_an_option(run_cli, repo_root):
+    """``--wind -3,0`` starts with a minus; argparse took it for an option ("expected one argument")."""
+    s4 = repo_root / "scenarios" / "s4.yaml"
+    spaced = run_cli("fly", s4, "--planner", "decoupled", "--json", "--no-record", "--wind", "-3,0")
+    joined = run_cli("fly", s4, "--planner", "decoupled", "--json", "--no-record", "--wind=-3,0")
+    assert spaced[0] == 0 and joined[0] == 0, spaced[2]
+    flown = [json.loads(r[1])["flight"]["uavs"]["uav1"]["flown_m"] for r in (spaced, joined)]
+    assert flown[0] == flown[1]
+
+
 def test_an_unavoidable_incursion_is_reported_before_the_flight(run_cli, tmp_path, scenarios_dir):
     """s1's uav2 is released where no turn at the autopilot's limits stays out of nfz1: the
     JSON, the summary and the log's /events say so, and the log puts it at t = 0 as a warning."""

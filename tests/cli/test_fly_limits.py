@@ -36,6 +36,9 @@ def _one_error_line(code: int, out: str, err: str, prefix: str) -> str:
     (["--gust", "2,1e6,0"], "--gust: gusts[0].east_mps: ", "within ±60 m/s"),
     (["--gust", "2,0,nan"], "--gust: ", "finite"),
     (["--seed", "-1"], "cosim fly: argument --seed: ", "at least 0"),
+    # Values starting with a minus are values, not options ("--wind -2,0" is wind to the west).
+    (["--wind", "-2,1e6"], "--wind: north_mps: ", "within ±60 m/s"),
+    (["--gust", "-1,2,3"], "--gust: ", "start_s must be >= 0"),
 ])
 def test_out_of_range_flags_exit_2(run_cli, repo_root, tmp_path, flags, prefix, words):
     out = tmp_path / "logs"
