@@ -178,8 +178,11 @@ def solve_lexicographic(milp: Milp, *, epsilon: float, time_limit_s: float, max_
     sol, length = sol1, None
     if length_stage and end - time.perf_counter() <= MIN_STAGE_S:
         # The primary used the whole budget: its best plan stands (a stage with no time
-        # would only return its start).
+        # would only return its start), but it is HiGHS's pick among the primary's optima,
+        # not the decided plan: "feasible", as when the effort stage is not solved.
         stages["length"] = {"status": "skipped: time_limit_s reached"}
+        if sol1.status == "optimal":
+            sol = dataclasses.replace(sol1, status="feasible")
     elif length_stage:
         sol = _shortest(base, sol1, unit, end, max_nodes, stages)
     x = sol.x

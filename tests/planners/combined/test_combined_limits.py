@@ -98,3 +98,16 @@ def test_state_aware_options_are_validated_by_the_loader(repo_root, key):
         parse(-3)
     with pytest.raises(InputError, match=f"planner.combined.{key}: must be positive"):
         parse(0)
+
+
+def test_a_plan_not_decided_for_want_of_time_is_not_called_optimal(repo_root):
+    # s4 within 0.1 ms: the primary stage runs (it is always given MIN_STAGE_S), the length
+    # stage that decides among its optima does not. That plan was reported "optimal", with a
+    # mission cost of 35.7 m beside the decided plan's 30.7 m.
+    sc = load_scenario(repo_root / "scenarios" / "s4.yaml")
+    decided = plan_combined(sc)
+    rushed = plan_combined(dataclasses.replace(sc, planner=dataclasses.replace(
+        sc.planner, combined=dataclasses.replace(sc.planner.combined, time_limit_s=1e-4))))
+    assert decided.status == "optimal"
+    assert rushed.details["stages"]["length"]["status"] == "skipped: time_limit_s reached"
+    assert rushed.status == "feasible"
