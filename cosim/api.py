@@ -138,14 +138,17 @@ def plan(scenario: ScenarioLike, planner: str, **overrides: Any) -> Plan:
     Raises
     ------
     InputError
-        An unknown planner or option, or a bad option value.
+        An unknown planner or option, a bad option value, or an initial speed above the
+        aircraft's fastest steady flight (which :func:`fly` refuses too).
     NoPlanError
         The planner found no plan (infeasible, no path, solver limit).
     """
     from cosim.planners import make_plan
+    from cosim.sim.inputs import check_initial_speeds
 
     name = _planner_name(planner, "cosim.plan")
     sc = with_planner_options(_scenario(scenario, "cosim.plan"), name, overrides, "cosim.plan")
+    check_initial_speeds(sc)
     return make_plan(sc, name)
 
 

@@ -23,13 +23,12 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cosim.planners import make_plan
-    from cosim.scenario import load_scenario
+    from cosim import api
 
-    scenario = load_scenario(args.scenario, overrides=args.overrides)
+    scenario = api.load_scenario(Path(args.scenario), overrides=args.overrides)
     # Checked (and the file claimed) before planning: a bad --plot fails in no time.
     with claimed_output(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) as png:
-        plan = make_plan(scenario, args.planner)
+        plan = api.plan(scenario, args.planner)
         if png is not None:
             _plot(scenario, plan, png)
     if args.json:

@@ -46,14 +46,35 @@ def check_fly_inputs(scenario: Scenario, options: FlyOptions) -> list[str]:
         A rate, time limit or wind component outside its bounds (naming the flag), or an
         initial speed above the aircraft's fastest steady flight (naming the field).
     """
-    if scenario.aircraft_dir is None:
-        raise InputError(str(scenario.source or scenario.name), "aircraft",
-                         f"no aircraft folder for '{scenario.aircraft}'")
-    envelope = load_envelope(scenario.aircraft_dir)
+    envelope = _envelope(scenario)
     _check_rates(options, envelope)
     if options.wind is not None:
         check_wind(options.wind, "--wind")
     return _release_speeds(scenario, envelope)
+
+
+def check_initial_speeds(scenario: Scenario) -> list[str]:
+    """Refuse initial speeds above the aircraft's fastest steady flight, as a run does: a plan
+    is made for the scenario's aircraft, so ``plan`` refuses what ``fly`` refuses.
+
+    Returns
+    -------
+    list of str
+        The warnings of :func:`check_fly_inputs` about speeds not flown as given.
+
+    Raises
+    ------
+    InputError
+        Naming the field (``uavs[1].velocity``).
+    """
+    return _release_speeds(scenario, _envelope(scenario))
+
+
+def _envelope(scenario: Scenario) -> Envelope:
+    if scenario.aircraft_dir is None:
+        raise InputError(str(scenario.source or scenario.name), "aircraft",
+                         f"no aircraft folder for '{scenario.aircraft}'")
+    return load_envelope(scenario.aircraft_dir)
 
 
 def _check_rates(options: FlyOptions, envelope: Envelope) -> None:
@@ -114,4 +135,4 @@ def _release_speeds(scenario: Scenario, envelope: Envelope) -> list[str]:
     return notes
 
 
-__all__ = ["check_fly_inputs", "check_wind"]
+__all__ = ["check_fly_inputs", "check_initial_speeds", "check_wind"]

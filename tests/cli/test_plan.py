@@ -84,3 +84,17 @@ def test_enclosed_target_exits_3(run_cli, repo_root, tmp_path):
 def test_debug_shows_a_traceback_only_when_asked(run_cli, tmp_path):
     code, _, err = run_cli("plan", tmp_path / "missing.yaml", "--planner", "decoupled", "--debug")
     assert code == 2 and "error:" in err
+
+
+@pytest.mark.parametrize("planner", ["decoupled", "combined"])
+def test_an_initial_speed_above_the_envelope_exits_2_as_in_fly(run_cli, repo_root, tmp_path, planner):
+    # The README's limits hold for plan too: it planned (decoupled, exit 0) or found no plan
+    # (combined, exit 3) where fly refuses the scenario.
+    doc = yaml.safe_load((repo_root / "scenarios" / "s4.yaml").read_text())
+    doc["uavs"][0]["velocity"] = [30.0, 0.0]
+    f = tmp_path / "fast.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    code, out, err = run_cli("plan", f, "--planner", planner)
+    assert code == 2 and out == ""
+    assert err.startswith(f"error: {f}: uavs[0].velocity: initial speed 30.00 m/s is above mav85's "
+                          "fastest steady flight") and err.count("\n") == 1
