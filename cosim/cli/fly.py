@@ -62,8 +62,8 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     live = p.add_argument_group("live view", "serve the run to Foxglove while it flies (the log is still written)")
     live.add_argument("--live", action="store_true",
                       help="serve the run over Foxglove's WebSocket protocol; open the printed address in Foxglove")
-    live.add_argument("--port", type=int, default=DEFAULT_PORT, help=f"live view port (default {DEFAULT_PORT}; 0: any)")
-    live.add_argument("--speed", default="1", metavar="K|max",
+    live.add_argument("--port", type=int, help=f"live view port (default {DEFAULT_PORT}; 0: any)")
+    live.add_argument("--speed", metavar="K|max",
                       help="live view pace: K x real time (default 1), or max for unpaced")
     add_set_option(p)
     return p
@@ -120,7 +120,10 @@ def run(args: argparse.Namespace) -> int:
     check_fly_inputs(scenario, options)
     if args.live and args.no_record:
         raise InputError("--live", "", "serves the log as it is written; drop --no-record")
-    speed = parse_speed(args.speed) if args.live else None
+    for flag, value in (("--port", args.port), ("--speed", args.speed)):
+        if value is not None and not args.live:  # silently unused, it would look obeyed
+            raise InputError(flag, "", "sets the live view; give --live too")
+    speed = parse_speed("1" if args.speed is None else args.speed) if args.live else None
     out = None if args.no_record else writable_folder(args.out, "--out")
     # A progress line for people at a terminal; never with --json or into a pipe or file.
     line = ProgressLine() if not args.json and ProgressLine.wanted() else None
@@ -155,7 +158,7 @@ def _live_view(args: argparse.Namespace, speed: float | None) -> Iterator[LiveVi
         return
     from cosim.record.live import LiveView
 
-    live = LiveView(port=args.port, speed=speed)
+    live = LiveView(port=DEFAULT_PORT if args.port is None else args.port, speed=speed)
     pace = "unpaced" if speed is None else f"at {speed:g} x real time"
     warn(f"live: serving {live.url} ({pace}); in Foxglove: Open connection -> Foxglove WebSocket")
     try:

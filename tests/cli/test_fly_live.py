@@ -101,6 +101,14 @@ def test_live_with_no_record_is_bad_input(run_cli, scenarios_dir):
     assert err.strip().splitlines()[-1].startswith("error: --live:")
 
 
+@pytest.mark.parametrize("flags", [["--port", "9000"], ["--speed", "10"]])
+def test_live_view_flags_without_live_are_bad_input(run_cli, scenarios_dir, flags):
+    # They were silently unused: the run flew unserved, unpaced, as if obeyed.
+    code, out, err = run_cli("fly", scenarios_dir / "s2.yaml", "--planner", "decoupled", "--no-record", *flags)
+    assert code == 2 and out == ""
+    assert err == f"error: {flags[0]}: sets the live view; give --live too\n"
+
+
 @pytest.mark.parametrize("speed", ["0", "-2", "fast", "inf"])
 def test_bad_live_speed_is_bad_input(run_cli, scenarios_dir, tmp_path, speed):
     code, _, err = run_cli("fly", scenarios_dir / "s2.yaml", "--planner", "decoupled", "--live",
