@@ -61,8 +61,8 @@ def load_scenario(path_or_text: str | Path, overrides: Sequence[str | Override] 
     ScenarioError
         The file cannot be read, or a field is invalid (``FILE: FIELD: what is wrong``).
     """
-    from cosim.scenario import load_scenario as load_file
     from cosim.scenario import parse_scenario
+    from cosim.scenario.load import load_scenario_and_text
     from cosim.scenario.overrides import as_overrides, effective_text
 
     sets = as_overrides(overrides)
@@ -70,8 +70,8 @@ def load_scenario(path_or_text: str | Path, overrides: Sequence[str | Override] 
         text, source = path_or_text, "<text>"
         scenario = parse_scenario(text, source=source, base_dir=Path.cwd(), overrides=sets)
     elif isinstance(path_or_text, (str, Path)):
-        scenario = load_file(path_or_text, overrides=sets)
-        text, source = Path(path_or_text).read_text(encoding="utf-8"), str(path_or_text)
+        scenario, text = load_scenario_and_text(path_or_text, overrides=sets)
+        source = str(path_or_text)
     else:
         raise InputError("cosim.load_scenario", "path_or_text",
                          f"must be a path or YAML text, got {type(path_or_text).__name__}")

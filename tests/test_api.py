@@ -92,3 +92,4 @@ def test_fly_returns_records_and_the_log_reads_back(tmp_path: Path) -> None:
     assert log.scenario_text == S4.read_text(encoding="utf-8")
     assert log.summary is not None and log.summary["flight"]["uavs"].keys() == result.uavs.keys()
     assert Path(result.mcap).parent == tmp_path / "logs"
+

@@ -185,6 +185,12 @@ def load_scenario(path: str | Path, overrides: Sequence[Override | str] = ()) ->
     ScenarioError
         The file cannot be read, is not YAML, or any field is invalid.
     """
+    return load_scenario_and_text(path, overrides)[0]
+
+
+def load_scenario_and_text(path: str | Path, overrides: Sequence[Override | str] = ()) -> tuple[Scenario, str]:
+    """:func:`load_scenario`, and the text it read: the file is read once, so a pipe
+    (``/dev/stdin``, ``<(...)``) gives its scenario to a log as well as to the run."""
     p = Path(path)
     source = str(path)
     try:
@@ -200,7 +206,7 @@ def load_scenario(path: str | Path, overrides: Sequence[Override | str] = ()) ->
         raise ScenarioError(source, "", f"cannot be read ({exc.__class__.__name__})") from None
     return parse_scenario(text, source=source, default_name=safe_component(p.stem),
                           base_dir=p.resolve().parent,
-                          file_path=p.resolve(), overrides=overrides)
+                          file_path=p.resolve(), overrides=overrides), text
 
 
 def parse_scenario(text: str, *, source: str = "<scenario>", default_name: str = "scenario",
@@ -477,7 +483,7 @@ def _typed(c: _Checker, v: Any, field: str, hint: Any, key: str) -> Any:
     return out
 
 
-__all__ = ["load_scenario", "parse_scenario"]
+__all__ = ["load_scenario", "load_scenario_and_text", "parse_scenario"]
 
 
 def override_options(options: Any, overrides: Mapping[str, Any], *, field: str, source: str) -> Any:

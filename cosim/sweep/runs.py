@@ -17,7 +17,8 @@ from typing import Any
 import numpy as np
 
 from cosim.errors import CosimError, InputError, NoPlanError
-from cosim.scenario import Scenario, Uav, load_scenario, parse_scenario
+from cosim.scenario import Scenario, Uav, parse_scenario
+from cosim.scenario.load import load_scenario_and_text
 from cosim.scenario.overrides import Override
 from cosim.scenario.wind import Wind
 
@@ -171,8 +172,7 @@ def specs_for(scenario_path: str | Path, *, planner: str, seed: int, runs: int,
               overrides: tuple[Override, ...] = ()) -> list[RunSpec]:
     """The runs of a sweep of the scenario file ``scenario_path`` (read once, here), with
     ``overrides`` (``--set``) applied."""
-    scenario = load_scenario(scenario_path, overrides=overrides)
-    text = Path(scenario_path).read_text(encoding="utf-8")
+    scenario, text = load_scenario_and_text(scenario_path, overrides=overrides)
     root = scenario.aircraft_dir.parent.parent if scenario.aircraft_dir is not None else None
     return [RunSpec(text, Path(scenario_path).stem, scenario.aircraft, planner, seed, i, perturbation,
                     str(root) if root is not None else None, overrides) for i in range(runs)]

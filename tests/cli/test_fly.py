@@ -246,3 +246,18 @@ def test_summary_shows_capture_and_tracking_and_timing(run_cli, repo_root):
     assert "separation: " in out and "s against the plan" in out
     code, _, err = run_cli("fly", s2, "--planner", "combined", "--no-record", "--guidance", "pursuit")
     assert code == 2 and "--guidance" in err
+
+
+def test_a_scenario_piped_in_is_stored_in_its_log(repo_root, tmp_path):
+    """``cat s4.yaml | cosim fly /dev/stdin``: a pipe is read once; the log stored an empty scenario."""
+    import subprocess
+    import sys
+
+    from cosim.record.reader import read_log
+
+    text = (repo_root / "scenarios" / "s4.yaml").read_text()
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli.main", "fly", "/dev/stdin", "--planner", "decoupled",
+                           "--json", "--out", str(tmp_path)], input=text, capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert read_log(json.loads(proc.stdout)["mcap"]).scenario_text == text
