@@ -94,6 +94,23 @@ def nonneg_float(text: str) -> float:
 PLOT_SUFFIXES = (".png", ".pdf", ".svg")
 
 
+def require_plotting(flag: str = "--plot") -> None:
+    """Refuse ``flag`` before any work where matplotlib (the ``plot`` extra) is missing: the
+    figure is drawn last, and a whole flight or comparison was run, then failed for it.
+
+    Raises
+    ------
+    InputError
+        Naming ``flag``, with the install command.
+    """
+    import importlib.util
+
+    from cosim.errors import InputError
+
+    if importlib.util.find_spec("matplotlib") is None:
+        raise InputError(flag, "", "needs matplotlib: pip install 'cosim[plot]'")
+
+
 def new_output_file(text: str, flag: str, *, force: bool, suffixes: tuple[str, ...]) -> Path:
     """The file a flag names, checked and created empty before any work is done.
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim.cli._common import add_set_option, positive_int, print_json, progress, writable_folder
+from cosim.cli._common import add_set_option, positive_int, print_json, progress, require_plotting, writable_folder
 from cosim.errors import EXIT_OK, InputError
 
 
@@ -97,6 +97,8 @@ def run(args: argparse.Namespace) -> int:
 
     # Every output is checked before the (long) comparison runs.
     md = _markdown_target(args.markdown) if args.markdown else None
+    if args.plot:
+        require_plotting()
     plots = writable_folder(args.plot, "--plot") if args.plot else None
     out_dir = writable_folder(args.out, "--out") if args.out else None
     rows = compare_scenarios(args.scenarios, fly=args.fly, repeats=args.repeats, nfz_policy=args.nfz_policy,

@@ -14,6 +14,7 @@ from cosim.cli._common import (
     add_set_option,
     claimed_output,
     print_json,
+    require_plotting,
     seed_int,
     warn,
     writable_folder,
@@ -124,6 +125,8 @@ def run(args: argparse.Namespace) -> int:
         if value is not None and not args.live:  # silently unused, it would look obeyed
             raise InputError(flag, "", "sets the live view; give --live too")
     speed = parse_speed("1" if args.speed is None else args.speed) if args.live else None
+    if args.plot:
+        require_plotting()
     out = None if args.no_record else writable_folder(args.out, "--out")
     # A progress line for people at a terminal; never with --json or into a pipe or file.
     line = ProgressLine() if not args.json and ProgressLine.wanted() else None

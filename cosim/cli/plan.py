@@ -5,7 +5,14 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, PLOT_SUFFIXES, add_set_option, claimed_output, print_json
+from cosim.cli._common import (
+    PLANNER_CHOICES,
+    PLOT_SUFFIXES,
+    add_set_option,
+    claimed_output,
+    print_json,
+    require_plotting,
+)
 from cosim.errors import EXIT_OK, InputError
 
 
@@ -27,6 +34,8 @@ def run(args: argparse.Namespace) -> int:
 
     scenario = api.load_scenario(Path(args.scenario), overrides=args.overrides)
     # Checked (and the file claimed) before planning: a bad --plot fails in no time.
+    if args.plot:
+        require_plotting()
     with claimed_output(args.plot, "--plot", force=args.force, suffixes=PLOT_SUFFIXES) as png:
         plan = api.plan(scenario, args.planner)
         if png is not None:
