@@ -45,6 +45,26 @@ def _bar(done: int, total: int) -> None:
     sys.stderr.flush()
 
 
+def _out_path(args: argparse.Namespace, planner: str, n_planners: int, name: str, stamp: str) -> Path:
+    if args.out:
+        return Path(args.out) if n_planners == 1 else Path(args.out).with_suffix(f".{planner}.jsonl")
+    return Path("logs") / f"{name}-{planner}-sweep-{stamp}.jsonl"
+
+
+def _csv_path(args: argparse.Namespace, planner: str, n_planners: int) -> Path:
+    """The ``--csv`` file of ``planner``, checked before any run: it holds every row of the
+    sweep, so it is rewritten only with ``--resume`` (as ``--out`` is continued only then)."""
+    from cosim.errors import InputError
+
+    csv = Path(args.csv) if n_planners == 1 else Path(args.csv).with_suffix(f".{planner}.csv")
+    if csv.is_dir():
+        raise InputError("--csv", "", f"{csv}: is a folder")
+    if csv.exists() and not args.resume:
+        raise InputError("--csv", "", f"{csv}: exists; pass --resume to rewrite it with the resumed sweep, "
+                                      "or another --csv")
+    return csv
+
+
 def run(args: argparse.Namespace) -> int:
     from cosim.errors import EXIT_OK, InputError
     from cosim.scenario import load_scenario
@@ -57,19 +77,16 @@ def run(args: argparse.Namespace) -> int:
     planners = PLANNER_CHOICES if args.planner == "both" else (args.planner,)
     pert = Perturbation(position_m=args.perturb_position, heading_deg=args.perturb_heading, wind_mps=args.wind)
     stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    outs = {p: _out_path(args, p, len(planners), scenario.name, stamp) for p in planners}
+    csvs = {p: _csv_path(args, p, len(planners)) for p in planners} if args.csv else {}
     results = {}
     for planner in planners:
-        if args.out:
-            out = Path(args.out) if len(planners) == 1 else Path(args.out).with_suffix(f".{planner}.jsonl")
-        else:
-            out = Path("logs") / f"{scenario.name}-{planner}-sweep-{stamp}.jsonl"
         res = run_sweep(args.scenario, planner=planner, runs=args.runs, seed=args.seed, perturbation=pert,
-                        workers=args.workers, scheduler=args.scheduler, out_path=out, resume=args.resume,
+                        workers=args.workers, scheduler=args.scheduler, out_path=outs[planner], resume=args.resume,
                         overrides=tuple(args.overrides),
                         on_row=None if args.json else _bar)
-        if args.csv:
-            csv = Path(args.csv) if len(planners) == 1 else Path(args.csv).with_suffix(f".{planner}.csv")
-            write_csv(res.rows, csv)
+        if planner in csvs:
+            write_csv(res.rows, csvs[planner])
         results[planner] = res
     if args.json:
         print_json({"scenario": scenario.name, "sweeps": {k: v.to_json() for k, v in results.items()}})

@@ -74,3 +74,17 @@ def test_out_naming_a_folder_or_an_unwritable_place_exits_2(run_cli, repo_root, 
     blocked.write_text("x\n")
     _one_line(*_sweep(run_cli, repo_root, "--runs", "1", "--out", blocked / "rows.jsonl"),
               f"error: --out: cannot write {blocked / 'rows.jsonl'}")
+
+
+def test_an_existing_csv_is_kept_unless_resuming(run_cli, repo_root, tmp_path):
+    mine = tmp_path / "mine.csv"
+    mine.write_text("a,b\n1,2\n")
+    rows = tmp_path / "rows.jsonl"
+    _one_line(*_sweep(run_cli, repo_root, "--runs", "1", "--out", rows, "--csv", mine),
+              f"error: --csv: {mine}: exists; pass --resume")
+    assert mine.read_text() == "a,b\n1,2\n" and not rows.exists()  # refused before any run
+    code, _, err = _sweep(run_cli, repo_root, "--runs", "1", "--out", rows, "--csv", tmp_path / "new.csv")
+    assert code == 0, err
+    code, _, err = _sweep(run_cli, repo_root, "--runs", "2", "--out", rows, "--csv", tmp_path / "new.csv", "--resume")
+    assert code == 0, err
+    assert len((tmp_path / "new.csv").read_text().splitlines()) == 3  # the header and both runs
