@@ -26,9 +26,15 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
+    from cosim.errors import InputError
     from cosim.record import read_log
+    from cosim.record.topics import META_RUN
 
     log = read_log(args.log)
+    if log.finished and META_RUN not in log.metadata:
+        # A whole MCAP file that cosim did not write (its writer puts the run's metadata first):
+        # not "an unfinished run", as it would be shown.
+        raise InputError(args.log, "", f"an MCAP file, but not a cosim log (no '{META_RUN}' metadata)")
     if args.json:
         print_json(inspect_json(log))
     else:
