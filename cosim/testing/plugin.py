@@ -55,8 +55,10 @@ def scenarios_dir(config: pytest.Config) -> Path | None:
     return Path(value) if value else None
 
 
-def flyability_cases(config: pytest.Config, default_golden_dir: Path | None) -> list[Case]:
-    """Every (scenario file, planner) of the suite, with its golden file and override."""
+def flyability_cases(config: pytest.Config, default_golden_dir: Path | None,
+                     module_file: str | None = None) -> list[Case]:
+    """Every (scenario file, planner) of the suite, with its golden file and override;
+    ``module_file`` is the test module's file (it names the suite in the regenerate command)."""
     from cosim.scenario.aircraft_path import examples_dir
     from cosim.testing.flyability import OVERRIDES_FILE, PLANNERS, Case, load_overrides
 
@@ -75,22 +77,39 @@ def flyability_cases(config: pytest.Config, default_golden_dir: Path | None) -> 
     files = sorted([*sdir.glob("*.yaml"), *sdir.glob("*.yml")])
     if not files:
         raise pytest.UsageError(f"--scenarios {sdir}: no *.yaml scenario files")
-    regenerate = _regenerate_command(config)
+    regenerate = _regenerate_command(config, module_file)
     overrides = load_overrides(gdir / OVERRIDES_FILE)
     return [Case(f, p, gdir, overrides.get(f"{f.stem}-{p}"), regenerate) for f in files for p in PLANNERS]
 
 
-def _regenerate_command(config: pytest.Config) -> str:
-    """The command that regenerates the golden files of this run's suite."""
+def _regenerate_command(config: pytest.Config, module_file: str | None) -> str:
+    """The command that regenerates the golden files of this run's suite, naming the suite as
+    this run did: without it, ``python -m pytest --scenarios DIR --update-golden`` collects
+    no test ("no tests ran", "every golden file is up to date") and writes nothing."""
     from cosim.testing.golden import REGENERATE
 
     if not config.getoption("--scenarios") and not config.getoption("--golden"):
         return REGENERATE
     args = ["python -m pytest"]
+    if module_file is not None:
+        args.append(_suite_argument(Path(module_file)))
     for opt in ("--scenarios", "--golden"):
         if config.getoption(opt):
             args.append(f"{opt} {config.getoption(opt)}")
     return " ".join(args + ["--update-golden"])
+
+
+def _suite_argument(module_file: Path) -> str:
+    """The packaged suite by its module (``--pyargs``), a test module's folder by its path."""
+    from cosim.testing import suite
+
+    if module_file.resolve() == Path(suite.__file__).resolve():
+        return "--pyargs cosim.testing.suite"
+    folder = module_file.resolve().parent
+    try:
+        return str(folder.relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(folder)
 
 
 def _marks(case: Case) -> list[pytest.MarkDecorator]:
@@ -107,7 +126,8 @@ def _marks(case: Case) -> list[pytest.MarkDecorator]:
 def pytest_generate_tests(metafunc: pytest.Metafunc) -> None:
     if "flyability_case" not in metafunc.fixturenames:
         return
-    cases = flyability_cases(metafunc.config, getattr(metafunc.module, "FLYABILITY_GOLDEN_DIR", None))
+    cases = flyability_cases(metafunc.config, getattr(metafunc.module, "FLYABILITY_GOLDEN_DIR", None),
+                             getattr(metafunc.module, "__file__", None))
     metafunc.parametrize("flyability_case", [pytest.param(c, id=c.id, marks=_marks(c)) for c in cases],
                          indirect=True)
 

@@ -29,9 +29,12 @@ def test_scenarios_dir_golden_files_written_then_compared(tmp_path: Path, scenar
     assert "2 failed" in first.stdout
     # Paths are shown relative to the working folder.
     assert f"no golden file {Path('mine', 'golden', 's4-decoupled.json')}" in first.stdout
-    assert f"python -m pytest --scenarios {mine} --update-golden" in first.stdout
+    # The command it gives names the packaged suite: without it, pytest ran no test and wrote nothing.
+    hint = f"python -m pytest --pyargs cosim.testing.suite --scenarios {mine} --update-golden"
+    assert f"write it with: {hint}" in first.stdout
 
-    update = _pytest(tmp_path, "--scenarios", str(mine), "--update-golden")
+    update = subprocess.run([sys.executable, *hint.split()[1:], "-q", "-p", "no:cacheprovider"], cwd=tmp_path,
+                            capture_output=True, text=True, timeout=300)
     assert update.returncode == 0, update.stdout
     assert "rewrote 2 golden file(s)" in update.stdout
     golden = mine / "golden" / "s4-decoupled.json"
