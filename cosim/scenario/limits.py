@@ -38,8 +38,10 @@ MAX_ALTITUDE_M = 5000.0
 #: flags alike): beyond a hurricane's 60 m/s no small UAV flies.
 MAX_WIND_MPS = 60.0
 
-#: JSBSim step rate bounds, Hz: under 10 Hz the autopilot's loops are unstable, over 1000 Hz a
-#: run takes hours for nothing (the models are designed at 120 Hz).
+#: JSBSim step rate bounds, Hz: what is accepted, not what flies. The autopilots are designed
+#: at the aircraft's own rate (mav85 120 Hz, zagi 100 Hz); far below it they are unstable
+#: (measured: mav85 on s4 diverges at 20 Hz, flies at 25 Hz). Over 1000 Hz a run takes hours
+#: for nothing.
 MIN_RATE_HZ, MAX_RATE_HZ = 10.0, 1000.0
 
 #: Longest simulated-time limit, s (a day of flight).
