@@ -324,3 +324,18 @@ def test_an_exponent_option_loads_and_an_overflowing_one_is_refused(tmp_path, ru
     assert s.planner.combined.epsilon == 0.001 and s.planner.combined.time_limit_s == 60.0
     code, out, err = run_cli("plan", f, "--planner", "decoupled", "--set", "altitude_m=1e400")
     assert code == 2 and err == "error: --set altitude_m: must be finite, got inf\n"
+
+
+def test_an_aircraft_folder_without_its_model_file_is_named(tmp_path, run_cli, repo_root):
+    """A copied airframe whose model keeps its old name was "no aircraft folder", pointing away
+    from the folder the user made."""
+    import shutil
+
+    shutil.copytree(repo_root / "aircraft" / "mav85", tmp_path / "aircraft" / "myplane")
+    f = _write(tmp_path, mutate("aircraft", "myplane"))
+    code, out, err = run_cli("plan", f, "--planner", "decoupled")
+    assert code == 2 and out == "" and err.count("\n") == 1
+    assert (f"{tmp_path / 'aircraft' / 'myplane'} exists but holds no myplane.xml "
+            "(JSBSim loads aircraft/<name>/<name>.xml: rename the model file after its folder)") in err
+    (tmp_path / "aircraft" / "myplane" / "mav85.xml").rename(tmp_path / "aircraft" / "myplane" / "myplane.xml")
+    assert load_scenario(f).aircraft == "myplane"

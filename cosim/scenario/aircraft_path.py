@@ -74,8 +74,14 @@ def find_aircraft(name: str, scenario_dir: Path | None = None) -> Path | None:
 
 def missing_aircraft_message(name: str, scenario_dir: Path | None = None) -> str:
     """Why ``name`` was not found: every folder looked in, and how to add one."""
-    looked = ", ".join(str(root / "aircraft" / name) for root in aircraft_roots(scenario_dir))
-    return (f"no aircraft folder '{name}' (looked in {looked}); put it beside the scenario "
+    folders = [root / "aircraft" / name for root in aircraft_roots(scenario_dir)]
+    looked = ", ".join(str(f) for f in folders)
+    # A folder that is there but lacks the model (a copied airframe, renamed) is named apart:
+    # "no aircraft folder" alone points the user away from the folder they made.
+    unnamed = [f for f in folders if f.is_dir()]
+    without = (f"; {unnamed[0]} exists but holds no {name}.xml (JSBSim loads aircraft/<name>/<name>.xml: "
+               "rename the model file after its folder)") if unnamed else ""
+    return (f"no aircraft folder '{name}' (looked in {looked}){without}; put it beside the scenario "
             f"or name its root in {AIRCRAFT_PATH_ENV}")
 
 
