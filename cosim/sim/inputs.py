@@ -38,7 +38,8 @@ def check_fly_inputs(scenario: Scenario, options: FlyOptions) -> list[str]:
         Warnings: each UAV whose initial speed is not flown as given (below the aircraft's
         slowest steady flight, or simply not its cruise: the aircraft is released at cruise on
         the velocity's course; the decoupled planner plans its turn-in at that speed, the
-        combined planner starts from the velocity as given).
+        combined planner starts from the velocity as given), and each pop-up target of a
+        static mission (never planned nor visited).
 
     Raises
     ------
@@ -50,7 +51,7 @@ def check_fly_inputs(scenario: Scenario, options: FlyOptions) -> list[str]:
     _check_rates(options, envelope)
     if options.wind is not None:
         check_wind(options.wind, "--wind")
-    return _release_speeds(scenario, envelope)
+    return _release_speeds(scenario, envelope) + _static_popups(scenario)
 
 
 def check_initial_speeds(scenario: Scenario) -> list[str]:
@@ -112,6 +113,17 @@ def check_wind(wind: Wind, source: str) -> None:
         if not (math.isfinite(v) and abs(v) <= MAX_WIND_MPS):
             where = "--gust" if name.startswith("gusts") else source
             raise InputError(where, name, f"must be a finite speed within ±{MAX_WIND_MPS:g} m/s, got {v:g}")
+
+
+def _static_popups(scenario: Scenario) -> list[str]:
+    """A pop-up target of a static mission: planned never (unknown at t = 0), never revealed,
+    and so left out of the run's targets without a word."""
+    if scenario.mission.dynamic:
+        return []
+    src = str(scenario.source) if scenario.source else scenario.name
+    return [f"{src}: targets[{i}].appears_s: {t.id} pops up at {t.appears_s:g} s, but the mission is "
+            "static (it plans once, at t = 0): it is never planned nor visited; mission: {dynamic: true} "
+            "replans when it appears" for i, t in enumerate(scenario.targets) if t.appears_s > 0.0]
 
 
 def _release_speeds(scenario: Scenario, envelope: Envelope) -> list[str]:

@@ -83,6 +83,21 @@ def test_an_initial_speed_not_flown_as_given_is_said(run_cli, repo_root, tmp_pat
     assert check_fly_inputs(load_scenario(repo_root / "scenarios" / "s4.yaml"), FlyOptions()) == []
 
 
+def test_a_pop_up_target_of_a_static_mission_is_said(run_cli, repo_root, tmp_path):
+    """A static mission plans once: a target that pops up later was dropped from the run
+    without a word (no plan, no visit, not in the summary)."""
+    doc = yaml.safe_load((repo_root / "scenarios" / "s4.yaml").read_text())
+    doc["targets"][0]["appears_s"] = 5
+    f = _scenario(tmp_path, repo_root, targets=doc["targets"])
+    code, out, err = run_cli("fly", f, "--planner", "decoupled", "--no-record")
+    assert code == 0, err
+    assert (f"warning: {f}: targets[0].appears_s: targ1 pops up at 5 s, but the mission is static "
+            "(it plans once, at t = 0): it is never planned nor visited") in err
+    code, out, err = run_cli("fly", f, "--planner", "decoupled", "--no-record", "--set", "mission.dynamic=true",
+                             "--time-limit", "1")
+    assert code == 0 and "pops up" not in err, err
+
+
 def test_an_unwritable_out_exits_2(run_cli, repo_root, tmp_path):
     blocker = tmp_path / "a-file"
     blocker.write_text("")
