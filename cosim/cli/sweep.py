@@ -67,11 +67,12 @@ def _csv_path(args: argparse.Namespace, planner: str, n_planners: int) -> Path:
 
 def run(args: argparse.Namespace) -> int:
     from cosim.errors import EXIT_OK, InputError
-    from cosim.scenario import load_scenario
+    from cosim.scenario.load import load_scenario_and_text
     from cosim.sweep import Perturbation, run_sweep
     from cosim.sweep.report import format_sweep, write_csv
 
-    scenario = load_scenario(args.scenario, overrides=args.overrides)  # bad input fails here, before any worker starts
+    # Bad input fails here, before any worker starts; the text read is every run's (read once).
+    scenario, text = load_scenario_and_text(args.scenario, overrides=args.overrides)
     if args.resume and not args.out:
         raise InputError("--resume", "", "needs --out FILE.jsonl naming the sweep to continue")
     planners = PLANNER_CHOICES if args.planner == "both" else (args.planner,)
@@ -83,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     for planner in planners:
         res = run_sweep(args.scenario, planner=planner, runs=args.runs, seed=args.seed, perturbation=pert,
                         workers=args.workers, scheduler=args.scheduler, out_path=outs[planner], resume=args.resume,
-                        overrides=tuple(args.overrides),
+                        overrides=tuple(args.overrides), loaded=(scenario, text),
                         on_row=None if args.json else _bar)
         if planner in csvs:
             write_csv(res.rows, csvs[planner])

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator
 
 from cosim.errors import InputError
+from cosim.scenario.model import Scenario
 from cosim.scenario.overrides import Override
 from cosim.sweep.runs import Perturbation, RunSpec, run_one, specs_for
 from cosim.sweep.stats import aggregate
@@ -161,7 +162,8 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
               perturbation: Perturbation = NO_PERTURBATION, workers: int | None = None,
               scheduler: str | None = None, out_path: Path | None = None, resume: bool = False,
               on_row: Callable[[int, int], None] | None = None,
-              overrides: tuple[Override, ...] = ()) -> SweepResult:
+              overrides: tuple[Override, ...] = (),
+              loaded: tuple[Scenario, str] | None = None) -> SweepResult:
     """Run ``runs`` seeded flights of a scenario.
 
     Parameters
@@ -184,9 +186,12 @@ def run_sweep(scenario_path: str | Path, *, planner: str, runs: int, seed: int =
         Progress callback.
     overrides : tuple of Override
         ``--set`` overrides every run applies to the scenario (recorded in each row).
+    loaded : (Scenario, str), optional
+        The scenario and its text as already read (with ``overrides``), so that the file is
+        not read again (see :func:`~cosim.sweep.runs.specs_for`).
     """
     specs_all = specs_for(scenario_path, planner=planner, seed=seed, runs=runs, perturbation=perturbation,
-                          overrides=overrides)
+                          overrides=overrides, loaded=loaded)
     done = _resumed(out_path, resume, seed, planner, overrides)
     resumed = len(done)
     todo = [s for s in specs_all if s.index not in done]

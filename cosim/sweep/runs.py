@@ -169,10 +169,12 @@ def scenario_of(spec: RunSpec) -> Scenario:
 
 def specs_for(scenario_path: str | Path, *, planner: str, seed: int, runs: int,
               perturbation: Perturbation = Perturbation(),
-              overrides: tuple[Override, ...] = ()) -> list[RunSpec]:
-    """The runs of a sweep of the scenario file ``scenario_path`` (read once, here), with
-    ``overrides`` (``--set``) applied."""
-    scenario, text = load_scenario_and_text(scenario_path, overrides=overrides)
+              overrides: tuple[Override, ...] = (),
+              loaded: tuple[Scenario, str] | None = None) -> list[RunSpec]:
+    """The runs of a sweep of the scenario file ``scenario_path`` (read once, here, unless
+    ``loaded`` gives it as :func:`~cosim.scenario.load.load_scenario_and_text` read it, with
+    the same ``overrides``: a pipe can be read only once), with ``overrides`` (``--set``) applied."""
+    scenario, text = loaded if loaded is not None else load_scenario_and_text(scenario_path, overrides=overrides)
     root = scenario.aircraft_dir.parent.parent if scenario.aircraft_dir is not None else None
     return [RunSpec(text, Path(scenario_path).stem, scenario.aircraft, planner, seed, i, perturbation,
                     str(root) if root is not None else None, overrides) for i in range(runs)]

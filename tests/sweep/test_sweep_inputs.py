@@ -88,3 +88,18 @@ def test_an_existing_csv_is_kept_unless_resuming(run_cli, repo_root, tmp_path):
     code, _, err = _sweep(run_cli, repo_root, "--runs", "2", "--out", rows, "--csv", tmp_path / "new.csv", "--resume")
     assert code == 0, err
     assert len((tmp_path / "new.csv").read_text().splitlines()) == 3  # the header and both runs
+
+
+def test_a_sweep_of_a_piped_scenario_reads_it_once(repo_root, tmp_path):
+    """``cat s4.yaml | cosim sweep /dev/stdin``: the file was read again for the runs (and again
+    for the second planner), so a pipe gave 'the file is empty'."""
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "cosim.cli.main", "sweep", "/dev/stdin", "--runs", "1",
+                           "--workers", "1", "--planner", "both", "--out", str(tmp_path / "rows.jsonl"), "--json"],
+                          input=(repo_root / "scenarios" / "s4.yaml").read_text(), capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert proc.returncode == 0, proc.stderr
+    sweeps = json.loads(proc.stdout)["sweeps"]
+    assert {p: s["stats"]["flown"] for p, s in sweeps.items()} == {"decoupled": 1, "combined": 1}
