@@ -21,7 +21,7 @@ from typing import Any, Callable, Protocol
 from foxglove.websocket import Capability, ChannelView, Client, ServerListener
 
 import foxglove
-from cosim.errors import InputError, RecordError
+from cosim.errors import InputError
 
 #: The WebSocket subprotocol the Foxglove SDK's server speaks. A client offering only the
 #: older ``foxglove.websocket.v1`` (early Foxglove Studio releases) is refused at the handshake.
@@ -60,9 +60,7 @@ class LiveView(ServerListener):
     Raises
     ------
     InputError
-        A bad port or speed.
-    RecordError
-        The server could not start (e.g. the port is taken).
+        A bad port or speed, or a server that could not start (e.g. the port is taken).
     """
 
     def __init__(self, *, port: int = DEFAULT_PORT, speed: float | None = 1.0, host: str = "127.0.0.1",
@@ -86,7 +84,8 @@ class LiveView(ServerListener):
                                                  capabilities=[Capability.Time],
                                                  server_listener=self, context=self.context)
         except Exception as exc:  # the SDK raises plain exceptions for socket errors
-            raise RecordError(f"live view: cannot serve on {host}:{port}: {exc}") from exc
+            # A port in use or not ours to bind is a bad --port, as an unwritable --out is a bad --out.
+            raise InputError("--port", "", f"live view cannot serve on {host}:{port}: {exc}") from exc
         self.host = host
         self.port = int(self._server.port)
         self._stopped = False

@@ -101,6 +101,21 @@ def test_live_with_no_record_is_bad_input(run_cli, scenarios_dir):
     assert err.strip().splitlines()[-1].startswith("error: --live:")
 
 
+def test_a_port_in_use_is_a_bad_port(run_cli, scenarios_dir, tmp_path):
+    """As an --out that cannot be written is a bad --out: exit 2 (was 1, an internal failure)."""
+    import socket
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        code, out, err = run_cli("fly", scenarios_dir / "s2.yaml", "--planner", "decoupled", "--live",
+                                 "--port", port, "--out", tmp_path)
+    assert code == 2 and out == ""
+    assert err.startswith(f"error: --port: live view cannot serve on 127.0.0.1:{port}: ") and err.count("\n") == 1
+    assert list(tmp_path.iterdir()) == []  # refused before the log was created
+
+
 @pytest.mark.parametrize("flags", [["--port", "9000"], ["--speed", "10"]])
 def test_live_view_flags_without_live_are_bad_input(run_cli, scenarios_dir, flags):
     # They were silently unused: the run flew unserved, unpaced, as if obeyed.
