@@ -207,7 +207,8 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
         (existing, or named with a trailing ``/``) that gets
         ``<scenario>-<planner>-<UTC time>.mcap``. ``None`` (the default) records nothing.
     plan : Plan, optional
-        Fly this plan instead of planning.
+        Fly this plan instead of planning: one that ``planner`` made of this scenario (its
+        name, planner and UAVs must match).
     planner_options : dict, optional
         Overrides of the planner's options, as :func:`plan` takes them.
     on_progress : callable(str), optional
@@ -250,10 +251,24 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
     text = _scenario_text(sc)
     sc = with_planner_options(sc, name, planner_options or {}, "cosim.fly")
     fly_options = _fly_options(options)
+    if plan is not None:
+        _check_plan(plan, sc, name)
     mcap_path, log_dir = _record_target(record)
     return run_flight(sc, name, options=fly_options, mcap_path=mcap_path, log_dir=log_dir,
                       scenario_text=text, plan=plan, on_progress=on_progress, on_warning=on_warning,
                       live=live)
+
+
+def _check_plan(plan: Plan, scenario: Scenario, planner: str) -> None:
+    """Refuse a plan that is not ``planner``'s of ``scenario``: it was flown in the other
+    world (another scenario's paths past this one's zones and targets) and the log named the
+    wrong planner."""
+    own = (scenario.name, planner, tuple(sorted(u.id for u in scenario.uavs)))
+    given = (plan.scenario, plan.planner, tuple(sorted(plan.uavs)))
+    if given != own:
+        raise InputError("cosim.fly", "plan", f"is the {plan.planner} planner's plan of scenario {plan.scenario!r} "
+                                              f"(UAVs {', '.join(given[2])}); this run flies {scenario.name!r} "
+                                              f"(UAVs {', '.join(own[2])}) with the {planner} planner")
 
 
 def read_log(path: str | Path) -> RunLog:

@@ -93,3 +93,18 @@ def test_fly_returns_records_and_the_log_reads_back(tmp_path: Path) -> None:
     assert log.summary is not None and log.summary["flight"]["uavs"].keys() == result.uavs.keys()
     assert Path(result.mcap).parent == tmp_path / "logs"
 
+
+
+def test_fly_refuses_a_plan_of_another_scenario_or_planner(tmp_path: Path) -> None:
+    """s4's plan was flown in s2's world without a word, and a decoupled plan logged as combined."""
+    s4 = cosim.load_scenario(S4)
+    s2 = cosim.load_scenario(examples_dir() / "s2.yaml")
+    p4 = cosim.plan(s4, "decoupled")
+    with pytest.raises(InputError, match=r"cosim.fly: plan: is the decoupled planner's plan of scenario 's4' "
+                                         r"\(UAVs uav1, uav2\); this run flies 's2' \(UAVs uav1, uav2\) with the "
+                                         r"decoupled planner"):
+        cosim.fly(s2, "decoupled", plan=p4, record=tmp_path)
+    with pytest.raises(InputError, match="with the combined planner"):
+        cosim.fly(s4, "combined", plan=p4, record=tmp_path)
+    assert list(tmp_path.iterdir()) == []
+    assert cosim.fly(s4, "decoupled", plan=p4).plan is p4
