@@ -73,6 +73,13 @@ def test_fly_rejects_unknown_options_before_flying(tmp_path: Path) -> None:
     for seed in (-1, 1.5, True):  # numpy would refuse -1 only at the first draw, mid-run
         with pytest.raises(InputError, match="seed must be a whole number of at least 0"):
             cosim.fly(S4, "decoupled", seed=seed)
+    # Values of the wrong type failed mid-run (AttributeError, TypeError) or were flown (loiter_s < 0).
+    for bad, words in (({"wind": {"east_mps": 2}}, "wind must be a cosim.scenario.wind.Wind or None, got dict"),
+                       ({"gains": 3}, "gains must be a cosim.flight.autopilot.Gains or None, got int"),
+                       ({"rate_hz": "fast"}, "rate_hz must be a number, got str 'fast'"),
+                       ({"loiter_s": -5}, "loiter_s must be a finite number of at least 0 s, got -5")):
+        with pytest.raises(InputError, match=f"^cosim.fly: {words}$"):
+            cosim.fly(S4, "decoupled", record=tmp_path, **bad)
     with pytest.raises(InputError, match="record"):
         cosim.fly(S4, "decoupled", record=tmp_path / "log.txt")
     assert list(tmp_path.iterdir()) == []

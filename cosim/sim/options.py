@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import numbers
 from dataclasses import dataclass
 
@@ -71,6 +72,24 @@ class FlyOptions:
         if isinstance(self.seed, bool) or not isinstance(self.seed, numbers.Integral) or self.seed < 0:
             # numpy's generators take no negative seed; refused here, not at the first draw mid-run
             raise ValueError(f"seed must be a whole number of at least 0, got {self.seed!r}")
+        self._check_numbers()
+        # Records of the wrong type failed mid-run (an AttributeError, after the log was made).
+        for name, kind in (("wind", Wind), ("gains", Gains)):
+            value = getattr(self, name)
+            if value is not None and not isinstance(value, kind):
+                raise ValueError(f"{name} must be a {kind.__module__}.{kind.__name__} or None, "
+                                 f"got {type(value).__name__}")
+
+    def _check_numbers(self) -> None:
+        """Rates and times are numbers (their ranges are checked by :mod:`cosim.sim.inputs`)."""
+        for name in ("rate_hz", "guidance_hz", "pose_rate_hz", "time_limit_s", "loiter_s"):
+            value = getattr(self, name)
+            if value is None and name in ("rate_hz", "time_limit_s"):
+                continue
+            if isinstance(value, bool) or not isinstance(value, numbers.Real):
+                raise ValueError(f"{name} must be a number, got {type(value).__name__} {value!r}")
         for name in ("guidance_hz", "pose_rate_hz"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"{name} must be positive")
+        if not (math.isfinite(self.loiter_s) and self.loiter_s >= 0):
+            raise ValueError(f"loiter_s must be a finite number of at least 0 s, got {self.loiter_s!r}")
