@@ -65,6 +65,9 @@ def load_scenario(path_or_text: str | Path, overrides: Sequence[str | Override] 
     from cosim.scenario.load import load_scenario_and_text
     from cosim.scenario.overrides import as_overrides, effective_text
 
+    if isinstance(overrides, str):  # its characters would be read as overrides, "a", "l", ...
+        raise InputError("cosim.load_scenario", "overrides", f"must be a list of KEY=VALUE strings, got the string "
+                                                             f"{overrides!r} (give [{overrides!r}])")
     sets = as_overrides(overrides)
     if isinstance(path_or_text, str) and "\n" in path_or_text:
         text, source = path_or_text, "<text>"
@@ -170,6 +173,8 @@ def _record_target(record: str | Path | None) -> tuple[Path | None, Path | None]
     in which the run's log is created exclusively under the next free name."""
     if record is None:
         return None, None
+    if not isinstance(record, (str, Path)):
+        raise InputError("cosim.fly", "record", f"must be a folder or a .mcap file, got {type(record).__name__}")
     path = Path(record)
     if path.is_dir() or str(record).endswith(("/", "\\")):
         try:
@@ -249,6 +254,9 @@ def fly(scenario: ScenarioLike, planner: str, *, record: str | Path | None = Non
     name = _planner_name(planner, "cosim.fly")
     sc = _scenario(scenario, "cosim.fly")
     text = _scenario_text(sc)
+    if planner_options is not None and not isinstance(planner_options, dict):
+        raise InputError("cosim.fly", "planner_options", f"must be a dict of option names and values, "
+                                                         f"got {type(planner_options).__name__}")
     sc = with_planner_options(sc, name, planner_options or {}, "cosim.fly")
     fly_options = _fly_options(options)
     if plan is not None:
@@ -294,6 +302,8 @@ def read_log(path: str | Path) -> RunLog:
     """
     from cosim.record.reader import read_log as read
 
+    if not isinstance(path, (str, Path)):
+        raise InputError("cosim.read_log", "path", f"must be a path, got {type(path).__name__}")
     return read(path)
 
 

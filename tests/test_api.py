@@ -115,3 +115,18 @@ def test_fly_refuses_a_plan_of_another_scenario_or_planner(tmp_path: Path) -> No
         cosim.fly(s4, "combined", plan=p4, record=tmp_path)
     assert list(tmp_path.iterdir()) == []
     assert cosim.fly(s4, "decoupled", plan=p4).plan is p4
+
+
+def test_arguments_of_the_wrong_type_are_input_errors(tmp_path: Path) -> None:
+    """A string of overrides was read character by character ("--set: 'a': must be KEY=VALUE");
+    a record, planner_options or log path of the wrong type was a TypeError."""
+    with pytest.raises(InputError, match=r"^cosim.load_scenario: overrides: must be a list of KEY=VALUE strings, "
+                                         r"got the string 'altitude_m=60' \(give \['altitude_m=60'\]\)$"):
+        cosim.load_scenario(S4, overrides="altitude_m=60")
+    assert cosim.load_scenario(S4, overrides=["altitude_m=60"]).altitude_m == 60.0
+    with pytest.raises(InputError, match="^cosim.fly: record: must be a folder or a .mcap file, got int$"):
+        cosim.fly(S4, "decoupled", record=123)
+    with pytest.raises(InputError, match="^cosim.fly: planner_options: must be a dict"):
+        cosim.fly(S4, "decoupled", planner_options=[("turn_in", False)])
+    with pytest.raises(InputError, match="^cosim.read_log: path: must be a path, got int$"):
+        cosim.read_log(123)  # type: ignore[arg-type]
