@@ -23,6 +23,7 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
                    help="write the tables as Markdown (into a file holding a '<!-- cosim compare: begin -->' "
                         "... end block, only that block is replaced)")
     p.add_argument("--plot", metavar="DIR", help="write per-scenario figures and a summary chart")
+    p.add_argument("--force", action="store_true", help="overwrite the figures --plot finds in DIR")
     p.add_argument("--repeats", type=positive_int, default=5, help="planning repeats for the timing median")
     p.add_argument("--nfz-policy", choices=("crash", "fly-through"), default="fly-through",
                    help="flights fly through zones (default) so incursions are measured whole")
@@ -67,6 +68,20 @@ def _markdown_target(text: str) -> Path:
     return md
 
 
+def _plot_folder(args: argparse.Namespace) -> Path:
+    """The ``--plot`` folder, checked before any work: the figures it would write over (one
+    per scenario, by name, and ``summary.png``) only with ``--force``, as ``plan --plot``."""
+    from cosim.scenario import load_scenario
+
+    folder = writable_folder(args.plot, "--plot")
+    names = [f"{load_scenario(p, overrides=args.overrides).name}.png" for p in args.scenarios] + ["summary.png"]
+    taken = sorted({n for n in names if (folder / n).exists()})
+    if taken and not args.force:
+        raise InputError("--plot", "", f"{folder}: already holds {', '.join(taken)}; give --force to overwrite "
+                                       "them, or another folder")
+    return folder
+
+
 def _has_block(text: str) -> bool:
     from cosim.compare.report import BLOCK_BEGIN, BLOCK_END
 
@@ -99,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
     md = _markdown_target(args.markdown) if args.markdown else None
     if args.plot:
         require_plotting()
-    plots = writable_folder(args.plot, "--plot") if args.plot else None
+    plots = _plot_folder(args) if args.plot else None
     out_dir = writable_folder(args.out, "--out") if args.out else None
     rows = compare_scenarios(args.scenarios, fly=args.fly, repeats=args.repeats, nfz_policy=args.nfz_policy,
                              out_dir=out_dir, on_progress=None if args.json else progress,

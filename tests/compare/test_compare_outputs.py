@@ -52,3 +52,16 @@ def test_plot_and_out_naming_a_file_are_refused_first(run_cli, repo_root, tmp_pa
         assert err.startswith(f"error: {flag}: cannot write in {taken}") and err.count("\n") == 1
         assert "s4: decoupled" not in err
     assert taken.read_text() == "mine\n"
+
+
+def test_plot_keeps_figures_it_finds_unless_forced(run_cli, repo_root, tmp_path):
+    figs = tmp_path / "figs"
+    figs.mkdir()
+    (figs / "s4.png").write_bytes(b"my figure")
+    code, out, err = _compare(run_cli, repo_root, "--plot", figs)
+    assert code == 2 and out == ""
+    assert err == f"error: --plot: {figs}: already holds s4.png; give --force to overwrite them, or another folder\n"
+    assert (figs / "s4.png").read_bytes() == b"my figure" and not (figs / "summary.png").exists()
+    code, _, err = _compare(run_cli, repo_root, "--plot", figs, "--force")
+    assert code == 0, err
+    assert (figs / "s4.png").read_bytes()[:4] == b"\x89PNG" and (figs / "summary.png").is_file()
