@@ -7,7 +7,15 @@ import datetime as _dt
 import sys
 from pathlib import Path
 
-from cosim.cli._common import PLANNER_CHOICES, add_set_option, nonneg_float, positive_int, print_json, seed_int
+from cosim.cli._common import (
+    PLANNER_CHOICES,
+    ProgressLine,
+    add_set_option,
+    nonneg_float,
+    positive_int,
+    print_json,
+    seed_int,
+)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -37,6 +45,8 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 
 
 def _bar(done: int, total: int) -> None:
+    """The progress bar, rewritten in place: only at a terminal, as fly's progress line (in a
+    file or pipe each run left a carriage-returned copy of it)."""
     width = 30
     filled = int(width * done / max(total, 1))
     sys.stderr.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} runs")
@@ -85,7 +95,7 @@ def run(args: argparse.Namespace) -> int:
         res = run_sweep(args.scenario, planner=planner, runs=args.runs, seed=args.seed, perturbation=pert,
                         workers=args.workers, scheduler=args.scheduler, out_path=outs[planner], resume=args.resume,
                         overrides=tuple(args.overrides), loaded=(scenario, text),
-                        on_row=None if args.json else _bar)
+                        on_row=_bar if not args.json and ProgressLine.wanted() else None)
         if planner in csvs:
             write_csv(res.rows, csvs[planner])
         results[planner] = res

@@ -103,3 +103,17 @@ def test_a_sweep_of_a_piped_scenario_reads_it_once(repo_root, tmp_path):
     assert proc.returncode == 0, proc.stderr
     sweeps = json.loads(proc.stdout)["sweeps"]
     assert {p: s["stats"]["flown"] for p, s in sweeps.items()} == {"decoupled": 1, "combined": 1}
+
+
+def test_the_progress_bar_is_for_a_terminal_only(run_cli, repo_root, tmp_path, monkeypatch):
+    """Into a file or pipe (the runner's stderr is neither a terminal) the bar left a carriage-
+    returned copy per run; fly's progress line was already terminal-only."""
+    import sys
+
+    rows = tmp_path / "rows.jsonl"
+    code, _, err = run_cli("sweep", repo_root / "scenarios" / "s4.yaml", "--workers", "1", "--runs", "2", "--out", rows)
+    assert code == 0 and "runs" not in err and "\r" not in err, err
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    code, _, err = run_cli("sweep", repo_root / "scenarios" / "s4.yaml", "--workers", "1", "--runs", "3", "--out",
+                           rows, "--resume")
+    assert code == 0 and err.endswith("] 3/3 runs\n"), err
