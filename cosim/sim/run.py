@@ -10,7 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Callable, Iterator
 
-from cosim.errors import CosimError, LogExistsError, RecordError, RunFailed, RunInterrupted
+from cosim.errors import CosimError, LogExistsError, NoPlanError, RecordError, RunFailed, RunInterrupted
 from cosim.planners.plan import Plan
 from cosim.record.layout import layout_path
 from cosim.record.live import LiveView
@@ -81,6 +81,8 @@ def fly(scenario: Scenario, planner: str, *, options: FlyOptions | None = None,
         partial["error"] = f"{exc.__class__.__name__}: {exc}"
         with _signals_ignored():
             _finish(recorder, t_s, partial, "failed", f"run failed: {exc}")
+        if isinstance(exc, NoPlanError) and mcap:  # the log holds the failure: say where, as below
+            raise NoPlanError(f"{exc}; the log is in {mcap}") from exc
         if isinstance(exc, CosimError) or not isinstance(exc, Exception):
             raise
         where = f" (the log up to then is in {mcap})" if mcap else ""

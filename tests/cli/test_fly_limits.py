@@ -169,3 +169,17 @@ def test_a_failed_plan_leaves_no_empty_plot(run_cli, repo_root, tmp_path):
     f = _scenario(tmp_path, repo_root, targets=doc["targets"], planner={"combined": {"time_steps": 2}})
     code, _, _ = run_cli("plan", f, "--planner", "combined", "--plot", tmp_path / "p.png")
     assert code == 3 and not (tmp_path / "p.png").exists()
+
+
+def test_a_flight_without_a_plan_says_where_its_log_is(run_cli, repo_root, tmp_path):
+    """Exit 3 from fly: the log holding the failure was written, but the error did not say where."""
+    doc = yaml.safe_load((repo_root / "scenarios" / "s4.yaml").read_text())
+    doc["targets"][1]["position"] = [49, 49]
+    f = _scenario(tmp_path, repo_root, targets=doc["targets"], planner={"combined": {"time_steps": 2}})
+    out_dir = tmp_path / "logs"
+    code, out, err = run_cli("fly", f, "--planner", "combined", "--out", out_dir)
+    (log,) = out_dir.glob("*.mcap")
+    assert code == 3 and out == "" and err.count("\n") == 1
+    assert err.startswith("error: ") and err.endswith(f"; the log is in {log}\n")
+    code, out, _ = run_cli("inspect", log)
+    assert code == 0 and f"{log}: failed" in out
