@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.errors import FlightError
-from cosim.scenario.strict_yaml import load as load_yaml
+from cosim.flight.gains_file import read_doc
 
 ENVELOPE_FILE = "envelope.yaml"
 
@@ -72,7 +72,7 @@ def load_envelope(aircraft_dir: Path) -> Envelope:
     path = Path(aircraft_dir) / ENVELOPE_FILE
     if not path.is_file():
         raise FlightError(f"{path}: missing; run cosim envelope {Path(aircraft_dir).name}")
-    doc = load_yaml(path.read_text())
+    doc = read_doc(path)
     try:
         table = {float(r["bank_deg"]): float(r["radius_m"]) for r in doc["turn_table"]
                  if r["held"]}

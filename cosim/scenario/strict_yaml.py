@@ -64,6 +64,17 @@ _EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE
 StrictSafeLoader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+0123456789."))
 
 
+def problem(exc: yaml.YAMLError) -> str:
+    """One line for a YAML error: what is wrong and where (PyYAML's own text spans lines and
+    names a ``<unicode string>`` rather than the file)."""
+    if isinstance(exc, DuplicateKeyError):
+        return str(exc)
+    mark = getattr(exc, "problem_mark", None)
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+    what = getattr(exc, "problem", None)
+    return f"not valid YAML{where}" + (f" ({what})" if what else "")
+
+
 def too_large(size_bytes: int) -> str | None:
     """The error message for a scenario of ``size_bytes``, or ``None`` when it may be read."""
     if size_bytes > MAX_FILE_BYTES:
@@ -77,4 +88,4 @@ def load(text: str) -> Any:  # noqa: ANN401 - whatever the YAML document holds
     return yaml.load(text, Loader=StrictSafeLoader)  # noqa: S506 - a SafeLoader subclass
 
 
-__all__ = ["DuplicateKeyError", "StrictSafeLoader", "load", "too_large"]
+__all__ = ["DuplicateKeyError", "StrictSafeLoader", "load", "problem", "too_large"]

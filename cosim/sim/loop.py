@@ -343,7 +343,7 @@ class CoSimulation:
             if not a.flying:
                 return
         if t >= self._time_limit_s:
-            a.end("timeout", f"time limit {self._time_limit_s:.1f} s reached before the end of the path", t)
+            a.end("timeout", f"time limit {self._time_limit_s:g} s reached before the end of the path", t)
             self.event(t, "timeout", a.uav_id, a.reason)
 
     def _zones_entered(self, a: UavAgent, t: float, hits: list[Zone], before: frozenset[str]) -> bool:

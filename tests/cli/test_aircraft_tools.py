@@ -21,3 +21,21 @@ def test_resolve_aircraft_by_name_and_folder(repo_root):
     assert resolve_aircraft("mav85") == (repo_root / "aircraft" / "mav85").resolve()
     assert resolve_aircraft(str(repo_root / "aircraft" / "zagi")) == (repo_root / "aircraft" / "zagi").resolve()
     assert resolve_aircraft("../mav85") is None
+
+
+def test_a_broken_aircraft_file_is_one_line_naming_it(run_cli, tmp_path, repo_root):
+    """A user's copy of an aircraft whose envelope.yaml is not YAML: fly stops before any log
+    with exit 1 (a broken model) and one line naming the file and where, not PyYAML's four
+    lines about a "<unicode string>" reported as an internal failure."""
+    import shutil
+
+    shutil.copytree(repo_root / "aircraft" / "mav85", tmp_path / "aircraft" / "mav85")
+    with (tmp_path / "aircraft" / "mav85" / "envelope.yaml").open("a") as f:
+        f.write("extra: [1, 2\n")
+    scenario = tmp_path / "s4.yaml"
+    scenario.write_text((repo_root / "scenarios" / "s4.yaml").read_text())
+    code, out, err = run_cli("fly", scenario, "--planner", "decoupled", "--no-record")
+    line = err.strip()
+    assert code == 1 and "\n" not in line, err
+    assert line.startswith(f"error: {tmp_path / 'aircraft' / 'mav85' / 'envelope.yaml'}: not valid YAML at line ")
+    assert "internal failure" not in line and "unicode string" not in line

@@ -73,3 +73,10 @@ def test_missing_or_broken_envelope(tmp_path):
     (tmp_path / "envelope.yaml").write_text("cruise_mps: 13\n")
     with pytest.raises(FlightError, match="incomplete"):
         load_envelope(tmp_path)
+    # Not YAML: one line naming the file and where (PyYAML's own text is four lines about a
+    # "<unicode string>").
+    (tmp_path / "envelope.yaml").write_text("cruise_mps: 13\nturn_table: [1, 2\n")
+    with pytest.raises(FlightError) as err:
+        load_envelope(tmp_path)
+    assert str(err.value).startswith(f"{tmp_path / 'envelope.yaml'}: not valid YAML at line 3, column 1")
+    assert "\n" not in str(err.value) and "unicode string" not in str(err.value)

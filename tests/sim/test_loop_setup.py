@@ -54,9 +54,17 @@ def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
         monkeypatch.setattr(module, name, load)
 
     counting(cosim.flight.autopilot, "autopilot.yaml", "load_block")
-    counting(cosim.flight.envelope, "envelope.yaml", "load_yaml")
+    counting(cosim.flight.envelope, "envelope.yaml", "read_doc")
     counting(cosim.flight.guidance_gains, "guidance.yaml", "load_block")
     sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=0.2), recorder=NullRecorder())
     result = sim.run()
     assert len(sim.agents) == 3 and {u.status for u in result.uavs.values()} == {"timeout"}
     assert parsed == {"autopilot.yaml": 1, "envelope.yaml": 1, "guidance.yaml": 1}
+
+
+@pytest.mark.parametrize("limit_s", [1e-9, 0.2])
+def test_a_timeout_names_the_limit_as_given(limit_s):
+    """The reason gives the time limit as the user set it (a 1e-9 s limit read '0.0 s')."""
+    sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=limit_s), recorder=NullRecorder())
+    result = sim.run()
+    assert {u.reason for u in result.uavs.values()} == {f"time limit {limit_s:g} s reached before the end of the path"}

@@ -44,31 +44,26 @@ def roll_time_s(scenario: Scenario) -> float:
         return 0.0
     # The flight layer (below the planners' users, above the planners) owns and validates the
     # gains file; the planner reads the two values it needs from the data, not the module.
-    path = Path(scenario.aircraft_dir) / GAINS_FILE
+    folder = Path(scenario.aircraft_dir)
+    path = folder / GAINS_FILE
     try:
         gains = _aircraft_doc(path)["gains"]
         rolled = float(gains["bank_limit_rad"]) / float(gains["bank_rate_rps"])
-    except (OSError, KeyError, TypeError, ValueError, ZeroDivisionError, yaml.YAMLError) as exc:
+    except (KeyError, TypeError, ValueError, ZeroDivisionError) as exc:
         raise FlightError(f"{path}: no roll time for the state-aware start ({exc}); give "
-                            "planner.decoupled.roll_in_s or run python -m cosim.flight.design") from None
-    doc = _guidance_doc(scenario.aircraft_dir)
+                          f"planner.decoupled.roll_in_s or run {_design(folder)}") from None
+    path = folder / GUIDANCE_FILE
+    doc = _aircraft_doc(path)
     try:
         follower = float(doc["design"]["turn_entry_delay_s"]) + 0.5 * float(doc["l1"]["preview_window_s"])
     except (KeyError, TypeError, ValueError) as exc:
-        raise FlightError(f"{Path(scenario.aircraft_dir) / GUIDANCE_FILE}: no roll-in for the state-aware "
-                          f"start ({exc}); run cosim design") from None
+        raise FlightError(f"{path}: no roll-in for the state-aware start ({exc}); run {_design(folder)}") from None
     return max(rolled, follower)
 
 
-def _guidance_doc(aircraft_dir: str | Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
-    """The aircraft's ``guidance.yaml`` document (read as data like the gains: the flight
-    layer writes and owns it)."""
-    path = Path(aircraft_dir) / GUIDANCE_FILE
-    try:
-        return _aircraft_doc(path)
-    except (OSError, yaml.YAMLError) as exc:
-        raise FlightError(f"{path}: the state-aware start needs the follower's design ({exc}); "
-                          "run cosim design") from None
+def _design(folder: Path) -> str:
+    """The command that writes an aircraft folder's designed files."""
+    return f"cosim design {folder.name}"
 
 
 def bank_ahead_rad(scenario: Scenario, bank_rad: float, roll_rate_rps: float) -> float:
@@ -88,9 +83,9 @@ def bank_ahead_rad(scenario: Scenario, bank_rad: float, roll_rate_rps: float) ->
     try:
         gains = _aircraft_doc(path)["gains"]
         lag, limit = float(gains["roll_lag_s"]), float(gains["bank_limit_rad"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+    except (KeyError, TypeError, ValueError) as exc:
         raise FlightError(f"{path}: no roll lag for the state-aware start ({exc}); "
-                          "run python -m cosim.flight.design") from None
+                          f"run {_design(path.parent)}") from None
     return min(max(bank_rad + lag * roll_rate_rps, -limit), limit)
 
 
@@ -103,10 +98,10 @@ def turn_exit_delay_s(scenario: Scenario) -> float:
         return 0.0
     path = Path(scenario.aircraft_dir) / GUIDANCE_FILE
     try:
-        delay = float(_guidance_doc(scenario.aircraft_dir)["design"]["turn_exit_delay_s"])
+        delay = float(_aircraft_doc(path)["design"]["turn_exit_delay_s"])
     except (KeyError, TypeError, ValueError) as exc:
         raise FlightError(f"{path}: no turn exit delay for the state-aware start ({exc}); "
-                          "run cosim design") from None
+                          f"run {_design(path.parent)}") from None
     if not (math.isfinite(delay) and delay >= 0.0):
         raise FlightError(f"{path}: design.turn_exit_delay_s must be a delay >= 0 s, got {delay:g}")
     return delay
@@ -114,9 +109,22 @@ def turn_exit_delay_s(scenario: Scenario) -> float:
 
 def _aircraft_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
     """An aircraft file's document, parsed once per version of the file: every plan and
-    replan (and every path home) of a mission reads the same two files."""
-    st = path.stat()
-    return _parsed(str(path), st.st_mtime_ns, st.st_size)
+    replan (and every path home) of a mission reads the same files.
+
+    Raises
+    ------
+    FlightError
+        One line naming the file: missing or unreadable, or not valid YAML (where and what),
+        with the command that writes it.
+    """
+    remedy = f"cosim envelope {path.parent.name}" if path.name == ENVELOPE_FILE else _design(path.parent)
+    try:
+        st = path.stat()
+        return _parsed(str(path), st.st_mtime_ns, st.st_size)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FlightError(f"{path}: cannot be read ({exc.__class__.__name__}: {exc}); run {remedy}") from None
+    except yaml.YAMLError as exc:
+        raise FlightError(f"{path}: {strict_yaml.problem(exc)}; run {remedy}") from None
 
 
 @functools.lru_cache(maxsize=16)
@@ -134,7 +142,7 @@ def flight_speed_mps(scenario: Scenario) -> float | None:
     path = Path(scenario.aircraft_dir) / ENVELOPE_FILE
     try:
         cruise = float(_aircraft_doc(path)["cruise_mps"])
-    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as exc:
+    except (KeyError, TypeError, ValueError) as exc:
         raise FlightError(f"{path}: no cruise speed for the state-aware start ({exc}); "
                           "run cosim envelope") from None
     if not (math.isfinite(cruise) and cruise > 0.0):

@@ -118,3 +118,20 @@ def test_delays_and_roll_in_come_from_the_aircraft_folder(tmp_path):
     (bare / "autopilot.yaml").write_text((zagi.aircraft_dir / "autopilot.yaml").read_text())
     with pytest.raises(FlightError, match="guidance.yaml"):
         turn_exit_delay_s(dataclasses.replace(zagi, aircraft_dir=bare))
+
+
+def test_a_broken_aircraft_file_is_one_line_naming_it_and_the_command_that_writes_it(tmp_path):
+    """Not YAML, or missing: the start's readers say which file, where, and the command."""
+    zagi = load_scenario(SCENARIOS / "m1.yaml")
+    folder = tmp_path / "zagi"
+    folder.mkdir()
+    (folder / "autopilot.yaml").write_text("gains: {bank_limit_rad: 1.0,\n  bank_rate_rps: [2\n")
+    sc = dataclasses.replace(zagi, aircraft_dir=folder, planner=dataclasses.replace(
+        zagi.planner, decoupled=dataclasses.replace(zagi.planner.decoupled, roll_in_s=None)))
+    with pytest.raises(FlightError) as err:
+        roll_time_s(sc)
+    text = str(err.value)
+    assert text.startswith(f"{folder / 'autopilot.yaml'}: not valid YAML at line ")
+    assert text.endswith("run cosim design zagi") and "\n" not in text
+    with pytest.raises(FlightError, match=r"guidance\.yaml: cannot be read .*run cosim design zagi$"):
+        turn_exit_delay_s(sc)
