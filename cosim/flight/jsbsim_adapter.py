@@ -12,6 +12,7 @@ autopilot) in ``<folder>/Systems/``, both of which JSBSim searches next to the m
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import jsbsim
@@ -198,9 +199,9 @@ class JSBSimAdapter:
                 name, str(aircraft_dir.parent), str(aircraft_dir / "Engines"),
                 str(aircraft_dir / "Systems"))
         except jsbsim.BaseError as exc:
-            raise FlightError(f"{aircraft_dir}: JSBSim cannot load the model: {exc}") from exc
+            raise FlightError(f"{aircraft_dir}: JSBSim cannot load the model: {_one_line(str(exc))}") from exc
         if not ok:
-            detail = "".join(_LOGGER.errors).strip() or "load_model failed"
+            detail = _one_line("".join(_LOGGER.errors)) or "load_model failed"
             raise FlightError(f"{aircraft_dir}: JSBSim cannot load the model: {detail}")
         self.name = name
         self.aircraft_dir = aircraft_dir
@@ -375,3 +376,9 @@ class JSBSimAdapter:
         self._nodes.clear()
         self.fdm = None  # type: ignore[assignment]
         self.run = None  # type: ignore[assignment]
+
+
+def _one_line(text: str) -> str:
+    """JSBSim's messages (several lines, colour codes) as one line: an error is one line."""
+    lines = (re.sub(r"\x1b\[[0-9;]*m", "", ln).strip() for ln in text.splitlines())
+    return "; ".join(ln for ln in lines if ln)

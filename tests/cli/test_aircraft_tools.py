@@ -39,3 +39,22 @@ def test_a_broken_aircraft_file_is_one_line_naming_it(run_cli, tmp_path, repo_ro
     assert code == 1 and "\n" not in line, err
     assert line.startswith(f"error: {tmp_path / 'aircraft' / 'mav85' / 'envelope.yaml'}: not valid YAML at line ")
     assert "internal failure" not in line and "unicode string" not in line
+
+
+def test_a_model_jsbsim_cannot_load_is_one_line(run_cli, tmp_path, repo_root):
+    """JSBSim reports a broken model over several lines (with colour codes): the error is
+    still one line, naming the folder, the file and the line JSBSim stopped at."""
+    import shutil
+
+    folder = tmp_path / "aircraft" / "mav85"
+    shutil.copytree(repo_root / "aircraft" / "mav85", folder)
+    model = folder / "mav85.xml"
+    text = model.read_text()
+    model.write_text(text.replace("<metrics>", "<metrics><<<>", 1))
+    scenario = tmp_path / "s4.yaml"
+    scenario.write_text((repo_root / "scenarios" / "s4.yaml").read_text())
+    code, _, err = run_cli("fly", scenario, "--planner", "decoupled", "--no-record")
+    line = err.strip()
+    assert code == 1 and "\n" not in line and "\x1b" not in line, err
+    assert line.startswith(f"error: {folder}: JSBSim cannot load the model: ")
+    assert "mav85.xml" in line and "XML parse error" in line
