@@ -18,7 +18,8 @@ The mission never calls back into the loop (:mod:`cosim.sim.world` holds the rec
 between them), and every event of a tick is stamped with the tick's time, so the event log
 never goes back in time. A replan plans from each UAV's state after the step (with its roll
 rate over it), where its new path is first followed, and that path starts at that state's
-time. Everything measured is computed from the tracks after the run (:mod:`cosim.sim.metrics`).
+time; so does the path home of a UAV that has passed the end of its mission path.
+Everything measured is computed from the tracks after the run (:mod:`cosim.sim.metrics`).
 """
 
 from __future__ import annotations
@@ -104,6 +105,9 @@ class CoSimulation:
         #: Ticks since release (the pose cadence counts them).
         self._ticks = 0
         self._flying: list[UavAgent] = []
+        #: UAVs that passed the end of their mission path this tick and fly home next: their
+        #: path home is planned after the step, from where it is first flown.
+        self._home_due: list[UavAgent] = []
 
     # -- set-up ----------------------------------------------------------------------------
     def _make_plan(self) -> Plan:
@@ -239,6 +243,8 @@ class CoSimulation:
                 except FlightDiverged as exc:
                     a.end("diverged", str(exc), a.state.t_s)
                     self.event(a.state.t_s, "diverged", a.uav_id, str(exc), level="error")
+        if self._home_due:
+            self._fly_home_due()
         if self.mission.watches:
             self._observe(finished)
         # Only the UAVs of this tick can have ended in it (commanded, stepped, or by the
@@ -371,7 +377,7 @@ class CoSimulation:
                 a.phase = "loiter"
                 a.loiter_until_s = t + self.options.loiter_s
             else:
-                a.follow(t, self._home_path(a), (), phase="home", loiter=True)
+                self._home_due.append(a)  # planned after the step (_fly_home_due)
         elif a.phase == "home":
             self.event(t, "home", a.uav_id, "returned to base")
             if a.mission_done_s is None:
@@ -384,6 +390,15 @@ class CoSimulation:
                 a.end("done", "", t)
         elif a.phase == "loiter" and t >= a.loiter_until_s:
             a.end("done", "", t)
+
+    def _fly_home_due(self) -> None:
+        """Send home the UAVs that passed the end of their mission path this tick, each from
+        its state after the step: where its path home is first flown, as a replan's paths."""
+        for a in self._home_due:
+            if a.flying:
+                st = a.vehicle.state()
+                a.follow(st.t_s, self._home_path(a, st), (), phase="home", loiter=True)
+        self._home_due.clear()
 
     def _home_path(self, a: UavAgent, st: AircraftState | None = None) -> Path:
         """``a``'s path home from its state ``st`` (default: the tick's)."""

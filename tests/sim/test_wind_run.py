@@ -72,3 +72,24 @@ def test_scenario_says_what_follows_the_last_target(s4, after):
     o = CoSimulation(sc, "decoupled", options=FlyOptions(nfz_policy="fly-through", after="stop"),
                      recorder=NullRecorder()).run()
     assert o.uavs["uav1"].metrics.flown_m == pytest.approx(stop.uavs["uav1"].metrics.flown_m)
+
+
+def test_the_path_home_starts_where_and_when_it_is_first_flown(s4):
+    """At the end of its mission path a UAV's path home is planned from its state after the
+    tick's step (as a replan's paths are): the path starts at the next track sample, at its
+    position, and at the bank it has there."""
+    import math
+
+    import numpy as np
+
+    sim = CoSimulation(s4, "decoupled", options=FlyOptions(nfz_policy="fly-through", after="return"),
+                       recorder=NullRecorder())
+    result = sim.run()
+    for uid, a in sim.agents.items():
+        t_home, home = a.paths[1]
+        track = result.uavs[uid].track
+        k = int(np.searchsorted(track.t_s, t_home))
+        assert track.t_s[k] == t_home and k > 0, uid
+        done = next(e.time_s for e in result.events if e.kind == "path-complete" and e.subject == uid)
+        assert track.t_s[k - 1] == done < t_home, uid  # one tick after the path's end was passed
+        assert math.dist(home.start_m, track.xy_m[k]) < 1e-6, uid
