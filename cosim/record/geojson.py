@@ -13,12 +13,13 @@ local frame through :class:`cosim.geo.LocalFrame` (ECEF/ENU, good at km scale).
 
 from __future__ import annotations
 
+import functools
 from typing import Any, Iterable, Mapping, Sequence
 
 from cosim.geo import LocalFrame
 from cosim.record.scene import NEUTRAL, NFZ_EDGE, PENDING_ALPHA, RGBA, TARGET_COLORS, THREAT_COLORS
 from cosim.record.topics import dumps
-from cosim.scenario.model import Scenario
+from cosim.scenario.model import Scenario, Threat, Zone
 
 #: The base (home) marker's colour.
 BASE_COLOR: RGBA = (0.10, 0.10, 0.10, 1.0)
@@ -51,6 +52,35 @@ def _polygon(frame: LocalFrame, ring: Sequence[Sequence[float]]) -> dict[str, An
     return {"type": "Polygon", "coordinates": [_lonlat(frame, ring)]}
 
 
+class _Origin:
+    """A local frame as a cache key: equal when its origin is (the conversion depends on
+    nothing else)."""
+
+    __slots__ = ("frame", "key")
+
+    def __init__(self, frame: LocalFrame) -> None:
+        self.frame = frame
+        self.key = (frame.lat0, frame.lon0, frame.h0)
+
+    def __hash__(self) -> int:
+        return hash(self.key)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Origin) and self.key == other.key
+
+
+@functools.lru_cache(maxsize=512)
+def _outline(origin: _Origin, shape: Zone | Threat) -> tuple[tuple[float, float], ...]:
+    """A zone's or threat range's outline in ``[lon, lat]``: converted once per run, not at
+    every ``/map`` message (a mission re-sends the map at each state change: m1's 30 maps
+    spent 4.8 ms each converting the same 7 outlines of 65-129 points)."""
+    return tuple((lon, lat) for lon, lat in _lonlat(origin.frame, list(shape.geometry().exterior.coords)))
+
+
+def _shape(frame: LocalFrame, shape: Zone | Threat) -> dict[str, Any]:
+    return {"type": "Polygon", "coordinates": [[list(p) for p in _outline(_Origin(frame), shape)]]}
+
+
 def _point(frame: LocalFrame, xy: Sequence[float]) -> dict[str, Any]:
     return {"type": "Point", "coordinates": _lonlat(frame, [xy])[0]}
 
@@ -77,12 +107,12 @@ def map_features(scenario: Scenario, frame: LocalFrame, t_s: float, *,
                          style=_style(FIELD_EDGE, fill_opacity=0.0, weight=1.0))]
     for z in scenario.nfz:
         fade = PENDING_ALPHA if z.appears_s > t_s else 1.0
-        features.append(_feature(_polygon(frame, list(z.geometry().exterior.coords)), name=z.id, kind="nfz",
+        features.append(_feature(_shape(frame, z), name=z.id, kind="nfz",
                                  appears_s=z.appears_s, style=_style(NFZ_EDGE, fill_opacity=0.3, fade=fade)))
     for th in scenario.threats:
         state = threat_states.get(th.id, "inactive" if th.appears_s > t_s else "active")
         rgba = THREAT_COLORS.get(state, NEUTRAL)
-        features.append(_feature(_polygon(frame, list(th.geometry().exterior.coords)), name=th.id,
+        features.append(_feature(_shape(frame, th), name=th.id,
                                  kind="threat", state=state, pok=th.pok, range_m=th.range_m,
                                  style=_style(rgba, fill_opacity=rgba[3])))
     for tg in scenario.targets:

@@ -85,3 +85,27 @@ def test_a_km_scale_field_lands_where_its_local_frame_says(tmp_path: Path) -> No
             assert _local(frame, f["geometry"]["coordinates"]) == pytest.approx(tg.position_m, abs=1e-3)
     pending = [f for f in fc["features"] if f["properties"].get("state") == "popup-pending"]
     assert pending, "m1 has a pop-up target, drawn faint before it appears"
+
+
+def test_outlines_are_converted_once_and_never_shared_mutably(scenario, monkeypatch) -> None:
+    """A mission re-sends /map at every state change: the zones' and threats' outlines are
+    converted to lon/lat once per origin (the same floats), and every call gets lists of its
+    own, so a caller editing one map cannot change the next."""
+    import cosim.record.geojson as geojson
+
+    frame = _frame(scenario)
+    first = map_features(scenario, frame, 0.0, target_states={}, threat_states={})
+    calls = []
+    real = LocalFrame.to_geodetic
+    monkeypatch.setattr(LocalFrame, "to_geodetic", lambda self, *a: calls.append(a) or real(self, *a))
+    again = map_features(scenario, LocalFrame(scenario.origin.lat_deg, scenario.origin.lon_deg,
+                                              scenario.origin.ground_m), 0.0, target_states={}, threat_states={})
+    assert again == first
+    # Only the battlefield's corners and the points (targets, base) are converted again.
+    points = len(scenario.targets) + (scenario.base_m is not None)
+    assert len(calls) == 5 + points
+    ring = next(f for f in again["features"] if f["properties"]["kind"] == "nfz")["geometry"]["coordinates"][0]
+    ring[0][0] = 999.0
+    third = map_features(scenario, frame, 0.0, target_states={}, threat_states={})
+    assert third == first
+    assert geojson._outline.cache_info().hits >= len(scenario.nfz) + len(scenario.threats)
