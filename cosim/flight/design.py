@@ -166,6 +166,7 @@ def _resonant_pi(P: ct.LTI, wc: float) -> tuple[float, float]:
     """
     dt = float(P.dt)
     w = np.logspace(-2, math.log10(math.pi / dt), 3000)
+    w[-1] = math.pi / dt  # (10 ** log10 may land a hair above Nyquist, which control warns of)
     resp = np.asarray(ct.frequency_response(P, w).complex).reshape(-1)
     sign = 1.0 if abs(cmath.phase(complex(resp[0]))) < math.pi / 2 else -1.0
     kp = 0.5 / float(np.max(np.abs(resp)))

@@ -200,8 +200,16 @@ def _static(D: list[float], inputs: list[str], output: str, dt: float, name: str
 
 
 def pi_tf(kp: float, ki: float, dt: float) -> ct.TransferFunction:
-    """JSBSim's ``<pid>`` with rectangular integration, ``kp + ki dt z / (z - 1)``."""
-    return ct.c2d(ct.tf([kp, ki], [1, 0]), dt, method="backward_diff")
+    """JSBSim's ``<pid>`` with rectangular integration, ``kp + ki dt z / (z - 1)``.
+
+    Written in z directly, ``((kp + ki dt) z - kp) / (z - 1)`` (the backward-difference
+    discretisation of ``kp + ki / s``), and the gain alone without an integral: discretised
+    by ``c2d``, a PI with no proportional or no integral part has a zero leading coefficient,
+    which SciPy warns of as badly conditioned.
+    """
+    if ki == 0.0:
+        return ct.tf([kp], [1.0], dt)
+    return ct.tf([kp + ki * dt, -kp] if kp != 0.0 else [ki * dt, 0.0], [1.0, -1.0], dt)
 
 
 @dataclass(frozen=True)

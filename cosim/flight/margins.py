@@ -110,7 +110,9 @@ def upper_gain_margin(L: ct.LTI) -> tuple[float, float]:
             cands.append((-1.0 / re, float(w[i])))
     # The ends: Nyquist, where a discrete loop is real, and DC (a real pole crossing z = 1).
     for z, wz in ((-1.0, float(w[-1])), (1.0, 0.0)):
-        lz = complex(np.asarray(L(z + 0j)).reshape(-1)[0])
+        # At z = 1 a loop with an integrator has a pole: its value there is not finite and is
+        # left out just below (python-control's warn_infinite says so, without the warning).
+        lz = complex(np.asarray(L(z + 0j, warn_infinite=False)).reshape(-1)[0])
         if np.isfinite(lz) and lz.real < 0.0:
             cands.append((-1.0 / lz.real, wz))
     for k, wk in sorted(c for c in cands if c[0] > 1.0):

@@ -20,8 +20,27 @@ from cosim.flight.trim import Evaluator, trim
 
 
 @pytest.fixture(scope="module")
-def designs():
-    return {name: design(AIRCRAFT_DIR / name) for name in AIRCRAFT}
+def designed():
+    """Every aircraft's design, and the warnings it raised."""
+    import warnings
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        out = {name: design(AIRCRAFT_DIR / name) for name in AIRCRAFT}
+    return out, caught
+
+
+@pytest.fixture(scope="module")
+def designs(designed):
+    return designed[0]
+
+
+def test_the_design_raises_no_warning(designed):
+    """cosim design printed SciPy's "badly conditioned ... results may be meaningless" (a PI
+    discretised with a zero leading coefficient), "evaluation above Nyquist frequency" (a grid
+    a hair past pi/dt) and "singular matrix" (a loop evaluated at its integrator's pole) for
+    outputs that are right: the causes are gone, so a warning now means something."""
+    assert [f"{w.category.__name__}: {w.message}" for w in designed[1]] == []
 
 
 def test_margins_at_the_design_point(designs):
