@@ -272,9 +272,7 @@ def _document(c: _Checker, text: str) -> dict:
         c.fail(key, f"duplicate key (lines {exc.first_line} and {exc.second_line}); "
                     "a key may appear once in a mapping")
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        c.fail("", f"not valid YAML{where}")
+        c.fail("", strict_yaml.problem(exc))
     if data is None:
         c.fail("", "the file is empty")
     if not isinstance(data, dict):
