@@ -15,9 +15,8 @@ def add_parser(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
 
 def run(args: argparse.Namespace) -> int:
     """Measure and write ``envelope.yaml``; print the turn table."""
-    from cosim.flight.envelope import ENVELOPE_FILE
     from cosim.flight.measure import write_envelope
-    from cosim.scenario.aircraft_path import aircraft_folder
+    from cosim.scenario.aircraft_path import ENVELOPE_FILE, aircraft_folder
 
     folder = aircraft_folder(args.aircraft)
     doc = write_envelope(folder)

@@ -27,11 +27,10 @@ from pathlib import Path
 
 from cosim.flight.gains_file import dump_block, load_block
 from cosim.flight.jsbsim_adapter import M_PER_FT
+from cosim.scenario.aircraft_path import GAINS_FILE
 
 #: File name of the generated system, under ``<aircraft>/Systems/``.
 SYSTEM_FILE = "cosim_autopilot.xml"
-#: File name of the gains, in the aircraft folder.
-GAINS_FILE = "autopilot.yaml"
 
 
 @dataclass(frozen=True)

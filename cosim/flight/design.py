@@ -27,12 +27,12 @@ import numpy as np
 
 from cosim.errors import FlightError
 from cosim.flight.autopilot import Gains, write_system
-from cosim.flight.gains_file import read_doc
 from cosim.flight.jsbsim_adapter import INTEGRATORS, JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
 from cosim.flight.margins import LoopReport, closed_loop_bandwidth_rps, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
+from cosim.scenario.aircraft_path import read_aircraft_file
 
 SPEC_FILE = "design_spec.yaml"
 
@@ -106,7 +106,7 @@ def load_spec(aircraft_dir: Path) -> DesignSpec:
     path = Path(aircraft_dir) / SPEC_FILE
     if not path.is_file():
         raise FlightError(f"{path}: missing")
-    doc = read_doc(path) or {}
+    doc = read_aircraft_file(path) or {}
     names = {f.name for f in dataclasses.fields(DesignSpec)}
     if set(doc) != names:
         raise FlightError(f"{path}: expected exactly the keys {sorted(names)}, "

@@ -17,9 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from cosim.errors import FlightError
-from cosim.flight.gains_file import read_doc
+from cosim.scenario.aircraft_path import ENVELOPE_FILE, read_aircraft_file
 
-ENVELOPE_FILE = "envelope.yaml"
 
 @dataclass(frozen=True)
 class Envelope:
@@ -72,7 +71,7 @@ def load_envelope(aircraft_dir: Path) -> Envelope:
     path = Path(aircraft_dir) / ENVELOPE_FILE
     if not path.is_file():
         raise FlightError(f"{path}: missing; run cosim envelope {Path(aircraft_dir).name}")
-    doc = read_doc(path)
+    doc = read_aircraft_file(path)
     try:
         table = {float(r["bank_deg"]): float(r["radius_m"]) for r in doc["turn_table"]
                  if r["held"]}

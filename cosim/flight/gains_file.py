@@ -13,28 +13,9 @@ from typing import Any, TypeVar
 import yaml
 
 from cosim.errors import FlightError
-from cosim.scenario.strict_yaml import load as load_yaml
-from cosim.scenario.strict_yaml import problem
+from cosim.scenario.aircraft_path import read_aircraft_file
 
 R = TypeVar("R")
-
-
-def read_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML document holds
-    """The YAML document of an aircraft file (any of its folder's ``.yaml`` files).
-
-    Raises
-    ------
-    FlightError
-        One line naming the file: unreadable, or not valid YAML (where, and what).
-    """
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FlightError(f"{path}: cannot be read ({exc.__class__.__name__}: {exc})") from None
-    try:
-        return load_yaml(text)
-    except yaml.YAMLError as exc:
-        raise FlightError(f"{path}: {problem(exc)}") from None
 
 
 def load_block(path: Path, key: str, record: type[R]) -> R:
@@ -48,7 +29,7 @@ def load_block(path: Path, key: str, record: type[R]) -> R:
     """
     if not path.is_file():
         raise FlightError(f"{path}: missing; run cosim design {path.parent.name}")
-    doc = read_doc(path)
+    doc = read_aircraft_file(path)
     block = doc.get(key) if isinstance(doc, dict) else None
     names = {f.name for f in dataclasses.fields(record)}  # type: ignore[arg-type]
     if not isinstance(block, dict) or set(block) != names:

@@ -11,9 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cosim.flight.gains_file import dump_block, load_block
-
-#: File name of the gains, in the aircraft folder.
-GUIDANCE_FILE = "guidance.yaml"
+from cosim.scenario.aircraft_path import GUIDANCE_FILE
 
 
 @dataclass(frozen=True)

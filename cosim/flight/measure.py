@@ -17,8 +17,9 @@ import yaml
 from cosim.errors import FlightError
 from cosim.flight.autopilot import load_gains
 from cosim.flight.design import load_spec
-from cosim.flight.envelope import ENVELOPE_FILE, Envelope
+from cosim.flight.envelope import Envelope
 from cosim.flight.vehicle import Vehicle
+from cosim.scenario.aircraft_path import ENVELOPE_FILE
 from cosim.scenario.model import Origin
 
 #: A turn counts as held when altitude stays within this of the command (whole flight;

@@ -18,8 +18,20 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
-from cosim.errors import InputError
+import yaml
+
+from cosim.errors import FlightError, InputError
+from cosim.scenario import strict_yaml
+
+#: The files of an aircraft folder that cosim writes and reads (the flight layer owns them;
+#: the planners read a few values from them as data): the autopilot's gains
+#: (``cosim design``), the follower's design and its measured turn delays (``cosim design``),
+#: and the measured flight envelope (``cosim envelope``).
+GAINS_FILE = "autopilot.yaml"
+GUIDANCE_FILE = "guidance.yaml"
+ENVELOPE_FILE = "envelope.yaml"
 
 #: The repository root of this checkout (holds ``aircraft/``, ``scenarios/``). Only
 #: meaningful in a source checkout; installed code uses :data:`DATA_DIR`.
@@ -113,3 +125,31 @@ def aircraft_folder(arg: str) -> Path:
     if folder is None:
         raise InputError(arg, "aircraft", missing_aircraft_message(arg))
     return folder
+
+
+def read_aircraft_file(path: Path, remedy: str = "") -> Any:  # noqa: ANN401 - whatever the YAML holds
+    """The YAML document of one of an aircraft folder's files, read strictly: the one reader
+    of them for the flight layer (which owns them) and the planners (which read a few values
+    as data, below it).
+
+    Parameters
+    ----------
+    path : Path
+    remedy : str
+        What to do about a file that cannot be used (the command that writes it), appended
+        to the error.
+
+    Raises
+    ------
+    FlightError
+        One line naming the file: missing or unreadable, or not valid YAML (where and what).
+    """
+    tail = f"; {remedy}" if remedy else ""
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise FlightError(f"{path}: cannot be read ({exc.__class__.__name__}: {exc}){tail}") from None
+    try:
+        return strict_yaml.load(text)
+    except yaml.YAMLError as exc:
+        raise FlightError(f"{path}: {strict_yaml.problem(exc)}{tail}") from None

@@ -54,7 +54,7 @@ def test_aircraft_files_are_parsed_once_per_run_not_per_vehicle(monkeypatch):
         monkeypatch.setattr(module, name, load)
 
     counting(cosim.flight.autopilot, "autopilot.yaml", "load_block")
-    counting(cosim.flight.envelope, "envelope.yaml", "read_doc")
+    counting(cosim.flight.envelope, "envelope.yaml", "read_aircraft_file")
     counting(cosim.flight.guidance_gains, "guidance.yaml", "load_block")
     sim = CoSimulation(_three_uavs(), "decoupled", options=FlyOptions(time_limit_s=0.2), recorder=NullRecorder())
     result = sim.run()

@@ -15,19 +15,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from cosim.errors import FlightError
-from cosim.scenario import strict_yaml
+from cosim.scenario.aircraft_path import ENVELOPE_FILE, GAINS_FILE, GUIDANCE_FILE, read_aircraft_file
 from cosim.scenario.model import Scenario
-
-#: The autopilot's gains file in an aircraft folder (written by ``cosim.flight.design``).
-GAINS_FILE = "autopilot.yaml"
-#: The measured envelope in an aircraft folder (written by ``cosim envelope``).
-ENVELOPE_FILE = "envelope.yaml"
-#: The follower's design in an aircraft folder (written by ``cosim design``), with the turn
-#: delays it measured in JSBSim.
-GUIDANCE_FILE = "guidance.yaml"
 
 
 def roll_time_s(scenario: Scenario) -> float:
@@ -120,16 +110,15 @@ def _aircraft_doc(path: Path) -> Any:  # noqa: ANN401 - whatever the YAML docume
     remedy = f"cosim envelope {path.parent.name}" if path.name == ENVELOPE_FILE else _design(path.parent)
     try:
         st = path.stat()
-        return _parsed(str(path), st.st_mtime_ns, st.st_size)
-    except (OSError, UnicodeDecodeError) as exc:
-        raise FlightError(f"{path}: cannot be read ({exc.__class__.__name__}: {exc}); run {remedy}") from None
-    except yaml.YAMLError as exc:
-        raise FlightError(f"{path}: {strict_yaml.problem(exc)}; run {remedy}") from None
+        version = (st.st_mtime_ns, st.st_size)
+    except OSError:
+        version = (-1, -1)  # (read all the same, which says why it cannot be)
+    return _parsed(str(path), *version, f"run {remedy}")
 
 
 @functools.lru_cache(maxsize=16)
-def _parsed(path: str, mtime_ns: int, size: int) -> Any:  # noqa: ANN401 - as above
-    return strict_yaml.load(Path(path).read_text(encoding="utf-8"))
+def _parsed(path: str, mtime_ns: int, size: int, remedy: str) -> Any:  # noqa: ANN401 - as above
+    return read_aircraft_file(Path(path), remedy)
 
 
 def flight_speed_mps(scenario: Scenario) -> float | None:
