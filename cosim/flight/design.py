@@ -30,7 +30,7 @@ from cosim.flight.autopilot import Gains, write_system
 from cosim.flight.jsbsim_adapter import INTEGRATORS, JSBSimAdapter
 from cosim.flight.linearise import LinearModel, linearise
 from cosim.flight.loopmodel import BREAKS, Actuators, LoopGains, LoopModel, identify_actuators, pi_tf
-from cosim.flight.margins import LoopReport, closed_loop_bandwidth_rps, loop_report, step_figures
+from cosim.flight.margins import LoopReport, closed_loop_bandwidth_rps, frequency_grid, loop_report, step_figures
 from cosim.flight.trim import Evaluator, TrimPoint, trim
 from cosim.scenario.aircraft_path import read_aircraft_file
 
@@ -165,8 +165,7 @@ def _resonant_pi(P: ct.LTI, wc: float) -> tuple[float, float]:
     so that it never crosses there; the integral gain then puts the crossover at ``wc``.
     """
     dt = float(P.dt)
-    w = np.logspace(-2, math.log10(math.pi / dt), 3000)
-    w[-1] = math.pi / dt  # (10 ** log10 may land a hair above Nyquist, which control warns of)
+    w = frequency_grid(dt, 3000)  # (to Nyquist itself: a hair above it, control warns)
     resp = np.asarray(ct.frequency_response(P, w).complex).reshape(-1)
     sign = 1.0 if abs(cmath.phase(complex(resp[0]))) < math.pi / 2 else -1.0
     kp = 0.5 / float(np.max(np.abs(resp)))
